@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.20)
+project(garst VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GARST_WERROR "Treat warnings as errors" OFF)
+option(GARST_TESTS "Build the tests" ON)
+option(GARST_BENCH "Build the benchmarks" ON)
+
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+set(GARST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105651).
+  list(APPEND GARST_WARNINGS -Wno-restrict)
+endif()
+if(GARST_WERROR)
+  list(APPEND GARST_WARNINGS -Werror)
+endif()
+
+# The library: model, evaluator, solvers, I/O. Every source under src/ except the CLI front end.
+file(GLOB_RECURSE GARST_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER GARST_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(garst_lib STATIC ${GARST_LIB_SOURCES})
+target_include_directories(garst_lib PUBLIC include)
+target_compile_options(garst_lib PRIVATE ${GARST_WARNINGS})
+target_compile_definitions(garst_lib PUBLIC GARST_VERSION="${PROJECT_VERSION}")
+target_link_libraries(garst_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+
+# The thin command-line executable.
+file(GLOB GARST_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(garst ${GARST_CLI_SOURCES})
+target_compile_options(garst PRIVATE ${GARST_WARNINGS})
+target_link_libraries(garst PRIVATE garst_lib CLI11::CLI11)
+
+if(GARST_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GARST_BENCH)
+  add_subdirectory(bench)
+endif()

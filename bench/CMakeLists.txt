@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB GARST_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${GARST_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${GARST_WARNINGS})
+  target_link_libraries(${name} PRIVATE garst_lib benchmark::benchmark)
+endforeach()

@@ -1,0 +1,37 @@
+// Solution files (DESIGN.md §3) and whole-or-nothing output files.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "garst/schedule/evaluator.hpp"
+#include "garst/solvers/solver.hpp"
+
+namespace garst::io {
+
+inline constexpr std::size_t kMaxRoutes = 1000;  // = the UAV limit of scenario files
+
+// Only "routes" is required; it is checked against the scenario (one list per UAV, known fires,
+// none twice). Other fields are ignored, so any solution file written by garst reads back.
+Routes parse_routes(const nlohmann::json& doc, const std::string& file, const Scenario& scenario);
+Routes read_routes_file(const std::string& path, const Scenario& scenario);
+
+nlohmann::json metrics_to_json(const Metrics& m);
+nlohmann::json schedule_to_json(const std::vector<Task>& schedule);
+nlohmann::json history_to_json(const std::vector<GenerationRecord>& history);
+
+struct SolutionRecord {
+  std::string solver;
+  std::uint64_t seed = 0;
+  double runtime_s = 0;
+  const SolveResult* result = nullptr;
+  const Evaluation* evaluation = nullptr;
+};
+nlohmann::json solution_to_json(const SolutionRecord& record);
+
+// Writes `content` to `path` whole or not at all: a temporary file in the same folder, flushed,
+// then renamed over `path`. Throws std::runtime_error naming the path on failure.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace garst::io

@@ -1,0 +1,60 @@
+// Fire physics of DESIGN.md §1: circular fire growth, critical area, deadline, quench time.
+//
+// Notation: A area (m²), φs spread rate (m/s), φq quench rate (m²/s), K = 2·sqrt(pi).
+// Everything is expressed through the dimensionless "load" x = K·φs·sqrt(A)/φq = sqrt(A/A_c):
+// a UAV can shrink the fire iff x < 1, and x grows linearly in time while the fire is free.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace garst::physics {
+
+inline constexpr double kSqrtPi = 1.7724538509055160273;  // sqrt(pi)
+inline constexpr double kK = 2.0 * kSqrtPi;               // K = 2·sqrt(pi): perimeter = K·sqrt(A)
+
+// A_c = (φq / (K·φs))²: the largest area whose perimeter growth one UAV can still outpace.
+inline double critical_area(double quench_rate, double spread_rate) {
+  const double r = quench_rate / (kK * spread_rate);
+  return r * r;
+}
+
+// Free growth: sqrt(A(t)) = sqrt(A0) + sqrt(pi)·φs·t (the radius grows linearly at φs).
+inline double area_at(double initial_area, double spread_rate, double t) {
+  const double s = std::sqrt(initial_area) + kSqrtPi * spread_rate * t;
+  return s * s;
+}
+
+// T_d = (sqrt(A_c) − sqrt(A0)) / (sqrt(pi)·φs); negative when A0 > A_c (infeasible from t = 0).
+inline double deadline(double initial_area, double critical, double spread_rate) {
+  return (std::sqrt(critical) - std::sqrt(initial_area)) / (kSqrtPi * spread_rate);
+}
+
+// F(x) = −ln(1 − x) − x = Σ_{k≥2} x^k / k, for 0 ≤ x < 1.
+// For small x the closed form subtracts two nearly equal numbers; the series is exact to
+// rounding there. For x < 0.1 the 18-term series truncation is below 2·x^16/18 relative < 1e-17.
+inline double quench_shape(double x) {
+  if (x < 0.1) {
+    double sum = 0.0;  // Horner on Σ_{k=2}^{19} x^(k-2)/k, then times x²
+    for (int k = 19; k >= 2; --k) sum = sum * x + 1.0 / k;
+    return sum * x * x;
+  }
+  return -std::log1p(-x) - x;
+}
+
+// Quench time from area A at the start of mitigation, solving dA/dt = φs·K·sqrt(A) − φq to A = 0.
+//
+// Derivation: with s = sqrt(A), dA = 2s ds, so dt = 2s ds / (c·s − φq) with c = K·φs. Integrating
+// s from sqrt(A) down to 0:  Q = ∫_0^{sqrt A} 2s/(φq − c s) ds
+//                              = (2φq/c²)·ln(φq/(φq − c·sqrt A)) − 2·sqrt(A)/c.
+// (The paper prints A instead of sqrt(A) inside the logarithm: a typo, the units do not match.)
+// With x = c·sqrt(A)/φq this is Q = (2φq/c²)·F(x); Q ≈ A/φq·(1 + 2x/3 + …) and Q → ∞ as A → A_c.
+// Returns +inf when A ≥ A_c.
+inline double quench_time(double area, double quench_rate, double spread_rate) {
+  const double c = kK * spread_rate;
+  const double x = c * std::sqrt(area) / quench_rate;
+  if (!(x < 1.0)) return INFINITY;
+  return 2.0 * quench_rate / (c * c) * quench_shape(x);
+}
+
+}  // namespace garst::physics

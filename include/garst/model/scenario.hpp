@@ -1,0 +1,83 @@
+// Problem data. ScenarioSpec is what a scenario file says; Scenario is the immutable problem a
+// solver works on, with flight times, deadlines and quench constants precomputed per
+// (UAV, fire) pair so that the evaluator's inner loop is a few multiplications and one log.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace garst {
+
+struct UavSpec {
+  double x = 0, y = 0;
+  std::optional<double> speed;        // overrides ScenarioSpec::speed
+  std::optional<double> quench_rate;  // overrides ScenarioSpec::quench_rate
+};
+
+struct FireSpec {
+  double x = 0, y = 0;
+  double initial_area = 0;            // m², A_j0 (= pi·radius² when a radius was given)
+  std::optional<double> radius;       // m, as the file gave it (kept for exact round trips)
+  std::optional<double> spread_rate;  // overrides ScenarioSpec::spread_rate
+};
+
+struct AreaSpec {
+  double width = 0, height = 0;
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::optional<AreaSpec> area;
+  double speed = 20;         // v, m/s
+  double quench_rate = 20;   // φq, m²/s
+  double spread_rate = 0.07; // φs, m/s
+  std::vector<UavSpec> uavs;
+  std::vector<FireSpec> fires;
+};
+
+class Scenario {
+ public:
+  explicit Scenario(ScenarioSpec spec);
+
+  const ScenarioSpec& spec() const { return spec_; }
+  int num_uavs() const { return m_; }
+  int num_fires() const { return n_; }
+  // True when every UAV and fire uses the mission-wide speed, quench and spread rates.
+  bool homogeneous() const { return homogeneous_; }
+
+  double speed(int uav) const { return 1.0 / inv_speed_[uav]; }
+  double quench_rate(int uav) const { return quench_rate_[uav]; }
+  double spread_rate(int fire) const { return spread_rate_[fire]; }
+  double initial_area(int fire) const { return spec_.fires[fire].initial_area; }
+
+  double distance(int from_fire, int to_fire) const { return fire_distance_[from_fire * n_ + to_fire]; }
+  double flight_time_from_start(int uav, int fire) const { return start_flight_[pair(uav, fire)]; }
+  double flight_time(int uav, int from_fire, int to_fire) const {
+    return fire_distance_[from_fire * n_ + to_fire] * inv_speed_[uav];
+  }
+
+  // Per (UAV, fire): A_c, T_d, and the quench constants (see physics.hpp):
+  // load x(t) = load0 + load_rate·t, Q = quench_scale·F(x).
+  double critical_area(int uav, int fire) const { return critical_area_[pair(uav, fire)]; }
+  double deadline(int uav, int fire) const { return deadline_[pair(uav, fire)]; }
+  double load0(int uav, int fire) const { return load0_[pair(uav, fire)]; }
+  double load_rate(int uav, int fire) const { return load_rate_[pair(uav, fire)]; }
+  double quench_scale(int uav, int fire) const { return quench_scale_[pair(uav, fire)]; }
+
+  // Quench time if UAV `uav` starts on `fire` at time t (inf when t ≥ T_d), and the area then.
+  double quench_time_at(int uav, int fire, double t) const;
+  double area_at(int fire, double t) const;
+
+ private:
+  int pair(int uav, int fire) const { return uav * n_ + fire; }
+
+  ScenarioSpec spec_;
+  int m_ = 0, n_ = 0;
+  bool homogeneous_ = true;
+  std::vector<double> inv_speed_, quench_rate_, spread_rate_;
+  std::vector<double> fire_distance_;  // n × n
+  std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_, quench_scale_;  // m × n
+};
+
+}  // namespace garst

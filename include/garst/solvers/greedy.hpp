@@ -1,0 +1,19 @@
+// Solver "greedy": a constructive heuristic. The UAV that becomes free earliest takes, among the
+// fires still unassigned that it can reach before their deadline, the one that adds the least
+// quench time; ties go to the earlier deadline, then the lower index. Fires no UAV can reach in
+// time are left unassigned (they count as infeasible). It also seeds the paper's GA.
+#pragma once
+
+#include "garst/solvers/solver.hpp"
+
+namespace garst {
+
+Routes greedy_routes(const Scenario& scenario);
+
+class GreedySolver final : public Solver {
+ public:
+  std::string name() const override { return "greedy"; }
+  SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
+};
+
+}  // namespace garst

@@ -1,0 +1,12 @@
+// The command-line front end: one file per subcommand, each adding itself to the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace garst::cli {
+
+void add_generate(CLI::App& app);
+void add_solve(CLI::App& app);
+void add_evaluate(CLI::App& app);
+
+}  // namespace garst::cli

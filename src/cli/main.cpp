@@ -1,0 +1,36 @@
+// garst: plans routes and schedules for a team of firefighting UAVs.
+// Exit status: 0 done (an infeasible mission is a result), 2 bad usage or input, 1 anything else.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "garst/util/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"garst: routes and schedules for a team of firefighting UAVs"};
+  app.set_version_flag("--version", std::string("garst ") + GARST_VERSION);
+  app.require_subcommand(1);
+  garst::cli::add_generate(app);
+  garst::cli::add_solve(app);
+  garst::cli::add_evaluate(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const garst::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,109 @@
+#include "garst/io/solution_io.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "garst/io/json_fields.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::io {
+
+using nlohmann::json;
+
+Routes parse_routes(const json& doc, const std::string& file, const Scenario& scenario) {
+  const Fields top(doc, file, "");
+  const json& routes_json = top.array("routes", kMaxRoutes);
+  Routes routes;
+  for (std::size_t i = 0; i < routes_json.size(); ++i) {
+    const json& r = routes_json[i];
+    const std::string where = "routes[" + std::to_string(i) + "]";
+    if (!r.is_array()) throw InputError(file + ": " + where + " must be a list (got " + show(r) + ")");
+    Route route;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const json& f = r[k];
+      if (!f.is_number_integer() || f.get<double>() < 0 || f.get<double>() >= scenario.num_fires())
+        throw InputError(file + ": " + where + "[" + std::to_string(k) + "] must be a fire index in [0, " +
+                         std::to_string(scenario.num_fires()) + ") (got " + show(f) + ")");
+      route.push_back(f.get<int>());
+    }
+    routes.push_back(std::move(route));
+  }
+  if (auto problem = validate_routes(scenario, routes)) throw InputError(file + ": " + *problem);
+  return routes;
+}
+
+Routes read_routes_file(const std::string& path, const Scenario& scenario) {
+  return parse_routes(read_json_file(path), path, scenario);
+}
+
+json metrics_to_json(const Metrics& m) {
+  return {{"success", m.success},
+          {"infeasible", m.infeasible},
+          {"total_quench_time_s", m.total_quench_time_s},
+          {"completion_time_s", m.completion_time_s},
+          {"mean_fer", m.mean_fer},
+          {"J", m.J}};
+}
+
+json schedule_to_json(const std::vector<Task>& schedule) {
+  json out = json::array();
+  for (const Task& t : schedule)
+    out.push_back({{"uav", t.uav},
+                   {"fire", t.fire},
+                   {"start_s", t.start_s},
+                   {"start_area_m2", t.start_area_m2},
+                   {"quench_s", t.quench_s},
+                   {"end_s", t.end_s},
+                   {"feasible", t.feasible}});
+  return out;
+}
+
+json history_to_json(const std::vector<GenerationRecord>& history) {
+  json out = json::array();
+  for (const auto& g : history)
+    out.push_back({{"generation", g.generation},
+                   {"best_J", g.best_J},
+                   {"mean_J", g.mean_J},
+                   {"feasible", g.feasible},
+                   {"population", g.population}});
+  return out;
+}
+
+json solution_to_json(const SolutionRecord& r) {
+  json doc = {{"solver", r.solver}, {"seed", r.seed}, {"runtime_s", r.runtime_s}};
+  doc["routes"] = r.result->routes;
+  doc["metrics"] = metrics_to_json(r.evaluation->metrics);
+  doc["schedule"] = schedule_to_json(r.evaluation->schedule);
+  if (!r.result->history.empty()) doc["history"] = history_to_json(r.result->history);
+  if (!r.result->info.empty()) doc["info"] = r.result->info;
+  return doc;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() /
+                       ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + path);
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  }
+}
+
+}  // namespace garst::io

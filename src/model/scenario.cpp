@@ -1,0 +1,62 @@
+#include "garst/model/scenario.hpp"
+
+#include <cmath>
+
+#include "garst/model/physics.hpp"
+
+namespace garst {
+
+Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
+  m_ = static_cast<int>(spec_.uavs.size());
+  n_ = static_cast<int>(spec_.fires.size());
+
+  for (const auto& u : spec_.uavs) {
+    const double v = u.speed.value_or(spec_.speed);
+    const double q = u.quench_rate.value_or(spec_.quench_rate);
+    homogeneous_ = homogeneous_ && v == spec_.speed && q == spec_.quench_rate;
+    inv_speed_.push_back(1.0 / v);
+    quench_rate_.push_back(q);
+  }
+  for (const auto& f : spec_.fires) {
+    const double s = f.spread_rate.value_or(spec_.spread_rate);
+    homogeneous_ = homogeneous_ && s == spec_.spread_rate;
+    spread_rate_.push_back(s);
+  }
+
+  fire_distance_.resize(static_cast<std::size_t>(n_) * n_);
+  for (int a = 0; a < n_; ++a)
+    for (int b = 0; b < n_; ++b)
+      fire_distance_[a * n_ + b] =
+          std::hypot(spec_.fires[a].x - spec_.fires[b].x, spec_.fires[a].y - spec_.fires[b].y);
+
+  const std::size_t pairs = static_cast<std::size_t>(m_) * n_;
+  for (auto* v : {&start_flight_, &critical_area_, &deadline_, &load0_, &load_rate_, &quench_scale_})
+    v->resize(pairs);
+  for (int i = 0; i < m_; ++i) {
+    for (int j = 0; j < n_; ++j) {
+      const auto& u = spec_.uavs[i];
+      const auto& f = spec_.fires[j];
+      const double q = quench_rate_[i], s = spread_rate_[j];
+      const double c = physics::kK * s;  // perimeter growth coefficient
+      const int p = pair(i, j);
+      start_flight_[p] = std::hypot(u.x - f.x, u.y - f.y) * inv_speed_[i];
+      critical_area_[p] = physics::critical_area(q, s);
+      deadline_[p] = physics::deadline(f.initial_area, critical_area_[p], s);
+      load0_[p] = c * std::sqrt(f.initial_area) / q;
+      load_rate_[p] = c * physics::kSqrtPi * s / q;
+      quench_scale_[p] = 2.0 * q / (c * c);
+    }
+  }
+}
+
+double Scenario::quench_time_at(int uav, int fire, double t) const {
+  if (!(t < deadline(uav, fire))) return INFINITY;
+  const double x = load0(uav, fire) + load_rate(uav, fire) * t;
+  return x < 1.0 ? quench_scale(uav, fire) * physics::quench_shape(x) : INFINITY;
+}
+
+double Scenario::area_at(int fire, double t) const {
+  return physics::area_at(initial_area(fire), spread_rate(fire), t);
+}
+
+}  // namespace garst

@@ -1,0 +1,37 @@
+#include <functional>
+#include <utility>
+
+#include "garst/solvers/greedy.hpp"
+#include "garst/solvers/solver.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst {
+namespace {
+
+using Factory = std::function<std::unique_ptr<Solver>()>;
+
+// The solvers `garst solve --solver NAME` knows, in the order `--help` lists them.
+const std::vector<std::pair<std::string, Factory>>& registry() {
+  static const std::vector<std::pair<std::string, Factory>> entries = {
+      {"greedy", [] { return std::make_unique<GreedySolver>(); }},
+  };
+  return entries;
+}
+
+}  // namespace
+
+std::vector<std::string> solver_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : registry()) names.push_back(name);
+  return names;
+}
+
+std::unique_ptr<Solver> make_solver(std::string_view name) {
+  for (const auto& [entry, factory] : registry())
+    if (entry == name) return factory();
+  std::string known;
+  for (const auto& n : solver_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("--solver must be one of " + known + " (got " + std::string(name) + ")");
+}
+
+}  // namespace garst

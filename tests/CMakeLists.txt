@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+
+# One test binary mirroring the sources: tests/<area>/test_*.cpp.
+file(GLOB_RECURSE GARST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(garst_tests ${GARST_TEST_SOURCES})
+target_compile_options(garst_tests PRIVATE ${GARST_WARNINGS})
+target_link_libraries(garst_tests PRIVATE garst_lib GTest::gtest GTest::gtest_main rapidcheck)
+target_include_directories(garst_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(garst_tests PRIVATE
+  GARST_BINARY="$<TARGET_FILE:garst>"
+  GARST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(garst_tests garst)
+
+include(GoogleTest)
+gtest_discover_tests(garst_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,143 @@
+// Fire physics against independent derivations: an RK4 integration of the mitigation ODE, the
+// series of the quench time for tiny fires, and the definitions of A_c and T_d.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "garst/model/physics.hpp"
+
+namespace garst::physics {
+namespace {
+
+constexpr double kQuench = 20.0;  // φq, m²/s (the paper's)
+constexpr double kSpread = 0.07;  // φs, m/s
+
+// Time for dA/dt = φs·K·sqrt(A) − φq to take A from `area` to 0, by classic RK4 in time with a
+// fixed step; the last step is cut by bisection on its length so that it lands on A = 0.
+double rk4_quench_time(double area, double quench_rate, double spread_rate, int steps) {
+  const double c = 2.0 * std::sqrt(std::numbers::pi) * spread_rate;
+  auto rate = [&](double a) { return c * std::sqrt(std::max(a, 0.0)) - quench_rate; };
+  auto step = [&](double a, double h) {
+    const double k1 = rate(a), k2 = rate(a + h / 2 * k1), k3 = rate(a + h / 2 * k2), k4 = rate(a + h * k3);
+    return a + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  };
+  // The fire always shrinks at least at the rate φq − c·sqrt(A0) and at most at φq; a step of
+  // (A0/φq)/steps gives about `steps` steps for small fires and more near A_c.
+  const double h = area / quench_rate / steps;
+  double t = 0, a = area;
+  while (step(a, h) > 0) {
+    a = step(a, h);
+    t += h;
+  }
+  double lo = 0, hi = h;  // step(a, lo) > 0 ≥ step(a, hi)
+  for (int i = 0; i < 80; ++i) {
+    const double mid = (lo + hi) / 2;
+    (step(a, mid) > 0 ? lo : hi) = mid;
+  }
+  return t + (lo + hi) / 2;
+}
+
+TEST(Physics, CriticalAreaIsWherePerimeterGrowthEqualsQuenchRate) {
+  const double ac = critical_area(kQuench, kSpread);
+  // At A_c, dA/dt = φs·K·sqrt(A_c) − φq = 0.
+  EXPECT_NEAR(kSpread * 2 * std::sqrt(std::numbers::pi) * std::sqrt(ac) - kQuench, 0.0, 1e-12);
+  // By hand: 2·1.7724539·0.07 = 0.2481436; 20 / 0.2481436 = 80.59850; squared = 6496.12 m².
+  EXPECT_NEAR(ac, 6496.12, 0.01);
+}
+
+TEST(Physics, DeadlineIsWhenFreeGrowthReachesCriticalArea) {
+  const double ac = critical_area(kQuench, kSpread);
+  for (double r0 : {1.0, 5.0, 10.0, 15.0, 40.0}) {
+    const double a0 = std::numbers::pi * r0 * r0;
+    const double td = deadline(a0, ac, kSpread);
+    // Radius grows at φs: r(T_d) = sqrt(A_c/π).
+    EXPECT_NEAR(r0 + kSpread * td, std::sqrt(ac / std::numbers::pi), 1e-9);
+    EXPECT_NEAR(area_at(a0, kSpread, td), ac, 1e-8 * ac);
+  }
+}
+
+TEST(Physics, GrowthIsCircleWithLinearRadius) {
+  const double r0 = 7.0;
+  const double a = area_at(std::numbers::pi * r0 * r0, kSpread, 100.0);
+  EXPECT_NEAR(a, std::numbers::pi * (r0 + 7.0) * (r0 + 7.0), 1e-9);
+}
+
+TEST(Physics, QuenchTimeMatchesRk4IntegrationOverTheWholeRange) {
+  const double ac = critical_area(kQuench, kSpread);
+  // Areas from 1e-6·A_c to 0.999·A_c, log-spaced.
+  for (int k = 0; k <= 24; ++k) {
+    const double fraction = k == 24 ? 0.999 : std::pow(10.0, -6.0 + 0.25 * k);
+    const double area = fraction * ac;
+    const double closed = quench_time(area, kQuench, kSpread);
+    const double numeric = rk4_quench_time(area, kQuench, kSpread, 20000);
+    EXPECT_NEAR(closed, numeric, 1e-6 * numeric) << "A/A_c = " << fraction;
+  }
+}
+
+TEST(Physics, PaperFormulaWithAInsteadOfSqrtAIsWrong) {
+  // The printed formula would put K·φs·A inside the log; for a 10 m fire that exceeds φq and
+  // the log is undefined, while the ODE plainly quenches it in ~18 s.
+  const double area = std::numbers::pi * 100;
+  const double c = 2 * std::sqrt(std::numbers::pi) * kSpread;
+  EXPECT_GT(c * area, kQuench);
+  EXPECT_NEAR(quench_time(area, kQuench, kSpread), rk4_quench_time(area, kQuench, kSpread, 20000), 1e-5);
+}
+
+TEST(Physics, TinyFiresHaveNoCancellation) {
+  // Q = A/φq·(1 + 2x/3 + x²/2 + 2x³/5 + …) with x = sqrt(A/A_c), from Q = (2φq/c²)·Σ x^k/k.
+  // Four terms leave a relative error below x⁴/3 ≤ 4e-13 for x ≤ 1e-3.
+  const double ac = critical_area(kQuench, kSpread);
+  for (double fraction : {1e-16, 1e-12, 1e-9, 1e-6}) {
+    const double area = fraction * ac;
+    const double x = std::sqrt(fraction);
+    const double series = area / kQuench * (1 + 2 * x / 3 + x * x / 2 + 2 * x * x * x / 5);
+    EXPECT_NEAR(quench_time(area, kQuench, kSpread), series, 1e-12 * series) << fraction;
+  }
+  // Beyond, against the closed form in long double (11 more bits than the cancellation costs).
+  for (double fraction : {1e-5, 1e-4, 1e-3, 1e-2, 0.1}) {
+    const long double x = std::sqrt(static_cast<long double>(fraction));
+    const long double c = 2 * std::sqrt(std::numbers::pi_v<long double>) * kSpread;
+    const long double q = 2.0L * kQuench / (c * c) * (-std::log1p(-x) - x);
+    const double closed = static_cast<double>(q);
+    EXPECT_NEAR(quench_time(fraction * ac, kQuench, kSpread), closed, 1e-13 * closed) << fraction;
+  }
+}
+
+TEST(Physics, QuenchShapeIsContinuousAtSeriesSwitch) {
+  const double below = quench_shape(std::nextafter(0.1, 0.0));
+  const double at = quench_shape(0.1);
+  EXPECT_NEAR(below, at, 1e-15);
+  EXPECT_NEAR(at, -std::log(0.9) - 0.1, 1e-16);
+}
+
+TEST(Physics, QuenchTimeGrowsWithStartTime) {
+  const double ac = critical_area(kQuench, kSpread);
+  const double a0 = std::numbers::pi * 10 * 10;
+  const double td = deadline(a0, ac, kSpread);
+  double previous = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double q = quench_time(area_at(a0, kSpread, td * k / 1000.0), kQuench, kSpread);
+    EXPECT_GT(q, previous);
+    previous = q;
+  }
+}
+
+TEST(Physics, AtOrAboveCriticalAreaIsInfeasible) {
+  const double ac = critical_area(kQuench, kSpread);
+  EXPECT_TRUE(std::isinf(quench_time(ac, kQuench, kSpread)));
+  EXPECT_TRUE(std::isinf(quench_time(2 * ac, kQuench, kSpread)));
+  EXPECT_LT(deadline(ac, ac, kSpread), 1e-12);
+  EXPECT_LT(deadline(2 * ac, ac, kSpread), 0.0);
+  // Q → ∞ as A → A_c, like −(φq/(2π φs²))·ln(1 − sqrt(A/A_c)).
+  double previous = quench_time(0.9 * ac, kQuench, kSpread);
+  for (double eps : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) {
+    const double q = quench_time((1 - eps) * ac, kQuench, kSpread);
+    EXPECT_GT(q, previous);
+    previous = q;
+  }
+  EXPECT_GT(previous, 10 * quench_time(0.9 * ac, kQuench, kSpread));
+}
+
+}  // namespace
+}  // namespace garst::physics
