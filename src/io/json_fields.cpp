@@ -1,6 +1,7 @@
 #include "garst/io/json_fields.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,7 +12,28 @@ namespace garst::io {
 
 using nlohmann::json;
 
+namespace {
+// Keeps an error on one printable line: control and non-ASCII bytes become \xNN.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const unsigned char ch : text) {
+    if (ch >= 0x20 && ch < 0x7f) {
+      out += static_cast<char>(ch);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", ch);
+      out += hex;
+    }
+  }
+  return out;
+}
+}  // namespace
+
 std::string show(const json& value) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    const double d = value.get<double>();
+    return std::isnan(d) ? "NaN" : (d > 0 ? "inf" : "-inf");
+  }
   std::string text;
   try {
     text = value.dump();
@@ -31,11 +53,12 @@ json read_json_file(const std::string& path) {
   buffer << in.rdbuf();
   try {
     return json::parse(buffer.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     // nlohmann's message is "[json.exception.parse_error.101] parse error at line 1, ...".
     std::string what = e.what();
     const auto pos = what.find("] ");
-    throw InputError(path + ": not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw InputError(path + ": not valid JSON: " + printable(what));
   }
 }
 

@@ -1,0 +1,139 @@
+// The command line end to end, as a user runs it: exit statuses, messages, files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "garst/solvers/solver.hpp"
+#include "run.hpp"
+
+namespace garst::test {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+TEST(Cli, VersionAndHelp) {
+  const CliRun v = garst("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("garst "), std::string::npos);
+  for (const char* cmd : {"generate", "solve", "evaluate"}) {
+    const CliRun h = garst(std::string(cmd) + " --help");
+    EXPECT_EQ(h.status, 0) << cmd;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(garst("").status, 2);
+  EXPECT_EQ(garst("frobnicate").status, 2);
+  EXPECT_EQ(garst("generate --fires 0 --uavs 5").status, 2);
+  const CliRun r = garst("solve " + source_path("data/paper-n15.json") + " --solver nope -o /dev/null");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--solver must be one of"), std::string::npos) << r.err;
+}
+
+TEST(Cli, GenerateIsDeterministicAndValid) {
+  const fs::path dir = scratch("generate");
+  ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 9 -o a.json", dir).status, 0);
+  ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 9 -o b.json", dir).status, 0);
+  ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 10 -o c.json", dir).status, 0);
+  EXPECT_EQ(read_text(dir / "a.json"), read_text(dir / "b.json"));
+  EXPECT_NE(read_text(dir / "a.json"), read_text(dir / "c.json"));
+  const json s = json::parse(read_text(dir / "a.json"));
+  ASSERT_EQ(s["fires"].size(), 12u);
+  ASSERT_EQ(s["uavs"].size(), 3u);
+  EXPECT_EQ(s["spread_rate"], 0.07);
+  for (const auto& f : s["fires"]) {
+    EXPECT_GE(f["radius"].get<double>(), 5);
+    EXPECT_LE(f["radius"].get<double>(), 15);
+    EXPECT_GE(f["x"].get<double>(), 0);
+    EXPECT_LE(f["x"].get<double>(), 1000);
+  }
+}
+
+// For every solver: solve writes a solution whose routes `evaluate` scores to the same metrics,
+// and the same seed gives the same file but for the timing.
+class CliSolver : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
+  const fs::path dir = scratch("solve-" + GetParam());
+  ASSERT_EQ(garst("generate --fires 10 --uavs 3 --seed 4 -o s.json", dir).status, 0);
+  const std::string solve = "solve s.json --time-limit 20 --seed 3 --solver " + GetParam();
+  const CliRun first = garst(solve + " -o a.json", dir);
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.out.find("UAV 0:"), std::string::npos);
+  ASSERT_EQ(garst(solve + " -o b.json", dir).status, 0);
+
+  json a = json::parse(read_text(dir / "a.json")), b = json::parse(read_text(dir / "b.json"));
+  a.erase("runtime_s");
+  b.erase("runtime_s");
+  for (json* doc : {&a, &b})
+    if (doc->contains("info")) (*doc)["info"].erase("runtime_s");
+  EXPECT_EQ(a, b);
+
+  const CliRun e = garst("evaluate s.json a.json", dir);
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_EQ(json::parse(e.out), a["metrics"]);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSolvers, CliSolver, ::testing::ValuesIn(solver_names()));
+
+TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
+  const fs::path dir = scratch("bad");
+  ASSERT_EQ(garst("generate --fires 3 --uavs 2 --seed 1 -o s.json", dir).status, 0);
+  struct Case {
+    std::string file, content, message;
+  };
+  const std::vector<Case> cases = {
+      {"twice.json", R"({"routes": [[0, 1], [1]]})", "error: twice.json: routes[1][0] names fire 1 twice"},
+      {"unknown.json", R"({"routes": [[0, 7], []]})", "error: unknown.json: routes[0][1] must be a fire index in [0, 3) (got 7)"},
+      {"frac.json", R"({"routes": [[0.5], []]})", "error: frac.json: routes[0][0] must be a fire index in [0, 3) (got 0.5)"},
+      {"count.json", R"({"routes": [[0]]})", "error: count.json: routes must have one list per UAV (2), got 1"},
+      {"missing.json", R"({"rutes": []})", "error: missing.json: routes is missing"},
+      {"truncated.json", R"({"routes": [[0, )", "error: truncated.json: not valid JSON: parse error at line 1, column 17: "
+                                                  "syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+  };
+  for (const Case& c : cases) {
+    write_text(dir / c.file, c.content);
+    const CliRun r = garst("evaluate s.json " + c.file, dir);
+    EXPECT_EQ(r.status, 2) << c.file;
+    EXPECT_EQ(r.err, c.message + "\n") << c.file;
+    EXPECT_TRUE(r.out.empty()) << c.file;
+  }
+  const CliRun nofile = garst("evaluate s.json nothere.json", dir);
+  EXPECT_EQ(nofile.status, 2);
+  EXPECT_EQ(nofile.err, "error: nothere.json: cannot open file\n");
+}
+
+TEST(Cli, BadScenarioWritesNoOutput) {
+  const fs::path dir = scratch("noout");
+  write_text(dir / "s.json", R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07,
+    "uavs": [{"x": 0, "y": 0}], "fires": [{"x": 1, "y": 1, "radius": -2}]})");
+  const CliRun r = garst("solve s.json --solver greedy -o out.json", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: s.json: fires[0].radius must be > 0 (got -2)\n");
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+TEST(Cli, GarbageNeverCrashes) {
+  const fs::path dir = scratch("garbage");
+  std::string binary;
+  for (int i = 0; i < 4096; ++i) binary += static_cast<char>((i * 7919) % 256);
+  const std::vector<std::string> inputs = {"", "null", "[]", "{}", "\"x\"", "1e999", binary,
+                                           R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": [[]], "fires": []})",
+                                           R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": "x", "fires": {}})"};
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    write_text(dir / "s.json", inputs[k]);
+    const CliRun r = garst("solve s.json --solver greedy -o out.json", dir);
+    EXPECT_EQ(r.status, 2) << k << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << k << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.json"));
+  }
+}
+
+}  // namespace
+}  // namespace garst::test

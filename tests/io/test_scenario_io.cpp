@@ -1,0 +1,110 @@
+// Scenario files: every field validated, with one-line errors naming file, field and value.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "garst/io/scenario_io.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::io {
+namespace {
+
+using nlohmann::json;
+
+json valid() {
+  return json::parse(R"({"name": "t", "area": {"width": 1000, "height": 1000},
+    "speed": 20, "quench_rate": 20, "spread_rate": 0.1,
+    "uavs": [{"x": 120, "y": 40}, {"x": 1, "y": 2, "speed": 25, "quench_rate": 18}],
+    "fires": [{"x": 500, "y": 610, "radius": 12}, {"x": 5, "y": 6, "area": 300, "spread_rate": 0.12}]})");
+}
+
+std::string error_of(const json& doc) {
+  try {
+    parse_scenario(doc, "s.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ScenarioIo, ReadsEveryField) {
+  const ScenarioSpec s = parse_scenario(valid(), "s.json");
+  EXPECT_EQ(s.name, "t");
+  ASSERT_TRUE(s.area.has_value());
+  EXPECT_EQ(s.area->width, 1000);
+  EXPECT_EQ(s.uavs.size(), 2u);
+  EXPECT_EQ(s.uavs[1].speed, 25);
+  EXPECT_EQ(s.uavs[1].quench_rate, 18);
+  EXPECT_FALSE(s.uavs[0].speed.has_value());
+  EXPECT_NEAR(s.fires[0].initial_area, std::numbers::pi * 144, 1e-9);
+  EXPECT_EQ(s.fires[1].initial_area, 300);
+  EXPECT_EQ(s.fires[1].spread_rate, 0.12);
+}
+
+TEST(ScenarioIo, RoundTripsExactly) {
+  const ScenarioSpec s = parse_scenario(valid(), "s.json");
+  const json again = scenario_to_json(s);
+  EXPECT_EQ(again, valid());
+}
+
+struct BadCase {
+  const char* pointer;  // JSON pointer to change
+  json value;           // new value (null: remove the field)
+  const char* message;
+};
+
+class ScenarioIoBad : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(ScenarioIoBad, GivesOneLineErrorNamingFileFieldAndValue) {
+  json doc = valid();
+  const BadCase& c = GetParam();
+  const json::json_pointer p(c.pointer);
+  if (c.value.is_null())
+    doc[p.parent_pointer()].erase(p.back());
+  else
+    doc[p] = c.value;
+  EXPECT_EQ(error_of(doc), c.message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ScenarioIoBad,
+    ::testing::Values(
+        BadCase{"/fires/1/area", -2, "s.json: fires[1].area must be > 0 (got -2)"},
+        BadCase{"/fires/0/radius", 0, "s.json: fires[0].radius must be > 0 (got 0)"},
+        BadCase{"/fires/0/radius", "12", "s.json: fires[0].radius must be a number (got \"12\")"},
+        BadCase{"/fires/0/area", 5, "s.json: fires[0].radius and area are both given: give one"},
+        BadCase{"/fires/0/radius", nullptr, "s.json: fires[0].radius is missing (give radius or area)"},
+        BadCase{"/speed", nullptr, "s.json: speed is missing"},
+        BadCase{"/speed", -20, "s.json: speed must be > 0 (got -20)"},
+        BadCase{"/quench_rate", true, "s.json: quench_rate must be a number (got true)"},
+        BadCase{"/spread_rate", 1e300, "s.json: spread_rate must be at most 1e12 (got 1e+300)"},
+        BadCase{"/uavs/0/x", 1e300, "s.json: uavs[0].x must be within ±1e8 m (got 1e+300)"},
+        BadCase{"/uavs/0/y", nullptr, "s.json: uavs[0].y is missing"},
+        BadCase{"/uavs/1/speed", 0, "s.json: uavs[1].speed must be > 0 (got 0)"},
+        BadCase{"/uavs", json::array(), "s.json: uavs must not be empty"},
+        BadCase{"/uavs", json::object(), "s.json: uavs must be a list (got {})"},
+        BadCase{"/fires", 3, "s.json: fires must be a list (got 3)"},
+        BadCase{"/fires/0", 3, "s.json: fires[0] must be an object (got 3)"},
+        BadCase{"/fires/0/radus", 3, "s.json: fires[0].radus is not a known field"},
+        BadCase{"/area/width", -1, "s.json: area.width must be > 0 (got -1)"},
+        BadCase{"/name", 5, "s.json: name must be a string (got 5)"}));
+
+TEST(ScenarioIo, RejectsNonFiniteNumbers) {
+  json doc = valid();
+  doc["speed"] = std::numeric_limits<double>::infinity();  // nlohmann keeps it as a float
+  EXPECT_EQ(error_of(doc), "s.json: speed must be finite (got inf)");
+  doc["speed"] = std::nan("");
+  EXPECT_EQ(error_of(doc), "s.json: speed must be finite (got NaN)");
+}
+
+TEST(ScenarioIo, RejectsTooManyFires) {
+  json doc = valid();
+  doc["fires"] = json::array();
+  for (std::size_t k = 0; k <= kMaxFires; ++k) doc["fires"].push_back({{"x", 0}, {"y", 0}, {"radius", 1}});
+  EXPECT_EQ(error_of(doc), "s.json: fires must have at most 10000 entries (got 10001)");
+}
+
+TEST(ScenarioIo, TopLevelMustBeAnObject) { EXPECT_EQ(error_of(json::array()), "s.json: the top level must be an object (got [])"); }
+
+}  // namespace
+}  // namespace garst::io

@@ -1,0 +1,163 @@
+// The evaluator on small cases worked out by hand. Expected values are computed here from the
+// DESIGN.md formulas written out again (not through the library's physics), step by step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "garst/schedule/evaluator.hpp"
+
+namespace garst {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kSpeed = 10, kQuench = 20, kSpread = 0.07;
+
+// Closed form of DESIGN.md §1 written out: Q(A) = 2φq/(Kφs)²·ln(φq/(φq − Kφs√A)) − 2√A/(Kφs).
+double hand_quench(double area) {
+  const double k = 2 * std::sqrt(kPi);
+  return 2 * kQuench / std::pow(k * kSpread, 2) * std::log(kQuench / (kQuench - k * kSpread * std::sqrt(area))) -
+         2 * std::sqrt(area) / (k * kSpread);
+}
+// Area of a fire of initial radius r0 at time t: π·(r0 + φs·t)².
+double hand_area(double r0, double t) { return kPi * (r0 + kSpread * t) * (r0 + kSpread * t); }
+
+// One UAV at the origin; fire 0 at (100, 0) r = 10; fire 1 at (100, 50) r = 50 (above the
+// critical radius φq/(2π φs) = 45.47 m, so infeasible from t = 0); fire 2 at (100, 100) r = 5.
+Scenario three_fires() {
+  ScenarioSpec s;
+  s.speed = kSpeed;
+  s.quench_rate = kQuench;
+  s.spread_rate = kSpread;
+  s.uavs = {{0, 0, {}, {}}};
+  for (auto [x, y, r] : {std::tuple{100.0, 0.0, 10.0}, {100.0, 50.0, 50.0}, {100.0, 100.0, 5.0}})
+    s.fires.push_back({x, y, kPi * r * r, r, {}});
+  return Scenario(s);
+}
+
+TEST(Evaluator, SkipPolicyByHand) {
+  const Scenario s = three_fires();
+  const Evaluation e = evaluate(s, {{0, 1, 2}});
+  ASSERT_EQ(e.schedule.size(), 3u);
+
+  // Fire 0: 100 m at 10 m/s -> starts at 10 s with radius 10.7 m.
+  const double start0 = 10, area0 = hand_area(10, start0), q0 = hand_quench(area0);
+  EXPECT_DOUBLE_EQ(e.schedule[0].start_s, start0);
+  EXPECT_NEAR(e.schedule[0].start_area_m2, kPi * 10.7 * 10.7, 1e-9);
+  EXPECT_NEAR(e.schedule[0].quench_s, q0, 1e-9);
+  EXPECT_NEAR(q0, 21.42, 0.01);  // by hand: x = 0.2353, F = 0.03298, 2φq/c² = 649.6 s
+  EXPECT_TRUE(e.schedule[0].feasible);
+
+  // Fire 1: arrival 10 + q0 + 5 s, but it is past A_c already: infeasible, skipped.
+  EXPECT_FALSE(e.schedule[1].feasible);
+  EXPECT_NEAR(e.schedule[1].start_s, start0 + q0 + 5, 1e-9);
+  EXPECT_DOUBLE_EQ(e.schedule[1].quench_s, 0);
+
+  // Fire 2: the UAV flies from fire 0 (skip: it never went to fire 1), 100 m -> 10 s.
+  const double start2 = start0 + q0 + 10, area2 = hand_area(5, start2), q2 = hand_quench(area2);
+  EXPECT_NEAR(e.schedule[2].start_s, start2, 1e-9);
+  EXPECT_NEAR(e.schedule[2].quench_s, q2, 1e-9);
+
+  EXPECT_FALSE(e.metrics.success);
+  EXPECT_EQ(e.metrics.infeasible, 1);
+  EXPECT_NEAR(e.metrics.total_quench_time_s, q0 + q2, 1e-9);
+  EXPECT_NEAR(e.metrics.completion_time_s, start2 + q2, 1e-9);
+  EXPECT_NEAR(e.metrics.J, q0 + q2 + 1e6, 1e-6);
+  const double fer0 = (area0 - kPi * 100) / (kPi * 100), fer2 = (area2 - kPi * 25) / (kPi * 25);
+  EXPECT_NEAR(e.metrics.mean_fer, (fer0 + fer2) / 2, 1e-12);
+}
+
+TEST(Evaluator, VisitPolicyFliesToTheLateFire) {
+  const Scenario s = three_fires();
+  const Evaluation e = evaluate(s, {{0, 1, 2}}, {InfeasiblePolicy::visit, 1e6});
+  const double q0 = hand_quench(hand_area(10, 10));
+  // To fire 1 (50 m, 5 s), no quenching there, then to fire 2 (50 m, 5 s).
+  const double start2 = 10 + q0 + 5 + 5;
+  EXPECT_NEAR(e.schedule[2].start_s, start2, 1e-9);
+  EXPECT_NEAR(e.schedule[2].quench_s, hand_quench(hand_area(5, start2)), 1e-9);
+  EXPECT_EQ(e.metrics.infeasible, 1);
+}
+
+TEST(Evaluator, FiresInNoRouteAreInfeasible) {
+  const Scenario s = three_fires();
+  const Evaluation e = evaluate(s, {{2}});
+  EXPECT_EQ(e.metrics.infeasible, 2);
+  // Fire 2 straight from the origin: sqrt(100² + 100²) / 10 s.
+  const double start = std::sqrt(2.0) * 10;
+  EXPECT_NEAR(e.metrics.total_quench_time_s, hand_quench(hand_area(5, start)), 1e-9);
+  EXPECT_EQ(evaluate_objective(s, {{2}}).infeasible, 2);
+}
+
+TEST(Evaluator, DeadlineIsStrict) {
+  // A fire exactly at the UAV's position whose area is exactly A_c: T_d = 0 = T_s, infeasible.
+  ScenarioSpec spec;
+  spec.speed = kSpeed;
+  spec.quench_rate = kQuench;
+  spec.spread_rate = kSpread;
+  spec.uavs = {{0, 0, {}, {}}};
+  const double ac = std::pow(kQuench / (2 * std::sqrt(kPi) * kSpread), 2);
+  spec.fires = {{0, 0, ac, {}, {}}};
+  EXPECT_EQ(evaluate_objective(Scenario(spec), {{0}}).infeasible, 1);
+  // Just inside: a start a hair before the deadline is feasible with a huge but finite Q.
+  spec.fires = {{0, 0, ac * (1 - 1e-9), {}, {}}};
+  const Evaluation e = evaluate(Scenario(spec), {{0}});
+  EXPECT_EQ(e.metrics.infeasible, 0);
+  EXPECT_TRUE(std::isfinite(e.metrics.total_quench_time_s));
+  EXPECT_GT(e.metrics.total_quench_time_s, 5000);
+}
+
+TEST(Evaluator, TwoUavsAndGiantTourAgree) {
+  ScenarioSpec spec;
+  spec.speed = kSpeed;
+  spec.quench_rate = kQuench;
+  spec.spread_rate = kSpread;
+  spec.uavs = {{0, 0, {}, {}}, {200, 0, {}, {}}};
+  for (double x : {50.0, 100.0, 150.0, 250.0}) spec.fires.push_back({x, 0, kPi * 64, 8.0, {}});
+  const Scenario s(spec);
+  // UAV 0: 0 then 1; UAV 1: 3 then 2.
+  const Routes routes = {{0, 1}, {3, 2}};
+  const std::vector<int> order = {0, 1, 3, 2}, counts = {2, 2};
+  const Objective a = evaluate_objective(s, routes), b = evaluate_objective(s, order, counts);
+  EXPECT_EQ(a.infeasible, b.infeasible);
+  EXPECT_DOUBLE_EQ(a.total_quench, b.total_quench);
+
+  // By hand, UAV 1: to fire 3 is 50 m -> 5 s; then fire 2 is 100 m further -> 10 s.
+  const double q3 = hand_quench(hand_area(8, 5)), q2 = hand_quench(hand_area(8, 5 + q3 + 10));
+  const RouteResult r = evaluate_route(s, 1, routes[1]);
+  EXPECT_NEAR(r.total_quench, q3 + q2, 1e-9);
+  EXPECT_NEAR(r.completion, 15 + q3 + q2, 1e-9);
+}
+
+TEST(Evaluator, HeterogeneousUavUsesItsOwnSpeedAndQuenchRate) {
+  ScenarioSpec spec;
+  spec.speed = kSpeed;
+  spec.quench_rate = kQuench;
+  spec.spread_rate = kSpread;
+  spec.uavs = {{0, 0, 20.0, 40.0}};  // twice as fast, twice the quench rate
+  spec.fires = {{100, 0, kPi * 100, 10.0, 0.05}};
+  const Scenario s(spec);
+  EXPECT_FALSE(s.homogeneous());
+  // Arrives at 5 s; radius 10 + 0.05·5 = 10.25 m; Q with φq = 40, φs = 0.05.
+  const double area = kPi * 10.25 * 10.25, c = 2 * std::sqrt(kPi) * 0.05;
+  const double q = 2 * 40 / (c * c) * std::log(40 / (40 - c * std::sqrt(area))) - 2 * std::sqrt(area) / c;
+  EXPECT_NEAR(evaluate(s, {{0}}).metrics.total_quench_time_s, q, 1e-9);
+  // Its own deadline: critical radius 40/(2π·0.05) = 127.3 m reached at (127.32 - 10)/0.05 s.
+  EXPECT_NEAR(s.deadline(0, 0), (40 / (2 * kPi * 0.05) - 10) / 0.05, 1e-6);
+}
+
+TEST(Evaluator, ObjectiveIsLexicographic) {
+  EXPECT_TRUE((Objective{0, 1e9} < Objective{1, 0}));
+  EXPECT_TRUE((Objective{1, 5} < Objective{1, 6}));
+  EXPECT_FALSE((Objective{1, 6} < Objective{1, 6}));
+}
+
+TEST(Evaluator, ValidateRoutesNamesTheProblem) {
+  const Scenario s = three_fires();
+  EXPECT_FALSE(validate_routes(s, {{0, 1, 2}}).has_value());
+  EXPECT_EQ(*validate_routes(s, {{0, 0}}), "routes[0][1] names fire 0 twice");
+  EXPECT_EQ(*validate_routes(s, {{3}}), "routes[0][0] must be a fire index in [0, 3) (got 3)");
+  EXPECT_EQ(*validate_routes(s, {{0}, {1}}), "routes must have one list per UAV (1), got 2");
+}
+
+}  // namespace
+}  // namespace garst
