@@ -1,0 +1,90 @@
+// Speed of the one evaluator and of whole solves, on the paper's sizes (n = 25, m = 5).
+//   build/bench/bench_evaluator --benchmark_min_time=1
+// Figures are quoted in the README.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+
+#include "garst/model/generator.hpp"
+#include "garst/solvers/chromosome.hpp"
+#include "garst/solvers/solver.hpp"
+
+namespace garst {
+namespace {
+
+Scenario paper_scenario(int fires, int uavs, std::uint64_t seed) {
+  Rng rng(seed);
+  GeneratorOptions o;
+  o.fires = fires;
+  o.uavs = uavs;
+  return Scenario(generate_scenario(o, rng));
+}
+
+// Random chromosomes: a uniform permutation and counts from m − 1 distinct cut points.
+std::vector<Chromosome> random_chromosomes(int n, int m, int count, Rng& rng) {
+  std::vector<Chromosome> out;
+  for (int k = 0; k < count; ++k) {
+    Chromosome c;
+    for (int j = 0; j < n; ++j) c.order.push_back(j);
+    rng.shuffle(std::span(c.order));
+    std::vector<int> cuts;
+    for (int j = 1; j < n; ++j) cuts.push_back(j);
+    rng.shuffle(std::span(cuts));
+    cuts.resize(m - 1);
+    std::sort(cuts.begin(), cuts.end());
+    int previous = 0;
+    for (int cut : cuts) {
+      c.counts.push_back(cut - previous);
+      previous = cut;
+    }
+    c.counts.push_back(n - previous);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+void BM_EvaluateChromosome(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const Scenario s = paper_scenario(n, m, 1);
+  Rng rng(2);
+  const auto chromosomes = random_chromosomes(n, m, 1024, rng);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Chromosome& c = chromosomes[k++ & 1023];
+    benchmark::DoNotOptimize(evaluate_objective(s, c.order, c.counts));
+  }
+  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EvaluateChromosome)->Args({25, 5})->Args({15, 5})->Args({200, 20});
+
+void BM_EvaluateFullSchedule(benchmark::State& state) {
+  const Scenario s = paper_scenario(25, 5, 1);
+  Rng rng(2);
+  const auto chromosomes = random_chromosomes(25, 5, 64, rng);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate(s, to_routes(chromosomes[k++ & 63])));
+}
+BENCHMARK(BM_EvaluateFullSchedule);
+
+void BM_Solve(benchmark::State& state, const char* solver_name) {
+  const Scenario s = paper_scenario(static_cast<int>(state.range(0)), 5, 1);
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = make_solver(solver_name);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Rng rng(seed++);
+    benchmark::DoNotOptimize(solver->solve(s, rng, {}));
+  }
+}
+BENCHMARK_CAPTURE(BM_Solve, garst, "garst")->Arg(15)->Arg(25)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solve, greedy, "greedy")->Arg(25)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace garst
+
+BENCHMARK_MAIN();
