@@ -8,5 +8,7 @@ namespace garst::cli {
 void add_generate(CLI::App& app);
 void add_solve(CLI::App& app);
 void add_evaluate(CLI::App& app);
+void add_compare(CLI::App& app);
+void add_montecarlo(CLI::App& app);
 
 }  // namespace garst::cli

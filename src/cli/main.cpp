@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   garst::cli::add_generate(app);
   garst::cli::add_solve(app);
   garst::cli::add_evaluate(app);
+  garst::cli::add_compare(app);
+  garst::cli::add_montecarlo(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

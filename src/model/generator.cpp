@@ -29,4 +29,17 @@ ScenarioSpec generate_scenario(const GeneratorOptions& o, Rng& rng) {
   return spec;
 }
 
+ScenarioSpec redraw_radii_and_uavs(const ScenarioSpec& base, const GeneratorOptions& o, Rng& rng) {
+  ScenarioSpec spec = base;
+  for (FireSpec& f : spec.fires) {
+    f.radius = rng.uniform(o.radius_min, o.radius_max);
+    f.initial_area = std::numbers::pi * *f.radius * *f.radius;
+  }
+  for (UavSpec& u : spec.uavs) {
+    u.x = rng.uniform(0, o.width);
+    u.y = rng.uniform(0, o.height);
+  }
+  return spec;
+}
+
 }  // namespace garst

@@ -45,7 +45,9 @@ Routes greedy_routes(const Scenario& s) {
 }
 
 SolveResult GreedySolver::solve(const Scenario& scenario, Rng&, const SolveOptions&) const {
-  return {greedy_routes(scenario), {}, {}};
+  SolveResult result;
+  result.routes = greedy_routes(scenario);
+  return result;
 }
 
 }  // namespace garst

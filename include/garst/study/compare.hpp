@@ -1,0 +1,60 @@
+// `garst compare`: every solver on every instance, side by side in one process, so that ratios
+// between solvers are fair on a noisy machine.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "garst/model/generator.hpp"
+#include "garst/solvers/solver.hpp"
+
+namespace garst {
+
+struct CompareOptions {
+  GeneratorOptions generator;  // used when scenarios_dir is empty
+  int instances = 30;
+  std::uint64_t seed = 1;
+  std::vector<std::string> solvers;
+  std::string scenarios_dir;  // read every *.json (sorted by name) instead of generating
+  SolveOptions solve;         // time limit, threads, evaluation options for each solve
+  std::function<void(const std::string&)> progress;
+};
+
+struct CompareRun {
+  int instance = 0;
+  std::string solver;
+  std::uint64_t seed = 0;
+  bool ran = false;        // false when the solver refused the instance (e.g. too large for exact)
+  std::string refusal;     // its message
+  bool proven_optimal = false;
+  Metrics metrics;
+  double runtime_s = 0;
+  Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
+};
+
+// Gap of a run to the best known objective of its instance: the relative excess of total
+// quench time, in %, defined only when the run has as few infeasible fires as the best known.
+struct CompareRow {
+  std::string solver;
+  int ran = 0, successes = 0;
+  double mean_infeasible = 0, mean_quench_s = 0;
+  int gap_defined = 0;       // instances where the run matched the best infeasible count
+  double mean_gap_pct = 0;   // over those
+  int best_hits = 0;         // instances where it equals the best known (to 1e-9 relative)
+  double median_runtime_s = 0;
+};
+
+struct CompareResult {
+  std::vector<std::string> instance_names;
+  std::vector<Objective> best_known;  // per instance
+  std::vector<bool> best_proven;      // per instance: best_known is a proven optimum
+  std::vector<CompareRun> runs;       // instance-major, solver order as given
+  std::vector<CompareRow> rows;       // one per solver
+};
+
+CompareResult run_comparison(const CompareOptions& options);
+
+double gap_pct(const Objective& run, const Objective& best);  // NaN when undefined
+
+}  // namespace garst

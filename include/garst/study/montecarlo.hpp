@@ -1,0 +1,55 @@
+// `garst montecarlo`: the paper's Monte-Carlo protocol (Section V). For each number of fires n,
+// fixed fire locations; each run draws new UAV starts and new initial radii in [5, 15] m.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "garst/model/generator.hpp"
+#include "garst/solvers/solver.hpp"
+
+namespace garst {
+
+struct MonteCarloOptions {
+  std::vector<int> fires = {15, 20, 25};
+  GeneratorOptions generator;  // uavs, area, rates (fires is taken from `fires`)
+  int runs = 100;
+  std::uint64_t seed = 1;
+  std::string solver = "garst";
+  int threads = 1;            // runs spread over threads; the result does not depend on it
+  SolveOptions solve;         // per-run options (its threads stay 1 inside a run)
+  std::function<void(int done, int total)> progress;
+};
+
+struct MonteCarloRun {
+  int fires = 0, run = 0;
+  std::uint64_t layout_seed = 0, scenario_seed = 0, solver_seed = 0;
+  Metrics metrics;
+  nlohmann::json info;  // the solver's info (garst: initial and final population J)
+};
+
+// One row per n, like the paper's Table II; means over all runs (a failed run's quench and
+// completion times cover its served fires only).
+struct MonteCarloRow {
+  int fires = 0, uavs = 0, runs = 0;
+  double success_rate = 0;  // %
+  double mean_completion_min = 0, mean_quench_min = 0, mean_fer = 0, mean_infeasible = 0;
+  nlohmann::json table1;  // run 0's initial/final best and mean J (min), if the solver reports them
+};
+
+struct MonteCarloResult {
+  std::vector<MonteCarloRow> rows;
+  std::vector<MonteCarloRun> runs;  // n-major, run order
+  std::vector<ScenarioSpec> layouts;  // the fixed fire locations per n (radii of run 0 aside)
+};
+
+MonteCarloResult run_montecarlo(const MonteCarloOptions& options);
+
+// The scenario of one run, from its seeds: redo any run alone.
+ScenarioSpec montecarlo_scenario(const MonteCarloOptions& options, int fires, std::uint64_t layout_seed,
+                                 std::uint64_t scenario_seed);
+
+}  // namespace garst

@@ -1,0 +1,136 @@
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/study/montecarlo.hpp"
+#include "garst/util/error.hpp"
+#include "options.hpp"
+
+namespace garst::cli {
+
+namespace {
+
+std::string table(const MonteCarloResult& r) {
+  std::ostringstream out;
+  char line[256];
+  out << "Table II (means over all runs)\n";
+  std::snprintf(line, sizeof line, "%5s %5s %6s %9s %16s %13s %9s %9s\n", "n", "m", "runs", "success%",
+                "completion_min", "quench_min", "FER", "mean_inf");
+  out << line;
+  for (const auto& row : r.rows) {
+    std::snprintf(line, sizeof line, "%5d %5d %6d %9.1f %16.2f %13.2f %9.2f %9.3f\n", row.fires, row.uavs, row.runs,
+                  row.success_rate, row.mean_completion_min, row.mean_quench_min, row.mean_fer, row.mean_infeasible);
+    out << line;
+  }
+  bool any = false;
+  for (const auto& row : r.rows) any = any || !row.table1.is_null();
+  if (any) {
+    out << "\nTable I (run 0 of each n; J in minutes)\n";
+    std::snprintf(line, sizeof line, "%5s %10s %10s %10s %10s\n", "n", "J0_best", "J0_mean", "JN_best", "JN_mean");
+    out << line;
+    for (const auto& row : r.rows) {
+      if (row.table1.is_null()) continue;
+      std::snprintf(line, sizeof line, "%5d %10.2f %10.2f %10.2f %10.2f\n", row.fires,
+                    row.table1["J0_best_min"].get<double>(), row.table1["J0_mean_min"].get<double>(),
+                    row.table1["JN_best_min"].get<double>(), row.table1["JN_mean_min"].get<double>());
+      out << line;
+    }
+  }
+  return out.str();
+}
+
+nlohmann::json to_json(const MonteCarloResult& r, const std::string& solver, std::uint64_t seed) {
+  nlohmann::json doc = {{"solver", solver}, {"seed", seed}, {"rows", nlohmann::json::array()}};
+  for (const auto& row : r.rows) {
+    nlohmann::json j = {{"fires", row.fires},
+                        {"uavs", row.uavs},
+                        {"runs", row.runs},
+                        {"success_rate", row.success_rate},
+                        {"mean_completion_min", row.mean_completion_min},
+                        {"mean_quench_min", row.mean_quench_min},
+                        {"mean_fer", row.mean_fer},
+                        {"mean_infeasible", row.mean_infeasible}};
+    if (!row.table1.is_null()) j["table1"] = row.table1;
+    doc["rows"].push_back(j);
+  }
+  for (const auto& run : r.runs) {
+    nlohmann::json j = {{"fires", run.fires},
+                        {"run", run.run},
+                        {"layout_seed", run.layout_seed},
+                        {"scenario_seed", run.scenario_seed},
+                        {"solver_seed", run.solver_seed},
+                        {"metrics", io::metrics_to_json(run.metrics)}};
+    doc["runs"].push_back(j);
+  }
+  return doc;
+}
+
+std::string to_csv(const MonteCarloResult& r) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,total_quench_time_s,completion_time_s,"
+         "mean_fer,J\n";
+  for (const auto& run : r.runs)
+    out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << "," << run.solver_seed
+        << "," << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
+        << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.metrics.J << "\n";
+  return out.str();
+}
+
+// "[#########...........]  120/300 runs  35.2 runs/s  5 s left" on one stderr line.
+class ProgressBar {
+ public:
+  void operator()(int done, int total) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = elapsed > 0 ? done / elapsed : 0;
+    const int width = 30, filled = total > 0 ? width * done / total : width;
+    std::fprintf(stderr, "\r[%s%s] %d/%d runs  %.1f runs/s  %.0f s left ", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), done, total, rate, rate > 0 ? (total - done) / rate : 0.0);
+    if (done == total) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+void add_montecarlo(CLI::App& app) {
+  struct Args {
+    MonteCarloOptions options;
+    std::string json_out, csv_out;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("montecarlo", "The paper's Monte-Carlo study (Tables I and II)");
+  cmd->add_option("--fires", args->options.fires, "Numbers of fires, comma-separated")->delimiter(',')->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--uavs", args->options.generator.uavs, "UAVs")->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--runs", args->options.runs, "Runs per number of fires")->capture_default_str()->check(CLI::Range(1, 1000000));
+  cmd->add_option("--solver", args->options.solver, "Solver")->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "Seed of the whole study")->capture_default_str();
+  cmd->add_option("--threads", args->options.threads, "Threads (runs are spread over them; same result for any)")
+      ->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--spread-rate", args->options.generator.spread_rate, "Spread rate, m/s")->capture_default_str()
+      ->check(CLI::Range(1e-6, 1e3));
+  cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-run wall-clock limit, s")->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--json", args->json_out, "Write the rows and every run (with seeds) as JSON");
+  cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
+  add_evaluation_options(*cmd, args->options.solve.evaluation);
+  cmd->callback([args] {
+    auto bar = std::make_shared<ProgressBar>();
+    if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
+    const MonteCarloResult r = run_montecarlo(args->options);
+    if (!args->json_out.empty())
+      io::write_file_atomic(args->json_out, to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
+    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, to_csv(r));
+    std::cout << table(r);
+  });
+}
+
+}  // namespace garst::cli

@@ -1,0 +1,136 @@
+#include "garst/study/compare.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "garst/io/scenario_io.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst {
+namespace {
+
+struct Instance {
+  std::string name;
+  Scenario scenario;
+};
+
+std::vector<Instance> load_instances(const CompareOptions& o) {
+  std::vector<Instance> out;
+  if (!o.scenarios_dir.empty()) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(o.scenarios_dir, ec)) throw InputError("--scenarios must be a folder (got " + o.scenarios_dir + ")");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(o.scenarios_dir))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError("--scenarios folder has no .json files (got " + o.scenarios_dir + ")");
+    for (const auto& f : files) out.push_back({f.filename().string(), Scenario(io::read_scenario_file(f.string()))});
+    return out;
+  }
+  Rng rng(o.seed);
+  for (int k = 0; k < o.instances; ++k) {
+    Rng instance_rng(rng.child_seed());
+    out.push_back({"instance-" + std::to_string(k), Scenario(generate_scenario(o.generator, instance_rng))});
+  }
+  return out;
+}
+
+CompareRun run_one(const Scenario& s, const Solver& solver, std::uint64_t seed, const SolveOptions& options) {
+  CompareRun run;
+  run.solver = solver.name();
+  run.seed = seed;
+  Rng rng(seed);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const SolveResult result = solver.solve(s, rng, options);
+    run.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.metrics = evaluate(s, result.routes, options.evaluation).metrics;
+    run.proven_optimal = result.info.is_object() && result.info.value("proven_optimal", false);
+    run.ran = true;
+  } catch (const InputError& e) {
+    run.refusal = e.what();
+  }
+  return run;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : (v[h - 1] + v[h]) / 2;
+}
+
+CompareRow summarise(const std::string& solver, const CompareResult& r) {
+  CompareRow row;
+  row.solver = solver;
+  std::vector<double> runtimes;
+  double gap_sum = 0;
+  for (const CompareRun& run : r.runs) {
+    if (run.solver != solver || !run.ran) continue;
+    ++row.ran;
+    row.successes += run.metrics.success;
+    row.mean_infeasible += run.metrics.infeasible;
+    row.mean_quench_s += run.metrics.total_quench_time_s;
+    runtimes.push_back(run.runtime_s);
+    const double gap = gap_pct(run.objective(), r.best_known[run.instance]);
+    if (!std::isnan(gap)) {
+      ++row.gap_defined;
+      gap_sum += gap;
+      row.best_hits += gap <= 1e-7;
+    }
+  }
+  if (row.ran > 0) {
+    row.mean_infeasible /= row.ran;
+    row.mean_quench_s /= row.ran;
+  }
+  row.mean_gap_pct = row.gap_defined > 0 ? gap_sum / row.gap_defined : NAN;
+  row.median_runtime_s = median(runtimes);
+  return row;
+}
+
+}  // namespace
+
+double gap_pct(const Objective& run, const Objective& best) {
+  if (run.infeasible != best.infeasible) return NAN;
+  if (best.total_quench <= 0) return run.total_quench <= 0 ? 0.0 : INFINITY;
+  return 100.0 * (run.total_quench - best.total_quench) / best.total_quench;
+}
+
+CompareResult run_comparison(const CompareOptions& o) {
+  if (o.solvers.empty()) throw InputError("--solvers must name at least one solver");
+  std::vector<std::unique_ptr<Solver>> solvers;
+  for (const auto& name : o.solvers) {
+    if (std::count(o.solvers.begin(), o.solvers.end(), name) > 1) throw InputError("--solvers names " + name + " twice");
+    solvers.push_back(make_solver(name));
+  }
+  const std::vector<Instance> instances = load_instances(o);
+
+  CompareResult r;
+  Rng seeds(o.seed ^ 0x5eed5eedULL);  // solver seeds, one per instance, drawn in order
+  for (std::size_t k = 0; k < instances.size(); ++k) {
+    const std::uint64_t seed = seeds.child_seed();
+    r.instance_names.push_back(instances[k].name);
+    Objective best{instances[k].scenario.num_fires() + 1, 0};
+    bool proven = false;
+    for (const auto& solver : solvers) {
+      CompareRun run = run_one(instances[k].scenario, *solver, seed, o.solve);
+      run.instance = static_cast<int>(k);
+      if (run.ran && !proven && (run.proven_optimal || run.objective() < best)) {
+        best = run.objective();
+        proven = run.proven_optimal;
+      }
+      r.runs.push_back(std::move(run));
+    }
+    r.best_known.push_back(best);
+    r.best_proven.push_back(proven);
+    if (o.progress)
+      o.progress("compare: instance " + std::to_string(k + 1) + "/" + std::to_string(instances.size()) + " done");
+  }
+  for (const auto& solver : solvers) r.rows.push_back(summarise(solver->name(), r));
+  return r;
+}
+
+}  // namespace garst

@@ -1,0 +1,130 @@
+#include "garst/study/montecarlo.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace garst {
+namespace {
+
+struct RunPlan {
+  int fires = 0, run = 0, layout = 0;
+  std::uint64_t layout_seed = 0, scenario_seed = 0, solver_seed = 0;
+};
+
+MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const ScenarioSpec& layout) {
+  GeneratorOptions g = o.generator;
+  g.fires = plan.fires;
+  Rng scenario_rng(plan.scenario_seed);
+  const Scenario scenario(redraw_radii_and_uavs(layout, g, scenario_rng));
+  const auto solver = make_solver(o.solver);
+  SolveOptions solve = o.solve;
+  solve.threads = 1;
+  solve.progress = nullptr;
+  Rng rng(plan.solver_seed);
+  const SolveResult result = solver->solve(scenario, rng, solve);
+  MonteCarloRun run{plan.fires, plan.run, plan.layout_seed, plan.scenario_seed, plan.solver_seed,
+                    evaluate(scenario, result.routes, solve.evaluation).metrics, result.info};
+  return run;
+}
+
+// Runs every plan on `threads` workers; results land at their plan's index, so the outcome is
+// the same for any thread count.
+std::vector<MonteCarloRun> execute_all(const MonteCarloOptions& o, const std::vector<RunPlan>& plans,
+                                       const std::vector<ScenarioSpec>& layouts) {
+  std::vector<MonteCarloRun> runs(plans.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (std::size_t k; (k = next++) < plans.size();) {
+      try {
+        runs[k] = execute(o, plans[k], layouts[plans[k].layout]);
+      } catch (...) {
+        const std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = plans.size();
+      }
+      ++done;
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 0; t < std::max(1, o.threads); ++t) workers.emplace_back(worker);
+  std::size_t reported = 0;
+  while (reported < plans.size() && !failure) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const std::size_t now = done;
+    if (now != reported && o.progress) o.progress(static_cast<int>(now), static_cast<int>(plans.size()));
+    reported = now;
+    if (next >= plans.size() && done >= plans.size()) break;
+  }
+  for (auto& w : workers) w.join();
+  if (failure) std::rethrow_exception(failure);
+  if (o.progress && reported != plans.size()) o.progress(static_cast<int>(plans.size()), static_cast<int>(plans.size()));
+  return runs;
+}
+
+double to_min(double s) { return s / 60.0; }
+
+MonteCarloRow summarise(int fires, int uavs, const std::vector<MonteCarloRun>& runs) {
+  MonteCarloRow row;
+  row.fires = fires;
+  row.uavs = uavs;
+  for (const MonteCarloRun& r : runs) {
+    if (r.fires != fires) continue;
+    if (row.runs == 0 && r.info.is_object() && r.info.contains("initial") && r.info.contains("final")) {
+      row.table1 = {{"J0_best_min", to_min(r.info["initial"].value("best_J", 0.0))},
+                    {"J0_mean_min", to_min(r.info["initial"].value("mean_J", 0.0))},
+                    {"JN_best_min", to_min(r.info["final"].value("best_J", 0.0))},
+                    {"JN_mean_min", to_min(r.info["final"].value("mean_J", 0.0))}};
+      for (const char* part : {"initial", "final"})
+        if (r.info[part].contains("feasible")) row.table1[std::string(part) + "_feasible"] = r.info[part]["feasible"];
+    }
+    ++row.runs;
+    row.success_rate += r.metrics.success;
+    row.mean_completion_min += to_min(r.metrics.completion_time_s);
+    row.mean_quench_min += to_min(r.metrics.total_quench_time_s);
+    row.mean_fer += r.metrics.mean_fer;
+    row.mean_infeasible += r.metrics.infeasible;
+  }
+  if (row.runs > 0) {
+    row.success_rate *= 100.0 / row.runs;
+    for (double* v : {&row.mean_completion_min, &row.mean_quench_min, &row.mean_fer, &row.mean_infeasible}) *v /= row.runs;
+  }
+  return row;
+}
+
+}  // namespace
+
+ScenarioSpec montecarlo_scenario(const MonteCarloOptions& o, int fires, std::uint64_t layout_seed,
+                                 std::uint64_t scenario_seed) {
+  GeneratorOptions g = o.generator;
+  g.fires = fires;
+  Rng layout_rng(layout_seed), scenario_rng(scenario_seed);
+  return redraw_radii_and_uavs(generate_scenario(g, layout_rng), g, scenario_rng);
+}
+
+MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
+  make_solver(o.solver);  // fail fast on an unknown name
+  MonteCarloResult result;
+  std::vector<RunPlan> plans;
+  Rng seeds(o.seed);
+  for (std::size_t k = 0; k < o.fires.size(); ++k) {
+    GeneratorOptions g = o.generator;
+    g.fires = o.fires[k];
+    const std::uint64_t layout_seed = seeds.child_seed();
+    Rng layout_rng(layout_seed);
+    result.layouts.push_back(generate_scenario(g, layout_rng));
+    for (int r = 0; r < o.runs; ++r) {
+      const std::uint64_t scenario_seed = seeds.child_seed(), solver_seed = seeds.child_seed();
+      plans.push_back({o.fires[k], r, static_cast<int>(k), layout_seed, scenario_seed, solver_seed});
+    }
+  }
+  result.runs = execute_all(o, plans, result.layouts);
+  for (int n : o.fires) result.rows.push_back(summarise(n, o.generator.uavs, result.runs));
+  return result;
+}
+
+}  // namespace garst
