@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/plot/views.hpp"
 #include "options.hpp"
 #include "summary.hpp"
 
@@ -23,7 +24,7 @@ std::string default_output(const std::string& scenario_path) {
 
 void add_solve(CLI::App& app) {
   struct Args {
-    std::string scenario, output, solver = "garst";
+    std::string scenario, output, svg, solver = "garst";
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
@@ -39,6 +40,7 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--threads", args->options.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("-o,--output", args->output, "Solution file (default: <scenario stem>.solution.json)");
+  cmd->add_option("--svg", args->svg, "Also draw the route map to this SVG file");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
@@ -55,6 +57,9 @@ void add_solve(CLI::App& app) {
     const nlohmann::json doc =
         io::solution_to_json({solver->name(), args->seed, runtime, &result, &evaluation});
     io::write_file_atomic(output, doc.dump(2) + "\n");
+    if (!args->svg.empty())
+      io::write_file_atomic(args->svg, plot::route_map_svg(scenario, evaluation,
+                                                           {args->options.evaluation.policy, args->options.evaluation.kappa}));
     if (!args->quiet) print_summary(std::cout, scenario, evaluation, solver->name(), runtime);
     std::cerr << "solution written to " << output << "\n";
   });

@@ -1,0 +1,33 @@
+// garst's pictures, as standalone SVG documents (see docs/plots.md):
+//   route_map_svg    the area, fires sized by their area when reached, UAV starts and paths
+//   gantt_svg        one row per UAV: flight and quench bars, deadlines
+//   convergence_svg  best and mean J per generation of a population-based solver
+//   areas_svg        every fire's area over time under the plan, with A_c
+// Every view takes the evaluation of the routes by the one evaluator; none recomputes a schedule.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "garst/schedule/evaluator.hpp"
+#include "garst/solvers/solver.hpp"
+
+namespace garst::plot {
+
+struct PlotOptions {
+  // The policy the evaluation was made with: under `skip` a UAV does not fly to a fire it
+  // reaches too late, so its path and its flights leave that fire out; under `visit` they go there.
+  InfeasiblePolicy policy = InfeasiblePolicy::skip;
+  double kappa = 1e6;  // s, only for the subtitle's J
+};
+
+std::string route_map_svg(const Scenario& scenario, const Evaluation& evaluation, const PlotOptions& options = {});
+std::string gantt_svg(const Scenario& scenario, const Evaluation& evaluation, const PlotOptions& options = {});
+// An empty history draws the message "no history in this solution". `title` names the plot.
+std::string convergence_svg(const std::vector<GenerationRecord>& history, const std::string& title = "");
+std::string areas_svg(const Scenario& scenario, const Evaluation& evaluation, const PlotOptions& options = {});
+
+// Fires that no UAV serves in time: in no route, or reached too late. Sorted, no duplicates.
+std::vector<int> unserved_fires(const Scenario& scenario, const Evaluation& evaluation);
+
+}  // namespace garst::plot

@@ -1,0 +1,66 @@
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "commands.hpp"
+#include "garst/io/history_io.hpp"
+#include "garst/io/json_fields.hpp"
+#include "garst/io/scenario_io.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/plot/views.hpp"
+#include "options.hpp"
+
+namespace garst::cli {
+
+namespace {
+
+enum class View { map, gantt, convergence, areas };
+
+std::string draw(View view, const std::string& scenario_path, const std::string& solution_path,
+                 const EvaluationOptions& evaluation) {
+  const Scenario scenario(io::read_scenario_file(scenario_path));
+  const nlohmann::json doc = io::read_json_file(solution_path);
+  // The routes are always read and checked, so that a solution for another scenario is refused
+  // in every view.
+  const Routes routes = io::parse_routes(doc, solution_path, scenario);
+  if (view == View::convergence) {
+    const auto history = io::parse_history(doc, solution_path);
+    const std::string& name = scenario.spec().name;
+    return plot::convergence_svg(history.value_or(std::vector<GenerationRecord>{}), name);
+  }
+  const Evaluation e = evaluate(scenario, routes, evaluation);
+  const plot::PlotOptions options{evaluation.policy, evaluation.kappa};
+  switch (view) {
+    case View::gantt: return plot::gantt_svg(scenario, e, options);
+    case View::areas: return plot::areas_svg(scenario, e, options);
+    default: return plot::route_map_svg(scenario, e, options);
+  }
+}
+
+}  // namespace
+
+void add_plot(CLI::App& app) {
+  struct Args {
+    std::string scenario, solution, output;
+    View view = View::map;
+    EvaluationOptions evaluation;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("plot", "Draw a solution as SVG: route map, schedule, convergence or fire areas");
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
+  cmd->add_option("SOLUTION", args->solution, "Solution JSON (its routes are re-evaluated)")->required();
+  cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
+  const std::map<std::string, View> views = {
+      {"map", View::map}, {"gantt", View::gantt}, {"convergence", View::convergence}, {"areas", View::areas}};
+  cmd->add_option("--view", args->view, "map (default), gantt, convergence or areas")
+      ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
+  add_evaluation_options(*cmd, args->evaluation);
+  cmd->callback([args] {
+    const std::string svg = draw(args->view, args->scenario, args->solution, args->evaluation);
+    io::write_file_atomic(args->output, svg);
+    std::cerr << "picture written to " << args->output << "\n";
+  });
+}
+
+}  // namespace garst::cli

@@ -1,0 +1,149 @@
+// Every fire's area over time under the plan: free growth until a UAV arrives, then the
+// mitigation curve down to 0; unserved fires grow freely to the end of the axis. A_c is drawn.
+//
+// The mitigation curve inverts the physics instead of integrating the ODE: from area a the
+// remaining time to 0 is Q(a) (physics::quench_time), so area a is reached at
+// t = T_s + Q(A(T_s)) − Q(a). Sampling a_k evenly from A(T_s) to 0 gives the curve exactly.
+#include <algorithm>
+#include <cmath>
+
+#include "chart.hpp"
+#include "garst/model/physics.hpp"
+#include "garst/plot/views.hpp"
+#include "plan.hpp"
+
+namespace garst::plot {
+
+namespace {
+
+using detail::Frame;
+using detail::minutes;
+
+constexpr double kWidth = 900, kHeight = 560;
+constexpr int kSamples = 48;           // points per curve segment
+constexpr double kHeadroom = 1.15;     // y axis top = 1.15 × the largest of A_c and served peaks
+
+struct Curve {
+  int fire = 0;
+  int uav = -1;  // -1: unserved
+  std::vector<std::pair<double, double>> points;  // (t s, A m²)
+  double peak_t = 0, peak_a = 0;
+};
+
+Curve served_curve(const Scenario& s, const Task& t) {
+  Curve c{t.fire, t.uav, {}, t.start_s, t.start_area_m2};
+  for (int k = 0; k <= kSamples; ++k) {
+    const double time = t.start_s * k / kSamples;
+    c.points.emplace_back(time, s.area_at(t.fire, time));
+  }
+  const double q_rate = s.quench_rate(t.uav), spread = s.spread_rate(t.fire);
+  const double q_start = physics::quench_time(t.start_area_m2, q_rate, spread);
+  for (int k = 1; k <= kSamples; ++k) {
+    const double a = t.start_area_m2 * (1.0 - double(k) / kSamples);
+    c.points.emplace_back(t.start_s + q_start - physics::quench_time(a, q_rate, spread), a);
+  }
+  return c;
+}
+
+Curve unserved_curve(const Scenario& s, int fire, double t_end) {
+  Curve c{fire, -1, {}, t_end, s.area_at(fire, t_end)};
+  for (int k = 0; k <= kSamples; ++k) {
+    const double time = t_end * k / kSamples;
+    c.points.emplace_back(time, s.area_at(fire, time));
+  }
+  return c;
+}
+
+// The time axis ends a little after the last completion (or the last deadline if none is served).
+double axis_end_s(const Scenario& s, const Evaluation& e) {
+  double end = e.metrics.completion_time_s;
+  if (!(end > 0))
+    for (int u = 0; u < s.num_uavs(); ++u)
+      for (int f = 0; f < s.num_fires(); ++f)
+        if (std::isfinite(s.deadline(u, f))) end = std::max(end, s.deadline(u, f));
+  return 60 * nice_range(0, std::max(minutes(end) * 1.05, 1e-3), 8).second;
+}
+
+}  // namespace
+
+std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions& options) {
+  using detail::Swatch;
+  const double t_end = axis_end_s(s, e);
+  std::vector<Curve> curves;
+  for (const Task& t : e.schedule)
+    if (t.feasible) curves.push_back(served_curve(s, t));
+  for (const int f : unserved_fires(s, e)) curves.push_back(unserved_curve(s, f, t_end));
+
+  // A_c: one line when it is the same for every pair (the homogeneous case), else one per served
+  // fire for its (UAV, fire) pair, in that UAV's colour.
+  double a_max = 0;
+  for (const auto& c : curves)
+    if (c.uav >= 0) a_max = std::max(a_max, c.peak_a);
+  for (int u = 0; u < s.num_uavs(); ++u)
+    for (int f = 0; f < s.num_fires(); ++f) a_max = std::max(a_max, s.critical_area(u, f));
+  if (s.num_uavs() == 0 || s.num_fires() == 0) a_max = std::max(a_max, 1.0);
+
+  SvgWriter svg(kWidth, kHeight);
+  detail::draw_title(svg, detail::view_title(s, "fire areas"), detail::plan_subtitle(s, e, options.kappa));
+  const Frame frame{100, 70, kWidth - 100 - 30, kHeight - 70 - 110};
+  const LinearScale x(0, minutes(t_end), frame.left, frame.right());
+  const auto [y_lo, y_hi] = nice_range(0, a_max * kHeadroom, 6);
+  const LinearScale y(y_lo, y_hi, frame.bottom(), frame.top);
+  detail::draw_x_axis(svg, frame, x, nice_ticks(x.data_lo(), x.data_hi(), 8), "time (min)");
+  detail::draw_y_axis(svg, frame, y, nice_ticks(y_lo, y_hi, 6), "fire area (m\u00b2)");
+
+  // Unserved fires grow past the top: clip every curve to the frame.
+  svg.open("defs");
+  svg.open("clipPath", {{"id", "plot-frame"}});
+  svg.rect(frame.left, frame.top, frame.width, frame.height);
+  svg.close();
+  svg.close();
+
+  svg.open("g", {{"class", "critical-area"}});
+  if (s.homogeneous() && s.num_uavs() > 0 && s.num_fires() > 0) {
+    const double ac = s.critical_area(0, 0), py = y(ac);
+    svg.line({frame.left, py}, {frame.right(), py}, {{"stroke", kInkColour}, {"stroke-width", "1.5"}, {"stroke-dasharray", "8 4"}});
+    svg.text({frame.right() - 6, py - 6}, "A_c = " + label_number(ac, 4) + " m\u00b2",
+             {{"text-anchor", "end"}, {"font-size", "12"}, {"fill", kInkColour}});
+  } else {
+    for (const auto& c : curves) {
+      if (c.uav < 0) continue;
+      const double py = y(s.critical_area(c.uav, c.fire));
+      svg.line({x(0), py}, {x(minutes(c.peak_t)), py},
+               {{"stroke", palette(c.uav)}, {"stroke-width", "1"}, {"stroke-dasharray", "3 3"}});
+    }
+  }
+  svg.close();
+
+  svg.open("g", {{"class", "area-curves"}, {"clip-path", "url(#plot-frame)"}});
+  for (const auto& c : curves) {
+    std::vector<Point> points;
+    for (const auto& [t, a] : c.points) points.push_back({x(minutes(t)), y(a)});
+    Attributes style = {{"class", c.uav >= 0 ? "area-curve" : "area-curve unserved"}, {"fill", "none"},
+                        {"stroke", c.uav >= 0 ? palette(c.uav) : kUnservedColour}, {"stroke-width", "1.6"}};
+    if (c.uav < 0) style.push_back({"stroke-dasharray", "5 3"});
+    svg.polyline(points, style);
+  }
+  svg.close();
+
+  detail::LabelPlacer labels;
+  svg.open("g", {{"class", "curve-labels"}});
+  for (const auto& c : curves) {
+    if (c.uav < 0) continue;
+    const std::string name = detail::fire_name(c.fire);
+    svg.text(labels.place({x(minutes(c.peak_t)), y(c.peak_a)}, name, 10, 2), name,
+             {{"font-size", "10"}, {"fill", palette(c.uav)}});
+  }
+  svg.close();
+  detail::draw_frame_border(svg, frame);
+
+  std::vector<detail::LegendEntry> legend;
+  for (int u = 0; u < s.num_uavs(); ++u) legend.push_back({Swatch::line, palette(u), "served by UAV " + std::to_string(u)});
+  legend.push_back({Swatch::dashed_line, kUnservedColour, "unserved (free growth)"});
+  legend.push_back({Swatch::dashed_line, s.homogeneous() ? kInkColour : "#777777",
+                    s.homogeneous() ? "critical area A_c" : "A_c of each (UAV, fire) pair"});
+  detail::draw_legend_rows(svg, frame.left, frame.bottom() + 50, frame.width, legend);
+  return svg.str();
+}
+
+}  // namespace garst::plot

@@ -1,0 +1,77 @@
+// `garst plot` end to end: each view writes an SVG; a bad solution or history is refused with
+// exit status 2, one line on stderr naming the file and the field, and no output file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class PlotCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("garst_plot_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    write("s.json", R"({"name": "cli", "speed": 20, "quench_rate": 20, "spread_rate": 0.07,
+      "uavs": [{"x": 0, "y": 0}], "fires": [{"x": 100, "y": 0, "radius": 10}, {"x": 200, "y": 0, "radius": 10}]})");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string read(const std::string& name) const {
+    std::ifstream in(dir_ / name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  // Runs garst with `args`; returns its exit status, stderr kept in err.txt.
+  int run(const std::string& args) const {
+    const std::string cmd = std::string(GARST_BINARY) + " " + args + " 2> '" + path("err.txt") + "' > /dev/null";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(PlotCli, DrawsEveryView) {
+  write("sol.json", R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 100, "mean_J": 150}]})");
+  for (const std::string view : {"map", "gantt", "convergence", "areas"}) {
+    ASSERT_EQ(run("plot " + path("s.json") + " " + path("sol.json") + " -o " + path(view + ".svg") + " --view " + view), 0)
+        << read("err.txt");
+    EXPECT_NE(read(view + ".svg").find("</svg>"), std::string::npos) << view;
+  }
+  EXPECT_NE(read("map.svg").find("cli: route map"), std::string::npos);
+}
+
+TEST_F(PlotCli, BadHistoryIsExitTwoWithOneLine) {
+  write("sol.json", R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 1, "mean_J": 2}, {"generation": 1, "best_J": null, "mean_J": 2}]})");
+  EXPECT_EQ(run("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("c.svg") + " --view convergence"), 2);
+  EXPECT_EQ(read("err.txt"), "error: " + path("sol.json") + ": history[1].best_J must be a number (got null)\n");
+  EXPECT_FALSE(fs::exists(dir_ / "c.svg"));
+}
+
+TEST_F(PlotCli, BadRoutesAreExitTwoWithOneLine) {
+  write("sol.json", R"({"routes": [[0, 7]]})");
+  EXPECT_EQ(run("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("m.svg")), 2);
+  const std::string err = read("err.txt");
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("sol.json: routes[0][1] must be a fire index in [0, 2) (got 7)"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "m.svg"));
+}
+
+TEST_F(PlotCli, SolveWritesTheRouteMap) {
+  ASSERT_EQ(run("solve " + path("s.json") + " --solver greedy -q -o " + path("sol.json") + " --svg " + path("r.svg")), 0)
+      << read("err.txt");
+  EXPECT_NE(read("r.svg").find("class=\"uav-path\""), std::string::npos);
+}
+
+}  // namespace

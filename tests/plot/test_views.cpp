@@ -1,0 +1,249 @@
+// The SVG views: well-formed XML (a tag-balance checker here, and librsvg when installed), every
+// fire labelled, one path per flying UAV, unserved fires marked, metres mapped onto the frame as
+// computed by hand, text escaped; and `garst plot` refusing bad solutions with exit status 2.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "garst/io/history_io.hpp"
+#include "garst/plot/svg.hpp"
+#include "garst/plot/views.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::plot {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Checks that every element is closed in order and that '&' only starts an entity. Returns ""
+// when well-formed, else what is wrong. Enough for SVG without CDATA or DOCTYPE.
+std::string xml_problem(const std::string& doc) {
+  std::vector<std::string> open;
+  std::size_t i = 0;
+  const std::regex entity("^&(amp|lt|gt|quot|apos|#[0-9]+);");
+  while (i < doc.size()) {
+    if (doc[i] == '&') {
+      if (!std::regex_search(doc.substr(i, 8), entity)) return "bare & at " + std::to_string(i);
+      ++i;
+      continue;
+    }
+    if (doc[i] != '<') {
+      if (doc[i] == '>') return "bare > at " + std::to_string(i);
+      ++i;
+      continue;
+    }
+    if (doc.compare(i, 4, "<!--") == 0) {
+      const auto end = doc.find("-->", i + 4);
+      if (end == std::string::npos) return "unclosed comment";
+      i = end + 3;
+      continue;
+    }
+    const auto end = doc.find('>', i);
+    if (end == std::string::npos) return "unclosed tag";
+    const std::string tag = doc.substr(i + 1, end - i - 1);
+    i = end + 1;
+    if (tag.front() == '?') continue;
+    if (tag.find('<') != std::string::npos) return "'<' inside tag " + tag;
+    if (tag.front() == '/') {
+      const std::string name = tag.substr(1);
+      if (open.empty() || open.back() != name) return "unexpected </" + name + ">";
+      open.pop_back();
+    } else if (tag.back() != '/') {
+      open.push_back(tag.substr(0, tag.find_first_of(" \n")));
+    }
+  }
+  return open.empty() ? "" : "unclosed <" + open.back() + ">";
+}
+
+int count(const std::string& haystack, const std::string& needle) {
+  int n = 0;
+  for (std::size_t at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + 1)) ++n;
+  return n;
+}
+
+// Two UAVs at the left edge, three small fires close by: everything is feasible (each fire is
+// under a minute's flight away, deadlines are ~8 min). Area 1000 × 500 m.
+ScenarioSpec small_spec() {
+  ScenarioSpec spec;
+  spec.name = "small";
+  spec.area = AreaSpec{1000, 500};
+  spec.uavs = {{0, 0, {}, {}}, {0, 500, {}, {}}};
+  for (auto [x, y] : {std::pair{100.0, 100.0}, {200.0, 100.0}, {100.0, 400.0}}) {
+    FireSpec f;
+    f.x = x, f.y = y, f.initial_area = std::numbers::pi * 100;  // radius 10 m
+    spec.fires.push_back(f);
+  }
+  return spec;
+}
+
+// (cx, cy) of every <circle> whose class is exactly `css_class`.
+std::vector<std::pair<double, double>> circle_centres(const std::string& svg, const std::string& css_class) {
+  std::vector<std::pair<double, double>> out;
+  const std::regex circle("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\" r=\"[-0-9.]+\" class=\"" + css_class + "\"");
+  for (std::sregex_iterator it(svg.begin(), svg.end(), circle), end; it != end; ++it)
+    out.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+  return out;
+}
+
+std::vector<std::string> all_views(const Scenario& s, const Evaluation& e) {
+  const std::vector<GenerationRecord> history = {{0, 9e5, 2e6, 0, 10}, {1, 800, 1e6, 1, 12}, {2, 700, 900, 5, 11}};
+  return {route_map_svg(s, e), gantt_svg(s, e), areas_svg(s, e), convergence_svg(history, s.spec().name),
+          convergence_svg({}, "")};
+}
+
+TEST(Svg, EscapesMarkupCharacters) {
+  EXPECT_EQ(xml_escape("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+}
+
+TEST(Svg, NiceTicksByHand) {
+  // span 1000 / 6 ≈ 167 → step 200: 0, 200, ..., 1000.
+  EXPECT_EQ(nice_ticks(0, 1000, 6), (std::vector<double>{0, 200, 400, 600, 800, 1000}));
+  // span 7.3 / 8 ≈ 0.91 → step 1; 0.5 is not on a tick, so the first is 1.
+  EXPECT_EQ(nice_ticks(0.5, 7.3, 8), (std::vector<double>{1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(nice_range(0.3, 9.1, 5), (std::pair<double, double>{0, 10}));  // step 2
+}
+
+TEST(Svg, LinearScaleRunsBackwardsForY) {
+  const LinearScale y(0, 500, 370, 70);
+  EXPECT_DOUBLE_EQ(y(0), 370);
+  EXPECT_DOUBLE_EQ(y(500), 70);
+  EXPECT_DOUBLE_EQ(y(250), 220);
+}
+
+TEST(Views, EveryViewIsWellFormed) {
+  const Scenario s(small_spec());
+  const Evaluation e = evaluate(s, {{0, 1}, {2}});
+  for (const auto& svg : all_views(s, e)) EXPECT_EQ(xml_problem(svg), "") << svg.substr(0, 400);
+}
+
+TEST(Views, CheckerCatchesBrokenXml) {  // the checker itself can fail
+  EXPECT_NE(xml_problem("<svg><g></svg>"), "");
+  EXPECT_NE(xml_problem("<svg>a & b</svg>"), "");
+  EXPECT_EQ(xml_problem("<svg><g a=\"&amp;\"/></svg>"), "");
+}
+
+TEST(Views, RsvgRendersEveryView) {
+  if (std::system("command -v rsvg-convert > /dev/null 2>&1") != 0) GTEST_SKIP() << "rsvg-convert not installed";
+  const Scenario s(small_spec());
+  const Evaluation e = evaluate(s, {{0, 1}, {2}});
+  const fs::path dir = fs::temp_directory_path() / ("garst_plot_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  int k = 0;
+  for (const auto& svg : all_views(s, e)) {
+    const fs::path in = dir / ("v" + std::to_string(k) + ".svg"), out = dir / ("v" + std::to_string(k) + ".png");
+    std::ofstream(in) << svg;
+    const std::string cmd = "rsvg-convert -w 300 '" + in.string() + "' -o '" + out.string() + "' 2>/dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << "view " << k;
+    EXPECT_TRUE(fs::exists(out) && fs::file_size(out) > 100) << "view " << k;
+    ++k;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RouteMap, LabelsEveryFireAndDrawsOnePathPerFlyingUav) {
+  const Scenario s(small_spec());
+  // UAV 1 has no route: only UAV 0 flies.
+  const Evaluation e = evaluate(s, {{0, 1, 2}, {}});
+  const std::string svg = route_map_svg(s, e);
+  for (int f = 0; f < 3; ++f)
+    EXPECT_EQ(count(svg, "class=\"fire-label\" font-size=\"11\" font-weight=\"normal\" fill=\"#222222\">F" +
+                             std::to_string(f) + "<"), 1) << f;
+  EXPECT_EQ(count(svg, "class=\"uav-path\""), 1);
+  const Evaluation both = evaluate(s, {{0, 1}, {2}});
+  EXPECT_EQ(count(route_map_svg(s, both), "class=\"uav-path\""), 2);
+  EXPECT_EQ(count(route_map_svg(s, both), "unserved-mark"), 0);
+}
+
+TEST(RouteMap, MarksUnservedFires) {
+  ScenarioSpec spec = small_spec();
+  // Fire 3 starts above A_c (≈ 6496 m² at the defaults): infeasible for everyone.
+  FireSpec big;
+  big.x = 900, big.y = 400, big.initial_area = 7000;
+  spec.fires.push_back(big);
+  const Scenario s(spec);
+  // Fire 3 in UAV 0's route (reached too late), fire 2 in no route.
+  const Evaluation e = evaluate(s, {{0, 3}, {1}});
+  ASSERT_EQ(e.metrics.infeasible, 2);
+  EXPECT_EQ(unserved_fires(s, e), (std::vector<int>{2, 3}));
+  const std::string svg = route_map_svg(s, e);
+  EXPECT_EQ(count(svg, "class=\"unserved-mark\""), 2);
+  EXPECT_EQ(count(svg, "class=\"fire unserved\""), 2);
+  EXPECT_NE(svg.find(">  F2, F3<"), std::string::npos);  // listed in the legend
+  EXPECT_NE(gantt_svg(s, e).find("F3 late"), std::string::npos);
+  EXPECT_NE(gantt_svg(s, e).find("in no route: F2"), std::string::npos);
+}
+
+TEST(RouteMap, AreaCornersLandOnFrameCorners) {
+  ScenarioSpec spec = small_spec();
+  spec.fires[0].x = 1000, spec.fires[0].y = 500;  // top-right corner of the 1000 × 500 m area
+  spec.fires[1].x = 0, spec.fires[1].y = 0;       // bottom-left corner
+  const Scenario s(spec);
+  const std::string svg = route_map_svg(s, evaluate(s, {{0, 1}, {2}}));
+  // By hand: the longer side (1000 m) spans 600 px → 0.6 px/m; the frame's top-left is at
+  // (80, 70), so it is 600 × 300 px. (1000, 500) → (80 + 600, 70) and (0, 0) → (80, 70 + 300);
+  // (100, 400) → (80 + 60, 70 + 300 − 240) = (140, 130).
+  const auto centres = circle_centres(svg, "fire");
+  ASSERT_EQ(centres.size(), 3u);
+  EXPECT_EQ(centres[0], (std::pair<double, double>{680, 70}));
+  EXPECT_EQ(centres[1], (std::pair<double, double>{80, 370}));
+  EXPECT_EQ(centres[2], (std::pair<double, double>{140, 130}));
+  EXPECT_NE(svg.find("<rect x=\"80\" y=\"70\" width=\"600\" height=\"300\" fill=\"none\""), std::string::npos);
+}
+
+TEST(Views, EscapesTheScenarioName) {
+  ScenarioSpec spec = small_spec();
+  spec.name = "a<&>b";
+  const Scenario s(spec);
+  const Evaluation e = evaluate(s, {{0, 1}, {2}});
+  for (const auto& svg : all_views(s, e)) {
+    EXPECT_EQ(svg.find("a<&>b"), std::string::npos);
+    EXPECT_EQ(xml_problem(svg), "");
+  }
+  EXPECT_NE(route_map_svg(s, e).find("a&lt;&amp;&gt;b: route map"), std::string::npos);
+}
+
+TEST(Convergence, SaysSoWithoutHistory) {
+  const std::string svg = convergence_svg({}, "x");
+  EXPECT_NE(svg.find("no history in this solution"), std::string::npos);
+  EXPECT_EQ(count(svg, "<polyline"), 0);
+  const std::string with = convergence_svg({{0, 600, 1200, 1, 10}, {1, 540, 900, 3, 10}}, "x");
+  EXPECT_EQ(count(with, "class=\"best-J\""), 1);
+  EXPECT_EQ(count(with, "class=\"mean-J\""), 1);
+  // Final best J 540 s = 9 min is in the legend.
+  EXPECT_NE(with.find("best J (final 9 min)"), std::string::npos);
+}
+
+TEST(History, ParsesAndRejectsWithFieldNames) {
+  using nlohmann::json;
+  EXPECT_FALSE(io::parse_history(json{{"routes", json::array()}}, "s.json").has_value());
+  const auto h = io::parse_history(json::parse(R"({"history":[{"generation":0,"best_J":5,"mean_J":7.5}]})"), "s.json");
+  ASSERT_TRUE(h.has_value());
+  ASSERT_EQ(h->size(), 1u);
+  EXPECT_EQ((*h)[0].mean_J, 7.5);
+  auto message = [](const char* text) {
+    try {
+      io::parse_history(json::parse(text), "s.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(R"({"history": 3})"), "s.json: history must be a list (got 3)");
+  EXPECT_EQ(message(R"({"history": [1]})"), "s.json: history[0] must be an object (got 1)");
+  EXPECT_EQ(message(R"({"history": [{"generation":0,"best_J":"x","mean_J":1}]})"),
+            "s.json: history[0].best_J must be a number (got \"x\")");
+  EXPECT_EQ(message(R"({"history": [{"generation":0,"best_J":1}]})"), "s.json: history[0].mean_J is missing");
+  EXPECT_EQ(message(R"({"history": [{"generation":0.5,"best_J":1,"mean_J":1}]})"),
+            "s.json: history[0].generation must be a whole number >= 0 (got 0.5)");
+}
+
+}  // namespace
+}  // namespace garst::plot
