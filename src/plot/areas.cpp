@@ -129,7 +129,15 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   detail::LabelPlacer labels;
   svg.open("g", {{"class", "curve-labels"}});
   for (const auto& c : curves) {
-    if (c.uav < 0) continue;
+    if (c.uav < 0) {
+      // An unserved fire is named where it passes the smallest A_c over the UAVs (its deadline).
+      double ac = INFINITY;
+      for (int u = 0; u < s.num_uavs(); ++u) ac = std::min(ac, s.critical_area(u, c.fire));
+      const double a = std::min(ac, y_hi), t = std::max(physics::deadline(s.initial_area(c.fire), a, s.spread_rate(c.fire)), 0.0);
+      const std::string name = detail::fire_name(c.fire) + " unserved";
+      svg.text(labels.place({x(minutes(t)), y(a)}, name, 10, 4), name, {{"font-size", "10"}, {"fill", kUnservedColour}});
+      continue;
+    }
     const std::string name = detail::fire_name(c.fire);
     svg.text(labels.place({x(minutes(c.peak_t)), y(c.peak_a)}, name, 10, 2), name,
              {{"font-size", "10"}, {"fill", palette(c.uav)}});
@@ -139,7 +147,8 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
 
   std::vector<detail::LegendEntry> legend;
   for (int u = 0; u < s.num_uavs(); ++u) legend.push_back({Swatch::line, palette(u), "served by UAV " + std::to_string(u)});
-  legend.push_back({Swatch::dashed_line, kUnservedColour, "unserved (free growth)"});
+  if (std::any_of(curves.begin(), curves.end(), [](const Curve& c) { return c.uav < 0; }))
+    legend.push_back({Swatch::dashed_line, kUnservedColour, "unserved (free growth)"});
   legend.push_back({Swatch::dashed_line, s.homogeneous() ? kInkColour : "#777777",
                     s.homogeneous() ? "critical area A_c" : "A_c of each (UAV, fire) pair"});
   detail::draw_legend_rows(svg, frame.left, frame.bottom() + 50, frame.width, legend);

@@ -108,7 +108,9 @@ void draw_entry(SvgWriter& svg, double x, double y, const LegendEntry& e) {
     draw_swatch(svg, {x + kSwatchWidth / 2, y - 4}, e.swatch, e.colour);
     text_x += kSwatchWidth + 4;
   }
-  svg.text({text_x, y}, e.label, {{"font-size", svg_number(kLegendFont)}, {"fill", kInkColour}});
+  // Text-only entries carry their colour in the text (e.g. the red list of unserved fires).
+  svg.text({text_x, y}, e.label,
+           {{"font-size", svg_number(kLegendFont)}, {"fill", e.swatch == Swatch::text ? e.colour : kInkColour}});
 }
 }  // namespace
 
