@@ -10,5 +10,6 @@ void add_solve(CLI::App& app);
 void add_evaluate(CLI::App& app);
 void add_compare(CLI::App& app);
 void add_montecarlo(CLI::App& app);
+void add_plot(CLI::App& app);
 
 }  // namespace garst::cli

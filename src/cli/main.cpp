@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   garst::cli::add_evaluate(app);
   garst::cli::add_compare(app);
   garst::cli::add_montecarlo(app);
+  garst::cli::add_plot(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
