@@ -1,0 +1,43 @@
+// Solver "exact": proves the lexicographic optimum (fewest infeasible fires, then least total
+// quench time of the served fires) by dynamic programming. See docs/exact.md and exact.cpp for
+// the method and the proof that its pruning is safe.
+//
+//  1. Per UAV, a label DP over (served set S, last fire j) keeping Pareto labels
+//     (cost, completion) gives f_i(S), the least quench time of UAV i serving exactly S.
+//  2. The UAVs but the last are split into two groups; for each group a dense table over all 2^n
+//     sets gives the least cost of the group serving exactly that set, then a subset transform
+//     turns it into "best served subset of S" (most fires, then least cost).
+//  3. For every feasible set T of the last UAV, the best split of the remaining fires between
+//     the two groups is found by enumerating the subsets of the remainder.
+//
+// Out of reach (more than ExactLimits allow) it throws InputError, unless a finite time limit
+// was given: then it returns the best plan it has (at worst greedy's) with
+// info["proven_optimal"] = false. Deterministic; the Rng is not used.
+#pragma once
+
+#include <cstdint>
+
+#include "garst/solvers/solver.hpp"
+
+namespace garst {
+
+struct ExactLimits {
+  int max_fires = 26;                        // dense tables have 2^n entries
+  std::int64_t max_labels = 20'000'000;      // Pareto labels kept over all UAVs (~32 B each)
+  std::int64_t max_candidates = 60'000'000;  // labels generated for one DP layer
+  std::int64_t max_work = 20'000'000'000;    // elementary steps (table updates, subset probes)
+};
+
+class ExactSolver final : public Solver {
+ public:
+  explicit ExactSolver(ExactLimits limits = {}) : limits_(limits) {}
+  std::string name() const override { return "exact"; }
+  // info: proven_optimal, labels, feasible_sets, work, infeasible, total_quench_s
+  // (the objective the DP claims; the evaluator reproduces it).
+  SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
+
+ private:
+  ExactLimits limits_;
+};
+
+}  // namespace garst

@@ -1,0 +1,201 @@
+// Solver "exact" against an independent brute force: every assignment of fires to UAVs or to
+// "unserved", every visiting order, each plan scored by the one evaluator.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numeric>
+#include <string>
+
+#include "garst/model/generator.hpp"
+#include "garst/solvers/exact.hpp"
+#include "garst/solvers/solver.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst {
+namespace {
+
+// Lexicographic minimum over all plans. For a fixed assignment the UAVs are independent and the
+// lexicographic order on (infeasible, quench) is compatible with addition, so the best plan of
+// an assignment is the sum of each UAV's best order of its fires; those are tabulated per
+// (UAV, subset) by trying every permutation with evaluate_route (skip policy).
+Objective brute_force(const Scenario& s) {
+  const int n = s.num_fires(), m = s.num_uavs();
+  std::vector<std::vector<Objective>> best_route(m, std::vector<Objective>(1u << n));
+  for (int i = 0; i < m; ++i) {
+    for (unsigned set = 0; set < (1u << n); ++set) {
+      std::vector<int> order;
+      for (int j = 0; j < n; ++j)
+        if (set >> j & 1u) order.push_back(j);
+      Objective best{n + 1, 0};
+      do {
+        const RouteResult r = evaluate_route(s, i, order);
+        best = std::min(best, Objective{r.infeasible, r.total_quench});
+      } while (std::next_permutation(order.begin(), order.end()));
+      best_route[i][set] = best;
+    }
+  }
+  Objective best{n + 1, 0};
+  std::vector<int> owner(n, 0);  // owner[j] in 0..m: a UAV, or m for "unserved"
+  for (;;) {
+    std::vector<unsigned> sets(m, 0);
+    int unserved = 0;
+    for (int j = 0; j < n; ++j) {
+      if (owner[j] == m) ++unserved;
+      else sets[owner[j]] |= 1u << j;
+    }
+    Objective total{unserved, 0};
+    for (int i = 0; i < m; ++i) {
+      total.infeasible += best_route[i][sets[i]].infeasible;
+      total.total_quench += best_route[i][sets[i]].total_quench;
+    }
+    best = std::min(best, total);
+    int j = 0;  // next assignment, counting in base m + 1
+    while (j < n && ++owner[j] > m) owner[j++] = 0;
+    if (j == n) break;
+  }
+  return best;
+}
+
+// Paper-style instance, optionally heterogeneous (per-UAV speed and quench rate, per-fire
+// spread) and optionally with fast fires so that some cannot be reached in time.
+Scenario tiny_instance(std::uint64_t seed, bool heterogeneous, bool fast_fires) {
+  Rng rng(seed);
+  GeneratorOptions o;
+  o.fires = rng.uniform_int(1, 7);
+  o.uavs = rng.uniform_int(1, 3);
+  o.spread_rate = fast_fires ? rng.uniform(0.12, 0.2) : 0.07;
+  ScenarioSpec spec = generate_scenario(o, rng);
+  if (heterogeneous) {
+    for (auto& u : spec.uavs) {
+      u.speed = rng.uniform(8, 30);
+      u.quench_rate = rng.uniform(12, 28);
+    }
+    for (auto& f : spec.fires) f.spread_rate = o.spread_rate * rng.uniform(0.6, 1.6);
+  }
+  return Scenario(std::move(spec));
+}
+
+void expect_matches_brute_force(const Scenario& s, const std::string& what) {
+  Rng rng(1);
+  const SolveResult r = ExactSolver().solve(s, rng, {});
+  ASSERT_FALSE(validate_routes(s, r.routes).has_value()) << what;
+  const Objective got = evaluate_objective(s, r.routes);
+  const Objective want = brute_force(s);
+  EXPECT_EQ(got.infeasible, want.infeasible) << what;
+  EXPECT_NEAR(got.total_quench, want.total_quench, 1e-9 * std::max(1.0, want.total_quench)) << what;
+  // What exact claims is what its routes evaluate to.
+  EXPECT_TRUE(r.info.at("proven_optimal").get<bool>()) << what;
+  EXPECT_EQ(r.info.at("infeasible").get<int>(), got.infeasible) << what;
+  EXPECT_NEAR(r.info.at("total_quench_s").get<double>(), got.total_quench,
+              1e-9 * std::max(1.0, got.total_quench)) << what;
+}
+
+TEST(Exact, MatchesBruteForceOnPaperInstances) {
+  for (std::uint64_t seed = 1; seed <= 150; ++seed)
+    expect_matches_brute_force(tiny_instance(seed, false, false), "paper seed " + std::to_string(seed));
+}
+
+TEST(Exact, MatchesBruteForceOnHeterogeneousInstances) {
+  for (std::uint64_t seed = 1000; seed < 1150; ++seed)
+    expect_matches_brute_force(tiny_instance(seed, true, false), "hetero seed " + std::to_string(seed));
+}
+
+TEST(Exact, MatchesBruteForceWhenSomeFiresAreOutOfReach) {
+  int with_infeasible = 0;
+  for (std::uint64_t seed = 2000; seed < 2150; ++seed) {
+    const Scenario s = tiny_instance(seed, seed % 2 == 0, true);
+    expect_matches_brute_force(s, "fast seed " + std::to_string(seed));
+    with_infeasible += brute_force(s).infeasible > 0;
+  }
+  EXPECT_GT(with_infeasible, 20);  // the family really exercises infeasibility
+}
+
+// Hand-checkable case: one UAV, two fires; serving both in the better order is optimal.
+// Fire 0 at (100, 0) and fire 1 at (200, 0), UAV at the origin, slow spread: going 0 then 1 flies
+// 200 m in total while 1 then 0 flies 300 m and starts the second fire later; both orders are
+// feasible, so exact must pick the cheaper, which evaluate_route tells apart.
+TEST(Exact, PicksTheCheaperOrderOfTwoFires) {
+  ScenarioSpec spec;
+  spec.spread_rate = 0.01;
+  spec.uavs = {{0, 0, {}, {}}};
+  spec.fires = {{100, 0, 100, {}, {}}, {200, 0, 100, {}, {}}};
+  const Scenario s(spec);
+  const double forward = evaluate_route(s, 0, std::vector<int>{0, 1}).total_quench;
+  const double backward = evaluate_route(s, 0, std::vector<int>{1, 0}).total_quench;
+  ASSERT_LT(forward, backward);
+  Rng rng(1);
+  const SolveResult r = ExactSolver().solve(s, rng, {});
+  EXPECT_EQ(r.routes, (Routes{{0, 1}}));
+}
+
+TEST(Exact, RefusesInstancesOutOfReach) {
+  Rng gen(3);
+  GeneratorOptions o;
+  o.fires = 8;
+  o.uavs = 2;
+  const Scenario s(generate_scenario(o, gen));
+  Rng rng(1);
+  ExactLimits few_fires;
+  few_fires.max_fires = 7;
+  EXPECT_THROW(ExactSolver(few_fires).solve(s, rng, {}), InputError);
+  ExactLimits few_labels;
+  few_labels.max_labels = 5;
+  EXPECT_THROW(ExactSolver(few_labels).solve(s, rng, {}), InputError);
+  ExactLimits little_work;
+  little_work.max_work = 10;
+  EXPECT_THROW(ExactSolver(little_work).solve(s, rng, {}), InputError);
+}
+
+TEST(Exact, WithATimeLimitReturnsValidRoutesNotProven) {
+  Rng gen(4);
+  GeneratorOptions o;
+  o.fires = 8;
+  o.uavs = 2;
+  const Scenario s(generate_scenario(o, gen));
+  ExactLimits few_labels;
+  few_labels.max_labels = 5;
+  SolveOptions options;
+  options.time_limit_s = 30;
+  Rng rng(1);
+  const SolveResult r = ExactSolver(few_labels).solve(s, rng, options);
+  EXPECT_FALSE(validate_routes(s, r.routes).has_value());
+  EXPECT_FALSE(r.info.at("proven_optimal").get<bool>());
+  const Objective o_eval = evaluate_objective(s, r.routes);
+  EXPECT_EQ(r.info.at("infeasible").get<int>(), o_eval.infeasible);
+}
+
+// The clock itself: an n = 15 instance cannot be solved in a microsecond, so the solver must
+// give up on time (not on its limits) and still return a valid plan.
+TEST(Exact, TimeLimitStopsTheSearch) {
+  Rng gen(5);
+  GeneratorOptions o;
+  o.fires = 15;
+  o.uavs = 5;
+  const Scenario s(generate_scenario(o, gen));
+  SolveOptions options;
+  options.time_limit_s = 1e-6;
+  Rng rng(1);
+  const SolveResult r = ExactSolver().solve(s, rng, options);
+  EXPECT_FALSE(validate_routes(s, r.routes).has_value());
+  EXPECT_FALSE(r.info.at("proven_optimal").get<bool>());
+  EXPECT_EQ(r.info.at("reason").get<std::string>(), "time limit reached");
+}
+
+TEST(Exact, IsRegisteredAndTheCliExitsWith2WhenOutOfReach) {
+  EXPECT_EQ(make_solver("exact")->name(), "exact");
+  const auto dir = std::filesystem::temp_directory_path() / "garst_test_exact";
+  std::filesystem::create_directories(dir);
+  const std::string scenario = (dir / "big.json").string();
+  const std::string bin = GARST_BINARY;
+  ASSERT_EQ(std::system((bin + " generate --fires 30 --uavs 2 -o " + scenario + " 2>/dev/null").c_str()), 0);
+  const int status = std::system((bin + " solve " + scenario + " --solver exact -q -o " +
+                                  (dir / "out.json").string() + " 2>/dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
+}
+
+}  // namespace
+}  // namespace garst
