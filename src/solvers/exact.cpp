@@ -332,16 +332,19 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
     // Upper bound on fires served: each group alone serves at most its best count within rest.
     const int bound = t_count + a.count[rest] + b.count[rest];
     if (bound < best_served || (bound == best_served && o.cost >= best_cost)) continue;
+    // The hot loop: counts first (1-byte tables that stay in cache), costs only for candidates.
     for (Mask X = rest;; X = (X - 1) & rest) {
-      const Mask Y = rest & ~X;
+      const Mask Y = rest ^ X;
       const int served = t_count + a.count[X] + b.count[Y];
-      const double cost = o.cost + a.cost[X] + b.cost[Y];
-      if (better(served, cost, best_served, best_cost)) {
-        best_served = served;
-        best_cost = cost;
-        best_t = o.mask;
-        best_x = X;
-        best_rest = rest;
+      if (served >= best_served) {
+        const double cost = o.cost + a.cost[X] + b.cost[Y];
+        if (served > best_served || cost < best_cost) {
+          best_served = served;
+          best_cost = cost;
+          best_t = o.mask;
+          best_x = X;
+          best_rest = rest;
+        }
       }
       if (X == 0) break;
     }
