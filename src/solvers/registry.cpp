@@ -1,7 +1,9 @@
 #include <functional>
 #include <utility>
 
+#include "garst/solvers/garst_ga.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "garst/solvers/random_search.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 
@@ -13,7 +15,9 @@ using Factory = std::function<std::unique_ptr<Solver>()>;
 // The solvers `garst solve --solver NAME` knows, in the order `--help` lists them.
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> entries = {
+      {"garst", [] { return std::make_unique<GarstSolver>(); }},
       {"greedy", [] { return std::make_unique<GreedySolver>(); }},
+      {"random", [] { return std::make_unique<RandomSearchSolver>(); }},
   };
   return entries;
 }

@@ -1,0 +1,188 @@
+#include "garst/solvers/garst_ga.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <unordered_set>
+
+#include "garst/solvers/ga_operators.hpp"
+#include "garst/solvers/greedy.hpp"
+
+namespace garst {
+namespace {
+
+struct Individual {
+  Chromosome chromosome;
+  Objective objective;
+  double J = 0;  // the paper's fitness
+};
+using Population = std::vector<Individual>;
+
+struct ChromosomeHash {
+  std::size_t operator()(const Chromosome& c) const {
+    std::size_t h = 0x9E3779B97F4A7C15ULL;
+    auto mix = [&h](int v) { h = (h ^ static_cast<std::size_t>(v)) * 0x100000001B3ULL; };
+    for (int f : c.order) mix(f);
+    for (int k : c.counts) mix(k + 1'000'003);
+    return h;
+  }
+};
+
+double mean_J(const Population& p) {
+  double sum = 0;
+  for (const auto& x : p) sum += x.J;
+  return p.empty() ? 0.0 : sum / static_cast<double>(p.size());
+}
+
+// Fitness order: the paper selects and keeps chromosomes by J. A stable sort keeps ties in the
+// order the chromosomes were made, so a run is reproducible.
+void sort_by_fitness(Population& p) {
+  std::stable_sort(p.begin(), p.end(), [](const Individual& a, const Individual& b) { return a.J < b.J; });
+}
+
+// One run of the GA: the state shared by its steps.
+class GarstRun {
+ public:
+  GarstRun(const Scenario& s, const GarstParams& params, const SolveOptions& options, Rng& rng)
+      : s_(s), params_(params), eval_(options.evaluation), rng_(rng) {}
+
+  Individual score(Chromosome c) {
+    ++evaluations_;
+    const Objective o = evaluate_objective(s_, c.order, c.counts, eval_.policy);
+    Individual x{std::move(c), o, o.J(eval_.kappa)};
+    // The answer is the best chromosome ever evaluated by the lexicographic objective, not by
+    // J: near a deadline one quench time can exceed κ (DESIGN.md §2).
+    if (!have_best_ || x.objective < best_.objective) {
+      best_ = x;
+      have_best_ = true;
+    }
+    return x;
+  }
+
+  // Generation 0: the greedy seed, then random chromosomes kept only with at most
+  // max_initial_infeasible infeasible tasks. A slot gets initial_tries draws; when none passes,
+  // it takes the best draw by the lexicographic objective (the paper does not say what happens
+  // when the filter cannot be met, e.g. in crowded scenarios where every order misses some fire).
+  Population initial_population() {
+    Population p;
+    const int n = s_.num_fires(), m = s_.num_uavs();
+    if (params_.greedy_seed && params_.population > 0) p.push_back(score(to_chromosome(greedy_routes(s_), n)));
+    while (static_cast<int>(p.size()) < params_.population) {
+      Individual slot = score(ga::random_chromosome(n, m, rng_));
+      for (int t = 1; t < params_.initial_tries && slot.objective.infeasible > params_.max_initial_infeasible; ++t) {
+        Individual draw = score(ga::random_chromosome(n, m, rng_));
+        if (draw.objective < slot.objective) slot = std::move(draw);
+      }
+      p.push_back(std::move(slot));
+    }
+    return p;
+  }
+
+  // Mutation (Algorithm 1, lines 5–7): every offspring draws rand; it is mutated when
+  // rand < μ or its infeasible-task ratio exceeds γ, then scored again.
+  Individual maybe_mutate(Individual child) {
+    const bool by_chance = rng_.bernoulli(params_.mutation_rate);
+    const int n = s_.num_fires();
+    const bool too_infeasible =
+        n > 0 && static_cast<double>(child.objective.infeasible) / n > params_.infeasible_ratio;
+    if (!by_chance && !too_infeasible) return child;
+    Chromosome c = std::move(child.chromosome);
+    ga::swap_mutation(c, ga::mutation_target(s_, c, eval_.policy), rng_);
+    return score(std::move(c));
+  }
+
+  // One generation: `current` sorted by fitness. Parents = the best `population` chromosomes;
+  // every unordered pair (i < j, in fitness order) crosses with probability crossover_rate and
+  // gives two children; pairs that do not cross give none (the elites already carry the parents
+  // on). Next generation = the elites, then the offspring not already present.
+  Population next_generation(const Population& current) {
+    const int parents = std::min<int>(params_.population, static_cast<int>(current.size()));
+    const int elites = std::clamp(params_.elites, 0, static_cast<int>(current.size()));
+    Population next(current.begin(), current.begin() + elites);
+    std::unordered_set<Chromosome, ChromosomeHash> present;
+    for (const auto& e : next) present.insert(e.chromosome);
+    auto add = [&](Individual child) {
+      if (present.insert(child.chromosome).second) next.push_back(std::move(child));
+    };
+    for (int i = 0; i < parents; ++i)
+      for (int j = i + 1; j < parents; ++j) {
+        if (!rng_.bernoulli(params_.crossover_rate)) continue;
+        auto [first, second] = ga::crossover(current[i].chromosome, current[j].chromosome, rng_);
+        Individual a = maybe_mutate(score(std::move(first)));
+        Individual b = maybe_mutate(score(std::move(second)));
+        add(std::move(a));
+        add(std::move(b));
+      }
+    return next;
+  }
+
+  long evaluations() const { return evaluations_; }
+  const Individual& best() const { return best_; }
+
+ private:
+  const Scenario& s_;
+  const GarstParams& params_;
+  EvaluationOptions eval_;
+  Rng& rng_;
+  long evaluations_ = 0;
+  Individual best_;
+  bool have_best_ = false;
+};
+
+GenerationRecord record(int generation, const Population& p) {
+  GenerationRecord r;
+  r.generation = generation;
+  r.best_J = p.empty() ? 0.0 : p.front().J;  // p is sorted by fitness
+  r.mean_J = mean_J(p);
+  r.feasible = static_cast<int>(
+      std::count_if(p.begin(), p.end(), [](const Individual& x) { return x.objective.infeasible == 0; }));
+  r.population = static_cast<int>(p.size());
+  return r;
+}
+
+}  // namespace
+
+long nominal_evaluations(const GarstParams& params) {
+  const long p = params.population;
+  return p + static_cast<long>(params.generations) * p * (p - 1);
+}
+
+SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto out_of_time = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= options.time_limit_s;
+  };
+  GarstRun run(scenario, params_, options, rng);
+  SolveResult result;
+  Population population = run.initial_population();
+  sort_by_fitness(population);
+  result.history.push_back(record(0, population));
+  const auto initial = result.history.front();
+
+  int generation = 0;
+  bool stopped_early = false;
+  while (generation < params_.generations) {
+    if (out_of_time()) {  // checked between generations only
+      stopped_early = true;
+      break;
+    }
+    population = run.next_generation(population);
+    sort_by_fitness(population);
+    result.history.push_back(record(++generation, population));
+  }
+
+  if (population.empty()) {  // population 0: nothing was evaluated
+    result.routes.assign(scenario.num_uavs(), {});
+  } else {
+    result.routes = to_routes(run.best().chromosome);
+  }
+  const auto& last = result.history.back();
+  result.info = {{"evaluations", run.evaluations()},
+                 {"generations", generation},
+                 {"stopped_by_time_limit", stopped_early},
+                 {"initial", {{"best_J", initial.best_J}, {"mean_J", initial.mean_J}}},
+                 {"final", {{"best_J", last.best_J}, {"mean_J", last.mean_J}}}};
+  return result;
+}
+
+}  // namespace garst

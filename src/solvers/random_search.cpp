@@ -1,0 +1,34 @@
+#include "garst/solvers/random_search.hpp"
+
+#include <chrono>
+
+#include "garst/solvers/ga_operators.hpp"
+
+namespace garst {
+
+SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng, const SolveOptions& options) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  // The clock is read every 256 draws: often enough for a time limit, rarely enough to cost
+  // nothing next to the evaluations.
+  auto out_of_time = [&](long i) {
+    return i % 256 == 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= options.time_limit_s;
+  };
+  Chromosome best;
+  Objective best_objective;
+  long done = 0;
+  for (; done < params_.evaluations && !(done > 0 && out_of_time(done)); ++done) {
+    Chromosome c = ga::random_chromosome(s.num_fires(), s.num_uavs(), rng);
+    const Objective o = evaluate_objective(s, c.order, c.counts, options.evaluation.policy);
+    if (done == 0 || o < best_objective) {
+      best = std::move(c);
+      best_objective = o;
+    }
+  }
+  SolveResult result;
+  result.routes = done > 0 ? to_routes(best) : Routes(s.num_uavs());
+  result.info = {{"evaluations", done}};
+  return result;
+}
+
+}  // namespace garst

@@ -1,0 +1,157 @@
+// Solver "garst": reproducibility, never worse than its greedy seed, the optimum of tiny cases
+// against brute force, the history's shape, the time limit, and a fixed-seed regression.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "garst/model/generator.hpp"
+#include "garst/solvers/garst_ga.hpp"
+#include "garst/solvers/greedy.hpp"
+#include "solvers/brute_force.hpp"
+
+namespace garst {
+namespace {
+
+Scenario generated(int n, int m, double spread, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.fires = n;
+  g.uavs = m;
+  g.spread_rate = spread;
+  Rng rng(seed);
+  return Scenario(generate_scenario(g, rng));
+}
+
+SolveResult solve_garst(const Scenario& s, std::uint64_t seed, GarstParams params = {}, SolveOptions options = {}) {
+  Rng rng(seed);
+  return GarstSolver(params).solve(s, rng, options);
+}
+
+bool same_objective(const Objective& a, const Objective& b) {
+  return a.infeasible == b.infeasible &&
+         std::abs(a.total_quench - b.total_quench) <= 1e-9 * std::max(1.0, std::abs(b.total_quench));
+}
+
+TEST(GarstGa, IsRegisteredFirst) {
+  ASSERT_FALSE(solver_names().empty());
+  EXPECT_EQ(solver_names().front(), "garst");
+  EXPECT_EQ(make_solver("garst")->name(), "garst");
+}
+
+TEST(GarstGa, SameSeedGivesTheSameResult) {
+  const Scenario s = generated(20, 5, 0.1, 11);
+  const SolveResult a = solve_garst(s, 5), b = solve_garst(s, 5);
+  EXPECT_EQ(a.routes, b.routes);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t k = 0; k < a.history.size(); ++k) {
+    EXPECT_EQ(a.history[k].best_J, b.history[k].best_J);
+    EXPECT_EQ(a.history[k].mean_J, b.history[k].mean_J);
+    EXPECT_EQ(a.history[k].feasible, b.history[k].feasible);
+    EXPECT_EQ(a.history[k].population, b.history[k].population);
+  }
+  EXPECT_EQ(a.info, b.info);
+}
+
+// The greedy seed is in generation 0 and the best chromosome ever seen is returned, so garst
+// can never lose to the seed; and to_chromosome never makes greedy's routes worse.
+TEST(GarstGa, NeverWorseThanTheGreedySeed) {
+  int cases = 0;
+  for (int n : {3, 8, 15, 25})
+    for (int m : {1, 3, 5})
+      for (double spread : {0.07, 0.12, 0.2}) {
+        const Scenario s = generated(n, m, spread, 100 + cases);
+        const Objective greedy = evaluate_objective(s, greedy_routes(s));
+        const SolveResult r = solve_garst(s, cases++);
+        ASSERT_FALSE(validate_routes(s, r.routes));
+        const Objective garst = evaluate_objective(s, r.routes);
+        EXPECT_FALSE(greedy < garst) << "n=" << n << " m=" << m << " spread=" << spread;
+      }
+}
+
+// Tiny instances (n ≤ 6, m ≤ 2) against brute force over every assignment and order. The GA
+// only ever scores real plans, so it can never beat the optimum; 50 generations on spaces this
+// small should find it nearly always. Spread rates up to 0.2 m/s make deadlines bind (at
+// 0.15 m/s, T_d is about 40 s against flights of up to 70 s).
+TEST(GarstGa, FindsTheBruteForceOptimumOnTinyInstances) {
+  const int instances = 50;
+  int optimal = 0;
+  for (int k = 0; k < instances; ++k) {
+    const int n = 1 + k % 6, m = 1 + (k / 6) % 2;
+    const double spread = (k % 3 == 0) ? 0.07 : (k % 3 == 1 ? 0.12 : 0.2);
+    const Scenario s = generated(n, m, spread, 1000 + k);
+    const Objective best = testing::brute_force_optimum(s);
+    const Objective garst = evaluate_objective(s, solve_garst(s, k).routes);
+    EXPECT_FALSE(garst < best && !same_objective(garst, best)) << "beat brute force on instance " << k;
+    optimal += same_objective(garst, best) ? 1 : 0;
+  }
+  EXPECT_GE(optimal, instances * 9 / 10);
+}
+
+TEST(GarstGa, HistoryHasOneRowPerGenerationAndBestJNeverRises) {
+  const Scenario s = generated(25, 5, 0.07, 3);
+  GarstParams params;
+  const SolveResult r = solve_garst(s, 1, params);
+  ASSERT_EQ(static_cast<int>(r.history.size()), params.generations + 1);
+  EXPECT_EQ(r.history.front().population, params.population);
+  for (std::size_t k = 0; k < r.history.size(); ++k) {
+    EXPECT_EQ(r.history[k].generation, static_cast<int>(k));
+    EXPECT_LE(r.history[k].best_J, r.history[k].mean_J);
+    // At most the elites plus two children for each of the C(10, 2) pairs of parents.
+    EXPECT_LE(r.history[k].population, params.elites + params.population * (params.population - 1));
+    if (k > 0) {
+      EXPECT_LE(r.history[k].best_J, r.history[k - 1].best_J) << k;
+    }
+  }
+  EXPECT_EQ(r.info["generations"], params.generations);
+  EXPECT_EQ(r.info["initial"]["best_J"], r.history.front().best_J);
+  EXPECT_EQ(r.info["final"]["mean_J"], r.history.back().mean_J);
+  // Every generation scores at least the parents' children that crossed: with 45 pairs crossing
+  // at p = 0.8, far more than the 10 initial chromosomes.
+  EXPECT_GT(r.info["evaluations"].get<long>(), params.population + params.generations);
+  // The returned plan is at least as good as the last generation's best by J.
+  EXPECT_LE(evaluate_objective(s, r.routes).J(1e6), r.history.back().best_J * (1 + 1e-12));
+}
+
+TEST(GarstGa, TimeLimitStopsBetweenGenerations) {
+  const Scenario s = generated(15, 5, 0.07, 4);
+  SolveOptions options;
+  options.time_limit_s = 0;
+  const SolveResult r = solve_garst(s, 1, {}, options);
+  EXPECT_EQ(r.history.size(), 1u);  // generation 0 only
+  EXPECT_EQ(r.info["generations"], 0);
+  EXPECT_EQ(r.info["stopped_by_time_limit"], true);
+  EXPECT_FALSE(validate_routes(s, r.routes));
+}
+
+TEST(GarstGa, HandlesFewerFiresThanUavsAndEmptyScenarios) {
+  for (int n : {0, 1, 2, 4}) {
+    const Scenario s = generated(n, 5, 0.07, 9);
+    const SolveResult r = solve_garst(s, 2);
+    EXPECT_FALSE(validate_routes(s, r.routes)) << n;
+    EXPECT_TRUE(same_objective(evaluate_objective(s, r.routes), testing::brute_force_optimum(s))) << n;
+  }
+}
+
+TEST(GarstGa, WithoutSeedingStillReturnsValidPlans) {
+  const Scenario s = generated(20, 4, 0.1, 21);
+  GarstParams params;
+  params.greedy_seed = false;
+  const SolveResult r = solve_garst(s, 3, params);
+  EXPECT_FALSE(validate_routes(s, r.routes));
+  EXPECT_EQ(r.history.front().population, params.population);
+}
+
+// Regression pin (on top of the tests above, which do not depend on it): the generator's seed-7
+// scenario with n = 15, m = 5, φs = 0.07 m/s, solved with seed 1. A change in the operators, the
+// random stream or the evaluator shows up here first; update the figures only on purpose.
+constexpr int kPinnedInfeasible = 0;
+constexpr double kPinnedQuench = 731.76181608022773;  // s
+
+TEST(GarstGa, FixedSeedRegression) {
+  const Scenario s = generated(15, 5, 0.07, 7);
+  const Objective o = evaluate_objective(s, solve_garst(s, 1).routes);
+  EXPECT_EQ(o.infeasible, kPinnedInfeasible);
+  EXPECT_NEAR(o.total_quench, kPinnedQuench, 1e-9 * kPinnedQuench);
+}
+
+}  // namespace
+}  // namespace garst
