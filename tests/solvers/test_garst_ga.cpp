@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "garst/model/generator.hpp"
+#include "garst/solvers/chromosome.hpp"
 #include "garst/solvers/garst_ga.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "solvers/brute_force.hpp"
@@ -52,18 +53,21 @@ TEST(GarstGa, SameSeedGivesTheSameResult) {
 }
 
 // The greedy seed is in generation 0 and the best chromosome ever seen is returned, so garst
-// can never lose to the seed; and to_chromosome never makes greedy's routes worse.
+// can never lose to its seed. (It can, in principle, lose to greedy's own routes: when n >= m and
+// greedy leaves a UAV idle, to_chromosome gives that UAV a fire, which may then be missed; in
+// 2 of 2400 random instances the seed was worse than greedy, and the GA still beat greedy there.)
 TEST(GarstGa, NeverWorseThanTheGreedySeed) {
   int cases = 0;
-  for (int n : {3, 8, 15, 25})
+  for (int n : {3, 5, 8, 15, 25})
     for (int m : {1, 3, 5})
       for (double spread : {0.07, 0.12, 0.2}) {
         const Scenario s = generated(n, m, spread, 100 + cases);
-        const Objective greedy = evaluate_objective(s, greedy_routes(s));
+        const Chromosome seed = to_chromosome(greedy_routes(s), n);
+        const Objective seeded = evaluate_objective(s, seed.order, seed.counts);
         const SolveResult r = solve_garst(s, cases++);
         ASSERT_FALSE(validate_routes(s, r.routes));
         const Objective garst = evaluate_objective(s, r.routes);
-        EXPECT_FALSE(greedy < garst) << "n=" << n << " m=" << m << " spread=" << spread;
+        EXPECT_FALSE(seeded < garst) << "n=" << n << " m=" << m << " spread=" << spread;
       }
 }
 
