@@ -135,6 +135,21 @@ TEST(GarstGa, HandlesFewerFiresThanUavsAndEmptyScenarios) {
   }
 }
 
+// Under the visit policy a UAV still flies to a missed fire; the GA scores with the same policy,
+// so its plan must be no worse than its seed under that policy too.
+TEST(GarstGa, UsesTheRequestedInfeasiblePolicy) {
+  const Scenario s = generated(20, 4, 0.15, 8);
+  SolveOptions options;
+  options.evaluation.policy = InfeasiblePolicy::visit;
+  const SolveResult r = solve_garst(s, 1, {}, options);
+  ASSERT_FALSE(validate_routes(s, r.routes));
+  const Chromosome seed = to_chromosome(greedy_routes(s), 20);
+  const Objective seeded = evaluate_objective(s, seed.order, seed.counts, InfeasiblePolicy::visit);
+  EXPECT_FALSE(seeded < evaluate_objective(s, r.routes, InfeasiblePolicy::visit));
+  // The history's J is the visit-policy J of the population's best.
+  EXPECT_LE(evaluate_objective(s, r.routes, InfeasiblePolicy::visit).J(1e6), r.history.back().best_J * (1 + 1e-12));
+}
+
 TEST(GarstGa, WithoutSeedingStillReturnsValidPlans) {
   const Scenario s = generated(20, 4, 0.1, 21);
   GarstParams params;

@@ -1,0 +1,66 @@
+// `garst solve --solver garst|random` end to end: the same seed gives the same solution file but
+// for the timing, and the file carries the GA's history and facts.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args) {
+  const std::string command = std::string(GARST_BINARY) + " " + args + " > /dev/null 2>&1";
+  return std::system(command.c_str());
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+class SolveGaSolvers : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("garst-ga-cli-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    ASSERT_EQ(run("generate --fires 12 --uavs 3 --seed 5 -o " + (dir_ / "s.json").string()), 0);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  nlohmann::json solve(const std::string& solver, const std::string& out) {
+    EXPECT_EQ(run("solve " + (dir_ / "s.json").string() + " -q --solver " + solver + " --seed 3 -o " +
+                  (dir_ / out).string()),
+              0);
+    nlohmann::json doc = read_json(dir_ / out);
+    doc.erase("runtime_s");
+    return doc;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(SolveGaSolvers, GarstIsReproducibleAndWritesItsHistory) {
+  const nlohmann::json a = solve("garst", "a.json"), b = solve("garst", "b.json");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a["solver"], "garst");
+  ASSERT_TRUE(a.contains("history"));
+  EXPECT_EQ(a["history"].size(), 51u);  // generations 0..50
+  EXPECT_EQ(a["info"]["generations"], 50);
+  EXPECT_TRUE(a["info"].contains("evaluations"));
+}
+
+TEST_F(SolveGaSolvers, RandomIsReproducible) {
+  const nlohmann::json a = solve("random", "a.json"), b = solve("random", "b.json");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a["solver"], "random");
+  EXPECT_EQ(a["info"]["evaluations"], 4510);
+}
+
+}  // namespace
