@@ -2,7 +2,9 @@
 #include <utility>
 
 #include "garst/solvers/exact.hpp"
+#include "garst/solvers/garst_ga.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "garst/solvers/random_search.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 
@@ -14,8 +16,10 @@ using Factory = std::function<std::unique_ptr<Solver>()>;
 // The solvers `garst solve --solver NAME` knows, in the order `--help` lists them.
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> entries = {
+      {"garst", [] { return std::make_unique<GarstSolver>(); }},
       {"greedy", [] { return std::make_unique<GreedySolver>(); }},
       {"exact", [] { return std::make_unique<ExactSolver>(); }},
+      {"random", [] { return std::make_unique<RandomSearchSolver>(); }},
   };
   return entries;
 }
