@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/solvers/cbba.hpp"
 #include "options.hpp"
 #include "summary.hpp"
 
@@ -27,6 +28,7 @@ void add_solve(CLI::App& app) {
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
+    CbbaParams cbba;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("solve", "Plan routes and schedules; print a summary and write the solution JSON");
@@ -39,11 +41,15 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--threads", args->options.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("-o,--output", args->output, "Solution file (default: <scenario stem>.solution.json)");
+  cmd->add_option("--comm-radius", args->cbba.comm_radius,
+                  "cbba only: UAVs whose starts are at most this far apart (m) talk (default: all)")
+      ->check(CLI::Range(0.0, 1e300));
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
     const Scenario scenario(io::read_scenario_file(args->scenario));
-    const auto solver = make_solver(args->solver);
+    const std::unique_ptr<Solver> solver =
+        args->solver == "cbba" ? std::make_unique<CbbaSolver>(args->cbba) : make_solver(args->solver);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     Rng rng(args->seed);
     const auto t0 = std::chrono::steady_clock::now();

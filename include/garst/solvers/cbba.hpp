@@ -1,0 +1,72 @@
+// Solver "cbba": the Consensus-Based Bundle Algorithm (Choi, Brunet, How, IEEE T-RO 2009),
+// adapted to growing fires, with bid warping for its non-submodular scores (Johnson, Choi,
+// Ponda, How, CDC 2012). The UAVs are simulated in one process and talk only through explicit
+// messages over a communication graph. docs/cbba.md explains every choice.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "garst/solvers/solver.hpp"
+
+namespace garst {
+
+struct CbbaParams {
+  // Two UAVs talk iff their start positions are at most this far apart (m); infinity = the
+  // complete graph.
+  double comm_radius = INFINITY;
+  // Reward R (s) for serving a fire: an agent's score of a path is R·|path| − (total quench
+  // time), so a bid is R minus the extra quench time the insertion causes. Only bids > 0 are
+  // made, so R is also the largest extra quench time worth paying for one more fire. The
+  // default equals the default κ, which makes the team score −J + const.
+  double reward = 1e6;
+  // Round cap; 0 = automatic (2·n·max(D, 1) + 10 with D the graph's diameter; Choi et al. bound
+  // the rounds of CBBA by n·D).
+  int max_rounds = 0;
+};
+
+// One agent's local knowledge (Choi et al.'s b_i, p_i, y_i, z_i, s_i).
+struct CbbaAgent {
+  std::vector<int> bundle;        // fires in the order they were added
+  std::vector<double> bundle_bid; // the (warped) bid made for each bundle item
+  std::vector<int> path;          // the same fires in visit order
+  std::vector<double> winning_bid;  // y: per fire, highest bid known (0 = none)
+  std::vector<int> winner;          // z: per fire, who made it (-1 = none)
+  std::vector<int> timestamp;       // s: per agent, round of the newest information from it
+};
+
+struct CbbaRun {
+  std::vector<CbbaAgent> agents;
+  std::vector<std::vector<int>> neighbours;  // the communication graph, sorted lists
+  int components = 0;
+  int diameter = 0;         // largest diameter over the components (0 for isolated UAVs)
+  int rounds = 0;           // rounds executed (including the quiet rounds that confirm)
+  int last_change_round = 0;  // last round in which some agent's (bundle, y, z) changed
+  std::int64_t messages = 0;  // one per directed edge per round
+  bool converged = false;     // stopped because no state changed for max(D, 1) rounds
+};
+
+// Neighbour lists: i and k are neighbours iff their starts are at most `radius` metres apart.
+std::vector<std::vector<int>> communication_graph(const Scenario& scenario, double radius);
+
+// The bare algorithm: rounds of bundle building and consensus until quiet or the round cap (or
+// the time limit, if finite). Deterministic; uses no random numbers.
+CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, double time_limit_s = INFINITY);
+
+// Routes from the agents' paths. A fire claimed by several agents (possible only between
+// disconnected components, or without convergence) goes to the claimant whose keeping it gives
+// the best team objective; the others drop it. Returns also how many such conflicts there were.
+Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, int* conflicts = nullptr);
+
+class CbbaSolver final : public Solver {
+ public:
+  explicit CbbaSolver(CbbaParams params = {}) : params_(params) {}
+  std::string name() const override { return "cbba"; }
+  SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
+
+ private:
+  CbbaParams params_;
+};
+
+}  // namespace garst

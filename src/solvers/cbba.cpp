@@ -1,0 +1,321 @@
+#include "garst/solvers/cbba.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <queue>
+
+namespace garst {
+namespace {
+
+constexpr int kNone = -1;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Bid a beats bid b (made by agents a_id and b_id): higher value, ties to the lower agent index.
+// A bid never beats "no winner" with value 0 unless it is > 0.
+bool outbids(double a, int a_id, double b, int b_id) {
+  return a > b || (a == b && b_id != kNone && a_id < b_id);
+}
+
+// ---- Phase 1: bundle building -------------------------------------------------------------
+
+struct Insertion {
+  double extra_quench = kInf;  // increase of the path's total quench time
+  int position = -1;           // index in the path where the fire goes (-1: nowhere feasible)
+};
+
+// The cheapest place to put `fire` into `path` such that every fire of the new path still
+// starts strictly before its deadline (skip policy: an infeasible fire is never planned).
+// Path costs come from the one evaluator. Ties go to the earlier position.
+Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& path,
+                         double path_quench, int fire, std::vector<int>& scratch) {
+  Insertion best;
+  for (std::size_t pos = 0; pos <= path.size(); ++pos) {
+    scratch.assign(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(pos));
+    scratch.push_back(fire);
+    scratch.insert(scratch.end(), path.begin() + static_cast<std::ptrdiff_t>(pos), path.end());
+    const RouteResult r = evaluate_route(s, uav, scratch);
+    if (r.infeasible > 0) continue;
+    const double extra = r.total_quench - path_quench;
+    if (extra < best.extra_quench) best = {extra, static_cast<int>(pos)};
+  }
+  return best;
+}
+
+// Adds fires to agent `id`'s bundle until it can outbid no one (Choi et al., Alg. 3).
+// Bid warping (Johnson et al. 2012): the true marginal score c of a fire can exceed the bids
+// already in the bundle, because inserting a fire between two others may cost less quench time
+// than flying to it first. CBBA's convergence needs bids that do not increase along a bundle,
+// so the bid made is w = min(c, last bid in the bundle). The agent can bid on fires where w
+// beats the winning bid it knows and, among them, takes the one with the highest c (equivalent
+// to the highest (w, c) pair); ties go to the lower fire index.
+void build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a) {
+  const int n = s.num_fires();
+  std::vector<int> scratch;
+  std::vector<char> in_path(n, 0);
+  for (const int f : a.path) in_path[f] = 1;
+  for (;;) {
+    const double path_quench = evaluate_route(s, id, a.path).total_quench;
+    const double cap = a.bundle_bid.empty() ? kInf : a.bundle_bid.back();
+    int best_fire = kNone;
+    double best_w = 0, best_c = 0;
+    int best_pos = -1;
+    for (int f = 0; f < n; ++f) {
+      if (in_path[f]) continue;
+      const Insertion ins = best_insertion(s, id, a.path, path_quench, f, scratch);
+      if (ins.position < 0) continue;
+      const double c = reward - ins.extra_quench;
+      const double w = std::min(c, cap);
+      if (!outbids(w, id, a.winning_bid[f], a.winner[f])) continue;
+      if (best_fire == kNone || w > best_w || (w == best_w && c > best_c)) {
+        best_fire = f;
+        best_w = w;
+        best_c = c;
+        best_pos = ins.position;
+      }
+    }
+    if (best_fire == kNone) return;
+    a.bundle.push_back(best_fire);
+    a.bundle_bid.push_back(best_w);
+    a.path.insert(a.path.begin() + best_pos, best_fire);
+    a.winning_bid[best_fire] = best_w;
+    a.winner[best_fire] = id;
+    in_path[best_fire] = 1;
+  }
+}
+
+// ---- Phase 2: consensus ---------------------------------------------------------------------
+
+enum class Action { leave, update, reset };
+
+// Choi et al. 2009, Table I: what receiver i does with fire j on a message from sender k.
+// zk, yk: the sender's winner and bid for j; zi, yi: the receiver's. sk, si: the timestamps.
+Action decide(int i, int k, int zk, double yk, int zi, double yi, const std::vector<int>& sk,
+              const std::vector<int>& si) {
+  auto newer = [&](int m) { return sk[m] > si[m]; };
+  if (zk == k) {
+    if (zi == i) return outbids(yk, k, yi, i) ? Action::update : Action::leave;
+    if (zi == k || zi == kNone) return Action::update;
+    return newer(zi) || outbids(yk, k, yi, zi) ? Action::update : Action::leave;
+  }
+  if (zk == i) {
+    if (zi == i || zi == kNone) return Action::leave;
+    if (zi == k) return Action::reset;
+    return newer(zi) ? Action::reset : Action::leave;
+  }
+  if (zk != kNone) {  // zk = m, a third agent
+    const int m = zk;
+    if (zi == i) return newer(m) && outbids(yk, m, yi, i) ? Action::update : Action::leave;
+    if (zi == k) return newer(m) ? Action::update : Action::reset;
+    if (zi == m || zi == kNone) return newer(m) ? Action::update : Action::leave;
+    // zi = n, a fourth agent
+    if (newer(m) && newer(zi)) return Action::update;
+    if (newer(m) && outbids(yk, m, yi, zi)) return Action::update;
+    if (newer(zi) && si[m] > sk[m]) return Action::reset;
+    return Action::leave;
+  }
+  // The sender knows no winner.
+  if (zi == i || zi == kNone) return Action::leave;
+  if (zi == k) return Action::update;
+  return newer(zi) ? Action::update : Action::leave;
+}
+
+// Receiver `id` processes its inbox: the senders' states as they were at the start of the round
+// (`sent`, so the outcome does not depend on the order in which agents are processed), in
+// increasing sender index. Its own timestamps are also those of the start of the round.
+void receive(int id, int round, const std::vector<int>& inbox, const std::vector<CbbaAgent>& sent,
+             CbbaAgent& a) {
+  const std::vector<int>& si = sent[id].timestamp;
+  const int n = static_cast<int>(a.winner.size());
+  for (const int k : inbox) {
+    const CbbaAgent& msg = sent[k];
+    for (int j = 0; j < n; ++j) {
+      switch (decide(id, k, msg.winner[j], msg.winning_bid[j], a.winner[j], a.winning_bid[j],
+                     msg.timestamp, si)) {
+        case Action::update:
+          a.winner[j] = msg.winner[j];
+          a.winning_bid[j] = msg.winning_bid[j];
+          break;
+        case Action::reset:
+          a.winner[j] = kNone;
+          a.winning_bid[j] = 0;
+          break;
+        case Action::leave:
+          break;
+      }
+    }
+  }
+  // s_ik = now for neighbours; relayed information for everyone else.
+  for (const int k : inbox)
+    for (std::size_t m = 0; m < a.timestamp.size(); ++m)
+      a.timestamp[m] = std::max(a.timestamp[m], sent[k].timestamp[m]);
+  for (const int k : inbox) a.timestamp[k] = round;
+  a.timestamp[id] = round;
+}
+
+// After an outbid item, every later bundle item was bid for on a wrong path: release them all.
+// The later items this agent still believes it wins are reset (y = 0, no winner); what it has
+// learned about items someone else now wins is kept.
+void release_after_outbid(int id, CbbaAgent& a) {
+  std::size_t lost = 0;
+  while (lost < a.bundle.size() && a.winner[a.bundle[lost]] == id) ++lost;
+  if (lost == a.bundle.size()) return;
+  for (std::size_t k = lost + 1; k < a.bundle.size(); ++k) {
+    const int f = a.bundle[k];
+    if (a.winner[f] == id) {
+      a.winner[f] = kNone;
+      a.winning_bid[f] = 0;
+    }
+  }
+  const std::vector<int> dropped(a.bundle.begin() + static_cast<std::ptrdiff_t>(lost), a.bundle.end());
+  a.bundle.resize(lost);
+  a.bundle_bid.resize(lost);
+  std::erase_if(a.path, [&](int f) { return std::find(dropped.begin(), dropped.end(), f) != dropped.end(); });
+}
+
+bool same_state(const CbbaAgent& a, const CbbaAgent& b) {
+  return a.bundle == b.bundle && a.winner == b.winner && a.winning_bid == b.winning_bid;
+}
+
+// ---- The graph --------------------------------------------------------------------------
+
+// Number of components and largest eccentricity within them, by BFS from every node.
+std::pair<int, int> components_and_diameter(const std::vector<std::vector<int>>& g) {
+  const int m = static_cast<int>(g.size());
+  std::vector<int> component(m, -1);
+  int components = 0, diameter = 0;
+  for (int src = 0; src < m; ++src) {
+    std::vector<int> dist(m, -1);
+    std::queue<int> q;
+    dist[src] = 0;
+    q.push(src);
+    while (!q.empty()) {
+      const int u = q.front();
+      q.pop();
+      diameter = std::max(diameter, dist[u]);
+      for (const int v : g[u])
+        if (dist[v] < 0) {
+          dist[v] = dist[u] + 1;
+          q.push(v);
+        }
+    }
+    if (component[src] < 0) {
+      for (int v = 0; v < m; ++v)
+        if (dist[v] >= 0) component[v] = components;
+      ++components;
+    }
+  }
+  return {components, diameter};
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> communication_graph(const Scenario& s, double radius) {
+  const auto& uavs = s.spec().uavs;
+  const int m = s.num_uavs();
+  std::vector<std::vector<int>> g(m);
+  for (int i = 0; i < m; ++i)
+    for (int k = 0; k < m; ++k)
+      if (i != k && std::hypot(uavs[i].x - uavs[k].x, uavs[i].y - uavs[k].y) <= radius)
+        g[i].push_back(k);
+  return g;
+}
+
+CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, double time_limit_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int m = s.num_uavs(), n = s.num_fires();
+  CbbaRun run;
+  run.neighbours = communication_graph(s, params.comm_radius);
+  std::tie(run.components, run.diameter) = components_and_diameter(run.neighbours);
+  std::int64_t directed_edges = 0;
+  for (const auto& nb : run.neighbours) directed_edges += static_cast<std::int64_t>(nb.size());
+
+  CbbaAgent blank;
+  blank.winning_bid.assign(n, 0.0);
+  blank.winner.assign(n, kNone);
+  blank.timestamp.assign(m, 0);
+  run.agents.assign(m, blank);
+
+  const int quiet_needed = std::max(run.diameter, 1);
+  const int cap = params.max_rounds > 0 ? params.max_rounds : 2 * n * quiet_needed + 10;
+  int quiet = 0;
+  while (run.rounds < cap) {
+    const int round = ++run.rounds;
+    const std::vector<CbbaAgent> before = run.agents;
+    for (int i = 0; i < m; ++i) build_bundle(s, i, params.reward, run.agents[i]);
+    const std::vector<CbbaAgent> sent = run.agents;  // every agent sends, then all receive
+    run.messages += directed_edges;
+    for (int i = 0; i < m; ++i) {
+      receive(i, round, run.neighbours[i], sent, run.agents[i]);
+      release_after_outbid(i, run.agents[i]);
+    }
+    bool changed = false;
+    for (int i = 0; i < m && !changed; ++i) changed = !same_state(before[i], run.agents[i]);
+    if (changed) {
+      run.last_change_round = round;
+      quiet = 0;
+    } else if (++quiet >= quiet_needed) {
+      run.converged = true;
+      break;
+    }
+    if (std::isfinite(time_limit_s) &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > time_limit_s)
+      break;
+  }
+  return run;
+}
+
+Routes cbba_routes(const Scenario& s, const CbbaRun& run, int* conflicts) {
+  const int m = s.num_uavs(), n = s.num_fires();
+  Routes routes(m);
+  for (int i = 0; i < m; ++i) routes[i] = run.agents[i].path;
+  int conflict_count = 0;
+  for (int f = 0; f < n; ++f) {
+    std::vector<int> claimants;
+    for (int i = 0; i < m; ++i)
+      if (std::find(routes[i].begin(), routes[i].end(), f) != routes[i].end()) claimants.push_back(i);
+    if (claimants.size() < 2) continue;
+    ++conflict_count;
+    // Try each claimant as the keeper; removing a fire from a route only lets the later fires
+    // start earlier (triangle inequality, quench times ≥ 0), so every variant stays feasible.
+    Routes best;
+    Objective best_objective;
+    for (const int keeper : claimants) {
+      Routes trial = routes;
+      for (const int other : claimants)
+        if (other != keeper) std::erase(trial[other], f);
+      const Objective o = evaluate_objective(s, trial);
+      if (best.empty() || o < best_objective) {
+        best = std::move(trial);
+        best_objective = o;
+      }
+    }
+    routes = std::move(best);
+  }
+  // Rounding could in principle make a fire start a hair late after a removal; never plan one.
+  const Evaluation e = evaluate(s, routes);
+  for (const Task& t : e.schedule)
+    if (!t.feasible) std::erase(routes[t.uav], t.fire);
+  if (conflicts) *conflicts = conflict_count;
+  return routes;
+}
+
+SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
+  const CbbaRun run = run_cbba(scenario, params_, options.time_limit_s);
+  SolveResult result;
+  int conflicts = 0;
+  result.routes = cbba_routes(scenario, run, &conflicts);
+  result.info = {{"rounds", run.rounds},
+                 {"last_change_round", run.last_change_round},
+                 {"messages", run.messages},
+                 {"converged", run.converged},
+                 {"components", run.components},
+                 {"diameter", run.diameter},
+                 {"conflicts_resolved", conflicts},
+                 {"comm_radius_m", std::isfinite(params_.comm_radius)
+                                       ? nlohmann::json(params_.comm_radius)
+                                       : nlohmann::json("inf")}};
+  return result;
+}
+
+}  // namespace garst
