@@ -86,39 +86,41 @@ void build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a) {
 
 // ---- Phase 2: consensus ---------------------------------------------------------------------
 
-enum class Action { leave, update, reset };
+}  // namespace
 
 // Choi et al. 2009, Table I: what receiver i does with fire j on a message from sender k.
 // zk, yk: the sender's winner and bid for j; zi, yi: the receiver's. sk, si: the timestamps.
-Action decide(int i, int k, int zk, double yk, int zi, double yi, const std::vector<int>& sk,
+CbbaAction cbba_decide(int i, int k, int zk, double yk, int zi, double yi, const std::vector<int>& sk,
               const std::vector<int>& si) {
   auto newer = [&](int m) { return sk[m] > si[m]; };
   if (zk == k) {
-    if (zi == i) return outbids(yk, k, yi, i) ? Action::update : Action::leave;
-    if (zi == k || zi == kNone) return Action::update;
-    return newer(zi) || outbids(yk, k, yi, zi) ? Action::update : Action::leave;
+    if (zi == i) return outbids(yk, k, yi, i) ? CbbaAction::update : CbbaAction::leave;
+    if (zi == k || zi == kNone) return CbbaAction::update;
+    return newer(zi) || outbids(yk, k, yi, zi) ? CbbaAction::update : CbbaAction::leave;
   }
   if (zk == i) {
-    if (zi == i || zi == kNone) return Action::leave;
-    if (zi == k) return Action::reset;
-    return newer(zi) ? Action::reset : Action::leave;
+    if (zi == i || zi == kNone) return CbbaAction::leave;
+    if (zi == k) return CbbaAction::reset;
+    return newer(zi) ? CbbaAction::reset : CbbaAction::leave;
   }
   if (zk != kNone) {  // zk = m, a third agent
     const int m = zk;
-    if (zi == i) return newer(m) && outbids(yk, m, yi, i) ? Action::update : Action::leave;
-    if (zi == k) return newer(m) ? Action::update : Action::reset;
-    if (zi == m || zi == kNone) return newer(m) ? Action::update : Action::leave;
+    if (zi == i) return newer(m) && outbids(yk, m, yi, i) ? CbbaAction::update : CbbaAction::leave;
+    if (zi == k) return newer(m) ? CbbaAction::update : CbbaAction::reset;
+    if (zi == m || zi == kNone) return newer(m) ? CbbaAction::update : CbbaAction::leave;
     // zi = n, a fourth agent
-    if (newer(m) && newer(zi)) return Action::update;
-    if (newer(m) && outbids(yk, m, yi, zi)) return Action::update;
-    if (newer(zi) && si[m] > sk[m]) return Action::reset;
-    return Action::leave;
+    if (newer(m) && newer(zi)) return CbbaAction::update;
+    if (newer(m) && outbids(yk, m, yi, zi)) return CbbaAction::update;
+    if (newer(zi) && si[m] > sk[m]) return CbbaAction::reset;
+    return CbbaAction::leave;
   }
   // The sender knows no winner.
-  if (zi == i || zi == kNone) return Action::leave;
-  if (zi == k) return Action::update;
-  return newer(zi) ? Action::update : Action::leave;
+  if (zi == i || zi == kNone) return CbbaAction::leave;
+  if (zi == k) return CbbaAction::update;
+  return newer(zi) ? CbbaAction::update : CbbaAction::leave;
 }
+
+namespace {
 
 // Receiver `id` processes its inbox: the senders' states as they were at the start of the round
 // (`sent`, so the outcome does not depend on the order in which agents are processed), in
@@ -130,17 +132,17 @@ void receive(int id, int round, const std::vector<int>& inbox, const std::vector
   for (const int k : inbox) {
     const CbbaAgent& msg = sent[k];
     for (int j = 0; j < n; ++j) {
-      switch (decide(id, k, msg.winner[j], msg.winning_bid[j], a.winner[j], a.winning_bid[j],
+      switch (cbba_decide(id, k, msg.winner[j], msg.winning_bid[j], a.winner[j], a.winning_bid[j],
                      msg.timestamp, si)) {
-        case Action::update:
+        case CbbaAction::update:
           a.winner[j] = msg.winner[j];
           a.winning_bid[j] = msg.winning_bid[j];
           break;
-        case Action::reset:
+        case CbbaAction::reset:
           a.winner[j] = kNone;
           a.winning_bid[j] = 0;
           break;
-        case Action::leave:
+        case CbbaAction::leave:
           break;
       }
     }

@@ -42,7 +42,9 @@ Scenario random_scenario(int fires, int uavs, std::uint64_t seed) {
 // bid rule — bid c = R − extra quench time of the cheapest insertion keeping every fire of the
 // path before its deadline, warped to w = min(c, the agent's previous bid), only if w > 0 —
 // choosing by (w, c) highest, then lower agent, then lower fire. Only `agents` take part.
-Routes sequential_greedy(const Scenario& s, double reward, const std::vector<int>& agents) {
+// `warped`, if given, counts the steps where the warp lowered the chosen bid (c > w).
+Routes sequential_greedy(const Scenario& s, double reward, const std::vector<int>& agents,
+                         int* warped = nullptr) {
   Routes paths(s.num_uavs());
   std::vector<double> last_bid(s.num_uavs(), kInf);
   std::vector<bool> taken(s.num_fires(), false);
@@ -74,6 +76,7 @@ Routes sequential_greedy(const Scenario& s, double reward, const std::vector<int
       }
     }
     if (best_agent < 0) return paths;
+    if (warped && best_c > best_w) ++*warped;
     paths[best_agent] = best_path;
     last_bid[best_agent] = best_w;
     taken[best_fire] = true;
@@ -111,6 +114,54 @@ TEST(Cbba, CommunicationGraphLinksStartsWithinTheRadius) {
   EXPECT_EQ(communication_graph(s, 99.9), (std::vector<std::vector<int>>{{}, {}, {}}));
   EXPECT_EQ(communication_graph(s, 150), (std::vector<std::vector<int>>{{1}, {0, 2}, {1}}));
   EXPECT_EQ(communication_graph(s, kInf), (std::vector<std::vector<int>>{{1, 2}, {0, 2}, {0, 1}}));
+}
+
+// Choi et al. 2009, Table I, transcribed case by case. Receiver i = 0, sender k = 1, third
+// agents m = 2 and n = 3; "newer(x)" means the sender's timestamp for x beats the receiver's.
+TEST(Cbba, DecisionTableFollowsThePaper) {
+  using A = CbbaAction;
+  const int i = 0, k = 1, m = 2, n = 3, none = -1;
+  const std::vector<int> old_t{0, 0, 0, 0}, new_m{0, 0, 5, 0}, new_n{0, 0, 0, 5}, new_mn{0, 0, 5, 5};
+  auto d = [&](int zk, double yk, int zi, double yi, const std::vector<int>& sk,
+               const std::vector<int>& si = std::vector<int>{0, 0, 0, 0}) {
+    return cbba_decide(i, k, zk, yk, zi, yi, sk, si);
+  };
+  // Sender says it wins itself.
+  EXPECT_EQ(d(k, 5, i, 4, old_t), A::update);  // higher bid
+  EXPECT_EQ(d(k, 4, i, 5, old_t), A::leave);
+  EXPECT_EQ(d(k, 5, i, 5, old_t), A::leave);   // tie: receiver 0 has the lower index
+  EXPECT_EQ(d(k, 1, k, 9, old_t), A::update);  // the sender's own word on its own bid
+  EXPECT_EQ(d(k, 1, m, 9, new_m), A::update);  // fresher news of m
+  EXPECT_EQ(d(k, 9, m, 1, old_t), A::update);  // higher than m's
+  EXPECT_EQ(d(k, 1, m, 9, old_t), A::leave);
+  EXPECT_EQ(d(k, 1, none, 0, old_t), A::update);
+  // Sender says the receiver wins.
+  EXPECT_EQ(d(i, 5, i, 5, old_t), A::leave);
+  EXPECT_EQ(d(i, 5, k, 5, old_t), A::reset);
+  EXPECT_EQ(d(i, 5, m, 5, new_m), A::reset);
+  EXPECT_EQ(d(i, 5, m, 5, old_t), A::leave);
+  EXPECT_EQ(d(i, 5, none, 0, old_t), A::leave);
+  // Sender says a third agent m wins.
+  EXPECT_EQ(d(m, 5, i, 4, new_m), A::update);  // fresher and higher
+  EXPECT_EQ(d(m, 5, i, 4, old_t), A::leave);   // higher but not fresher
+  EXPECT_EQ(d(m, 3, i, 4, new_m), A::leave);   // fresher but lower
+  EXPECT_EQ(d(m, 5, k, 4, new_m), A::update);
+  EXPECT_EQ(d(m, 5, k, 4, old_t), A::reset);
+  EXPECT_EQ(d(m, 5, m, 4, new_m), A::update);
+  EXPECT_EQ(d(m, 5, m, 4, old_t), A::leave);
+  EXPECT_EQ(d(m, 1, n, 9, new_mn), A::update);  // fresher on both m and n
+  EXPECT_EQ(d(m, 9, n, 1, new_m), A::update);   // fresher on m and higher than n's
+  EXPECT_EQ(d(m, 1, n, 9, new_m), A::leave);
+  EXPECT_EQ(d(m, 1, n, 9, new_n, {0, 0, 7, 0}), A::reset);  // fresher on n, older on m
+  EXPECT_EQ(d(m, 1, n, 9, new_n), A::leave);               // fresher on n, same on m
+  EXPECT_EQ(d(m, 5, none, 0, new_m), A::update);
+  EXPECT_EQ(d(m, 5, none, 0, old_t), A::leave);
+  // Sender knows no winner.
+  EXPECT_EQ(d(none, 0, i, 5, new_mn), A::leave);
+  EXPECT_EQ(d(none, 0, k, 5, old_t), A::update);
+  EXPECT_EQ(d(none, 0, m, 5, new_m), A::update);
+  EXPECT_EQ(d(none, 0, m, 5, old_t), A::leave);
+  EXPECT_EQ(d(none, 0, none, 0, new_mn), A::leave);
 }
 
 TEST(Cbba, MessagesAreRoundsTimesDirectedEdges) {
@@ -212,6 +263,25 @@ TEST(Cbba, CompleteGraphIsNoWorseThanTheSequentialGreedy) {
   // sequential greedy (Choi et al., Thm. 1); record how often that held here.
   RecordProperty("identical_to_sequential", std::to_string(identical) + "/" + std::to_string(instances));
   EXPECT_EQ(identical, instances);
+}
+
+TEST(Cbba, WarpingCapsABidWhoseMarginalGainGrew) {
+  // Found by searching generated scenarios: with one UAV and 8 fires (seed 30), one fire
+  // becomes cheaper to add once the path has grown (it then fits between two fires), so its
+  // true marginal gain exceeds the previous bid. The oracle confirms that here.
+  const Scenario s = random_scenario(8, 1, 30);
+  int warped = 0;
+  const Routes sequential = sequential_greedy(s, CbbaParams{}.reward, {0}, &warped);
+  ASSERT_GT(warped, 0);
+  const CbbaRun run = run_cbba(s, {});
+  const std::vector<double>& bids = run.agents[0].bundle_bid;
+  int capped = 0;
+  for (std::size_t k = 1; k < bids.size(); ++k) {
+    EXPECT_LE(bids[k], bids[k - 1]);
+    capped += bids[k] == bids[k - 1];
+  }
+  EXPECT_EQ(capped, warped);
+  EXPECT_EQ(run.agents[0].path, sequential[0]);
 }
 
 TEST(Cbba, IsolatedUavsEachPlanAloneAndConflictsGoToTheBetterClaimant) {

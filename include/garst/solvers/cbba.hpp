@@ -59,6 +59,15 @@ CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, double time
 // the best team objective; the others drop it. Returns also how many such conflicts there were.
 Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, int* conflicts = nullptr);
 
+// One rule of the consensus: what a receiver does with one fire on one message (Choi et al.
+// 2009, Table I). update: copy the sender's (winner, bid); reset: no winner, bid 0; leave.
+// Winners are agent indices or -1 (none); times are per-agent timestamps. Ties between equal
+// bids go to the lower agent index.
+enum class CbbaAction { leave, update, reset };
+CbbaAction cbba_decide(int receiver, int sender, int sender_winner, double sender_bid,
+                       int receiver_winner, double receiver_bid, const std::vector<int>& sender_time,
+                       const std::vector<int>& receiver_time);
+
 class CbbaSolver final : public Solver {
  public:
   explicit CbbaSolver(CbbaParams params = {}) : params_(params) {}
