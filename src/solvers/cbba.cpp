@@ -267,11 +267,50 @@ CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, double time_limit_
   return run;
 }
 
-Routes cbba_routes(const Scenario& s, const CbbaRun& run, int* conflicts) {
+namespace {
+
+// After conflicts between components are resolved, the losers have spare time and some fires
+// may be claimed by no one. Repeatedly insert the unserved fire whose cheapest feasible
+// insertion over all routes costs least (extra quench < R, the bid threshold). Returns the
+// number of fires inserted. With one converged component there is nothing to insert: any such
+// fire would have drawn a positive bid.
+int insert_unserved(const Scenario& s, double reward, Routes& routes) {
+  const int m = s.num_uavs(), n = s.num_fires();
+  std::vector<char> served(n, 0);
+  for (const Route& r : routes)
+    for (const int f : r) served[f] = 1;
+  std::vector<int> scratch;
+  int inserted = 0;
+  for (;;) {
+    int best_uav = kNone, best_fire = kNone;
+    Insertion best;
+    for (int i = 0; i < m; ++i) {
+      const double base = evaluate_route(s, i, routes[i]).total_quench;
+      for (int f = 0; f < n; ++f) {
+        if (served[f]) continue;
+        const Insertion ins = best_insertion(s, i, routes[i], base, f, scratch);
+        if (ins.position >= 0 && ins.extra_quench < reward && ins.extra_quench < best.extra_quench) {
+          best = ins;
+          best_uav = i;
+          best_fire = f;
+        }
+      }
+    }
+    if (best_uav == kNone) return inserted;
+    routes[best_uav].insert(routes[best_uav].begin() + best.position, best_fire);
+    served[best_fire] = 1;
+    ++inserted;
+  }
+}
+
+}  // namespace
+
+Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, int* conflicts,
+                   int* repaired) {
   const int m = s.num_uavs(), n = s.num_fires();
   Routes routes(m);
   for (int i = 0; i < m; ++i) routes[i] = run.agents[i].path;
-  int conflict_count = 0;
+  int conflict_count = 0, inserted = 0;
   for (int f = 0; f < n; ++f) {
     std::vector<int> claimants;
     for (int i = 0; i < m; ++i)
@@ -298,15 +337,17 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, int* conflicts) {
   const Evaluation e = evaluate(s, routes);
   for (const Task& t : e.schedule)
     if (!t.feasible) std::erase(routes[t.uav], t.fire);
+  if (conflict_count > 0 || !run.converged) inserted = insert_unserved(s, reward, routes);
   if (conflicts) *conflicts = conflict_count;
+  if (repaired) *repaired = inserted;
   return routes;
 }
 
 SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   const CbbaRun run = run_cbba(scenario, params_, options.time_limit_s);
   SolveResult result;
-  int conflicts = 0;
-  result.routes = cbba_routes(scenario, run, &conflicts);
+  int conflicts = 0, repaired = 0;
+  result.routes = cbba_routes(scenario, run, params_.reward, &conflicts, &repaired);
   result.info = {{"rounds", run.rounds},
                  {"last_change_round", run.last_change_round},
                  {"messages", run.messages},
@@ -314,6 +355,7 @@ SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions
                  {"components", run.components},
                  {"diameter", run.diameter},
                  {"conflicts_resolved", conflicts},
+                 {"fires_inserted_after_resolution", repaired},
                  {"comm_radius_m", std::isfinite(params_.comm_radius)
                                        ? nlohmann::json(params_.comm_radius)
                                        : nlohmann::json("inf")}};

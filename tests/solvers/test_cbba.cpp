@@ -295,10 +295,23 @@ TEST(Cbba, IsolatedUavsEachPlanAloneAndConflictsGoToTheBetterClaimant) {
     EXPECT_EQ(run.agents[i].path, sequential_greedy(s, isolated.reward, {i})[i]) << "agent " << i;
   // Alone, each UAV claims every fire it can serve in time, so conflicts are certain here.
   int conflicts = 0;
-  const Routes routes = cbba_routes(s, run, &conflicts);
+  const Routes routes = cbba_routes(s, run, CbbaParams{}.reward, &conflicts);
   EXPECT_GT(conflicts, 0);
   EXPECT_EQ(validate_routes(s, routes), std::nullopt);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(evaluate_route(s, i, routes[i]).infeasible, 0);
+  // After the repair no unserved fire fits anywhere: every insertion makes some fire late.
+  std::vector<bool> served(s.num_fires(), false);
+  for (const Route& r : routes)
+    for (const int f : r) served[f] = true;
+  for (int f = 0; f < s.num_fires(); ++f) {
+    if (served[f]) continue;
+    for (int i = 0; i < 3; ++i)
+      for (std::size_t pos = 0; pos <= routes[i].size(); ++pos) {
+        Route trial = routes[i];
+        trial.insert(trial.begin() + static_cast<long>(pos), f);
+        EXPECT_GT(evaluate_route(s, i, trial).infeasible, 0) << "fire " << f << " fits UAV " << i;
+      }
+  }
 }
 
 TEST(Cbba, AConflictBetweenIsolatedUavsGoesToTheCloserOne) {
@@ -315,7 +328,7 @@ TEST(Cbba, AConflictBetweenIsolatedUavsGoesToTheCloserOne) {
   ASSERT_EQ(run.agents[0].path, (Route{0}));
   ASSERT_EQ(run.agents[1].path, (Route{0}));
   int conflicts = 0;
-  EXPECT_EQ(cbba_routes(s, run, &conflicts), (Routes{{0}, {}}));
+  EXPECT_EQ(cbba_routes(s, run, CbbaParams{}.reward, &conflicts), (Routes{{0}, {}}));
   EXPECT_EQ(conflicts, 1);
 }
 

@@ -56,8 +56,11 @@ CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, double time
 
 // Routes from the agents' paths. A fire claimed by several agents (possible only between
 // disconnected components, or without convergence) goes to the claimant whose keeping it gives
-// the best team objective; the others drop it. Returns also how many such conflicts there were.
-Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, int* conflicts = nullptr);
+// the best team objective; the others drop it. Then, if there were conflicts or no convergence,
+// fires left unserved are inserted greedily where they cost least (extra quench < reward).
+// Optionally returns how many conflicts there were and how many fires were inserted.
+Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward = CbbaParams{}.reward,
+                   int* conflicts = nullptr, int* repaired = nullptr);
 
 // One rule of the consensus: what a receiver does with one fire on one message (Choi et al.
 // 2009, Table I). update: copy the sender's (winner, bid); reset: no winner, bid 0; leave.
