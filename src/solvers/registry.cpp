@@ -3,6 +3,7 @@
 
 #include "garst/solvers/exact.hpp"
 #include "garst/solvers/garst_ga.hpp"
+#include "garst/solvers/cbba.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/random_search.hpp"
 #include "garst/solvers/solver.hpp"
@@ -20,6 +21,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"greedy", [] { return std::make_unique<GreedySolver>(); }},
       {"exact", [] { return std::make_unique<ExactSolver>(); }},
       {"random", [] { return std::make_unique<RandomSearchSolver>(); }},
+      {"cbba", [] { return std::make_unique<CbbaSolver>(); }},
   };
   return entries;
 }
