@@ -140,6 +140,12 @@ GenerationRecord record(int generation, const Population& p) {
   return r;
 }
 
+// The paper's Table I figures of one population: J of its best and mean chromosome, and how
+// many of its chromosomes are feasible.
+nlohmann::json summary(const GenerationRecord& g) {
+  return {{"best_J", g.best_J}, {"mean_J", g.mean_J}, {"feasible", g.feasible}, {"population", g.population}};
+}
+
 }  // namespace
 
 long nominal_evaluations(const GarstParams& params) {
@@ -180,8 +186,8 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng, const SolveOp
   result.info = {{"evaluations", run.evaluations()},
                  {"generations", generation},
                  {"stopped_by_time_limit", stopped_early},
-                 {"initial", {{"best_J", initial.best_J}, {"mean_J", initial.mean_J}}},
-                 {"final", {{"best_J", last.best_J}, {"mean_J", last.mean_J}}}};
+                 {"initial", summary(initial)},
+                 {"final", summary(last)}};
   return result;
 }
 

@@ -18,9 +18,10 @@ struct Chromosome {
 Routes to_routes(const Chromosome& c);
 
 // Routes that may leave fires out become a chromosome: the left-out fires are appended to the
-// last route (under the skip policy they are still infeasible there unless the end of that
-// route reaches them in time, so the objective never gets worse); when n ≥ m every count is
-// made ≥ 1 by moving the last fire of the longest route to each empty one.
+// last route (under the skip policy appending never makes the objective worse: they were
+// infeasible anyway, and they come after every other task of that route). Then, when n ≥ m,
+// every count is made ≥ 1 (the paper's rule) by moving the last fire of the longest route to
+// each empty one — that step CAN make the objective worse (the moved fire may be missed).
 Chromosome to_chromosome(const Routes& routes, int num_fires);
 
 // A permutation of all fires and counts summing to n (each ≥ 1 when n ≥ m, if `counts_positive`).
