@@ -16,6 +16,8 @@ option(GARST_BENCH "Build the benchmarks" ON)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)  # libproj-dev: GeoJSON's local projection
 
 set(GARST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -34,6 +36,7 @@ target_include_directories(garst_lib PUBLIC include)
 target_compile_options(garst_lib PRIVATE ${GARST_WARNINGS})
 target_compile_definitions(garst_lib PUBLIC GARST_VERSION="${PROJECT_VERSION}")
 target_link_libraries(garst_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(garst_lib PRIVATE PkgConfig::PROJ)
 
 # The thin command-line executable.
 file(GLOB GARST_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

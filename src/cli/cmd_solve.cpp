@@ -5,8 +5,10 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "garst/io/geojson.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/util/error.hpp"
 #include "options.hpp"
 #include "summary.hpp"
 
@@ -23,14 +25,14 @@ std::string default_output(const std::string& scenario_path) {
 
 void add_solve(CLI::App& app) {
   struct Args {
-    std::string scenario, output, solver = "garst";
+    std::string scenario, output, solver = "garst", geojson;
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("solve", "Plan routes and schedules; print a summary and write the solution JSON");
-  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
   std::string names;
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--solver", args->solver, "Solver: " + names)->capture_default_str();
@@ -39,10 +41,14 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--threads", args->options.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("-o,--output", args->output, "Solution file (default: <scenario stem>.solution.json)");
+  cmd->add_option("--geojson", args->geojson, "Also write the plan as GeoJSON (needs a .geojson scenario)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
-    const Scenario scenario(io::read_scenario_file(args->scenario));
+    io::GeoContext geo;
+    const Scenario scenario(io::read_any_scenario(args->scenario, &geo));
+    if (!args->geojson.empty() && !geo.projection)
+      throw InputError("--geojson needs a .geojson scenario (got " + args->scenario + ")");
     const auto solver = make_solver(args->solver);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     Rng rng(args->seed);
@@ -55,6 +61,10 @@ void add_solve(CLI::App& app) {
     const nlohmann::json doc =
         io::solution_to_json({solver->name(), args->seed, runtime, &result, &evaluation});
     io::write_file_atomic(output, doc.dump(2) + "\n");
+    if (!args->geojson.empty()) {
+      io::write_plan_geojson(args->geojson, scenario, geo, evaluation, {solver->name(), args->seed});
+      std::cerr << "plan written to " << args->geojson << "\n";
+    }
     if (!args->quiet) print_summary(std::cout, scenario, evaluation, solver->name(), runtime);
     std::cerr << "solution written to " << output << "\n";
   });

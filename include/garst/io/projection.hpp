@@ -1,0 +1,49 @@
+// A local metric plane for longitude/latitude data: PROJ's ellipsoidal azimuthal equidistant
+// projection (WGS84) centred on the data. Distances from the centre are exact geodesic
+// distances; between two other points the error grows like (r/R)²/6 with r their distance from
+// the centre, i.e. 4e-5 at 100 km and 1e-3 (0.1 %) at 500 km — hence kMaxRadius. See docs/geo.md.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+
+namespace garst::io {
+
+struct LonLat {
+  double lon = 0, lat = 0;  // degrees, WGS84
+};
+struct PlanePoint {
+  double x = 0, y = 0;  // metres east and north of the projection's centre
+};
+
+class LocalProjection {
+ public:
+  // Data farther than this from the centre is rejected by the readers (see above).
+  static constexpr double kMaxRadius = 500e3;  // m
+
+  // Centred on `centre`; throws std::runtime_error if PROJ cannot build the projection.
+  explicit LocalProjection(LonLat centre);
+  ~LocalProjection();
+  LocalProjection(LocalProjection&&) noexcept;
+  LocalProjection& operator=(LocalProjection&&) noexcept;
+
+  PlanePoint forward(LonLat p) const;
+  LonLat inverse(PlanePoint p) const;
+
+  LonLat centre() const { return centre_; }
+  const std::string& definition() const { return definition_; }  // the PROJ string
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  LonLat centre_;
+  std::string definition_;
+};
+
+// The centre used for a set of points: the normalised mean of their unit vectors on the sphere,
+// so that data straddling the antimeridian is centred correctly (a plain mean of longitudes
+// would put the centre on the other side of the Earth). `points` must not be empty.
+LonLat centre_of(std::span<const LonLat> points);
+
+}  // namespace garst::io

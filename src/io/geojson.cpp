@@ -1,0 +1,335 @@
+#include "garst/io/geojson.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <numbers>
+
+#include "garst/io/json_fields.hpp"
+#include "garst/io/scenario_io.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::io {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr std::size_t kMaxFeatures = kMaxFires + kMaxUavs;
+
+std::string feature_path(std::size_t k) { return "features[" + std::to_string(k) + "]"; }
+
+std::string format_number(double value, const char* format) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+// A Point feature as read, before projection.
+struct GeoPoint {
+  std::size_t feature = 0;  // index in "features", for messages
+  LonLat at;
+  std::string id;  // empty when the file gave none
+};
+
+std::string required_string(const Fields& f, std::string_view key) {
+  if (!f.has(key)) f.fail(key, "is missing");
+  return *f.optional_string(key);
+}
+
+double bounded(const Fields& f, const json& value, std::string_view key, double limit, const char* what) {
+  if (!value.is_number()) f.fail(key, "must be a number (got " + show(value) + ")");
+  const double d = value.get<double>();
+  if (!std::isfinite(d) || std::abs(d) > limit)
+    f.fail(key, std::string("must be a ") + what + " in [" + format_number(-limit, "%g") + ", " +
+                    format_number(limit, "%g") + "] (got " + show(value) + ")");
+  return d;
+}
+
+LonLat parse_point_geometry(const Fields& feature, const std::string& file, const std::string& where) {
+  const Fields geometry(feature.object("geometry"), file, where + ".geometry");
+  const std::string type = required_string(geometry, "type");
+  if (type != "Point") geometry.fail("type", "must be \"Point\" (got " + show(type) + ")");
+  const json& coordinates = geometry.array("coordinates", 3);
+  if (coordinates.size() < 2)
+    geometry.fail("coordinates", "must be [longitude, latitude] or [longitude, latitude, altitude] (got " +
+                                     show(coordinates) + ")");
+  LonLat at;
+  at.lon = bounded(geometry, coordinates[0], "coordinates[0]", 180, "longitude");
+  at.lat = bounded(geometry, coordinates[1], "coordinates[1]", 90, "latitude");
+  if (coordinates.size() == 3 && !(coordinates[2].is_number() && std::isfinite(coordinates[2].get<double>())))
+    geometry.fail("coordinates[2]", "must be a finite altitude (got " + show(coordinates[2]) + ")");
+  return at;
+}
+
+// properties.id, else the Feature's own "id" (RFC 7946 §3.2); a string or an integer.
+std::string parse_id(const json& feature_json, const Fields& feature, const json& properties_json,
+                     const Fields& properties) {
+  const bool in_properties = properties.has("id");
+  const Fields& holder = in_properties ? properties : feature;
+  if (!holder.has("id")) return "";
+  const json& id = in_properties ? properties_json.at("id") : feature_json.at("id");
+  if (id.is_string() && !id.get<std::string>().empty()) return id.get<std::string>();
+  if (id.is_number_integer()) return id.dump();
+  holder.fail("id", "must be a non-empty string or an integer (got " + show(id) + ")");
+}
+
+FireSpec parse_fire_properties(const Fields& p) {
+  FireSpec fire;
+  if (p.has("radius") && p.has("area")) p.fail("radius", "and area are both given: give one");
+  if (!p.has("radius") && !p.has("area")) p.fail("radius", "is missing (give radius or area)");
+  if (p.has("radius")) {
+    fire.radius = p.positive("radius");
+    fire.initial_area = std::numbers::pi * *fire.radius * *fire.radius;
+  } else {
+    fire.initial_area = p.positive("area");
+  }
+  fire.spread_rate = p.optional_positive("spread_rate");
+  return fire;
+}
+
+UavSpec parse_uav_properties(const Fields& p) {
+  UavSpec uav;
+  uav.speed = p.optional_positive("speed");
+  uav.quench_rate = p.optional_positive("quench_rate");
+  return uav;
+}
+
+void parse_mission(const json& doc, const Fields& top, const std::string& file, ScenarioSpec& spec) {
+  spec.speed = kDefaultSpeed;
+  spec.quench_rate = kDefaultQuenchRate;
+  spec.spread_rate = kDefaultSpreadRate;
+  spec.name = std::filesystem::path(file).stem().string();
+  if (!top.has("properties") || doc.at("properties").is_null()) return;  // RFC 7946 allows null
+  const Fields mission(top.object("properties"), file, "properties");
+  spec.name = mission.optional_string("name").value_or(spec.name);
+  spec.speed = mission.optional_positive("speed").value_or(kDefaultSpeed);
+  spec.quench_rate = mission.optional_positive("quench_rate").value_or(kDefaultQuenchRate);
+  spec.spread_rate = mission.optional_positive("spread_rate").value_or(kDefaultSpreadRate);
+}
+
+// Unique ids: the file's own, then "fire-<k>" / "uav-<k>" (k = index among fires / UAVs) for
+// the features without one.
+void assign_ids(std::vector<GeoPoint>& fires, std::vector<GeoPoint>& uavs, const std::string& file) {
+  std::map<std::string, std::size_t> used;  // id -> feature index
+  auto claim = [&](const GeoPoint& p, const std::string& id, const char* how) {
+    const auto [it, inserted] = used.emplace(id, p.feature);
+    if (!inserted)
+      throw InputError(file + ": " + feature_path(p.feature) + how + show(id) + " is already used by " +
+                       feature_path(it->second));
+  };
+  std::vector<const GeoPoint*> given;  // in file order, so the later duplicate is the one named
+  for (auto* list : {&fires, &uavs})
+    for (const GeoPoint& p : *list)
+      if (!p.id.empty()) given.push_back(&p);
+  std::sort(given.begin(), given.end(), [](const GeoPoint* a, const GeoPoint* b) { return a->feature < b->feature; });
+  for (const GeoPoint* p : given) claim(*p, p->id, " id ");
+  for (auto [list, prefix] : {std::pair{&fires, "fire-"}, std::pair{&uavs, "uav-"}})
+    for (std::size_t k = 0; k < list->size(); ++k) {
+      GeoPoint& p = (*list)[k];
+      if (!p.id.empty()) continue;
+      p.id = prefix + std::to_string(k);
+      claim(p, p.id, " has no id and its default id ");
+    }
+}
+
+// Projects every point; rejects points too far from the centre for the plane to be accurate.
+std::vector<PlanePoint> project_all(const LocalProjection& projection, const std::vector<const GeoPoint*>& points,
+                                    const std::string& file) {
+  std::vector<PlanePoint> out;
+  for (const GeoPoint* p : points) {
+    PlanePoint xy{};
+    double r = INFINITY;
+    try {
+      xy = projection.forward(p->at);
+      r = std::hypot(xy.x, xy.y);
+    } catch (const std::runtime_error&) {
+    }
+    if (!(r <= LocalProjection::kMaxRadius))
+      throw InputError(file + ": " + feature_path(p->feature) + ".geometry.coordinates is " +
+                       format_number(r / 1000, "%.0f") + " km from the centre of the data (" +
+                       format_number(projection.centre().lon, "%.4f") + ", " +
+                       format_number(projection.centre().lat, "%.4f") + "); garst plans within " +
+                       format_number(LocalProjection::kMaxRadius / 1000, "%.0f") +
+                       " km of it, where its local projection stays accurate to 0.1 %");
+    out.push_back(xy);
+  }
+  return out;
+}
+
+}  // namespace
+
+ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, GeoContext* geo) {
+  const Fields top(doc, file, "");
+  const std::string type = required_string(top, "type");
+  if (type != "FeatureCollection") top.fail("type", "must be \"FeatureCollection\" (got " + show(type) + ")");
+  ScenarioSpec spec;
+  parse_mission(doc, top, file, spec);
+
+  const json& features = top.array("features", kMaxFeatures);
+  std::vector<GeoPoint> fire_points, uav_points;
+  for (std::size_t k = 0; k < features.size(); ++k) {
+    const std::string where = feature_path(k);
+    const Fields feature(features[k], file, where);
+    const std::string feature_type = required_string(feature, "type");
+    if (feature_type != "Feature") feature.fail("type", "must be \"Feature\" (got " + show(feature_type) + ")");
+    const json& properties_json = feature.object("properties");
+    const Fields properties(properties_json, file, where + ".properties");
+    const std::string role = required_string(properties, "role");
+    GeoPoint point{k, parse_point_geometry(feature, file, where),
+                   parse_id(features[k], feature, properties_json, properties)};
+    if (role == "fire") {
+      spec.fires.push_back(parse_fire_properties(properties));
+      fire_points.push_back(point);
+    } else if (role == "uav") {
+      spec.uavs.push_back(parse_uav_properties(properties));
+      uav_points.push_back(point);
+    } else {
+      properties.fail("role", "must be \"fire\" or \"uav\" (got " + show(role) + ")");
+    }
+  }
+  if (fire_points.empty()) top.fail("features", "has no fire (a Point feature with properties.role \"fire\")");
+  if (uav_points.empty()) top.fail("features", "has no UAV (a Point feature with properties.role \"uav\")");
+  if (fire_points.size() > kMaxFires)
+    top.fail("features", "has " + std::to_string(fire_points.size()) + " fires, more than the limit " +
+                             std::to_string(kMaxFires));
+  if (uav_points.size() > kMaxUavs)
+    top.fail("features", "has " + std::to_string(uav_points.size()) + " UAVs, more than the limit " +
+                             std::to_string(kMaxUavs));
+  assign_ids(fire_points, uav_points, file);
+
+  std::vector<LonLat> positions;
+  std::vector<const GeoPoint*> all;
+  for (const auto* list : {&fire_points, &uav_points})
+    for (const GeoPoint& p : *list) {
+      positions.push_back(p.at);
+      all.push_back(&p);
+    }
+  LocalProjection projection(centre_of(positions));
+  const std::vector<PlanePoint> xy = project_all(projection, all, file);
+  for (std::size_t k = 0; k < spec.fires.size(); ++k) {
+    spec.fires[k].x = xy[k].x;
+    spec.fires[k].y = xy[k].y;
+  }
+  for (std::size_t k = 0; k < spec.uavs.size(); ++k) {
+    spec.uavs[k].x = xy[spec.fires.size() + k].x;
+    spec.uavs[k].y = xy[spec.fires.size() + k].y;
+  }
+  if (geo) {
+    geo->fire_ids.clear();
+    geo->uav_ids.clear();
+    for (const GeoPoint& p : fire_points) geo->fire_ids.push_back(p.id);
+    for (const GeoPoint& p : uav_points) geo->uav_ids.push_back(p.id);
+    geo->projection = std::move(projection);
+  }
+  return spec;
+}
+
+ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo) {
+  return parse_geojson_scenario(read_json_file(path), path, geo);
+}
+
+bool is_geojson_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".geojson";
+}
+
+ScenarioSpec read_any_scenario(const std::string& path, GeoContext* geo) {
+  if (is_geojson_path(path)) return read_geojson_scenario(path, geo);
+  if (geo) *geo = GeoContext{};
+  return read_scenario_file(path);
+}
+
+// ---- the plan ------------------------------------------------------------------------------
+
+namespace {
+
+// 1e-9° is 0.1 mm: far below any position error, and it keeps the file short.
+double round_degrees(double d) { return std::round(d * 1e9) / 1e9; }
+
+json position(const LocalProjection& projection, double x, double y) {
+  const LonLat p = projection.inverse({x, y});
+  return json::array({round_degrees(p.lon), round_degrees(p.lat)});
+}
+
+json point_geometry(json coordinates) { return {{"type", "Point"}, {"coordinates", std::move(coordinates)}}; }
+
+json feature(json geometry, json properties) {
+  return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
+}
+
+json route_feature(const Scenario& s, const GeoContext& geo, const std::vector<Task>& schedule, int uav) {
+  const LocalProjection& projection = *geo.projection;
+  const UavSpec& base = s.spec().uavs[uav];
+  json line = json::array({position(projection, base.x, base.y)});
+  json served = json::array(), skipped = json::array();
+  double end = 0, quench = 0;
+  for (const Task& t : schedule) {  // the evaluator lists each UAV's tasks in route order
+    if (t.uav != uav) continue;
+    if (!t.feasible) {
+      skipped.push_back(geo.fire_ids[t.fire]);
+      continue;
+    }
+    const FireSpec& f = s.spec().fires[t.fire];
+    line.push_back(position(projection, f.x, f.y));
+    served.push_back(geo.fire_ids[t.fire]);
+    end = t.end_s;
+    quench += t.quench_s;
+  }
+  json properties = {{"role", "route"},         {"uav", geo.uav_ids[uav]}, {"uav_index", uav},
+                     {"start_s", 0.0},          {"end_s", end},            {"quench_s", quench},
+                     {"served_count", served.size()}, {"fires", served},         {"skipped", skipped}};
+  // RFC 7946 wants two or more positions in a LineString: a UAV that serves nothing is its base.
+  json geometry = line.size() >= 2 ? json{{"type", "LineString"}, {"coordinates", line}} : point_geometry(line[0]);
+  return feature(std::move(geometry), std::move(properties));
+}
+
+json fire_feature(const Scenario& s, const GeoContext& geo, const Task* task, int fire) {
+  const FireSpec& f = s.spec().fires[fire];
+  json p = {{"role", "fire"},
+            {"id", geo.fire_ids[fire]},
+            {"fire_index", fire},
+            {"initial_area_m2", f.initial_area},
+            {"initial_radius_m", std::sqrt(f.initial_area / std::numbers::pi)},
+            {"served", task != nullptr && task->feasible},
+            {"status", task == nullptr ? "unassigned" : task->feasible ? "served" : "too_late"},
+            {"uav", task ? json(geo.uav_ids[task->uav]) : json(nullptr)},
+            {"deadline_s", task ? json(s.deadline(task->uav, fire)) : json(nullptr)}};
+  const bool served = task != nullptr && task->feasible;
+  p["arrival_s"] = served ? json(task->start_s) : json(nullptr);
+  p["quench_s"] = served ? json(task->quench_s) : json(nullptr);
+  p["end_s"] = served ? json(task->end_s) : json(nullptr);
+  p["arrival_area_m2"] = served ? json(task->start_area_m2) : json(nullptr);
+  return feature(point_geometry(position(*geo.projection, f.x, f.y)), std::move(p));
+}
+
+}  // namespace
+
+json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation& evaluation, const PlanInfo& info) {
+  std::vector<const Task*> task_of(s.num_fires(), nullptr);
+  for (const Task& t : evaluation.schedule) task_of[t.fire] = &t;
+  json features = json::array();
+  for (int i = 0; i < s.num_uavs(); ++i) features.push_back(route_feature(s, geo, evaluation.schedule, i));
+  for (int j = 0; j < s.num_fires(); ++j) features.push_back(fire_feature(s, geo, task_of[j], j));
+  json properties = {{"name", s.spec().name},
+                     {"solver", info.solver},
+                     {"seed", info.seed},
+                     {"projection", geo.projection->definition()},
+                     {"metrics", metrics_to_json(evaluation.metrics)}};
+  return {{"type", "FeatureCollection"}, {"properties", properties}, {"features", features}};
+}
+
+void write_plan_geojson(const std::string& path, const Scenario& scenario, const GeoContext& geo,
+                        const Evaluation& evaluation, const PlanInfo& info) {
+  if (!geo.projection)
+    throw InputError("--geojson " + path +
+                     ": the scenario has no longitude/latitude to draw the plan with (give a .geojson scenario)");
+  write_file_atomic(path, plan_to_geojson(scenario, geo, evaluation, info).dump(1) + "\n");
+}
+
+}  // namespace garst::io
