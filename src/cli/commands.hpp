@@ -8,5 +8,6 @@ namespace garst::cli {
 void add_generate(CLI::App& app);
 void add_solve(CLI::App& app);
 void add_evaluate(CLI::App& app);
+void add_import_firms(CLI::App& app);
 
 }  // namespace garst::cli

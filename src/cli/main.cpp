@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   garst::cli::add_generate(app);
   garst::cli::add_solve(app);
   garst::cli::add_evaluate(app);
+  garst::cli::add_import_firms(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,94 @@
+// NASA FIRMS active-fire detections (CSV, MODIS or VIIRS columns) turned into a GeoJSON
+// scenario. See docs/geo.md for the rules (filters, clustering, initial radius) and limits.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "garst/io/projection.hpp"
+
+namespace garst::io {
+
+// Limits: the file is read whole, so it must be at most kMaxFirmsBytes; at most
+// kMaxFirmsDetections rows may pass the filters (clustering is linear in them, the scenario's
+// fire limit kMaxFires applies after clustering).
+inline constexpr std::size_t kMaxFirmsBytes = std::size_t{512} << 20;  // 512 MiB
+inline constexpr std::size_t kMaxFirmsDetections = 200000;
+
+// Acquisition time in UTC as one sortable number, YYYYMMDDhhmm (FIRMS times are UTC).
+using FirmsTime = std::int64_t;
+
+struct FirmsDetection {
+  std::size_t line = 0;  // 1-based line in the file, for messages and ids
+  LonLat at;
+  FirmsTime acquired = 0;
+  std::optional<double> frp;  // MW; absent when the file has no frp column
+  std::string satellite, confidence;  // as written (MODIS: 0–100, VIIRS: l/n/h)
+};
+
+struct FirmsTable {
+  std::string file;
+  std::size_t rows = 0;     // data rows read
+  std::size_t frp_column = 0;  // 1-based; 0 when there is none
+  std::vector<FirmsDetection> detections;
+};
+
+// Header-driven: the columns may come in any order; latitude, longitude, acq_date and acq_time
+// are required, frp, satellite and confidence used when present, others ignored. Errors are
+// InputError "file:line:column: what (got "value")".
+FirmsTable parse_firms_csv(std::string_view text, const std::string& file);
+FirmsTable read_firms_csv(const std::string& path);
+
+struct BBox {
+  double west = -180, south = -90, east = 180, north = 90;
+};
+
+// Command-line values: "W,S,E,N"; "LON,LAT"; "YYYY-MM-DD[(T| )hh:mm[Z]]" (UTC); "frp" or
+// "fixed:R". InputError naming `option` on a bad value.
+BBox parse_bbox(const std::string& text, const std::string& option);
+LonLat parse_lonlat(const std::string& text, const std::string& option);
+FirmsTime parse_firms_time(const std::string& text, const std::string& option);
+
+struct RadiusRule {
+  bool from_frp = true;       // area = FRP / (σ·T⁴), see kFlameTemperature
+  double fixed_radius = 0;    // m, when !from_frp
+};
+RadiusRule parse_radius_rule(const std::string& text, const std::string& option);
+
+// The FRP rule: a blackbody at a flaming temperature radiates σT⁴ per m², so a detection of
+// FRP P MW is read as P / (σT⁴) m² of actively burning ground (the Stefan–Boltzmann reading
+// of FRP; 1 MW ≈ 17.6 m² at 1000 K).
+inline constexpr double kFlameTemperature = 1000;  // K
+double frp_area(double frp_mw);
+
+struct FirmsImport {
+  std::optional<BBox> bbox;
+  std::optional<FirmsTime> since;
+  RadiusRule radius;
+  double cluster_distance = 0;  // m; 0 = one fire per detection
+  std::vector<LonLat> uavs;     // at least one
+};
+
+struct FirmsImportReport {
+  std::size_t rows = 0, kept = 0, fires = 0;
+};
+
+// Filter, cluster and build the scenario FeatureCollection (readable by parse_geojson_scenario).
+nlohmann::json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
+                                FirmsImportReport* report = nullptr);
+
+// Detections inside `bbox` (edges included) and acquired at or after `since`.
+std::vector<FirmsDetection> filter_detections(const std::vector<FirmsDetection>& all, const std::optional<BBox>& bbox,
+                                              const std::optional<FirmsTime>& since);
+
+// Single-linkage clusters: two detections closer than `distance` m (in the local plane) are in
+// one cluster, and clusters are closed under that relation. Returns, for each detection, the
+// index of its cluster; clusters are numbered in order of their first detection.
+std::vector<std::size_t> cluster_detections(const std::vector<PlanePoint>& points, double distance);
+
+}  // namespace garst::io

@@ -1,0 +1,483 @@
+#include "garst/io/firms.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+#include "garst/io/geojson.hpp"
+#include "garst/io/scenario_io.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::io {
+
+using nlohmann::json;
+
+namespace {
+
+std::string in_quotes(std::string_view value) {
+  std::string v(value.substr(0, 40));
+  if (value.size() > 40) v += "...";
+  return "\"" + v + "\"";
+}
+
+std::optional<double> to_number(std::string_view text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<int> to_int(std::string_view text) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
+bool leap(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+
+// "YYYY-MM-DD" as YYYYMMDD, or nullopt.
+std::optional<std::int64_t> parse_date(std::string_view t) {
+  if (t.size() != 10 || t[4] != '-' || t[7] != '-') return std::nullopt;
+  const auto y = to_int(t.substr(0, 4)), m = to_int(t.substr(5, 2)), d = to_int(t.substr(8, 2));
+  if (!y || !m || !d || *y < 1900 || *m < 1 || *m > 12 || *d < 1) return std::nullopt;
+  static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  if (*d > kDays[*m - 1] + (*m == 2 && leap(*y) ? 1 : 0)) return std::nullopt;
+  return std::int64_t{*y} * 10000 + *m * 100 + *d;
+}
+
+// FIRMS acq_time "hhmm" (leading zeros sometimes dropped: "5" is 00:05) as hhmm, or nullopt.
+std::optional<int> parse_hhmm(std::string_view t) {
+  if (t.empty() || t.size() > 4 || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return std::nullopt;
+  const int v = *to_int(t);
+  if (v / 100 > 23 || v % 100 > 59) return std::nullopt;
+  return v;
+}
+
+std::string format_time(FirmsTime t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02dZ", static_cast<int>(t / 100000000),
+                static_cast<int>(t / 1000000 % 100), static_cast<int>(t / 10000 % 100), static_cast<int>(t / 100 % 100),
+                static_cast<int>(t % 100));
+  return text;
+}
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', begin);
+    std::string_view field = line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
+    while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) field.remove_prefix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '\t')) field.remove_suffix(1);
+    // Some exports quote every field; FIRMS fields never contain commas, so quotes are just dropped.
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"') field = field.substr(1, field.size() - 2);
+    fields.push_back(field);
+    if (comma == std::string_view::npos) return fields;
+    begin = comma + 1;
+  }
+}
+
+// Lines of `text` without their "\n" or "\r\n", with 1-based numbers.
+template <class F>
+void for_each_line(std::string_view text, F&& f) {
+  std::size_t begin = 0, number = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(begin, end - begin);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    f(++number, line);
+    begin = end + 1;
+  }
+}
+
+struct Columns {
+  std::size_t latitude = 0, longitude = 0, acq_date = 0, acq_time = 0, frp = 0, satellite = 0, confidence = 0;
+  std::size_t count = 0;
+};
+
+Columns read_header(std::string_view header, const std::string& file) {
+  if (header.size() >= 3 && header.substr(0, 3) == "\xEF\xBB\xBF") header.remove_prefix(3);  // UTF-8 BOM
+  const auto names = split_fields(header);
+  Columns c;
+  c.count = names.size();
+  std::map<std::string, std::size_t*> wanted = {{"latitude", &c.latitude},   {"longitude", &c.longitude},
+                                                {"acq_date", &c.acq_date},   {"acq_time", &c.acq_time},
+                                                {"frp", &c.frp},             {"satellite", &c.satellite},
+                                                {"confidence", &c.confidence}};
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const auto it = wanted.find(std::string(names[k]));
+    if (it == wanted.end()) continue;
+    if (*it->second != 0)
+      throw InputError(file + ":1:" + std::to_string(k + 1) + ": column " + in_quotes(names[k]) + " appears twice");
+    *it->second = k + 1;
+  }
+  for (const char* required : {"latitude", "longitude", "acq_date", "acq_time"})
+    if (*wanted[required] == 0)
+      throw InputError(file + ":1: the header has no " + required +
+                       " column (a FIRMS CSV has latitude,longitude,...,acq_date,acq_time,...; got " +
+                       in_quotes(header) + ")");
+  return c;
+}
+
+class Row {
+ public:
+  Row(const std::string& file, std::size_t line, std::vector<std::string_view> fields)
+      : file_(file), line_(line), fields_(std::move(fields)) {}
+
+  std::string_view text(std::size_t column) const { return column ? fields_[column - 1] : std::string_view(); }
+
+  [[noreturn]] void fail(std::size_t column, const std::string& name, const std::string& what) const {
+    throw InputError(file_ + ":" + std::to_string(line_) + ":" + std::to_string(column) + ": " + name + " " + what +
+                     " (got " + in_quotes(text(column)) + ")");
+  }
+
+  double number_in(std::size_t column, const std::string& name, double low, double high) const {
+    const auto v = to_number(text(column));
+    if (!v || *v < low || *v > high)
+      fail(column, name, "must be a number in [" + shortest(low) + ", " + shortest(high) + "]");
+    return *v;
+  }
+
+ private:
+  static std::string shortest(double v) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%g", v);
+    return t;
+  }
+  const std::string& file_;
+  std::size_t line_;
+  std::vector<std::string_view> fields_;
+};
+
+FirmsDetection read_detection(const Row& row, const Columns& c, std::size_t line) {
+  FirmsDetection d;
+  d.line = line;
+  d.at.lat = row.number_in(c.latitude, "latitude", -90, 90);
+  d.at.lon = row.number_in(c.longitude, "longitude", -180, 180);
+  const auto date = parse_date(row.text(c.acq_date));
+  if (!date) row.fail(c.acq_date, "acq_date", "must be a date YYYY-MM-DD");
+  const auto hhmm = parse_hhmm(row.text(c.acq_time));
+  if (!hhmm) row.fail(c.acq_time, "acq_time", "must be a UTC time hhmm");
+  d.acquired = *date * 10000 + *hhmm;
+  if (c.frp) d.frp = row.number_in(c.frp, "frp", 0, 1e6);  // MW; the largest ever seen are ~1e4
+  d.satellite = std::string(row.text(c.satellite));
+  d.confidence = std::string(row.text(c.confidence));
+  return d;
+}
+
+}  // namespace
+
+FirmsTable parse_firms_csv(std::string_view text, const std::string& file) {
+  if (text.size() > kMaxFirmsBytes) throw InputError(file + ": is larger than the limit of 512 MiB");
+  if (text.find('\0') != std::string_view::npos) throw InputError(file + ": is not a text file (it holds NUL bytes)");
+  FirmsTable table;
+  table.file = file;
+  std::optional<Columns> columns;
+  for_each_line(text, [&](std::size_t line, std::string_view content) {
+    if (!columns) {
+      columns = read_header(content, file);
+      table.frp_column = columns->frp;
+      return;
+    }
+    if (content.empty()) return;  // blank lines, e.g. at the end
+    auto fields = split_fields(content);
+    if (fields.size() != columns->count)
+      throw InputError(file + ":" + std::to_string(line) + ": has " + std::to_string(fields.size()) +
+                       " fields, the header has " + std::to_string(columns->count));
+    ++table.rows;
+    table.detections.push_back(read_detection(Row(file, line, std::move(fields)), *columns, line));
+  });
+  if (!columns) throw InputError(file + ": is empty (a FIRMS CSV starts with a header line)");
+  return table;
+}
+
+FirmsTable read_firms_csv(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFirmsBytes) throw InputError(path + ": is larger than the limit of 512 MiB");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return parse_firms_csv(buffer.str(), path);
+}
+
+// ---- command-line values ---------------------------------------------------------------------
+
+namespace {
+
+std::vector<double> numbers_list(const std::string& text, const std::string& option, std::size_t count,
+                                 const char* form) {
+  const auto parts = split_fields(text);
+  std::vector<double> out;
+  for (auto p : parts) {
+    const auto v = to_number(p);
+    if (!v) break;
+    out.push_back(*v);
+  }
+  if (parts.size() != count || out.size() != count)
+    throw InputError(option + " must be " + form + " (got " + in_quotes(text) + ")");
+  return out;
+}
+
+void check_lonlat(double lon, double lat, const std::string& option, const std::string& text) {
+  if (lon < -180 || lon > 180 || lat < -90 || lat > 90)
+    throw InputError(option + " needs a longitude in [-180, 180] and a latitude in [-90, 90] (got " + in_quotes(text) +
+                     ")");
+}
+
+}  // namespace
+
+BBox parse_bbox(const std::string& text, const std::string& option) {
+  const auto v = numbers_list(text, option, 4, "W,S,E,N in degrees");
+  BBox b{v[0], v[1], v[2], v[3]};
+  check_lonlat(b.west, b.south, option, text);
+  check_lonlat(b.east, b.north, option, text);
+  // A box across the antimeridian (W > E) is not supported: give two imports instead.
+  if (b.west > b.east || b.south > b.north)
+    throw InputError(option + " must have W <= E and S <= N (got " + in_quotes(text) + ")");
+  return b;
+}
+
+LonLat parse_lonlat(const std::string& text, const std::string& option) {
+  const auto v = numbers_list(text, option, 2, "LON,LAT in degrees");
+  check_lonlat(v[0], v[1], option, text);
+  return {v[0], v[1]};
+}
+
+FirmsTime parse_firms_time(const std::string& text, const std::string& option) {
+  std::string_view t = text;
+  if (!t.empty() && (t.back() == 'Z' || t.back() == 'z')) t.remove_suffix(1);
+  const auto date = parse_date(t.substr(0, std::min<std::size_t>(t.size(), 10)));
+  std::optional<int> hhmm = 0;
+  if (t.size() != 10) {
+    hhmm.reset();
+    if (t.size() == 16 && (t[10] == 'T' || t[10] == ' ') && t[13] == ':') {
+      const auto h = to_int(t.substr(11, 2)), m = to_int(t.substr(14, 2));
+      if (h && m && *h >= 0 && *h < 24 && *m >= 0 && *m < 60) hhmm = *h * 100 + *m;
+    }
+  }
+  if (!date || !hhmm)
+    throw InputError(option + " must be a UTC time YYYY-MM-DD or YYYY-MM-DDThh:mm (got " + in_quotes(text) + ")");
+  return *date * 10000 + *hhmm;
+}
+
+RadiusRule parse_radius_rule(const std::string& text, const std::string& option) {
+  if (text == "frp") return {};
+  if (text.rfind("fixed:", 0) == 0) {
+    const auto r = to_number(std::string_view(text).substr(6));
+    if (r && *r > 0 && *r <= 1e5) return {false, *r};
+  }
+  throw InputError(option + " must be frp or fixed:R with R in (0, 1e5] metres (got " + in_quotes(text) + ")");
+}
+
+double frp_area(double frp_mw) {
+  constexpr double kStefanBoltzmann = 5.670374419e-8;  // W m⁻² K⁻⁴
+  const double flux = kStefanBoltzmann * std::pow(kFlameTemperature, 4);  // W/m²
+  return frp_mw * 1e6 / flux;
+}
+
+// ---- filtering, clustering, the scenario -----------------------------------------------------
+
+std::vector<FirmsDetection> filter_detections(const std::vector<FirmsDetection>& all, const std::optional<BBox>& bbox,
+                                              const std::optional<FirmsTime>& since) {
+  std::vector<FirmsDetection> kept;
+  for (const FirmsDetection& d : all) {
+    if (bbox && (d.at.lon < bbox->west || d.at.lon > bbox->east || d.at.lat < bbox->south || d.at.lat > bbox->north))
+      continue;
+    if (since && d.acquired < *since) continue;
+    kept.push_back(d);
+  }
+  return kept;
+}
+
+namespace {
+
+struct DisjointSets {
+  std::vector<std::size_t> parent;
+  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  std::size_t find(std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  // The smaller root wins, so a cluster's root is its first detection.
+  void join(std::size_t a, std::size_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+}  // namespace
+
+std::vector<std::size_t> cluster_detections(const std::vector<PlanePoint>& points, double distance) {
+  DisjointSets sets(points.size());
+  if (distance > 0) {
+    // A grid of cells `distance` wide: a partner closer than `distance` is in one of the 3×3
+    // cells around a point, so the work is linear for spread-out data.
+    auto cell = [&](double v) { return static_cast<std::int64_t>(std::floor(v / distance)); };
+    auto key = [](std::int64_t cx, std::int64_t cy) { return cx * 4000003 + cy; };  // |c| ≪ 2e6 here
+    std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
+    for (std::size_t k = 0; k < points.size(); ++k) grid[key(cell(points[k].x), cell(points[k].y))].push_back(k);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const std::int64_t cx = cell(points[k].x), cy = cell(points[k].y);
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy) {
+          const auto it = grid.find(key(cx + dx, cy + dy));
+          if (it == grid.end()) continue;
+          for (std::size_t other : it->second)
+            if (other > k && std::hypot(points[k].x - points[other].x, points[k].y - points[other].y) < distance)
+              sets.join(k, other);
+        }
+    }
+  }
+  std::vector<std::size_t> cluster(points.size());
+  std::vector<std::size_t> number_of_root(points.size(), SIZE_MAX);
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::size_t root = sets.find(k);
+    if (number_of_root[root] == SIZE_MAX) number_of_root[root] = next++;
+    cluster[k] = number_of_root[root];
+  }
+  return cluster;
+}
+
+namespace {
+
+double detection_area(const FirmsTable& table, const FirmsDetection& d, const RadiusRule& rule) {
+  if (!rule.from_frp) return std::numbers::pi * rule.fixed_radius * rule.fixed_radius;
+  if (!d.frp) throw InputError(table.file + ": has no frp column, needed by --radius-from frp (use fixed:R)");
+  if (!(*d.frp > 0))
+    throw InputError(table.file + ":" + std::to_string(d.line) + ":" + std::to_string(table.frp_column) +
+                     ": frp must be > 0 for --radius-from frp (got " + in_quotes(std::to_string(*d.frp)) +
+                     "); use --radius-from fixed:R");
+  return frp_area(*d.frp);
+}
+
+struct Cluster {
+  std::vector<const FirmsDetection*> members;
+  double area = 0, frp = 0, weight = 0, wx = 0, wy = 0;
+  bool all_frp = true;
+};
+
+json fire_feature(const Cluster& c, const LocalProjection& projection, std::size_t number) {
+  const LonLat at = projection.inverse({c.wx / c.weight, c.wy / c.weight});
+  FirmsTime first = c.members.front()->acquired, last = first;
+  for (const auto* m : c.members) first = std::min(first, m->acquired), last = std::max(last, m->acquired);
+  const FirmsDetection& head = *c.members.front();
+  json p = {{"role", "fire"},
+            {"id", c.members.size() == 1 ? "firms-line-" + std::to_string(head.line) : "cluster-" + std::to_string(number)},
+            {"radius", std::sqrt(c.area / std::numbers::pi)},
+            {"detections", c.members.size()},
+            {"first_line", head.line},
+            {"first_seen", format_time(first)},
+            {"last_seen", format_time(last)}};
+  if (c.all_frp) p["frp_mw"] = c.frp;
+  if (c.members.size() == 1 && !head.confidence.empty()) p["confidence"] = head.confidence;
+  if (c.members.size() == 1 && !head.satellite.empty()) p["satellite"] = head.satellite;
+  auto round9 = [](double v) { return std::round(v * 1e9) / 1e9; };
+  return {{"type", "Feature"},
+          {"geometry", {{"type", "Point"}, {"coordinates", {round9(at.lon), round9(at.lat)}}}},
+          {"properties", p}};
+}
+
+json uav_feature(LonLat at, std::size_t k) {
+  return {{"type", "Feature"},
+          {"geometry", {{"type", "Point"}, {"coordinates", {at.lon, at.lat}}}},
+          {"properties", {{"role", "uav"}, {"id", "base-" + std::to_string(k + 1)}}}};
+}
+
+LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const std::vector<LonLat>& uavs,
+                               std::vector<PlanePoint>& fire_xy) {
+  std::vector<LonLat> all = uavs;
+  for (const auto& d : kept) all.push_back(d.at);
+  LocalProjection projection(centre_of(all));
+  double farthest = 0;
+  for (const LonLat& p : all) {
+    double r = INFINITY;
+    try {
+      const PlanePoint xy = projection.forward(p);
+      r = std::hypot(xy.x, xy.y);
+    } catch (const std::runtime_error&) {
+    }
+    farthest = std::max(farthest, r);
+  }
+  if (!(farthest <= LocalProjection::kMaxRadius)) {
+    char km[32];
+    std::snprintf(km, sizeof km, "%.0f", farthest / 1000);
+    throw InputError(std::string("the detections kept and the UAV bases reach ") + km +
+                     " km from their centre; garst plans within 500 km of it: narrow them with --bbox");
+  }
+  for (const auto& d : kept) fire_xy.push_back(projection.forward(d.at));
+  return projection;
+}
+
+}  // namespace
+
+json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, FirmsImportReport* report) {
+  if (options.uavs.empty())
+    throw InputError("import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
+  if (options.uavs.size() > kMaxUavs)
+    throw InputError("import-firms: at most " + std::to_string(kMaxUavs) + " --uav bases");
+  const std::vector<FirmsDetection> kept = filter_detections(table.detections, options.bbox, options.since);
+  if (kept.empty())
+    throw InputError(table.file + ": no detection passes the filters (" + std::to_string(table.rows) +
+                     " rows; check --bbox and --since)");
+  if (kept.size() > kMaxFirmsDetections)
+    throw InputError(table.file + ": " + std::to_string(kept.size()) + " detections pass the filters, more than " +
+                     std::to_string(kMaxFirmsDetections) + ": narrow --bbox or --since");
+
+  std::vector<PlanePoint> xy;
+  const LocalProjection projection = projection_for(kept, options.uavs, xy);
+  const std::vector<std::size_t> cluster_of = cluster_detections(xy, options.cluster_distance);
+  std::vector<Cluster> clusters(cluster_of.empty() ? 0 : *std::max_element(cluster_of.begin(), cluster_of.end()) + 1);
+  if (clusters.size() > kMaxFires)
+    throw InputError(table.file + ": " + std::to_string(clusters.size()) + " fires, more than the limit " +
+                     std::to_string(kMaxFires) + ": narrow --bbox or --since, or raise --cluster-distance");
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    Cluster& c = clusters[cluster_of[k]];
+    c.members.push_back(&kept[k]);
+    c.area += detection_area(table, kept[k], options.radius);
+    c.all_frp = c.all_frp && kept[k].frp && *kept[k].frp > 0;
+    c.frp += kept[k].frp.value_or(0);
+  }
+  // The fire sits at the FRP-weighted centroid of its detections (in the plane) when every one
+  // has an FRP > 0, at their plain mean otherwise.
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    Cluster& c = clusters[cluster_of[k]];
+    const double w = c.all_frp ? *kept[k].frp : 1.0;
+    c.weight += w;
+    c.wx += w * xy[k].x;
+    c.wy += w * xy[k].y;
+  }
+
+  json features = json::array();
+  for (std::size_t k = 0; k < clusters.size(); ++k) features.push_back(fire_feature(clusters[k], projection, k + 1));
+  for (std::size_t k = 0; k < options.uavs.size(); ++k) features.push_back(uav_feature(options.uavs[k], k));
+  json properties = {{"name", std::filesystem::path(table.file).stem().string()},
+                     {"speed", kDefaultSpeed},
+                     {"quench_rate", kDefaultQuenchRate},
+                     {"spread_rate", kDefaultSpreadRate},
+                     {"source", std::filesystem::path(table.file).filename().string()},
+                     {"radius_rule", options.radius.from_frp ? std::string("frp")
+                                                             : "fixed:" + json(options.radius.fixed_radius).dump()},
+                     {"cluster_distance_m", options.cluster_distance},
+                     {"detections", kept.size()}};
+  if (report) *report = {table.rows, kept.size(), clusters.size()};
+  return {{"type", "FeatureCollection"}, {"properties", properties}, {"features", features}};
+}
+
+}  // namespace garst::io

@@ -1,0 +1,267 @@
+// FIRMS import: filters counted by hand on small CSVs, clustering on a hand-made case and
+// against a brute-force oracle, the FRP radius rule computed by hand, messages naming file,
+// line and column, and the command line end to end.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "garst/io/firms.hpp"
+#include "garst/io/geojson.hpp"
+#include "garst/util/error.hpp"
+#include "io/geo_test_support.hpp"
+
+namespace garst::io {
+namespace {
+
+using nlohmann::json;
+using test::TempDir;
+
+constexpr const char* kModisHeader =
+    "latitude,longitude,brightness,scan,track,acq_date,acq_time,satellite,confidence,version,bright_t31,frp,daynight\n";
+
+// Six detections; with the box W,S,E,N = -123,38,-122,39:
+//  line 2  A 38.50,-122.50  09-30 04:05  in the box
+//  line 3  B 38.60,-122.60  09-30 19:25  in the box
+//  line 4  C 39.50,-122.50  09-30 20:00  north of it
+//  line 5  D 38.20,-121.50  10-01 01:00  east of it
+//  line 6  E 38.00,-123.00  10-01 06:30  on its south-west corner: in (edges included)
+//  line 7  F 38.70,-122.40  10-01 00:05  in the box (time written "5")
+std::string six_rows() {
+  return std::string(kModisHeader) +
+         "38.50,-122.50,320.1,1.0,1.0,2020-09-30,0405,T,80,6.0NRT,290.0,10.0,N\n"
+         "38.60,-122.60,330.2,1.1,1.0,2020-09-30,1925,A,90,6.0NRT,291.0,20.0,D\n"
+         "39.50,-122.50,310.0,1.0,1.0,2020-09-30,2000,A,50,6.0NRT,289.0,5.0,D\n"
+         "38.20,-121.50,315.0,1.2,1.1,2020-10-01,0100,T,60,6.0NRT,288.0,7.5,N\r\n"
+         "38.00,-123.00,340.0,1.0,1.0,2020-10-01,0630,T,70,6.0NRT,290.0,12.0,N\n"
+         "38.70,-122.40,325.0,1.0,1.0,2020-10-01,5,T,75,6.0NRT,290.0,30.0,N\n"
+         "\n";
+}
+
+std::vector<std::size_t> lines_of(const std::vector<FirmsDetection>& ds) {
+  std::vector<std::size_t> out;
+  for (const auto& d : ds) out.push_back(d.line);
+  return out;
+}
+
+TEST(Firms, ParsesModisRows) {
+  const FirmsTable t = parse_firms_csv(six_rows(), "f.csv");
+  ASSERT_EQ(t.rows, 6u);
+  EXPECT_EQ(t.frp_column, 12u);
+  EXPECT_EQ(t.detections[1].at.lat, 38.60);
+  EXPECT_EQ(t.detections[1].at.lon, -122.60);
+  EXPECT_EQ(t.detections[1].acquired, 202009301925);
+  EXPECT_EQ(t.detections[1].frp, 20.0);
+  EXPECT_EQ(t.detections[1].satellite, "A");
+  EXPECT_EQ(t.detections[1].confidence, "90");
+  EXPECT_EQ(t.detections[5].acquired, 202010010005);  // "5" is 00:05
+}
+
+TEST(Firms, ParsesViirsColumnsInAnyOrder) {
+  const std::string csv =
+      "acq_date,acq_time,latitude,longitude,bright_ti4,scan,track,satellite,instrument,confidence,version,bright_ti5,"
+      "frp,daynight\n"
+      "2025-03-25,1012,20.04,-77.49,330.5,0.4,0.37,N,VIIRS,n,2.0NRT,295.1,4.2,N\n";
+  const FirmsTable t = parse_firms_csv(csv, "v.csv");
+  ASSERT_EQ(t.detections.size(), 1u);
+  EXPECT_EQ(t.detections[0].at.lat, 20.04);
+  EXPECT_EQ(t.detections[0].at.lon, -77.49);
+  EXPECT_EQ(t.detections[0].acquired, 202503251012);
+  EXPECT_EQ(t.detections[0].confidence, "n");
+  EXPECT_EQ(t.detections[0].frp, 4.2);
+}
+
+TEST(Firms, BboxAndTimeFiltersKeepTheHandCountedRows) {
+  const FirmsTable t = parse_firms_csv(six_rows(), "f.csv");
+  const BBox box = parse_bbox("-123,38,-122,39", "--bbox");
+  using L = std::vector<std::size_t>;
+  EXPECT_EQ(lines_of(filter_detections(t.detections, box, std::nullopt)), (L{2, 3, 6, 7}));
+  const FirmsTime evening = parse_firms_time("2020-09-30T19:25", "--since");
+  EXPECT_EQ(lines_of(filter_detections(t.detections, std::nullopt, evening)), (L{3, 4, 5, 6, 7}));
+  EXPECT_EQ(lines_of(filter_detections(t.detections, box, evening)), (L{3, 6, 7}));
+  const FirmsTime next_day = parse_firms_time("2020-10-01", "--since");
+  EXPECT_EQ(lines_of(filter_detections(t.detections, std::nullopt, next_day)), (L{5, 6, 7}));
+  EXPECT_EQ(parse_firms_time("2020-10-01 00:06Z", "--since"), 202010010006);
+}
+
+TEST(Firms, RejectsBadRowsNamingFileLineAndColumn) {
+  auto error_of = [](const std::string& csv) {
+    try {
+      parse_firms_csv(csv, "f.csv");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string good = "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6.0NRT,290,10,N\n";
+  const std::string h = kModisHeader;
+  EXPECT_EQ(error_of(h + good + "95,-122.5,320,1,1,2020-09-30,0405,T,80,6.0NRT,290,10,N\n"),
+            "f.csv:3:1: latitude must be a number in [-90, 90] (got \"95\")");
+  EXPECT_EQ(error_of(h + "38.5,west,320,1,1,2020-09-30,0405,T,80,6.0NRT,290,10,N\n"),
+            "f.csv:2:2: longitude must be a number in [-180, 180] (got \"west\")");
+  EXPECT_EQ(error_of(h + "38.5,-122.5,320,1,1,2020-02-30,0405,T,80,6.0NRT,290,10,N\n"),
+            "f.csv:2:6: acq_date must be a date YYYY-MM-DD (got \"2020-02-30\")");
+  EXPECT_EQ(error_of(h + "38.5,-122.5,320,1,1,2020-09-30,2460,T,80,6.0NRT,290,10,N\n"),
+            "f.csv:2:7: acq_time must be a UTC time hhmm (got \"2460\")");
+  EXPECT_EQ(error_of(h + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6.0NRT,290,nan,N\n"),
+            "f.csv:2:12: frp must be a number in [0, 1e+06] (got \"nan\")");
+  EXPECT_EQ(error_of(h + good + "38.5,-122.5,320\n"), "f.csv:3: has 3 fields, the header has 13");
+  EXPECT_EQ(error_of("lat,lon,acq_date,acq_time\n"),
+            "f.csv:1: the header has no latitude column (a FIRMS CSV has latitude,longitude,...,acq_date,acq_time,...; "
+            "got \"lat,lon,acq_date,acq_time\")");
+  EXPECT_EQ(error_of(""), "f.csv: is empty (a FIRMS CSV starts with a header line)");
+  EXPECT_EQ(error_of(std::string("lat\0itude", 9)), "f.csv: is not a text file (it holds NUL bytes)");
+}
+
+TEST(Firms, RejectsBadOptionValues) {
+  EXPECT_THROW(parse_bbox("-122,38,-123,39", "--bbox"), InputError);  // W > E
+  EXPECT_THROW(parse_bbox("-123,38,-122", "--bbox"), InputError);
+  EXPECT_THROW(parse_bbox("-190,38,-122,39", "--bbox"), InputError);
+  EXPECT_THROW(parse_lonlat("38.5", "--uav"), InputError);
+  EXPECT_THROW(parse_lonlat("-122.5,91", "--uav"), InputError);
+  EXPECT_THROW(parse_firms_time("30/09/2020", "--since"), InputError);
+  EXPECT_THROW(parse_radius_rule("fixed:-3", "--radius-from"), InputError);
+  EXPECT_THROW(parse_radius_rule("brightness", "--radius-from"), InputError);
+  EXPECT_EQ(parse_radius_rule("fixed:25", "--radius-from").fixed_radius, 25);
+  EXPECT_TRUE(parse_radius_rule("frp", "--radius-from").from_frp);
+}
+
+// σ·T⁴ at 1000 K = 5.670374419e-8 · 1e12 = 56 703.74 W/m², so 1 MW ↔ 1e6 / 56 703.74 = 17.6355 m².
+TEST(Firms, FrpAreaIsTheStefanBoltzmannArea) {
+  EXPECT_NEAR(frp_area(1.0), 17.6355, 1e-4);
+  EXPECT_NEAR(frp_area(40.0), 705.42, 0.01);
+}
+
+// Plane points, distance 1000 m: 0–1–2 chain (900 m steps; 0 and 2 are 1800 m apart but linked
+// through 1: single linkage), 3–4 are 999.9 m apart (merged), 5 alone, 6–7 exactly 1000 m apart
+// (not closer than 1000: separate).
+TEST(Firms, SingleLinkageClustersOnAHandMadeCase) {
+  const std::vector<PlanePoint> points = {{0, 0},       {900, 0},   {1800, 0},   {5000, 0},
+                                          {5000, 999.9}, {10000, 0}, {20000, 0}, {21000, 0}};
+  EXPECT_EQ(cluster_detections(points, 1000), (std::vector<std::size_t>{0, 0, 0, 1, 1, 2, 3, 4}));
+  EXPECT_EQ(cluster_detections(points, 0), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(cluster_detections(points, 3300), (std::vector<std::size_t>{0, 0, 0, 0, 0, 1, 2, 2}));
+}
+
+// The oracle: connected components of the "closer than d" graph by depth-first search over all
+// pairs, numbered in order of their first point.
+std::vector<std::size_t> brute_force_clusters(const std::vector<PlanePoint>& p, double d) {
+  const std::size_t none = SIZE_MAX;
+  std::vector<std::size_t> label(p.size(), none);
+  std::size_t next = 0;
+  for (std::size_t s = 0; s < p.size(); ++s) {
+    if (label[s] != none) continue;
+    std::vector<std::size_t> stack = {s};
+    label[s] = next;
+    while (!stack.empty()) {
+      const std::size_t a = stack.back();
+      stack.pop_back();
+      for (std::size_t b = 0; b < p.size(); ++b)
+        if (label[b] == none && std::hypot(p[a].x - p[b].x, p[a].y - p[b].y) < d) label[b] = next, stack.push_back(b);
+    }
+    ++next;
+  }
+  return label;
+}
+
+RC_GTEST_PROP(Firms, ClustersEqualTheBruteForceComponents, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(0, 40);
+  const auto coords = *rc::gen::container<std::vector<int>>(2 * n, rc::gen::inRange(-3000, 3000));
+  const double d = *rc::gen::inRange(1, 1500);
+  std::vector<PlanePoint> points;
+  for (std::size_t k = 0; k < n; ++k) points.push_back({coords[2 * k] * 1.0, coords[2 * k + 1] * 1.0});
+  RC_ASSERT(cluster_detections(points, d) == brute_force_clusters(points, d));
+}
+
+TEST(Firms, ClusterIsOneFireAtTheFrpWeightedCentroidWithTheSummedArea) {
+  // Two detections ~0.9 km apart, FRP 10 and 30 MW: the fire lies 3/4 of the way to the second,
+  // and its area is that of 40 MW, 705.42 m² (radius sqrt(705.42/π) = 14.985 m).
+  const std::string csv = std::string(kModisHeader) +
+                          "38.500,-122.500,320,1,1,2020-09-30,0405,T,80,6.0NRT,290,10,N\n"
+                          "38.504,-122.492,320,1,1,2020-09-30,0405,T,80,6.0NRT,290,30,N\n";
+  FirmsImport options;
+  options.cluster_distance = 2000;
+  options.uavs = {{-122.45, 38.45}};
+  FirmsImportReport report;
+  const json doc = firms_to_geojson(parse_firms_csv(csv, "two.csv"), options, &report);
+  EXPECT_EQ(report.fires, 1u);
+  ASSERT_EQ(doc["features"].size(), 2u);  // the fire, then the UAV base
+  const json& fire = doc["features"][0];
+  EXPECT_NEAR(fire["properties"]["radius"].get<double>(), 14.985, 1e-3);
+  EXPECT_EQ(fire["properties"]["detections"], 2);
+  EXPECT_EQ(fire["properties"]["id"], "cluster-1");
+  // Over 0.9 km, the plane centroid and the lon/lat interpolation differ by < 1e-7°.
+  EXPECT_NEAR(fire["geometry"]["coordinates"][0].get<double>(), -122.500 + 0.75 * 0.008, 1e-6);
+  EXPECT_NEAR(fire["geometry"]["coordinates"][1].get<double>(), 38.500 + 0.75 * 0.004, 1e-6);
+  EXPECT_EQ(doc["features"][1]["properties"]["role"], "uav");
+  // And it reads back as a scenario.
+  const ScenarioSpec spec = parse_geojson_scenario(doc, "out.geojson");
+  EXPECT_EQ(spec.fires.size(), 1u);
+  EXPECT_NEAR(spec.fires[0].initial_area, 705.42, 0.01);
+}
+
+TEST(Firms, FixedRadiusAndNoClusteringGiveOneFirePerDetection) {
+  FirmsImport options;
+  options.bbox = BBox{-123, 38, -122, 39};
+  options.radius = {false, 25};
+  options.uavs = {{-122.5, 38.4}, {-122.6, 38.6}};
+  const json doc = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options);
+  ASSERT_EQ(doc["features"].size(), 6u);  // 4 detections in the box + 2 bases
+  EXPECT_EQ(doc["features"][0]["properties"]["radius"], 25.0);
+  EXPECT_EQ(doc["features"][0]["properties"]["id"], "firms-line-2");
+  EXPECT_EQ(doc["features"][2]["properties"]["id"], "firms-line-6");
+}
+
+TEST(Firms, ImportErrorsForUsersNotCrashes) {
+  const FirmsTable t = parse_firms_csv(six_rows(), "f.csv");
+  FirmsImport options;
+  EXPECT_THROW(firms_to_geojson(t, options), InputError);  // no UAV base
+  options.uavs = {{-122.5, 38.4}};
+  options.bbox = BBox{0, 0, 1, 1};
+  EXPECT_THROW(firms_to_geojson(t, options), InputError);  // nothing passes the filter
+  options.bbox.reset();
+  options.uavs = {{-70.0, 40.0}};
+  EXPECT_THROW(firms_to_geojson(t, options), InputError);  // a base 4000 km away
+}
+
+TEST(Firms, CommandLineImportsThenSolves) {
+  TempDir dir;
+  const std::string csv = dir.write("d.csv", six_rows());
+  const std::string out = dir.file("s.geojson");
+  auto r = test::run_garst(dir, "import-firms " + csv + " --bbox=-123,38,-122,39 --uav=-122.5,38.45 -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("6 detections, 4 kept by the filters, 4 fires, 1 UAV bases"), std::string::npos) << r.err;
+  r = test::run_garst(dir, "solve " + out + " --solver greedy -q -o " + dir.file("sol.json") + " --geojson " +
+                               dir.file("plan.geojson"));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("plan.geojson")));
+
+  r = test::run_garst(dir, "import-firms " + csv + " -o " + dir.file("none.geojson"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("none.geojson")));
+
+  const std::string bad = dir.write("bad.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-31,0405,T,80,6,290,10,N\n");
+  r = test::run_garst(dir, "import-firms " + bad + " --uav=-122.5,38.45 -o " + dir.file("x.geojson"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: " + bad + ":2:6: acq_date must be a date YYYY-MM-DD (got \"2020-09-31\")\n");
+}
+
+// The real Northern California cluster (NASA FIRMS MODIS, 2020-09-30): 164 detections in the box.
+TEST(Firms, RealNorthernCaliforniaClusterImports) {
+  const std::string path = std::string(GARST_SOURCE_DIR) + "/data/firms/modis_usa_2020-09-30.csv";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is not in the tree";
+  FirmsImport options;
+  options.bbox = BBox{-123, 38, -122, 39};
+  options.uavs = {{-122.435, 38.578}};
+  FirmsImportReport report;
+  firms_to_geojson(read_firms_csv(path), options, &report);
+  EXPECT_EQ(report.rows, 2575u);
+  EXPECT_EQ(report.kept, 164u);
+}
+
+}  // namespace
+}  // namespace garst::io
