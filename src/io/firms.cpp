@@ -416,10 +416,11 @@ LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const st
     farthest = std::max(farthest, r);
   }
   if (!(farthest <= LocalProjection::kMaxRadius)) {
-    char km[32];
-    std::snprintf(km, sizeof km, "%.0f", farthest / 1000);
-    throw InputError(std::string("the detections kept and the UAV bases reach ") + km +
-                     " km from their centre; garst plans within 500 km of it: narrow them with --bbox");
+    char text[160];
+    std::snprintf(text, sizeof text, "reach %.0f km from their centre; garst plans within %.0f km of it", farthest / 1000,
+                  LocalProjection::kMaxRadius / 1000);
+    throw InputError(std::string("import-firms: the detections kept and the UAV bases ") + text +
+                     ": narrow them with --bbox");
   }
   for (const auto& d : kept) fire_xy.push_back(projection.forward(d.at));
   return projection;

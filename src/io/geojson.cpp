@@ -155,7 +155,7 @@ std::vector<PlanePoint> project_all(const LocalProjection& projection, const std
                        format_number(projection.centre().lon, "%.4f") + ", " +
                        format_number(projection.centre().lat, "%.4f") + "); garst plans within " +
                        format_number(LocalProjection::kMaxRadius / 1000, "%.0f") +
-                       " km of it, where its local projection stays accurate to 0.1 %");
+                       " km of it, where its local projection keeps distances within 0.04 %");
     out.push_back(xy);
   }
   return out;

@@ -1,7 +1,8 @@
 // A local metric plane for longitude/latitude data: PROJ's ellipsoidal azimuthal equidistant
 // projection (WGS84) centred on the data. Distances from the centre are exact geodesic
-// distances; between two other points the error grows like (r/R)²/6 with r their distance from
-// the centre, i.e. 4e-5 at 100 km and 1e-3 (0.1 %) at 500 km — hence kMaxRadius. See docs/geo.md.
+// distances; between two other points the error is at most about (r/R)²/6, with r their
+// distance from the centre and R the Earth's radius: 4e-5 at 100 km, 3.7e-4 (0.04 %) at
+// kMaxRadius. See docs/geo.md.
 #pragma once
 
 #include <memory>
@@ -19,8 +20,9 @@ struct PlanePoint {
 
 class LocalProjection {
  public:
-  // Data farther than this from the centre is rejected by the readers (see above).
-  static constexpr double kMaxRadius = 500e3;  // m
+  // Data farther than this from the centre is rejected by the readers (see above): it keeps
+  // every distance well under 0.1 % off, and no UAV quench mission spans 600 km.
+  static constexpr double kMaxRadius = 300e3;  // m
 
   // Centred on `centre`; throws std::runtime_error if PROJ cannot build the projection.
   explicit LocalProjection(LonLat centre);
