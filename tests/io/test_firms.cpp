@@ -6,11 +6,13 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "garst/io/firms.hpp"
 #include "garst/io/geojson.hpp"
+#include "garst/model/scenario.hpp"
 #include "garst/util/error.hpp"
 #include "io/geo_test_support.hpp"
 
@@ -250,17 +252,57 @@ TEST(Firms, CommandLineImportsThenSolves) {
   EXPECT_EQ(r.err, "error: " + bad + ":2:6: acq_date must be a date YYYY-MM-DD (got \"2020-09-31\")\n");
 }
 
+std::string real_csv() { return std::string(GARST_SOURCE_DIR) + "/data/firms/modis_usa_2020-09-30.csv"; }
+
 // The real Northern California cluster (NASA FIRMS MODIS, 2020-09-30): 164 detections in the box.
 TEST(Firms, RealNorthernCaliforniaClusterImports) {
-  const std::string path = std::string(GARST_SOURCE_DIR) + "/data/firms/modis_usa_2020-09-30.csv";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is not in the tree";
   FirmsImport options;
   options.bbox = BBox{-123, 38, -122, 39};
   options.uavs = {{-122.435, 38.578}};
   FirmsImportReport report;
-  firms_to_geojson(read_firms_csv(path), options, &report);
+  firms_to_geojson(read_firms_csv(real_csv()), options, &report);
   EXPECT_EQ(report.rows, 2575u);
   EXPECT_EQ(report.kept, 164u);
+}
+
+// data/firms-norcal-2020-09-30.geojson is exactly what the command in docs/geo.md makes, and a
+// GIS client reads it.
+TEST(Firms, ExampleScenarioInDataIsReproducible) {
+  TempDir dir;
+  const std::string out = dir.file("norcal.geojson");
+  const auto r = test::run_garst(dir, "import-firms " + real_csv() +
+                                          " --bbox=-123,38,-122,39 --uav=-122.435,38.578 --uav=-122.579,38.579"
+                                          " --uav=-122.470,38.505 -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(test::read_text(out), test::read_text(std::string(GARST_SOURCE_DIR) + "/data/firms-norcal-2020-09-30.geojson"));
+  if (std::system("command -v ogrinfo >/dev/null 2>&1") != 0) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
+  const auto info = test::run(dir, "ogrinfo -ro -al -so " + out);
+  EXPECT_NE(info.out.find("Feature Count: 167"), std::string::npos) << info.out;  // 164 fires, 3 bases
+  EXPECT_NE(info.out.find("Geometry: Point"), std::string::npos) << info.out;
+}
+
+// Fires that no UAV can quench even at t = 0 are those with A0 >= A_c = (φq/(2·sqrt(π)·φs))² =
+// (20/(2·1.77245·0.07))² = 6 496.0 m², i.e. FRP >= 6 496.0 · 56 703.74 W/m² = 368.35 MW. Counted
+// here straight from the CSV's frp column (column 12) in the box.
+TEST(Firms, ExampleFiresTooLargeFromTheStartMatchTheirFrp) {
+  std::istringstream csv(test::read_text(real_csv()));
+  std::string line;
+  std::getline(csv, line);  // header
+  int too_large = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    const double lat = std::stod(f[0]), lon = std::stod(f[1]), frp = std::stod(f[11]);
+    if (lat >= 38 && lat <= 39 && lon >= -123 && lon <= -122 && frp >= 368.35) ++too_large;
+  }
+  const Scenario s(read_any_scenario(std::string(GARST_SOURCE_DIR) + "/data/firms-norcal-2020-09-30.geojson"));
+  int unquenchable = 0;
+  for (int j = 0; j < s.num_fires(); ++j) unquenchable += s.deadline(0, j) <= 0 ? 1 : 0;
+  EXPECT_EQ(s.num_fires(), 164);
+  EXPECT_EQ(s.num_uavs(), 3);
+  EXPECT_GT(too_large, 0);
+  EXPECT_EQ(unquenchable, too_large);
 }
 
 }  // namespace
