@@ -144,6 +144,14 @@ class Row {
                      " (got " + in_quotes(text(column)) + ")");
   }
 
+  // A short text copied into the scenario: printable ASCII only, so the JSON stays valid UTF-8.
+  std::string label(std::size_t column, const std::string& name) const {
+    const std::string_view t = text(column);
+    if (t.size() > 32 || !std::all_of(t.begin(), t.end(), [](char ch) { return ch >= 0x20 && ch < 0x7f; }))
+      fail(column, name, "must be at most 32 printable ASCII characters");
+    return std::string(t);
+  }
+
   double number_in(std::size_t column, const std::string& name, double low, double high) const {
     const auto v = to_number(text(column));
     if (!v || *v < low || *v > high)
@@ -173,8 +181,8 @@ FirmsDetection read_detection(const Row& row, const Columns& c, std::size_t line
   if (!hhmm) row.fail(c.acq_time, "acq_time", "must be a UTC time hhmm");
   d.acquired = *date * 10000 + *hhmm;
   if (c.frp) d.frp = row.number_in(c.frp, "frp", 0, 1e6);  // MW; the largest ever seen are ~1e4
-  d.satellite = std::string(row.text(c.satellite));
-  d.confidence = std::string(row.text(c.confidence));
+  d.satellite = row.label(c.satellite, "satellite");
+  d.confidence = row.label(c.confidence, "confidence");
   return d;
 }
 
@@ -428,6 +436,17 @@ LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const st
 
 }  // namespace
 
+namespace {
+
+// The file's name as it goes into the scenario, with anything but printable ASCII replaced.
+std::string printable(std::string text) {
+  for (char& ch : text)
+    if (ch < 0x20 || ch >= 0x7f) ch = '_';
+  return text;
+}
+
+}  // namespace
+
 json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, FirmsImportReport* report) {
   if (options.uavs.empty())
     throw InputError("import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
@@ -468,11 +487,11 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, Firms
   json features = json::array();
   for (std::size_t k = 0; k < clusters.size(); ++k) features.push_back(fire_feature(clusters[k], projection, k + 1));
   for (std::size_t k = 0; k < options.uavs.size(); ++k) features.push_back(uav_feature(options.uavs[k], k));
-  json properties = {{"name", std::filesystem::path(table.file).stem().string()},
+  json properties = {{"name", printable(std::filesystem::path(table.file).stem().string())},
                      {"speed", kDefaultSpeed},
                      {"quench_rate", kDefaultQuenchRate},
                      {"spread_rate", kDefaultSpreadRate},
-                     {"source", std::filesystem::path(table.file).filename().string()},
+                     {"source", printable(std::filesystem::path(table.file).filename().string())},
                      {"radius_rule", options.radius.from_frp ? std::string("frp")
                                                              : "fixed:" + json(options.radius.fixed_radius).dump()},
                      {"cluster_distance_m", options.cluster_distance},

@@ -114,6 +114,8 @@ TEST(Firms, RejectsBadRowsNamingFileLineAndColumn) {
   EXPECT_EQ(error_of("lat,lon,acq_date,acq_time\n"),
             "f.csv:1: the header has no latitude column (a FIRMS CSV has latitude,longitude,...,acq_date,acq_time,...; "
             "got \"lat,lon,acq_date,acq_time\")");
+  EXPECT_EQ(error_of(h + "38.5,-122.5,320,1,1,2020-09-30,0405,\xff\xfe,80,6.0NRT,290,10,N\n"),
+            "f.csv:2:8: satellite must be at most 32 printable ASCII characters (got \"\xff\xfe\")");
   EXPECT_EQ(error_of(""), "f.csv: is empty (a FIRMS CSV starts with a header line)");
   EXPECT_EQ(error_of(std::string("lat\0itude", 9)), "f.csv: is not a text file (it holds NUL bytes)");
 }
