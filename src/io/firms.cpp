@@ -445,25 +445,21 @@ std::string printable(std::string text) {
   return text;
 }
 
-}  // namespace
-
-json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, FirmsImportReport* report) {
-  if (options.uavs.empty())
-    throw InputError("import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
-  if (options.uavs.size() > kMaxUavs)
-    throw InputError("import-firms: at most " + std::to_string(kMaxUavs) + " --uav bases");
-  const std::vector<FirmsDetection> kept = filter_detections(table.detections, options.bbox, options.since);
+std::vector<FirmsDetection> kept_detections(const FirmsTable& table, const FirmsImport& options) {
+  std::vector<FirmsDetection> kept = filter_detections(table.detections, options.bbox, options.since);
   if (kept.empty())
     throw InputError(table.file + ": no detection passes the filters (" + std::to_string(table.rows) +
                      " rows; check --bbox and --since)");
   if (kept.size() > kMaxFirmsDetections)
     throw InputError(table.file + ": " + std::to_string(kept.size()) + " detections pass the filters, more than " +
                      std::to_string(kMaxFirmsDetections) + ": narrow --bbox or --since");
+  return kept;
+}
 
-  std::vector<PlanePoint> xy;
-  const LocalProjection projection = projection_for(kept, options.uavs, xy);
+std::vector<Cluster> build_clusters(const FirmsTable& table, const FirmsImport& options,
+                                    const std::vector<FirmsDetection>& kept, const std::vector<PlanePoint>& xy) {
   const std::vector<std::size_t> cluster_of = cluster_detections(xy, options.cluster_distance);
-  std::vector<Cluster> clusters(cluster_of.empty() ? 0 : *std::max_element(cluster_of.begin(), cluster_of.end()) + 1);
+  std::vector<Cluster> clusters(*std::max_element(cluster_of.begin(), cluster_of.end()) + 1);
   if (clusters.size() > kMaxFires)
     throw InputError(table.file + ": " + std::to_string(clusters.size()) + " fires, more than the limit " +
                      std::to_string(kMaxFires) + ": narrow --bbox or --since, or raise --cluster-distance");
@@ -483,21 +479,42 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, Firms
     c.wx += w * xy[k].x;
     c.wy += w * xy[k].y;
   }
+  return clusters;
+}
+
+// The mission: the default rates written out, and how the scenario was made.
+json mission_properties(const FirmsTable& table, const FirmsImport& options, std::size_t detections) {
+  const std::filesystem::path source(table.file);
+  return {{"name", printable(source.stem().string())},
+          {"speed", kDefaultSpeed},
+          {"quench_rate", kDefaultQuenchRate},
+          {"spread_rate", kDefaultSpreadRate},
+          {"source", printable(source.filename().string())},
+          {"radius_rule",
+           options.radius.from_frp ? std::string("frp") : "fixed:" + json(options.radius.fixed_radius).dump()},
+          {"cluster_distance_m", options.cluster_distance},
+          {"detections", detections}};
+}
+
+}  // namespace
+
+json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, FirmsImportReport* report) {
+  if (options.uavs.empty())
+    throw InputError("import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
+  if (options.uavs.size() > kMaxUavs)
+    throw InputError("import-firms: at most " + std::to_string(kMaxUavs) + " --uav bases");
+  const std::vector<FirmsDetection> kept = kept_detections(table, options);
+  std::vector<PlanePoint> xy;
+  const LocalProjection projection = projection_for(kept, options.uavs, xy);
+  const std::vector<Cluster> clusters = build_clusters(table, options, kept, xy);
 
   json features = json::array();
   for (std::size_t k = 0; k < clusters.size(); ++k) features.push_back(fire_feature(clusters[k], projection, k + 1));
   for (std::size_t k = 0; k < options.uavs.size(); ++k) features.push_back(uav_feature(options.uavs[k], k));
-  json properties = {{"name", printable(std::filesystem::path(table.file).stem().string())},
-                     {"speed", kDefaultSpeed},
-                     {"quench_rate", kDefaultQuenchRate},
-                     {"spread_rate", kDefaultSpreadRate},
-                     {"source", printable(std::filesystem::path(table.file).filename().string())},
-                     {"radius_rule", options.radius.from_frp ? std::string("frp")
-                                                             : "fixed:" + json(options.radius.fixed_radius).dump()},
-                     {"cluster_distance_m", options.cluster_distance},
-                     {"detections", kept.size()}};
   if (report) *report = {table.rows, kept.size(), clusters.size()};
-  return {{"type", "FeatureCollection"}, {"properties", properties}, {"features", features}};
+  return {{"type", "FeatureCollection"},
+          {"properties", mission_properties(table, options, kept.size())},
+          {"features", features}};
 }
 
 }  // namespace garst::io

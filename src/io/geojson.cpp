@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <tuple>
 
 #include "garst/io/json_fields.hpp"
 #include "garst/io/scenario_io.hpp"
@@ -163,6 +164,64 @@ std::vector<PlanePoint> project_all(const LocalProjection& projection, const std
 
 }  // namespace
 
+namespace {
+
+struct ReadFeatures {
+  ScenarioSpec& spec;
+  std::vector<GeoPoint> fires, uavs;  // parallel to spec.fires / spec.uavs
+};
+
+void read_feature(const json& j, const std::string& file, std::size_t k, ReadFeatures& out) {
+  const std::string where = feature_path(k);
+  const Fields feature(j, file, where);
+  const std::string type = required_string(feature, "type");
+  if (type != "Feature") feature.fail("type", "must be \"Feature\" (got " + show(type) + ")");
+  const json& properties_json = feature.object("properties");
+  const Fields properties(properties_json, file, where + ".properties");
+  const std::string role = required_string(properties, "role");
+  const GeoPoint point{k, parse_point_geometry(feature, file, where), parse_id(j, feature, properties_json, properties)};
+  if (role == "fire") {
+    out.spec.fires.push_back(parse_fire_properties(properties));
+    out.fires.push_back(point);
+  } else if (role == "uav") {
+    out.spec.uavs.push_back(parse_uav_properties(properties));
+    out.uavs.push_back(point);
+  } else {
+    properties.fail("role", "must be \"fire\" or \"uav\" (got " + show(role) + ")");
+  }
+}
+
+void check_counts(const Fields& top, const ReadFeatures& r) {
+  if (r.fires.empty()) top.fail("features", "has no fire (a Point feature with properties.role \"fire\")");
+  if (r.uavs.empty()) top.fail("features", "has no UAV (a Point feature with properties.role \"uav\")");
+  if (r.fires.size() > kMaxFires)
+    top.fail("features", "has " + std::to_string(r.fires.size()) + " fires, more than the limit " +
+                             std::to_string(kMaxFires));
+  if (r.uavs.size() > kMaxUavs)
+    top.fail("features", "has " + std::to_string(r.uavs.size()) + " UAVs, more than the limit " +
+                             std::to_string(kMaxUavs));
+}
+
+// Centres the projection on all the points and sets the fires' and UAVs' plane positions.
+LocalProjection place_on_plane(ReadFeatures& r, const std::string& file) {
+  std::vector<LonLat> positions;
+  std::vector<const GeoPoint*> all;
+  for (const auto* list : {&r.fires, &r.uavs})
+    for (const GeoPoint& p : *list) {
+      positions.push_back(p.at);
+      all.push_back(&p);
+    }
+  LocalProjection projection(centre_of(positions));
+  const std::vector<PlanePoint> xy = project_all(projection, all, file);
+  const std::size_t n = r.spec.fires.size();
+  for (std::size_t k = 0; k < n; ++k) std::tie(r.spec.fires[k].x, r.spec.fires[k].y) = std::tie(xy[k].x, xy[k].y);
+  for (std::size_t k = 0; k < r.spec.uavs.size(); ++k)
+    std::tie(r.spec.uavs[k].x, r.spec.uavs[k].y) = std::tie(xy[n + k].x, xy[n + k].y);
+  return projection;
+}
+
+}  // namespace
+
 ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, GeoContext* geo) {
   const Fields top(doc, file, "");
   const std::string type = required_string(top, "type");
@@ -170,60 +229,17 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
   ScenarioSpec spec;
   parse_mission(doc, top, file, spec);
 
+  ReadFeatures read{spec, {}, {}};
   const json& features = top.array("features", kMaxFeatures);
-  std::vector<GeoPoint> fire_points, uav_points;
-  for (std::size_t k = 0; k < features.size(); ++k) {
-    const std::string where = feature_path(k);
-    const Fields feature(features[k], file, where);
-    const std::string feature_type = required_string(feature, "type");
-    if (feature_type != "Feature") feature.fail("type", "must be \"Feature\" (got " + show(feature_type) + ")");
-    const json& properties_json = feature.object("properties");
-    const Fields properties(properties_json, file, where + ".properties");
-    const std::string role = required_string(properties, "role");
-    GeoPoint point{k, parse_point_geometry(feature, file, where),
-                   parse_id(features[k], feature, properties_json, properties)};
-    if (role == "fire") {
-      spec.fires.push_back(parse_fire_properties(properties));
-      fire_points.push_back(point);
-    } else if (role == "uav") {
-      spec.uavs.push_back(parse_uav_properties(properties));
-      uav_points.push_back(point);
-    } else {
-      properties.fail("role", "must be \"fire\" or \"uav\" (got " + show(role) + ")");
-    }
-  }
-  if (fire_points.empty()) top.fail("features", "has no fire (a Point feature with properties.role \"fire\")");
-  if (uav_points.empty()) top.fail("features", "has no UAV (a Point feature with properties.role \"uav\")");
-  if (fire_points.size() > kMaxFires)
-    top.fail("features", "has " + std::to_string(fire_points.size()) + " fires, more than the limit " +
-                             std::to_string(kMaxFires));
-  if (uav_points.size() > kMaxUavs)
-    top.fail("features", "has " + std::to_string(uav_points.size()) + " UAVs, more than the limit " +
-                             std::to_string(kMaxUavs));
-  assign_ids(fire_points, uav_points, file);
-
-  std::vector<LonLat> positions;
-  std::vector<const GeoPoint*> all;
-  for (const auto* list : {&fire_points, &uav_points})
-    for (const GeoPoint& p : *list) {
-      positions.push_back(p.at);
-      all.push_back(&p);
-    }
-  LocalProjection projection(centre_of(positions));
-  const std::vector<PlanePoint> xy = project_all(projection, all, file);
-  for (std::size_t k = 0; k < spec.fires.size(); ++k) {
-    spec.fires[k].x = xy[k].x;
-    spec.fires[k].y = xy[k].y;
-  }
-  for (std::size_t k = 0; k < spec.uavs.size(); ++k) {
-    spec.uavs[k].x = xy[spec.fires.size() + k].x;
-    spec.uavs[k].y = xy[spec.fires.size() + k].y;
-  }
+  for (std::size_t k = 0; k < features.size(); ++k) read_feature(features[k], file, k, read);
+  check_counts(top, read);
+  assign_ids(read.fires, read.uavs, file);
+  LocalProjection projection = place_on_plane(read, file);
   if (geo) {
     geo->fire_ids.clear();
     geo->uav_ids.clear();
-    for (const GeoPoint& p : fire_points) geo->fire_ids.push_back(p.id);
-    for (const GeoPoint& p : uav_points) geo->uav_ids.push_back(p.id);
+    for (const GeoPoint& p : read.fires) geo->fire_ids.push_back(p.id);
+    for (const GeoPoint& p : read.uavs) geo->uav_ids.push_back(p.id);
     geo->projection = std::move(projection);
   }
   return spec;
