@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "garst/io/geojson.hpp"
 #include "garst/io/history_io.hpp"
 #include "garst/io/json_fields.hpp"
 #include "garst/io/scenario_io.hpp"
@@ -19,7 +20,7 @@ enum class View { map, gantt, convergence, areas };
 
 std::string draw(View view, const std::string& scenario_path, const std::string& solution_path,
                  const EvaluationOptions& evaluation) {
-  const Scenario scenario(io::read_scenario_file(scenario_path));
+  const Scenario scenario(io::read_any_scenario(scenario_path));
   const nlohmann::json doc = io::read_json_file(solution_path);
   // The routes are always read and checked, so that a solution for another scenario is refused
   // in every view.

@@ -5,10 +5,12 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "garst/io/geojson.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/plot/views.hpp"
 #include "garst/solvers/cbba.hpp"
+#include "garst/util/error.hpp"
 #include "options.hpp"
 #include "summary.hpp"
 
@@ -25,7 +27,7 @@ std::string default_output(const std::string& scenario_path) {
 
 void add_solve(CLI::App& app) {
   struct Args {
-    std::string scenario, output, svg, solver = "garst";
+    std::string scenario, output, svg, geojson, solver = "garst";
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
@@ -46,10 +48,14 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--comm-radius", args->cbba.comm_radius,
                   "cbba only: UAVs whose starts are at most this far apart (m) talk (default: all)")
       ->check(CLI::Range(0.0, 1e300));
+  cmd->add_option("--geojson", args->geojson, "Also write the plan as GeoJSON (needs a .geojson scenario)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
-    const Scenario scenario(io::read_scenario_file(args->scenario));
+    io::GeoContext geo;
+    const Scenario scenario(io::read_any_scenario(args->scenario, &geo));
+    if (!args->geojson.empty() && !geo.projection)
+      throw InputError("--geojson needs a .geojson scenario (got " + args->scenario + ")");
     const std::unique_ptr<Solver> solver =
         args->solver == "cbba" ? std::make_unique<CbbaSolver>(args->cbba) : make_solver(args->solver);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -66,6 +72,10 @@ void add_solve(CLI::App& app) {
     if (!args->svg.empty())
       io::write_file_atomic(args->svg, plot::route_map_svg(scenario, evaluation,
                                                            {args->options.evaluation.policy, args->options.evaluation.kappa}));
+    if (!args->geojson.empty()) {
+      io::write_plan_geojson(args->geojson, scenario, geo, evaluation, {solver->name(), args->seed});
+      std::cerr << "plan written to " << args->geojson << "\n";
+    }
     if (!args->quiet) print_summary(std::cout, scenario, evaluation, solver->name(), runtime);
     std::cerr << "solution written to " << output << "\n";
   });
