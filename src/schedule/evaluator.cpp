@@ -8,35 +8,21 @@
 namespace garst {
 namespace {
 
-// The one simulation of a route. For each task it calls on_task(fire, start, quench, feasible);
-// quench is 0 for an infeasible task. Timing (DESIGN.md §2): the first flight leaves the UAV's
-// start at t = 0; a later flight leaves the last place the UAV went to when its work there ended.
+// The one simulation of a route, step by step with advance(). For each task it calls
+// on_task(fire, start, quench, feasible); quench is 0 for an infeasible task.
 template <class OnTask>
 RouteResult simulate(const Scenario& s, int uav, std::span<const int> route,
                      InfeasiblePolicy policy, OnTask&& on_task) {
   RouteResult r;
-  int at = -1;      // last fire the UAV went to; -1 = its start position
-  double free = 0;  // time it becomes free there
+  RouteState state;
   for (const int fire : route) {
-    const double arrive =
-        free + (at < 0 ? s.flight_time_from_start(uav, fire) : s.flight_time(uav, at, fire));
-    // Feasible iff T_s < T_d. The load x reaches 1 exactly at T_d; testing x < 1 as well keeps
-    // a start a rounding error before T_d from producing an infinite quench time.
-    const double x = s.load0(uav, fire) + s.load_rate(uav, fire) * arrive;
-    if (arrive < s.deadline(uav, fire) && x < 1.0) {
-      const double q = s.quench_scale(uav, fire) * physics::quench_shape(x);
-      on_task(fire, arrive, q, true);
-      r.total_quench += q;
-      at = fire;
-      free = arrive + q;
-      r.completion = free;
+    const TaskStep step = advance(s, uav, state, fire, policy);
+    on_task(fire, step.start, step.quench, step.feasible);
+    if (step.feasible) {
+      r.total_quench += step.quench;
+      r.completion = state.free;
     } else {
-      on_task(fire, arrive, 0.0, false);
       ++r.infeasible;
-      if (policy == InfeasiblePolicy::visit) {
-        at = fire;
-        free = arrive;
-      }
     }
   }
   return r;

@@ -2,6 +2,7 @@
 #include <utility>
 
 #include "garst/solvers/greedy.hpp"
+#include "garst/solvers/memetic.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 
@@ -14,6 +15,7 @@ using Factory = std::function<std::unique_ptr<Solver>()>;
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> entries = {
       {"greedy", [] { return std::make_unique<GreedySolver>(); }},
+      {"memetic", [] { return std::make_unique<MemeticSolver>(); }},
   };
   return entries;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "garst/model/physics.hpp"
 #include "garst/model/scenario.hpp"
 
 namespace garst {
@@ -66,6 +67,44 @@ struct Evaluation {
   Metrics metrics;
   Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
 };
+
+// Where a UAV is between tasks: the last fire it went to (-1 = its start) and when it is free
+// there. The default state is the start of every route.
+struct RouteState {
+  int at = -1;
+  double free = 0;
+};
+
+// One task of a route simulated: its start, its quench time (0 when infeasible), feasibility.
+struct TaskStep {
+  double start = 0, quench = 0;
+  bool feasible = false;
+};
+
+// The one step of the schedule semantics (DESIGN.md §2), shared by the evaluator and by the
+// incremental move evaluation of the local search: UAV `uav` in `state` takes `fire` next;
+// `state` becomes the state after it. Inline because it is the inner loop of every solver.
+inline TaskStep advance(const Scenario& s, int uav, RouteState& state, int fire,
+                        InfeasiblePolicy policy) {
+  // The first flight leaves the UAV's start at t = 0; a later flight leaves the last place the
+  // UAV went to when its work there ended.
+  const double arrive = state.free + (state.at < 0 ? s.flight_time_from_start(uav, fire)
+                                                   : s.flight_time(uav, state.at, fire));
+  // Feasible iff T_s < T_d. The load x reaches 1 exactly at T_d; testing x < 1 as well keeps
+  // a start a rounding error before T_d from producing an infinite quench time.
+  const double x = s.load0(uav, fire) + s.load_rate(uav, fire) * arrive;
+  if (arrive < s.deadline(uav, fire) && x < 1.0) {
+    const double q = s.quench_scale(uav, fire) * physics::quench_shape(x);
+    state.at = fire;
+    state.free = arrive + q;
+    return {arrive, q, true};
+  }
+  if (policy == InfeasiblePolicy::visit) {
+    state.at = fire;
+    state.free = arrive;
+  }
+  return {arrive, 0.0, false};
+}
 
 // The fast path: one UAV's route.
 RouteResult evaluate_route(const Scenario& s, int uav, std::span<const int> route,

@@ -1,0 +1,42 @@
+// Solver "memetic": a hybrid genetic search in the spirit of Vidal's HGS and PyVRP. A
+// population of complete plans; children by a route-based crossover that keeps each UAV's
+// route whole, each improved by granular local search (search/local_search.hpp); survivors
+// chosen by cost and broken-pairs diversity; restarts when the search stalls. See
+// docs/memetic.md for every choice.
+#pragma once
+
+#include <cstdint>
+
+#include "garst/solvers/solver.hpp"
+
+namespace garst {
+
+struct MemeticParams {
+  int population = 25;         // μ: survivors after each selection
+  int generation = 40;         // λ: children added before a selection
+  int initial = 25;            // random plans built (and improved) at each (re)start
+  int elite = 4;               // individuals protected by cost in the biased fitness
+  int closest = 5;             // neighbours averaged in the diversity contribution
+  int granular_k = 10;         // nearest compatible fires per fire
+  int granular_uavs = 5;       // nearest UAV starts per fire (front-of-route moves)
+  int batch = 4;               // children made and improved together (parallel unit)
+  std::int64_t max_iterations = 20000;  // children in all
+  std::int64_t stop_after = 300;        // children without a new best before stopping
+  std::int64_t restart_after = 150;    // children without a new best before a restart
+  double target_feasible = 0.5;  // target share of children as feasible as the best so far
+  double progress_every_s = 2.0;
+};
+
+// The solver with explicit parameters (tests and benchmarks); the registry uses the defaults.
+SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
+                          const MemeticParams& params);
+
+class MemeticSolver final : public Solver {
+ public:
+  std::string name() const override { return "memetic"; }
+  SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override {
+    return solve_memetic(scenario, rng, options, MemeticParams{});
+  }
+};
+
+}  // namespace garst

@@ -1,0 +1,70 @@
+#include "garst/search/route_cache.hpp"
+
+#include <cmath>
+
+namespace garst::search {
+namespace {
+
+// Adds one step to running totals exactly as the evaluator's simulate() does (same order of
+// additions, so the sums are bit-identical).
+void accumulate(RouteResult& r, const TaskStep& step, const RouteState& after) {
+  if (step.feasible) {
+    r.total_quench += step.quench;
+    r.completion = after.free;
+  } else {
+    ++r.infeasible;
+  }
+}
+
+}  // namespace
+
+bool CostLimit::reached_by(const RouteResult& partial) const {
+  if (std::isinf(penalty))
+    return partial.infeasible > infeasible ||
+           (partial.infeasible == infeasible && partial.total_quench >= quench);
+  return partial.total_quench + penalty * partial.infeasible >= quench + penalty * infeasible;
+}
+
+void RouteCache::rebuild(const Scenario& s, int uav, std::span<const int> route,
+                         InfeasiblePolicy policy) {
+  uav_ = uav;
+  policy_ = policy;
+  states_.assign(1, RouteState{});
+  prefix_.assign(1, RouteResult{});
+  states_.reserve(route.size() + 1);
+  prefix_.reserve(route.size() + 1);
+  RouteState state;
+  RouteResult r;
+  for (const int fire : route) {
+    const TaskStep step = advance(s, uav, state, fire, policy);
+    accumulate(r, step, state);
+    states_.push_back(state);
+    prefix_.push_back(r);
+  }
+}
+
+RouteResult RouteCache::with_tail(const Scenario& s, int k, std::span<const int> tail) const {
+  RouteState state = states_[k];
+  RouteResult r = prefix_[k];
+  for (const int fire : tail) {
+    const TaskStep step = advance(s, uav_, state, fire, policy_);
+    accumulate(r, step, state);
+  }
+  return r;
+}
+
+std::optional<RouteResult> RouteCache::with_tail(const Scenario& s, int k,
+                                                 std::span<const int> tail,
+                                                 const CostLimit& limit) const {
+  RouteState state = states_[k];
+  RouteResult r = prefix_[k];
+  if (limit.reached_by(r)) return std::nullopt;
+  for (const int fire : tail) {
+    const TaskStep step = advance(s, uav_, state, fire, policy_);
+    accumulate(r, step, state);
+    if (limit.reached_by(r)) return std::nullopt;
+  }
+  return r;
+}
+
+}  // namespace garst::search

@@ -1,0 +1,428 @@
+#include "garst/solvers/memetic.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <thread>
+
+#include "garst/search/local_search.hpp"
+#include "garst/search/neighbours.hpp"
+#include "garst/solvers/greedy.hpp"
+
+namespace garst {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// For each fire, who serves it and after which fire: uav·(n+1) + predecessor + 1, or -1 when
+// unserved. Two plans differ in a fire's "pair" when these keys differ (broken pairs).
+std::vector<int> pair_keys(const Routes& routes, int n) {
+  std::vector<int> keys(n, -1);
+  for (int r = 0; r < static_cast<int>(routes.size()); ++r)
+    for (std::size_t k = 0; k < routes[r].size(); ++k)
+      keys[routes[r][k]] = r * (n + 1) + (k == 0 ? 0 : routes[r][k - 1] + 1);
+  return keys;
+}
+
+struct Individual {
+  Routes routes;
+  Objective objective;
+  std::vector<int> keys;
+};
+
+bool strictly_better(const Objective& a, const Objective& b) {
+  if (a.infeasible != b.infeasible) return a.infeasible < b.infeasible;
+  return a.total_quench < b.total_quench - 1e-9 * std::max(1.0, std::abs(b.total_quench));
+}
+
+// The population with its broken-pairs distance matrix, kept up to date on insert and erase.
+class Population {
+ public:
+  explicit Population(int n) : n_(n) {}
+
+  int size() const { return static_cast<int>(members_.size()); }
+  const Individual& operator[](int i) const { return members_[i]; }
+  void clear() {
+    members_.clear();
+    distance_.clear();
+  }
+
+  void add(Individual individual) {
+    std::vector<double> row;
+    for (int i = 0; i < size(); ++i) {
+      const double d = broken_pairs(members_[i], individual);
+      distance_[i].push_back(d);
+      row.push_back(d);
+    }
+    row.push_back(0.0);
+    distance_.push_back(std::move(row));
+    members_.push_back(std::move(individual));
+  }
+
+  void erase(int index) {
+    members_.erase(members_.begin() + index);
+    distance_.erase(distance_.begin() + index);
+    for (auto& row : distance_) row.erase(row.begin() + index);
+  }
+
+  // HGS biased fitness: rank by objective plus, weighted by (1 − elite/P), rank by the mean
+  // distance to the `closest` nearest members (more distant = better). Lower is better.
+  std::vector<double> biased_fitness(int elite, int closest) const {
+    const int p = size();
+    std::vector<double> fitness(p, 0.0);
+    if (p <= 1) return fitness;
+    std::vector<int> by_cost(p), by_diversity(p);
+    std::iota(by_cost.begin(), by_cost.end(), 0);
+    std::iota(by_diversity.begin(), by_diversity.end(), 0);
+    std::stable_sort(by_cost.begin(), by_cost.end(),
+                     [&](int a, int b) { return members_[a].objective < members_[b].objective; });
+    std::vector<double> contribution(p);
+    for (int i = 0; i < p; ++i) contribution[i] = diversity_contribution(i, closest);
+    std::stable_sort(by_diversity.begin(), by_diversity.end(),
+                     [&](int a, int b) { return contribution[a] > contribution[b]; });
+    const double weight = 1.0 - std::min(1.0, static_cast<double>(elite) / p);
+    for (int rank = 0; rank < p; ++rank) {
+      fitness[by_cost[rank]] += static_cast<double>(rank) / (p - 1);
+      fitness[by_diversity[rank]] += weight * rank / (p - 1);
+    }
+    return fitness;
+  }
+
+  // A member identical in structure to an earlier one (distance 0); -1 if none.
+  int find_clone() const {
+    for (int i = size() - 1; i > 0; --i)
+      for (int j = 0; j < i; ++j)
+        if (distance_[i][j] == 0.0) return i;
+    return -1;
+  }
+
+ private:
+  double broken_pairs(const Individual& a, const Individual& b) const {
+    int differ = 0;
+    for (int f = 0; f < n_; ++f) differ += a.keys[f] != b.keys[f];
+    return n_ > 0 ? static_cast<double>(differ) / n_ : 0.0;
+  }
+
+  double diversity_contribution(int i, int closest) const {
+    std::vector<double> d;
+    for (int j = 0; j < size(); ++j)
+      if (j != i) d.push_back(distance_[i][j]);
+    const auto take = std::min<std::size_t>(d.size(), static_cast<std::size_t>(closest));
+    std::partial_sort(d.begin(), d.begin() + take, d.end());
+    return take > 0 ? std::accumulate(d.begin(), d.begin() + take, 0.0) / static_cast<double>(take) : 0.0;
+  }
+
+  int n_;
+  std::vector<Individual> members_;
+  std::vector<std::vector<double>> distance_;
+};
+
+// A plan to improve, with its own random stream (so the result of the local search does not
+// depend on which thread runs it).
+struct Job {
+  Routes routes;
+  std::uint64_t seed = 0;
+  bool explore = false;  // search with the adaptive penalty first
+  Objective before, objective;  // before and after the local search
+  Routes original;              // the plan before the local search
+  int explored_infeasible = 0;  // unserved fires after the penalised search
+};
+
+Job make_job(Routes routes, std::uint64_t seed, bool explore) {
+  Job job;
+  job.routes = std::move(routes);
+  job.seed = seed;
+  job.explore = explore;
+  return job;
+}
+
+class Memetic {
+ public:
+  Memetic(const Scenario& s, Rng& rng, const SolveOptions& options, const MemeticParams& params)
+      : s_(s), rng_(rng), options_(options), params_(params), population_(s.num_fires()),
+        neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
+                                                std::min(params.granular_uavs, s.num_uavs()))),
+        start_(Clock::now()), last_progress_(start_) {
+    const int threads = std::max(1, options.threads);
+    for (int t = 0; t < threads; ++t) workers_.emplace_back(s, neighbours_, options.evaluation.policy);
+  }
+
+  SolveResult run();
+
+ private:
+  bool out_of_time() const {
+    return std::chrono::duration<double>(Clock::now() - start_).count() >= options_.time_limit_s;
+  }
+  bool should_stop() const {
+    return out_of_time() || iterations_ >= params_.max_iterations ||
+           since_best_ >= params_.stop_after;
+  }
+
+  void start_population();
+  Routes random_plan();
+  Routes crossover(const Individual& a, const Individual& b);
+  int tournament(const std::vector<double>& fitness);
+  void improve(std::vector<Job>& jobs);
+  void improve_one(search::LocalSearch& worker, Job& job) const;
+  void admit(Job& job, bool count_as_child);
+  void select_survivors();
+  void adapt_penalty();
+  void report_progress();
+
+  const Scenario& s_;
+  Rng& rng_;
+  const SolveOptions& options_;
+  const MemeticParams& params_;
+  Population population_;
+  search::Neighbours neighbours_;
+  std::vector<search::LocalSearch> workers_;
+  Clock::time_point start_, last_progress_;
+
+  Individual best_;
+  double penalty_ = 1;
+  int best_infeasible_at_batch_ = 0;  // the best's infeasible count when the batch began
+  std::int64_t iterations_ = 0, since_best_ = 0, since_restart_ = 0;
+  int restarts_ = 0, generations_ = 0;
+  int window_children_ = 0, window_feasible_ = 0;
+  double last_share_ = 0;
+  std::vector<GenerationRecord> history_;
+};
+
+Routes Memetic::random_plan() {
+  // Each fire to one of its nearest UAV starts at random, each route in deadline order or (half
+  // the time) in random order: a cheap, varied start that the local search then repairs.
+  const int n = s_.num_fires();
+  Routes routes(s_.num_uavs());
+  for (int f = 0; f < n; ++f) {
+    const auto& near = neighbours_.uavs[f];
+    routes[near[rng_.below(near.size())]].push_back(f);
+  }
+  for (int r = 0; r < static_cast<int>(routes.size()); ++r) {
+    if (rng_.bernoulli(0.5)) {
+      rng_.shuffle(std::span<int>(routes[r]));
+    } else {
+      std::stable_sort(routes[r].begin(), routes[r].end(),
+                       [&](int a, int b) { return s_.deadline(r, a) < s_.deadline(r, b); });
+    }
+  }
+  return routes;
+}
+
+// Route-based crossover: each UAV's route comes whole from parent a, or as b's route without
+// the fires already taken from a, or (order crossover, OX) as a random segment of a's route at
+// its place in a, with b's remaining fires of that route around it in b's order. Fires in no
+// child route go to the pool, where the local search's insertion moves place them. Routes stay
+// with their UAV, whose start and speed their cost depends on; the OX case recombines orders,
+// which matters most with few UAVs (with one UAV the other two cases only clone a parent).
+Routes Memetic::crossover(const Individual& a, const Individual& b) {
+  const int m = s_.num_uavs();
+  enum class From { a_whole, a_segment, b_rest };
+  std::vector<From> from(m);
+  std::vector<std::pair<int, int>> segment(m);  // [begin, end) in a's route
+  std::vector<char> used(s_.num_fires(), 0);
+  for (int r = 0; r < m; ++r) {
+    const double p = rng_.uniform01();
+    const int size = static_cast<int>(a.routes[r].size());
+    from[r] = p < 0.4 ? From::a_whole : (p < 0.6 && size >= 2 ? From::a_segment : From::b_rest);
+    if (from[r] == From::a_segment) {
+      int i = rng_.uniform_int(0, size - 1), j = rng_.uniform_int(0, size - 1);
+      if (i > j) std::swap(i, j);
+      segment[r] = {i, j + 1};
+    } else if (from[r] == From::a_whole) {
+      segment[r] = {0, size};
+    }
+    if (from[r] != From::b_rest)
+      for (int k = segment[r].first; k < segment[r].second; ++k) used[a.routes[r][k]] = 1;
+  }
+  Routes child(m);
+  for (int r = 0; r < m; ++r) {
+    if (from[r] == From::a_whole) {
+      child[r] = a.routes[r];
+      continue;
+    }
+    std::vector<int> rest;
+    for (const int f : b.routes[r])
+      if (!used[f]) rest.push_back(f);
+    for (const int f : rest) used[f] = 1;
+    if (from[r] == From::b_rest) {
+      child[r] = std::move(rest);
+      continue;
+    }
+    const auto [begin, end] = segment[r];
+    const auto before = std::min<std::size_t>(static_cast<std::size_t>(begin), rest.size());
+    child[r].assign(rest.begin(), rest.begin() + before);
+    child[r].insert(child[r].end(), a.routes[r].begin() + begin, a.routes[r].begin() + end);
+    child[r].insert(child[r].end(), rest.begin() + before, rest.end());
+  }
+  return child;
+}
+
+int Memetic::tournament(const std::vector<double>& fitness) {
+  const int p = population_.size();
+  const int i = static_cast<int>(rng_.below(p)), j = static_cast<int>(rng_.below(p));
+  return fitness[j] < fitness[i] ? j : i;
+}
+
+// The penalised search explores (a finite penalty lets it trade a served fire for time); a
+// second search with an infinite penalty, the true lexicographic objective, then ends every
+// child in a local optimum of the objective. A finite penalty alone can leave a plan that
+// serves a fire with a long quench (near its deadline) for one that drops it, which the
+// objective forbids. Plans of a (re)start are searched with the true objective only.
+void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
+  Rng rng(job.seed);
+  job.original = job.routes;
+  job.before = evaluate_objective(s_, job.routes, options_.evaluation.policy);
+  if (job.explore) {
+    worker.run(job.routes, rng, penalty_);
+    job.explored_infeasible = evaluate_objective(s_, job.routes, options_.evaluation.policy).infeasible;
+  }
+  worker.run(job.routes, rng, INFINITY);
+  job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
+}
+
+// Local search on every job; job j runs on thread j mod T, each with its own seed, so the
+// results are the same for any number of threads.
+void Memetic::improve(std::vector<Job>& jobs) {
+  const int threads = std::min<int>(static_cast<int>(workers_.size()), static_cast<int>(jobs.size()));
+  auto work = [&](int t) {
+    for (std::size_t j = t; j < jobs.size(); j += threads) improve_one(workers_[t], jobs[j]);
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < threads; ++t) helpers.emplace_back(work, t);
+  work(0);
+  for (auto& h : helpers) h.join();
+}
+
+void Memetic::admit(Job& job, bool count_as_child) {
+  if (count_as_child) {
+    ++iterations_;
+    ++since_best_;
+    ++since_restart_;
+    ++window_children_;
+    if (job.explored_infeasible <= best_infeasible_at_batch_) ++window_feasible_;
+  }
+  // The best seen includes plans before their search (never return worse than anything seen).
+  if (job.before < best_.objective && job.before < job.objective)
+    best_ = {job.original, job.before, {}};
+  if (strictly_better(job.objective, best_.objective)) {
+    since_best_ = 0;
+    since_restart_ = 0;
+  }
+  if (job.objective < best_.objective) best_ = {job.routes, job.objective, {}};
+  population_.add({std::move(job.routes), job.objective, pair_keys(job.routes, s_.num_fires())});
+}
+
+void Memetic::select_survivors() {
+  while (population_.size() > params_.population) {
+    int worst = population_.find_clone();
+    if (worst < 0) {
+      const auto fitness = population_.biased_fitness(params_.elite, params_.closest);
+      worst = static_cast<int>(std::max_element(fitness.begin(), fitness.end()) - fitness.begin());
+    }
+    population_.erase(worst);
+  }
+  GenerationRecord record;
+  record.generation = generations_++;
+  record.best_J = best_.objective.J(options_.evaluation.kappa);
+  record.population = population_.size();
+  double sum = 0;
+  for (int i = 0; i < population_.size(); ++i) {
+    sum += population_[i].objective.J(options_.evaluation.kappa);
+    record.feasible += population_[i].objective.infeasible == 0;
+  }
+  record.mean_J = sum / std::max(1, population_.size());
+  history_.push_back(record);
+}
+
+// Aim the penalty at a target share of children with no more unserved fires than the best.
+void Memetic::adapt_penalty() {
+  if (window_children_ < 100) return;
+  const double share = static_cast<double>(window_feasible_) / window_children_;
+  if (share < params_.target_feasible - 0.05) penalty_ *= 1.2;
+  if (share > params_.target_feasible + 0.05) penalty_ *= 0.85;
+  penalty_ = std::clamp(penalty_, 0.1, 1e7);
+  last_share_ = share;
+  window_children_ = window_feasible_ = 0;
+}
+
+void Memetic::report_progress() {
+  if (!options_.progress) return;
+  const auto now = Clock::now();
+  if (std::chrono::duration<double>(now - last_progress_).count() < params_.progress_every_s) return;
+  last_progress_ = now;
+  std::ostringstream line;
+  line << "memetic: iteration " << iterations_ << ", best (" << best_.objective.infeasible
+       << " infeasible, " << best_.objective.total_quench << " s quench), feasible share "
+       << last_share_ << ", penalty " << penalty_;
+  options_.progress(line.str());
+}
+
+void Memetic::start_population() {
+  population_.clear();
+  for (int built = 0; built < params_.initial && !out_of_time(); built += params_.batch) {
+    std::vector<Job> jobs;
+    for (int j = 0; j < std::min(params_.batch, params_.initial - built); ++j)
+      jobs.push_back(make_job(random_plan(), rng_.child_seed(), false));
+    best_infeasible_at_batch_ = best_.objective.infeasible;
+    improve(jobs);
+    for (auto& job : jobs) admit(job, false);
+    report_progress();
+  }
+}
+
+SolveResult Memetic::run() {
+  // The greedy plan is the floor: the result is never worse than it.
+  Job seed = make_job(greedy_routes(s_), rng_.child_seed(), false);
+  best_ = {seed.routes, evaluate_objective(s_, seed.routes, options_.evaluation.policy), {}};
+  double served = std::max(1, s_.num_fires() - best_.objective.infeasible);
+  penalty_ = best_.objective.total_quench > 0 ? 2.0 * best_.objective.total_quench / served : 100.0;
+  std::vector<Job> first{seed};
+  best_infeasible_at_batch_ = best_.objective.infeasible;
+  improve(first);
+  admit(first[0], false);
+  start_population();
+
+  while (!should_stop()) {
+    if (since_restart_ >= params_.restart_after) {
+      ++restarts_;
+      since_restart_ = 0;
+      start_population();
+      continue;
+    }
+    const auto fitness = population_.biased_fitness(params_.elite, params_.closest);
+    std::vector<Job> jobs;
+    for (int j = 0; j < params_.batch; ++j) {
+      const int a = tournament(fitness), b = tournament(fitness);
+      jobs.push_back(make_job(crossover(population_[a], population_[b]), rng_.child_seed(), true));
+    }
+    best_infeasible_at_batch_ = best_.objective.infeasible;
+    improve(jobs);
+    for (auto& job : jobs) admit(job, true);
+    if (population_.size() >= params_.population + params_.generation) select_survivors();
+    adapt_penalty();
+    report_progress();
+  }
+
+  std::uint64_t moves = 0;
+  for (const auto& w : workers_) moves += w.moves_evaluated();
+  SolveResult result{best_.routes, history_, nlohmann::json::object()};
+  result.info["iterations"] = iterations_;
+  result.info["restarts"] = restarts_;
+  result.info["local_search_moves"] = moves;
+  result.info["penalty"] = penalty_;
+  return result;
+}
+
+}  // namespace
+
+SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
+                          const MemeticParams& params) {
+  if (scenario.num_fires() == 0 || scenario.num_uavs() == 0)
+    return {greedy_routes(scenario), {}, nlohmann::json::object()};
+  Memetic search(scenario, rng, options, params);
+  return search.run();
+}
+
+}  // namespace garst

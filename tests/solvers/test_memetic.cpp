@@ -1,0 +1,133 @@
+// Solver memetic against a brute-force optimum on tiny instances, plus its guarantees: never
+// worse than greedy, the same result for any thread count.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+#include "garst/model/generator.hpp"
+#include "garst/solvers/greedy.hpp"
+#include "garst/solvers/memetic.hpp"
+
+namespace garst {
+namespace {
+
+// Calls f(counts) for every way to write n as an ordered sum of m parts >= 0.
+template <class F>
+void for_each_composition(int n, int m, std::vector<int>& counts, int index, F&& f) {
+  if (index == m - 1) {
+    counts[index] = n;
+    f(counts);
+    return;
+  }
+  for (int c = 0; c <= n; ++c) {
+    counts[index] = c;
+    for_each_composition(n - c, m, counts, index + 1, f);
+  }
+}
+
+// The optimum by enumeration of every order of all fires and every cut into m routes, scored
+// by the evaluator. Plans leaving fires unserved need no enumeration under the skip policy:
+// appending the unserved fires to the end of any route gives a plan at least as good (each
+// appended fire is either skipped, changing nothing, or served, one infeasible fewer).
+Objective brute_force(const Scenario& s) {
+  const int n = s.num_fires(), m = s.num_uavs();
+  std::vector<int> order(n), counts(m);
+  std::iota(order.begin(), order.end(), 0);
+  Objective best{n + 1, 0};
+  do {
+    for_each_composition(n, m, counts, 0, [&](const std::vector<int>& c) {
+      const Objective o = evaluate_objective(s, order, c);
+      if (o < best) best = o;
+    });
+  } while (std::next_permutation(order.begin(), order.end()));
+  return best;
+}
+
+Scenario tiny_scenario(Rng& rng) {
+  GeneratorOptions g;
+  g.fires = rng.uniform_int(3, 7);
+  g.uavs = rng.uniform_int(1, 3);
+  // Larger areas than the paper's now and then, so that some optima leave fires unserved.
+  g.width = g.height = rng.bernoulli(0.5) ? 1000.0 : rng.uniform(1500, 4000);
+  return Scenario(generate_scenario(g, rng));
+}
+
+bool same_objective(const Objective& a, const Objective& b) {
+  return a.infeasible == b.infeasible &&
+         std::abs(a.total_quench - b.total_quench) <= 1e-9 * std::max(1.0, b.total_quench);
+}
+
+TEST(Memetic, FindsTheBruteForceOptimumOnTinyInstances) {
+  Rng rng(99);
+  const int instances = 100;
+  int optimal = 0, with_unserved = 0;
+  for (int i = 0; i < instances; ++i) {
+    const Scenario s = tiny_scenario(rng);
+    const Objective optimum = brute_force(s);
+    Rng solver_rng(static_cast<std::uint64_t>(i) + 1);
+    const SolveResult r = make_solver("memetic")->solve(s, solver_rng, {});
+    ASSERT_FALSE(validate_routes(s, r.routes).has_value());
+    const Objective got = evaluate_objective(s, r.routes);
+    // Better than the optimum would be a bug in the solver, the evaluator or this test.
+    ASSERT_FALSE(got < optimum && !same_objective(got, optimum))
+        << "instance " << i << ": " << got.total_quench << " < optimum " << optimum.total_quench;
+    if (!same_objective(got, optimum))
+      std::printf("instance %d: n=%d m=%d got (%d, %.4f) optimum (%d, %.4f)\n", i, s.num_fires(),
+                  s.num_uavs(), got.infeasible, got.total_quench, optimum.infeasible,
+                  optimum.total_quench);
+    optimal += same_objective(got, optimum);
+    with_unserved += optimum.infeasible > 0;
+  }
+  EXPECT_GE(optimal, instances * 98 / 100);
+  EXPECT_GT(with_unserved, 5);  // the set includes missions that cannot be fully served
+}
+
+MemeticParams quick_params() {
+  MemeticParams p;
+  p.initial = 12;
+  p.population = 10;
+  p.generation = 10;
+  p.max_iterations = 120;
+  p.restart_after = 60;
+  return p;
+}
+
+TEST(Memetic, SameSeedSameResultForOneAndTwoThreads) {
+  Rng gen(5);
+  GeneratorOptions g;
+  g.fires = 30;
+  g.uavs = 5;
+  const Scenario s(generate_scenario(g, gen));
+  SolveOptions one, two;
+  two.threads = 2;
+  Rng a(42), b(42);
+  const SolveResult ra = solve_memetic(s, a, one, quick_params());
+  const SolveResult rb = solve_memetic(s, b, two, quick_params());
+  EXPECT_EQ(ra.routes, rb.routes);
+  EXPECT_EQ(ra.info, rb.info);
+  EXPECT_EQ(a.next_u64(), b.next_u64());  // both drew the same numbers from the run's Rng
+}
+
+TEST(Memetic, NeverWorseThanGreedy) {
+  Rng gen(11);
+  for (int i = 0; i < 8; ++i) {
+    GeneratorOptions g;
+    g.fires = gen.uniform_int(5, 30);
+    g.uavs = gen.uniform_int(1, 6);
+    g.width = g.height = gen.uniform(1000, 2000);
+    const Scenario s(generate_scenario(g, gen));
+    const Objective greedy = evaluate_objective(s, greedy_routes(s));
+    for (const double limit : {0.0, double{INFINITY}}) {  // even with no time at all
+      SolveOptions options;
+      options.time_limit_s = limit;
+      Rng rng(static_cast<std::uint64_t>(i));
+      const Objective got = evaluate_objective(s, solve_memetic(s, rng, options, quick_params()).routes);
+      EXPECT_FALSE(greedy < got) << "instance " << i << " limit " << limit;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace garst
