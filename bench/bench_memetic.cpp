@@ -4,7 +4,7 @@
 //   bench_memetic N M INSTANCES [THREADS] [granular_k] [stop_after] [restart_after] [initial]
 //
 // The area is scaled to keep the paper's 25 fires per km²: width = height = 1000·sqrt(N/25) m
-// for N > 25; 1 km² otherwise (the paper's sizes). Prints per-instance lines and a summary:
+// for N >= 100; 1 km² otherwise (the paper's sizes). Prints per-instance lines and a summary:
 // success rates, mean quench over instances both solve fully, mean time per solve and per
 // local-search move (solve time / moves evaluated, so an upper bound).
 #include <chrono>
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     GeneratorOptions g;
     g.fires = n;
     g.uavs = m;
-    g.width = g.height = n > 25 ? 1000.0 * std::sqrt(n / 25.0) : 1000.0;
+    g.width = g.height = n >= 100 ? 1000.0 * std::sqrt(n / 25.0) : 1000.0;
     Rng gen(1000 + static_cast<std::uint64_t>(i));
     const Scenario s(generate_scenario(g, gen));
     const Objective greedy = evaluate_objective(s, greedy_routes(s));

@@ -23,7 +23,7 @@ std::string default_output(const std::string& scenario_path) {
 
 void add_solve(CLI::App& app) {
   struct Args {
-    std::string scenario, output, solver = "garst";
+    std::string scenario, output, solver = "memetic";
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
