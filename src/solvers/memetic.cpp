@@ -145,7 +145,10 @@ class Memetic {
         neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
                                                 std::min(params.granular_uavs, s.num_uavs()))),
         start_(Clock::now()), last_progress_(start_) {
-    const int threads = std::max(1, options.threads);
+    // Threads only pay on large missions: a child's local search at n = 30 takes about a
+    // millisecond, less than starting and scheduling a thread on a busy machine. Which thread
+    // runs a child never changes its result, so this choice cannot change the plan.
+    const int threads = s.num_fires() >= params.parallel_from_fires ? std::max(1, options.threads) : 1;
     for (int t = 0; t < threads; ++t) workers_.emplace_back(s, neighbours_, options.evaluation.policy);
   }
 

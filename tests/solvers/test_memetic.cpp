@@ -91,6 +91,7 @@ MemeticParams quick_params() {
   p.generation = 10;
   p.max_iterations = 120;
   p.restart_after = 60;
+  p.parallel_from_fires = 1;  // really use the threads
   return p;
 }
 

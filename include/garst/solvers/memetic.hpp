@@ -20,6 +20,7 @@ struct MemeticParams {
   int granular_k = 10;         // nearest compatible fires per fire
   int granular_uavs = 5;       // nearest UAV starts per fire (front-of-route moves)
   int batch = 4;               // children made and improved together (parallel unit)
+  int parallel_from_fires = 100;  // fewer fires: SolveOptions::threads is not used
   std::int64_t max_iterations = 20000;  // children in all
   std::int64_t stop_after = 300;        // children without a new best before stopping
   std::int64_t restart_after = 150;    // children without a new best before a restart
