@@ -1,7 +1,6 @@
 #include "garst/search/neighbours.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <utility>
 

@@ -58,7 +58,6 @@ class LocalSearch {
   Routes routes_;
   std::vector<RouteCache> caches_;
   std::vector<Place> where_;
-  std::vector<int> pool_;
   std::vector<int> cand_[2];
   std::uint64_t moves_evaluated_ = 0;
 };
