@@ -6,6 +6,7 @@
 #include "garst/solvers/cbba.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/random_search.hpp"
+#include "garst/solvers/memetic.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 
@@ -22,6 +23,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"exact", [] { return std::make_unique<ExactSolver>(); }},
       {"random", [] { return std::make_unique<RandomSearchSolver>(); }},
       {"cbba", [] { return std::make_unique<CbbaSolver>(); }},
+      {"memetic", [] { return std::make_unique<MemeticSolver>(); }},
   };
   return entries;
 }
