@@ -11,5 +11,6 @@ void add_evaluate(CLI::App& app);
 void add_compare(CLI::App& app);
 void add_montecarlo(CLI::App& app);
 void add_plot(CLI::App& app);
+void add_calibrate(CLI::App& app);
 
 }  // namespace garst::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   garst::cli::add_compare(app);
   garst::cli::add_montecarlo(app);
   garst::cli::add_plot(app);
+  garst::cli::add_calibrate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
