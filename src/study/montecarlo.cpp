@@ -1,6 +1,7 @@
 #include "garst/study/montecarlo.hpp"
 
 #include <atomic>
+#include <condition_variable>
 #include <chrono>
 #include <exception>
 #include <mutex>
@@ -35,34 +36,41 @@ MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const Sce
 std::vector<MonteCarloRun> execute_all(const MonteCarloOptions& o, const std::vector<RunPlan>& plans,
                                        const std::vector<ScenarioSpec>& layouts) {
   std::vector<MonteCarloRun> runs(plans.size());
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;  // guarded by `mutex`
   std::exception_ptr failure;
-  std::mutex failure_mutex;
+  std::mutex mutex;
+  std::condition_variable progressed;
   auto worker = [&] {
     for (std::size_t k; (k = next++) < plans.size();) {
       try {
         runs[k] = execute(o, plans[k], layouts[plans[k].layout]);
       } catch (...) {
-        const std::lock_guard lock(failure_mutex);
+        const std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
         next = plans.size();
       }
-      ++done;
+      {
+        const std::lock_guard lock(mutex);
+        ++done;
+      }
+      progressed.notify_one();
     }
   };
   std::vector<std::thread> workers;
   for (int t = 0; t < std::max(1, o.threads); ++t) workers.emplace_back(worker);
-  std::size_t reported = 0;
-  while (reported < plans.size() && !failure) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    const std::size_t now = done;
-    if (now != reported && o.progress) o.progress(static_cast<int>(now), static_cast<int>(plans.size()));
-    reported = now;
-    if (next >= plans.size() && done >= plans.size()) break;
+  {
+    // Report at most every 100 ms, and at once when the last run ends.
+    std::unique_lock lock(mutex);
+    std::size_t reported = 0;
+    while (done < plans.size() && !failure) {
+      progressed.wait_for(lock, std::chrono::milliseconds(100), [&] { return done == plans.size() || failure; });
+      if (done != reported && o.progress && !failure) o.progress(static_cast<int>(done), static_cast<int>(plans.size()));
+      reported = done;
+    }
   }
   for (auto& w : workers) w.join();
   if (failure) std::rethrow_exception(failure);
-  if (o.progress && reported != plans.size()) o.progress(static_cast<int>(plans.size()), static_cast<int>(plans.size()));
   return runs;
 }
 
