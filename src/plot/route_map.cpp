@@ -168,9 +168,14 @@ std::vector<detail::LegendEntry> map_legend(const Scenario& s, const std::vector
   entries.push_back({Swatch::circle, kFireFill, "fire when reached"});
   entries.push_back({Swatch::faint_circle, kFireStroke, "fire at t = 0"});
   entries.push_back({Swatch::cross, kUnservedColour, "unserved: " + std::to_string(unserved.size())});
-  // The unserved fires by name, 5 per line so that the panel keeps its width.
-  for (std::size_t i = 0; i < unserved.size(); i += 5)
-    entries.push_back({Swatch::text, kUnservedColour, "  " + join_fires(unserved, i, 5)});
+  // The unserved fires by name, 5 per line so that the panel keeps its width; past 8 lines
+  // the rest is counted, not listed (the map marks every one of them).
+  constexpr std::size_t kPerLine = 5, kMaxListed = 8 * kPerLine;
+  const std::size_t listed = std::min(unserved.size(), kMaxListed);
+  for (std::size_t i = 0; i < listed; i += kPerLine)
+    entries.push_back({Swatch::text, kUnservedColour, "  " + join_fires(unserved, i, std::min(kPerLine, listed - i))});
+  if (unserved.size() > listed)
+    entries.push_back({Swatch::text, kUnservedColour, "  and " + std::to_string(unserved.size() - listed) + " more"});
   entries.push_back({Swatch::text, kInkColour, "circles to scale"});
   entries.push_back({Swatch::text, kInkColour, "(at least " + svg_number(kMinFireRadius) + " px)"});
   return entries;
