@@ -1,12 +1,16 @@
-// Test oracle: the lexicographic optimum of a tiny instance by enumerating every assignment of
-// fires to UAVs (or to no UAV) and every visit order of each route. Given an assignment, the UAVs'
-// routes do not interact, and (infeasible, quench) pairs add component-wise, which keeps the
-// lexicographic order; so the best plan for an assignment takes each UAV's best order.
+// Test oracle shared by the solver tests: the lexicographic optimum of a tiny instance by
+// enumerating every assignment of fires to UAVs (or to no UAV) and every visit order of each
+// route, each scored by the one evaluator. For a fixed assignment the UAVs' routes do not
+// interact and (infeasible, quench) pairs add component-wise, which keeps the lexicographic
+// order; so the best plan of an assignment is the sum of each UAV's best order of its set,
+// tabulated per (UAV, subset).
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
+#include "garst/model/generator.hpp"
 #include "garst/schedule/evaluator.hpp"
 
 namespace garst::testing {
@@ -15,33 +19,58 @@ namespace garst::testing {
 // paper's chromosome can express when n >= m).
 inline Objective brute_force_optimum(const Scenario& s, bool every_uav_busy = false) {
   const int n = s.num_fires(), m = s.num_uavs();
-  std::vector<int> owner(n, 0);  // 0..m-1 a UAV, m: no UAV
-  Objective best{n + 1, 0};
-  for (;;) {
-    Objective plan;
-    bool allowed = true;
-    for (int i = 0; i < m && allowed; ++i) {
+  std::vector<std::vector<Objective>> best_route(m, std::vector<Objective>(1u << n));
+  for (int i = 0; i < m; ++i) {
+    for (unsigned set = 0; set < (1u << n); ++set) {
       std::vector<int> route;
-      for (int f = 0; f < n; ++f)
-        if (owner[f] == i) route.push_back(f);
-      if (every_uav_busy && route.empty()) allowed = false;
-      Objective best_order{n + 1, 0};
-      do {  // route is sorted, so this visits every order once
+      for (int j = 0; j < n; ++j)
+        if (set >> j & 1u) route.push_back(j);
+      Objective best{n + 1, 0};
+      do {  // route starts sorted, so this visits every order once
         const RouteResult r = evaluate_route(s, i, route);
-        const Objective o{r.infeasible, r.total_quench};
-        if (o < best_order) best_order = o;
+        best = std::min(best, Objective{r.infeasible, r.total_quench});
       } while (std::next_permutation(route.begin(), route.end()));
-      plan.infeasible += best_order.infeasible;
-      plan.total_quench += best_order.total_quench;
+      best_route[i][set] = best;
     }
-    for (int f = 0; f < n; ++f) plan.infeasible += owner[f] == m ? 1 : 0;
-    if (allowed && plan < best) best = plan;
-    // Next assignment, as an n-digit number in base m + 1.
-    int f = 0;
-    while (f < n && ++owner[f] > m) owner[f++] = 0;
-    if (f == n) break;
+  }
+  Objective best{n + 1, 0};
+  std::vector<int> owner(n, 0);  // owner[j] in 0..m: a UAV, or m for "unserved"
+  for (;;) {
+    std::vector<unsigned> sets(m, 0);
+    Objective total{0, 0};
+    for (int j = 0; j < n; ++j) {
+      if (owner[j] == m) ++total.infeasible;
+      else sets[owner[j]] |= 1u << j;
+    }
+    bool allowed = true;
+    for (int i = 0; i < m; ++i) {
+      allowed = allowed && !(every_uav_busy && sets[i] == 0);
+      total.infeasible += best_route[i][sets[i]].infeasible;
+      total.total_quench += best_route[i][sets[i]].total_quench;
+    }
+    if (allowed) best = std::min(best, total);
+    int j = 0;  // next assignment, counting in base m + 1
+    while (j < n && ++owner[j] > m) owner[j++] = 0;
+    if (j == n) break;
   }
   return best;
+}
+
+// Equal infeasible counts and quench times equal to `relative` (sums in another order round
+// differently).
+inline bool same_objective(const Objective& a, const Objective& b, double relative = 1e-9) {
+  return a.infeasible == b.infeasible &&
+         std::abs(a.total_quench - b.total_quench) <= relative * std::max(1.0, std::abs(b.total_quench));
+}
+
+// A paper-style generated scenario.
+inline Scenario generated(int fires, int uavs, double spread_rate, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.fires = fires;
+  g.uavs = uavs;
+  g.spread_rate = spread_rate;
+  Rng rng(seed);
+  return Scenario(generate_scenario(g, rng));
 }
 
 }  // namespace garst::testing

@@ -13,51 +13,12 @@
 #include "garst/solvers/exact.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
+#include "solvers/brute_force.hpp"
 
 namespace garst {
 namespace {
 
-// Lexicographic minimum over all plans. For a fixed assignment the UAVs are independent and the
-// lexicographic order on (infeasible, quench) is compatible with addition, so the best plan of
-// an assignment is the sum of each UAV's best order of its fires; those are tabulated per
-// (UAV, subset) by trying every permutation with evaluate_route (skip policy).
-Objective brute_force(const Scenario& s) {
-  const int n = s.num_fires(), m = s.num_uavs();
-  std::vector<std::vector<Objective>> best_route(m, std::vector<Objective>(1u << n));
-  for (int i = 0; i < m; ++i) {
-    for (unsigned set = 0; set < (1u << n); ++set) {
-      std::vector<int> order;
-      for (int j = 0; j < n; ++j)
-        if (set >> j & 1u) order.push_back(j);
-      Objective best{n + 1, 0};
-      do {
-        const RouteResult r = evaluate_route(s, i, order);
-        best = std::min(best, Objective{r.infeasible, r.total_quench});
-      } while (std::next_permutation(order.begin(), order.end()));
-      best_route[i][set] = best;
-    }
-  }
-  Objective best{n + 1, 0};
-  std::vector<int> owner(n, 0);  // owner[j] in 0..m: a UAV, or m for "unserved"
-  for (;;) {
-    std::vector<unsigned> sets(m, 0);
-    int unserved = 0;
-    for (int j = 0; j < n; ++j) {
-      if (owner[j] == m) ++unserved;
-      else sets[owner[j]] |= 1u << j;
-    }
-    Objective total{unserved, 0};
-    for (int i = 0; i < m; ++i) {
-      total.infeasible += best_route[i][sets[i]].infeasible;
-      total.total_quench += best_route[i][sets[i]].total_quench;
-    }
-    best = std::min(best, total);
-    int j = 0;  // next assignment, counting in base m + 1
-    while (j < n && ++owner[j] > m) owner[j++] = 0;
-    if (j == n) break;
-  }
-  return best;
-}
+using testing::brute_force_optimum;
 
 // Paper-style instance, optionally heterogeneous (per-UAV speed and quench rate, per-fire
 // spread) and optionally with fast fires so that some cannot be reached in time.
@@ -83,7 +44,7 @@ void expect_matches_brute_force(const Scenario& s, const std::string& what) {
   const SolveResult r = ExactSolver().solve(s, rng, {});
   ASSERT_FALSE(validate_routes(s, r.routes).has_value()) << what;
   const Objective got = evaluate_objective(s, r.routes);
-  const Objective want = brute_force(s);
+  const Objective want = brute_force_optimum(s);
   EXPECT_EQ(got.infeasible, want.infeasible) << what;
   EXPECT_NEAR(got.total_quench, want.total_quench, 1e-9 * std::max(1.0, want.total_quench)) << what;
   // What exact claims is what its routes evaluate to.
@@ -108,7 +69,7 @@ TEST(Exact, MatchesBruteForceWhenSomeFiresAreOutOfReach) {
   for (std::uint64_t seed = 2000; seed < 2150; ++seed) {
     const Scenario s = tiny_instance(seed, seed % 2 == 0, true);
     expect_matches_brute_force(s, "fast seed " + std::to_string(seed));
-    with_infeasible += brute_force(s).infeasible > 0;
+    with_infeasible += brute_force_optimum(s).infeasible > 0;
   }
   EXPECT_GT(with_infeasible, 20);  // the family really exercises infeasibility
 }

@@ -13,23 +13,13 @@
 namespace garst {
 namespace {
 
-Scenario generated(int n, int m, double spread, std::uint64_t seed) {
-  GeneratorOptions g;
-  g.fires = n;
-  g.uavs = m;
-  g.spread_rate = spread;
-  Rng rng(seed);
-  return Scenario(generate_scenario(g, rng));
-}
+using testing::brute_force_optimum;
+using testing::generated;
+using testing::same_objective;
 
 SolveResult solve_garst(const Scenario& s, std::uint64_t seed, GarstParams params = {}, SolveOptions options = {}) {
   Rng rng(seed);
   return GarstSolver(params).solve(s, rng, options);
-}
-
-bool same_objective(const Objective& a, const Objective& b) {
-  return a.infeasible == b.infeasible &&
-         std::abs(a.total_quench - b.total_quench) <= 1e-9 * std::max(1.0, std::abs(b.total_quench));
 }
 
 TEST(GarstGa, IsRegisteredFirst) {
@@ -82,7 +72,7 @@ TEST(GarstGa, FindsTheBruteForceOptimumOnTinyInstances) {
     const int n = 1 + k % 6, m = 1 + (k / 6) % 2;
     const double spread = (k % 3 == 0) ? 0.07 : (k % 3 == 1 ? 0.12 : 0.2);
     const Scenario s = generated(n, m, spread, 1000 + k);
-    const Objective best = testing::brute_force_optimum(s);
+    const Objective best = brute_force_optimum(s);
     const Objective garst = evaluate_objective(s, solve_garst(s, k).routes);
     EXPECT_FALSE(garst < best && !same_objective(garst, best)) << "beat brute force on instance " << k;
     optimal += same_objective(garst, best) ? 1 : 0;
@@ -131,7 +121,7 @@ TEST(GarstGa, HandlesFewerFiresThanUavsAndEmptyScenarios) {
     const Scenario s = generated(n, 5, 0.07, 9);
     const SolveResult r = solve_garst(s, 2);
     EXPECT_FALSE(validate_routes(s, r.routes)) << n;
-    EXPECT_TRUE(same_objective(evaluate_objective(s, r.routes), testing::brute_force_optimum(s))) << n;
+    EXPECT_TRUE(same_objective(evaluate_objective(s, r.routes), brute_force_optimum(s))) << n;
   }
 }
 

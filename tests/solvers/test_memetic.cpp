@@ -9,41 +9,13 @@
 #include "garst/model/generator.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/memetic.hpp"
+#include "solvers/brute_force.hpp"
 
 namespace garst {
 namespace {
 
-// Calls f(counts) for every way to write n as an ordered sum of m parts >= 0.
-template <class F>
-void for_each_composition(int n, int m, std::vector<int>& counts, int index, F&& f) {
-  if (index == m - 1) {
-    counts[index] = n;
-    f(counts);
-    return;
-  }
-  for (int c = 0; c <= n; ++c) {
-    counts[index] = c;
-    for_each_composition(n - c, m, counts, index + 1, f);
-  }
-}
-
-// The optimum by enumeration of every order of all fires and every cut into m routes, scored
-// by the evaluator. Plans leaving fires unserved need no enumeration under the skip policy:
-// appending the unserved fires to the end of any route gives a plan at least as good (each
-// appended fire is either skipped, changing nothing, or served, one infeasible fewer).
-Objective brute_force(const Scenario& s) {
-  const int n = s.num_fires(), m = s.num_uavs();
-  std::vector<int> order(n), counts(m);
-  std::iota(order.begin(), order.end(), 0);
-  Objective best{n + 1, 0};
-  do {
-    for_each_composition(n, m, counts, 0, [&](const std::vector<int>& c) {
-      const Objective o = evaluate_objective(s, order, c);
-      if (o < best) best = o;
-    });
-  } while (std::next_permutation(order.begin(), order.end()));
-  return best;
-}
+using testing::brute_force_optimum;
+using testing::same_objective;
 
 Scenario tiny_scenario(Rng& rng) {
   GeneratorOptions g;
@@ -54,18 +26,13 @@ Scenario tiny_scenario(Rng& rng) {
   return Scenario(generate_scenario(g, rng));
 }
 
-bool same_objective(const Objective& a, const Objective& b) {
-  return a.infeasible == b.infeasible &&
-         std::abs(a.total_quench - b.total_quench) <= 1e-9 * std::max(1.0, b.total_quench);
-}
-
 TEST(Memetic, FindsTheBruteForceOptimumOnTinyInstances) {
   Rng rng(99);
   const int instances = 100;
   int optimal = 0, with_unserved = 0;
   for (int i = 0; i < instances; ++i) {
     const Scenario s = tiny_scenario(rng);
-    const Objective optimum = brute_force(s);
+    const Objective optimum = brute_force_optimum(s);
     Rng solver_rng(static_cast<std::uint64_t>(i) + 1);
     const SolveResult r = make_solver("memetic")->solve(s, solver_rng, {});
     ASSERT_FALSE(validate_routes(s, r.routes).has_value());

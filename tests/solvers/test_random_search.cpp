@@ -11,14 +11,9 @@
 namespace garst {
 namespace {
 
-Scenario generated(int n, int m, double spread, std::uint64_t seed) {
-  GeneratorOptions g;
-  g.fires = n;
-  g.uavs = m;
-  g.spread_rate = spread;
-  Rng rng(seed);
-  return Scenario(generate_scenario(g, rng));
-}
+using testing::brute_force_optimum;
+using testing::generated;
+using testing::same_objective;
 
 TEST(RandomSearch, IsRegistered) { EXPECT_EQ(make_solver("random")->name(), "random"); }
 
@@ -46,7 +41,7 @@ TEST(RandomSearch, FindsTheOptimumWhenTheSpaceIsTiny) {
     const Scenario s = generated(3, 1, 0.15, seed);
     Rng rng(seed);
     const Objective o = evaluate_objective(s, RandomSearchSolver().solve(s, rng, {}).routes);
-    const Objective best = testing::brute_force_optimum(s);
+    const Objective best = brute_force_optimum(s);
     EXPECT_EQ(o.infeasible, best.infeasible) << seed;
     EXPECT_NEAR(o.total_quench, best.total_quench, 1e-9 * std::max(1.0, best.total_quench)) << seed;
   }
