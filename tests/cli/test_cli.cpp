@@ -18,7 +18,7 @@ TEST(Cli, VersionAndHelp) {
   const CliRun v = garst("--version");
   EXPECT_EQ(v.status, 0);
   EXPECT_NE(v.out.find("garst "), std::string::npos);
-  for (const char* cmd : {"generate", "solve", "evaluate"}) {
+  for (const char* cmd : {"generate", "solve", "evaluate", "plot", "compare", "montecarlo", "calibrate", "import-firms"}) {
     const CliRun h = garst(std::string(cmd) + " --help");
     EXPECT_EQ(h.status, 0) << cmd;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << cmd;
