@@ -30,13 +30,18 @@ std::string table(const MonteCarloResult& r) {
   for (const auto& row : r.rows) any = any || !row.table1.is_null();
   if (any) {
     out << "\nTable I (run 0 of each n; J in minutes)\n";
-    std::snprintf(line, sizeof line, "%5s %10s %10s %10s %10s\n", "n", "J0_best", "J0_mean", "JN_best", "JN_mean");
+    std::snprintf(line, sizeof line, "%5s %10s %10s %10s %10s %12s %12s\n", "n", "J0_best", "J0_mean", "JN_best",
+                  "JN_mean", "feasible_0", "feasible_N");
     out << line;
     for (const auto& row : r.rows) {
       if (row.table1.is_null()) continue;
-      std::snprintf(line, sizeof line, "%5d %10.2f %10.2f %10.2f %10.2f\n", row.fires,
+      const auto feasible = [&](const char* key) {
+        return row.table1.contains(key) ? row.table1[key].dump() : std::string("-");
+      };
+      std::snprintf(line, sizeof line, "%5d %10.2f %10.2f %10.2f %10.2f %12s %12s\n", row.fires,
                     row.table1["J0_best_min"].get<double>(), row.table1["J0_mean_min"].get<double>(),
-                    row.table1["JN_best_min"].get<double>(), row.table1["JN_mean_min"].get<double>());
+                    row.table1["JN_best_min"].get<double>(), row.table1["JN_mean_min"].get<double>(),
+                    feasible("initial_feasible").c_str(), feasible("final_feasible").c_str());
       out << line;
     }
   }
