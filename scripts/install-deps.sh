@@ -8,6 +8,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev libbenchmark-dev librapidcheck-dev
   librsvg2-bin
+  clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
 )
 
 missing=()

@@ -6,3 +6,8 @@ bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGARST_WERROR=ON >/dev/null
 cmake --build build -j "$(nproc)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+# CI (CI=true) also runs the sanitizer build and every fuzz target for 60 s (docs/fuzzing.md).
+if [ "${CI:-}" = "true" ]; then
+  time bash scripts/sanitize.sh
+  time bash scripts/fuzz.sh 60
+fi

@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <functional>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
 
 #include "garst/util/error.hpp"
 
@@ -44,23 +47,122 @@ std::string show(const json& value) {
   return text;
 }
 
-json read_json_file(const std::string& path) {
+namespace {
+
+// Follows the parser through the document (nlohmann's parser callback sees every event) to refuse
+// what nlohmann accepts but a garst file must not contain: an object key given twice (nlohmann
+// keeps the last one silently, so a typo'd copy would win unnoticed), nesting deep enough to make
+// the recursive dump()/copy/compare of nlohmann::json overflow the stack, and documents so large
+// that memory runs out before any size limit of a reader applies.
+class ParseGuard {
+ public:
+  explicit ParseGuard(const std::string& file) : file_(file) {}
+
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        count_value();
+        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
+          fail("lists and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        frames_.push_back(Frame{event == E::object_start, {}, {}, 0});
+        break;
+      case E::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second)
+          fail(container_path() + " has the key \"" + shorten(printable(frame.key)) + "\" twice");
+        break;
+      }
+      case E::value:
+        count_value();
+        break;
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool is_object;
+    std::unordered_set<std::string> keys;  // objects: keys seen so far
+    std::string key;                       // objects: key of the current member
+    std::size_t count;                     // lists: elements seen so far
+  };
+
+  void count_value() {
+    if (++values_ > kMaxJsonValues) fail("has more than " + std::to_string(kMaxJsonValues) + " JSON values");
+    if (!frames_.empty() && !frames_.back().is_object) ++frames_.back().count;
+  }
+
+  // Where the innermost open object or list sits, in the notation of field errors: "fires[2]".
+  std::string container_path() const {
+    if (frames_.size() <= 1) return "the top level";
+    std::string path;
+    for (std::size_t i = 0; i + 1 < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.is_object)
+        path += (path.empty() ? "" : ".") + shorten(printable(f.key));
+      else
+        path += "[" + std::to_string(f.count - 1) + "]";
+    }
+    return path;
+  }
+
+  static std::string shorten(std::string text) {
+    if (text.size() > 60) text = text.substr(0, 57) + "...";
+    return text;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
+
+  const std::string& file_;
+  std::vector<Frame> frames_;
+  std::size_t values_ = 0;
+};
+
+// Reads at most kMaxFileBytes + 1 bytes, so that a huge file or an endless device (/dev/zero) is
+// refused without reading it all.
+std::string read_capped(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  const auto size = std::filesystem::file_size(path, ec);
+  const std::string too_big = path + ": is larger than the limit of " + std::to_string(kMaxFileBytes >> 20) + " MiB";
+  if (!ec && size > kMaxFileBytes) throw InputError(too_big + " (got " + std::to_string(size) + " bytes)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) throw InputError(too_big);
+  }
+  if (in.bad()) throw InputError(path + ": cannot read file");
+  return text;
+}
+
+}  // namespace
+
+json parse_json_text(std::string_view text, const std::string& file) {
+  ParseGuard guard(file);
   try {
-    return json::parse(buffer.str());
+    return json::parse(text.begin(), text.end(), std::ref(guard));
   } catch (const json::exception& e) {
     // nlohmann's message is "[json.exception.parse_error.101] parse error at line 1, ...".
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
-    throw InputError(path + ": not valid JSON: " + printable(what));
+    what = printable(what);
+    if (what.size() > 200) what = what.substr(0, 197) + "...";  // a huge bad token stays one short line
+    throw InputError(file + ": not valid JSON: " + what);
   }
 }
+
+json read_json_file(const std::string& path) { return parse_json_text(read_capped(path), path); }
 
 Fields::Fields(const json& object, std::string file, std::string where)
     : object_(object), file_(std::move(file)), where_(std::move(where)) {

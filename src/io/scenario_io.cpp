@@ -1,6 +1,7 @@
 #include "garst/io/scenario_io.hpp"
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "garst/io/json_fields.hpp"
@@ -39,6 +40,22 @@ FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
   return fire;
 }
 
+// The optional "id" of a UAV or fire is a label for people and GIS tools (garst itself refers to
+// positions). It must be a string or a whole number, and unique within its list: two fires with
+// one id would make a map or a report ambiguous. "7" and 7 are different ids (JSON equality).
+void check_ids(const json& list, const std::string& file, const char* name) {
+  std::map<std::string, std::size_t> first_position;  // id as JSON text -> first position
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const auto it = list[k].find("id");
+    if (it == list[k].end()) continue;
+    const Fields f(list[k], file, item(name, k));
+    if (!it->is_string() && !it->is_number_integer())
+      f.fail("id", "must be a string or a whole number (got " + show(*it) + ")");
+    const auto [first, inserted] = first_position.emplace(it->dump(), k);
+    if (!inserted) f.fail("id", show(*it) + " is already the id of " + item(name, first->second));
+  }
+}
+
 }  // namespace
 
 ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
@@ -58,10 +75,12 @@ ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
   const json& uavs = top.array("uavs", kMaxUavs);
   if (uavs.empty()) top.fail("uavs", "must not be empty");
   for (std::size_t k = 0; k < uavs.size(); ++k) spec.uavs.push_back(parse_uav(uavs[k], file, k));
+  check_ids(uavs, file, "uavs");
 
   const json& fires = top.array("fires", kMaxFires);
   if (fires.empty()) top.fail("fires", "must not be empty");
   for (std::size_t k = 0; k < fires.size(); ++k) spec.fires.push_back(parse_fire(fires[k], file, k));
+  check_ids(fires, file, "fires");
   return spec;
 }
 

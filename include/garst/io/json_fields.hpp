@@ -43,7 +43,20 @@ class Fields {
 // The value as it would appear in the file, shortened to keep the error on one line.
 std::string show(const nlohmann::json& value);
 
-// Parse a whole file as JSON; InputError with the file name on a missing file or bad JSON.
+// Limits of every JSON reader (docs/limits.md). The parser is iterative, but dump(), copies and
+// comparisons of nlohmann::json recurse, so nesting is capped far above what any garst file needs
+// (4 levels); the value count bounds memory (a legitimate 10^6-generation history has 6·10^6).
+inline constexpr std::size_t kMaxFileBytes = 256u << 20;  // 256 MiB
+inline constexpr int kMaxJsonDepth = 64;
+inline constexpr std::size_t kMaxJsonValues = 10'000'000;
+
+// Parse JSON text; InputError naming `file` on bad JSON (truncated, invalid UTF-8, binary), an
+// object key given twice (nlohmann would silently keep the last), nesting deeper than
+// kMaxJsonDepth or more than kMaxJsonValues values.
+nlohmann::json parse_json_text(std::string_view text, const std::string& file);
+
+// Parse a whole file as JSON; InputError with the file name on a missing file, a file larger
+// than kMaxFileBytes, or any error of parse_json_text.
 nlohmann::json read_json_file(const std::string& path);
 
 }  // namespace garst::io

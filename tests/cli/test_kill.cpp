@@ -1,0 +1,128 @@
+// A killed run never leaves a half-written output (DESIGN.md §4, issue 6 §3). garst writes every
+// output file through io::write_file_atomic: the whole content goes to ".<name>.tmp.<pid>" in
+// the same folder, which is then renamed over the target. SIGKILL can interrupt anything, so the
+// test kills runs at delays spread over a run's length and checks that the target is either
+// absent or byte-identical to the output of an uninterrupted run (the runs are deterministic).
+// A leftover temporary file after SIGKILL cannot be avoided (no handler runs) and is accepted
+// when it carries the killed process's id (docs/limits.md); after a normal run none may remain.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/run.hpp"
+
+namespace garst::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+pid_t start(const fs::path& dir, const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(127);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    std::vector<char*> argv{const_cast<char*>(GARST_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(GARST_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+std::vector<std::string> temporary_files(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) names.push_back(e.path().filename().string());
+  return names;
+}
+
+// Equal to the uninterrupted run's output, but for the measured "runtime_s" of a solution.
+bool same_output(const std::string& name, const std::string& got, const std::string& reference) {
+  if (!name.ends_with(".json")) return got == reference;
+  if (!nlohmann::json::accept(got)) return false;
+  nlohmann::json a = nlohmann::json::parse(got), b = nlohmann::json::parse(reference);
+  a.erase("runtime_s");
+  b.erase("runtime_s");
+  return a == b;
+}
+
+// Runs `args` once to the end (its output is the reference and its duration sets the delays),
+// then kills it with SIGKILL at fractions of that duration.
+void kill_at_several_delays(const std::string& name, const std::vector<std::string>& args,
+                            const std::vector<std::string>& outputs) {
+  const fs::path dir = scratch("kill-" + name);
+  const auto t0 = Clock::now();
+  const int full_status = wait_for(start(dir, args));
+  const double duration = std::chrono::duration<double>(Clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(full_status) && WEXITSTATUS(full_status) == 0) << name;
+  std::vector<std::string> reference;
+  for (const auto& out : outputs) {
+    ASSERT_TRUE(fs::exists(dir / out)) << out;
+    reference.push_back(read_text(dir / out));
+    if (out.ends_with(".json")) {
+      EXPECT_TRUE(nlohmann::json::accept(reference.back())) << out;
+    }
+  }
+  EXPECT_TRUE(temporary_files(dir).empty()) << name << ": a normal run left a temporary file";
+
+  for (const double fraction : {0.02, 0.1, 0.3, 0.5, 0.7, 0.85, 0.95, 1.0, 1.1}) {
+    for (const auto& out : outputs) fs::remove(dir / out);
+    const pid_t pid = start(dir, args);
+    std::this_thread::sleep_for(std::chrono::duration<double>(fraction * duration));
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      if (fs::exists(dir / outputs[k])) {
+        EXPECT_TRUE(same_output(outputs[k], read_text(dir / outputs[k]), reference[k]))
+            << name << " killed at " << fraction << ": partial " << outputs[k];
+      }
+    }
+    for (const auto& tmp : temporary_files(dir)) {
+      // Only the killed process's own temporary file, named after one of the outputs.
+      bool expected = false;
+      for (const auto& out : outputs) expected = expected || tmp == "." + out + ".tmp." + std::to_string(pid);
+      EXPECT_TRUE(expected) << tmp;
+      fs::remove(dir / tmp);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Kill, MontecarloNeverLeavesAPartialOutput) {
+  kill_at_several_delays("montecarlo",
+                         {"montecarlo", "--fires", "8", "--uavs", "3", "--runs", "3000", "--solver", "greedy", "--threads",
+                          "1", "-q", "--json", "out.json", "--csv", "out.csv"},
+                         {"out.json", "out.csv"});
+}
+
+TEST(Kill, SolveNeverLeavesAPartialOutput) {
+  const fs::path dir = scratch("kill-solve-setup");
+  ASSERT_EQ(garst("generate --fires 400 --uavs 20 --seed 3 -o big.json", dir).status, 0);
+  const std::string scenario = (dir / "big.json").string();
+  kill_at_several_delays("solve", {"solve", scenario, "--solver", "greedy", "-q", "-o", "out.json", "--svg", "out.svg"},
+                         {"out.json", "out.svg"});
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace garst::test
