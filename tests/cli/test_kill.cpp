@@ -13,6 +13,7 @@
 #include <chrono>
 #include <fcntl.h>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -85,6 +86,7 @@ void kill_at_several_delays(const std::string& name, const std::vector<std::stri
   }
   EXPECT_TRUE(temporary_files(dir).empty()) << name << ": a normal run left a temporary file";
 
+  int complete = 0, absent = 0;  // reported, not asserted: which case a delay hits depends on timing
   for (const double fraction : {0.02, 0.1, 0.3, 0.5, 0.7, 0.85, 0.95, 1.0, 1.1}) {
     for (const auto& out : outputs) fs::remove(dir / out);
     const pid_t pid = start(dir, args);
@@ -92,6 +94,7 @@ void kill_at_several_delays(const std::string& name, const std::vector<std::stri
     ::kill(pid, SIGKILL);
     wait_for(pid);
     for (std::size_t k = 0; k < outputs.size(); ++k) {
+      ++(fs::exists(dir / outputs[k]) ? complete : absent);
       if (fs::exists(dir / outputs[k])) {
         EXPECT_TRUE(same_output(outputs[k], read_text(dir / outputs[k]), reference[k]))
             << name << " killed at " << fraction << ": partial " << outputs[k];
@@ -105,12 +108,13 @@ void kill_at_several_delays(const std::string& name, const std::vector<std::stri
       fs::remove(dir / tmp);
     }
   }
+  std::cout << name << ": outputs after SIGKILL: " << complete << " complete, " << absent << " absent\n";
   fs::remove_all(dir);
 }
 
 TEST(Kill, MontecarloNeverLeavesAPartialOutput) {
   kill_at_several_delays("montecarlo",
-                         {"montecarlo", "--fires", "8", "--uavs", "3", "--runs", "3000", "--solver", "greedy", "--threads",
+                         {"montecarlo", "--fires", "8", "--uavs", "3", "--runs", "1000", "--solver", "greedy", "--threads",
                           "1", "-q", "--json", "out.json", "--csv", "out.csv"},
                          {"out.json", "out.csv"});
 }

@@ -35,6 +35,13 @@ Scenario fixed_scenario() {
   return Scenario(spec);
 }
 
+// As fuzz/fuzz_scenario_json.cpp: an accepted scenario must also be computable.
+void evaluate_all_on_first_uav(const Scenario& s) {
+  Routes routes(s.num_uavs());
+  for (int j = 0; j < s.num_fires(); ++j) routes[0].push_back(j);
+  (void)evaluate(s, routes);
+}
+
 template <class Read>
 void expect_parses_or_input_error(const fs::path& file, const char* reader, Read read) {
   try {
@@ -53,7 +60,7 @@ TEST(FuzzRegressions, EveryKeptInputParsesOrIsRefused) {
   const Scenario scenario = fixed_scenario();
   for (const fs::path& file : files) {
     const std::string path = file.string();
-    expect_parses_or_input_error(file, "scenario", [&] { (void)Scenario(read_scenario_file(path)); });
+    expect_parses_or_input_error(file, "scenario", [&] { evaluate_all_on_first_uav(Scenario(read_scenario_file(path))); });
     expect_parses_or_input_error(file, "routes", [&] { (void)evaluate(scenario, read_routes_file(path, scenario)); });
     expect_parses_or_input_error(file, "history", [&] { (void)parse_history(read_json_file(path), path); });
   }
