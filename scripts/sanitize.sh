@@ -2,12 +2,13 @@
 # Builds the whole project and its tests with AddressSanitizer and UndefinedBehaviorSanitizer in
 # build-asan and runs every test. Any report stops the process (-fno-sanitize-recover=all), so a
 # test, or a CLI run a test makes, fails on it. Uses the default compiler (GCC here); CXX=clang++
-# works too.
+# works too. Warnings are not errors here: the normal build (scripts/test.sh) enforces them, and
+# GCC 12 reports false -Wmaybe-uninitialized inside <regex> when instrumenting with ASan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${GARST_JOBS:-$(nproc)}"
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGARST_WERROR=ON -DGARST_BENCH=OFF \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGARST_WERROR=OFF -DGARST_BENCH=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
