@@ -9,6 +9,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev librapidcheck-dev
   librsvg2-bin
   libproj-dev gdal-bin
+  clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
 )
 
 missing=()
