@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "garst/io/history_io.hpp"
+#include "garst/io/firms.hpp"
+#include "garst/io/geojson.hpp"
 #include "garst/io/json_fields.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
@@ -63,6 +65,8 @@ TEST(FuzzRegressions, EveryKeptInputParsesOrIsRefused) {
     expect_parses_or_input_error(file, "scenario", [&] { evaluate_all_on_first_uav(Scenario(read_scenario_file(path))); });
     expect_parses_or_input_error(file, "routes", [&] { (void)evaluate(scenario, read_routes_file(path, scenario)); });
     expect_parses_or_input_error(file, "history", [&] { (void)parse_history(read_json_file(path), path); });
+    expect_parses_or_input_error(file, "geojson", [&] { evaluate_all_on_first_uav(Scenario(read_geojson_scenario(path))); });
+    expect_parses_or_input_error(file, "firms", [&] { (void)read_firms_csv(path); });
   }
 }
 
