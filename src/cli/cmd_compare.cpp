@@ -16,13 +16,13 @@ namespace {
 std::string table(const CompareResult& r) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-8s %9s %9s %11s %12s %9s %9s %12s\n", "solver", "success", "mean_inf",
-                "mean_Q_min", "mean_gap_%", "gap_over", "best_hit", "median_t_s");
+  std::snprintf(line, sizeof line, "%-8s %9s %9s %11s %12s %9s %9s %12s %12s\n", "solver", "success",
+                "mean_inf", "mean_Q_min", "mean_gap_%", "gap_over", "best_hit", "median_t_s", "median_cpu_s");
   out << line;
   for (const CompareRow& row : r.rows) {
-    std::snprintf(line, sizeof line, "%-8s %4d/%-4d %9.3f %11.2f %12.3f %9d %9d %12.4f\n", row.solver.c_str(),
-                  row.successes, row.ran, row.mean_infeasible, row.mean_quench_s / 60, row.mean_gap_pct,
-                  row.gap_defined, row.best_hits, row.median_runtime_s);
+    std::snprintf(line, sizeof line, "%-8s %4d/%-4d %9.3f %11.2f %12.3f %9d %9d %12.4f %12.4f\n",
+                  row.solver.c_str(), row.successes, row.ran, row.mean_infeasible, row.mean_quench_s / 60,
+                  row.mean_gap_pct, row.gap_defined, row.best_hits, row.median_runtime_s, row.median_cpu_s);
     out << line;
   }
   int proven = 0;
@@ -44,13 +44,17 @@ nlohmann::json to_json(const CompareResult& r) {
                            {"gap_defined", row.gap_defined},
                            {"mean_gap_pct", number_or_null(row.mean_gap_pct)},
                            {"best_hits", row.best_hits},
-                           {"median_runtime_s", number_or_null(row.median_runtime_s)}});
+                           {"median_runtime_s", number_or_null(row.median_runtime_s)},
+                           {"median_cpu_s", number_or_null(row.median_cpu_s)}});
   for (const CompareRun& run : r.runs) {
     nlohmann::json j = {{"instance", r.instance_names[run.instance]}, {"solver", run.solver}, {"seed", run.seed},
                         {"ran", run.ran}};
     if (run.ran) {
       j["metrics"] = io::metrics_to_json(run.metrics);
       j["runtime_s"] = run.runtime_s;
+      j["cpu_s"] = run.cpu_s;
+      j["routes"] = run.routes;
+      j["info"] = run.info;
       j["proven_optimal"] = run.proven_optimal;
       j["gap_pct"] = number_or_null(gap_pct(run.objective(), r.best_known[run.instance]));
     } else {
@@ -65,15 +69,16 @@ std::string to_csv(const CompareResult& r) {
   std::ostringstream out;
   out.precision(17);
   out << "instance,solver,seed,ran,success,infeasible,total_quench_time_s,completion_time_s,mean_fer,runtime_s,"
-         "proven_optimal,gap_pct\n";
+         "proven_optimal,gap_pct,cpu_s\n";
   for (const CompareRun& run : r.runs) {
     out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran << ",";
     if (run.ran)
       out << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
           << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.runtime_s << ","
-          << run.proven_optimal << "," << gap_pct(run.objective(), r.best_known[run.instance]);
+          << run.proven_optimal << "," << gap_pct(run.objective(), r.best_known[run.instance]) << ","
+          << run.cpu_s;
     else
-      out << ",,,,,,,";
+      out << ",,,,,,,,";
     out << "\n";
   }
   return out.str();

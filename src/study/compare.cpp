@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 
 #include "garst/io/scenario_io.hpp"
@@ -44,11 +45,15 @@ CompareRun run_one(const Scenario& s, const Solver& solver, std::uint64_t seed, 
   run.seed = seed;
   Rng rng(seed);
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   try {
-    const SolveResult result = solver.solve(s, rng, options);
+    SolveResult result = solver.solve(s, rng, options);
+    run.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     run.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    run.metrics = evaluate(s, result.routes, options.evaluation).metrics;
-    run.proven_optimal = result.info.is_object() && result.info.value("proven_optimal", false);
+    run.routes = std::move(result.routes);
+    run.info = std::move(result.info);
+    run.metrics = evaluate(s, run.routes, options.evaluation).metrics;
+    run.proven_optimal = run.info.is_object() && run.info.value("proven_optimal", false);
     run.ran = true;
   } catch (const InputError& e) {
     run.refusal = e.what();
@@ -66,7 +71,7 @@ double median(std::vector<double> v) {
 CompareRow summarise(const std::string& solver, const CompareResult& r) {
   CompareRow row;
   row.solver = solver;
-  std::vector<double> runtimes;
+  std::vector<double> runtimes, cpu_times;
   double gap_sum = 0;
   for (const CompareRun& run : r.runs) {
     if (run.solver != solver || !run.ran) continue;
@@ -75,6 +80,7 @@ CompareRow summarise(const std::string& solver, const CompareResult& r) {
     row.mean_infeasible += run.metrics.infeasible;
     row.mean_quench_s += run.metrics.total_quench_time_s;
     runtimes.push_back(run.runtime_s);
+    cpu_times.push_back(run.cpu_s);
     const double gap = gap_pct(run.objective(), r.best_known[run.instance]);
     if (!std::isnan(gap)) {
       ++row.gap_defined;
@@ -88,6 +94,7 @@ CompareRow summarise(const std::string& solver, const CompareResult& r) {
   }
   row.mean_gap_pct = row.gap_defined > 0 ? gap_sum / row.gap_defined : NAN;
   row.median_runtime_s = median(runtimes);
+  row.median_cpu_s = median(cpu_times);
   return row;
 }
 

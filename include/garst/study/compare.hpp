@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "garst/model/generator.hpp"
 #include "garst/solvers/solver.hpp"
 
@@ -29,7 +31,11 @@ struct CompareRun {
   std::string refusal;     // its message
   bool proven_optimal = false;
   Metrics metrics;
-  double runtime_s = 0;
+  double runtime_s = 0;   // wall clock
+  double cpu_s = 0;       // process CPU time (std::clock) of the solve: robust to a loaded machine
+                          // with --threads 1; with more threads it sums them
+  Routes routes;          // the plan returned
+  nlohmann::json info;    // the solver's own report (e.g. memetic's local_search_moves)
   Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
 };
 
@@ -43,6 +49,7 @@ struct CompareRow {
   double mean_gap_pct = 0;   // over those
   int best_hits = 0;         // instances where it equals the best known (to 1e-9 relative)
   double median_runtime_s = 0;
+  double median_cpu_s = 0;
 };
 
 struct CompareResult {
