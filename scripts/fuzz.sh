@@ -10,7 +10,7 @@ seconds="${1:-60}"
 cxx="${GARST_FUZZ_CXX:-$(command -v clang++ || command -v clang++-14)}"
 jobs="${GARST_JOBS:-2}"
 
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DCMAKE_CXX_COMPILER="$cxx" \
   -DGARST_FUZZ=ON -DGARST_TESTS=OFF -DGARST_BENCH=OFF -DGARST_WERROR=ON >/dev/null
 cmake --build build-fuzz --target fuzz_all -j "$jobs"
 
