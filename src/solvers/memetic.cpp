@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
-#include <thread>
 
 #include "garst/search/local_search.hpp"
 #include "garst/search/neighbours.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "garst/util/worker_pool.hpp"
 
 namespace garst {
 namespace {
@@ -128,6 +128,7 @@ struct Job {
   Objective before, objective;  // before and after the local search
   Routes original;              // the plan before the local search
   int explored_infeasible = 0;  // unserved fires after the penalised search
+  bool done = false;            // false: skipped, the time limit came first
 };
 
 Job make_job(Routes routes, std::uint64_t seed, bool explore) {
@@ -144,17 +145,19 @@ class Memetic {
       : s_(s), rng_(rng), options_(options), params_(params), population_(s.num_fires()),
         neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
                                                 std::min(params.granular_uavs, s.num_uavs()))),
-        start_(Clock::now()), last_progress_(start_) {
-    // Threads only pay on large missions: a child's local search at n = 30 takes about a
-    // millisecond, less than starting and scheduling a thread on a busy machine. Which thread
-    // runs a child never changes its result, so this choice cannot change the plan.
-    const int threads = s.num_fires() >= params.parallel_from_fires ? std::max(1, options.threads) : 1;
-    for (int t = 0; t < threads; ++t) workers_.emplace_back(s, neighbours_, options.evaluation.policy);
+        pool_(worker_count(s, options, params)), start_(Clock::now()), last_progress_(start_) {
+    for (int t = 0; t < pool_.size(); ++t) workers_.emplace_back(s, neighbours_, options.evaluation.policy);
   }
 
   SolveResult run();
 
  private:
+  // Threads only pay when a child's local search is long against waking a thread (tens of
+  // microseconds, more on a busy machine). Which thread runs a child never changes its result,
+  // so this choice cannot change the plan.
+  static int worker_count(const Scenario& s, const SolveOptions& options, const MemeticParams& params) {
+    return s.num_fires() >= params.parallel_from_fires ? std::max(1, options.threads) : 1;
+  }
   bool out_of_time() const {
     return std::chrono::duration<double>(Clock::now() - start_).count() >= options_.time_limit_s;
   }
@@ -167,7 +170,7 @@ class Memetic {
   Routes random_plan();
   Routes crossover(const Individual& a, const Individual& b);
   int tournament(const std::vector<double>& fitness);
-  void improve(std::vector<Job>& jobs);
+  void improve(std::vector<Job>& jobs, bool check_time = false);
   void improve_one(search::LocalSearch& worker, Job& job) const;
   void admit(Job& job, bool count_as_child);
   void select_survivors();
@@ -180,7 +183,8 @@ class Memetic {
   const MemeticParams& params_;
   Population population_;
   search::Neighbours neighbours_;
-  std::vector<search::LocalSearch> workers_;
+  std::vector<search::LocalSearch> workers_;  // scratch of pool worker w: workers_[w]
+  WorkerPool pool_;
   Clock::time_point start_, last_progress_;
 
   Individual best_;
@@ -274,6 +278,7 @@ int Memetic::tournament(const std::vector<double>& fitness) {
 // serves a fire with a long quench (near its deadline) for one that drops it, which the
 // objective forbids. Plans of a (re)start are searched with the true objective only.
 void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
+  job.done = true;
   Rng rng(job.seed);
   job.original = job.routes;
   job.before = evaluate_objective(s_, job.routes, options_.evaluation.policy);
@@ -285,17 +290,14 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
 }
 
-// Local search on every job; job j runs on thread j mod T, each with its own seed, so the
-// results are the same for any number of threads.
-void Memetic::improve(std::vector<Job>& jobs) {
-  const int threads = std::min<int>(static_cast<int>(workers_.size()), static_cast<int>(jobs.size()));
-  auto work = [&](int t) {
-    for (std::size_t j = t; j < jobs.size(); j += threads) improve_one(workers_[t], jobs[j]);
-  };
-  std::vector<std::thread> helpers;
-  for (int t = 1; t < threads; ++t) helpers.emplace_back(work, t);
-  work(0);
-  for (auto& h : helpers) h.join();
+// Local search on every job, spread over the pool: a free worker takes the next job. Each job
+// has its own seed and the worker's scratch keeps nothing from one job to the next, so the
+// results are the same whichever worker runs a job, for any number of threads. With
+// `check_time`, a job not begun when the time limit is reached is skipped (done = false).
+void Memetic::improve(std::vector<Job>& jobs, bool check_time) {
+  pool_.run(static_cast<int>(jobs.size()), [&](int worker, int j) {
+    if (!check_time || !out_of_time()) improve_one(workers_[worker], jobs[j]);
+  });
 }
 
 void Memetic::admit(Job& job, bool count_as_child) {
@@ -362,17 +364,18 @@ void Memetic::report_progress() {
   options_.progress(line.str());
 }
 
+// All the start plans form one batch: more jobs to spread over the workers than a batch of
+// children, and the same random draws in the same order as building them `batch` at a time
+// (nothing between two batches used the Rng), so the plan is the same as with small batches.
+// The time limit is checked before each plan's search instead of between batches.
 void Memetic::start_population() {
   population_.clear();
-  for (int built = 0; built < params_.initial && !out_of_time(); built += params_.batch) {
-    std::vector<Job> jobs;
-    for (int j = 0; j < std::min(params_.batch, params_.initial - built); ++j)
-      jobs.push_back(make_job(random_plan(), rng_.child_seed(), false));
-    best_infeasible_at_batch_ = best_.objective.infeasible;
-    improve(jobs);
-    for (auto& job : jobs) admit(job, false);
-    report_progress();
-  }
+  std::vector<Job> jobs;
+  for (int j = 0; j < params_.initial; ++j) jobs.push_back(make_job(random_plan(), rng_.child_seed(), false));
+  improve(jobs, true);
+  for (auto& job : jobs)
+    if (job.done) admit(job, false);
+  report_progress();
 }
 
 SolveResult Memetic::run() {
