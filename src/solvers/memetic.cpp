@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -146,7 +147,8 @@ class Memetic {
         neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
                                                 std::min(params.granular_uavs, s.num_uavs()))),
         pool_(worker_count(s, options, params)), start_(Clock::now()), last_progress_(start_) {
-    for (int t = 0; t < pool_.size(); ++t) workers_.emplace_back(s, neighbours_, options.evaluation.policy);
+    for (int t = 0; t < pool_.size(); ++t)
+      workers_.push_back(std::make_unique<Scratch>(s, neighbours_, options.evaluation.policy));
   }
 
   SolveResult run();
@@ -183,7 +185,14 @@ class Memetic {
   const MemeticParams& params_;
   Population population_;
   search::Neighbours neighbours_;
-  std::vector<search::LocalSearch> workers_;  // scratch of pool worker w: workers_[w]
+  // One LocalSearch per pool worker (workers_[w] for worker w), each on its own cache lines:
+  // side by side in one vector, one worker's move counter shared a line with the next
+  // worker's read-mostly fields (false sharing).
+  struct alignas(64) Scratch {
+    Scratch(const Scenario& s, const search::Neighbours& n, InfeasiblePolicy p) : search(s, n, p) {}
+    search::LocalSearch search;
+  };
+  std::vector<std::unique_ptr<Scratch>> workers_;
   WorkerPool pool_;
   Clock::time_point start_, last_progress_;
 
@@ -296,7 +305,7 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
 // `check_time`, a job not begun when the time limit is reached is skipped (done = false).
 void Memetic::improve(std::vector<Job>& jobs, bool check_time) {
   pool_.run(static_cast<int>(jobs.size()), [&](int worker, int j) {
-    if (!check_time || !out_of_time()) improve_one(workers_[worker], jobs[j]);
+    if (!check_time || !out_of_time()) improve_one(workers_[worker]->search, jobs[j]);
   });
 }
 
@@ -412,7 +421,7 @@ SolveResult Memetic::run() {
   }
 
   std::uint64_t moves = 0;
-  for (const auto& w : workers_) moves += w.moves_evaluated();
+  for (const auto& w : workers_) moves += w->search.moves_evaluated();
   SolveResult result{best_.routes, history_, nlohmann::json::object()};
   result.info["iterations"] = iterations_;
   result.info["restarts"] = restarts_;
