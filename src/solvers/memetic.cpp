@@ -4,6 +4,7 @@
 #include <chrono>
 #include <memory>
 #include <cmath>
+#include <ctime>
 #include <numeric>
 #include <sstream>
 
@@ -16,6 +17,12 @@ namespace garst {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // For each fire, who serves it and after which fire: uav·(n+1) + predecessor + 1, or -1 when
 // unserved. Two plans differ in a fire's "pair" when these keys differ (broken pairs).
@@ -304,9 +311,14 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
 // results are the same whichever worker runs a job, for any number of threads. With
 // `check_time`, a job not begun when the time limit is reached is skipped (done = false).
 void Memetic::improve(std::vector<Job>& jobs, bool check_time) {
+  std::vector<double> cpu_s(params_.timings ? jobs.size() : 0);
   pool_.run(static_cast<int>(jobs.size()), [&](int worker, int j) {
-    if (!check_time || !out_of_time()) improve_one(workers_[worker]->search, jobs[j]);
+    if (check_time && out_of_time()) return;
+    const double begin = params_.timings ? thread_cpu_seconds() : 0;
+    improve_one(workers_[worker]->search, jobs[j]);
+    if (params_.timings) cpu_s[j] = thread_cpu_seconds() - begin;
   });
+  if (params_.timings) params_.timings->push_back({check_time, std::move(cpu_s)});
 }
 
 void Memetic::admit(Job& job, bool count_as_child) {

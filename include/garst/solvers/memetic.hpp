@@ -6,10 +6,17 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "garst/solvers/solver.hpp"
 
 namespace garst {
+
+// Measurement only (bench/bench_threads.cpp): one record per parallel batch of local searches.
+struct BatchTiming {
+  bool start = false;            // a (re)start population (else a batch of children)
+  std::vector<double> cpu_s;     // each job's thread CPU time, in job order
+};
 
 struct MemeticParams {
   int population = 25;         // μ: survivors after each selection
@@ -26,6 +33,7 @@ struct MemeticParams {
   std::int64_t restart_after = 150;    // children without a new best before a restart
   double target_feasible = 0.5;  // target share of children as feasible as the best so far
   double progress_every_s = 2.0;
+  std::vector<BatchTiming>* timings = nullptr;  // if set, every batch's job times are appended
 };
 
 // The solver with explicit parameters (tests and benchmarks); the registry uses the defaults.
