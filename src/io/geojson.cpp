@@ -79,20 +79,6 @@ std::string parse_id(const json& feature_json, const Fields& feature, const json
   holder.fail("id", "must be a non-empty string or an integer (got " + show(id) + ")");
 }
 
-FireSpec parse_fire_properties(const Fields& p) {
-  FireSpec fire;
-  if (p.has("radius") && p.has("area")) p.fail("radius", "and area are both given: give one");
-  if (!p.has("radius") && !p.has("area")) p.fail("radius", "is missing (give radius or area)");
-  if (p.has("radius")) {
-    fire.radius = p.positive("radius");
-    fire.initial_area = std::numbers::pi * *fire.radius * *fire.radius;
-  } else {
-    fire.initial_area = p.positive("area");
-  }
-  fire.spread_rate = p.optional_positive("spread_rate");
-  return fire;
-}
-
 UavSpec parse_uav_properties(const Fields& p) {
   UavSpec uav;
   uav.speed = p.optional_positive("speed");
@@ -181,7 +167,7 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
   const std::string role = required_string(properties, "role");
   const GeoPoint point{k, parse_point_geometry(feature, file, where), parse_id(j, feature, properties_json, properties)};
   if (role == "fire") {
-    out.spec.fires.push_back(parse_fire_properties(properties));
+    out.spec.fires.push_back(parse_fire_size(properties));
     out.fires.push_back(point);
   } else if (role == "uav") {
     out.spec.uavs.push_back(parse_uav_properties(properties));

@@ -25,18 +25,9 @@ UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
 FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("fires", k));
   f.allow_only({"x", "y", "radius", "area", "spread_rate", "id"});
-  FireSpec fire;
+  FireSpec fire = parse_fire_size(f);
   fire.x = f.coordinate("x");
   fire.y = f.coordinate("y");
-  if (f.has("radius") && f.has("area")) f.fail("radius", "and area are both given: give one");
-  if (!f.has("radius") && !f.has("area")) f.fail("radius", "is missing (give radius or area)");
-  if (f.has("radius")) {
-    fire.radius = f.positive("radius");
-    fire.initial_area = std::numbers::pi * *fire.radius * *fire.radius;
-  } else {
-    fire.initial_area = f.positive("area");
-  }
-  fire.spread_rate = f.optional_positive("spread_rate");
   return fire;
 }
 
@@ -57,6 +48,20 @@ void check_ids(const json& list, const std::string& file, const char* name) {
 }
 
 }  // namespace
+
+FireSpec parse_fire_size(const Fields& f) {
+  FireSpec fire;
+  if (f.has("radius") && f.has("area")) f.fail("radius", "and area are both given: give one");
+  if (!f.has("radius") && !f.has("area")) f.fail("radius", "is missing (give radius or area)");
+  if (f.has("radius")) {
+    fire.radius = f.positive("radius");
+    fire.initial_area = std::numbers::pi * *fire.radius * *fire.radius;
+  } else {
+    fire.initial_area = f.positive("area");
+  }
+  fire.spread_rate = f.optional_positive("spread_rate");
+  return fire;
+}
 
 ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
   const Fields top(doc, file, "");
