@@ -93,11 +93,7 @@ TEST(Exact, PicksTheCheaperOrderOfTwoFires) {
 }
 
 TEST(Exact, RefusesInstancesOutOfReach) {
-  Rng gen(3);
-  GeneratorOptions o;
-  o.fires = 8;
-  o.uavs = 2;
-  const Scenario s(generate_scenario(o, gen));
+  const Scenario s = testing::generated(8, 2, 0.07, 3);
   Rng rng(1);
   ExactLimits few_fires;
   few_fires.max_fires = 7;
@@ -111,11 +107,7 @@ TEST(Exact, RefusesInstancesOutOfReach) {
 }
 
 TEST(Exact, WithATimeLimitReturnsValidRoutesNotProven) {
-  Rng gen(4);
-  GeneratorOptions o;
-  o.fires = 8;
-  o.uavs = 2;
-  const Scenario s(generate_scenario(o, gen));
+  const Scenario s = testing::generated(8, 2, 0.07, 4);
   ExactLimits few_labels;
   few_labels.max_labels = 5;
   SolveOptions options;
@@ -131,11 +123,7 @@ TEST(Exact, WithATimeLimitReturnsValidRoutesNotProven) {
 // The clock itself: an n = 15 instance cannot be solved in a microsecond, so the solver must
 // give up on time (not on its limits) and still return a valid plan.
 TEST(Exact, TimeLimitStopsTheSearch) {
-  Rng gen(5);
-  GeneratorOptions o;
-  o.fires = 15;
-  o.uavs = 5;
-  const Scenario s(generate_scenario(o, gen));
+  const Scenario s = testing::generated(15, 5, 0.07, 5);
   SolveOptions options;
   options.time_limit_s = 1e-6;
   Rng rng(1);

@@ -63,11 +63,7 @@ MemeticParams quick_params() {
 }
 
 TEST(Memetic, SameSeedSameResultForOneAndTwoThreads) {
-  Rng gen(5);
-  GeneratorOptions g;
-  g.fires = 30;
-  g.uavs = 5;
-  const Scenario s(generate_scenario(g, gen));
+  const Scenario s = testing::generated(30, 5, 0.07, 5);
   SolveOptions one, two;
   two.threads = 2;
   Rng a(42), b(42);
