@@ -1,6 +1,7 @@
 // Runs the garst executable as a user would and captures what it printed.
 #pragma once
 
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -36,8 +37,8 @@ inline std::filesystem::path scratch(const std::string& name) {
   return dir;
 }
 
-// `args` is appended to the garst command line as is (quote paths yourself if needed).
-inline CliRun garst(const std::string& args, const std::filesystem::path& dir = std::filesystem::temp_directory_path()) {
+// Runs garst in `dir`, capturing its output in files under `dir`.
+inline CliRun garst_in(const std::string& args, const std::filesystem::path& dir) {
   const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
   const std::string cmd = "cd '" + dir.string() + "' && " + std::string(GARST_BINARY) + " " + args + " >'" +
                           out.string() + "' 2>'" + err.string() + "' </dev/null";
@@ -46,6 +47,18 @@ inline CliRun garst(const std::string& args, const std::filesystem::path& dir = 
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   r.out = read_text(out);
   r.err = read_text(err);
+  return r;
+}
+
+// `args` is appended to the garst command line as is (quote paths yourself if needed). Without a
+// `dir`, the run gets a private folder of its own: ctest runs tests in parallel, and a shared
+// capture file lets one test read another's output.
+inline CliRun garst(const std::string& args, const std::filesystem::path& dir = {}) {
+  if (!dir.empty()) return garst_in(args, dir);
+  static int calls = 0;
+  const auto own = scratch("run-" + std::to_string(++calls));
+  CliRun r = garst_in(args, own);
+  std::filesystem::remove_all(own);
   return r;
 }
 

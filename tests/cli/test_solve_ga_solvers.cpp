@@ -1,5 +1,6 @@
 // `garst solve --solver garst|random` end to end: the same seed gives the same solution file but
 // for the timing, and the file carries the GA's history and facts.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -27,7 +28,7 @@ class SolveGaSolvers : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("garst-ga-cli-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+           ("garst-ga-cli-" + std::to_string(::getpid()) + "-" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     ASSERT_EQ(run("generate --fires 12 --uavs 3 --seed 5 -o " + (dir_ / "s.json").string()), 0);

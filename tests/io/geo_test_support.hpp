@@ -2,6 +2,7 @@
 // independent geodesic distance (Vincenty's inverse formula on the WGS84 ellipsoid).
 #pragma once
 
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,7 +21,7 @@ class TempDir {
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::temp_directory_path() /
-            ("garst-" + std::string(info->test_suite_name()) + "-" + info->name());
+            ("garst-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -1,5 +1,6 @@
 // Solver "exact" against an independent brute force: every assignment of fires to UAVs or to
 // "unserved", every visiting order, each plan scored by the one evaluator.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -135,7 +136,7 @@ TEST(Exact, TimeLimitStopsTheSearch) {
 
 TEST(Exact, IsRegisteredAndTheCliExitsWith2WhenOutOfReach) {
   EXPECT_EQ(make_solver("exact")->name(), "exact");
-  const auto dir = std::filesystem::temp_directory_path() / "garst_test_exact";
+  const auto dir = std::filesystem::temp_directory_path() / ("garst_test_exact_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string scenario = (dir / "big.json").string();
   const std::string bin = GARST_BINARY;
