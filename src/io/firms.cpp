@@ -288,9 +288,9 @@ RadiusRule parse_radius_rule(const std::string& text, const std::string& option)
   if (text == "frp") return {};
   if (text.rfind("fixed:", 0) == 0) {
     const auto r = to_number(std::string_view(text).substr(6));
-    if (r && *r > 0 && *r <= 1e5) return {false, *r};
+    if (r && *r >= 1e-3 && *r <= 1e5) return {false, *r};
   }
-  throw InputError(option + " must be frp or fixed:R with R in (0, 1e5] metres (got " + in_quotes(text) + ")");
+  throw InputError(option + " must be frp or fixed:R with R in [0.001, 1e5] metres (got " + in_quotes(text) + ")");
 }
 
 double frp_area(double frp_mw) {
@@ -368,9 +368,11 @@ namespace {
 double detection_area(const FirmsTable& table, const FirmsDetection& d, const RadiusRule& rule) {
   if (!rule.from_frp) return std::numbers::pi * rule.fixed_radius * rule.fixed_radius;
   if (!d.frp) throw InputError(table.file + ": has no frp column, needed by --radius-from frp (use fixed:R)");
-  if (!(*d.frp > 0))
+  // 1 W: the smallest power whose blackbody area (1.8e-5 m²) a scenario file still accepts
+  // with margin (sizes must be at least 1e-12); real detections are above 0.1 MW.
+  if (!(*d.frp >= 1e-6))
     throw InputError(table.file + ":" + std::to_string(d.line) + ":" + std::to_string(table.frp_column) +
-                     ": frp must be > 0 for --radius-from frp (got " + in_quotes(std::to_string(*d.frp)) +
+                     ": frp must be at least 1e-6 MW for --radius-from frp (got " + in_quotes(json(*d.frp).dump()) +
                      "); use --radius-from fixed:R");
   return frp_area(*d.frp);
 }

@@ -206,7 +206,11 @@ double Fields::number(std::string_view key) const {
 double Fields::positive(std::string_view key) const {
   const double d = number(key);
   if (!(d > 0)) fail(key, "must be > 0 (got " + show(object_.at(key)) + ")");
-  if (d > 1e12) fail(key, "must be at most 1e12 (got " + show(object_.at(key)) + ")");
+  // The floor keeps the physics in range: the quench-time closed form divides by (K·φs)², which
+  // underflows to 0 for a spread rate such as 5e-324 and turns every quench time into NaN; below
+  // a picometre or a picometre per second nothing physical is being described anyway.
+  if (d < kMinMagnitude) fail(key, "must be at least 1e-12 (got " + show(object_.at(key)) + ")");
+  if (d > kMaxMagnitude) fail(key, "must be at most 1e12 (got " + show(object_.at(key)) + ")");
   return d;
 }
 

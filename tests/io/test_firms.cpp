@@ -128,6 +128,7 @@ TEST(Firms, RejectsBadOptionValues) {
   EXPECT_THROW(parse_lonlat("-122.5,91", "--uav"), InputError);
   EXPECT_THROW(parse_firms_time("30/09/2020", "--since"), InputError);
   EXPECT_THROW(parse_radius_rule("fixed:-3", "--radius-from"), InputError);
+  EXPECT_THROW(parse_radius_rule("fixed:1e-300", "--radius-from"), InputError);  // below the scenario floor
   EXPECT_THROW(parse_radius_rule("brightness", "--radius-from"), InputError);
   EXPECT_EQ(parse_radius_rule("fixed:25", "--radius-from").fixed_radius, 25);
   EXPECT_TRUE(parse_radius_rule("frp", "--radius-from").from_frp);
@@ -242,6 +243,21 @@ TEST(Firms, CommandLineImportsThenSolves) {
                                dir.file("plan.geojson"));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir.file("plan.geojson")));
+
+  // The smallest sizes the import accepts still give a scenario that solve reads back; a
+  // smaller power is refused by import-firms itself, not later by solve.
+  const std::string weak = dir.write("weak.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-6,N\n");
+  r = test::run_garst(dir, "import-firms " + weak + " --uav=-122.5,38.45 -o " + dir.file("weak.geojson"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = test::run_garst(dir, "solve " + dir.file("weak.geojson") + " -q -o " + dir.file("weak.sol.json"));
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::string weaker = dir.write("weaker.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-7,N\n");
+  r = test::run_garst(dir, "import-firms " + weaker + " --uav=-122.5,38.45 -o " + dir.file("weaker.geojson"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: " + weaker + ":2:12: frp must be at least 1e-6 MW for --radius-from frp (got \"1e-07\"); use --radius-from fixed:R\n");
+  r = test::run_garst(dir, "import-firms " + weak + " --radius-from fixed:0.001 --uav=-122.5,38.45 -o " + dir.file("tiny.geojson"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(test::run_garst(dir, "solve " + dir.file("tiny.geojson") + " -q -o " + dir.file("tiny.sol.json")).status, 0);
 
   r = test::run_garst(dir, "import-firms " + csv + " -o " + dir.file("none.geojson"));
   EXPECT_EQ(r.status, 2);

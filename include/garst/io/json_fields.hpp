@@ -20,7 +20,7 @@ class Fields {
   void allow_only(std::initializer_list<std::string_view> known) const;
   bool has(std::string_view key) const;
 
-  double positive(std::string_view key) const;  // finite and > 0
+  double positive(std::string_view key) const;  // finite, in [kMinMagnitude, kMaxMagnitude]
   std::optional<double> optional_positive(std::string_view key) const;
   double coordinate(std::string_view key) const;  // finite, |value| ≤ kMaxCoordinate
   std::optional<std::string> optional_string(std::string_view key) const;
@@ -31,6 +31,9 @@ class Fields {
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
 
   static constexpr double kMaxCoordinate = 1e8;  // m: 100 000 km, far past any mission
+  // Speeds, rates, radii, areas and sizes, in SI units. Within these every derived quantity
+  // (critical area, deadline, quench time, FER) stays a finite double.
+  static constexpr double kMinMagnitude = 1e-12, kMaxMagnitude = 1e12;
 
  private:
   const nlohmann::json& require(std::string_view key) const;
