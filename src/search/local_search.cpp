@@ -23,15 +23,22 @@ constexpr int kEnd = 1 << 30;  // "to the end of the route" for append()
 LocalSearch::LocalSearch(const Scenario& s, const Neighbours& neighbours, InfeasiblePolicy policy)
     : s_(&s), neighbours_(&neighbours), policy_(policy) {}
 
-void LocalSearch::run(Routes& routes, Rng& rng, double penalty, int max_passes) {
+void LocalSearch::run(Routes& routes, Rng& rng, double penalty, const Stopwatch* clock, int max_passes) {
   penalty_ = penalty;
   load(routes);
   std::vector<int> order(s_->num_fires());
   std::iota(order.begin(), order.end(), 0);
-  for (int pass = 0; pass < max_passes; ++pass) {
+  // The clock is read every 256 fires: a pass over a thousand fires can take seconds.
+  std::size_t visited = 0;
+  auto out_of_time = [&] { return clock && ++visited % 256 == 0 && clock->expired(); };
+  bool stopped = false;
+  for (int pass = 0; pass < max_passes && !stopped; ++pass) {
     rng.shuffle(std::span<int>(order));
     bool improved = false;
-    for (const int u : order) improved |= improve_fire(u);
+    for (const int u : order) {
+      if ((stopped = out_of_time())) break;
+      improved |= improve_fire(u);
+    }
     strip_skipped();
     if (!improved) break;
   }

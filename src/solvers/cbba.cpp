@@ -1,7 +1,6 @@
 #include "garst/solvers/cbba.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <queue>
 
@@ -26,18 +25,35 @@ struct Insertion {
 
 // The cheapest place to put `fire` into `path` such that every fire of the new path still
 // starts strictly before its deadline (skip policy: an infeasible fire is never planned).
-// Path costs come from the one evaluator. Ties go to the earlier position.
-Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& path,
-                         double path_quench, int fire, std::vector<int>& scratch) {
+// Ties go to the earlier position. Each position is simulated with the evaluator's own step,
+// advance(), from the cached state after the prefix, summing quench times in route order as
+// evaluate_route does, so the costs are the evaluator's to the bit. Two cuts that cannot change
+// the answer: a position whose prefix is already free at or after the fire's deadline is hopeless,
+// and so is every later one (free times only grow along a path); and a suffix is abandoned once
+// its extra quench time reaches the best found, since quench times are never negative.
+Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& path, double path_quench, int fire) {
   Insertion best;
+  RouteState prefix;  // the UAV after path[0, pos)
+  double prefix_quench = 0;
   for (std::size_t pos = 0; pos <= path.size(); ++pos) {
-    scratch.assign(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(pos));
-    scratch.push_back(fire);
-    scratch.insert(scratch.end(), path.begin() + static_cast<std::ptrdiff_t>(pos), path.end());
-    const RouteResult r = evaluate_route(s, uav, scratch);
-    if (r.infeasible > 0) continue;
-    const double extra = r.total_quench - path_quench;
-    if (extra < best.extra_quench) best = {extra, static_cast<int>(pos)};
+    if (!(prefix.free < s.deadline(uav, fire))) break;
+    RouteState state = prefix;
+    const TaskStep inserted = advance(s, uav, state, fire, InfeasiblePolicy::skip);
+    if (inserted.feasible) {
+      double total = prefix_quench + inserted.quench;
+      bool feasible = true;
+      for (std::size_t k = pos; k < path.size() && feasible && total - path_quench < best.extra_quench; ++k) {
+        const TaskStep next = advance(s, uav, state, path[k], InfeasiblePolicy::skip);
+        feasible = next.feasible;
+        total += next.quench;
+      }
+      const double extra = total - path_quench;
+      if (feasible && extra < best.extra_quench) best = {extra, static_cast<int>(pos)};
+    }
+    if (pos == path.size()) break;
+    const TaskStep kept = advance(s, uav, prefix, path[pos], InfeasiblePolicy::skip);
+    if (!kept.feasible) break;  // the path itself fails here, so every insertion fails too
+    prefix_quench += kept.quench;
   }
   return best;
 }
@@ -49,9 +65,9 @@ Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& pat
 // so the bid made is w = min(c, last bid in the bundle). The agent can bid on fires where w
 // beats the winning bid it knows and, among them, takes the one with the highest c (equivalent
 // to the highest (w, c) pair); ties go to the lower fire index.
-void build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a) {
+// Returns false when `clock` expired before the bundle was complete.
+bool build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a, const Stopwatch& clock) {
   const int n = s.num_fires();
-  std::vector<int> scratch;
   std::vector<char> in_path(n, 0);
   for (const int f : a.path) in_path[f] = 1;
   for (;;) {
@@ -62,7 +78,8 @@ void build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a) {
     int best_pos = -1;
     for (int f = 0; f < n; ++f) {
       if (in_path[f]) continue;
-      const Insertion ins = best_insertion(s, id, a.path, path_quench, f, scratch);
+      if (f % 64 == 0 && clock.expired()) return false;
+      const Insertion ins = best_insertion(s, id, a.path, path_quench, f);
       if (ins.position < 0) continue;
       const double c = reward - ins.extra_quench;
       const double w = std::min(c, cap);
@@ -74,7 +91,7 @@ void build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a) {
         best_pos = ins.position;
       }
     }
-    if (best_fire == kNone) return;
+    if (best_fire == kNone) return true;
     a.bundle.push_back(best_fire);
     a.bundle_bid.push_back(best_w);
     a.path.insert(a.path.begin() + best_pos, best_fire);
@@ -223,8 +240,7 @@ std::vector<std::vector<int>> communication_graph(const Scenario& s, double radi
   return g;
 }
 
-CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, double time_limit_s) {
-  const auto t0 = std::chrono::steady_clock::now();
+CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock, const ProgressSink& progress) {
   const int m = s.num_uavs(), n = s.num_fires();
   CbbaRun run;
   run.neighbours = communication_graph(s, params.comm_radius);
@@ -244,10 +260,26 @@ CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, double time_limit_
   while (run.rounds < cap) {
     const int round = ++run.rounds;
     const std::vector<CbbaAgent> before = run.agents;
-    for (int i = 0; i < m; ++i) build_bundle(s, i, params.reward, run.agents[i]);
+    for (int i = 0; i < m; ++i) {
+      // Out of time mid-round: the bundles stand as they are, unreconciled; cbba_routes settles
+      // the conflicts that leaves.
+      if (!build_bundle(s, i, params.reward, run.agents[i], clock)) {
+        run.timed_out = true;
+        return run;
+      }
+      if (progress && clock.report_due(params.progress_every_s))
+        progress("cbba: round " + std::to_string(round) + ", agent " + std::to_string(i + 1) + "/" +
+                 std::to_string(m) + ", " + std::to_string(run.messages) + " messages, " +
+                 std::to_string(static_cast<int>(clock.elapsed_s())) + " s");
+    }
     const std::vector<CbbaAgent> sent = run.agents;  // every agent sends, then all receive
     run.messages += directed_edges;
     for (int i = 0; i < m; ++i) {
+      // A large complete graph makes this m²·n work; stop on time here too.
+      if (clock.expired()) {
+        run.timed_out = true;
+        return run;
+      }
       receive(i, round, run.neighbours[i], sent, run.agents[i]);
       release_after_outbid(i, run.agents[i]);
     }
@@ -260,9 +292,10 @@ CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, double time_limit_
       run.converged = true;
       break;
     }
-    if (std::isfinite(time_limit_s) &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > time_limit_s)
+    if (clock.expired()) {
+      run.timed_out = true;
       break;
+    }
   }
   return run;
 }
@@ -274,21 +307,21 @@ namespace {
 // insertion over all routes costs least (extra quench < R, the bid threshold). Returns the
 // number of fires inserted. With one converged component there is nothing to insert: any such
 // fire would have drawn a positive bid.
-int insert_unserved(const Scenario& s, double reward, Routes& routes) {
+int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stopwatch& clock) {
   const int m = s.num_uavs(), n = s.num_fires();
   std::vector<char> served(n, 0);
   for (const Route& r : routes)
     for (const int f : r) served[f] = 1;
-  std::vector<int> scratch;
   int inserted = 0;
   for (;;) {
     int best_uav = kNone, best_fire = kNone;
     Insertion best;
     for (int i = 0; i < m; ++i) {
+      if (clock.expired()) return inserted;
       const double base = evaluate_route(s, i, routes[i]).total_quench;
       for (int f = 0; f < n; ++f) {
         if (served[f]) continue;
-        const Insertion ins = best_insertion(s, i, routes[i], base, f, scratch);
+        const Insertion ins = best_insertion(s, i, routes[i], base, f);
         if (ins.position >= 0 && ins.extra_quench < reward && ins.extra_quench < best.extra_quench) {
           best = ins;
           best_uav = i;
@@ -306,49 +339,64 @@ int insert_unserved(const Scenario& s, double reward, Routes& routes) {
 }  // namespace
 
 Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, int* conflicts,
-                   int* repaired) {
+                   int* repaired, const Stopwatch& clock) {
   const int m = s.num_uavs(), n = s.num_fires();
   Routes routes(m);
-  for (int i = 0; i < m; ++i) routes[i] = run.agents[i].path;
+  std::vector<std::vector<int>> claimants(n);
+  for (int i = 0; i < m; ++i) {
+    routes[i] = run.agents[i].path;
+    for (const int f : routes[i]) claimants[f].push_back(i);
+  }
   int conflict_count = 0, inserted = 0;
   for (int f = 0; f < n; ++f) {
-    std::vector<int> claimants;
-    for (int i = 0; i < m; ++i)
-      if (std::find(routes[i].begin(), routes[i].end(), f) != routes[i].end()) claimants.push_back(i);
-    if (claimants.size() < 2) continue;
+    const std::vector<int>& claim = claimants[f];
+    if (claim.size() < 2) continue;
     ++conflict_count;
     // Try each claimant as the keeper; removing a fire from a route only lets the later fires
     // start earlier (triangle inequality, quench times ≥ 0), so every variant stays feasible.
-    Routes best;
+    // Only the claimants' routes differ between the variants, so only they are scored.
+    std::vector<RouteResult> with, without;
+    for (const int i : claim) {
+      Route shorter = routes[i];
+      std::erase(shorter, f);
+      with.push_back(evaluate_route(s, i, routes[i]));
+      without.push_back(evaluate_route(s, i, shorter));
+    }
+    std::size_t keeper = 0;
     Objective best_objective;
-    for (const int keeper : claimants) {
-      Routes trial = routes;
-      for (const int other : claimants)
-        if (other != keeper) std::erase(trial[other], f);
-      const Objective o = evaluate_objective(s, trial);
-      if (best.empty() || o < best_objective) {
-        best = std::move(trial);
+    for (std::size_t k = 0; k < claim.size(); ++k) {
+      Objective o{0, 0.0};
+      for (std::size_t i = 0; i < claim.size(); ++i) {
+        const RouteResult& r = i == k ? with[i] : without[i];
+        o.infeasible += r.infeasible;
+        o.total_quench += r.total_quench;
+      }
+      if (k == 0 || o < best_objective) {
+        keeper = k;
         best_objective = o;
       }
     }
-    routes = std::move(best);
+    for (std::size_t i = 0; i < claim.size(); ++i)
+      if (i != keeper) std::erase(routes[claim[i]], f);
   }
   // Rounding could in principle make a fire start a hair late after a removal; never plan one.
   const Evaluation e = evaluate(s, routes);
   for (const Task& t : e.schedule)
     if (!t.feasible) std::erase(routes[t.uav], t.fire);
-  if (conflict_count > 0 || !run.converged) inserted = insert_unserved(s, reward, routes);
+  if (conflict_count > 0 || !run.converged) inserted = insert_unserved(s, reward, routes, clock);
   if (conflicts) *conflicts = conflict_count;
   if (repaired) *repaired = inserted;
   return routes;
 }
 
 SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
-  const CbbaRun run = run_cbba(scenario, params_, options.time_limit_s);
+  const Stopwatch clock(options.time_limit_s);
+  const CbbaRun run = run_cbba(scenario, params_, clock, options.progress);
   SolveResult result;
   int conflicts = 0, repaired = 0;
-  result.routes = cbba_routes(scenario, run, params_.reward, &conflicts, &repaired);
+  result.routes = cbba_routes(scenario, run, params_.reward, &conflicts, &repaired, clock);
   result.info = {{"rounds", run.rounds},
+                 {"stopped_by_time_limit", clock.expired()},
                  {"last_change_round", run.last_change_round},
                  {"messages", run.messages},
                  {"converged", run.converged},

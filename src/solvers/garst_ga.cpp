@@ -1,12 +1,12 @@
 #include "garst/solvers/garst_ga.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <unordered_set>
 
 #include "garst/solvers/ga_operators.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "garst/util/stopwatch.hpp"
 
 namespace garst {
 namespace {
@@ -154,10 +154,8 @@ long nominal_evaluations(const GarstParams& params) {
 }
 
 SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto out_of_time = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= options.time_limit_s;
-  };
+  const Stopwatch clock(options.time_limit_s);
+  auto out_of_time = [&] { return clock.expired(); };
   GarstRun run(scenario, params_, options, rng);
   SolveResult result;
   Population population = run.initial_population();

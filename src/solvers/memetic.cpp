@@ -1,7 +1,6 @@
 #include "garst/solvers/memetic.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 #include <cmath>
 #include <ctime>
@@ -15,8 +14,6 @@
 
 namespace garst {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 double thread_cpu_seconds() {
   timespec t{};
@@ -153,7 +150,7 @@ class Memetic {
       : s_(s), rng_(rng), options_(options), params_(params), population_(s.num_fires()),
         neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
                                                 std::min(params.granular_uavs, s.num_uavs()))),
-        pool_(worker_count(s, options, params)), start_(Clock::now()), last_progress_(start_) {
+        pool_(worker_count(s, options, params)), clock_(options.time_limit_s) {
     for (int t = 0; t < pool_.size(); ++t)
       workers_.push_back(std::make_unique<Scratch>(s, neighbours_, options.evaluation.policy));
   }
@@ -167,9 +164,7 @@ class Memetic {
   static int worker_count(const Scenario& s, const SolveOptions& options, const MemeticParams& params) {
     return s.num_fires() >= params.parallel_from_fires ? std::max(1, options.threads) : 1;
   }
-  bool out_of_time() const {
-    return std::chrono::duration<double>(Clock::now() - start_).count() >= options_.time_limit_s;
-  }
+  bool out_of_time() const { return clock_.expired(); }
   bool should_stop() const {
     return out_of_time() || iterations_ >= params_.max_iterations ||
            since_best_ >= params_.stop_after;
@@ -201,7 +196,7 @@ class Memetic {
   };
   std::vector<std::unique_ptr<Scratch>> workers_;
   WorkerPool pool_;
-  Clock::time_point start_, last_progress_;
+  Stopwatch clock_;
 
   Individual best_;
   double penalty_ = 1;
@@ -299,10 +294,10 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
   job.original = job.routes;
   job.before = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   if (job.explore) {
-    worker.run(job.routes, rng, penalty_);
+    worker.run(job.routes, rng, penalty_, &clock_);
     job.explored_infeasible = evaluate_objective(s_, job.routes, options_.evaluation.policy).infeasible;
   }
-  worker.run(job.routes, rng, INFINITY);
+  worker.run(job.routes, rng, INFINITY, &clock_);
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
 }
 
@@ -375,9 +370,7 @@ void Memetic::adapt_penalty() {
 
 void Memetic::report_progress() {
   if (!options_.progress) return;
-  const auto now = Clock::now();
-  if (std::chrono::duration<double>(now - last_progress_).count() < params_.progress_every_s) return;
-  last_progress_ = now;
+  if (!clock_.report_due(params_.progress_every_s)) return;
   std::ostringstream line;
   line << "memetic: iteration " << iterations_ << ", best (" << best_.objective.infeasible
        << " infeasible, " << best_.objective.total_quench << " s quench), feasible share "

@@ -1,19 +1,16 @@
 #include "garst/solvers/random_search.hpp"
 
-#include <chrono>
 
 #include "garst/solvers/ga_operators.hpp"
+#include "garst/util/stopwatch.hpp"
 
 namespace garst {
 
 SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng, const SolveOptions& options) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock(options.time_limit_s);
   // The clock is read every 256 draws: often enough for a time limit, rarely enough to cost
   // nothing next to the evaluations.
-  auto out_of_time = [&](long i) {
-    return i % 256 == 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= options.time_limit_s;
-  };
+  auto out_of_time = [&](long i) { return i % 256 == 0 && clock.expired(); };
   Chromosome best;
   Objective best_objective;
   long done = 0;

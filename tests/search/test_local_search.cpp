@@ -52,5 +52,31 @@ TEST(LocalSearch, NeverWorsensAndKeepsPlansValid) {
   EXPECT_GT(improved, 20);  // the search does something
 }
 
+// An expired clock stops the descent within 256 fires of the first pass: the plan is still
+// valid and no worse, and fewer moves were tried than by the full descent.
+TEST(LocalSearch, StopsOnAnExpiredClockWithAValidPlanNoWorse) {
+  GeneratorOptions g;
+  g.fires = 600;
+  g.uavs = 20;
+  g.width = g.height = 5000;
+  Rng rng(4);
+  const Scenario s(generate_scenario(g, rng));
+  const Neighbours nb = granular_neighbours(s, 10, 3);
+  const Routes start = random_plan(rng, g.fires, g.uavs);
+  const Objective before = evaluate_objective(s, start);
+
+  LocalSearch full(s, nb, InfeasiblePolicy::skip), cut(s, nb, InfeasiblePolicy::skip);
+  Routes full_plan = start, cut_plan = start;
+  Rng a(9), b(9);
+  full.run(full_plan, a, INFINITY);
+  const Stopwatch expired(0.0);
+  cut.run(cut_plan, b, INFINITY, &expired);
+
+  ASSERT_FALSE(validate_routes(s, cut_plan).has_value());
+  EXPECT_FALSE(before < evaluate_objective(s, cut_plan));
+  EXPECT_LT(cut.moves_evaluated(), full.moves_evaluated() / 4);
+  EXPECT_LT(evaluate_objective(s, full_plan), evaluate_objective(s, cut_plan));
+}
+
 }  // namespace
 }  // namespace garst::search

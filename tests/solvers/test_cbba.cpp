@@ -360,5 +360,38 @@ TEST(Cbba, CliTakesTheCommunicationRadius) {
   EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
 }
 
+// A large instance must not hold a user hostage: with no time at all the solver stops before the
+// first bundle is complete and still returns a valid plan, flagged as stopped by the clock.
+TEST(Cbba, StopsOnTheClockWithAValidPlan) {
+  const Scenario s = random_scenario(300, 10, 3);
+  SolveOptions options;
+  options.time_limit_s = 0;
+  Rng rng(1);
+  const SolveResult r = make_solver("cbba")->solve(s, rng, options);
+  EXPECT_EQ(validate_routes(s, r.routes), std::nullopt);
+  EXPECT_TRUE(r.info.at("stopped_by_time_limit").get<bool>());
+  EXPECT_FALSE(r.info.at("converged").get<bool>());
+  EXPECT_EQ(r.info.at("rounds").get<int>(), 1);
+
+  const SolveResult unlimited = make_solver("cbba")->solve(s, rng, {});
+  EXPECT_FALSE(unlimited.info.at("stopped_by_time_limit").get<bool>());
+  EXPECT_TRUE(unlimited.info.at("converged").get<bool>());
+}
+
+TEST(Cbba, ReportsProgressPerAgentAndRound) {
+  const Scenario s = random_scenario(10, 4, 5);
+  CbbaParams params;
+  params.progress_every_s = 0;  // a line after every agent's bundle
+  std::vector<std::string> lines;
+  SolveOptions options;
+  options.progress = [&](const std::string& line) { lines.push_back(line); };
+  Rng rng(1);
+  const SolveResult r = CbbaSolver(params).solve(s, rng, options);
+  ASSERT_EQ(lines.size(), 4u * r.info.at("rounds").get<std::size_t>());
+  EXPECT_EQ(lines.front().rfind("cbba: round 1, agent 1/4, 0 messages, ", 0), 0u) << lines.front();
+  EXPECT_EQ(lines.back().rfind("cbba: round " + std::to_string(r.info.at("rounds").get<int>()) + ", agent 4/4", 0), 0u)
+      << lines.back();
+}
+
 }  // namespace
 }  // namespace garst

@@ -16,6 +16,7 @@
 #include "garst/search/neighbours.hpp"
 #include "garst/search/route_cache.hpp"
 #include "garst/util/random.hpp"
+#include "garst/util/stopwatch.hpp"
 
 namespace garst::search {
 
@@ -23,9 +24,10 @@ class LocalSearch {
  public:
   LocalSearch(const Scenario& s, const Neighbours& neighbours, InfeasiblePolicy policy);
 
-  // Improves `routes` in place until no move improves or `max_passes` passes are done.
+  // Improves `routes` in place until no move improves, `max_passes` passes are done or `clock`
+  // (if given) expires; each applied move improves, so stopping anywhere leaves a plan no worse.
   // Under the skip policy the result has no skipped fire in any route (they are in the pool).
-  void run(Routes& routes, Rng& rng, double penalty, int max_passes = 1000);
+  void run(Routes& routes, Rng& rng, double penalty, const Stopwatch* clock = nullptr, int max_passes = 1000);
 
   std::uint64_t moves_evaluated() const { return moves_evaluated_; }
 

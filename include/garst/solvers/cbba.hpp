@@ -6,9 +6,12 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "garst/solvers/solver.hpp"
+#include "garst/util/stopwatch.hpp"
 
 namespace garst {
 
@@ -24,6 +27,7 @@ struct CbbaParams {
   // Round cap; 0 = automatic (2·n·max(D, 1) + 10 with D the graph's diameter; Choi et al. bound
   // the rounds of CBBA by n·D).
   int max_rounds = 0;
+  double progress_every_s = 2.0;  // seconds between progress lines on stderr
 };
 
 // One agent's local knowledge (Choi et al.'s b_i, p_i, y_i, z_i, s_i).
@@ -45,22 +49,28 @@ struct CbbaRun {
   int last_change_round = 0;  // last round in which some agent's (bundle, y, z) changed
   std::int64_t messages = 0;  // one per directed edge per round
   bool converged = false;     // stopped because no state changed for max(D, 1) rounds
+  bool timed_out = false;     // stopped by the clock (possibly mid-round)
 };
 
 // Neighbour lists: i and k are neighbours iff their starts are at most `radius` metres apart.
 std::vector<std::vector<int>> communication_graph(const Scenario& scenario, double radius);
 
-// The bare algorithm: rounds of bundle building and consensus until quiet or the round cap (or
-// the time limit, if finite). Deterministic; uses no random numbers.
-CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, double time_limit_s = INFINITY);
+// The bare algorithm: rounds of bundle building and consensus until quiet or the round cap, or
+// until `clock` expires (checked between candidate fires, so a large instance stops on time
+// mid-round). Progress lines go to `progress`, if set, every few seconds. Deterministic; uses no
+// random numbers.
+using ProgressSink = std::function<void(const std::string&)>;
+CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, Stopwatch clock = Stopwatch(),
+                 const ProgressSink& progress = {});
 
 // Routes from the agents' paths. A fire claimed by several agents (possible only between
 // disconnected components, or without convergence) goes to the claimant whose keeping it gives
 // the best team objective; the others drop it. Then, if there were conflicts or no convergence,
 // fires left unserved are inserted greedily where they cost least (extra quench < reward).
 // Optionally returns how many conflicts there were and how many fires were inserted.
+// The greedy insertion stops when `clock` expires.
 Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward = CbbaParams{}.reward,
-                   int* conflicts = nullptr, int* repaired = nullptr);
+                   int* conflicts = nullptr, int* repaired = nullptr, const Stopwatch& clock = Stopwatch());
 
 // One rule of the consensus: what a receiver does with one fire on one message (Choi et al.
 // 2009, Table I). update: copy the sender's (winner, bid); reset: no winner, bid 0; leave.
