@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,7 @@ ScenarioSpec corner(double speed, double quench_rate, double spread_rate, double
   spec.spread_rate = spread_rate;
   for (auto& f : spec.fires) {
     f.radius = radius;
-    f.initial_area = M_PI * radius * radius;
+    f.initial_area = std::numbers::pi * radius * radius;
   }
   return spec;
 }
