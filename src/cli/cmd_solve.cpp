@@ -47,7 +47,7 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--svg", args->svg, "Also draw the route map to this SVG file");
   cmd->add_option("--comm-radius", args->cbba.comm_radius,
                   "cbba only: UAVs whose starts are at most this far apart (m) talk (default: all)")
-      ->check(CLI::Range(0.0, 1e300));
+      ->check(CLI::Range(0.0, 1e9));  // coordinates are within ±1e8 m
   cmd->add_option("--geojson", args->geojson, "Also write the plan as GeoJSON (needs a .geojson scenario)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);

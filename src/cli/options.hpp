@@ -15,7 +15,7 @@ inline void add_evaluation_options(CLI::App& cmd, EvaluationOptions& e) {
   cmd.add_option("--policy", e.policy, "What a UAV does with a task it reaches too late: skip (default) or visit")
       ->transform(CLI::CheckedTransformer(policies, CLI::ignore_case));
   cmd.add_option("--kappa", e.kappa, "Penalty per infeasible task in J, s")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e300));
+      ->capture_default_str()->check(CLI::Range(0.0, 1e12));  // keeps J = Q + κ·(infeasible) finite
 }
 
 }  // namespace garst::cli

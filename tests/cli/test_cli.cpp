@@ -1,6 +1,8 @@
 // The command line end to end, as a user runs it: exit statuses, messages, files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -32,6 +34,11 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   const CliRun r = garst("solve " + source_path("data/paper-n15.json") + " --solver nope -o /dev/null");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--solver must be one of"), std::string::npos) << r.err;
+  // κ is bounded so that J stays finite (1e308 would make J = inf, written as JSON null).
+  const CliRun k = garst("solve " + source_path("data/paper-n15.json") + " --kappa 1e13 -o /dev/null");
+  EXPECT_EQ(k.status, 2);
+  EXPECT_EQ(std::count(k.err.begin(), k.err.end(), '\n'), 1) << k.err;
+  EXPECT_NE(k.err.find("--kappa"), std::string::npos) << k.err;
 }
 
 TEST(Cli, GenerateIsDeterministicAndValid) {
