@@ -429,6 +429,7 @@ SolveResult Memetic::run() {
   for (const auto& w : workers_) moves += w->search.moves_evaluated();
   SolveResult result{best_.routes, history_, nlohmann::json::object()};
   result.info["iterations"] = iterations_;
+  result.info["stopped_by_time_limit"] = out_of_time();
   result.info["restarts"] = restarts_;
   result.info["local_search_moves"] = moves;
   result.info["penalty"] = penalty_;

@@ -24,7 +24,7 @@ SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng, const SolveOp
   }
   SolveResult result;
   result.routes = done > 0 ? to_routes(best) : Routes(s.num_uavs());
-  result.info = {{"evaluations", done}};
+  result.info = {{"evaluations", done}, {"stopped_by_time_limit", done < params_.evaluations}};
   return result;
 }
 

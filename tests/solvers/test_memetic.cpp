@@ -87,8 +87,9 @@ TEST(Memetic, NeverWorseThanGreedy) {
       SolveOptions options;
       options.time_limit_s = limit;
       Rng rng(static_cast<std::uint64_t>(i));
-      const Objective got = evaluate_objective(s, solve_memetic(s, rng, options, quick_params()).routes);
-      EXPECT_FALSE(greedy < got) << "instance " << i << " limit " << limit;
+      const SolveResult r = solve_memetic(s, rng, options, quick_params());
+      EXPECT_FALSE(greedy < evaluate_objective(s, r.routes)) << "instance " << i << " limit " << limit;
+      EXPECT_EQ(r.info.at("stopped_by_time_limit").get<bool>(), limit == 0.0);
     }
   }
 }

@@ -25,6 +25,7 @@ TEST(RandomSearch, SpendsTheGaNominalBudget) {
   Rng rng(1);
   const SolveResult r = RandomSearchSolver().solve(s, rng, {});
   EXPECT_EQ(r.info["evaluations"], 4510);
+  EXPECT_FALSE(r.info["stopped_by_time_limit"].get<bool>());
   EXPECT_FALSE(validate_routes(s, r.routes));
 }
 
@@ -65,6 +66,7 @@ TEST(RandomSearch, TimeLimitStopsEarly) {
   const SolveResult r = RandomSearchSolver().solve(s, rng, options);
   EXPECT_LT(r.info["evaluations"].get<long>(), 4510);
   EXPECT_GE(r.info["evaluations"].get<long>(), 1);
+  EXPECT_TRUE(r.info["stopped_by_time_limit"].get<bool>());
   EXPECT_FALSE(validate_routes(s, r.routes));
 }
 
