@@ -41,7 +41,7 @@ std::unique_ptr<Solver> make_solver(std::string_view name) {
     if (entry == name) return factory();
   std::string known;
   for (const auto& n : solver_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("--solver must be one of " + known + " (got " + std::string(name) + ")");
+  throw InputError("unknown solver \"" + std::string(name) + "\" (one of " + known + ")");
 }
 
 }  // namespace garst

@@ -33,7 +33,7 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(garst("generate --fires 0 --uavs 5").status, 2);
   const CliRun r = garst("solve " + source_path("data/paper-n15.json") + " --solver nope -o /dev/null");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--solver must be one of"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "error: unknown solver \"nope\" (one of garst, greedy, exact, random, cbba, memetic)\n");
   // κ is bounded so that J stays finite (1e308 would make J = inf, written as JSON null).
   const CliRun k = garst("solve " + source_path("data/paper-n15.json") + " --kappa 1e13 -o /dev/null");
   EXPECT_EQ(k.status, 2);
@@ -86,6 +86,18 @@ TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, CliSolver, ::testing::ValuesIn(solver_names()));
+
+// A control character the user typed (a newline in a file name, an escape in a solver name)
+// must not break the one-line error: it is shown as \xNN.
+TEST(Cli, ControlCharactersInArgumentsStayOnOneLine) {
+  const CliRun file = garst("solve 'we\nird.json'");
+  EXPECT_EQ(file.status, 2);
+  EXPECT_EQ(file.err, "error: we\\x0aird.json: cannot open file\n");
+  const CliRun solver = garst("solve " + source_path("data/paper-n15.json") + " --solver \"$(printf 'a\\033b')\" -o /dev/null");
+  EXPECT_EQ(solver.status, 2);
+  EXPECT_EQ(solver.err.rfind("error: unknown solver \"a\\x1bb\" (one of ", 0), 0u) << solver.err;
+  EXPECT_EQ(std::count(solver.err.begin(), solver.err.end(), '\n'), 1);
+}
 
 TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
   const fs::path dir = scratch("bad");
