@@ -28,9 +28,10 @@ void LocalSearch::run(Routes& routes, Rng& rng, double penalty, const Stopwatch*
   load(routes);
   std::vector<int> order(s_->num_fires());
   std::iota(order.begin(), order.end(), 0);
-  // The clock is read every 256 fires: a pass over a thousand fires can take seconds.
+  // The clock is read before the first fire and then every 256 fires: a pass over a thousand
+  // fires can take seconds, and a search begun after the limit does nothing.
   std::size_t visited = 0;
-  auto out_of_time = [&] { return clock && ++visited % 256 == 0 && clock->expired(); };
+  auto out_of_time = [&] { return clock && visited++ % 256 == 0 && clock->expired(); };
   bool stopped = false;
   for (int pass = 0; pass < max_passes && !stopped; ++pass) {
     rng.shuffle(std::span<int>(order));

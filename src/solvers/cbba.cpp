@@ -307,7 +307,7 @@ namespace {
 // insertion over all routes costs least (extra quench < R, the bid threshold). Returns the
 // number of fires inserted. With one converged component there is nothing to insert: any such
 // fire would have drawn a positive bid.
-int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stopwatch& clock) {
+int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stopwatch& clock, bool& cut) {
   const int m = s.num_uavs(), n = s.num_fires();
   std::vector<char> served(n, 0);
   for (const Route& r : routes)
@@ -317,7 +317,10 @@ int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stop
     int best_uav = kNone, best_fire = kNone;
     Insertion best;
     for (int i = 0; i < m; ++i) {
-      if (clock.expired()) return inserted;
+      if (clock.expired()) {
+        cut = true;
+        return inserted;
+      }
       const double base = evaluate_route(s, i, routes[i]).total_quench;
       for (int f = 0; f < n; ++f) {
         if (served[f]) continue;
@@ -338,8 +341,8 @@ int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stop
 
 }  // namespace
 
-Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, int* conflicts,
-                   int* repaired, const Stopwatch& clock) {
+Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaResolution* report,
+                   const Stopwatch& clock) {
   const int m = s.num_uavs(), n = s.num_fires();
   Routes routes(m);
   std::vector<std::vector<int>> claimants(n);
@@ -347,11 +350,11 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, int* co
     routes[i] = run.agents[i].path;
     for (const int f : routes[i]) claimants[f].push_back(i);
   }
-  int conflict_count = 0, inserted = 0;
+  CbbaResolution done;
   for (int f = 0; f < n; ++f) {
     const std::vector<int>& claim = claimants[f];
     if (claim.size() < 2) continue;
-    ++conflict_count;
+    ++done.conflicts;
     // Try each claimant as the keeper; removing a fire from a route only lets the later fires
     // start earlier (triangle inequality, quench times ≥ 0), so every variant stays feasible.
     // Only the claimants' routes differ between the variants, so only they are scored.
@@ -383,9 +386,9 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, int* co
   const Evaluation e = evaluate(s, routes);
   for (const Task& t : e.schedule)
     if (!t.feasible) std::erase(routes[t.uav], t.fire);
-  if (conflict_count > 0 || !run.converged) inserted = insert_unserved(s, reward, routes, clock);
-  if (conflicts) *conflicts = conflict_count;
-  if (repaired) *repaired = inserted;
+  if (done.conflicts > 0 || !run.converged)
+    done.inserted = insert_unserved(s, reward, routes, clock, done.insertion_cut);
+  if (report) *report = done;
   return routes;
 }
 
@@ -393,17 +396,17 @@ SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions
   const Stopwatch clock(options.time_limit_s);
   const CbbaRun run = run_cbba(scenario, params_, clock, options.progress);
   SolveResult result;
-  int conflicts = 0, repaired = 0;
-  result.routes = cbba_routes(scenario, run, params_.reward, &conflicts, &repaired, clock);
+  CbbaResolution resolution;
+  result.routes = cbba_routes(scenario, run, params_.reward, &resolution, clock);
   result.info = {{"rounds", run.rounds},
-                 {"stopped_by_time_limit", clock.expired()},
+                 {"stopped_by_time_limit", run.timed_out || resolution.insertion_cut},
                  {"last_change_round", run.last_change_round},
                  {"messages", run.messages},
                  {"converged", run.converged},
                  {"components", run.components},
                  {"diameter", run.diameter},
-                 {"conflicts_resolved", conflicts},
-                 {"fires_inserted_after_resolution", repaired},
+                 {"conflicts_resolved", resolution.conflicts},
+                 {"fires_inserted_after_resolution", resolution.inserted},
                  {"comm_radius_m", std::isfinite(params_.comm_radius)
                                        ? nlohmann::json(params_.comm_radius)
                                        : nlohmann::json("inf")}};

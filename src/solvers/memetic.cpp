@@ -418,18 +418,20 @@ SolveResult Memetic::run() {
       jobs.push_back(make_job(crossover(population_[a], population_[b]), rng_.child_seed(), true));
     }
     best_infeasible_at_batch_ = best_.objective.infeasible;
-    improve(jobs);
-    for (auto& job : jobs) admit(job, true);
+    improve(jobs, true);
+    for (auto& job : jobs)
+      if (job.done) admit(job, true);
     if (population_.size() >= params_.population + params_.generation) select_survivors();
     adapt_penalty();
     report_progress();
   }
 
+  const bool stopped_by_time_limit = out_of_time();  // the loop has just ended: on the clock?
   std::uint64_t moves = 0;
   for (const auto& w : workers_) moves += w->search.moves_evaluated();
   SolveResult result{best_.routes, history_, nlohmann::json::object()};
   result.info["iterations"] = iterations_;
-  result.info["stopped_by_time_limit"] = out_of_time();
+  result.info["stopped_by_time_limit"] = stopped_by_time_limit;
   result.info["restarts"] = restarts_;
   result.info["local_search_moves"] = moves;
   result.info["penalty"] = penalty_;

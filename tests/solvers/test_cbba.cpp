@@ -296,9 +296,9 @@ TEST(Cbba, IsolatedUavsEachPlanAloneAndConflictsGoToTheBetterClaimant) {
   for (int i = 0; i < 3; ++i)
     EXPECT_EQ(run.agents[i].path, sequential_greedy(s, isolated.reward, {i})[i]) << "agent " << i;
   // Alone, each UAV claims every fire it can serve in time, so conflicts are certain here.
-  int conflicts = 0;
-  const Routes routes = cbba_routes(s, run, CbbaParams{}.reward, &conflicts);
-  EXPECT_GT(conflicts, 0);
+  CbbaResolution resolution;
+  const Routes routes = cbba_routes(s, run, CbbaParams{}.reward, &resolution);
+  EXPECT_GT(resolution.conflicts, 0);
   EXPECT_EQ(validate_routes(s, routes), std::nullopt);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(evaluate_route(s, i, routes[i]).infeasible, 0);
   // After the repair no unserved fire fits anywhere: every insertion makes some fire late.
@@ -329,9 +329,9 @@ TEST(Cbba, AConflictBetweenIsolatedUavsGoesToTheCloserOne) {
   const CbbaRun run = run_cbba(s, p);
   ASSERT_EQ(run.agents[0].path, (Route{0}));
   ASSERT_EQ(run.agents[1].path, (Route{0}));
-  int conflicts = 0;
-  EXPECT_EQ(cbba_routes(s, run, CbbaParams{}.reward, &conflicts), (Routes{{0}, {}}));
-  EXPECT_EQ(conflicts, 1);
+  CbbaResolution resolution;
+  EXPECT_EQ(cbba_routes(s, run, CbbaParams{}.reward, &resolution), (Routes{{0}, {}}));
+  EXPECT_EQ(resolution.conflicts, 1);
 }
 
 TEST(Cbba, SolverReportsRoundsMessagesAndConvergence) {
@@ -379,6 +379,8 @@ TEST(Cbba, StopsOnTheClockWithAValidPlan) {
   const SolveResult unlimited = make_solver("cbba")->solve(s, rng, {});
   EXPECT_FALSE(unlimited.info.at("stopped_by_time_limit").get<bool>());
   EXPECT_TRUE(unlimited.info.at("converged").get<bool>());
+  options.time_limit_s = 1e6;  // a finite limit that is never reached is not a stop
+  EXPECT_FALSE(make_solver("cbba")->solve(s, rng, options).info.at("stopped_by_time_limit").get<bool>());
 }
 
 TEST(Cbba, ReportsProgressPerAgentAndRound) {

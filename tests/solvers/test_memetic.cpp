@@ -83,7 +83,7 @@ TEST(Memetic, NeverWorseThanGreedy) {
     g.width = g.height = gen.uniform(1000, 2000);
     const Scenario s(generate_scenario(g, gen));
     const Objective greedy = evaluate_objective(s, greedy_routes(s));
-    for (const double limit : {0.0, double{INFINITY}}) {  // even with no time at all
+    for (const double limit : {0.0, 1e6, double{INFINITY}}) {  // even with no time at all
       SolveOptions options;
       options.time_limit_s = limit;
       Rng rng(static_cast<std::uint64_t>(i));

@@ -67,10 +67,14 @@ CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, Stopwatch c
 // disconnected components, or without convergence) goes to the claimant whose keeping it gives
 // the best team objective; the others drop it. Then, if there were conflicts or no convergence,
 // fires left unserved are inserted greedily where they cost least (extra quench < reward).
-// Optionally returns how many conflicts there were and how many fires were inserted.
-// The greedy insertion stops when `clock` expires.
+// The greedy insertion stops when `clock` expires. Optionally reports what it did.
+struct CbbaResolution {
+  int conflicts = 0;           // fires claimed by more than one agent
+  int inserted = 0;            // unserved fires inserted afterwards
+  bool insertion_cut = false;  // the clock stopped the insertion
+};
 Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward = CbbaParams{}.reward,
-                   int* conflicts = nullptr, int* repaired = nullptr, const Stopwatch& clock = Stopwatch());
+                   CbbaResolution* report = nullptr, const Stopwatch& clock = Stopwatch());
 
 // One rule of the consensus: what a receiver does with one fire on one message (Choi et al.
 // 2009, Table I). update: copy the sender's (winner, bid); reset: no winner, bid 0; leave.
