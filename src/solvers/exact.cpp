@@ -23,7 +23,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -31,6 +30,7 @@
 
 #include "garst/solvers/greedy.hpp"
 #include "garst/util/error.hpp"
+#include "garst/util/stopwatch.hpp"
 
 namespace garst {
 namespace {
@@ -46,11 +46,7 @@ struct OutOfReach {
 
 class Budget {
  public:
-  Budget(const ExactLimits& limits, double time_limit_s)
-      : limits_(limits), timed_(time_limit_s < kInf),
-        end_(std::chrono::steady_clock::now() +
-             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                 std::chrono::duration<double>(timed_ ? time_limit_s : 0.0))) {}
+  Budget(const ExactLimits& limits, double time_limit_s) : limits_(limits), clock_(time_limit_s) {}
 
   const ExactLimits& limits() const { return limits_; }
   std::int64_t work() const { return work_; }
@@ -60,16 +56,15 @@ class Budget {
     work_ += steps;
     if (work_ > limits_.max_work)
       throw OutOfReach{"needs more than " + std::to_string(limits_.max_work) + " steps"};
-    if (timed_ && (work_ >> 22) != last_check_) {
+    if ((work_ >> 22) != last_check_) {
       last_check_ = work_ >> 22;
-      if (std::chrono::steady_clock::now() > end_) throw OutOfReach{"time limit reached"};
+      if (clock_.expired()) throw OutOfReach{"time limit reached"};
     }
   }
 
  private:
   ExactLimits limits_;
-  bool timed_;
-  std::chrono::steady_clock::time_point end_;
+  Stopwatch clock_;
   std::int64_t work_ = 0, last_check_ = 0;
 };
 

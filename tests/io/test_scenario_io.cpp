@@ -78,6 +78,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"/speed", -20, "s.json: speed must be > 0 (got -20)"},
         BadCase{"/quench_rate", true, "s.json: quench_rate must be a number (got true)"},
         BadCase{"/spread_rate", 1e300, "s.json: spread_rate must be at most 1e12 (got 1e+300)"},
+        // Below the floor the physics underflows (docs/limits.md, tests/solvers/test_extreme_values.cpp).
+        BadCase{"/speed", 5e-324, "s.json: speed must be at least 1e-12 (got 5e-324)"},
+        BadCase{"/quench_rate", 5e-324, "s.json: quench_rate must be at least 1e-12 (got 5e-324)"},
+        BadCase{"/spread_rate", 5e-324, "s.json: spread_rate must be at least 1e-12 (got 5e-324)"},
+        BadCase{"/fires/0/radius", 1e-13, "s.json: fires[0].radius must be at least 1e-12 (got 1e-13)"},
         BadCase{"/uavs/0/x", 1e300, "s.json: uavs[0].x must be within ±1e8 m (got 1e+300)"},
         BadCase{"/uavs/0/y", nullptr, "s.json: uavs[0].y is missing"},
         BadCase{"/uavs/1/speed", 0, "s.json: uavs[1].speed must be > 0 (got 0)"},

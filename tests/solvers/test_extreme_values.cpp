@@ -1,8 +1,9 @@
 // The corners of what a scenario file may hold (speeds, rates and sizes in [1e-12, 1e12]): every
 // solver must still return valid routes with finite metrics, `exact` must still equal brute
 // force, and no heuristic may claim to beat that optimum. A spread rate of 5e-324 once turned
-// every quench time into NaN (inf·0); the readers now refuse values below 1e-12, and this test
-// shows that everything they accept is computed in range.
+// every quench time into NaN (inf·0); the readers now refuse values below 1e-12 (tested with the
+// other refusals in tests/io/test_scenario_io.cpp), and this test shows that everything they
+// accept is computed in range.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +17,6 @@
 #include "garst/model/generator.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/solvers/solver.hpp"
-#include "garst/util/error.hpp"
 #include "garst/util/random.hpp"
 
 namespace garst {
@@ -76,19 +76,6 @@ TEST(ExtremeValues, EveryAcceptedCornerGivesFiniteMetricsAndTheTrueOptimum) {
         }
   EXPECT_EQ(cases, 81);
   EXPECT_GT(served_somewhere, 20);  // the corners are not all trivially hopeless
-}
-
-TEST(ExtremeValues, ReadersRefuseValuesBelowTheFloor) {
-  for (const char* field : {"speed", "quench_rate", "spread_rate"}) {
-    nlohmann::json doc = io::scenario_to_json(corner(20, 20, 0.07, 10));
-    doc[field] = 5e-324;
-    try {
-      (void)io::parse_scenario(doc, "s.json");
-      ADD_FAILURE() << field << " 5e-324 was accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()), "s.json: " + std::string(field) + " must be at least 1e-12 (got 5e-324)");
-    }
-  }
 }
 
 }  // namespace
