@@ -49,12 +49,6 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
   }
 }
 
-double Scenario::quench_time_at(int uav, int fire, double t) const {
-  if (!(t < deadline(uav, fire))) return INFINITY;
-  const double x = load0(uav, fire) + load_rate(uav, fire) * t;
-  return x < 1.0 ? quench_scale(uav, fire) * physics::quench_shape(x) : INFINITY;
-}
-
 double Scenario::area_at(int fire, double t) const {
   return physics::area_at(initial_area(fire), spread_rate(fire), t);
 }

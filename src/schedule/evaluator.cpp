@@ -8,28 +8,23 @@
 namespace garst {
 namespace {
 
-// The one simulation of a route, step by step with advance(). For each task it calls
-// on_task(fire, start, quench, feasible); quench is 0 for an infeasible task.
+// The one simulation of a route, step by step with advance() from route_start(). For each task
+// it calls on_task(fire, step).
 template <class OnTask>
 RouteResult simulate(const Scenario& s, int uav, std::span<const int> route,
                      InfeasiblePolicy policy, OnTask&& on_task) {
   RouteResult r;
-  RouteState state;
+  RouteState state = route_start(s, uav);
   for (const int fire : route) {
     const TaskStep step = advance(s, uav, state, fire, policy);
-    on_task(fire, step.start, step.quench, step.feasible);
-    if (step.feasible) {
-      r.total_quench += step.quench;
-      r.completion = state.free;
-    } else {
-      ++r.infeasible;
-    }
+    on_task(fire, step);
+    r.add(step, state);
   }
   return r;
 }
 
 struct NoTask {
-  void operator()(int, double, double, bool) const {}
+  void operator()(int, const TaskStep&) const {}
 };
 
 }  // namespace
@@ -39,54 +34,63 @@ RouteResult evaluate_route(const Scenario& s, int uav, std::span<const int> rout
   return simulate(s, uav, route, policy, NoTask{});
 }
 
-Objective evaluate_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
-  Objective o;
-  int assigned = 0;
-  for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
-    const RouteResult r = evaluate_route(s, i, routes[i], policy);
-    o.infeasible += r.infeasible;
-    o.total_quench += r.total_quench;
-    assigned += static_cast<int>(routes[i].size());
+namespace {
+
+// The objective of the plan whose UAV i flies route_of(i).
+template <class RouteOf>
+Objective objective_of(const Scenario& s, int uavs, RouteOf route_of, InfeasiblePolicy policy) {
+  PlanTotal total(s);
+  for (int i = 0; i < uavs; ++i) {
+    const std::span<const int> route = route_of(i);
+    total.add(evaluate_route(s, i, route, policy), route.size());
   }
-  o.infeasible += s.num_fires() - assigned;
-  return o;
+  return total.objective();
+}
+
+}  // namespace
+
+Objective evaluate_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
+  return objective_of(
+      s, static_cast<int>(routes.size()),
+      [&](int i) { return std::span<const int>(routes[i]); }, policy);
 }
 
 Objective evaluate_objective(const Scenario& s, std::span<const int> order,
                              std::span<const int> counts, InfeasiblePolicy policy) {
-  Objective o;
   std::size_t begin = 0;
-  for (int i = 0; i < static_cast<int>(counts.size()); ++i) {
-    const RouteResult r = evaluate_route(s, i, order.subspan(begin, counts[i]), policy);
-    o.infeasible += r.infeasible;
-    o.total_quench += r.total_quench;
-    begin += counts[i];
-  }
-  o.infeasible += s.num_fires() - static_cast<int>(begin);
-  return o;
+  return objective_of(
+      s, static_cast<int>(counts.size()),
+      [&](int i) {
+        const std::span<const int> route = order.subspan(begin, counts[i]);
+        begin += counts[i];
+        return route;
+      },
+      policy);
 }
 
 Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOptions& options) {
   Evaluation e;
   Metrics& m = e.metrics;
+  PlanTotal total(s);
   double fer_sum = 0;
-  int served = 0, assigned = 0;
+  int served = 0;
   for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
     const RouteResult r = simulate(
-        s, i, routes[i], options.policy, [&](int fire, double start, double q, bool feasible) {
-          const double area = s.area_at(fire, start);
-          e.schedule.push_back({i, fire, start, area, q, start + q, feasible});
-          if (feasible) {
+        s, i, routes[i], options.policy, [&](int fire, const TaskStep& step) {
+          const double area = s.area_at(fire, step.start);
+          e.schedule.push_back(
+              {i, fire, step.start, area, step.quench, step.start + step.quench, step.feasible});
+          if (step.feasible) {
             fer_sum += (area - s.initial_area(fire)) / s.initial_area(fire);
             ++served;
           }
         });
-    m.infeasible += r.infeasible;
-    m.total_quench_time_s += r.total_quench;
+    total.add(r, routes[i].size());
     m.completion_time_s = std::max(m.completion_time_s, r.completion);
-    assigned += static_cast<int>(routes[i].size());
   }
-  m.infeasible += s.num_fires() - assigned;
+  const Objective o = total.objective();
+  m.infeasible = o.infeasible;
+  m.total_quench_time_s = o.total_quench;
   m.success = m.infeasible == 0;
   m.mean_fer = served > 0 ? fer_sum / served : 0.0;
   m.J = e.objective().J(options.kappa);

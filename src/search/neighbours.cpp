@@ -4,6 +4,8 @@
 #include <limits>
 #include <utility>
 
+#include "garst/schedule/evaluator.hpp"
+
 namespace garst::search {
 
 Compatibility::Compatibility(const Scenario& s) : s_(&s) {
@@ -15,9 +17,9 @@ Compatibility::Compatibility(const Scenario& s) : s_(&s) {
   latest_deadline_.assign(n, -std::numeric_limits<double>::infinity());
   for (int f = 0; f < n; ++f) {
     for (int i = 0; i < m; ++i) {
-      const double arrive = s.flight_time_from_start(i, f);
-      const double q = s.quench_time_at(i, f, arrive);  // inf when unreachable
-      earliest_finish_[f] = std::min(earliest_finish_[f], arrive + q);
+      const TaskStep first = next_task(s, i, route_start(s, i), f);
+      if (first.feasible)
+        earliest_finish_[f] = std::min(earliest_finish_[f], first.start + first.quench);
       latest_deadline_[f] = std::max(latest_deadline_[f], s.deadline(i, f));
     }
   }

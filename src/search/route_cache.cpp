@@ -3,20 +3,6 @@
 #include <cmath>
 
 namespace garst::search {
-namespace {
-
-// Adds one step to running totals exactly as the evaluator's simulate() does (same order of
-// additions, so the sums are bit-identical).
-void accumulate(RouteResult& r, const TaskStep& step, const RouteState& after) {
-  if (step.feasible) {
-    r.total_quench += step.quench;
-    r.completion = after.free;
-  } else {
-    ++r.infeasible;
-  }
-}
-
-}  // namespace
 
 bool CostLimit::reached_by(const RouteResult& partial) const {
   if (std::isinf(penalty))
@@ -29,15 +15,15 @@ void RouteCache::rebuild(const Scenario& s, int uav, std::span<const int> route,
                          InfeasiblePolicy policy) {
   uav_ = uav;
   policy_ = policy;
-  states_.assign(1, RouteState{});
+  states_.assign(1, route_start(s, uav));
   prefix_.assign(1, RouteResult{});
   states_.reserve(route.size() + 1);
   prefix_.reserve(route.size() + 1);
-  RouteState state;
+  RouteState state = states_.front();
   RouteResult r;
   for (const int fire : route) {
     const TaskStep step = advance(s, uav, state, fire, policy);
-    accumulate(r, step, state);
+    r.add(step, state);
     states_.push_back(state);
     prefix_.push_back(r);
   }
@@ -48,7 +34,7 @@ RouteResult RouteCache::with_tail(const Scenario& s, int k, std::span<const int>
   RouteResult r = prefix_[k];
   for (const int fire : tail) {
     const TaskStep step = advance(s, uav_, state, fire, policy_);
-    accumulate(r, step, state);
+    r.add(step, state);
   }
   return r;
 }
@@ -61,7 +47,7 @@ std::optional<RouteResult> RouteCache::with_tail(const Scenario& s, int k,
   if (limit.reached_by(r)) return std::nullopt;
   for (const int fire : tail) {
     const TaskStep step = advance(s, uav_, state, fire, policy_);
-    accumulate(r, step, state);
+    r.add(step, state);
     if (limit.reached_by(r)) return std::nullopt;
   }
   return r;

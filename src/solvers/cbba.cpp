@@ -33,27 +33,26 @@ struct Insertion {
 // its extra quench time reaches the best found, since quench times are never negative.
 Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& path, double path_quench, int fire) {
   Insertion best;
-  RouteState prefix;  // the UAV after path[0, pos)
-  double prefix_quench = 0;
+  RouteState prefix = route_start(s, uav);  // the UAV after path[0, pos)
+  RouteResult prefix_total;                 // and the totals of path[0, pos)
   for (std::size_t pos = 0; pos <= path.size(); ++pos) {
     if (!(prefix.free < s.deadline(uav, fire))) break;
     RouteState state = prefix;
     const TaskStep inserted = advance(s, uav, state, fire, InfeasiblePolicy::skip);
     if (inserted.feasible) {
-      double total = prefix_quench + inserted.quench;
-      bool feasible = true;
-      for (std::size_t k = pos; k < path.size() && feasible && total - path_quench < best.extra_quench; ++k) {
-        const TaskStep next = advance(s, uav, state, path[k], InfeasiblePolicy::skip);
-        feasible = next.feasible;
-        total += next.quench;
-      }
-      const double extra = total - path_quench;
-      if (feasible && extra < best.extra_quench) best = {extra, static_cast<int>(pos)};
+      RouteResult total = prefix_total;
+      total.add(inserted, state);
+      for (std::size_t k = pos; k < path.size() && total.infeasible == 0 &&
+                                total.total_quench - path_quench < best.extra_quench;
+           ++k)
+        total.add(advance(s, uav, state, path[k], InfeasiblePolicy::skip), state);
+      const double extra = total.total_quench - path_quench;
+      if (total.infeasible == 0 && extra < best.extra_quench) best = {extra, static_cast<int>(pos)};
     }
     if (pos == path.size()) break;
     const TaskStep kept = advance(s, uav, prefix, path[pos], InfeasiblePolicy::skip);
     if (!kept.feasible) break;  // the path itself fails here, so every insertion fails too
-    prefix_quench += kept.quench;
+    prefix_total.add(kept, prefix);
   }
   return best;
 }
@@ -365,15 +364,14 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaRes
       with.push_back(evaluate_route(s, i, routes[i]));
       without.push_back(evaluate_route(s, i, shorter));
     }
+    // Every variant assigns the same fires, so the claimants' routes alone rank the variants.
     std::size_t keeper = 0;
     Objective best_objective;
     for (std::size_t k = 0; k < claim.size(); ++k) {
-      Objective o{0, 0.0};
-      for (std::size_t i = 0; i < claim.size(); ++i) {
-        const RouteResult& r = i == k ? with[i] : without[i];
-        o.infeasible += r.infeasible;
-        o.total_quench += r.total_quench;
-      }
+      PlanTotal total(s);
+      for (std::size_t i = 0; i < claim.size(); ++i)
+        total.add(i == k ? with[i] : without[i], routes[claim[i]].size() - (i == k ? 0 : 1));
+      const Objective o = total.objective();
       if (k == 0 || o < best_objective) {
         keeper = k;
         best_objective = o;

@@ -112,7 +112,7 @@ std::vector<Label> pareto_filter(std::vector<Label>& candidates) {
 }
 
 // Every way to extend `layer` (labels stored from index `offset` in UavSets::labels) by one
-// fire reached strictly before its deadline (quench_time_at is inf otherwise).
+// fire the evaluator's next_task() finds feasible (reached strictly before its deadline).
 std::vector<Label> extend(const Scenario& s, int uav, const std::vector<Label>& layer,
                           std::size_t offset, Budget& budget) {
   const int n = s.num_fires();
@@ -121,10 +121,9 @@ std::vector<Label> extend(const Scenario& s, int uav, const std::vector<Label>& 
     const Label& l = layer[k];
     for (int j = 0; j < n; ++j) {
       if (l.mask >> j & 1u) continue;
-      const double start = l.done + s.flight_time(uav, l.fire, j);
-      const double q = s.quench_time_at(uav, j, start);
-      if (q == kInf) continue;
-      next.push_back({l.mask | Mask{1} << j, j, l.cost + q, start + q,
+      const TaskStep task = next_task(s, uav, RouteState{l.fire, l.done}, j);
+      if (!task.feasible) continue;
+      next.push_back({l.mask | Mask{1} << j, j, l.cost + task.quench, task.start + task.quench,
                       static_cast<std::int32_t>(offset + k)});
     }
     if (static_cast<std::int64_t>(next.size()) > budget.limits().max_candidates)
@@ -139,9 +138,8 @@ UavSets single_uav_sets(const Scenario& s, int uav, Budget& budget, std::int64_t
   UavSets out;
   std::vector<Label> layer;
   for (int j = 0; j < s.num_fires(); ++j) {
-    const double start = s.flight_time_from_start(uav, j);
-    const double q = s.quench_time_at(uav, j, start);
-    if (q < kInf) layer.push_back({Mask{1} << j, j, q, start + q, -1});
+    const TaskStep task = next_task(s, uav, route_start(s, uav), j);
+    if (task.feasible) layer.push_back({Mask{1} << j, j, task.quench, task.start + task.quench, -1});
   }
   std::vector<std::pair<Mask, std::int32_t>> best;  // (mask, label) per set, filled per layer
   while (!layer.empty()) {

@@ -121,7 +121,7 @@ TEST(RouteCache, AdvanceMatchesTheDefinitionOnAHandCase) {
   const double start2 = start1 + q1 + 15.0;
   const double q2 = physics::quench_time(physics::area_at(50, 0.07, start2), 20, 0.07);
 
-  RouteState state;
+  RouteState state = route_start(s, 0);
   const TaskStep a = advance(s, 0, state, 0, InfeasiblePolicy::skip);
   EXPECT_TRUE(a.feasible);
   EXPECT_NEAR(a.start, start1, 1e-9);
@@ -142,7 +142,7 @@ TEST(RouteCache, InfeasibleStepFollowsThePolicy) {
   spec.fires = {{100000, 0, 100, {}, {}}};
   const Scenario s(spec);
   ASSERT_LT(s.deadline(0, 0), 5000.0);
-  RouteState skip_state, visit_state;
+  RouteState skip_state = route_start(s, 0), visit_state = skip_state;
   EXPECT_FALSE(advance(s, 0, skip_state, 0, InfeasiblePolicy::skip).feasible);
   EXPECT_EQ(skip_state.at, -1);
   EXPECT_EQ(skip_state.free, 0.0);

@@ -65,8 +65,8 @@ class Scenario {
   double load_rate(int uav, int fire) const { return load_rate_[pair(uav, fire)]; }
   double quench_scale(int uav, int fire) const { return quench_scale_[pair(uav, fire)]; }
 
-  // Quench time if UAV `uav` starts on `fire` at time t (inf when t ≥ T_d), and the area then.
-  double quench_time_at(int uav, int fire, double t) const;
+  // The area of a free fire at time t. (Whether and how fast a UAV can quench it then is the
+  // schedule's rule: next_task() in schedule/evaluator.hpp.)
   double area_at(int fire, double t) const;
 
  private:

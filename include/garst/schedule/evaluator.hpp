@@ -37,12 +37,6 @@ struct Objective {
   double J(double kappa) const { return total_quench + kappa * infeasible; }
 };
 
-// One UAV's route summarised.
-struct RouteResult {
-  int infeasible = 0;
-  double total_quench = 0;
-  double completion = 0;  // end of the last served task (0 if none)
-};
 
 struct Task {
   int uav = 0, fire = 0;
@@ -68,12 +62,17 @@ struct Evaluation {
   Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
 };
 
-// Where a UAV is between tasks: the last fire it went to (-1 = its start) and when it is free
-// there. The default state is the start of every route.
+// Where a UAV is between tasks: the last fire it went to (-1 = its start position) and when it
+// is free there. A route begins in route_start(), never in a state built by hand.
 struct RouteState {
   int at = -1;
   double free = 0;
 };
+
+// The state a route of UAV `uav` begins in: the one place that says where and when a route
+// starts (docs/model.md#schedule). Today every UAV leaves its start position at t = 0; a
+// release time or a mid-mission start changes this function and nothing else.
+inline RouteState route_start(const Scenario& /*s*/, int /*uav*/) { return {-1, 0.0}; }
 
 // One task of a route simulated: its start, its quench time (0 when infeasible), feasibility.
 struct TaskStep {
@@ -81,29 +80,66 @@ struct TaskStep {
   bool feasible = false;
 };
 
-// The one step of the schedule semantics (DESIGN.md §2), shared by the evaluator and by the
-// incremental move evaluation of the local search: UAV `uav` in `state` takes `fire` next;
-// `state` becomes the state after it. Inline because it is the inner loop of every solver.
-inline TaskStep advance(const Scenario& s, int uav, RouteState& state, int fire,
-                        InfeasiblePolicy policy) {
-  // The first flight leaves the UAV's start at t = 0; a later flight leaves the last place the
-  // UAV went to when its work there ended.
+// One UAV's route summarised.
+struct RouteResult {
+  int infeasible = 0;
+  double total_quench = 0;
+  double completion = 0;  // end of the last served task (0 if none)
+
+  // Counts one task, `after` being the UAV's state once it is done: the one place a route's
+  // totals are summed, in route order, so every caller's sums are the same to the bit.
+  void add(const TaskStep& step, const RouteState& after) {
+    if (step.feasible) {
+      total_quench += step.quench;
+      completion = after.free;
+    } else {
+      ++infeasible;
+    }
+  }
+};
+
+// Sums a plan's routes into its objective, the one place that does: fires in no route count
+// as infeasible.
+class PlanTotal {
+ public:
+  explicit PlanTotal(const Scenario& s) : fires_(s.num_fires()) {}
+  void add(const RouteResult& route, std::size_t route_length) {
+    sum_.infeasible += route.infeasible;
+    sum_.total_quench += route.total_quench;
+    assigned_ += static_cast<int>(route_length);
+  }
+  Objective objective() const { return {sum_.infeasible + fires_ - assigned_, sum_.total_quench}; }
+
+ private:
+  int fires_ = 0, assigned_ = 0;
+  Objective sum_;
+};
+
+// The rule of the schedule (docs/model.md#schedule), in one place: what happens if UAV `uav`,
+// in `state`, takes `fire` next. Every solver that asks "can this UAV still serve that fire,
+// and at what cost" asks here. Inline because it is the inner loop of every solver.
+inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, int fire) {
+  // The first flight leaves the UAV's start position; a later one leaves the last place the
+  // UAV went to, when its work there ended.
   const double arrive = state.free + (state.at < 0 ? s.flight_time_from_start(uav, fire)
                                                    : s.flight_time(uav, state.at, fire));
   // Feasible iff T_s < T_d. The load x reaches 1 exactly at T_d; testing x < 1 as well keeps
   // a start a rounding error before T_d from producing an infinite quench time.
   const double x = s.load0(uav, fire) + s.load_rate(uav, fire) * arrive;
-  if (arrive < s.deadline(uav, fire) && x < 1.0) {
-    const double q = s.quench_scale(uav, fire) * physics::quench_shape(x);
-    state.at = fire;
-    state.free = arrive + q;
-    return {arrive, q, true};
-  }
-  if (policy == InfeasiblePolicy::visit) {
-    state.at = fire;
-    state.free = arrive;
-  }
+  if (arrive < s.deadline(uav, fire) && x < 1.0)
+    return {arrive, s.quench_scale(uav, fire) * physics::quench_shape(x), true};
   return {arrive, 0.0, false};
+}
+
+// The task taken: `state` becomes the state after it. A served task leaves the UAV at the fire
+// when the quench ends; an infeasible one leaves it where it was (skip) or at the fire on
+// arrival (visit).
+inline TaskStep advance(const Scenario& s, int uav, RouteState& state, int fire,
+                        InfeasiblePolicy policy) {
+  const TaskStep step = next_task(s, uav, state, fire);
+  if (step.feasible || policy == InfeasiblePolicy::visit)
+    state = {fire, step.start + step.quench};
+  return step;
 }
 
 // The fast path: one UAV's route.

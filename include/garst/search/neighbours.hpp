@@ -18,7 +18,7 @@ struct Neighbours {
 };
 
 // A necessary condition for some UAV to serve `to` right after `from`: the earliest any UAV can
-// finish `from` (flying straight from its start) plus the fastest flight to `to` is before the
+// finish `from` (as the first task of its route) plus the fastest flight to `to` is before the
 // latest deadline of `to` over all UAVs. Pairs failing it can never be consecutive tasks.
 class Compatibility {
  public:
