@@ -51,7 +51,7 @@ class GarstRun {
     const Objective o = evaluate_objective(s_, c.order, c.counts, eval_.policy);
     Individual x{std::move(c), o, o.J(eval_.kappa)};
     // The answer is the best chromosome ever evaluated by the lexicographic objective, not by
-    // J: near a deadline one quench time can exceed κ (DESIGN.md §2).
+    // J: near a deadline one quench time can exceed κ (docs/model.md#objective).
     if (!have_best_ || x.objective < best_.objective) {
       best_ = x;
       have_best_ = true;

@@ -1,4 +1,4 @@
-// A killed run never leaves a half-written output (DESIGN.md §4, issue 6 §3). garst writes every
+// A killed run never leaves a half-written output (docs/cli.md, issue 6 §3). garst writes every
 // output file through io::write_file_atomic: the whole content goes to ".<name>.tmp.<pid>" in
 // the same folder, which is then renamed over the target. SIGKILL can interrupt anything, so the
 // test kills runs at delays spread over a run's length and checks that the target is either

@@ -1,5 +1,5 @@
 // The evaluator on small cases worked out by hand. Expected values are computed here from the
-// DESIGN.md formulas written out again (not through the library's physics), step by step.
+// docs/model.md formulas written out again (not through the library's physics), step by step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +13,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kSpeed = 10, kQuench = 20, kSpread = 0.07;
 
-// Closed form of DESIGN.md §1 written out: Q(A) = 2φq/(Kφs)²·ln(φq/(φq − Kφs√A)) − 2√A/(Kφs).
+// Closed form of docs/model.md#quench-time: Q(A) = 2φq/(Kφs)²·ln(φq/(φq − Kφs√A)) − 2√A/(Kφs).
 double hand_quench(double area) {
   const double k = 2 * std::sqrt(kPi);
   return 2 * kQuench / std::pow(k * kSpread, 2) * std::log(kQuench / (kQuench - k * kSpread * std::sqrt(area))) -

@@ -1,4 +1,4 @@
-// The optional "history" array of a solution file (DESIGN.md §3), read back for plots.
+// The optional "history" array of a solution file (docs/formats.md#history), read back for plots.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// Scenario files (DESIGN.md §3). Every field is validated; errors are InputError naming the
+// Scenario files (docs/formats.md). Every field is validated; errors are InputError naming the
 // file, the field and the value. Limits (documented in the README): at most kMaxFires fires and
 // kMaxUavs UAVs, coordinates within ±1e8 m, rates, speeds and sizes in [1e-12, 1e12].
 #pragma once

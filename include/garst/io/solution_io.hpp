@@ -1,4 +1,4 @@
-// Solution files (DESIGN.md §3) and whole-or-nothing output files.
+// Solution files (docs/formats.md#solution) and whole-or-nothing output files.
 #pragma once
 
 #include <string>

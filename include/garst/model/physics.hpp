@@ -1,4 +1,4 @@
-// Fire physics of DESIGN.md §1: circular fire growth, critical area, deadline, quench time.
+// Fire physics of docs/model.md: circular fire growth, critical area, deadline, quench time.
 //
 // Notation: A area (m²), φs spread rate (m/s), φq quench rate (m²/s), K = 2·sqrt(pi).
 // Everything is expressed through the dimensionless "load" x = K·φs·sqrt(A)/φq = sqrt(A/A_c):

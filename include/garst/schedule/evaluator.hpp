@@ -1,4 +1,4 @@
-// The one evaluator (DESIGN.md §2): routes in, schedule and metrics out. Every solver proposes
+// The one evaluator (docs/model.md): routes in, schedule and metrics out. Every solver proposes
 // routes and scores them here, and only here.
 #pragma once
 
@@ -81,7 +81,7 @@ struct TaskStep {
   bool feasible = false;
 };
 
-// The one step of the schedule semantics (DESIGN.md §2), shared by the evaluator and by the
+// The one step of the schedule semantics (docs/model.md), shared by the evaluator and by the
 // incremental move evaluation of the local search: UAV `uav` in `state` takes `fire` next;
 // `state` becomes the state after it. Inline because it is the inner loop of every solver.
 inline TaskStep advance(const Scenario& s, int uav, RouteState& state, int fire,

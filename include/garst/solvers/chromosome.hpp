@@ -1,4 +1,4 @@
-// The paper's two-part chromosome (DESIGN.md §5): a permutation of the fires (a giant tour),
+// The paper's two-part chromosome (docs/garst-ga.md): a permutation of the fires (a giant tour),
 // then one count per UAV telling how many consecutive fires of the tour it takes.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The genetic operators of the paper's GA (Section IV, DESIGN.md §5) on the two-part chromosome,
+// The genetic operators of the paper's GA (§IV, docs/garst-ga.md) on the two-part chromosome,
 // exposed so they can be tested on their own and reused by other population-based solvers.
 // Every operator draws its random numbers from the one Rng it is given and returns a valid
 // chromosome (is_valid with counts_positive) for valid inputs.

@@ -1,4 +1,4 @@
-// Solver "garst": the paper's genetic algorithm (Section IV, Algorithm 1; DESIGN.md §5) as we
+// Solver "garst": the paper's genetic algorithm (Section IV, Algorithm 1; docs/garst-ga.md) as we
 // read it. Every choice the paper leaves open is listed in docs/garst-ga.md and next to the code.
 #pragma once
 
