@@ -1,4 +1,4 @@
-// The one evaluator (DESIGN.md §2): routes in, schedule and metrics out. Every solver proposes
+// The one evaluator (docs/model.md): routes in, schedule and metrics out. Every solver proposes
 // routes and scores them here, and only here.
 #pragma once
 
@@ -70,7 +70,7 @@ struct RouteState {
 };
 
 // The state a route of UAV `uav` begins in: the one place that says where and when a route
-// starts (docs/model.md#schedule). Today every UAV leaves its start position at t = 0; a
+// starts (docs/model.md#schedules). Today every UAV leaves its start position at t = 0; a
 // release time or a mid-mission start changes this function and nothing else.
 inline RouteState route_start(const Scenario& /*s*/, int /*uav*/) { return {-1, 0.0}; }
 
@@ -115,7 +115,7 @@ class PlanTotal {
   Objective sum_;
 };
 
-// The rule of the schedule (docs/model.md#schedule), in one place: what happens if UAV `uav`,
+// The rule of the schedule (docs/model.md#schedules), in one place: what happens if UAV `uav`,
 // in `state`, takes `fire` next. Every solver that asks "can this UAV still serve that fire,
 // and at what cost" asks here. Inline because it is the inner loop of every solver.
 inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, int fire) {
