@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     cpus.push_back(cpu);
     total_time += t;
     max_time = std::max(max_time, t);
-    moves += r.info["local_search_moves"].get<double>();
+    moves += r.report.extra["local_search_moves"].get<double>();
     greedy_success += greedy.infeasible == 0;
     memetic_success += got.infeasible == 0;
     greedy_inf += greedy.infeasible;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     }
     std::printf("instance %d: greedy (%d, %.2f) memetic (%d, %.2f) %.3f s (cpu %.3f s), %lld children, %d restarts\n", i,
                 greedy.infeasible, greedy.total_quench, got.infeasible, got.total_quench, t, cpu,
-                r.info["iterations"].get<long long>(), r.info["restarts"].get<int>());
+                static_cast<long long>(r.report.iterations.value_or(0)), r.report.extra["restarts"].get<int>());
   }
   std::printf(
       "n=%d m=%d instances=%d threads=%d: success greedy %d memetic %d; infeasible greedy %d memetic %d; "

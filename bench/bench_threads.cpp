@@ -81,6 +81,6 @@ int main(int argc, char** argv) {
               100.0 * serial / cpu);
   std::printf("predicted on %d idle cores: pool %.2f s (x%.2f), static j mod T %.2f s (x%.2f)\n", workers, pool,
               cpu / pool, old, cpu / old);
-  std::printf("iterations %lld\n", static_cast<long long>(result.info.value("iterations", 0LL)));
+  std::printf("iterations %lld\n", static_cast<long long>(result.report.iterations.value_or(0)));
   return 0;
 }

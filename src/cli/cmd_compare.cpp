@@ -8,6 +8,7 @@
 #include "garst/io/solution_io.hpp"
 #include "garst/study/compare.hpp"
 #include "options.hpp"
+#include "solver_options.hpp"
 
 namespace garst::cli {
 
@@ -54,8 +55,8 @@ nlohmann::json to_json(const CompareResult& r) {
       j["runtime_s"] = run.runtime_s;
       j["cpu_s"] = run.cpu_s;
       j["routes"] = run.routes;
-      j["info"] = run.info;
-      j["proven_optimal"] = run.proven_optimal;
+      j["info"] = io::report_to_json(run.report);
+      j["proven_optimal"] = run.proven_optimal();
       j["gap_pct"] = number_or_null(gap_pct(run.objective(), r.best_known[run.instance]));
     } else {
       j["refusal"] = run.refusal;
@@ -75,7 +76,7 @@ std::string to_csv(const CompareResult& r) {
     if (run.ran)
       out << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
           << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.runtime_s << ","
-          << run.proven_optimal << "," << gap_pct(run.objective(), r.best_known[run.instance]) << ","
+          << run.proven_optimal() << "," << gap_pct(run.objective(), r.best_known[run.instance]) << ","
           << run.cpu_s;
     else
       out << ",,,,,,,,";
@@ -90,6 +91,7 @@ void add_compare(CLI::App& app) {
   struct Args {
     CompareOptions options;
     std::string solvers = "garst,greedy", json_out, csv_out;
+    SolverOptionArgs solver_options;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("compare", "Run several solvers on the same instances and tabulate them");
@@ -108,10 +110,12 @@ void add_compare(CLI::App& app) {
   cmd->add_option("--json", args->json_out, "Write every run and the table as JSON");
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   add_evaluation_options(*cmd, args->options.solve.evaluation);
+  add_solver_options(*cmd, args->solver_options, true);
   cmd->callback([args] {
     std::stringstream list(args->solvers);
     for (std::string name; std::getline(list, name, ',');)
       if (!name.empty()) args->options.solvers.push_back(name);
+    args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);
     if (!args->json_out.empty()) io::write_file_atomic(args->json_out, to_json(r).dump(2) + "\n");

@@ -9,6 +9,7 @@
 #include "garst/study/montecarlo.hpp"
 #include "garst/util/error.hpp"
 #include "options.hpp"
+#include "solver_options.hpp"
 
 namespace garst::cli {
 
@@ -109,6 +110,7 @@ void add_montecarlo(CLI::App& app) {
     MonteCarloOptions options;
     std::string json_out, csv_out;
     bool quiet = false;
+    SolverOptionArgs solver_options;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("montecarlo", "The paper's Monte-Carlo study (Tables I and II)");
@@ -127,7 +129,10 @@ void add_montecarlo(CLI::App& app) {
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   add_evaluation_options(*cmd, args->options.solve.evaluation);
+  add_solver_options(*cmd, args->solver_options, false);
   cmd->callback([args] {
+    args->options.solver_options =
+        solver_option_map(args->solver_options, {args->options.solver})[args->options.solver];
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
     const MonteCarloResult r = run_montecarlo(args->options);

@@ -1,4 +1,5 @@
 #include <chrono>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,9 +10,9 @@
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/plot/views.hpp"
-#include "garst/solvers/cbba.hpp"
 #include "garst/util/error.hpp"
 #include "options.hpp"
+#include "solver_options.hpp"
 #include "summary.hpp"
 
 namespace garst::cli {
@@ -31,7 +32,8 @@ void add_solve(CLI::App& app) {
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
-    CbbaParams cbba;
+    std::optional<double> comm_radius;  // shorthand for --option comm_radius=R
+    SolverOptionArgs solver_options;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("solve", "Plan routes and schedules; print a summary and write the solution JSON");
@@ -45,9 +47,9 @@ void add_solve(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("-o,--output", args->output, "Solution file (default: <scenario stem>.solution.json)");
   cmd->add_option("--svg", args->svg, "Also draw the route map to this SVG file");
-  cmd->add_option("--comm-radius", args->cbba.comm_radius,
-                  "cbba only: UAVs whose starts are at most this far apart (m) talk (default: all)")
-      ->check(CLI::Range(0.0, 1e9));  // coordinates are within ±1e8 m
+  cmd->add_option("--comm-radius", args->comm_radius,
+                  "cbba: UAVs whose starts are at most this far apart (m) talk (= --option comm_radius=R)");
+  add_solver_options(*cmd, args->solver_options, false);
   cmd->add_option("--geojson", args->geojson, "Also write the plan as GeoJSON (needs a .geojson scenario)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
@@ -56,8 +58,9 @@ void add_solve(CLI::App& app) {
     const Scenario scenario(io::read_any_scenario(args->scenario, &geo));
     if (!args->geojson.empty() && !geo.projection)
       throw InputError("--geojson needs a .geojson scenario (got " + args->scenario + ")");
-    const std::unique_ptr<Solver> solver =
-        args->solver == "cbba" ? std::make_unique<CbbaSolver>(args->cbba) : make_solver(args->solver);
+    OptionMap options = solver_option_map(args->solver_options, {args->solver})[args->solver];
+    if (args->comm_radius) options["comm_radius"] = *args->comm_radius;
+    const std::unique_ptr<Solver> solver = make_solver(args->solver, options);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     Rng rng(args->seed);
     const auto t0 = std::chrono::steady_clock::now();

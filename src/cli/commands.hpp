@@ -13,5 +13,6 @@ void add_montecarlo(CLI::App& app);
 void add_plot(CLI::App& app);
 void add_import_firms(CLI::App& app);
 void add_calibrate(CLI::App& app);
+void add_solvers(CLI::App& app);
 
 }  // namespace garst::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   garst::cli::add_plot(app);
   garst::cli::add_import_firms(app);
   garst::cli::add_calibrate(app);
+  garst::cli::add_solvers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

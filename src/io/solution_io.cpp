@@ -61,15 +61,33 @@ json schedule_to_json(const std::vector<Task>& schedule) {
   return out;
 }
 
+namespace {
+
+json generation_to_json(const GenerationRecord& g) {
+  return {{"generation", g.generation},
+          {"best_J", g.best_J},
+          {"mean_J", g.mean_J},
+          {"feasible", g.feasible},
+          {"population", g.population}};
+}
+
+}  // namespace
+
 json history_to_json(const std::vector<GenerationRecord>& history) {
   json out = json::array();
-  for (const auto& g : history)
-    out.push_back({{"generation", g.generation},
-                   {"best_J", g.best_J},
-                   {"mean_J", g.mean_J},
-                   {"feasible", g.feasible},
-                   {"population", g.population}});
+  for (const auto& g : history) out.push_back(generation_to_json(g));
   return out;
+}
+
+json report_to_json(const SolveReport& report) {
+  json info = {{"stopped_by_time_limit", report.stopped_by_time_limit}};
+  if (report.proven_optimal) info["proven_optimal"] = *report.proven_optimal;
+  if (report.iterations) info["iterations"] = *report.iterations;
+  if (report.evaluations) info["evaluations"] = *report.evaluations;
+  if (report.initial_population) info["initial"] = generation_to_json(*report.initial_population);
+  if (report.final_population) info["final"] = generation_to_json(*report.final_population);
+  for (const auto& [key, value] : report.extra.items()) info[key] = value;
+  return info;
 }
 
 json solution_to_json(const SolutionRecord& r) {
@@ -78,7 +96,7 @@ json solution_to_json(const SolutionRecord& r) {
   doc["metrics"] = metrics_to_json(r.evaluation->metrics);
   doc["schedule"] = schedule_to_json(r.evaluation->schedule);
   if (!r.result->history.empty()) doc["history"] = history_to_json(r.result->history);
-  if (!r.result->info.empty()) doc["info"] = r.result->info;
+  doc["info"] = report_to_json(r.result->report);
   return doc;
 }
 

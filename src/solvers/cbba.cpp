@@ -262,7 +262,7 @@ CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock, c
     for (int i = 0; i < m; ++i) {
       // Out of time mid-round: the bundles stand as they are, unreconciled; cbba_routes settles
       // the conflicts that leaves.
-      if (!build_bundle(s, i, params.reward, run.agents[i], clock)) {
+      if (!build_bundle(s, i, params.reward_value(), run.agents[i], clock)) {
         run.timed_out = true;
         return run;
       }
@@ -392,13 +392,15 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaRes
 
 SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   const Stopwatch clock(options.time_limit_s);
-  const CbbaRun run = run_cbba(scenario, params_, clock, options.progress);
+  CbbaParams params = params_;
+  params.reward = params_.reward_value(options.evaluation.kappa);
+  const CbbaRun run = run_cbba(scenario, params, clock, options.progress);
   SolveResult result;
   CbbaResolution resolution;
-  result.routes = cbba_routes(scenario, run, params_.reward, &resolution, clock);
-  result.info = {{"rounds", run.rounds},
-                 {"stopped_by_time_limit", run.timed_out || resolution.insertion_cut},
-                 {"last_change_round", run.last_change_round},
+  result.routes = cbba_routes(scenario, run, *params.reward, &resolution, clock);
+  result.report.iterations = run.rounds;
+  result.report.stopped_by_time_limit = run.timed_out || resolution.insertion_cut;
+  result.report.extra = {{"last_change_round", run.last_change_round},
                  {"messages", run.messages},
                  {"converged", run.converged},
                  {"components", run.components},
@@ -407,8 +409,21 @@ SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions
                  {"fires_inserted_after_resolution", resolution.inserted},
                  {"comm_radius_m", std::isfinite(params_.comm_radius)
                                        ? nlohmann::json(params_.comm_radius)
-                                       : nlohmann::json("inf")}};
+                                       : nlohmann::json("inf")},
+                         {"reward_s", *params.reward}};
   return result;
+}
+
+const OptionTable<CbbaParams>& CbbaSolver::option_table() {
+  using P = CbbaParams;
+  static const auto table =
+      OptionTable<P>()
+          .add("comm_radius", &P::comm_radius, 0, 1e9,  // coordinates are within ±1e8 m
+               "UAVs whose starts are at most this far apart (m) talk; default: all")
+          .add("reward", &P::reward, 0, 1e12, "R (s): reward for serving a fire; a bid is R minus the "
+               "extra quench time", "kappa")
+          .add("max_rounds", &P::max_rounds, 0, 1e9, "round cap; 0 = automatic (2·n·max(D, 1) + 10)");
+  return table;
 }
 
 }  // namespace garst

@@ -42,6 +42,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // finite time limit, into a best-so-far answer.
 struct OutOfReach {
   std::string reason;
+  bool by_clock = false;  // the time limit, not a size limit, stopped the DP
 };
 
 class Budget {
@@ -58,7 +59,7 @@ class Budget {
       throw OutOfReach{"needs more than " + std::to_string(limits_.max_work) + " steps"};
     if ((work_ >> 22) != last_check_) {
       last_check_ = work_ >> 22;
-      if (clock_.expired()) throw OutOfReach{"time limit reached"};
+      if (clock_.expired()) throw OutOfReach{"time limit reached", true};
     }
   }
 
@@ -380,13 +381,25 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
     served = plan.served;
     cost = plan.cost;
   }
-  result.info = {{"proven_optimal", true},        {"labels", labels},
-                 {"feasible_sets", feasible_sets}, {"work", budget.work()},
-                 {"infeasible", n - served},      {"total_quench_s", cost}};
+  result.report.proven_optimal = true;
+  result.report.extra = {{"labels", labels},           {"feasible_sets", feasible_sets},
+                         {"work", budget.work()},      {"infeasible", n - served},
+                         {"total_quench_s", cost}};
   return result;
 }
 
 }  // namespace
+
+const OptionTable<ExactLimits>& ExactSolver::option_table() {
+  using P = ExactLimits;
+  static const auto table =
+      OptionTable<P>()
+          .add("max_fires", &P::max_fires, 0, 26, "refuse larger instances (dense tables have 2^n entries)")
+          .add("max_labels", &P::max_labels, 0, 1e12, "Pareto labels kept over all UAVs (~32 B each)")
+          .add("max_candidates", &P::max_candidates, 0, 1e12, "labels generated for one DP layer")
+          .add("max_work", &P::max_work, 0, 1e15, "elementary steps (table updates, subset probes)");
+  return table;
+}
 
 SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   Budget budget(limits_, options.time_limit_s);
@@ -400,8 +413,10 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
     SolveResult result;
     result.routes = greedy_routes(scenario);
     const Objective o = evaluate_objective(scenario, result.routes);
-    result.info = {{"proven_optimal", false}, {"reason", e.reason},
-                   {"infeasible", o.infeasible}, {"total_quench_s", o.total_quench}};
+    result.report.proven_optimal = false;
+    result.report.stopped_by_time_limit = e.by_clock;
+    result.report.extra = {
+        {"reason", e.reason}, {"infeasible", o.infeasible}, {"total_quench_s", o.total_quench}};
     if (options.progress) options.progress(why + "; returning the greedy plan");
     return result;
   }

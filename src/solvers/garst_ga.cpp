@@ -11,12 +11,15 @@
 namespace garst {
 namespace {
 
-struct Individual {
+// The paper's individual: a two-part chromosome and its fitness J. (memetic.cpp has its own
+// population of route plans with broken-pairs distances; the two share no operation, so they
+// share no type.)
+struct ScoredChromosome {
   Chromosome chromosome;
   Objective objective;
   double J = 0;  // the paper's fitness
 };
-using Population = std::vector<Individual>;
+using Chromosomes = std::vector<ScoredChromosome>;
 
 struct ChromosomeHash {
   std::size_t operator()(const Chromosome& c) const {
@@ -28,7 +31,7 @@ struct ChromosomeHash {
   }
 };
 
-double mean_J(const Population& p) {
+double mean_J(const Chromosomes& p) {
   double sum = 0;
   for (const auto& x : p) sum += x.J;
   return p.empty() ? 0.0 : sum / static_cast<double>(p.size());
@@ -36,8 +39,8 @@ double mean_J(const Population& p) {
 
 // Fitness order: the paper selects and keeps chromosomes by J. A stable sort keeps ties in the
 // order the chromosomes were made, so a run is reproducible.
-void sort_by_fitness(Population& p) {
-  std::stable_sort(p.begin(), p.end(), [](const Individual& a, const Individual& b) { return a.J < b.J; });
+void sort_by_fitness(Chromosomes& p) {
+  std::stable_sort(p.begin(), p.end(), [](const ScoredChromosome& a, const ScoredChromosome& b) { return a.J < b.J; });
 }
 
 // One run of the GA: the state shared by its steps.
@@ -46,10 +49,10 @@ class GarstRun {
   GarstRun(const Scenario& s, const GarstParams& params, const SolveOptions& options, Rng& rng)
       : s_(s), params_(params), eval_(options.evaluation), rng_(rng) {}
 
-  Individual score(Chromosome c) {
+  ScoredChromosome score(Chromosome c) {
     ++evaluations_;
     const Objective o = evaluate_objective(s_, c.order, c.counts, eval_.policy);
-    Individual x{std::move(c), o, o.J(eval_.kappa)};
+    ScoredChromosome x{std::move(c), o, o.J(eval_.kappa)};
     // The answer is the best chromosome ever evaluated by the lexicographic objective, not by
     // J: near a deadline one quench time can exceed κ (docs/model.md#objective).
     if (!have_best_ || x.objective < best_.objective) {
@@ -63,14 +66,14 @@ class GarstRun {
   // max_initial_infeasible infeasible tasks. A slot gets initial_tries draws; when none passes,
   // it takes the best draw by the lexicographic objective (the paper does not say what happens
   // when the filter cannot be met, e.g. in crowded scenarios where every order misses some fire).
-  Population initial_population() {
-    Population p;
+  Chromosomes initial_population() {
+    Chromosomes p;
     const int n = s_.num_fires(), m = s_.num_uavs();
     if (params_.greedy_seed && params_.population > 0) p.push_back(score(to_chromosome(greedy_routes(s_), n)));
     while (static_cast<int>(p.size()) < params_.population) {
-      Individual slot = score(ga::random_chromosome(n, m, rng_));
+      ScoredChromosome slot = score(ga::random_chromosome(n, m, rng_));
       for (int t = 1; t < params_.initial_tries && slot.objective.infeasible > params_.max_initial_infeasible; ++t) {
-        Individual draw = score(ga::random_chromosome(n, m, rng_));
+        ScoredChromosome draw = score(ga::random_chromosome(n, m, rng_));
         if (draw.objective < slot.objective) slot = std::move(draw);
       }
       p.push_back(std::move(slot));
@@ -80,7 +83,7 @@ class GarstRun {
 
   // Mutation (Algorithm 1, lines 5–7): every offspring draws rand; it is mutated when
   // rand < μ or its infeasible-task ratio exceeds γ, then scored again.
-  Individual maybe_mutate(Individual child) {
+  ScoredChromosome maybe_mutate(ScoredChromosome child) {
     const bool by_chance = rng_.bernoulli(params_.mutation_rate);
     const int n = s_.num_fires();
     const bool too_infeasible =
@@ -95,21 +98,21 @@ class GarstRun {
   // every unordered pair (i < j, in fitness order) crosses with probability crossover_rate and
   // gives two children; pairs that do not cross give none (the elites already carry the parents
   // on). Next generation = the elites, then the offspring not already present.
-  Population next_generation(const Population& current) {
+  Chromosomes next_generation(const Chromosomes& current) {
     const int parents = std::min<int>(params_.population, static_cast<int>(current.size()));
     const int elites = std::clamp(params_.elites, 0, static_cast<int>(current.size()));
-    Population next(current.begin(), current.begin() + elites);
+    Chromosomes next(current.begin(), current.begin() + elites);
     std::unordered_set<Chromosome, ChromosomeHash> present;
     for (const auto& e : next) present.insert(e.chromosome);
-    auto add = [&](Individual child) {
+    auto add = [&](ScoredChromosome child) {
       if (present.insert(child.chromosome).second) next.push_back(std::move(child));
     };
     for (int i = 0; i < parents; ++i)
       for (int j = i + 1; j < parents; ++j) {
         if (!rng_.bernoulli(params_.crossover_rate)) continue;
         auto [first, second] = ga::crossover(current[i].chromosome, current[j].chromosome, rng_);
-        Individual a = maybe_mutate(score(std::move(first)));
-        Individual b = maybe_mutate(score(std::move(second)));
+        ScoredChromosome a = maybe_mutate(score(std::move(first)));
+        ScoredChromosome b = maybe_mutate(score(std::move(second)));
         add(std::move(a));
         add(std::move(b));
       }
@@ -117,7 +120,7 @@ class GarstRun {
   }
 
   long evaluations() const { return evaluations_; }
-  const Individual& best() const { return best_; }
+  const ScoredChromosome& best() const { return best_; }
 
  private:
   const Scenario& s_;
@@ -125,28 +128,41 @@ class GarstRun {
   EvaluationOptions eval_;
   Rng& rng_;
   long evaluations_ = 0;
-  Individual best_;
+  ScoredChromosome best_;
   bool have_best_ = false;
 };
 
-GenerationRecord record(int generation, const Population& p) {
+GenerationRecord record(int generation, const Chromosomes& p) {
   GenerationRecord r;
   r.generation = generation;
   r.best_J = p.empty() ? 0.0 : p.front().J;  // p is sorted by fitness
   r.mean_J = mean_J(p);
   r.feasible = static_cast<int>(
-      std::count_if(p.begin(), p.end(), [](const Individual& x) { return x.objective.infeasible == 0; }));
+      std::count_if(p.begin(), p.end(), [](const ScoredChromosome& x) { return x.objective.infeasible == 0; }));
   r.population = static_cast<int>(p.size());
   return r;
 }
 
-// The paper's Table I figures of one population: J of its best and mean chromosome, and how
-// many of its chromosomes are feasible.
-nlohmann::json summary(const GenerationRecord& g) {
-  return {{"best_J", g.best_J}, {"mean_J", g.mean_J}, {"feasible", g.feasible}, {"population", g.population}};
-}
-
 }  // namespace
+
+const OptionTable<GarstParams>& GarstSolver::option_table() {
+  using P = GarstParams;
+  static const auto table =
+      OptionTable<P>()
+          .add("population", &P::population, 0, 1000, "N: initial population, also the parents P")
+          .add("generations", &P::generations, 0, 1e6, "N_g: generations")
+          .add("crossover_rate", &P::crossover_rate, 0, 1, "probability that a pair of parents crosses")
+          .add("mutation_rate", &P::mutation_rate, 0, 1, "mu: probability of mutating an offspring")
+          .add("infeasible_ratio", &P::infeasible_ratio, 0, 1,
+               "gamma: mutate every offspring with (infeasible fires)/n above it")
+          .add("elites", &P::elites, 0, 1000, "best chromosomes passed on unchanged")
+          .add("max_initial_infeasible", &P::max_initial_infeasible, 0, 1e6,
+               "a random initial chromosome is kept with at most this many infeasible fires")
+          .add("initial_tries", &P::initial_tries, 1, 1e6,
+               "random draws per initial slot before taking the best seen")
+          .add("greedy_seed", &P::greedy_seed, 0, 1, "seed the initial population with greedy's plan");
+  return table;
+}
 
 long nominal_evaluations(const GarstParams& params) {
   const long p = params.population;
@@ -158,7 +174,7 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng, const SolveOp
   auto out_of_time = [&] { return clock.expired(); };
   GarstRun run(scenario, params_, options, rng);
   SolveResult result;
-  Population population = run.initial_population();
+  Chromosomes population = run.initial_population();
   sort_by_fitness(population);
   result.history.push_back(record(0, population));
   const auto initial = result.history.front();
@@ -180,12 +196,11 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng, const SolveOp
   } else {
     result.routes = to_routes(run.best().chromosome);
   }
-  const auto& last = result.history.back();
-  result.info = {{"evaluations", run.evaluations()},
-                 {"generations", generation},
-                 {"stopped_by_time_limit", stopped_early},
-                 {"initial", summary(initial)},
-                 {"final", summary(last)}};
+  result.report.iterations = generation;
+  result.report.evaluations = run.evaluations();
+  result.report.stopped_by_time_limit = stopped_early;
+  result.report.initial_population = initial;
+  result.report.final_population = result.history.back();
   return result;
 }
 

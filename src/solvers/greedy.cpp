@@ -41,6 +41,11 @@ Routes greedy_routes(const Scenario& s) {
   return routes;
 }
 
+const OptionTable<GreedyParams>& GreedySolver::option_table() {
+  static const OptionTable<GreedyParams> table;
+  return table;
+}
+
 SolveResult GreedySolver::solve(const Scenario& scenario, Rng&, const SolveOptions&) const {
   SolveResult result;
   result.routes = greedy_routes(scenario);

@@ -429,12 +429,10 @@ SolveResult Memetic::run() {
   const bool stopped_by_time_limit = out_of_time();  // the loop has just ended: on the clock?
   std::uint64_t moves = 0;
   for (const auto& w : workers_) moves += w->search.moves_evaluated();
-  SolveResult result{best_.routes, history_, nlohmann::json::object()};
-  result.info["iterations"] = iterations_;
-  result.info["stopped_by_time_limit"] = stopped_by_time_limit;
-  result.info["restarts"] = restarts_;
-  result.info["local_search_moves"] = moves;
-  result.info["penalty"] = penalty_;
+  SolveResult result{best_.routes, history_, {}};
+  result.report.iterations = iterations_;
+  result.report.stopped_by_time_limit = stopped_by_time_limit;
+  result.report.extra = {{"restarts", restarts_}, {"local_search_moves", moves}, {"penalty", penalty_}};
   return result;
 }
 
@@ -443,9 +441,31 @@ SolveResult Memetic::run() {
 SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
                           const MemeticParams& params) {
   if (scenario.num_fires() == 0 || scenario.num_uavs() == 0)
-    return {greedy_routes(scenario), {}, nlohmann::json::object()};
+    return {greedy_routes(scenario), {}, {}};
   Memetic search(scenario, rng, options, params);
   return search.run();
+}
+
+const OptionTable<MemeticParams>& MemeticSolver::option_table() {
+  using P = MemeticParams;
+  static const auto table =
+      OptionTable<P>()
+          .add("population", &P::population, 1, 1000, "mu: survivors after each selection")
+          .add("generation", &P::generation, 1, 1000, "lambda: children added before a selection")
+          .add("initial", &P::initial, 1, 1000, "random plans built and improved at each (re)start")
+          .add("elite", &P::elite, 0, 1000, "individuals protected by cost in the biased fitness")
+          .add("closest", &P::closest, 1, 1000, "neighbours averaged in the diversity contribution")
+          .add("granular_k", &P::granular_k, 1, 1000, "nearest compatible fires per fire")
+          .add("granular_uavs", &P::granular_uavs, 1, 1000, "nearest UAV starts per fire")
+          .add("batch", &P::batch, 1, 256, "children made and improved together (the parallel unit)")
+          .add("parallel_from_fires", &P::parallel_from_fires, 0, 1e6,
+               "with fewer fires the solve runs on one thread")
+          .add("max_iterations", &P::max_iterations, 0, 1e12, "children in all")
+          .add("stop_after", &P::stop_after, 1, 1e12, "children without a new best before stopping")
+          .add("restart_after", &P::restart_after, 1, 1e12, "children without a new best before a restart")
+          .add("target_feasible", &P::target_feasible, 0, 1,
+               "target share of children as feasible as the best so far");
+  return table;
 }
 
 }  // namespace garst

@@ -1,47 +1,71 @@
 #include <functional>
 #include <utility>
 
+#include "garst/solvers/cbba.hpp"
 #include "garst/solvers/exact.hpp"
 #include "garst/solvers/garst_ga.hpp"
-#include "garst/solvers/cbba.hpp"
 #include "garst/solvers/greedy.hpp"
-#include "garst/solvers/random_search.hpp"
 #include "garst/solvers/memetic.hpp"
+#include "garst/solvers/random_search.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst {
 namespace {
 
-using Factory = std::function<std::unique_ptr<Solver>()>;
+struct Entry {
+  SolverInfo info;
+  std::function<std::unique_ptr<Solver>(const OptionMap&)> make;
+};
 
-// The solvers `garst solve --solver NAME` knows, in the order `--help` lists them.
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> entries = {
-      {"garst", [] { return std::make_unique<GarstSolver>(); }},
-      {"greedy", [] { return std::make_unique<GreedySolver>(); }},
-      {"exact", [] { return std::make_unique<ExactSolver>(); }},
-      {"random", [] { return std::make_unique<RandomSearchSolver>(); }},
-      {"cbba", [] { return std::make_unique<CbbaSolver>(); }},
-      {"memetic", [] { return std::make_unique<MemeticSolver>(); }},
+// A solver class S with `S::Params` and `S::option_table()` (see solvers/options.hpp).
+template <class S>
+Entry entry(std::string name, std::string summary) {
+  Entry e{{name, std::move(summary), S::option_table().describe()}, {}};
+  e.make = [name](const OptionMap& options) {
+    return std::make_unique<S>(S::option_table().fill(name, options));
+  };
+  return e;
+}
+
+// The solvers `garst solve --solver NAME` knows, in the order `--help` and `garst solvers` list
+// them. A new solver is one line here (docs/contributing.md#adding-a-solver).
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      entry<GarstSolver>("garst", "the paper's genetic algorithm, faithful (docs/garst-ga.md)"),
+      entry<GreedySolver>("greedy", "the UAV free earliest takes the reachable fire adding the least quench"),
+      entry<ExactSolver>("exact", "proves the lexicographic optimum by dynamic programming (docs/exact.md)"),
+      entry<RandomSearchSolver>("random", "random chromosomes with the GA's evaluation budget"),
+      entry<CbbaSolver>("cbba", "Consensus-Based Bundle Algorithm, decentralised auction (docs/cbba.md)"),
+      entry<MemeticSolver>("memetic", "hybrid genetic search with granular local search (docs/memetic.md)"),
   };
   return entries;
 }
 
-}  // namespace
-
-std::vector<std::string> solver_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
-}
-
-std::unique_ptr<Solver> make_solver(std::string_view name) {
-  for (const auto& [entry, factory] : registry())
-    if (entry == name) return factory();
+const Entry& find(std::string_view name) {
+  for (const Entry& e : registry())
+    if (e.info.name == name) return e;
   std::string known;
   for (const auto& n : solver_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown solver \"" + std::string(name) + "\" (one of " + known + ")");
+}
+
+}  // namespace
+
+std::vector<SolverInfo> solver_catalogue() {
+  std::vector<SolverInfo> out;
+  for (const Entry& e : registry()) out.push_back(e.info);
+  return out;
+}
+
+std::vector<std::string> solver_names() {
+  std::vector<std::string> names;
+  for (const Entry& e : registry()) names.push_back(e.info.name);
+  return names;
+}
+
+std::unique_ptr<Solver> make_solver(std::string_view name, const OptionMap& options) {
+  return find(name).make(options);
 }
 
 }  // namespace garst

@@ -51,9 +51,8 @@ CompareRun run_one(const Scenario& s, const Solver& solver, std::uint64_t seed, 
     run.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     run.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.routes = std::move(result.routes);
-    run.info = std::move(result.info);
+    run.report = std::move(result.report);
     run.metrics = evaluate(s, run.routes, options.evaluation).metrics;
-    run.proven_optimal = run.info.is_object() && run.info.value("proven_optimal", false);
     run.ran = true;
   } catch (const InputError& e) {
     run.refusal = e.what();
@@ -111,7 +110,8 @@ CompareResult run_comparison(const CompareOptions& o) {
   std::vector<std::unique_ptr<Solver>> solvers;
   for (const auto& name : o.solvers) {
     if (std::count(o.solvers.begin(), o.solvers.end(), name) > 1) throw InputError("--solvers names " + name + " twice");
-    solvers.push_back(make_solver(name));
+    const auto given = o.solver_options.find(name);
+    solvers.push_back(make_solver(name, given == o.solver_options.end() ? OptionMap{} : given->second));
   }
   const std::vector<Instance> instances = load_instances(o);
 
@@ -125,9 +125,9 @@ CompareResult run_comparison(const CompareOptions& o) {
     for (const auto& solver : solvers) {
       CompareRun run = run_one(instances[k].scenario, *solver, seed, o.solve);
       run.instance = static_cast<int>(k);
-      if (run.ran && !proven && (run.proven_optimal || run.objective() < best)) {
+      if (run.ran && !proven && (run.proven_optimal() || run.objective() < best)) {
         best = run.objective();
-        proven = run.proven_optimal;
+        proven = run.proven_optimal();
       }
       r.runs.push_back(std::move(run));
     }

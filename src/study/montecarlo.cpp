@@ -20,14 +20,14 @@ MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const Sce
   g.fires = plan.fires;
   Rng scenario_rng(plan.scenario_seed);
   const Scenario scenario(redraw_radii_and_uavs(layout, g, scenario_rng));
-  const auto solver = make_solver(o.solver);
+  const auto solver = make_solver(o.solver, o.solver_options);
   SolveOptions solve = o.solve;
   solve.threads = 1;
   solve.progress = nullptr;
   Rng rng(plan.solver_seed);
   const SolveResult result = solver->solve(scenario, rng, solve);
   MonteCarloRun run{plan.fires, plan.run, plan.layout_seed, plan.scenario_seed, plan.solver_seed,
-                    evaluate(scenario, result.routes, solve.evaluation).metrics, result.info};
+                    evaluate(scenario, result.routes, solve.evaluation).metrics, result.report};
   return run;
 }
 
@@ -82,14 +82,12 @@ MonteCarloRow summarise(int fires, int uavs, const std::vector<MonteCarloRun>& r
   row.uavs = uavs;
   for (const MonteCarloRun& r : runs) {
     if (r.fires != fires) continue;
-    if (row.runs == 0 && r.info.is_object() && r.info.contains("initial") && r.info.contains("final")) {
-      row.table1 = {{"J0_best_min", to_min(r.info["initial"].value("best_J", 0.0))},
-                    {"J0_mean_min", to_min(r.info["initial"].value("mean_J", 0.0))},
-                    {"JN_best_min", to_min(r.info["final"].value("best_J", 0.0))},
-                    {"JN_mean_min", to_min(r.info["final"].value("mean_J", 0.0))}};
-      for (const char* part : {"initial", "final"})
-        if (r.info[part].contains("feasible")) row.table1[std::string(part) + "_feasible"] = r.info[part]["feasible"];
-    }
+    const auto& first = r.report.initial_population;
+    const auto& last = r.report.final_population;
+    if (row.runs == 0 && first && last)
+      row.table1 = {{"J0_best_min", to_min(first->best_J)}, {"J0_mean_min", to_min(first->mean_J)},
+                    {"JN_best_min", to_min(last->best_J)},  {"JN_mean_min", to_min(last->mean_J)},
+                    {"initial_feasible", first->feasible},  {"final_feasible", last->feasible}};
     ++row.runs;
     row.success_rate += r.metrics.success;
     row.mean_completion_min += to_min(r.metrics.completion_time_s);
@@ -115,7 +113,7 @@ ScenarioSpec montecarlo_scenario(const MonteCarloOptions& o, int fires, std::uin
 }
 
 MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
-  make_solver(o.solver);  // fail fast on an unknown name
+  make_solver(o.solver, o.solver_options);  // fail fast on an unknown name or option
   MonteCarloResult result;
   std::vector<RunPlan> plans;
   Rng seeds(o.seed);

@@ -53,7 +53,7 @@ TEST_F(SolveGaSolvers, GarstIsReproducibleAndWritesItsHistory) {
   EXPECT_EQ(a["solver"], "garst");
   ASSERT_TRUE(a.contains("history"));
   EXPECT_EQ(a["history"].size(), 51u);  // generations 0..50
-  EXPECT_EQ(a["info"]["generations"], 50);
+  EXPECT_EQ(a["info"]["iterations"], 50);
   EXPECT_TRUE(a["info"].contains("evaluations"));
 }
 

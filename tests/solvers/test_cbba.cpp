@@ -251,7 +251,7 @@ TEST(Cbba, CompleteGraphIsNoWorseThanTheSequentialGreedy) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         const Scenario s = random_scenario(n, m, 7000 + seed * 100 + n + m);
         const Routes cbba = cbba_routes(s, run_cbba(s, {}));
-        const Routes sequential = sequential_greedy(s, CbbaParams{}.reward, all_agents(s));
+        const Routes sequential = sequential_greedy(s, CbbaParams{}.reward_value(), all_agents(s));
         const Objective oc = evaluate_objective(s, cbba), os = evaluate_objective(s, sequential);
         EXPECT_FALSE(os < oc) << "n=" << n << " m=" << m << " seed=" << seed << ": cbba ("
                               << oc.infeasible << ", " << oc.total_quench << ") sequential ("
@@ -273,7 +273,7 @@ TEST(Cbba, WarpingCapsABidWhoseMarginalGainGrew) {
   // true marginal gain exceeds the previous bid. The oracle confirms that here.
   const Scenario s = random_scenario(8, 1, 30);
   int warped = 0;
-  const Routes sequential = sequential_greedy(s, CbbaParams{}.reward, {0}, &warped);
+  const Routes sequential = sequential_greedy(s, CbbaParams{}.reward_value(), {0}, &warped);
   ASSERT_GT(warped, 0);
   const CbbaRun run = run_cbba(s, {});
   const std::vector<double>& bids = run.agents[0].bundle_bid;
@@ -294,10 +294,10 @@ TEST(Cbba, IsolatedUavsEachPlanAloneAndConflictsGoToTheBetterClaimant) {
   ASSERT_EQ(run.components, 3);
   EXPECT_EQ(run.messages, 0);
   for (int i = 0; i < 3; ++i)
-    EXPECT_EQ(run.agents[i].path, sequential_greedy(s, isolated.reward, {i})[i]) << "agent " << i;
+    EXPECT_EQ(run.agents[i].path, sequential_greedy(s, isolated.reward_value(), {i})[i]) << "agent " << i;
   // Alone, each UAV claims every fire it can serve in time, so conflicts are certain here.
   CbbaResolution resolution;
-  const Routes routes = cbba_routes(s, run, CbbaParams{}.reward, &resolution);
+  const Routes routes = cbba_routes(s, run, CbbaParams{}.reward_value(), &resolution);
   EXPECT_GT(resolution.conflicts, 0);
   EXPECT_EQ(validate_routes(s, routes), std::nullopt);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(evaluate_route(s, i, routes[i]).infeasible, 0);
@@ -330,7 +330,7 @@ TEST(Cbba, AConflictBetweenIsolatedUavsGoesToTheCloserOne) {
   ASSERT_EQ(run.agents[0].path, (Route{0}));
   ASSERT_EQ(run.agents[1].path, (Route{0}));
   CbbaResolution resolution;
-  EXPECT_EQ(cbba_routes(s, run, CbbaParams{}.reward, &resolution), (Routes{{0}, {}}));
+  EXPECT_EQ(cbba_routes(s, run, CbbaParams{}.reward_value(), &resolution), (Routes{{0}, {}}));
   EXPECT_EQ(resolution.conflicts, 1);
 }
 
@@ -339,10 +339,10 @@ TEST(Cbba, SolverReportsRoundsMessagesAndConvergence) {
   Rng rng(1);
   const SolveResult r = make_solver("cbba")->solve(s, rng, {});
   EXPECT_EQ(validate_routes(s, r.routes), std::nullopt);
-  EXPECT_TRUE(r.info.at("converged").get<bool>());
+  EXPECT_TRUE(r.report.extra.at("converged").get<bool>());
   // Complete graph on 4 agents: 4·3 = 12 messages per round.
-  EXPECT_EQ(r.info.at("messages").get<int>(), 12 * r.info.at("rounds").get<int>());
-  EXPECT_EQ(r.info.at("comm_radius_m"), "inf");
+  EXPECT_EQ(r.report.extra.at("messages").get<int>(), 12 * r.report.iterations.value());
+  EXPECT_EQ(r.report.extra.at("comm_radius_m"), "inf");
 }
 
 TEST(Cbba, CliTakesTheCommunicationRadius) {
@@ -357,7 +357,7 @@ TEST(Cbba, CliTakesTheCommunicationRadius) {
   std::ifstream in(solution);
   const nlohmann::json doc = nlohmann::json::parse(in);
   EXPECT_EQ(doc.at("info").at("diameter"), 2);
-  EXPECT_EQ(doc.at("info").at("messages").get<int>(), 4 * doc.at("info").at("rounds").get<int>());
+  EXPECT_EQ(doc.at("info").at("messages").get<int>(), 4 * doc.at("info").at("iterations").get<int>());
   const std::string bad = std::string(GARST_BINARY) + " solve " + scenario +
                           " --solver cbba --comm-radius -1 -q -o " + solution + " 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
@@ -372,15 +372,15 @@ TEST(Cbba, StopsOnTheClockWithAValidPlan) {
   Rng rng(1);
   const SolveResult r = make_solver("cbba")->solve(s, rng, options);
   EXPECT_EQ(validate_routes(s, r.routes), std::nullopt);
-  EXPECT_TRUE(r.info.at("stopped_by_time_limit").get<bool>());
-  EXPECT_FALSE(r.info.at("converged").get<bool>());
-  EXPECT_EQ(r.info.at("rounds").get<int>(), 1);
+  EXPECT_TRUE(r.report.stopped_by_time_limit);
+  EXPECT_FALSE(r.report.extra.at("converged").get<bool>());
+  EXPECT_EQ(r.report.iterations.value(), 1);
 
   const SolveResult unlimited = make_solver("cbba")->solve(s, rng, {});
-  EXPECT_FALSE(unlimited.info.at("stopped_by_time_limit").get<bool>());
-  EXPECT_TRUE(unlimited.info.at("converged").get<bool>());
+  EXPECT_FALSE(unlimited.report.stopped_by_time_limit);
+  EXPECT_TRUE(unlimited.report.extra.at("converged").get<bool>());
   options.time_limit_s = 1e6;  // a finite limit that is never reached is not a stop
-  EXPECT_FALSE(make_solver("cbba")->solve(s, rng, options).info.at("stopped_by_time_limit").get<bool>());
+  EXPECT_FALSE(make_solver("cbba")->solve(s, rng, options).report.stopped_by_time_limit);
 }
 
 TEST(Cbba, ReportsProgressPerAgentAndRound) {
@@ -392,9 +392,9 @@ TEST(Cbba, ReportsProgressPerAgentAndRound) {
   options.progress = [&](const std::string& line) { lines.push_back(line); };
   Rng rng(1);
   const SolveResult r = CbbaSolver(params).solve(s, rng, options);
-  ASSERT_EQ(lines.size(), 4u * r.info.at("rounds").get<std::size_t>());
+  ASSERT_EQ(lines.size(), 4u * static_cast<std::size_t>(r.report.iterations.value()));
   EXPECT_EQ(lines.front().rfind("cbba: round 1, agent 1/4, 0 messages, ", 0), 0u) << lines.front();
-  EXPECT_EQ(lines.back().rfind("cbba: round " + std::to_string(r.info.at("rounds").get<int>()) + ", agent 4/4", 0), 0u)
+  EXPECT_EQ(lines.back().rfind("cbba: round " + std::to_string(r.report.iterations.value()) + ", agent 4/4", 0), 0u)
       << lines.back();
 }
 

@@ -49,9 +49,9 @@ void expect_matches_brute_force(const Scenario& s, const std::string& what) {
   EXPECT_EQ(got.infeasible, want.infeasible) << what;
   EXPECT_NEAR(got.total_quench, want.total_quench, 1e-9 * std::max(1.0, want.total_quench)) << what;
   // What exact claims is what its routes evaluate to.
-  EXPECT_TRUE(r.info.at("proven_optimal").get<bool>()) << what;
-  EXPECT_EQ(r.info.at("infeasible").get<int>(), got.infeasible) << what;
-  EXPECT_NEAR(r.info.at("total_quench_s").get<double>(), got.total_quench,
+  EXPECT_TRUE(r.report.proven_optimal.value()) << what;
+  EXPECT_EQ(r.report.extra.at("infeasible").get<int>(), got.infeasible) << what;
+  EXPECT_NEAR(r.report.extra.at("total_quench_s").get<double>(), got.total_quench,
               1e-9 * std::max(1.0, got.total_quench)) << what;
 }
 
@@ -116,9 +116,9 @@ TEST(Exact, WithATimeLimitReturnsValidRoutesNotProven) {
   Rng rng(1);
   const SolveResult r = ExactSolver(few_labels).solve(s, rng, options);
   EXPECT_FALSE(validate_routes(s, r.routes).has_value());
-  EXPECT_FALSE(r.info.at("proven_optimal").get<bool>());
+  EXPECT_FALSE(r.report.proven_optimal.value());
   const Objective o_eval = evaluate_objective(s, r.routes);
-  EXPECT_EQ(r.info.at("infeasible").get<int>(), o_eval.infeasible);
+  EXPECT_EQ(r.report.extra.at("infeasible").get<int>(), o_eval.infeasible);
 }
 
 // The clock itself: an n = 15 instance cannot be solved in a microsecond, so the solver must
@@ -130,8 +130,8 @@ TEST(Exact, TimeLimitStopsTheSearch) {
   Rng rng(1);
   const SolveResult r = ExactSolver().solve(s, rng, options);
   EXPECT_FALSE(validate_routes(s, r.routes).has_value());
-  EXPECT_FALSE(r.info.at("proven_optimal").get<bool>());
-  EXPECT_EQ(r.info.at("reason").get<std::string>(), "time limit reached");
+  EXPECT_FALSE(r.report.proven_optimal.value());
+  EXPECT_EQ(r.report.extra.at("reason").get<std::string>(), "time limit reached");
 }
 
 TEST(Exact, IsRegisteredAndTheCliExitsWith2WhenOutOfReach) {

@@ -39,7 +39,7 @@ TEST(GarstGa, SameSeedGivesTheSameResult) {
     EXPECT_EQ(a.history[k].feasible, b.history[k].feasible);
     EXPECT_EQ(a.history[k].population, b.history[k].population);
   }
-  EXPECT_EQ(a.info, b.info);
+  EXPECT_EQ(a.report, b.report);
 }
 
 // The greedy seed is in generation 0 and the best chromosome ever seen is returned, so garst
@@ -95,12 +95,12 @@ TEST(GarstGa, HistoryHasOneRowPerGenerationAndBestJNeverRises) {
       EXPECT_LE(r.history[k].best_J, r.history[k - 1].best_J) << k;
     }
   }
-  EXPECT_EQ(r.info["generations"], params.generations);
-  EXPECT_EQ(r.info["initial"]["best_J"], r.history.front().best_J);
-  EXPECT_EQ(r.info["final"]["mean_J"], r.history.back().mean_J);
+  EXPECT_EQ(r.report.iterations, params.generations);
+  EXPECT_EQ(r.report.initial_population->best_J, r.history.front().best_J);
+  EXPECT_EQ(r.report.final_population->mean_J, r.history.back().mean_J);
   // Every generation scores at least the parents' children that crossed: with 45 pairs crossing
   // at p = 0.8, far more than the 10 initial chromosomes.
-  EXPECT_GT(r.info["evaluations"].get<long>(), params.population + params.generations);
+  EXPECT_GT(r.report.evaluations.value(), params.population + params.generations);
   // The returned plan is at least as good as the last generation's best by J.
   EXPECT_LE(evaluate_objective(s, r.routes).J(1e6), r.history.back().best_J * (1 + 1e-12));
 }
@@ -111,8 +111,8 @@ TEST(GarstGa, TimeLimitStopsBetweenGenerations) {
   options.time_limit_s = 0;
   const SolveResult r = solve_garst(s, 1, {}, options);
   EXPECT_EQ(r.history.size(), 1u);  // generation 0 only
-  EXPECT_EQ(r.info["generations"], 0);
-  EXPECT_EQ(r.info["stopped_by_time_limit"], true);
+  EXPECT_EQ(r.report.iterations, 0);
+  EXPECT_TRUE(r.report.stopped_by_time_limit);
   EXPECT_FALSE(validate_routes(s, r.routes));
 }
 

@@ -70,7 +70,7 @@ TEST(Memetic, SameSeedSameResultForOneAndTwoThreads) {
   const SolveResult ra = solve_memetic(s, a, one, quick_params());
   const SolveResult rb = solve_memetic(s, b, two, quick_params());
   EXPECT_EQ(ra.routes, rb.routes);
-  EXPECT_EQ(ra.info, rb.info);
+  EXPECT_EQ(ra.report, rb.report);
   EXPECT_EQ(a.next_u64(), b.next_u64());  // both drew the same numbers from the run's Rng
 }
 
@@ -89,7 +89,7 @@ TEST(Memetic, NeverWorseThanGreedy) {
       Rng rng(static_cast<std::uint64_t>(i));
       const SolveResult r = solve_memetic(s, rng, options, quick_params());
       EXPECT_FALSE(greedy < evaluate_objective(s, r.routes)) << "instance " << i << " limit " << limit;
-      EXPECT_EQ(r.info.at("stopped_by_time_limit").get<bool>(), limit == 0.0);
+      EXPECT_EQ(r.report.stopped_by_time_limit, limit == 0.0);
     }
   }
 }

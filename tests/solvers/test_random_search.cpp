@@ -24,8 +24,8 @@ TEST(RandomSearch, SpendsTheGaNominalBudget) {
   const Scenario s = generated(15, 5, 0.07, 1);
   Rng rng(1);
   const SolveResult r = RandomSearchSolver().solve(s, rng, {});
-  EXPECT_EQ(r.info["evaluations"], 4510);
-  EXPECT_FALSE(r.info["stopped_by_time_limit"].get<bool>());
+  EXPECT_EQ(r.report.evaluations, 4510);
+  EXPECT_FALSE(r.report.stopped_by_time_limit);
   EXPECT_FALSE(validate_routes(s, r.routes));
 }
 
@@ -64,9 +64,9 @@ TEST(RandomSearch, TimeLimitStopsEarly) {
   options.time_limit_s = 0;
   Rng rng(1);
   const SolveResult r = RandomSearchSolver().solve(s, rng, options);
-  EXPECT_LT(r.info["evaluations"].get<long>(), 4510);
-  EXPECT_GE(r.info["evaluations"].get<long>(), 1);
-  EXPECT_TRUE(r.info["stopped_by_time_limit"].get<bool>());
+  EXPECT_LT(r.report.evaluations.value(), 4510);
+  EXPECT_GE(r.report.evaluations.value(), 1);
+  EXPECT_TRUE(r.report.stopped_by_time_limit);
   EXPECT_FALSE(validate_routes(s, r.routes));
 }
 

@@ -43,7 +43,7 @@ TEST(MonteCarlo, SameResultForOneAndTwoThreads) {
     EXPECT_EQ(a.scenario_seed, b.scenario_seed) << where;
     EXPECT_EQ(a.solver_seed, b.solver_seed) << where;
     expect_same_metrics(a.metrics, b.metrics, where);
-    EXPECT_EQ(a.info, b.info) << where;
+    EXPECT_EQ(a.report, b.report) << where;
   }
   ASSERT_EQ(one.rows.size(), two.rows.size());
   for (std::size_t k = 0; k < one.rows.size(); ++k) {
@@ -103,8 +103,8 @@ TEST(MonteCarlo, TableOneIsRunZeroOfEachN) {
     ASSERT_EQ(run0.run, 0);
     const auto& t1 = r.rows[k].table1;
     ASSERT_TRUE(t1.is_object());
-    EXPECT_DOUBLE_EQ(t1["J0_best_min"].get<double>(), run0.info["initial"]["best_J"].get<double>() / 60);
-    EXPECT_DOUBLE_EQ(t1["JN_mean_min"].get<double>(), run0.info["final"]["mean_J"].get<double>() / 60);
+    EXPECT_DOUBLE_EQ(t1["J0_best_min"].get<double>(), run0.report.initial_population->best_J / 60);
+    EXPECT_DOUBLE_EQ(t1["JN_mean_min"].get<double>(), run0.report.final_population->mean_J / 60);
     // The GA keeps its elites, so the final best is never worse than the initial best.
     EXPECT_LE(t1["JN_best_min"].get<double>(), t1["J0_best_min"].get<double>());
   }

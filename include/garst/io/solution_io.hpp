@@ -20,6 +20,9 @@ Routes read_routes_file(const std::string& path, const Scenario& scenario);
 nlohmann::json metrics_to_json(const Metrics& m);
 nlohmann::json schedule_to_json(const std::vector<Task>& schedule);
 nlohmann::json history_to_json(const std::vector<GenerationRecord>& history);
+// The solution file's "info": the typed facts under their own names (the population records as
+// "initial" and "final"), then the solver's extra facts.
+nlohmann::json report_to_json(const SolveReport& report);
 
 struct SolutionRecord {
   std::string solver;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,10 @@ struct CbbaParams {
   // Reward R (s) for serving a fire: an agent's score of a path is R·|path| − (total quench
   // time), so a bid is R minus the extra quench time the insertion causes. Only bids > 0 are
   // made, so R is also the largest extra quench time worth paying for one more fire. The
-  // default equals the default κ, which makes the team score −J + const.
-  double reward = 1e6;
+  // default is the evaluation's κ (SolveOptions; the bare run_cbba below takes the default κ),
+  // which makes the team score −J + const.
+  std::optional<double> reward;
+  double reward_value(double kappa = EvaluationOptions{}.kappa) const { return reward.value_or(kappa); }
   // Round cap; 0 = automatic (2·n·max(D, 1) + 10 with D the graph's diameter; Choi et al. bound
   // the rounds of CBBA by n·D).
   int max_rounds = 0;
@@ -73,7 +76,7 @@ struct CbbaResolution {
   int inserted = 0;            // unserved fires inserted afterwards
   bool insertion_cut = false;  // the clock stopped the insertion
 };
-Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward = CbbaParams{}.reward,
+Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward = CbbaParams{}.reward_value(),
                    CbbaResolution* report = nullptr, const Stopwatch& clock = Stopwatch());
 
 // One rule of the consensus: what a receiver does with one fire on one message (Choi et al.
@@ -85,8 +88,12 @@ CbbaAction cbba_decide(int receiver, int sender, int sender_winner, double sende
                        int receiver_winner, double receiver_bid, const std::vector<int>& sender_time,
                        const std::vector<int>& receiver_time);
 
+// report: iterations = rounds; extra: the run's graph, convergence and conflict facts.
 class CbbaSolver final : public Solver {
  public:
+  using Params = CbbaParams;
+  static const OptionTable<CbbaParams>& option_table();
+
   explicit CbbaSolver(CbbaParams params = {}) : params_(params) {}
   std::string name() const override { return "cbba"; }
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;

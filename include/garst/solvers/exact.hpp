@@ -11,8 +11,9 @@
 //     the two groups is found by enumerating the subsets of the remainder.
 //
 // Out of reach (more than ExactLimits allow) it throws InputError, unless a finite time limit
-// was given: then it returns the best plan it has (at worst greedy's) with
-// info["proven_optimal"] = false. Deterministic; the Rng is not used.
+// was given: then it returns greedy's plan (the DP's partial tables hold no complete plan) with
+// report.proven_optimal = false and the reason in report.extra. Deterministic; the Rng is not
+// used.
 #pragma once
 
 #include <cstdint>
@@ -30,9 +31,12 @@ struct ExactLimits {
 
 class ExactSolver final : public Solver {
  public:
+  using Params = ExactLimits;
+  static const OptionTable<ExactLimits>& option_table();
+
   explicit ExactSolver(ExactLimits limits = {}) : limits_(limits) {}
   std::string name() const override { return "exact"; }
-  // info: proven_optimal, labels, feasible_sets, work, infeasible, total_quench_s
+  // report: proven_optimal; extra: labels, feasible_sets, work, infeasible, total_quench_s
   // (the objective the DP claims; the evaluator reproduces it).
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
 

@@ -26,9 +26,11 @@ long nominal_evaluations(const GarstParams& params);
 
 class GarstSolver final : public Solver {
  public:
+  using Params = GarstParams;
+  static const OptionTable<GarstParams>& option_table();
+
   explicit GarstSolver(GarstParams params = {}) : params_(params) {}
   std::string name() const override { return "garst"; }
-  const GarstParams& params() const { return params_; }
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
 
  private:

@@ -10,8 +10,14 @@ namespace garst {
 
 Routes greedy_routes(const Scenario& scenario);
 
+struct GreedyParams {};  // greedy takes no option
+
 class GreedySolver final : public Solver {
  public:
+  using Params = GreedyParams;
+  static const OptionTable<GreedyParams>& option_table();
+
+  explicit GreedySolver(GreedyParams = {}) {}
   std::string name() const override { return "greedy"; }
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
 };

@@ -36,16 +36,24 @@ struct MemeticParams {
   std::vector<BatchTiming>* timings = nullptr;  // if set, every batch's job times are appended
 };
 
-// The solver with explicit parameters (tests and benchmarks); the registry uses the defaults.
+// The solver with explicit parameters (tests and benchmarks).
 SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
                           const MemeticParams& params);
 
+// report: iterations = children made; extra: restarts, local_search_moves, penalty.
 class MemeticSolver final : public Solver {
  public:
+  using Params = MemeticParams;
+  static const OptionTable<MemeticParams>& option_table();
+
+  explicit MemeticSolver(MemeticParams params = {}) : params_(params) {}
   std::string name() const override { return "memetic"; }
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override {
-    return solve_memetic(scenario, rng, options, MemeticParams{});
+    return solve_memetic(scenario, rng, options, params_);
   }
+
+ private:
+  MemeticParams params_;
 };
 
 }  // namespace garst

@@ -4,17 +4,23 @@
 // the paper's GA is nominally given (nominal_evaluations of the default GarstParams: 4510).
 #pragma once
 
+#include <cstdint>
+
 #include "garst/solvers/garst_ga.hpp"
 #include "garst/solvers/solver.hpp"
 
 namespace garst {
 
 struct RandomSearchParams {
-  long evaluations = nominal_evaluations(GarstParams{});
+  std::int64_t evaluations = nominal_evaluations(GarstParams{});
 };
 
+// report: evaluations (= iterations).
 class RandomSearchSolver final : public Solver {
  public:
+  using Params = RandomSearchParams;
+  static const OptionTable<RandomSearchParams>& option_table();
+
   explicit RandomSearchSolver(RandomSearchParams params = {}) : params_(params) {}
   std::string name() const override { return "random"; }
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;

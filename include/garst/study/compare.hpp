@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct CompareOptions {
   int instances = 30;
   std::uint64_t seed = 1;
   std::vector<std::string> solvers;
+  std::map<std::string, OptionMap> solver_options;  // by solver name; a solver not named: defaults
   std::string scenarios_dir;  // read every *.json (sorted by name) instead of generating
   SolveOptions solve;         // time limit, threads, evaluation options for each solve
   std::function<void(const std::string&)> progress;
@@ -29,14 +31,14 @@ struct CompareRun {
   std::uint64_t seed = 0;
   bool ran = false;        // false when the solver refused the instance (e.g. too large for exact)
   std::string refusal;     // its message
-  bool proven_optimal = false;
   Metrics metrics;
   double runtime_s = 0;   // wall clock
   double cpu_s = 0;       // process CPU time (std::clock) of the solve: robust to a loaded machine
                           // with --threads 1; with more threads it sums them
   Routes routes;          // the plan returned
-  nlohmann::json info;    // the solver's own report (e.g. memetic's local_search_moves)
+  SolveReport report;     // the solver's own report (e.g. exact's proof, memetic's moves)
   Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
+  bool proven_optimal() const { return report.proven_optimal.value_or(false); }
 };
 
 // Gap of a run to the best known objective of its instance: the relative excess of total

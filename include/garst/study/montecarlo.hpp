@@ -19,6 +19,7 @@ struct MonteCarloOptions {
   int runs = 100;
   std::uint64_t seed = 1;
   std::string solver = "garst";
+  OptionMap solver_options;   // over the solver's defaults
   int threads = 1;            // runs spread over threads; the result does not depend on it
   SolveOptions solve;         // per-run options (its threads stay 1 inside a run)
   std::function<void(int done, int total)> progress;
@@ -28,7 +29,7 @@ struct MonteCarloRun {
   int fires = 0, run = 0;
   std::uint64_t layout_seed = 0, scenario_seed = 0, solver_seed = 0;
   Metrics metrics;
-  nlohmann::json info;  // the solver's info (garst: initial and final population J)
+  SolveReport report;  // the solver's report (garst: initial and final population records)
 };
 
 // One row per n, like the paper's Table II; means over all runs (a failed run's quench and
