@@ -13,4 +13,6 @@ target_compile_definitions(garst_tests PRIVATE
 add_dependencies(garst_tests garst)
 
 include(GoogleTest)
-gtest_discover_tests(garst_tests DISCOVERY_TIMEOUT 60)
+# NO_PRETTY_VALUES: ctest names a parameterised case by its gtest name (every suite gives its
+# cases names), not by a print of its parameter, which for a struct is a byte dump with addresses.
+gtest_discover_tests(garst_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -85,7 +85,9 @@ TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
   EXPECT_EQ(json::parse(e.out), a["metrics"]);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSolvers, CliSolver, ::testing::ValuesIn(solver_names()));
+// Each case is named after its solver, e.g. AllSolvers/CliSolver.<test>/memetic.
+INSTANTIATE_TEST_SUITE_P(AllSolvers, CliSolver, ::testing::ValuesIn(solver_names()),
+                         [](const ::testing::TestParamInfo<std::string>& c) { return c.param; });
 
 // A control character the user typed (a newline in a file name, an escape in a solver name)
 // must not break the one-line error: it is shown as \xNN.

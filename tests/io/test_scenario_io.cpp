@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <ostream>
+#include <string>
 
 #include "garst/io/scenario_io.hpp"
 #include "garst/util/error.hpp"
@@ -48,10 +50,16 @@ TEST(ScenarioIo, RoundTripsExactly) {
 }
 
 struct BadCase {
+  const char* name;     // the test's name: stable, so ctest and --gtest_filter can name it
   const char* pointer;  // JSON pointer to change
   json value;           // new value (null: remove the field)
   const char* message;
 };
+
+// What gtest prints for a failing case, instead of the struct's bytes.
+void PrintTo(const BadCase& c, std::ostream* out) {
+  *out << c.name << ": " << c.pointer << " = " << c.value.dump();
+}
 
 class ScenarioIoBad : public ::testing::TestWithParam<BadCase> {};
 
@@ -69,30 +77,55 @@ TEST_P(ScenarioIoBad, GivesOneLineErrorNamingFileFieldAndValue) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, ScenarioIoBad,
     ::testing::Values(
-        BadCase{"/fires/1/area", -2, "s.json: fires[1].area must be > 0 (got -2)"},
-        BadCase{"/fires/0/radius", 0, "s.json: fires[0].radius must be > 0 (got 0)"},
-        BadCase{"/fires/0/radius", "12", "s.json: fires[0].radius must be a number (got \"12\")"},
-        BadCase{"/fires/0/area", 5, "s.json: fires[0].radius and area are both given: give one"},
-        BadCase{"/fires/0/radius", nullptr, "s.json: fires[0].radius is missing (give radius or area)"},
-        BadCase{"/speed", nullptr, "s.json: speed is missing"},
-        BadCase{"/speed", -20, "s.json: speed must be > 0 (got -20)"},
-        BadCase{"/quench_rate", true, "s.json: quench_rate must be a number (got true)"},
-        BadCase{"/spread_rate", 1e300, "s.json: spread_rate must be at most 1e12 (got 1e+300)"},
-        // Below the floor the physics underflows (docs/limits.md, tests/solvers/test_extreme_values.cpp).
-        BadCase{"/speed", 5e-324, "s.json: speed must be at least 1e-12 (got 5e-324)"},
-        BadCase{"/quench_rate", 5e-324, "s.json: quench_rate must be at least 1e-12 (got 5e-324)"},
-        BadCase{"/spread_rate", 5e-324, "s.json: spread_rate must be at least 1e-12 (got 5e-324)"},
-        BadCase{"/fires/0/radius", 1e-13, "s.json: fires[0].radius must be at least 1e-12 (got 1e-13)"},
-        BadCase{"/uavs/0/x", 1e300, "s.json: uavs[0].x must be within ±1e8 m (got 1e+300)"},
-        BadCase{"/uavs/0/y", nullptr, "s.json: uavs[0].y is missing"},
-        BadCase{"/uavs/1/speed", 0, "s.json: uavs[1].speed must be > 0 (got 0)"},
-        BadCase{"/uavs", json::array(), "s.json: uavs must not be empty"},
-        BadCase{"/uavs", json::object(), "s.json: uavs must be a list (got {})"},
-        BadCase{"/fires", 3, "s.json: fires must be a list (got 3)"},
-        BadCase{"/fires/0", 3, "s.json: fires[0] must be an object (got 3)"},
-        BadCase{"/fires/0/radus", 3, "s.json: fires[0].radus is not a known field"},
-        BadCase{"/area/width", -1, "s.json: area.width must be > 0 (got -1)"},
-        BadCase{"/name", 5, "s.json: name must be a string (got 5)"}));
+        BadCase{"FireAreaNegative", "/fires/1/area", -2,
+                "s.json: fires[1].area must be > 0 (got -2)"},
+        BadCase{"FireRadiusZero", "/fires/0/radius", 0,
+                "s.json: fires[0].radius must be > 0 (got 0)"},
+        BadCase{"FireRadiusIsAString", "/fires/0/radius", "12",
+                "s.json: fires[0].radius must be a number (got \"12\")"},
+        BadCase{"FireRadiusAndAreaBothGiven", "/fires/0/area", 5,
+                "s.json: fires[0].radius and area are both given: give one"},
+        BadCase{"FireSizeMissing", "/fires/0/radius", nullptr,
+                "s.json: fires[0].radius is missing (give radius or area)"},
+        BadCase{"SpeedMissing", "/speed", nullptr,
+                "s.json: speed is missing"},
+        BadCase{"SpeedNegative", "/speed", -20,
+                "s.json: speed must be > 0 (got -20)"},
+        BadCase{"QuenchRateIsABoolean", "/quench_rate", true,
+                "s.json: quench_rate must be a number (got true)"},
+        BadCase{"SpreadRateAboveTheCeiling", "/spread_rate", 1e300,
+                "s.json: spread_rate must be at most 1e12 (got 1e+300)"},
+        // Below the floor the physics underflows (docs/limits.md,
+        // tests/solvers/test_extreme_values.cpp).
+        BadCase{"SpeedBelowTheFloor", "/speed", 5e-324,
+                "s.json: speed must be at least 1e-12 (got 5e-324)"},
+        BadCase{"QuenchRateBelowTheFloor", "/quench_rate", 5e-324,
+                "s.json: quench_rate must be at least 1e-12 (got 5e-324)"},
+        BadCase{"SpreadRateBelowTheFloor", "/spread_rate", 5e-324,
+                "s.json: spread_rate must be at least 1e-12 (got 5e-324)"},
+        BadCase{"FireRadiusBelowTheFloor", "/fires/0/radius", 1e-13,
+                "s.json: fires[0].radius must be at least 1e-12 (got 1e-13)"},
+        BadCase{"UavXOutOfRange", "/uavs/0/x", 1e300,
+                "s.json: uavs[0].x must be within ±1e8 m (got 1e+300)"},
+        BadCase{"UavYMissing", "/uavs/0/y", nullptr,
+                "s.json: uavs[0].y is missing"},
+        BadCase{"UavSpeedZero", "/uavs/1/speed", 0,
+                "s.json: uavs[1].speed must be > 0 (got 0)"},
+        BadCase{"UavsEmpty", "/uavs", json::array(),
+                "s.json: uavs must not be empty"},
+        BadCase{"UavsNotAList", "/uavs", json::object(),
+                "s.json: uavs must be a list (got {})"},
+        BadCase{"FiresNotAList", "/fires", 3,
+                "s.json: fires must be a list (got 3)"},
+        BadCase{"FireNotAnObject", "/fires/0", 3,
+                "s.json: fires[0] must be an object (got 3)"},
+        BadCase{"FireUnknownField", "/fires/0/radus", 3,
+                "s.json: fires[0].radus is not a known field"},
+        BadCase{"AreaWidthNegative", "/area/width", -1,
+                "s.json: area.width must be > 0 (got -1)"},
+        BadCase{"NameNotAString", "/name", 5,
+                "s.json: name must be a string (got 5)"}),
+    [](const ::testing::TestParamInfo<BadCase>& c) { return std::string(c.param.name); });
 
 TEST(ScenarioIo, RejectsNonFiniteNumbers) {
   json doc = valid();
