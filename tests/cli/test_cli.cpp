@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "garst/solvers/solver.hpp"
-#include "run.hpp"
+#include "support/run.hpp"
 
 namespace garst::test {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run.hpp"
+#include "support/run.hpp"
 
 namespace garst::test {
 namespace {

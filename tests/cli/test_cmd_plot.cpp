@@ -10,6 +10,9 @@
 #include <string>
 #include <unistd.h>
 
+#include "support/run.hpp"
+
+namespace garst::test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,12 +35,6 @@ class PlotCli : public ::testing::Test {
     ss << in.rdbuf();
     return ss.str();
   }
-  // Runs garst with `args`; returns its exit status, stderr kept in err.txt.
-  int run(const std::string& args) const {
-    const std::string cmd = std::string(GARST_BINARY) + " " + args + " 2> '" + path("err.txt") + "' > /dev/null";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
 
   fs::path dir_;
 };
@@ -45,8 +42,8 @@ class PlotCli : public ::testing::Test {
 TEST_F(PlotCli, DrawsEveryView) {
   write("sol.json", R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 100, "mean_J": 150}]})");
   for (const std::string view : {"map", "gantt", "convergence", "areas"}) {
-    ASSERT_EQ(run("plot " + path("s.json") + " " + path("sol.json") + " -o " + path(view + ".svg") + " --view " + view), 0)
-        << read("err.txt");
+    const CliRun r = garst("plot s.json sol.json -o " + view + ".svg --view " + view, dir_);
+    ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(read(view + ".svg").find("</svg>"), std::string::npos) << view;
   }
   EXPECT_NE(read("map.svg").find("cli: route map"), std::string::npos);
@@ -54,24 +51,28 @@ TEST_F(PlotCli, DrawsEveryView) {
 
 TEST_F(PlotCli, BadHistoryIsExitTwoWithOneLine) {
   write("sol.json", R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 1, "mean_J": 2}, {"generation": 1, "best_J": null, "mean_J": 2}]})");
-  EXPECT_EQ(run("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("c.svg") + " --view convergence"), 2);
-  EXPECT_EQ(read("err.txt"), "error: " + path("sol.json") + ": history[1].best_J must be a number (got null)\n");
+  const CliRun r = garst("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("c.svg") +
+                         " --view convergence");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: " + path("sol.json") + ": history[1].best_J must be a number (got null)\n");
   EXPECT_FALSE(fs::exists(dir_ / "c.svg"));
 }
 
 TEST_F(PlotCli, BadRoutesAreExitTwoWithOneLine) {
   write("sol.json", R"({"routes": [[0, 7]]})");
-  EXPECT_EQ(run("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("m.svg")), 2);
-  const std::string err = read("err.txt");
+  const CliRun r = garst("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("m.svg"));
+  EXPECT_EQ(r.status, 2);
+  const std::string& err = r.err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("sol.json: routes[0][1] must be a fire index in [0, 2) (got 7)"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir_ / "m.svg"));
 }
 
 TEST_F(PlotCli, SolveWritesTheRouteMap) {
-  ASSERT_EQ(run("solve " + path("s.json") + " --solver greedy -q -o " + path("sol.json") + " --svg " + path("r.svg")), 0)
-      << read("err.txt");
+  const CliRun r = garst("solve s.json --solver greedy -q -o sol.json --svg r.svg", dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(read("r.svg").find("class=\"uav-path\""), std::string::npos);
 }
 
 }  // namespace
+}  // namespace garst::test

@@ -6,12 +6,8 @@
 // A leftover temporary file after SIGKILL cannot be avoided (no handler runs) and is accepted
 // when it carries the killed process's id (docs/limits.md); after a normal run none may remain.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <fcntl.h>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -20,35 +16,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/run.hpp"
+#include "support/run.hpp"
 
 namespace garst::test {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-pid_t start(const fs::path& dir, const std::vector<std::string>& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(127);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    std::vector<char*> argv{const_cast<char*>(GARST_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(GARST_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return status;
-}
 
 std::vector<std::string> temporary_files(const fs::path& dir) {
   std::vector<std::string> names;
@@ -69,13 +43,13 @@ bool same_output(const std::string& name, const std::string& got, const std::str
 
 // Runs `args` once to the end (its output is the reference and its duration sets the delays),
 // then kills it with SIGKILL at fractions of that duration.
-void kill_at_several_delays(const std::string& name, const std::vector<std::string>& args,
+void kill_at_several_delays(const std::string& name, const std::string& args,
                             const std::vector<std::string>& outputs) {
   const fs::path dir = scratch("kill-" + name);
   const auto t0 = Clock::now();
-  const int full_status = wait_for(start(dir, args));
+  const CliRun full = garst(args, dir);
   const double duration = std::chrono::duration<double>(Clock::now() - t0).count();
-  ASSERT_TRUE(WIFEXITED(full_status) && WEXITSTATUS(full_status) == 0) << name;
+  ASSERT_EQ(full.status, 0) << name << ": " << full.err;
   std::vector<std::string> reference;
   for (const auto& out : outputs) {
     ASSERT_TRUE(fs::exists(dir / out)) << out;
@@ -89,10 +63,11 @@ void kill_at_several_delays(const std::string& name, const std::vector<std::stri
   int complete = 0, absent = 0;  // reported, not asserted: which case a delay hits depends on timing
   for (const double fraction : {0.02, 0.1, 0.3, 0.5, 0.7, 0.85, 0.95, 1.0, 1.1}) {
     for (const auto& out : outputs) fs::remove(dir / out);
-    const pid_t pid = start(dir, args);
+    Process run(garst_command(args), dir);
+    const pid_t pid = run.pid();
     std::this_thread::sleep_for(std::chrono::duration<double>(fraction * duration));
-    ::kill(pid, SIGKILL);
-    wait_for(pid);
+    run.kill();
+    run.wait();
     for (std::size_t k = 0; k < outputs.size(); ++k) {
       ++(fs::exists(dir / outputs[k]) ? complete : absent);
       if (fs::exists(dir / outputs[k])) {
@@ -114,8 +89,8 @@ void kill_at_several_delays(const std::string& name, const std::vector<std::stri
 
 TEST(Kill, MontecarloNeverLeavesAPartialOutput) {
   kill_at_several_delays("montecarlo",
-                         {"montecarlo", "--fires", "8", "--uavs", "3", "--runs", "1000", "--solver", "greedy", "--threads",
-                          "1", "-q", "--json", "out.json", "--csv", "out.csv"},
+                         "montecarlo --fires 8 --uavs 3 --runs 1000 --solver greedy --threads 1 -q"
+                         " --json out.json --csv out.csv",
                          {"out.json", "out.csv"});
 }
 
@@ -123,8 +98,8 @@ TEST(Kill, SolveNeverLeavesAPartialOutput) {
   const fs::path dir = scratch("kill-solve-setup");
   ASSERT_EQ(garst("generate --fires 400 --uavs 20 --seed 3 -o big.json", dir).status, 0);
   const std::string scenario = (dir / "big.json").string();
-  kill_at_several_delays("solve", {"solve", scenario, "--solver", "greedy", "-q", "-o", "out.json", "--svg", "out.svg"},
-                         {"out.json", "out.svg"});
+  const std::string solve = "solve " + scenario + " --solver greedy -q -o out.json --svg out.svg";
+  kill_at_several_delays("solve", solve, {"out.json", "out.svg"});
   fs::remove_all(dir);
 }
 

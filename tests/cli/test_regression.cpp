@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run.hpp"
+#include "support/run.hpp"
 
 namespace garst::test {
 namespace {

@@ -10,14 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/run.hpp"
+
+namespace garst::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-int run(const std::string& args) {
-  const std::string command = std::string(GARST_BINARY) + " " + args + " > /dev/null 2>&1";
-  return std::system(command.c_str());
-}
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
@@ -31,14 +29,13 @@ class SolveGaSolvers : public ::testing::Test {
            ("garst-ga-cli-" + std::to_string(::getpid()) + "-" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
-    ASSERT_EQ(run("generate --fires 12 --uavs 3 --seed 5 -o " + (dir_ / "s.json").string()), 0);
+    ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 5 -o s.json", dir_).status, 0);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   nlohmann::json solve(const std::string& solver, const std::string& out) {
-    EXPECT_EQ(run("solve " + (dir_ / "s.json").string() + " -q --solver " + solver + " --seed 3 -o " +
-                  (dir_ / out).string()),
-              0);
+    const CliRun r = garst("solve s.json -q --solver " + solver + " --seed 3 -o " + out, dir_);
+    EXPECT_EQ(r.status, 0) << r.err;
     nlohmann::json doc = read_json(dir_ / out);
     doc.erase("runtime_s");
     return doc;
@@ -65,3 +62,4 @@ TEST_F(SolveGaSolvers, RandomIsReproducible) {
 }
 
 }  // namespace
+}  // namespace garst::test

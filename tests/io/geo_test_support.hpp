@@ -1,67 +1,13 @@
-// Shared by the GeoJSON and FIRMS tests: temporary files, running the garst binary, and an
-// independent geodesic distance (Vincenty's inverse formula on the WGS84 ellipsoid).
+// Shared by the GeoJSON and FIRMS tests: an independent geodesic distance (Vincenty's inverse
+// formula on the WGS84 ellipsoid), and the test helpers for folders and runs.
 #pragma once
 
-#include <unistd.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <sstream>
-#include <string>
+
+#include "support/run.hpp"
 
 namespace garst::test {
-
-// A fresh folder per test, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("garst-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(file(name), std::ios::binary) << text;
-    return file(name);
-  }
-
- private:
-  std::filesystem::path path_;
-};
-
-inline std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `command` through the shell with stdout and stderr captured in `dir`.
-inline RunResult run(const TempDir& dir, const std::string& command) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const int raw = std::system((command + " >" + out + " 2>" + err).c_str());
-  RunResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
-
-inline RunResult run_garst(const TempDir& dir, const std::string& arguments) {
-  return run(dir, std::string("'") + GARST_BINARY + "' " + arguments);
-}
 
 // Geodesic distance in metres between two (lon, lat) points in degrees on WGS84, by Vincenty's
 // inverse formula (T. Vincenty, Survey Review 23(176), 1975), iterated to 1e-13 rad; good to

@@ -236,10 +236,10 @@ TEST(Firms, CommandLineImportsThenSolves) {
   TempDir dir;
   const std::string csv = dir.write("d.csv", six_rows());
   const std::string out = dir.file("s.geojson");
-  auto r = test::run_garst(dir, "import-firms " + csv + " --bbox=-123,38,-122,39 --uav=-122.5,38.45 -o " + out);
+  auto r = test::garst("import-firms " + csv + " --bbox=-123,38,-122,39 --uav=-122.5,38.45 -o " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("6 detections, 4 kept by the filters, 4 fires, 1 UAV bases"), std::string::npos) << r.err;
-  r = test::run_garst(dir, "solve " + out + " --solver greedy -q -o " + dir.file("sol.json") + " --geojson " +
+  r = test::garst("solve " + out + " --solver greedy -q -o " + dir.file("sol.json") + " --geojson " +
                                dir.file("plan.geojson"));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir.file("plan.geojson")));
@@ -247,25 +247,25 @@ TEST(Firms, CommandLineImportsThenSolves) {
   // The smallest sizes the import accepts still give a scenario that solve reads back; a
   // smaller power is refused by import-firms itself, not later by solve.
   const std::string weak = dir.write("weak.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-6,N\n");
-  r = test::run_garst(dir, "import-firms " + weak + " --uav=-122.5,38.45 -o " + dir.file("weak.geojson"));
+  r = test::garst("import-firms " + weak + " --uav=-122.5,38.45 -o " + dir.file("weak.geojson"));
   ASSERT_EQ(r.status, 0) << r.err;
-  r = test::run_garst(dir, "solve " + dir.file("weak.geojson") + " -q -o " + dir.file("weak.sol.json"));
+  r = test::garst("solve " + dir.file("weak.geojson") + " -q -o " + dir.file("weak.sol.json"));
   EXPECT_EQ(r.status, 0) << r.err;
   const std::string weaker = dir.write("weaker.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-7,N\n");
-  r = test::run_garst(dir, "import-firms " + weaker + " --uav=-122.5,38.45 -o " + dir.file("weaker.geojson"));
+  r = test::garst("import-firms " + weaker + " --uav=-122.5,38.45 -o " + dir.file("weaker.geojson"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: " + weaker + ":2:12: frp must be at least 1e-6 MW for --radius-from frp (got \"1e-07\"); use --radius-from fixed:R\n");
-  r = test::run_garst(dir, "import-firms " + weak + " --radius-from fixed:0.001 --uav=-122.5,38.45 -o " + dir.file("tiny.geojson"));
+  r = test::garst("import-firms " + weak + " --radius-from fixed:0.001 --uav=-122.5,38.45 -o " + dir.file("tiny.geojson"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(test::run_garst(dir, "solve " + dir.file("tiny.geojson") + " -q -o " + dir.file("tiny.sol.json")).status, 0);
+  EXPECT_EQ(test::garst("solve " + dir.file("tiny.geojson") + " -q -o " + dir.file("tiny.sol.json")).status, 0);
 
-  r = test::run_garst(dir, "import-firms " + csv + " -o " + dir.file("none.geojson"));
+  r = test::garst("import-firms " + csv + " -o " + dir.file("none.geojson"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)\n");
   EXPECT_FALSE(std::filesystem::exists(dir.file("none.geojson")));
 
   const std::string bad = dir.write("bad.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-31,0405,T,80,6,290,10,N\n");
-  r = test::run_garst(dir, "import-firms " + bad + " --uav=-122.5,38.45 -o " + dir.file("x.geojson"));
+  r = test::garst("import-firms " + bad + " --uav=-122.5,38.45 -o " + dir.file("x.geojson"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: " + bad + ":2:6: acq_date must be a date YYYY-MM-DD (got \"2020-09-31\")\n");
 }
@@ -288,13 +288,13 @@ TEST(Firms, RealNorthernCaliforniaClusterImports) {
 TEST(Firms, ExampleScenarioInDataIsReproducible) {
   TempDir dir;
   const std::string out = dir.file("norcal.geojson");
-  const auto r = test::run_garst(dir, "import-firms " + real_csv() +
+  const auto r = test::garst("import-firms " + real_csv() +
                                           " --bbox=-123,38,-122,39 --uav=-122.435,38.578 --uav=-122.579,38.579"
                                           " --uav=-122.470,38.505 -o " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(test::read_text(out), test::read_text(std::string(GARST_SOURCE_DIR) + "/data/firms-norcal-2020-09-30.geojson"));
-  if (std::system("command -v ogrinfo >/dev/null 2>&1") != 0) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
-  const auto info = test::run(dir, "ogrinfo -ro -al -so " + out);
+  if (!test::on_path("ogrinfo")) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
+  const auto info = test::run("ogrinfo -ro -al -so " + out);
   EXPECT_NE(info.out.find("Feature Count: 167"), std::string::npos) << info.out;  // 164 fires, 3 bases
   EXPECT_NE(info.out.find("Geometry: Point"), std::string::npos) << info.out;
 }

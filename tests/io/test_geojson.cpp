@@ -270,16 +270,14 @@ TEST(GeoJsonPlan, IdleUavIsAPointAtItsBase) {
   EXPECT_EQ(plan["features"][1]["properties"]["status"], "unassigned");
 }
 
-bool have_ogrinfo() { return std::system("command -v ogrinfo >/dev/null 2>&1") == 0; }
-
 TEST(GeoJsonPlan, OgrinfoReadsThePlanThatSolveWrites) {
-  if (!have_ogrinfo()) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
+  if (!test::on_path("ogrinfo")) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
   TempDir dir;
   const std::string scenario = dir.write("mission.geojson", one_fire_scenario().dump());
-  const auto solved = test::run_garst(dir, "solve " + scenario + " --solver greedy -q -o " + dir.file("s.json") +
+  const auto solved = test::garst("solve " + scenario + " --solver greedy -q -o " + dir.file("s.json") +
                                                " --geojson " + dir.file("plan.geojson"));
   ASSERT_EQ(solved.status, 0) << solved.err;
-  const auto info = test::run(dir, "ogrinfo -ro -al -so " + dir.file("plan.geojson"));
+  const auto info = test::run("ogrinfo -ro -al -so " + dir.file("plan.geojson"));
   ASSERT_EQ(info.status, 0) << info.err;
   EXPECT_NE(info.out.find("Layer name: plan"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("Feature Count: 3"), std::string::npos) << info.out;
@@ -287,7 +285,7 @@ TEST(GeoJsonPlan, OgrinfoReadsThePlanThatSolveWrites) {
                             "served: Integer", "fires: StringList", "role: String"})
     EXPECT_NE(info.out.find(field), std::string::npos) << field << "\n" << info.out;
   // And the geometries: a GIS client sees the route line and the fire points.
-  const auto features = test::run(dir, "ogrinfo -ro -al " + dir.file("plan.geojson"));
+  const auto features = test::run("ogrinfo -ro -al " + dir.file("plan.geojson"));
   EXPECT_NE(features.out.find("LINESTRING (-122.5 38.5,-122.45 38.53)"), std::string::npos) << features.out;
   EXPECT_NE(features.out.find("POINT (-121.5 38.5)"), std::string::npos) << features.out;
 }
@@ -296,7 +294,7 @@ TEST(GeoJsonPlan, SolveRejectsGeojsonOutputForAPlaneScenario) {
   TempDir dir;
   const std::string scenario = dir.write(
       "plane.json", R"({"speed":20,"quench_rate":20,"spread_rate":0.1,"uavs":[{"x":0,"y":0}],"fires":[{"x":5,"y":5,"radius":1}]})");
-  const auto r = test::run_garst(dir, "solve " + scenario + " --solver greedy -q -o " + dir.file("s.json") +
+  const auto r = test::garst("solve " + scenario + " --solver greedy -q -o " + dir.file("s.json") +
                                           " --geojson " + dir.file("plan.geojson"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--geojson needs a .geojson scenario"), std::string::npos) << r.err;
@@ -308,11 +306,11 @@ TEST(GeoJsonPlan, SolveAndEvaluateExitTwoOnABadGeojson) {
   json doc = one_fire_scenario();
   doc["features"][1]["properties"]["radius"] = -2;
   const std::string scenario = dir.write("bad.geojson", doc.dump());
-  const auto r = test::run_garst(dir, "solve " + scenario + " --solver greedy -q -o " + dir.file("s.json"));
+  const auto r = test::garst("solve " + scenario + " --solver greedy -q -o " + dir.file("s.json"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: " + scenario + ": features[1].properties.radius must be > 0 (got -2)\n");
   const std::string solution = dir.write("s2.json", R"({"routes":[[0]]})");
-  const auto e = test::run_garst(dir, "evaluate " + scenario + " " + solution);
+  const auto e = test::garst("evaluate " + scenario + " " + solution);
   EXPECT_EQ(e.status, 2);
 }
 

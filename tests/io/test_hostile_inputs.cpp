@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cli/run.hpp"
+#include "support/run.hpp"
 #include "garst/io/history_io.hpp"
 #include "garst/io/json_fields.hpp"
 #include "garst/io/scenario_io.hpp"

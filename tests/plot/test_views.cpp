@@ -17,6 +17,7 @@
 #include "garst/plot/svg.hpp"
 #include "garst/plot/views.hpp"
 #include "garst/util/error.hpp"
+#include "support/run.hpp"
 
 namespace garst::plot {
 namespace {
@@ -131,7 +132,7 @@ TEST(Views, CheckerCatchesBrokenXml) {  // the checker itself can fail
 }
 
 TEST(Views, RsvgRendersEveryView) {
-  if (std::system("command -v rsvg-convert > /dev/null 2>&1") != 0) GTEST_SKIP() << "rsvg-convert not installed";
+  if (!test::on_path("rsvg-convert")) GTEST_SKIP() << "rsvg-convert not installed";
   const Scenario s(small_spec());
   const Evaluation e = evaluate(s, {{0, 1}, {2}});
   const fs::path dir = fs::temp_directory_path() / ("garst_plot_test_" + std::to_string(::getpid()));
@@ -140,8 +141,9 @@ TEST(Views, RsvgRendersEveryView) {
   for (const auto& svg : all_views(s, e)) {
     const fs::path in = dir / ("v" + std::to_string(k) + ".svg"), out = dir / ("v" + std::to_string(k) + ".png");
     std::ofstream(in) << svg;
-    const std::string cmd = "rsvg-convert -w 300 '" + in.string() + "' -o '" + out.string() + "' 2>/dev/null";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << "view " << k;
+    const test::CliRun r = test::run("rsvg-convert -w 300 " + test::shell_quoted(in.string()) +
+                                     " -o " + test::shell_quoted(out.string()));
+    EXPECT_EQ(r.status, 0) << "view " << k << ": " << r.err;
     EXPECT_TRUE(fs::exists(out) && fs::file_size(out) > 100) << "view " << k;
     ++k;
   }

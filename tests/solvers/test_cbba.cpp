@@ -19,6 +19,7 @@
 #include "garst/io/solution_io.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/cbba.hpp"
+#include "support/run.hpp"
 
 namespace garst {
 namespace {
@@ -351,16 +352,14 @@ TEST(Cbba, CliTakesTheCommunicationRadius) {
   const std::string scenario = dir + "/s.json", solution = dir + "/s.solution.json";
   // Starts 100 m apart on a line: radius 150 gives the path graph 0–1–2 (4 directed edges).
   io::write_file_atomic(scenario, io::scenario_to_json(uavs_on_a_line({0, 100, 200}, 5)).dump());
-  const std::string cmd = std::string(GARST_BINARY) + " solve " + scenario +
-                          " --solver cbba --comm-radius 150 -q -o " + solution + " 2>/dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string solve = "solve " + scenario + " --solver cbba -q -o " + solution;
+  const test::CliRun run = test::garst(solve + " --comm-radius 150");
+  ASSERT_EQ(run.status, 0) << run.err;
   std::ifstream in(solution);
   const nlohmann::json doc = nlohmann::json::parse(in);
   EXPECT_EQ(doc.at("info").at("diameter"), 2);
   EXPECT_EQ(doc.at("info").at("messages").get<int>(), 4 * doc.at("info").at("rounds").get<int>());
-  const std::string bad = std::string(GARST_BINARY) + " solve " + scenario +
-                          " --solver cbba --comm-radius -1 -q -o " + solution + " 2>/dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_EQ(test::garst(solve + " --comm-radius -1").status, 2);
 }
 
 // A large instance must not hold a user hostage: with no time at all the solver stops before the

@@ -15,6 +15,7 @@
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 #include "solvers/brute_force.hpp"
+#include "support/run.hpp"
 
 namespace garst {
 namespace {
@@ -138,12 +139,8 @@ TEST(Exact, IsRegisteredAndTheCliExitsWith2WhenOutOfReach) {
   EXPECT_EQ(make_solver("exact")->name(), "exact");
   const auto dir = std::filesystem::temp_directory_path() / ("garst_test_exact_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const std::string scenario = (dir / "big.json").string();
-  const std::string bin = GARST_BINARY;
-  ASSERT_EQ(std::system((bin + " generate --fires 30 --uavs 2 -o " + scenario + " 2>/dev/null").c_str()), 0);
-  const int status = std::system((bin + " solve " + scenario + " --solver exact -q -o " +
-                                  (dir / "out.json").string() + " 2>/dev/null").c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 2);
+  ASSERT_EQ(test::garst("generate --fires 30 --uavs 2 -o big.json", dir).status, 0);
+  EXPECT_EQ(test::garst("solve big.json --solver exact -q -o out.json", dir).status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
 }
 
