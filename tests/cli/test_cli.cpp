@@ -42,7 +42,7 @@ TEST(Cli, UsageErrorsExitWithTwo) {
 }
 
 TEST(Cli, GenerateIsDeterministicAndValid) {
-  const fs::path dir = scratch("generate");
+  const TempDir dir;
   ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 9 -o a.json", dir).status, 0);
   ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 9 -o b.json", dir).status, 0);
   ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 10 -o c.json", dir).status, 0);
@@ -65,7 +65,7 @@ TEST(Cli, GenerateIsDeterministicAndValid) {
 class CliSolver : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
-  const fs::path dir = scratch("solve-" + GetParam());
+  const TempDir dir;
   ASSERT_EQ(garst("generate --fires 10 --uavs 3 --seed 4 -o s.json", dir).status, 0);
   const std::string solve = "solve s.json --time-limit 20 --seed 3 --solver " + GetParam();
   const CliRun first = garst(solve + " -o a.json", dir);
@@ -102,7 +102,7 @@ TEST(Cli, ControlCharactersInArgumentsStayOnOneLine) {
 }
 
 TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
-  const fs::path dir = scratch("bad");
+  const TempDir dir;
   ASSERT_EQ(garst("generate --fires 3 --uavs 2 --seed 1 -o s.json", dir).status, 0);
   struct Case {
     std::string file, content, message;
@@ -129,7 +129,7 @@ TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
 }
 
 TEST(Cli, BadScenarioWritesNoOutput) {
-  const fs::path dir = scratch("noout");
+  const TempDir dir;
   write_text(dir / "s.json", R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07,
     "uavs": [{"x": 0, "y": 0}], "fires": [{"x": 1, "y": 1, "radius": -2}]})");
   const CliRun r = garst("solve s.json --solver greedy -o out.json", dir);
@@ -141,7 +141,7 @@ TEST(Cli, BadScenarioWritesNoOutput) {
 }
 
 TEST(Cli, GarbageNeverCrashes) {
-  const fs::path dir = scratch("garbage");
+  const TempDir dir;
   std::string binary;
   for (int i = 0; i < 4096; ++i) binary += static_cast<char>((i * 7919) % 256);
   const std::vector<std::string> inputs = {"", "null", "[]", "{}", "\"x\"", "1e999", binary,

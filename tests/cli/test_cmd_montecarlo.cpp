@@ -11,7 +11,7 @@ namespace {
 using nlohmann::json;
 
 TEST(CliMonteCarlo, JsonHasTheDocumentedFields) {
-  const auto dir = scratch("montecarlo");
+  const TempDir dir;
   const CliRun r = garst("montecarlo --fires 6,8 --uavs 3 --runs 3 --solver garst --seed 4 --threads 2 -q --json mc.json", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("Table II"), std::string::npos);
@@ -37,7 +37,7 @@ TEST(CliMonteCarlo, JsonHasTheDocumentedFields) {
 }
 
 TEST(CliMonteCarlo, ThreadsDoNotChangeTheJson) {
-  const auto dir = scratch("montecarlo-threads");
+  const TempDir dir;
   const std::string common = "montecarlo --fires 7 --uavs 2 --runs 4 --seed 3 -q ";
   ASSERT_EQ(garst(common + "--threads 1 --json a.json", dir).status, 0);
   ASSERT_EQ(garst(common + "--threads 2 --json b.json", dir).status, 0);
@@ -45,7 +45,7 @@ TEST(CliMonteCarlo, ThreadsDoNotChangeTheJson) {
 }
 
 TEST(CliCalibrate, PrintsEveryPointAndTheBest) {
-  const auto dir = scratch("calibrate");
+  const TempDir dir;
   const CliRun r = garst("calibrate --from 0.05 --to 0.07 --step 0.01 --fires 15 --runs 2 --solver greedy --json c.json", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("best phi_s"), std::string::npos) << r.out;

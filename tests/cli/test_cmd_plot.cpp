@@ -3,12 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "support/run.hpp"
 
@@ -20,23 +16,15 @@ namespace fs = std::filesystem;
 class PlotCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("garst_plot_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
     write("s.json", R"({"name": "cli", "speed": 20, "quench_rate": 20, "spread_rate": 0.07,
       "uavs": [{"x": 0, "y": 0}], "fires": [{"x": 100, "y": 0, "radius": 10}, {"x": 200, "y": 0, "radius": 10}]})");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string read(const std::string& name) const {
-    std::ifstream in(dir_ / name);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
+  void write(const std::string& name, const std::string& text) const { dir_.write(name, text); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
+  std::string read(const std::string& name) const { return read_text(dir_ / name); }
 
-  fs::path dir_;
+  const TempDir dir_;
 };
 
 TEST_F(PlotCli, DrawsEveryView) {

@@ -45,7 +45,7 @@ bool same_output(const std::string& name, const std::string& got, const std::str
 // then kills it with SIGKILL at fractions of that duration.
 void kill_at_several_delays(const std::string& name, const std::string& args,
                             const std::vector<std::string>& outputs) {
-  const fs::path dir = scratch("kill-" + name);
+  const TempDir dir;
   const auto t0 = Clock::now();
   const CliRun full = garst(args, dir);
   const double duration = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -84,7 +84,6 @@ void kill_at_several_delays(const std::string& name, const std::string& args,
     }
   }
   std::cout << name << ": outputs after SIGKILL: " << complete << " complete, " << absent << " absent\n";
-  fs::remove_all(dir);
 }
 
 TEST(Kill, MontecarloNeverLeavesAPartialOutput) {
@@ -95,12 +94,11 @@ TEST(Kill, MontecarloNeverLeavesAPartialOutput) {
 }
 
 TEST(Kill, SolveNeverLeavesAPartialOutput) {
-  const fs::path dir = scratch("kill-solve-setup");
+  const TempDir dir;
   ASSERT_EQ(garst("generate --fires 400 --uavs 20 --seed 3 -o big.json", dir).status, 0);
   const std::string scenario = (dir / "big.json").string();
   const std::string solve = "solve " + scenario + " --solver greedy -q -o out.json --svg out.svg";
   kill_at_several_delays("solve", solve, {"out.json", "out.svg"});
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace garst::test {
 namespace {
 
 TEST(Regression, GarstOnBundledPaperN25Seed1) {
-  const auto dir = scratch("regression");
+  const TempDir dir;
   const CliRun r = garst("solve " + source_path("data/paper-n25.json") + " --solver garst --seed 1 -q -o sol.json", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto sol = nlohmann::json::parse(read_text(dir / "sol.json"));

@@ -1,9 +1,7 @@
 // `garst solve --solver garst|random` end to end: the same seed gives the same solution file but
 // for the timing, and the file carries the GA's history and facts.
-#include <unistd.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -25,13 +23,8 @@ nlohmann::json read_json(const fs::path& p) {
 class SolveGaSolvers : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("garst-ga-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
     ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 5 -o s.json", dir_).status, 0);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   nlohmann::json solve(const std::string& solver, const std::string& out) {
     const CliRun r = garst("solve s.json -q --solver " + solver + " --seed 3 -o " + out, dir_);
@@ -41,7 +34,7 @@ class SolveGaSolvers : public ::testing::Test {
     return doc;
   }
 
-  fs::path dir_;
+  const TempDir dir_;
 };
 
 TEST_F(SolveGaSolvers, GarstIsReproducibleAndWritesItsHistory) {

@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using garst::test::garst;
-using garst::test::scratch;
+using garst::test::TempDir;
 using garst::test::write_text;
 
 const std::string kScenario = R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.1,
@@ -203,7 +203,7 @@ TEST(HostileInputs, MutatedValidFilesOnlyEverGiveInputErrors) {
 }
 
 TEST(HostileInputs, FileLargerThanTheCapIsRefusedUnread) {
-  const fs::path dir = scratch("huge");
+  const TempDir dir;
   const fs::path huge = dir / "huge.json";
   write_text(huge, "{}");
   fs::resize_file(huge, (256u << 20) + 1);  // sparse: costs no disk space
@@ -213,11 +213,10 @@ TEST(HostileInputs, FileLargerThanTheCapIsRefusedUnread) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), huge.string() + ": is larger than the limit of 256 MiB (got 268435457 bytes)");
   }
-  fs::remove_all(dir);
 }
 
 TEST(HostileInputs, CliExitsTwoWithOneLineAndWritesNothing) {
-  const fs::path dir = scratch("hostile-cli");
+  const TempDir dir;
   write_text(dir / "s.json", kScenario);
   struct Case {
     std::string file, content, message;
@@ -253,7 +252,6 @@ TEST(HostileInputs, CliExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: hist.json: history[0].mean_J must be a number (got [[]])\n");
   EXPECT_FALSE(fs::exists(dir / "out.svg"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

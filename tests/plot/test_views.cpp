@@ -3,14 +3,12 @@
 // computed by hand, text escaped; and `garst plot` refusing bad solutions with exit status 2.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <regex>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "garst/io/history_io.hpp"
@@ -135,8 +133,7 @@ TEST(Views, RsvgRendersEveryView) {
   if (!test::on_path("rsvg-convert")) GTEST_SKIP() << "rsvg-convert not installed";
   const Scenario s(small_spec());
   const Evaluation e = evaluate(s, {{0, 1}, {2}});
-  const fs::path dir = fs::temp_directory_path() / ("garst_plot_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::TempDir dir;
   int k = 0;
   for (const auto& svg : all_views(s, e)) {
     const fs::path in = dir / ("v" + std::to_string(k) + ".svg"), out = dir / ("v" + std::to_string(k) + ".png");
@@ -147,7 +144,6 @@ TEST(Views, RsvgRendersEveryView) {
     EXPECT_TRUE(fs::exists(out) && fs::file_size(out) > 100) << "view " << k;
     ++k;
   }
-  fs::remove_all(dir);
 }
 
 TEST(RouteMap, LabelsEveryFireAndDrawsOnePathPerFlyingUav) {

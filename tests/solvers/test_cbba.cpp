@@ -1,13 +1,11 @@
 // CBBA against independent checks: hand counts of the graph and of the messages, the consensus
 // invariants on many random instances, and a sequential greedy with the same (warped) bid rule
 // written here from scratch as the oracle for the complete graph and for isolated UAVs.
-#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -347,9 +345,8 @@ TEST(Cbba, SolverReportsRoundsMessagesAndConvergence) {
 }
 
 TEST(Cbba, CliTakesTheCommunicationRadius) {
-  const std::string dir = ::testing::TempDir() + "cbba_cli_" + std::to_string(::getpid());  // private: ctest runs in parallel
-  std::filesystem::create_directories(dir);
-  const std::string scenario = dir + "/s.json", solution = dir + "/s.solution.json";
+  const test::TempDir dir;
+  const std::string scenario = dir.file("s.json"), solution = dir.file("s.solution.json");
   // Starts 100 m apart on a line: radius 150 gives the path graph 0–1–2 (4 directed edges).
   io::write_file_atomic(scenario, io::scenario_to_json(uavs_on_a_line({0, 100, 200}, 5)).dump());
   const std::string solve = "solve " + scenario + " --solver cbba -q -o " + solution;

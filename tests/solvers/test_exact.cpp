@@ -1,11 +1,9 @@
 // Solver "exact" against an independent brute force: every assignment of fires to UAVs or to
 // "unserved", every visiting order, each plan scored by the one evaluator.
-#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <numeric>
 #include <string>
@@ -137,8 +135,7 @@ TEST(Exact, TimeLimitStopsTheSearch) {
 
 TEST(Exact, IsRegisteredAndTheCliExitsWith2WhenOutOfReach) {
   EXPECT_EQ(make_solver("exact")->name(), "exact");
-  const auto dir = std::filesystem::temp_directory_path() / ("garst_test_exact_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir;
   ASSERT_EQ(test::garst("generate --fires 30 --uavs 2 -o big.json", dir).status, 0);
   EXPECT_EQ(test::garst("solve big.json --solver exact -q -o out.json", dir).status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));

@@ -106,14 +106,6 @@ inline CliRun garst(const std::string& args, const std::filesystem::path& cwd) {
 }
 inline CliRun garst(const std::string& args) { return run(garst_command(args)); }
 
-// A fresh scratch folder per test.
-inline std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("garst-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 inline std::string source_path(const std::string& relative) {
   return std::string(GARST_SOURCE_DIR) + "/" + relative;
 }
