@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,7 +35,15 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(garst("generate --fires 0 --uavs 5").status, 2);
   const CliRun r = garst("solve " + source_path("data/paper-n15.json") + " --solver nope -o /dev/null");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: unknown solver \"nope\" (one of garst, greedy, exact, random, cbba, memetic)\n");
+  // The message lists every solver; their order in the list is no contract.
+  const std::string head = "error: unknown solver \"nope\" (one of ", tail = ")\n";
+  ASSERT_TRUE(r.err.starts_with(head) && r.err.ends_with(tail)) << r.err;
+  std::vector<std::string> listed;
+  std::istringstream names(r.err.substr(head.size(), r.err.size() - head.size() - tail.size()));
+  for (std::string name; std::getline(names >> std::ws, name, ',');) listed.push_back(name);
+  std::sort(listed.begin(), listed.end());
+  const std::vector<std::string> all = {"cbba", "exact", "garst", "greedy", "memetic", "random"};
+  EXPECT_EQ(listed, all) << r.err;
   // κ is bounded so that J stays finite (1e308 would make J = inf, written as JSON null).
   const CliRun k = garst("solve " + source_path("data/paper-n15.json") + " --kappa 1e13 -o /dev/null");
   EXPECT_EQ(k.status, 2);

@@ -2,6 +2,7 @@
 // against brute force, the history's shape, the time limit, and a fixed-seed regression.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "garst/model/generator.hpp"
@@ -22,9 +23,10 @@ SolveResult solve_garst(const Scenario& s, std::uint64_t seed, GarstParams param
   return GarstSolver(params).solve(s, rng, options);
 }
 
-TEST(GarstGa, IsRegisteredFirst) {
-  ASSERT_FALSE(solver_names().empty());
-  EXPECT_EQ(solver_names().front(), "garst");
+// Registered and listed; where in the list is no contract (the default solver is memetic).
+TEST(GarstGa, IsRegistered) {
+  const std::vector<std::string> names = solver_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "garst"), names.end());
   EXPECT_EQ(make_solver("garst")->name(), "garst");
 }
 
