@@ -2,13 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "garst/solvers/solver.hpp"
-#include "run.hpp"
+#include "support/run.hpp"
 
 namespace garst::test {
 namespace {
@@ -33,7 +35,15 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(garst("generate --fires 0 --uavs 5").status, 2);
   const CliRun r = garst("solve " + source_path("data/paper-n15.json") + " --solver nope -o /dev/null");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: unknown solver \"nope\" (one of garst, greedy, exact, random, cbba, memetic)\n");
+  // The message lists every solver; their order in the list is no contract.
+  const std::string head = "error: unknown solver \"nope\" (one of ", tail = ")\n";
+  ASSERT_TRUE(r.err.starts_with(head) && r.err.ends_with(tail)) << r.err;
+  std::vector<std::string> listed;
+  std::istringstream names(r.err.substr(head.size(), r.err.size() - head.size() - tail.size()));
+  for (std::string name; std::getline(names >> std::ws, name, ',');) listed.push_back(name);
+  std::sort(listed.begin(), listed.end());
+  const std::vector<std::string> all = {"cbba", "exact", "garst", "greedy", "memetic", "random"};
+  EXPECT_EQ(listed, all) << r.err;
   // κ is bounded so that J stays finite (1e308 would make J = inf, written as JSON null).
   const CliRun k = garst("solve " + source_path("data/paper-n15.json") + " --kappa 1e13 -o /dev/null");
   EXPECT_EQ(k.status, 2);
@@ -42,7 +52,7 @@ TEST(Cli, UsageErrorsExitWithTwo) {
 }
 
 TEST(Cli, GenerateIsDeterministicAndValid) {
-  const fs::path dir = scratch("generate");
+  const TempDir dir;
   ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 9 -o a.json", dir).status, 0);
   ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 9 -o b.json", dir).status, 0);
   ASSERT_EQ(garst("generate --fires 12 --uavs 3 --seed 10 -o c.json", dir).status, 0);
@@ -65,7 +75,7 @@ TEST(Cli, GenerateIsDeterministicAndValid) {
 class CliSolver : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
-  const fs::path dir = scratch("solve-" + GetParam());
+  const TempDir dir;
   ASSERT_EQ(garst("generate --fires 10 --uavs 3 --seed 4 -o s.json", dir).status, 0);
   const std::string solve = "solve s.json --time-limit 20 --seed 3 --solver " + GetParam();
   const CliRun first = garst(solve + " -o a.json", dir);
@@ -85,7 +95,9 @@ TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
   EXPECT_EQ(json::parse(e.out), a["metrics"]);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSolvers, CliSolver, ::testing::ValuesIn(solver_names()));
+// Each case is named after its solver, e.g. AllSolvers/CliSolver.<test>/memetic.
+INSTANTIATE_TEST_SUITE_P(AllSolvers, CliSolver, ::testing::ValuesIn(solver_names()),
+                         [](const ::testing::TestParamInfo<std::string>& c) { return c.param; });
 
 // A control character the user typed (a newline in a file name, an escape in a solver name)
 // must not break the one-line error: it is shown as \xNN.
@@ -100,7 +112,7 @@ TEST(Cli, ControlCharactersInArgumentsStayOnOneLine) {
 }
 
 TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
-  const fs::path dir = scratch("bad");
+  const TempDir dir;
   ASSERT_EQ(garst("generate --fires 3 --uavs 2 --seed 1 -o s.json", dir).status, 0);
   struct Case {
     std::string file, content, message;
@@ -127,7 +139,7 @@ TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
 }
 
 TEST(Cli, BadScenarioWritesNoOutput) {
-  const fs::path dir = scratch("noout");
+  const TempDir dir;
   write_text(dir / "s.json", R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07,
     "uavs": [{"x": 0, "y": 0}], "fires": [{"x": 1, "y": 1, "radius": -2}]})");
   const CliRun r = garst("solve s.json --solver greedy -o out.json", dir);
@@ -139,7 +151,7 @@ TEST(Cli, BadScenarioWritesNoOutput) {
 }
 
 TEST(Cli, GarbageNeverCrashes) {
-  const fs::path dir = scratch("garbage");
+  const TempDir dir;
   std::string binary;
   for (int i = 0; i < 4096; ++i) binary += static_cast<char>((i * 7919) % 256);
   const std::vector<std::string> inputs = {"", "null", "[]", "{}", "\"x\"", "1e999", binary,

@@ -1,13 +1,11 @@
 // CBBA against independent checks: hand counts of the graph and of the messages, the consensus
 // invariants on many random instances, and a sequential greedy with the same (warped) bid rule
 // written here from scratch as the oracle for the complete graph and for isolated UAVs.
-#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -19,6 +17,7 @@
 #include "garst/io/solution_io.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/cbba.hpp"
+#include "support/run.hpp"
 
 namespace garst {
 namespace {
@@ -346,21 +345,18 @@ TEST(Cbba, SolverReportsRoundsMessagesAndConvergence) {
 }
 
 TEST(Cbba, CliTakesTheCommunicationRadius) {
-  const std::string dir = ::testing::TempDir() + "cbba_cli_" + std::to_string(::getpid());  // private: ctest runs in parallel
-  std::filesystem::create_directories(dir);
-  const std::string scenario = dir + "/s.json", solution = dir + "/s.solution.json";
+  const test::TempDir dir;
+  const std::string scenario = dir.file("s.json"), solution = dir.file("s.solution.json");
   // Starts 100 m apart on a line: radius 150 gives the path graph 0–1–2 (4 directed edges).
   io::write_file_atomic(scenario, io::scenario_to_json(uavs_on_a_line({0, 100, 200}, 5)).dump());
-  const std::string cmd = std::string(GARST_BINARY) + " solve " + scenario +
-                          " --solver cbba --comm-radius 150 -q -o " + solution + " 2>/dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string solve = "solve " + scenario + " --solver cbba -q -o " + solution;
+  const test::CliRun run = test::garst(solve + " --comm-radius 150");
+  ASSERT_EQ(run.status, 0) << run.err;
   std::ifstream in(solution);
   const nlohmann::json doc = nlohmann::json::parse(in);
   EXPECT_EQ(doc.at("info").at("diameter"), 2);
   EXPECT_EQ(doc.at("info").at("messages").get<int>(), 4 * doc.at("info").at("iterations").get<int>());
-  const std::string bad = std::string(GARST_BINARY) + " solve " + scenario +
-                          " --solver cbba --comm-radius -1 -q -o " + solution + " 2>/dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_EQ(test::garst(solve + " --comm-radius -1").status, 2);
 }
 
 // A large instance must not hold a user hostage: with no time at all the solver stops before the

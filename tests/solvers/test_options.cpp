@@ -5,7 +5,8 @@
 
 #include <string>
 
-#include "cli/run.hpp"
+#include "support/run.hpp"
+#include "support/temp_dir.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
@@ -87,7 +88,7 @@ TEST(SolverOptions, EveryDefaultIsAcceptedBack) {
 }
 
 TEST(SolverOptionsCli, OptionsReachTheSolverFromFlagsAndFiles) {
-  const auto dir = test::scratch("solver-options");
+  const test::TempDir dir;
   ASSERT_EQ(test::garst("generate --fires 8 --uavs 2 --seed 4 -o s.json", dir).status, 0);
   ASSERT_EQ(test::garst("solve s.json --solver garst --option population=4 --option generations=2 -q -o a.json", dir).status, 0);
   const auto a = nlohmann::json::parse(test::read_text(dir / "a.json"));
@@ -100,11 +101,10 @@ TEST(SolverOptionsCli, OptionsReachTheSolverFromFlagsAndFiles) {
   const auto b = nlohmann::json::parse(test::read_text(dir / "b.json"));
   EXPECT_EQ(b["history"].size(), 3u);
   EXPECT_EQ(b["history"][0]["population"], 6);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(SolverOptionsCli, OptionsTheSolverDoesNotTakeExitWithTwo) {
-  const auto dir = test::scratch("solver-options-bad");
+  const test::TempDir dir;
   ASSERT_EQ(test::garst("generate --fires 8 --uavs 2 --seed 4 -o s.json", dir).status, 0);
   const test::CliRun greedy = test::garst("solve s.json --solver greedy --comm-radius 500 -o out.json", dir);
   EXPECT_EQ(greedy.status, 2);
@@ -119,7 +119,6 @@ TEST(SolverOptionsCli, OptionsTheSolverDoesNotTakeExitWithTwo) {
   const test::CliRun other = test::garst("solve s.json --solver memetic --option garst.population=3", dir);
   EXPECT_EQ(other.status, 2);
   EXPECT_NE(other.err.find("is for solver \"garst\""), std::string::npos) << other.err;
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
