@@ -139,5 +139,50 @@ TEST(Physics, AtOrAboveCriticalAreaIsInfeasible) {
   EXPECT_GT(previous, 10 * quench_time(0.9 * ac, kQuench, kSpread));
 }
 
+// A(τ) under mitigation against an RK4 integration of dA/dt = φs·K·sqrt(A) − φq over τ, from
+// small to near-critical fires and at several fractions of the quench time.
+double rk4_area_after(double area, double quench_rate, double spread_rate, double elapsed, int steps) {
+  const double c = 2.0 * std::sqrt(std::numbers::pi) * spread_rate;
+  auto rate = [&](double a) { return c * std::sqrt(std::max(a, 0.0)) - quench_rate; };
+  const double h = elapsed / steps;
+  double a = area;
+  for (int i = 0; i < steps; ++i) {
+    const double k1 = rate(a), k2 = rate(a + h / 2 * k1), k3 = rate(a + h / 2 * k2), k4 = rate(a + h * k3);
+    a += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return a;
+}
+
+TEST(Physics, AreaUnderMitigationMatchesRk4) {
+  const double ac = critical_area(kQuench, kSpread);
+  for (const double fraction_of_ac : {1e-4, 0.01, 0.1, 0.5, 0.9}) {
+    const double a0 = fraction_of_ac * ac;
+    const double q = quench_time(a0, kQuench, kSpread);
+    for (const double part : {0.0, 0.1, 0.5, 0.9, 0.99}) {
+      const double tau = part * q;
+      const double numeric = rk4_area_after(a0, kQuench, kSpread, tau, 20000);
+      EXPECT_NEAR(area_under_mitigation(a0, kQuench, kSpread, tau), numeric, 1e-6 * a0)
+          << "A0 = " << fraction_of_ac << "·A_c, τ = " << part << "·Q";
+    }
+    EXPECT_EQ(area_under_mitigation(a0, kQuench, kSpread, q), 0.0);
+    EXPECT_EQ(area_under_mitigation(a0, kQuench, kSpread, 2 * q), 0.0);
+  }
+  // At or above A_c nothing shrinks.
+  EXPECT_EQ(area_under_mitigation(ac, kQuench, kSpread, 100.0), ac);
+}
+
+// The inverse of the quench time: the area left after τ needs exactly Q(A0) − τ more.
+TEST(Physics, AreaUnderMitigationInvertsTheQuenchTime) {
+  const double ac = critical_area(kQuench, kSpread);
+  for (const double fraction_of_ac : {1e-9, 1e-3, 0.3, 0.999}) {
+    const double a0 = fraction_of_ac * ac;
+    const double q = quench_time(a0, kQuench, kSpread);
+    for (const double part : {0.25, 0.75}) {
+      const double left = area_under_mitigation(a0, kQuench, kSpread, part * q);
+      EXPECT_NEAR(quench_time(left, kQuench, kSpread), (1 - part) * q, 1e-9 * q);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace garst::physics

@@ -57,4 +57,39 @@ inline double quench_time(double area, double quench_rate, double spread_rate) {
   return 2.0 * quench_rate / (c * c) * quench_shape(x);
 }
 
+// The load x whose quench_shape is `shape` (≥ 0): the inverse of F on [0, 1), by bisection.
+// F is increasing (F'(x) = x/(1 − x) > 0), and F(x) ≥ x²/2, so the root lies in
+// [0, min(1, sqrt(2·shape))]: an interval of the root's own size, which the halvings narrow to
+// adjacent doubles (about 55 of them) for tiny and large loads alike.
+inline double quench_shape_inverse(double shape) {
+  if (!(shape > 0)) return 0.0;
+  double lo = 0.0, hi = 1.0;
+  const double guess = std::sqrt(2.0 * shape);  // F(x) ≥ x²/2, so the root is at most this
+  if (guess < 1.0) hi = guess;
+  for (int i = 0; i < 200 && lo < hi; ++i) {
+    const double mid = lo + (hi - lo) / 2;
+    if (mid <= lo || mid >= hi) break;  // no double strictly between: converged
+    (quench_shape(mid) < shape ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+// The area of a fire under mitigation τ seconds after one UAV started on it at area A0 < A_c:
+// the solution of dA/dt = φs·K·sqrt(A) − φq. With the quench time measured as Q(A) = scale·F(x)
+// (quench_time above), the time to go from A0 to A is Q(A0) − Q(A), so A(τ) is the area whose
+// remaining quench time is Q(A0) − τ: x = F⁻¹((Q(A0) − τ)/scale), A = (x·φq/c)². 0 once τ ≥ Q(A0);
+// A0 itself (growth, not mitigation, is another formula) when A0 ≥ A_c.
+inline double area_under_mitigation(double initial_area, double quench_rate, double spread_rate,
+                                    double elapsed) {
+  const double c = kK * spread_rate;
+  const double x0 = c * std::sqrt(initial_area) / quench_rate;
+  if (!(x0 < 1.0)) return initial_area;
+  if (!(elapsed > 0)) return initial_area;
+  const double scale = 2.0 * quench_rate / (c * c);
+  const double remaining = scale * quench_shape(x0) - elapsed;
+  if (!(remaining > 0)) return 0.0;
+  const double s = quench_shape_inverse(remaining / scale) * quench_rate / c;
+  return s * s;
+}
+
 }  // namespace garst::physics
