@@ -1,5 +1,6 @@
 #include "garst/model/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "garst/model/physics.hpp"
@@ -21,6 +22,7 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
     const double s = f.spread_rate.value_or(spec_.spread_rate);
     homogeneous_ = homogeneous_ && s == spec_.spread_rate;
     spread_rate_.push_back(s);
+    appears_.push_back(f.appears_s);
   }
 
   fire_distance_.resize(static_cast<std::size_t>(n_) * n_);
@@ -41,16 +43,18 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
       const int p = pair(i, j);
       start_flight_[p] = std::hypot(u.x - f.x, u.y - f.y) * inv_speed_[i];
       critical_area_[p] = physics::critical_area(q, s);
-      deadline_[p] = physics::deadline(f.initial_area, critical_area_[p], s);
-      load0_[p] = c * std::sqrt(f.initial_area) / q;
+      // A fire reported at t_a with area A0 grows from then on: its deadline is t_a later, and
+      // the load, linear in time, is A0's at t_a (so load0, its value at t = 0, is lower).
+      deadline_[p] = f.appears_s + physics::deadline(f.initial_area, critical_area_[p], s);
       load_rate_[p] = c * physics::kSqrtPi * s / q;
+      load0_[p] = c * std::sqrt(f.initial_area) / q - load_rate_[p] * f.appears_s;
       quench_scale_[p] = 2.0 * q / (c * c);
     }
   }
 }
 
 double Scenario::area_at(int fire, double t) const {
-  return physics::area_at(initial_area(fire), spread_rate(fire), t);
+  return physics::area_at(initial_area(fire), spread_rate(fire), std::max(0.0, t - appears(fire)));
 }
 
 }  // namespace garst

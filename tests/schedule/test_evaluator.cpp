@@ -159,5 +159,59 @@ TEST(Evaluator, ValidateRoutesNamesTheProblem) {
   EXPECT_EQ(*validate_routes(s, {{0}, {1}}), "routes must have one list per UAV (1), got 2");
 }
 
+// Release times (docs/model.md#release-times), by hand: the UAV leaves its start at 30 s; fire 2
+// is reported at 200 s with radius 5 m, so the UAV, there early, waits and starts on a 5 m fire,
+// and that fire's deadline counts from 200 s: 200 + (45.47 − 5)/0.07 s.
+TEST(Evaluator, ReleaseTimesByHand) {
+  ScenarioSpec spec;
+  spec.speed = kSpeed;
+  spec.quench_rate = kQuench;
+  spec.spread_rate = kSpread;
+  UavSpec uav{0, 0, {}, {}};
+  uav.available_s = 30;
+  spec.uavs = {uav};
+  spec.fires.push_back({100, 0, kPi * 100, 10.0, {}});
+  FireSpec late{100, 100, kPi * 25, 5.0, {}};
+  late.appears_s = 200;
+  spec.fires.push_back(late);
+  const Scenario s(spec);
+
+  const Evaluation e = evaluate(s, {{0, 1}});
+  ASSERT_EQ(e.schedule.size(), 2u);
+  const double start0 = 30 + 10, q0 = hand_quench(hand_area(10, start0));
+  EXPECT_NEAR(e.schedule[0].start_s, start0, 1e-12);
+  EXPECT_NEAR(e.schedule[0].quench_s, q0, 1e-9);
+  ASSERT_LT(start0 + q0 + 10, 200.0);  // it arrives before the report
+  EXPECT_EQ(e.schedule[1].start_s, 200.0);
+  EXPECT_NEAR(e.schedule[1].start_area_m2, kPi * 25, 1e-9);
+  EXPECT_NEAR(e.schedule[1].quench_s, hand_quench(kPi * 25), 1e-9);
+  EXPECT_TRUE(e.schedule[1].feasible);
+
+  const double critical_radius = kQuench / (2 * kPi * kSpread);
+  EXPECT_NEAR(s.deadline(0, 1), 200 + (critical_radius - 5) / kSpread, 1e-9);
+  EXPECT_NEAR(s.area_at(1, 300), hand_area(5, 100), 1e-9);
+  EXPECT_NEAR(s.area_at(1, 100), kPi * 25, 1e-12);  // before its report: its reported size
+}
+
+// A fire reported late is served late: with the UAV available only after that fire's deadline
+// measured from t = 0, the fire is still feasible, since its deadline counts from its report.
+TEST(Evaluator, ALateReportMovesTheDeadline) {
+  ScenarioSpec spec;
+  spec.speed = kSpeed;
+  spec.quench_rate = kQuench;
+  spec.spread_rate = kSpread;
+  UavSpec uav{0, 0, {}, {}};
+  uav.available_s = 1000;  // past (45.47 − 10)/0.07 = 506.7 s
+  spec.uavs = {uav};
+  FireSpec fire{100, 0, kPi * 100, 10.0, {}};
+  spec.fires = {fire};
+  EXPECT_FALSE(evaluate(Scenario(spec), {{0}}).schedule[0].feasible);
+  spec.fires[0].appears_s = 900;
+  const Evaluation e = evaluate(Scenario(spec), {{0}});
+  EXPECT_TRUE(e.schedule[0].feasible);
+  EXPECT_NEAR(e.schedule[0].start_s, 1010, 1e-12);
+  EXPECT_NEAR(e.schedule[0].start_area_m2, hand_area(10, 110), 1e-9);
+}
+
 }  // namespace
 }  // namespace garst

@@ -74,6 +74,26 @@ TEST(Exact, MatchesBruteForceWhenSomeFiresAreOutOfReach) {
   EXPECT_GT(with_infeasible, 20);  // the family really exercises infeasibility
 }
 
+// Fires reported late and UAVs available late (docs/model.md#release-times): the DP's dominance
+// argument still holds (waiting keeps starts monotone in the previous completion), so exact must
+// still match the enumeration of every plan.
+TEST(Exact, MatchesBruteForceWithReleaseTimes) {
+  int waits = 0;
+  for (std::uint64_t seed = 3000; seed < 3150; ++seed) {
+    const Scenario base = tiny_instance(seed, seed % 2 == 0, seed % 3 == 0);
+    ScenarioSpec spec = base.spec();
+    Rng rng(seed);
+    for (auto& f : spec.fires) f.appears_s = rng.bernoulli(0.5) ? rng.uniform(0, 600) : 0.0;
+    for (auto& u : spec.uavs) u.available_s = rng.bernoulli(0.5) ? rng.uniform(0, 300) : 0.0;
+    const Scenario s(std::move(spec));
+    expect_matches_brute_force(s, "release seed " + std::to_string(seed));
+    Rng solver_rng(1);
+    for (const Task& t : evaluate(s, ExactSolver().solve(s, solver_rng, {}).routes).schedule)
+      waits += t.feasible && t.start_s == s.appears(t.fire) && s.appears(t.fire) > 0;
+  }
+  EXPECT_GT(waits, 10);  // the family really has UAVs waiting for a report
+}
+
 // Hand-checkable case: one UAV, two fires; serving both in the better order is optimal.
 // Fire 0 at (100, 0) and fire 1 at (200, 0), UAV at the origin, slow spread: going 0 then 1 flies
 // 200 m in total while 1 then 0 flies 300 m and starts the second fire later; both orders are

@@ -13,6 +13,7 @@ struct UavSpec {
   double x = 0, y = 0;
   std::optional<double> speed;        // overrides ScenarioSpec::speed
   std::optional<double> quench_rate;  // overrides ScenarioSpec::quench_rate
+  double available_s = 0;             // when it can leave its start (docs/model.md#release-times)
 };
 
 struct FireSpec {
@@ -20,6 +21,7 @@ struct FireSpec {
   double initial_area = 0;            // m², A_j0 (= pi·radius² when a radius was given)
   std::optional<double> radius;       // m, as the file gave it (kept for exact round trips)
   std::optional<double> spread_rate;  // overrides ScenarioSpec::spread_rate
+  double appears_s = 0;               // when it is reported; initial_area is its size then
 };
 
 struct AreaSpec {
@@ -50,6 +52,8 @@ class Scenario {
   double quench_rate(int uav) const { return quench_rate_[uav]; }
   double spread_rate(int fire) const { return spread_rate_[fire]; }
   double initial_area(int fire) const { return spec_.fires[fire].initial_area; }
+  double appears(int fire) const { return appears_[fire]; }  // dense: read in the inner loop
+  double available(int uav) const { return spec_.uavs[uav].available_s; }
 
   double distance(int from_fire, int to_fire) const { return fire_distance_[from_fire * n_ + to_fire]; }
   double flight_time_from_start(int uav, int fire) const { return start_flight_[pair(uav, fire)]; }
@@ -57,15 +61,16 @@ class Scenario {
     return fire_distance_[from_fire * n_ + to_fire] * inv_speed_[uav];
   }
 
-  // Per (UAV, fire): A_c, T_d, and the quench constants (see physics.hpp):
-  // load x(t) = load0 + load_rate·t, Q = quench_scale·F(x).
+  // Per (UAV, fire): A_c, T_d (absolute: from t = 0, not from the fire's appearance), and the
+  // quench constants (see physics.hpp): load x(t) = load0 + load_rate·t for t ≥ appears(fire),
+  // Q = quench_scale·F(x).
   double critical_area(int uav, int fire) const { return critical_area_[pair(uav, fire)]; }
   double deadline(int uav, int fire) const { return deadline_[pair(uav, fire)]; }
   double load0(int uav, int fire) const { return load0_[pair(uav, fire)]; }
   double load_rate(int uav, int fire) const { return load_rate_[pair(uav, fire)]; }
   double quench_scale(int uav, int fire) const { return quench_scale_[pair(uav, fire)]; }
 
-  // The area of a free fire at time t. (Whether and how fast a UAV can quench it then is the
+  // The area of a free fire at time t (before it appears: its size when it appears). (Whether and how fast a UAV can quench it then is the
   // schedule's rule: next_task() in schedule/evaluator.hpp.)
   double area_at(int fire, double t) const;
 
@@ -75,7 +80,7 @@ class Scenario {
   ScenarioSpec spec_;
   int m_ = 0, n_ = 0;
   bool homogeneous_ = true;
-  std::vector<double> inv_speed_, quench_rate_, spread_rate_;
+  std::vector<double> inv_speed_, quench_rate_, spread_rate_, appears_;
   std::vector<double> fire_distance_;  // n × n
   std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_, quench_scale_;  // m × n
 };

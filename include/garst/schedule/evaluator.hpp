@@ -2,6 +2,7 @@
 // routes and scores them here, and only here.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string>
@@ -70,9 +71,8 @@ struct RouteState {
 };
 
 // The state a route of UAV `uav` begins in: the one place that says where and when a route
-// starts (docs/model.md#schedules). Today every UAV leaves its start position at t = 0; a
-// release time or a mid-mission start changes this function and nothing else.
-inline RouteState route_start(const Scenario& /*s*/, int /*uav*/) { return {-1, 0.0}; }
+// starts (docs/model.md#schedules): at the UAV's start position, when it becomes available.
+inline RouteState route_start(const Scenario& s, int uav) { return {-1, s.available(uav)}; }
 
 // One task of a route simulated: its start, its quench time (0 when infeasible), feasibility.
 struct TaskStep {
@@ -123,12 +123,14 @@ inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, i
   // UAV went to, when its work there ended.
   const double arrive = state.free + (state.at < 0 ? s.flight_time_from_start(uav, fire)
                                                    : s.flight_time(uav, state.at, fire));
+  // A UAV that arrives before the fire is reported waits there (docs/model.md#release-times).
+  const double start = std::max(arrive, s.appears(fire));
   // Feasible iff T_s < T_d. The load x reaches 1 exactly at T_d; testing x < 1 as well keeps
   // a start a rounding error before T_d from producing an infinite quench time.
-  const double x = s.load0(uav, fire) + s.load_rate(uav, fire) * arrive;
-  if (arrive < s.deadline(uav, fire) && x < 1.0)
-    return {arrive, s.quench_scale(uav, fire) * physics::quench_shape(x), true};
-  return {arrive, 0.0, false};
+  const double x = s.load0(uav, fire) + s.load_rate(uav, fire) * start;
+  if (start < s.deadline(uav, fire) && x < 1.0)
+    return {start, s.quench_scale(uav, fire) * physics::quench_shape(x), true};
+  return {start, 0.0, false};
 }
 
 // The task taken: `state` becomes the state after it. A served task leaves the UAV at the fire
