@@ -8,17 +8,13 @@
 #include "garst/model/generator.hpp"
 #include "garst/search/local_search.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "search/random_plans.hpp"
 
 namespace garst::search {
 namespace {
 
-Routes random_plan(Rng& rng, int n, int m) {
-  Routes routes(m);
-  for (int f = 0; f < n; ++f)
-    if (rng.bernoulli(0.9)) routes[rng.below(m)].push_back(f);  // some fires start unserved
-  for (auto& r : routes) rng.shuffle(std::span<int>(r));
-  return routes;
-}
+using testing::random_plan;
+using testing::random_scenario;
 
 double penalised(const Objective& o, double penalty) { return o.total_quench + penalty * o.infeasible; }
 
@@ -26,15 +22,12 @@ TEST(LocalSearch, NeverWorsensAndKeepsPlansValid) {
   Rng rng(7);
   int improved = 0;
   for (int instance = 0; instance < 40; ++instance) {
-    GeneratorOptions g;
-    g.fires = rng.uniform_int(2, 40);
-    g.uavs = rng.uniform_int(1, 6);
-    g.width = g.height = rng.uniform(1000, 2500);
-    const Scenario s(generate_scenario(g, rng));
+    const Scenario s = random_scenario(rng, 2, 40, 6, 1000, 2500);
+    const int n = s.num_fires(), m = s.num_uavs();
     const Neighbours nb = granular_neighbours(s, rng.uniform_int(1, 20), rng.uniform_int(1, 5));
     LocalSearch ls(s, nb, InfeasiblePolicy::skip);
     for (const double penalty : {double{INFINITY}, 50.0}) {
-      Routes plan = rng.bernoulli(0.3) ? greedy_routes(s) : random_plan(rng, g.fires, g.uavs);
+      Routes plan = rng.bernoulli(0.3) ? greedy_routes(s) : random_plan(rng, n, m);
       const Objective before = evaluate_objective(s, plan);
       ls.run(plan, rng, penalty);
       ASSERT_FALSE(validate_routes(s, plan).has_value()) << *validate_routes(s, plan);
@@ -46,7 +39,7 @@ TEST(LocalSearch, NeverWorsensAndKeepsPlansValid) {
       }
       improved += after < before;
       // No skipped fire stays in a route: every routed task is served.
-      for (int r = 0; r < g.uavs; ++r) EXPECT_EQ(evaluate_route(s, r, plan[r]).infeasible, 0);
+      for (int r = 0; r < m; ++r) EXPECT_EQ(evaluate_route(s, r, plan[r]).infeasible, 0);
     }
   }
   EXPECT_GT(improved, 20);  // the search does something
@@ -76,6 +69,39 @@ TEST(LocalSearch, StopsOnAnExpiredClockWithAValidPlanNoWorse) {
   EXPECT_FALSE(before < evaluate_objective(s, cut_plan));
   EXPECT_LT(cut.moves_evaluated(), full.moves_evaluated() / 4);
   EXPECT_LT(evaluate_objective(s, full_plan), evaluate_objective(s, cut_plan));
+}
+
+// Skipping pairs whose routes did not change since they were last tried must not change the
+// descent: with and without it the same start and seed give the same plan (fewer moves
+// evaluated with it), and at the end a full pass that skips nothing finds no improving move.
+TEST(LocalSearch, SkippingUnchangedRoutesMissesNoImprovingMove) {
+  Rng rng(21);
+  std::uint64_t moves_skipping = 0, moves_full = 0;
+  for (int instance = 0; instance < 30; ++instance) {
+    const Scenario s = random_scenario(rng, 5, 80, 8, 1000, 3000);
+    const Neighbours nb = granular_neighbours(s, rng.uniform_int(2, 12), rng.uniform_int(1, 4));
+    for (const InfeasiblePolicy policy : {InfeasiblePolicy::skip, InfeasiblePolicy::visit}) {
+      for (const double penalty : {double{INFINITY}, 40.0}) {
+        LocalSearch skipping(s, nb, policy, {.skip_unchanged = true});
+        LocalSearch full(s, nb, policy, {.skip_unchanged = false});
+        Routes a = random_plan(rng, s.num_fires(), s.num_uavs()), b = a;
+        const std::uint64_t seed = rng.below(1000000);
+        Rng ra(seed), rb(seed);
+        skipping.run(a, ra, penalty);
+        full.run(b, rb, penalty);
+        EXPECT_EQ(a, b) << "instance " << instance;
+        moves_skipping += skipping.moves_evaluated();
+        moves_full += full.moves_evaluated();
+
+        LocalSearch check(s, nb, policy, {.skip_unchanged = false});
+        Routes again = a;
+        check.run(again, rng, penalty, nullptr, 1);
+        EXPECT_EQ(again, a) << "a full pass improved the skipping search's result, instance "
+                            << instance;
+      }
+    }
+  }
+  EXPECT_LT(moves_skipping, moves_full * 9 / 10);  // and it saves work
 }
 
 }  // namespace

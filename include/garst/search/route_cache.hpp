@@ -29,8 +29,7 @@ class RouteCache {
   void rebuild(const Scenario& s, int uav, std::span<const int> route, InfeasiblePolicy policy);
 
   int size() const { return static_cast<int>(states_.size()) - 1; }
-  // Before position k, k in [0, size()]: the state and the totals of tasks [0, k).
-  const RouteState& state_before(int k) const { return states_[k]; }
+  // Before position k, k in [0, size()]: the totals of tasks [0, k).
   RouteResult result_before(int k) const { return prefix_[k]; }
   // The whole route, as evaluate_route() gives it.
   RouteResult total() const { return prefix_.back(); }

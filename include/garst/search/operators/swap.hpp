@@ -1,0 +1,14 @@
+// Fires u and v trade places (in one route or between two).
+#pragma once
+
+#include "garst/search/operator.hpp"
+
+namespace garst::search {
+
+class Swap final : public Operator {
+ public:
+  const char* name() const override { return "swap"; }
+  std::optional<Move> evaluate(SearchPlan& plan, int u, int v) const override;
+};
+
+}  // namespace garst::search
