@@ -12,8 +12,9 @@ LocalSearch::LocalSearch(const Scenario& s, const Neighbours& neighbours, Infeas
       options_(options),
       operators_(default_operators()),
       plan_(s, policy) {
-  for (const auto& op : operators_)
-    (op->target() == Target::fire ? fire_ops_ : uav_ops_).push_back(op.get());
+  for (int r = 0; r < kRelations; ++r)
+    for (const auto& op : operators_)
+      if (op->handles(static_cast<Relation>(r))) by_relation_[r].push_back(op.get());
 }
 
 void LocalSearch::run(Routes& routes, Rng& rng, double penalty, const Stopwatch* clock,
@@ -51,10 +52,14 @@ bool LocalSearch::improve_fire(int u) {
   auto unchanged = [&](int container) {
     return u_unchanged && plan_.modified_at(container) <= tried;
   };
-  for (const int v : neighbours_->fires[u])
-    if (!unchanged(plan_.container_of(v)) && apply_first(fire_ops_, u, v)) return true;
+  for (const int v : neighbours_->fires[u]) {
+    const Relation relation = relation_to_fire(plan_, u, v);
+    if (relation == Relation::none || unchanged(plan_.container_of(v))) continue;
+    if (apply_first(by_relation_[static_cast<int>(relation)], u, v)) return true;
+  }
+  const auto& to_uav = by_relation_[static_cast<int>(Relation::uav)];
   for (const int r : neighbours_->uavs[u])
-    if (!unchanged(r) && apply_first(uav_ops_, u, r)) return true;
+    if (!unchanged(r) && apply_first(to_uav, u, r)) return true;
   return false;
 }
 

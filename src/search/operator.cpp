@@ -1,7 +1,5 @@
 #include "garst/search/operator.hpp"
 
-#include <algorithm>
-
 #include "garst/search/operators/cross_exchange.hpp"
 #include "garst/search/operators/exchange_with_pool.hpp"
 #include "garst/search/operators/front_of_route.hpp"
@@ -29,22 +27,6 @@ std::vector<std::unique_ptr<Operator>> default_operators() {
   ops.push_back(std::make_unique<SwapTails>());
   ops.push_back(std::make_unique<FrontOfRoute>());
   return ops;
-}
-
-void append_range(std::vector<int>& out, const std::vector<int>& route, int from, int to) {
-  from = std::clamp(from, 0, static_cast<int>(route.size()));
-  to = std::clamp(to, from, static_cast<int>(route.size()));
-  out.insert(out.end(), route.begin() + from, route.begin() + to);
-}
-
-bool in_same_route(const SearchPlan& plan, int u, int v) {
-  const int r = plan.where(u).route;
-  return r >= 0 && r == plan.where(v).route;
-}
-
-bool in_different_routes(const SearchPlan& plan, int u, int v) {
-  const int ru = plan.where(u).route, rv = plan.where(v).route;
-  return ru >= 0 && rv >= 0 && ru != rv;
 }
 
 std::optional<Move> exchange_segments(SearchPlan& plan, int u, int v, SegmentExchange e) {

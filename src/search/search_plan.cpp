@@ -75,15 +75,16 @@ std::optional<Move> SearchPlan::score(int r1, int r2, int pool_change) {
   const auto tail1 = std::span<const int>(cand_[0]).subspan(k1);
   const auto new1 = caches_[r1].with_tail(*s_, k1, tail1, limit1);
   if (!new1) return std::nullopt;
-  Move move{r1, r2, pool_change, *new1, RouteResult{}, 0, 0};
+  RouteResult new2;
   if (r2 >= 0) {
     const CostLimit limit2{limit_infeasible - new1->infeasible,
                            limit_quench - new1->total_quench, penalty_};
     const auto tail2 = std::span<const int>(cand_[1]).subspan(k2);
-    const auto new2 = caches_[r2].with_tail(*s_, k2, tail2, limit2);
-    if (!new2) return std::nullopt;
-    move.after2 = *new2;
+    const auto result2 = caches_[r2].with_tail(*s_, k2, tail2, limit2);
+    if (!result2) return std::nullopt;
+    new2 = *result2;
   }
+  Move move{r1, r2, pool_change, *new1, new2, 0, 0};
   move.delta_infeasible = move.after1.infeasible + move.after2.infeasible + pool_change -
                           old1.infeasible - old2.infeasible;
   move.delta_quench = (move.after1.total_quench + move.after2.total_quench) -

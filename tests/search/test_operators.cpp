@@ -72,10 +72,11 @@ TEST(Operators, EveryMoveChangesTheObjectiveByItsDeltaAsTheEvaluatorRecomputes) 
         for (const auto& op : ops) {
           SearchPlan plan(s, policy);
           plan.load(start, penalty);
-          const int targets = op->target() == Target::fire ? n : m;
+          const bool to_uav = op->handles(Relation::uav);
+          const int targets = to_uav ? m : n;
           for (int u = 0; u < n; ++u) {
             for (int t = 0; t < targets; ++t) {
-              if (op->target() == Target::fire && t == u) continue;
+              if (!to_uav && (t == u || !op->handles(relation_to_fire(plan, u, t)))) continue;
               const auto move = op->evaluate(plan, u, t);
               if (!move) continue;
               SCOPED_TRACE(std::string(op->name()) + " u=" + std::to_string(u) +

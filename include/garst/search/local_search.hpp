@@ -10,6 +10,7 @@
 // are offered for insertion next to their neighbours.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -26,7 +27,7 @@ struct LocalSearchOptions {
   // Skip a (fire u, target) pair when neither u's route (or the pool) nor the target's changed
   // since u was last tried and no move was found then: the same routes would give the same
   // rejections (as in HGS and PyVRP). Off only to check that it changes nothing.
-  bool skip_unchanged = false;
+  bool skip_unchanged = true;
 };
 
 class LocalSearch {
@@ -50,7 +51,8 @@ class LocalSearch {
   const Neighbours* neighbours_;
   LocalSearchOptions options_;
   std::vector<std::unique_ptr<Operator>> operators_;
-  std::vector<const Operator*> fire_ops_, uav_ops_;  // operators_ by target, in order
+  // by_relation_[r]: the operators that handle relation r, in registered order
+  std::array<std::vector<const Operator*>, kRelations> by_relation_;
   SearchPlan plan_;
   std::vector<std::int64_t> last_tested_;  // plan version when each fire was last tried
 };

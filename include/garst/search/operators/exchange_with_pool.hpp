@@ -8,6 +8,7 @@ namespace garst::search {
 class ExchangeWithPool final : public Operator {
  public:
   const char* name() const override { return "exchange_with_pool"; }
+  bool handles(Relation r) const override { return r == Relation::v_unserved; }
   std::optional<Move> evaluate(SearchPlan& plan, int u, int v) const override;
 };
 

@@ -8,7 +8,7 @@ namespace garst::search {
 class FrontOfRoute final : public Operator {
  public:
   const char* name() const override { return "front_of_route"; }
-  Target target() const override { return Target::uav; }
+  bool handles(Relation r) const override { return r == Relation::uav; }
   std::optional<Move> evaluate(SearchPlan& plan, int u, int uav) const override;
 };
 

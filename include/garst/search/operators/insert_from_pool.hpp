@@ -8,6 +8,7 @@ namespace garst::search {
 class InsertFromPool final : public Operator {
  public:
   const char* name() const override { return "insert_from_pool"; }
+  bool handles(Relation r) const override { return r == Relation::u_unserved; }
   std::optional<Move> evaluate(SearchPlan& plan, int u, int v) const override;
 };
 

@@ -9,6 +9,7 @@ namespace garst::search {
 class RelocatePair final : public Operator {
  public:
   const char* name() const override { return "relocate_pair"; }
+  bool handles(Relation r) const override { return r == Relation::other_routes; }
   std::optional<Move> evaluate(SearchPlan& plan, int u, int v) const override;
 };
 

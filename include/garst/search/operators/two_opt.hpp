@@ -9,6 +9,7 @@ namespace garst::search {
 class TwoOpt final : public Operator {
  public:
   const char* name() const override { return "two_opt"; }
+  bool handles(Relation r) const override { return r == Relation::same_route; }
   std::optional<Move> evaluate(SearchPlan& plan, int u, int v) const override;
 };
 
