@@ -26,7 +26,7 @@ void add_evaluate(CLI::App& app) {
     const Routes routes = io::read_routes_file(args->solution, scenario);
     const Evaluation e = evaluate(scenario, routes, args->evaluation);
     nlohmann::json out = io::metrics_to_json(e.metrics);
-    if (args->with_schedule) out = {{"metrics", out}, {"schedule", io::schedule_to_json(e.schedule)}};
+    if (args->with_schedule) out = {{"metrics", out}, {"schedule", io::schedule_to_json(scenario, e.schedule)}};
     std::cout << out.dump(2) << "\n";
   });
 }

@@ -12,6 +12,7 @@
 #include "garst/io/json_fields.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/model/ids.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst::io {
@@ -34,7 +35,6 @@ std::string format_number(double value, const char* format) {
 struct GeoPoint {
   std::size_t feature = 0;  // index in "features", for messages
   LonLat at;
-  std::string id;  // empty when the file gave none
 };
 
 std::string required_string(const Fields& f, std::string_view key) {
@@ -67,16 +67,9 @@ LonLat parse_point_geometry(const Fields& feature, const std::string& file, cons
   return at;
 }
 
-// properties.id, else the Feature's own "id" (RFC 7946 §3.2); a string or an integer.
-std::string parse_id(const json& feature_json, const Fields& feature, const json& properties_json,
-                     const Fields& properties) {
-  const bool in_properties = properties.has("id");
-  const Fields& holder = in_properties ? properties : feature;
-  if (!holder.has("id")) return "";
-  const json& id = in_properties ? properties_json.at("id") : feature_json.at("id");
-  if (id.is_string() && !id.get<std::string>().empty()) return id.get<std::string>();
-  if (id.is_number_integer()) return id.dump();
-  holder.fail("id", "must be a non-empty string or an integer (got " + show(id) + ")");
+// properties.id, else the Feature's own "id" (RFC 7946 §3.2); "" when neither is given.
+std::string parse_id(const Fields& feature, const Fields& properties) {
+  return (properties.has("id") ? properties : feature).optional_id("id").value_or("");
 }
 
 UavSpec parse_uav_properties(const Fields& p) {
@@ -99,29 +92,19 @@ void parse_mission(const json& doc, const Fields& top, const std::string& file, 
   spec.spread_rate = mission.optional_positive("spread_rate").value_or(kDefaultSpreadRate);
 }
 
-// Unique ids: the file's own, then "fire-<k>" / "uav-<k>" (k = index among fires / UAVs) for
-// the features without one.
-void assign_ids(std::vector<GeoPoint>& fires, std::vector<GeoPoint>& uavs, const std::string& file) {
-  std::map<std::string, std::size_t> used;  // id -> feature index
-  auto claim = [&](const GeoPoint& p, const std::string& id, const char* how) {
-    const auto [it, inserted] = used.emplace(id, p.feature);
-    if (!inserted)
-      throw InputError(file + ": " + feature_path(p.feature) + how + show(id) + " is already used by " +
-                       feature_path(it->second));
-  };
-  std::vector<const GeoPoint*> given;  // in file order, so the later duplicate is the one named
-  for (auto* list : {&fires, &uavs})
-    for (const GeoPoint& p : *list)
-      if (!p.id.empty()) given.push_back(&p);
-  std::sort(given.begin(), given.end(), [](const GeoPoint* a, const GeoPoint* b) { return a->feature < b->feature; });
-  for (const GeoPoint* p : given) claim(*p, p->id, " id ");
-  for (auto [list, prefix] : {std::pair{&fires, "fire-"}, std::pair{&uavs, "uav-"}})
-    for (std::size_t k = 0; k < list->size(); ++k) {
-      GeoPoint& p = (*list)[k];
-      if (!p.id.empty()) continue;
-      p.id = prefix + std::to_string(k);
-      claim(p, p.id, " has no id and its default id ");
-    }
+// Ids are unique over all the features, fires and UAVs alike (RFC 7946 makes an id name a
+// feature): the file's own, then "fire-<k>" / "uav-<k>" (model/ids.hpp) for those without one.
+void settle_feature_ids(ScenarioSpec& spec, const std::vector<GeoPoint>& fires, const std::vector<GeoPoint>& uavs,
+                        const std::string& file) {
+  std::vector<std::pair<std::size_t, IdSlot>> slots;  // by feature index
+  for (std::size_t k = 0; k < fires.size(); ++k)
+    slots.push_back({fires[k].feature, {feature_path(fires[k].feature), &spec.fires[k].id, default_fire_id(k)}});
+  for (std::size_t k = 0; k < uavs.size(); ++k)
+    slots.push_back({uavs[k].feature, {feature_path(uavs[k].feature), &spec.uavs[k].id, default_uav_id(k)}});
+  std::sort(slots.begin(), slots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<IdSlot> in_file_order;
+  for (auto& [feature, slot] : slots) in_file_order.push_back(std::move(slot));
+  settle_ids(in_file_order, file);
 }
 
 // Projects every point; rejects points too far from the centre for the plane to be accurate.
@@ -165,12 +148,14 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
   const json& properties_json = feature.object("properties");
   const Fields properties(properties_json, file, where + ".properties");
   const std::string role = required_string(properties, "role");
-  const GeoPoint point{k, parse_point_geometry(feature, file, where), parse_id(j, feature, properties_json, properties)};
+  const GeoPoint point{k, parse_point_geometry(feature, file, where)};
   if (role == "fire") {
     out.spec.fires.push_back(parse_fire_size(properties));
+    out.spec.fires.back().id = parse_id(feature, properties);
     out.fires.push_back(point);
   } else if (role == "uav") {
     out.spec.uavs.push_back(parse_uav_properties(properties));
+    out.spec.uavs.back().id = parse_id(feature, properties);
     out.uavs.push_back(point);
   } else {
     properties.fail("role", "must be \"fire\" or \"uav\" (got " + show(role) + ")");
@@ -219,15 +204,9 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
   const json& features = top.array("features", kMaxFeatures);
   for (std::size_t k = 0; k < features.size(); ++k) read_feature(features[k], file, k, read);
   check_counts(top, read);
-  assign_ids(read.fires, read.uavs, file);
+  settle_feature_ids(spec, read.fires, read.uavs, file);
   LocalProjection projection = place_on_plane(read, file);
-  if (geo) {
-    geo->fire_ids.clear();
-    geo->uav_ids.clear();
-    for (const GeoPoint& p : read.fires) geo->fire_ids.push_back(p.id);
-    for (const GeoPoint& p : read.uavs) geo->uav_ids.push_back(p.id);
-    geo->projection = std::move(projection);
-  }
+  if (geo) geo->projection = std::move(projection);
   return spec;
 }
 
@@ -265,8 +244,7 @@ json feature(json geometry, json properties) {
   return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
 }
 
-json route_feature(const Scenario& s, const GeoContext& geo, const std::vector<Task>& schedule, int uav) {
-  const LocalProjection& projection = *geo.projection;
+json route_feature(const Scenario& s, const LocalProjection& projection, const std::vector<Task>& schedule, int uav) {
   const UavSpec& base = s.spec().uavs[uav];
   json line = json::array({position(projection, base.x, base.y)});
   json served = json::array(), skipped = json::array();
@@ -274,16 +252,16 @@ json route_feature(const Scenario& s, const GeoContext& geo, const std::vector<T
   for (const Task& t : schedule) {  // the evaluator lists each UAV's tasks in route order
     if (t.uav != uav) continue;
     if (!t.feasible) {
-      skipped.push_back(geo.fire_ids[t.fire]);
+      skipped.push_back(s.spec().fires[t.fire].id);
       continue;
     }
     const FireSpec& f = s.spec().fires[t.fire];
     line.push_back(position(projection, f.x, f.y));
-    served.push_back(geo.fire_ids[t.fire]);
+    served.push_back(f.id);
     end = t.end_s;
     quench += t.quench_s;
   }
-  json properties = {{"role", "route"},         {"uav", geo.uav_ids[uav]}, {"uav_index", uav},
+  json properties = {{"role", "route"},         {"uav", base.id}, {"uav_index", uav},
                      {"start_s", 0.0},          {"end_s", end},            {"quench_s", quench},
                      {"served_count", served.size()}, {"fires", served},         {"skipped", skipped}};
   // RFC 7946 wants two or more positions in a LineString: a UAV that serves nothing is its base.
@@ -291,23 +269,23 @@ json route_feature(const Scenario& s, const GeoContext& geo, const std::vector<T
   return feature(std::move(geometry), std::move(properties));
 }
 
-json fire_feature(const Scenario& s, const GeoContext& geo, const Task* task, int fire) {
+json fire_feature(const Scenario& s, const LocalProjection& projection, const Task* task, int fire) {
   const FireSpec& f = s.spec().fires[fire];
   json p = {{"role", "fire"},
-            {"id", geo.fire_ids[fire]},
+            {"id", f.id},
             {"fire_index", fire},
             {"initial_area_m2", f.initial_area},
             {"initial_radius_m", std::sqrt(f.initial_area / std::numbers::pi)},
             {"served", task != nullptr && task->feasible},
             {"status", task == nullptr ? "unassigned" : task->feasible ? "served" : "too_late"},
-            {"uav", task ? json(geo.uav_ids[task->uav]) : json(nullptr)},
+            {"uav", task ? json(s.spec().uavs[task->uav].id) : json(nullptr)},
             {"deadline_s", task ? json(s.deadline(task->uav, fire)) : json(nullptr)}};
   const bool served = task != nullptr && task->feasible;
   p["arrival_s"] = served ? json(task->start_s) : json(nullptr);
   p["quench_s"] = served ? json(task->quench_s) : json(nullptr);
   p["end_s"] = served ? json(task->end_s) : json(nullptr);
   p["arrival_area_m2"] = served ? json(task->start_area_m2) : json(nullptr);
-  return feature(point_geometry(position(*geo.projection, f.x, f.y)), std::move(p));
+  return feature(point_geometry(position(projection, f.x, f.y)), std::move(p));
 }
 
 }  // namespace
@@ -316,8 +294,8 @@ json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation&
   std::vector<const Task*> task_of(s.num_fires(), nullptr);
   for (const Task& t : evaluation.schedule) task_of[t.fire] = &t;
   json features = json::array();
-  for (int i = 0; i < s.num_uavs(); ++i) features.push_back(route_feature(s, geo, evaluation.schedule, i));
-  for (int j = 0; j < s.num_fires(); ++j) features.push_back(fire_feature(s, geo, task_of[j], j));
+  for (int i = 0; i < s.num_uavs(); ++i) features.push_back(route_feature(s, *geo.projection, evaluation.schedule, i));
+  for (int j = 0; j < s.num_fires(); ++j) features.push_back(fire_feature(s, *geo.projection, task_of[j], j));
   json properties = {{"name", s.spec().name},
                      {"solver", info.solver},
                      {"seed", info.seed},

@@ -233,6 +233,14 @@ std::optional<std::string> Fields::optional_string(std::string_view key) const {
   return v.get<std::string>();
 }
 
+std::optional<std::string> Fields::optional_id(std::string_view key) const {
+  if (!has(key)) return std::nullopt;
+  const json& v = object_.at(key);
+  if (v.is_string() && !v.get<std::string>().empty()) return v.get<std::string>();
+  if (v.is_number_integer()) return v.dump();
+  fail(key, "must be a non-empty string or a whole number (got " + show(v) + ")");
+}
+
 const json& Fields::array(std::string_view key, std::size_t max_size) const {
   const json& v = require(key);
   if (!v.is_array()) fail(key, "must be a list (got " + show(v) + ")");

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "garst/io/json_fields.hpp"
+#include "garst/model/ids.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst::io {
@@ -19,7 +20,7 @@ UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("uavs", k));
   f.allow_only({"x", "y", "speed", "quench_rate", "id"});
   return {f.coordinate("x"), f.coordinate("y"), f.optional_positive("speed"),
-          f.optional_positive("quench_rate")};
+          f.optional_positive("quench_rate"), f.optional_id("id").value_or("")};
 }
 
 FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
@@ -28,26 +29,42 @@ FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
   FireSpec fire = parse_fire_size(f);
   fire.x = f.coordinate("x");
   fire.y = f.coordinate("y");
+  fire.id = f.optional_id("id").value_or("");
   return fire;
 }
 
-// The optional "id" of a UAV or fire is a label for people and GIS tools (garst itself refers to
-// positions). It must be a string or a whole number, and unique within its list: two fires with
-// one id would make a map or a report ambiguous. "7" and 7 are different ids (JSON equality).
-void check_ids(const json& list, const std::string& file, const char* name) {
-  std::map<std::string, std::size_t> first_position;  // id as JSON text -> first position
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const auto it = list[k].find("id");
-    if (it == list[k].end()) continue;
-    const Fields f(list[k], file, item(name, k));
-    if (!it->is_string() && !it->is_number_integer())
-      f.fail("id", "must be a string or a whole number (got " + show(*it) + ")");
-    const auto [first, inserted] = first_position.emplace(it->dump(), k);
-    if (!inserted) f.fail("id", show(*it) + " is already the id of " + item(name, first->second));
-  }
+// Ids are unique within their list (a UAV and a fire may share one: a plan names them in
+// different fields).
+template <class Item>
+void settle_list_ids(std::vector<Item>& list, const std::string& file, const char* name,
+                     std::string (*fallback)(std::size_t)) {
+  std::vector<IdSlot> slots;
+  for (std::size_t k = 0; k < list.size(); ++k) slots.push_back({item(name, k), &list[k].id, fallback(k)});
+  settle_ids(slots, file);
 }
 
 }  // namespace
+
+void settle_ids(const std::vector<IdSlot>& slots, const std::string& file) {
+  std::map<std::string, const IdSlot*> owner;
+  auto claim = [&](const IdSlot& slot, const std::string& how) {
+    const auto [it, inserted] = owner.emplace(*slot.id, &slot);
+    if (!inserted)
+      throw InputError(file + ": " + slot.where + how + show(*slot.id) + " is already the id of " +
+                       it->second->where);
+  };
+  std::vector<const IdSlot*> defaulted;
+  for (const IdSlot& slot : slots) {
+    if (slot.id->empty())
+      defaulted.push_back(&slot);
+    else
+      claim(slot, " id ");
+  }
+  for (const IdSlot* slot : defaulted) {
+    *slot->id = slot->fallback;
+    claim(*slot, " has no id and its default id ");
+  }
+}
 
 FireSpec parse_fire_size(const Fields& f) {
   FireSpec fire;
@@ -80,12 +97,12 @@ ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
   const json& uavs = top.array("uavs", kMaxUavs);
   if (uavs.empty()) top.fail("uavs", "must not be empty");
   for (std::size_t k = 0; k < uavs.size(); ++k) spec.uavs.push_back(parse_uav(uavs[k], file, k));
-  check_ids(uavs, file, "uavs");
+  settle_list_ids(spec.uavs, file, "uavs", default_uav_id);
 
   const json& fires = top.array("fires", kMaxFires);
   if (fires.empty()) top.fail("fires", "must not be empty");
   for (std::size_t k = 0; k < fires.size(); ++k) spec.fires.push_back(parse_fire(fires[k], file, k));
-  check_ids(fires, file, "fires");
+  settle_list_ids(spec.fires, file, "fires", default_fire_id);
   return spec;
 }
 
@@ -103,6 +120,7 @@ json scenario_to_json(const ScenarioSpec& spec) {
     json j = {{"x", u.x}, {"y", u.y}};
     if (u.speed) j["speed"] = *u.speed;
     if (u.quench_rate) j["quench_rate"] = *u.quench_rate;
+    if (!u.id.empty() && u.id != default_uav_id(doc["uavs"].size())) j["id"] = u.id;
     doc["uavs"].push_back(j);
   }
   doc["fires"] = json::array();
@@ -113,6 +131,7 @@ json scenario_to_json(const ScenarioSpec& spec) {
     else
       j["area"] = f.initial_area;
     if (f.spread_rate) j["spread_rate"] = *f.spread_rate;
+    if (!f.id.empty() && f.id != default_fire_id(doc["fires"].size())) j["id"] = f.id;
     doc["fires"].push_back(j);
   }
   return doc;

@@ -48,11 +48,13 @@ json metrics_to_json(const Metrics& m) {
           {"J", m.J}};
 }
 
-json schedule_to_json(const std::vector<Task>& schedule) {
+json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedule) {
   json out = json::array();
   for (const Task& t : schedule)
     out.push_back({{"uav", t.uav},
+                   {"uav_id", scenario.spec().uavs[t.uav].id},
                    {"fire", t.fire},
+                   {"fire_id", scenario.spec().fires[t.fire].id},
                    {"start_s", t.start_s},
                    {"start_area_m2", t.start_area_m2},
                    {"quench_s", t.quench_s},
@@ -75,8 +77,16 @@ json history_to_json(const std::vector<GenerationRecord>& history) {
 json solution_to_json(const SolutionRecord& r) {
   json doc = {{"solver", r.solver}, {"seed", r.seed}, {"runtime_s", r.runtime_s}};
   doc["routes"] = r.result->routes;
+  doc["uav_ids"] = json::array();
+  doc["route_fire_ids"] = json::array();
+  for (std::size_t i = 0; i < r.result->routes.size(); ++i) {
+    doc["uav_ids"].push_back(r.scenario->spec().uavs[i].id);
+    json fire_ids = json::array();
+    for (int fire : r.result->routes[i]) fire_ids.push_back(r.scenario->spec().fires[fire].id);
+    doc["route_fire_ids"].push_back(std::move(fire_ids));
+  }
   doc["metrics"] = metrics_to_json(r.evaluation->metrics);
-  doc["schedule"] = schedule_to_json(r.evaluation->schedule);
+  doc["schedule"] = schedule_to_json(*r.scenario, r.evaluation->schedule);
   if (!r.result->history.empty()) doc["history"] = history_to_json(r.result->history);
   if (!r.result->info.empty()) doc["info"] = r.result->info;
   return doc;

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "garst/model/ids.hpp"
 #include "garst/model/physics.hpp"
 
 namespace garst {
 
 Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
+  fill_default_ids(spec_);  // so that every plan written from this scenario names its UAVs and fires
   m_ = static_cast<int>(spec_.uavs.size());
   n_ = static_cast<int>(spec_.fires.size());
 

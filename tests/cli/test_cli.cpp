@@ -87,6 +87,32 @@ TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, CliSolver, ::testing::ValuesIn(solver_names()));
 
+// The solution names every UAV and fire by the id of tests/data/tiny-scenario.json (UAVs
+// "alpha" and 2, fires "f0" and two without an id), beside the indices.
+TEST(Cli, SolutionAndScheduleCarryTheScenarioIds) {
+  const std::vector<std::string> uav_id = {"alpha", "2"}, fire_id = {"f0", "fire-1", "fire-2"};
+  const fs::path dir = scratch("solve-ids");
+  const std::string scenario = source_path("tests/data/tiny-scenario.json");
+  ASSERT_EQ(garst("solve " + scenario + " --solver greedy -q -o a.json", dir).status, 0);
+  const json a = json::parse(read_text(dir / "a.json"));
+  ASSERT_EQ(a["routes"].size(), 2u);
+  EXPECT_EQ(a["uav_ids"], json(uav_id));
+  ASSERT_EQ(a["route_fire_ids"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(a["route_fire_ids"][i].size(), a["routes"][i].size()) << i;
+    for (std::size_t k = 0; k < a["routes"][i].size(); ++k)
+      EXPECT_EQ(a["route_fire_ids"][i][k], fire_id[a["routes"][i][k].get<int>()]) << i << " " << k;
+  }
+  ASSERT_FALSE(a["schedule"].empty());
+  for (const json& task : a["schedule"]) {
+    EXPECT_EQ(task["uav_id"], uav_id[task["uav"].get<int>()]);
+    EXPECT_EQ(task["fire_id"], fire_id[task["fire"].get<int>()]);
+  }
+  const CliRun e = garst("evaluate " + scenario + " a.json --schedule", dir);
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_EQ(json::parse(e.out)["schedule"], a["schedule"]);
+}
+
 // A control character the user typed (a newline in a file name, an escape in a solver name)
 // must not break the one-line error: it is shown as \xNN.
 TEST(Cli, ControlCharactersInArgumentsStayOnOneLine) {

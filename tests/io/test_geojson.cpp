@@ -60,8 +60,12 @@ TEST(GeoJsonScenario, ReadsFiresUavsMissionAndIds) {
   EXPECT_DOUBLE_EQ(spec.fires[0].initial_area, std::numbers::pi * 100);
   EXPECT_EQ(spec.fires[1].initial_area, 500);
   EXPECT_EQ(spec.fires[1].spread_rate, 0.08);
-  EXPECT_EQ(geo.fire_ids, (std::vector<std::string>{"glass", "fire-1", "7"}));
-  EXPECT_EQ(geo.uav_ids, (std::vector<std::string>{"santa-rosa", "uav-1"}));
+  // The ids as the file gives them (an integer as its text), the defaults where it gives none.
+  EXPECT_EQ(spec.fires[0].id, "glass");
+  EXPECT_EQ(spec.fires[1].id, "fire-1");
+  EXPECT_EQ(spec.fires[2].id, "7");
+  EXPECT_EQ(spec.uavs[0].id, "santa-rosa");
+  EXPECT_EQ(spec.uavs[1].id, "uav-1");
   ASSERT_TRUE(geo.projection);
   // Centred on the data: the plane's origin lies inside the points' bounding box.
   EXPECT_GT(geo.projection->centre().lon, -122.9);
@@ -172,11 +176,11 @@ TEST(GeoJsonScenario, RejectsBadInputWithOneLineMessages) {
       {"null geometry", [](json& d) { d["features"][4]["geometry"] = nullptr; },
        "f.geojson: features[4].geometry must be an object (got null)"},
       {"duplicate id", [](json& d) { d["features"][4]["properties"]["id"] = "glass"; },
-       "f.geojson: features[4] id \"glass\" is already used by features[2]"},
+       "f.geojson: features[4] id \"glass\" is already the id of features[2]"},
       {"fire and uav share an id", [](json& d) { d["features"][1]["properties"]["id"] = "glass"; },
-       "f.geojson: features[2] id \"glass\" is already used by features[1]"},
+       "f.geojson: features[2] id \"glass\" is already the id of features[1]"},
       {"bad id", [](json& d) { d["features"][1]["properties"]["id"] = 1.5; },
-       "f.geojson: features[1].properties.id must be a non-empty string or an integer (got 1.5)"},
+       "f.geojson: features[1].properties.id must be a non-empty string or a whole number (got 1.5)"},
       {"unknown role", [](json& d) { d["features"][1]["properties"]["role"] = "tree"; },
        "f.geojson: features[1].properties.role must be \"fire\" or \"uav\" (got \"tree\")"},
       {"no role", [](json& d) { d["features"][1]["properties"].erase("role"); },

@@ -134,18 +134,23 @@ TEST(HostileInputs, DuplicateIdsNameBothPositions) {
   EXPECT_EQ(scenario_error(scenario_with(R"("radius": 10})", R"("radius": 10, "id": "a"})")), "(no error)");
   std::string twice = scenario_with(R"("radius": 10})", R"("radius": 10, "id": "a"})");
   twice = twice.replace(twice.find(R"("radius": 5})"), 12, R"("radius": 5, "id": "a"})");
-  EXPECT_EQ(scenario_error(twice), "s.json: fires[2].id \"a\" is already the id of fires[0]");
+  EXPECT_EQ(scenario_error(twice), "s.json: fires[2] id \"a\" is already the id of fires[0]");
   EXPECT_EQ(scenario_error(scenario_with(R"({"x": 0, "y": 0}, {"x": 500, "y": 500})",
                                          R"({"x": 0, "y": 0, "id": 7}, {"x": 500, "y": 500, "id": 7})")),
-            "s.json: uavs[1].id 7 is already the id of uavs[0]");
-  // The string "7" and the number 7 are different ids.
+            "s.json: uavs[1] id \"7\" is already the id of uavs[0]");
+  // A whole number is kept as its text, so the string "7" and the number 7 are one id.
   EXPECT_EQ(scenario_error(scenario_with(R"({"x": 0, "y": 0}, {"x": 500, "y": 500})",
                                          R"({"x": 0, "y": 0, "id": 7}, {"x": 500, "y": 500, "id": "7"})")),
-            "(no error)");
+            "s.json: uavs[1] id \"7\" is already the id of uavs[0]");
+  // A fire without an id has the id of its position, which no other fire may take.
+  EXPECT_EQ(scenario_error(scenario_with(R"("radius": 10})", R"("radius": 10, "id": "fire-1"})")),
+            "s.json: fires[1] has no id and its default id \"fire-1\" is already the id of fires[0]");
+  EXPECT_EQ(scenario_error(scenario_with(R"("radius": 8})", R"("radius": 8, "id": ""})")),
+            "s.json: fires[1].id must be a non-empty string or a whole number (got \"\")");
   EXPECT_EQ(scenario_error(scenario_with(R"("radius": 8})", R"("radius": 8, "id": 1.5})")),
-            "s.json: fires[1].id must be a string or a whole number (got 1.5)");
+            "s.json: fires[1].id must be a non-empty string or a whole number (got 1.5)");
   EXPECT_EQ(scenario_error(scenario_with(R"("radius": 8})", R"("radius": 8, "id": [1]})")),
-            "s.json: fires[1].id must be a string or a whole number (got [1])");
+            "s.json: fires[1].id must be a non-empty string or a whole number (got [1])");
 }
 
 TEST(HostileInputs, DuplicateKeysAreRefusedWhereverTheyAre) {
@@ -228,7 +233,7 @@ TEST(HostileInputs, CliExitsTwoWithOneLineAndWritesNothing) {
       {"dup.json", scenario_with(R"("speed": 20)", R"("speed": 20, "speed": 30)"), "error: dup.json: the top level has the key \"speed\" twice"},
       {"deep.json", std::string(100000, '['), "error: deep.json: lists and objects nested deeper than 64 levels"},
       {"ids.json", scenario_with(R"({"x": 0, "y": 0}, {"x": 500, "y": 500})", R"({"x": 0, "y": 0, "id": "u"}, {"x": 500, "y": 500, "id": "u"})"),
-       "error: ids.json: uavs[1].id \"u\" is already the id of uavs[0]"},
+       "error: ids.json: uavs[1] id \"u\" is already the id of uavs[0]"},
       {"utf8.json", "{\"name\": \"\xff\"}", "error: utf8.json: not valid JSON: parse error at line 1, column 11: syntax error while parsing value - "
                                             "invalid string: ill-formed UTF-8 byte; last read: '\"\\xff'"},
       {"bin.json", binary, ""},

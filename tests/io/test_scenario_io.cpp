@@ -47,6 +47,32 @@ TEST(ScenarioIo, RoundTripsExactly) {
   EXPECT_EQ(again, valid());
 }
 
+// Ids survive a write and a read: as given (a whole number as its text), the default of the
+// position where none is given, which the writer leaves out since it reads back the same.
+TEST(ScenarioIo, RoundTripKeepsIds) {
+  json doc = valid();
+  doc["uavs"][0]["id"] = "alpha";
+  doc["uavs"][1]["id"] = 7;
+  doc["fires"][1]["id"] = "fire-1";  // the default of its position, written out
+  const ScenarioSpec s = parse_scenario(doc, "s.json");
+  ASSERT_EQ(s.uavs.size(), 2u);
+  EXPECT_EQ(s.uavs[0].id, "alpha");
+  EXPECT_EQ(s.uavs[1].id, "7");
+  EXPECT_EQ(s.fires[0].id, "fire-0");
+  EXPECT_EQ(s.fires[1].id, "fire-1");
+
+  const json written = scenario_to_json(s);
+  EXPECT_EQ(written["uavs"][0]["id"], "alpha");
+  EXPECT_EQ(written["uavs"][1]["id"], "7");
+  EXPECT_FALSE(written["fires"][0].contains("id"));
+  EXPECT_FALSE(written["fires"][1].contains("id"));
+  const ScenarioSpec again = parse_scenario(written, "s.json");
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(again.uavs[k].id, s.uavs[k].id) << k;
+    EXPECT_EQ(again.fires[k].id, s.fires[k].id) << k;
+  }
+}
+
 struct BadCase {
   const char* pointer;  // JSON pointer to change
   json value;           // new value (null: remove the field)

@@ -4,7 +4,8 @@
 // (radius or area, optional spread_rate, id) or "uav" (optional speed, quench_rate, id); the
 // collection's "properties" may give the mission's speed, quench_rate, spread_rate and name.
 // Positions are projected to a local metric plane (projection.hpp); the GeoContext keeps the
-// projection and the ids so that a plan can be written back in longitude/latitude.
+// projection so that a plan can be written back in longitude/latitude. Ids go to the scenario
+// (UavSpec::id, FireSpec::id; model/ids.hpp).
 #pragma once
 
 #include <optional>
@@ -28,7 +29,6 @@ inline constexpr double kDefaultSpreadRate = 0.07;  // m/s
 
 struct GeoContext {
   std::optional<LocalProjection> projection;
-  std::vector<std::string> fire_ids, uav_ids;  // in the order of ScenarioSpec::fires / uavs
 };
 
 ScenarioSpec parse_geojson_scenario(const nlohmann::json& doc, const std::string& file, GeoContext* geo = nullptr);

@@ -24,6 +24,9 @@ class Fields {
   std::optional<double> optional_positive(std::string_view key) const;
   double coordinate(std::string_view key) const;  // finite, |value| ≤ kMaxCoordinate
   std::optional<std::string> optional_string(std::string_view key) const;
+  // An id (model/ids.hpp): a non-empty string, or a whole number kept as its decimal text, so
+  // that 7 and "7" are one id in every reader.
+  std::optional<std::string> optional_id(std::string_view key) const;
   const nlohmann::json& array(std::string_view key, std::size_t max_size) const;
   const nlohmann::json& object(std::string_view key) const;
 

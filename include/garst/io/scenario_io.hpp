@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,7 +22,22 @@ ScenarioSpec parse_scenario(const nlohmann::json& doc, const std::string& file);
 // A fire's size and spread rate from its fields, shared by the JSON and GeoJSON readers:
 // exactly one of radius (m) or area (m²), both > 0, and an optional spread_rate > 0.
 FireSpec parse_fire_size(const Fields& fields);
+
+// One UAV or fire in an id check: where it is in the file (for messages) and its id as given
+// ("" when none: it is then set to `fallback`, the default id of its position).
+struct IdSlot {
+  std::string where;
+  std::string* id;
+  std::string fallback;
+};
+// The ids of `slots` (in file order) made unique, shared by the JSON and GeoJSON readers: the
+// given ids are claimed first, so that of two equal ones the later is named, then the defaults
+// of the others. InputError, e.g. "s.json: fires[2] id "a" is already the id of fires[0]" or
+// "s.json: fires[1] has no id and its default id "fire-0" is already the id of fires[0]".
+void settle_ids(const std::vector<IdSlot>& slots, const std::string& file);
+
 ScenarioSpec read_scenario_file(const std::string& path);
+// Ids equal to the default of their position (model/ids.hpp) are left out: they read back the same.
 nlohmann::json scenario_to_json(const ScenarioSpec& spec);
 
 }  // namespace garst::io

@@ -18,16 +18,20 @@ Routes parse_routes(const nlohmann::json& doc, const std::string& file, const Sc
 Routes read_routes_file(const std::string& path, const Scenario& scenario);
 
 nlohmann::json metrics_to_json(const Metrics& m);
-nlohmann::json schedule_to_json(const std::vector<Task>& schedule);
+// One entry per task; beside the indices "uav" and "fire", their ids "uav_id" and "fire_id".
+nlohmann::json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedule);
 nlohmann::json history_to_json(const std::vector<GenerationRecord>& history);
 
 struct SolutionRecord {
   std::string solver;
   std::uint64_t seed = 0;
   double runtime_s = 0;
+  const Scenario* scenario = nullptr;
   const SolveResult* result = nullptr;
   const Evaluation* evaluation = nullptr;
 };
+// Beside "routes" (fire indices per UAV), "uav_ids" (one per route) and "route_fire_ids" (the
+// routes with fire ids), so that the plan reads without the scenario; parse_routes ignores them.
 nlohmann::json solution_to_json(const SolutionRecord& record);
 
 // Writes `content` to `path` whole or not at all: a temporary file in the same folder, flushed,

@@ -13,6 +13,7 @@ struct UavSpec {
   double x = 0, y = 0;
   std::optional<double> speed;        // overrides ScenarioSpec::speed
   std::optional<double> quench_rate;  // overrides ScenarioSpec::quench_rate
+  std::string id = "";                // a label for people (model/ids.hpp); "" = uav-<k>
 };
 
 struct FireSpec {
@@ -20,6 +21,7 @@ struct FireSpec {
   double initial_area = 0;            // m², A_j0 (= pi·radius² when a radius was given)
   std::optional<double> radius;       // m, as the file gave it (kept for exact round trips)
   std::optional<double> spread_rate;  // overrides ScenarioSpec::spread_rate
+  std::string id = "";                // a label for people (model/ids.hpp); "" = fire-<k>
 };
 
 struct AreaSpec {
