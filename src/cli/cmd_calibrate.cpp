@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/io/study_io.hpp"
 #include "garst/study/calibration.hpp"
 #include "options.hpp"
 
@@ -27,23 +28,6 @@ void print_point(const CalibrationPoint& point) {
                 row.mean_quench_min, row.mean_fer);
   std::printf("\n");
   std::fflush(stdout);
-}
-
-nlohmann::json to_json(const CalibrationResult& r) {
-  nlohmann::json doc = {{"best_spread_rate", r.points[r.best].spread_rate}, {"points", nlohmann::json::array()}};
-  for (const auto& point : r.points) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& row : point.rows)
-      rows.push_back({{"fires", row.fires},
-                      {"runs", row.runs},
-                      {"success_rate", row.success_rate},
-                      {"mean_completion_min", row.mean_completion_min},
-                      {"mean_quench_min", row.mean_quench_min},
-                      {"mean_fer", row.mean_fer},
-                      {"mean_infeasible", row.mean_infeasible}});
-    doc["points"].push_back({{"spread_rate", point.spread_rate}, {"score", point.score}, {"rows", rows}});
-  }
-  return doc;
 }
 
 }  // namespace
@@ -78,7 +62,7 @@ void add_calibrate(CLI::App& app) {
     print_header();
     const CalibrationResult r = calibrate_spread_rate(args->options, print_point);
     std::printf("best phi_s = %.4f m/s (score %.4f)\n", r.points[r.best].spread_rate, r.points[r.best].score);
-    if (!args->json_out.empty()) io::write_file_atomic(args->json_out, to_json(r).dump(2) + "\n");
+    if (!args->json_out.empty()) io::write_file_atomic(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
   });
 }
 

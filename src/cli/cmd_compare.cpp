@@ -1,12 +1,17 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "commands.hpp"
+#include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/io/study_io.hpp"
 #include "garst/study/compare.hpp"
+#include "garst/util/error.hpp"
 #include "options.hpp"
 
 namespace garst::cli {
@@ -31,57 +36,19 @@ std::string table(const CompareResult& r) {
   return out.str();
 }
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json to_json(const CompareResult& r) {
-  nlohmann::json doc;
-  for (const CompareRow& row : r.rows)
-    doc["rows"].push_back({{"solver", row.solver},
-                           {"ran", row.ran},
-                           {"successes", row.successes},
-                           {"mean_infeasible", row.mean_infeasible},
-                           {"mean_quench_s", row.mean_quench_s},
-                           {"gap_defined", row.gap_defined},
-                           {"mean_gap_pct", number_or_null(row.mean_gap_pct)},
-                           {"best_hits", row.best_hits},
-                           {"median_runtime_s", number_or_null(row.median_runtime_s)},
-                           {"median_cpu_s", number_or_null(row.median_cpu_s)}});
-  for (const CompareRun& run : r.runs) {
-    nlohmann::json j = {{"instance", r.instance_names[run.instance]}, {"solver", run.solver}, {"seed", run.seed},
-                        {"ran", run.ran}};
-    if (run.ran) {
-      j["metrics"] = io::metrics_to_json(run.metrics);
-      j["runtime_s"] = run.runtime_s;
-      j["cpu_s"] = run.cpu_s;
-      j["routes"] = run.routes;
-      j["info"] = run.info;
-      j["proven_optimal"] = run.proven_optimal;
-      j["gap_pct"] = number_or_null(gap_pct(run.objective(), r.best_known[run.instance]));
-    } else {
-      j["refusal"] = run.refusal;
-    }
-    doc["runs"].push_back(j);
-  }
-  return doc;
-}
-
-std::string to_csv(const CompareResult& r) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "instance,solver,seed,ran,success,infeasible,total_quench_time_s,completion_time_s,mean_fer,runtime_s,"
-         "proven_optimal,gap_pct,cpu_s\n";
-  for (const CompareRun& run : r.runs) {
-    out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran << ",";
-    if (run.ran)
-      out << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
-          << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.runtime_s << ","
-          << run.proven_optimal << "," << gap_pct(run.objective(), r.best_known[run.instance]) << ","
-          << run.cpu_s;
-    else
-      out << ",,,,,,,,";
-    out << "\n";
-  }
-  return out.str();
+// Every *.json of `folder`, sorted by name, as the instances.
+std::vector<NamedScenario> read_scenario_folder(const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw InputError("--scenarios must be a folder (got " + folder + ")");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError("--scenarios folder has no .json files (got " + folder + ")");
+  std::vector<NamedScenario> scenarios;
+  for (const auto& f : files) scenarios.push_back({f.filename().string(), io::read_scenario_file(f.string())});
+  return scenarios;
 }
 
 }  // namespace
@@ -89,7 +56,7 @@ std::string to_csv(const CompareResult& r) {
 void add_compare(CLI::App& app) {
   struct Args {
     CompareOptions options;
-    std::string solvers = "garst,greedy", json_out, csv_out;
+    std::string solvers = "garst,greedy", scenarios_dir, json_out, csv_out;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("compare", "Run several solvers on the same instances and tabulate them");
@@ -102,7 +69,7 @@ void add_compare(CLI::App& app) {
   cmd->add_option("--width", args->options.generator.width, "Area width, m")->capture_default_str()->check(CLI::Range(1.0, 1e7));
   cmd->add_option("--height", args->options.generator.height, "Area height, m")->capture_default_str()->check(CLI::Range(1.0, 1e7));
   cmd->add_option("--solvers", args->solvers, "Comma-separated solver names")->capture_default_str();
-  cmd->add_option("--scenarios", args->options.scenarios_dir, "Read the instances from this folder's *.json instead");
+  cmd->add_option("--scenarios", args->scenarios_dir, "Read the instances from this folder's *.json instead");
   cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-solve wall-clock limit, s")->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--threads", args->options.solve.threads, "Threads per solve")->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("--json", args->json_out, "Write every run and the table as JSON");
@@ -112,10 +79,11 @@ void add_compare(CLI::App& app) {
     std::stringstream list(args->solvers);
     for (std::string name; std::getline(list, name, ',');)
       if (!name.empty()) args->options.solvers.push_back(name);
+    if (!args->scenarios_dir.empty()) args->options.scenarios = read_scenario_folder(args->scenarios_dir);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);
-    if (!args->json_out.empty()) io::write_file_atomic(args->json_out, to_json(r).dump(2) + "\n");
-    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, to_csv(r));
+    if (!args->json_out.empty()) io::write_file_atomic(args->json_out, io::compare_to_json(r).dump(2) + "\n");
+    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::compare_to_csv(r));
     std::cout << table(r);
   });
 }

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/io/study_io.hpp"
 #include "garst/study/montecarlo.hpp"
 #include "garst/util/error.hpp"
 #include "options.hpp"
@@ -45,44 +46,6 @@ std::string table(const MonteCarloResult& r) {
       out << line;
     }
   }
-  return out.str();
-}
-
-nlohmann::json to_json(const MonteCarloResult& r, const std::string& solver, std::uint64_t seed) {
-  nlohmann::json doc = {{"solver", solver}, {"seed", seed}, {"rows", nlohmann::json::array()}};
-  for (const auto& row : r.rows) {
-    nlohmann::json j = {{"fires", row.fires},
-                        {"uavs", row.uavs},
-                        {"runs", row.runs},
-                        {"success_rate", row.success_rate},
-                        {"mean_completion_min", row.mean_completion_min},
-                        {"mean_quench_min", row.mean_quench_min},
-                        {"mean_fer", row.mean_fer},
-                        {"mean_infeasible", row.mean_infeasible}};
-    if (!row.table1.is_null()) j["table1"] = row.table1;
-    doc["rows"].push_back(j);
-  }
-  for (const auto& run : r.runs) {
-    nlohmann::json j = {{"fires", run.fires},
-                        {"run", run.run},
-                        {"layout_seed", run.layout_seed},
-                        {"scenario_seed", run.scenario_seed},
-                        {"solver_seed", run.solver_seed},
-                        {"metrics", io::metrics_to_json(run.metrics)}};
-    doc["runs"].push_back(j);
-  }
-  return doc;
-}
-
-std::string to_csv(const MonteCarloResult& r) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,total_quench_time_s,completion_time_s,"
-         "mean_fer,J\n";
-  for (const auto& run : r.runs)
-    out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << "," << run.solver_seed
-        << "," << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
-        << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.metrics.J << "\n";
   return out.str();
 }
 
@@ -132,8 +95,8 @@ void add_montecarlo(CLI::App& app) {
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
     const MonteCarloResult r = run_montecarlo(args->options);
     if (!args->json_out.empty())
-      io::write_file_atomic(args->json_out, to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
-    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, to_csv(r));
+      io::write_file_atomic(args->json_out, io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
+    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::montecarlo_to_csv(r));
     std::cout << table(r);
   });
 }

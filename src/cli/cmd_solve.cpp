@@ -66,8 +66,8 @@ void add_solve(CLI::App& app) {
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
 
     const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
-    const nlohmann::json doc =
-        io::solution_to_json({solver->name(), args->seed, runtime, &scenario, &result, &evaluation});
+    const nlohmann::json doc = io::solution_to_json({solver->name(), args->seed, runtime, &scenario,
+                                                     &result.routes, &result.history, &result.info, &evaluation});
     io::write_file_atomic(output, doc.dump(2) + "\n");
     if (!args->svg.empty())
       io::write_file_atomic(args->svg, plot::route_map_svg(scenario, evaluation,

@@ -15,26 +15,13 @@
 #include "garst/io/geojson.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/util/error.hpp"
+#include "garst/util/text.hpp"
 
 namespace garst::io {
 
 using nlohmann::json;
 
 namespace {
-
-std::string in_quotes(std::string_view value) {
-  std::string v(value.substr(0, 40));
-  if (value.size() > 40) v += "...";
-  return "\"" + v + "\"";
-}
-
-std::optional<double> to_number(std::string_view text) {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
 
 std::optional<int> to_int(std::string_view text) {
   int value = 0;
@@ -46,8 +33,9 @@ std::optional<int> to_int(std::string_view text) {
 
 bool leap(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
 
-// "YYYY-MM-DD" as YYYYMMDD, or nullopt.
-std::optional<std::int64_t> parse_date(std::string_view t) {
+}  // namespace
+
+std::optional<std::int64_t> parse_firms_date(std::string_view t) {
   if (t.size() != 10 || t[4] != '-' || t[7] != '-') return std::nullopt;
   const auto y = to_int(t.substr(0, 4)), m = to_int(t.substr(5, 2)), d = to_int(t.substr(8, 2));
   if (!y || !m || !d || *y < 1900 || *m < 1 || *m > 12 || *d < 1) return std::nullopt;
@@ -55,6 +43,8 @@ std::optional<std::int64_t> parse_date(std::string_view t) {
   if (*d > kDays[*m - 1] + (*m == 2 && leap(*y) ? 1 : 0)) return std::nullopt;
   return std::int64_t{*y} * 10000 + *m * 100 + *d;
 }
+
+namespace {
 
 // FIRMS acq_time "hhmm" (leading zeros sometimes dropped: "5" is 00:05) as hhmm, or nullopt.
 std::optional<int> parse_hhmm(std::string_view t) {
@@ -153,7 +143,7 @@ class Row {
   }
 
   double number_in(std::size_t column, const std::string& name, double low, double high) const {
-    const auto v = to_number(text(column));
+    const auto v = finite_number(text(column));
     if (!v || *v < low || *v > high)
       fail(column, name, "must be a number in [" + shortest(low) + ", " + shortest(high) + "]");
     return *v;
@@ -175,7 +165,7 @@ FirmsDetection read_detection(const Row& row, const Columns& c, std::size_t line
   d.line = line;
   d.at.lat = row.number_in(c.latitude, "latitude", -90, 90);
   d.at.lon = row.number_in(c.longitude, "longitude", -180, 180);
-  const auto date = parse_date(row.text(c.acq_date));
+  const auto date = parse_firms_date(row.text(c.acq_date));
   if (!date) row.fail(c.acq_date, "acq_date", "must be a date YYYY-MM-DD");
   const auto hhmm = parse_hhmm(row.text(c.acq_time));
   if (!hhmm) row.fail(c.acq_time, "acq_time", "must be a UTC time hhmm");
@@ -222,75 +212,6 @@ FirmsTable read_firms_csv(const std::string& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return parse_firms_csv(buffer.str(), path);
-}
-
-// ---- command-line values ---------------------------------------------------------------------
-
-namespace {
-
-std::vector<double> numbers_list(const std::string& text, const std::string& option, std::size_t count,
-                                 const char* form) {
-  const auto parts = split_fields(text);
-  std::vector<double> out;
-  for (auto p : parts) {
-    const auto v = to_number(p);
-    if (!v) break;
-    out.push_back(*v);
-  }
-  if (parts.size() != count || out.size() != count)
-    throw InputError(option + " must be " + form + " (got " + in_quotes(text) + ")");
-  return out;
-}
-
-void check_lonlat(double lon, double lat, const std::string& option, const std::string& text) {
-  if (lon < -180 || lon > 180 || lat < -90 || lat > 90)
-    throw InputError(option + " needs a longitude in [-180, 180] and a latitude in [-90, 90] (got " + in_quotes(text) +
-                     ")");
-}
-
-}  // namespace
-
-BBox parse_bbox(const std::string& text, const std::string& option) {
-  const auto v = numbers_list(text, option, 4, "W,S,E,N in degrees");
-  BBox b{v[0], v[1], v[2], v[3]};
-  check_lonlat(b.west, b.south, option, text);
-  check_lonlat(b.east, b.north, option, text);
-  // A box across the antimeridian (W > E) is not supported: give two imports instead.
-  if (b.west > b.east || b.south > b.north)
-    throw InputError(option + " must have W <= E and S <= N (got " + in_quotes(text) + ")");
-  return b;
-}
-
-LonLat parse_lonlat(const std::string& text, const std::string& option) {
-  const auto v = numbers_list(text, option, 2, "LON,LAT in degrees");
-  check_lonlat(v[0], v[1], option, text);
-  return {v[0], v[1]};
-}
-
-FirmsTime parse_firms_time(const std::string& text, const std::string& option) {
-  std::string_view t = text;
-  if (!t.empty() && (t.back() == 'Z' || t.back() == 'z')) t.remove_suffix(1);
-  const auto date = parse_date(t.substr(0, std::min<std::size_t>(t.size(), 10)));
-  std::optional<int> hhmm = 0;
-  if (t.size() != 10) {
-    hhmm.reset();
-    if (t.size() == 16 && (t[10] == 'T' || t[10] == ' ') && t[13] == ':') {
-      const auto h = to_int(t.substr(11, 2)), m = to_int(t.substr(14, 2));
-      if (h && m && *h >= 0 && *h < 24 && *m >= 0 && *m < 60) hhmm = *h * 100 + *m;
-    }
-  }
-  if (!date || !hhmm)
-    throw InputError(option + " must be a UTC time YYYY-MM-DD or YYYY-MM-DDThh:mm (got " + in_quotes(text) + ")");
-  return *date * 10000 + *hhmm;
-}
-
-RadiusRule parse_radius_rule(const std::string& text, const std::string& option) {
-  if (text == "frp") return {};
-  if (text.rfind("fixed:", 0) == 0) {
-    const auto r = to_number(std::string_view(text).substr(6));
-    if (r && *r >= 1e-3 && *r <= 1e5) return {false, *r};
-  }
-  throw InputError(option + " must be frp or fixed:R with R in [0.001, 1e5] metres (got " + in_quotes(text) + ")");
 }
 
 double frp_area(double frp_mw) {
@@ -367,13 +288,13 @@ namespace {
 
 double detection_area(const FirmsTable& table, const FirmsDetection& d, const RadiusRule& rule) {
   if (!rule.from_frp) return std::numbers::pi * rule.fixed_radius * rule.fixed_radius;
-  if (!d.frp) throw InputError(table.file + ": has no frp column, needed by --radius-from frp (use fixed:R)");
+  if (!d.frp) throw InputError(table.file + ": has no frp column, needed to size fires from their FRP (give a fixed radius)");
   // 1 W: the smallest power whose blackbody area (1.8e-5 m²) a scenario file still accepts
   // with margin (sizes must be at least 1e-12); real detections are above 0.1 MW.
   if (!(*d.frp >= 1e-6))
     throw InputError(table.file + ":" + std::to_string(d.line) + ":" + std::to_string(table.frp_column) +
-                     ": frp must be at least 1e-6 MW for --radius-from frp (got " + in_quotes(json(*d.frp).dump()) +
-                     "); use --radius-from fixed:R");
+                     ": frp must be at least 1e-6 MW to size a fire from its FRP (got " + in_quotes(json(*d.frp).dump()) +
+                     "); give a fixed radius");
   return frp_area(*d.frp);
 }
 
@@ -430,7 +351,7 @@ LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const st
     std::snprintf(text, sizeof text, "reach %.0f km from their centre; garst plans within %.0f km of it", farthest / 1000,
                   LocalProjection::kMaxRadius / 1000);
     throw InputError(std::string("import-firms: the detections kept and the UAV bases ") + text +
-                     ": narrow them with --bbox");
+                     ": narrow the bounding box");
   }
   for (const auto& d : kept) fire_xy.push_back(projection.forward(d.at));
   return projection;
@@ -451,10 +372,10 @@ std::vector<FirmsDetection> kept_detections(const FirmsTable& table, const Firms
   std::vector<FirmsDetection> kept = filter_detections(table.detections, options.bbox, options.since);
   if (kept.empty())
     throw InputError(table.file + ": no detection passes the filters (" + std::to_string(table.rows) +
-                     " rows; check --bbox and --since)");
+                     " rows; check the bounding box and the start time)");
   if (kept.size() > kMaxFirmsDetections)
     throw InputError(table.file + ": " + std::to_string(kept.size()) + " detections pass the filters, more than " +
-                     std::to_string(kMaxFirmsDetections) + ": narrow --bbox or --since");
+                     std::to_string(kMaxFirmsDetections) + ": narrow the bounding box or the time span");
   return kept;
 }
 
@@ -464,7 +385,7 @@ std::vector<Cluster> build_clusters(const FirmsTable& table, const FirmsImport& 
   std::vector<Cluster> clusters(*std::max_element(cluster_of.begin(), cluster_of.end()) + 1);
   if (clusters.size() > kMaxFires)
     throw InputError(table.file + ": " + std::to_string(clusters.size()) + " fires, more than the limit " +
-                     std::to_string(kMaxFires) + ": narrow --bbox or --since, or raise --cluster-distance");
+                     std::to_string(kMaxFires) + ": narrow the bounding box or the time span, or raise the cluster distance");
   for (std::size_t k = 0; k < kept.size(); ++k) {
     Cluster& c = clusters[cluster_of[k]];
     c.members.push_back(&kept[k]);
@@ -502,9 +423,9 @@ json mission_properties(const FirmsTable& table, const FirmsImport& options, std
 
 json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, FirmsImportReport* report) {
   if (options.uavs.empty())
-    throw InputError("import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
+    throw InputError("import-firms needs at least one UAV base");
   if (options.uavs.size() > kMaxUavs)
-    throw InputError("import-firms: at most " + std::to_string(kMaxUavs) + " --uav bases");
+    throw InputError("import-firms: at most " + std::to_string(kMaxUavs) + " UAV bases");
   const std::vector<FirmsDetection> kept = kept_detections(table, options);
   std::vector<PlanePoint> xy;
   const LocalProjection projection = projection_for(kept, options.uavs, xy);

@@ -307,8 +307,7 @@ json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation&
 void write_plan_geojson(const std::string& path, const Scenario& scenario, const GeoContext& geo,
                         const Evaluation& evaluation, const PlanInfo& info) {
   if (!geo.projection)
-    throw InputError("--geojson " + path +
-                     ": the scenario has no longitude/latitude to draw the plan with (give a .geojson scenario)");
+    throw InputError(path + ": the scenario has no longitude/latitude to draw the plan with (give a .geojson scenario)");
   write_file_atomic(path, plan_to_geojson(scenario, geo, evaluation, info).dump(1) + "\n");
 }
 

@@ -76,19 +76,19 @@ json history_to_json(const std::vector<GenerationRecord>& history) {
 
 json solution_to_json(const SolutionRecord& r) {
   json doc = {{"solver", r.solver}, {"seed", r.seed}, {"runtime_s", r.runtime_s}};
-  doc["routes"] = r.result->routes;
+  doc["routes"] = *r.routes;
   doc["uav_ids"] = json::array();
   doc["route_fire_ids"] = json::array();
-  for (std::size_t i = 0; i < r.result->routes.size(); ++i) {
+  for (std::size_t i = 0; i < r.routes->size(); ++i) {
     doc["uav_ids"].push_back(r.scenario->spec().uavs[i].id);
     json fire_ids = json::array();
-    for (int fire : r.result->routes[i]) fire_ids.push_back(r.scenario->spec().fires[fire].id);
+    for (int fire : (*r.routes)[i]) fire_ids.push_back(r.scenario->spec().fires[fire].id);
     doc["route_fire_ids"].push_back(std::move(fire_ids));
   }
   doc["metrics"] = metrics_to_json(r.evaluation->metrics);
   doc["schedule"] = schedule_to_json(*r.scenario, r.evaluation->schedule);
-  if (!r.result->history.empty()) doc["history"] = history_to_json(r.result->history);
-  if (!r.result->info.empty()) doc["info"] = r.result->info;
+  if (r.history && !r.history->empty()) doc["history"] = history_to_json(*r.history);
+  if (r.info && !r.info->empty()) doc["info"] = *r.info;
   return doc;
 }
 

@@ -397,7 +397,7 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
   } catch (const OutOfReach& e) {
     const std::string why = "exact: instance out of reach (" + e.reason + ")";
     if (!(options.time_limit_s < kInf))
-      throw InputError(why + "; use a smaller instance or give --time-limit for a best-effort answer");
+      throw InputError(why + "; use a smaller instance or give a time limit for a best-effort answer");
     // Best effort: the optimum was not proved, return the greedy plan.
     SolveResult result;
     result.routes = greedy_routes(scenario);

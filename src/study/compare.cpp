@@ -4,9 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <filesystem>
 
-#include "garst/io/scenario_io.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst {
@@ -19,16 +17,8 @@ struct Instance {
 
 std::vector<Instance> load_instances(const CompareOptions& o) {
   std::vector<Instance> out;
-  if (!o.scenarios_dir.empty()) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::is_directory(o.scenarios_dir, ec)) throw InputError("--scenarios must be a folder (got " + o.scenarios_dir + ")");
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(o.scenarios_dir))
-      if (e.path().extension() == ".json") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError("--scenarios folder has no .json files (got " + o.scenarios_dir + ")");
-    for (const auto& f : files) out.push_back({f.filename().string(), Scenario(io::read_scenario_file(f.string()))});
+  if (!o.scenarios.empty()) {
+    for (const NamedScenario& given : o.scenarios) out.push_back({given.name, Scenario(given.spec)});
     return out;
   }
   Rng rng(o.seed);
@@ -107,10 +97,10 @@ double gap_pct(const Objective& run, const Objective& best) {
 }
 
 CompareResult run_comparison(const CompareOptions& o) {
-  if (o.solvers.empty()) throw InputError("--solvers must name at least one solver");
+  if (o.solvers.empty()) throw InputError("compare needs at least one solver");
   std::vector<std::unique_ptr<Solver>> solvers;
   for (const auto& name : o.solvers) {
-    if (std::count(o.solvers.begin(), o.solvers.end(), name) > 1) throw InputError("--solvers names " + name + " twice");
+    if (std::count(o.solvers.begin(), o.solvers.end(), name) > 1) throw InputError("compare: the solver list names " + name + " twice");
     solvers.push_back(make_solver(name));
   }
   const std::vector<Instance> instances = load_instances(o);

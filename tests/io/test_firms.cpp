@@ -13,6 +13,7 @@
 #include "garst/io/firms.hpp"
 #include "garst/io/geojson.hpp"
 #include "garst/model/scenario.hpp"
+#include "firms_options.hpp"  // the command line's parsers of --bbox, --uav, --since, --radius-from
 #include "garst/util/error.hpp"
 #include "io/geo_test_support.hpp"
 
@@ -21,6 +22,7 @@ namespace {
 
 using nlohmann::json;
 using test::TempDir;
+using cli::parse_bbox, cli::parse_firms_time, cli::parse_lonlat, cli::parse_radius_rule;
 
 constexpr const char* kModisHeader =
     "latitude,longitude,brightness,scan,track,acq_date,acq_time,satellite,confidence,version,bright_t31,frp,daynight\n";
@@ -254,7 +256,7 @@ TEST(Firms, CommandLineImportsThenSolves) {
   const std::string weaker = dir.write("weaker.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-7,N\n");
   r = test::run_garst(dir, "import-firms " + weaker + " --uav=-122.5,38.45 -o " + dir.file("weaker.geojson"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: " + weaker + ":2:12: frp must be at least 1e-6 MW for --radius-from frp (got \"1e-07\"); use --radius-from fixed:R\n");
+  EXPECT_EQ(r.err, "error: " + weaker + ":2:12: frp must be at least 1e-6 MW to size a fire from its FRP (got \"1e-07\"); give a fixed radius\n");
   r = test::run_garst(dir, "import-firms " + weak + " --radius-from fixed:0.001 --uav=-122.5,38.45 -o " + dir.file("tiny.geojson"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(test::run_garst(dir, "solve " + dir.file("tiny.geojson") + " -q -o " + dir.file("tiny.sol.json")).status, 0);

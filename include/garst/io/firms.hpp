@@ -48,17 +48,13 @@ struct BBox {
   double west = -180, south = -90, east = 180, north = 90;
 };
 
-// Command-line values: "W,S,E,N"; "LON,LAT"; "YYYY-MM-DD[(T| )hh:mm[Z]]" (UTC); "frp" or
-// "fixed:R". InputError naming `option` on a bad value.
-BBox parse_bbox(const std::string& text, const std::string& option);
-LonLat parse_lonlat(const std::string& text, const std::string& option);
-FirmsTime parse_firms_time(const std::string& text, const std::string& option);
-
 struct RadiusRule {
   bool from_frp = true;       // area = FRP / (σ·T⁴), see kFlameTemperature
   double fixed_radius = 0;    // m, when !from_frp
 };
-RadiusRule parse_radius_rule(const std::string& text, const std::string& option);
+
+// A FIRMS acq_date "YYYY-MM-DD" (a real calendar day, year ≥ 1900) as YYYYMMDD, or nullopt.
+std::optional<std::int64_t> parse_firms_date(std::string_view text);
 
 // The FRP rule: a blackbody at a flaming temperature radiates σT⁴ per m², so a detection of
 // FRP P MW is read as P / (σT⁴) m² of actively burning ground (the Stefan–Boltzmann reading

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "garst/solvers/solver.hpp"
+#include "garst/schedule/history.hpp"
 
 namespace garst::io {
 

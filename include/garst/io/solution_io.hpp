@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "garst/schedule/evaluator.hpp"
-#include "garst/solvers/solver.hpp"
+#include "garst/schedule/history.hpp"
 
 namespace garst::io {
 
@@ -27,7 +27,9 @@ struct SolutionRecord {
   std::uint64_t seed = 0;
   double runtime_s = 0;
   const Scenario* scenario = nullptr;
-  const SolveResult* result = nullptr;
+  const Routes* routes = nullptr;                         // the plan, as the solver returned it
+  const std::vector<GenerationRecord>* history = nullptr;  // written when not empty
+  const nlohmann::json* info = nullptr;                    // the solver's report; written when not empty
   const Evaluation* evaluation = nullptr;
 };
 // Beside "routes" (fire indices per UAV), "uav_ids" (one per route) and "route_fire_ids" (the

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "garst/schedule/evaluator.hpp"
-#include "garst/solvers/solver.hpp"
+#include "garst/schedule/history.hpp"
 
 namespace garst::plot {
 

@@ -14,6 +14,7 @@
 
 #include "garst/model/scenario.hpp"
 #include "garst/schedule/evaluator.hpp"
+#include "garst/schedule/history.hpp"
 #include "garst/util/random.hpp"
 
 namespace garst {
@@ -24,14 +25,6 @@ struct SolveOptions {
   EvaluationOptions evaluation;
   // Progress lines for stderr on long runs; may be empty.
   std::function<void(const std::string&)> progress;
-};
-
-// One generation of a population-based solver (the solution file's "history").
-struct GenerationRecord {
-  int generation = 0;
-  double best_J = 0, mean_J = 0;
-  int feasible = 0;  // chromosomes with no infeasible task
-  int population = 0;
 };
 
 struct SolveResult {

@@ -13,12 +13,19 @@
 
 namespace garst {
 
+// An instance given by the caller (e.g. read from a file by the CLI), with the name it is
+// reported under.
+struct NamedScenario {
+  std::string name;
+  ScenarioSpec spec;
+};
+
 struct CompareOptions {
-  GeneratorOptions generator;  // used when scenarios_dir is empty
+  GeneratorOptions generator;  // used when `scenarios` is empty
   int instances = 30;
   std::uint64_t seed = 1;
   std::vector<std::string> solvers;
-  std::string scenarios_dir;  // read every *.json (sorted by name) instead of generating
+  std::vector<NamedScenario> scenarios;  // solved in this order instead of generated instances
   SolveOptions solve;         // time limit, threads, evaluation options for each solve
   std::function<void(const std::string&)> progress;
 };

@@ -1,0 +1,124 @@
+#include "garst/io/study_io.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "garst/io/solution_io.hpp"
+
+namespace garst::io {
+
+using nlohmann::json;
+
+namespace {
+// JSON has no NaN or infinity: an undefined figure (no gap, no run) is written as null.
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// A Table II row, as montecarlo and calibrate write it.
+json row_to_json(const MonteCarloRow& row) {
+  return {{"fires", row.fires},
+          {"uavs", row.uavs},
+          {"runs", row.runs},
+          {"success_rate", row.success_rate},
+          {"mean_completion_min", row.mean_completion_min},
+          {"mean_quench_min", row.mean_quench_min},
+          {"mean_fer", row.mean_fer},
+          {"mean_infeasible", row.mean_infeasible}};
+}
+
+// Every double written back exactly (17 significant digits), after the header line.
+void start_csv(std::ostringstream& out, const char* header) {
+  out.precision(17);
+  out << header << "\n";
+}
+}  // namespace
+
+json compare_to_json(const CompareResult& r) {
+  json doc;
+  for (const CompareRow& row : r.rows)
+    doc["rows"].push_back({{"solver", row.solver},
+                           {"ran", row.ran},
+                           {"successes", row.successes},
+                           {"mean_infeasible", row.mean_infeasible},
+                           {"mean_quench_s", row.mean_quench_s},
+                           {"gap_defined", row.gap_defined},
+                           {"mean_gap_pct", number_or_null(row.mean_gap_pct)},
+                           {"best_hits", row.best_hits},
+                           {"median_runtime_s", number_or_null(row.median_runtime_s)},
+                           {"median_cpu_s", number_or_null(row.median_cpu_s)}});
+  for (const CompareRun& run : r.runs) {
+    json j = {{"instance", r.instance_names[run.instance]}, {"solver", run.solver}, {"seed", run.seed},
+                        {"ran", run.ran}};
+    if (run.ran) {
+      j["metrics"] = metrics_to_json(run.metrics);
+      j["runtime_s"] = run.runtime_s;
+      j["cpu_s"] = run.cpu_s;
+      j["routes"] = run.routes;
+      j["info"] = run.info;
+      j["proven_optimal"] = run.proven_optimal;
+      j["gap_pct"] = number_or_null(gap_pct(run.objective(), r.best_known[run.instance]));
+    } else {
+      j["refusal"] = run.refusal;
+    }
+    doc["runs"].push_back(j);
+  }
+  return doc;
+}
+
+std::string compare_to_csv(const CompareResult& r) {
+  std::ostringstream out;
+  start_csv(out, "instance,solver,seed,ran,success,infeasible,total_quench_time_s,completion_time_s,mean_fer,"
+                 "runtime_s,proven_optimal,gap_pct,cpu_s");
+  for (const CompareRun& run : r.runs) {
+    out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran << ",";
+    if (run.ran)
+      out << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
+          << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.runtime_s << ","
+          << run.proven_optimal << "," << gap_pct(run.objective(), r.best_known[run.instance]) << ","
+          << run.cpu_s;
+    else
+      out << ",,,,,,,,";
+    out << "\n";
+  }
+  return out.str();
+}
+
+json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, std::uint64_t seed) {
+  json doc = {{"solver", solver}, {"seed", seed}, {"rows", json::array()}};
+  for (const auto& row : r.rows) {
+    json j = row_to_json(row);
+    if (!row.table1.is_null()) j["table1"] = row.table1;
+    doc["rows"].push_back(j);
+  }
+  for (const auto& run : r.runs) {
+    doc["runs"].push_back({{"fires", run.fires},
+                           {"run", run.run},
+                           {"layout_seed", run.layout_seed},
+                           {"scenario_seed", run.scenario_seed},
+                           {"solver_seed", run.solver_seed},
+                           {"metrics", metrics_to_json(run.metrics)}});
+  }
+  return doc;
+}
+
+std::string montecarlo_to_csv(const MonteCarloResult& r) {
+  std::ostringstream out;
+  start_csv(out, "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,total_quench_time_s,"
+                 "completion_time_s,mean_fer,J");
+  for (const auto& run : r.runs)
+    out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << "," << run.solver_seed
+        << "," << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
+        << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.metrics.J << "\n";
+  return out.str();
+}
+
+json calibration_to_json(const CalibrationResult& r) {
+  json doc = {{"best_spread_rate", r.points[r.best].spread_rate}, {"points", json::array()}};
+  for (const auto& point : r.points) {
+    json rows = json::array();
+    for (const auto& row : point.rows) rows.push_back(row_to_json(row));
+    doc["points"].push_back({{"spread_rate", point.spread_rate}, {"score", point.score}, {"rows", rows}});
+  }
+  return doc;
+}
+
+}  // namespace garst::io
