@@ -361,13 +361,6 @@ LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const st
 
 namespace {
 
-// The file's name as it goes into the scenario, with anything but printable ASCII replaced.
-std::string printable(std::string text) {
-  for (char& ch : text)
-    if (ch < 0x20 || ch >= 0x7f) ch = '_';
-  return text;
-}
-
 std::vector<FirmsDetection> kept_detections(const FirmsTable& table, const FirmsImport& options) {
   std::vector<FirmsDetection> kept = filter_detections(table.detections, options.bbox, options.since);
   if (kept.empty())
@@ -408,11 +401,11 @@ std::vector<Cluster> build_clusters(const FirmsTable& table, const FirmsImport& 
 // The mission: the default rates written out, and how the scenario was made.
 json mission_properties(const FirmsTable& table, const FirmsImport& options, std::size_t detections) {
   const std::filesystem::path source(table.file);
-  return {{"name", printable(source.stem().string())},
+  return {{"name", one_line(source.stem().string())},
           {"speed", kDefaultSpeed},
           {"quench_rate", kDefaultQuenchRate},
           {"spread_rate", kDefaultSpreadRate},
-          {"source", printable(source.filename().string())},
+          {"source", one_line(source.filename().string())},
           {"radius_rule",
            options.radius.from_frp ? std::string("frp") : "fixed:" + json(options.radius.fixed_radius).dump()},
           {"cluster_distance_m", options.cluster_distance},

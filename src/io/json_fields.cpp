@@ -15,23 +15,6 @@ namespace garst::io {
 
 using nlohmann::json;
 
-namespace {
-// Keeps an error on one printable line: control and non-ASCII bytes become \xNN.
-std::string printable(const std::string& text) {
-  std::string out;
-  for (const unsigned char ch : text) {
-    if (ch >= 0x20 && ch < 0x7f) {
-      out += static_cast<char>(ch);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", ch);
-      out += hex;
-    }
-  }
-  return out;
-}
-}  // namespace
-
 std::string show(const json& value) {
   if (value.is_number_float() && !std::isfinite(value.get<double>())) {
     const double d = value.get<double>();
@@ -72,7 +55,7 @@ class ParseGuard {
         Frame& frame = frames_.back();
         frame.key = parsed.get<std::string>();
         if (!frame.keys.insert(frame.key).second)
-          fail(container_path() + " has the key \"" + shorten(printable(frame.key)) + "\" twice");
+          fail(container_path() + " has the key \"" + shorten(one_line(frame.key)) + "\" twice");
         break;
       }
       case E::value:
@@ -106,7 +89,7 @@ class ParseGuard {
     for (std::size_t i = 0; i + 1 < frames_.size(); ++i) {
       const Frame& f = frames_[i];
       if (f.is_object)
-        path += (path.empty() ? "" : ".") + shorten(printable(f.key));
+        path += (path.empty() ? "" : ".") + shorten(one_line(f.key));
       else
         path += "[" + std::to_string(f.count - 1) + "]";
     }
@@ -156,7 +139,7 @@ json parse_json_text(std::string_view text, const std::string& file) {
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
-    what = printable(what);
+    what = one_line(what);
     if (what.size() > 200) what = what.substr(0, 197) + "...";  // a huge bad token stays one short line
     throw InputError(file + ": not valid JSON: " + what);
   }

@@ -5,12 +5,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "garst/util/error.hpp"
+
 namespace garst::plot {
 
 std::string xml_escape(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (const char c : text) {
+  // XML 1.0 allows no control characters (a JSON string may hold them) nor ill-formed UTF-8:
+  // the one escaping rule of garst (util/error.hpp) first, then XML's markup.
+  for (const char c : one_line(text)) {
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;

@@ -1,11 +1,10 @@
 #include "garst/study/montecarlo.hpp"
 
-#include <atomic>
-#include <condition_variable>
-#include <chrono>
-#include <exception>
+#include <algorithm>
 #include <mutex>
-#include <thread>
+
+#include "garst/util/stopwatch.hpp"
+#include "garst/util/worker_pool.hpp"
 
 namespace garst {
 namespace {
@@ -31,46 +30,24 @@ MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const Sce
   return run;
 }
 
-// Runs every plan on `threads` workers; results land at their plan's index, so the outcome is
-// the same for any thread count.
+// Runs every plan on `threads` workers of the one WorkerPool; results land at their plan's
+// index and each run draws only from its own seeds, so the outcome is the same for any thread
+// count. Progress is reported by whichever worker ends a run, one call at a time, at most every
+// 100 ms and at once when the last run ends.
 std::vector<MonteCarloRun> execute_all(const MonteCarloOptions& o, const std::vector<RunPlan>& plans,
                                        const std::vector<ScenarioSpec>& layouts) {
   std::vector<MonteCarloRun> runs(plans.size());
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;  // guarded by `mutex`
-  std::exception_ptr failure;
-  std::mutex mutex;
-  std::condition_variable progressed;
-  auto worker = [&] {
-    for (std::size_t k; (k = next++) < plans.size();) {
-      try {
-        runs[k] = execute(o, plans[k], layouts[plans[k].layout]);
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next = plans.size();
-      }
-      {
-        const std::lock_guard lock(mutex);
-        ++done;
-      }
-      progressed.notify_one();
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int t = 0; t < std::max(1, o.threads); ++t) workers.emplace_back(worker);
-  {
-    // Report at most every 100 ms, and at once when the last run ends.
-    std::unique_lock lock(mutex);
-    std::size_t reported = 0;
-    while (done < plans.size() && !failure) {
-      progressed.wait_for(lock, std::chrono::milliseconds(100), [&] { return done == plans.size() || failure; });
-      if (done != reported && o.progress && !failure) o.progress(static_cast<int>(done), static_cast<int>(plans.size()));
-      reported = done;
-    }
-  }
-  for (auto& w : workers) w.join();
-  if (failure) std::rethrow_exception(failure);
+  std::mutex progress_mutex;
+  int done = 0;  // guarded by progress_mutex
+  Stopwatch since_report;
+  const int total = static_cast<int>(plans.size());
+  WorkerPool pool(std::max(1, o.threads));
+  pool.run(total, [&](int /*worker*/, int k) {
+    runs[k] = execute(o, plans[k], layouts[plans[k].layout]);
+    if (!o.progress) return;
+    const std::lock_guard lock(progress_mutex);
+    if (++done == total || since_report.report_due(0.1)) o.progress(done, total);
+  });
   return runs;
 }
 

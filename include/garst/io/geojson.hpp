@@ -20,12 +20,9 @@
 
 namespace garst::io {
 
-// Mission parameters a GeoJSON file may leave out (the JSON format requires them): the paper's
-// values, = the generator's defaults. A map drawn in a GIS editor often cannot set collection
-// properties at all.
-inline constexpr double kDefaultSpeed = 20;         // m/s
-inline constexpr double kDefaultQuenchRate = 20;    // m²/s
-inline constexpr double kDefaultSpreadRate = 0.07;  // m/s
+// Mission parameters a GeoJSON file may leave out (the JSON format requires them) take the
+// mission defaults (kDefaultSpeed, ... in model/scenario.hpp): a map drawn in a GIS editor
+// often cannot set collection properties at all.
 
 struct GeoContext {
   std::optional<LocalProjection> projection;

@@ -1,7 +1,6 @@
 // The paper's random scenarios (Section V): a width × height area (1 km × 1 km), fire centres
 // uniform in it, initial radii uniform in [radius_min, radius_max] (5–15 m), UAV starts uniform,
-// v = 20 m/s, φq = 20 m²/s. The paper gives no spread rate; 0.07 m/s follows from the
-// constants of the same group's MSCIDC study.
+// v = 20 m/s, φq = 20 m²/s, φs = 0.07 m/s: the mission defaults of scenario.hpp.
 #pragma once
 
 #include "garst/model/scenario.hpp"
@@ -13,7 +12,7 @@ struct GeneratorOptions {
   int fires = 15, uavs = 5;
   double width = 1000, height = 1000;
   double radius_min = 5, radius_max = 15;
-  double speed = 20, quench_rate = 20, spread_rate = 0.07;
+  double speed = kDefaultSpeed, quench_rate = kDefaultQuenchRate, spread_rate = kDefaultSpreadRate;
 };
 
 // Draw order (part of the format's meaning, keep it): all fires (x, y, radius), then all UAVs (x, y).

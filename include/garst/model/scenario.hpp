@@ -28,12 +28,19 @@ struct AreaSpec {
   double width = 0, height = 0;
 };
 
+// The mission's rates where nothing else is said: the paper's v and φq, and the φs that
+// follows from the same group's MSCIDC constants (the paper gives none). The one place of these
+// values: ScenarioSpec, the generator, the GeoJSON reader and the FIRMS import refer to them.
+inline constexpr double kDefaultSpeed = 20;         // v, m/s
+inline constexpr double kDefaultQuenchRate = 20;    // φq, m²/s
+inline constexpr double kDefaultSpreadRate = 0.07;  // φs, m/s
+
 struct ScenarioSpec {
   std::string name;
   std::optional<AreaSpec> area;
-  double speed = 20;         // v, m/s
-  double quench_rate = 20;   // φq, m²/s
-  double spread_rate = 0.07; // φs, m/s
+  double speed = kDefaultSpeed;
+  double quench_rate = kDefaultQuenchRate;
+  double spread_rate = kDefaultSpreadRate;
   std::vector<UavSpec> uavs;
   std::vector<FireSpec> fires;
 };

@@ -10,7 +10,8 @@
 
 namespace garst::plot {
 
-// XML escaping of text and attribute values: & < > " ' become entities.
+// XML escaping of text and attribute values: control bytes and ill-formed UTF-8 become \xNN
+// (garst::one_line, the one rule for text from the input), then & < > " ' become entities.
 std::string xml_escape(std::string_view text);
 
 // A number for an SVG attribute: at most 2 decimals, no trailing zeros ("12.5", "3", "-0.25").

@@ -21,6 +21,7 @@ struct MonteCarloOptions {
   std::string solver = "garst";
   int threads = 1;            // runs spread over threads; the result does not depend on it
   SolveOptions solve;         // per-run options (its threads stay 1 inside a run)
+  // Runs done so far, called from the worker that ended a run (one call at a time).
   std::function<void(int done, int total)> progress;
 };
 

@@ -15,17 +15,45 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// An error message made safe for one line of a terminal: control bytes (a newline in a file
-// name, an escape sequence in a solver name) become \xNN. Other bytes, UTF-8 included, stay.
+// The one escaping rule for text that garst shows or copies from its input (error messages, a
+// file name put into a scenario): control bytes (a newline in a file name, an escape sequence in
+// a solver name) and bytes that are not part of well-formed UTF-8 (a stray 0xff from a binary
+// file) become \xNN; everything else, UTF-8 letters included, stays. The result is one line of
+// valid UTF-8, safe for a terminal and for a JSON string. (plot's xml_escape is a different job:
+// XML markup, applied on top.)
 inline std::string one_line(std::string_view text) {
+  auto continuation = [&](std::size_t at) {
+    return at < text.size() && (static_cast<unsigned char>(text[at]) & 0xc0) == 0x80;
+  };
+  // Length of the well-formed UTF-8 sequence starting at `at` (RFC 3629), 0 if there is none.
+  auto sequence = [&](std::size_t at) -> std::size_t {
+    const auto lead = static_cast<unsigned char>(text[at]);
+    const auto next = at + 1 < text.size() ? static_cast<unsigned char>(text[at + 1]) : 0;
+    std::size_t length = 0;
+    if (lead >= 0xc2 && lead <= 0xdf) length = 2;
+    else if (lead >= 0xe0 && lead <= 0xef) length = 3;
+    else if (lead >= 0xf0 && lead <= 0xf4) length = 4;
+    if (length == 0) return 0;
+    // No overlong forms, no surrogates, nothing above U+10FFFF.
+    if ((lead == 0xe0 && next < 0xa0) || (lead == 0xed && next > 0x9f) || (lead == 0xf0 && next < 0x90) ||
+        (lead == 0xf4 && next > 0x8f))
+      return 0;
+    for (std::size_t k = 1; k < length; ++k)
+      if (!continuation(at + k)) return 0;
+    return length;
+  };
   std::string out;
-  for (const unsigned char ch : text) {
-    if (ch < 0x20 || ch == 0x7f) {
+  for (std::size_t at = 0; at < text.size();) {
+    const auto ch = static_cast<unsigned char>(text[at]);
+    const std::size_t length = ch >= 0x80 ? sequence(at) : (ch < 0x20 || ch == 0x7f ? 0 : 1);
+    if (length == 0) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "\\x%02x", ch);
       out += hex;
+      ++at;
     } else {
-      out += static_cast<char>(ch);
+      out.append(text.substr(at, length));
+      at += length;
     }
   }
   return out;
