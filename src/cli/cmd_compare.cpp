@@ -79,6 +79,8 @@ void add_compare(CLI::App& app) {
     std::stringstream list(args->solvers);
     for (std::string name; std::getline(list, name, ',');)
       if (!name.empty()) args->options.solvers.push_back(name);
+    // The library says "compare needs at least one solver"; here the user is told which flag.
+    if (args->options.solvers.empty()) throw InputError("--solvers must name at least one solver");
     if (!args->scenarios_dir.empty()) args->options.scenarios = read_scenario_folder(args->scenarios_dir);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);
