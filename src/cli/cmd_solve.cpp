@@ -10,6 +10,7 @@
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/plot/views.hpp"
+#include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
@@ -69,8 +70,8 @@ void add_solve(CLI::App& app) {
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
 
     const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
-    const nlohmann::json doc =
-        io::solution_to_json({solver->name(), args->seed, runtime, &result, &evaluation});
+    const nlohmann::json doc = io::solution_to_json({solver->name(), args->seed, runtime, &scenario,
+                                                     &result.routes, &result.history, &result.report, &evaluation});
     io::write_file_atomic(output, doc.dump(2) + "\n");
     if (!args->svg.empty())
       io::write_file_atomic(args->svg, plot::route_map_svg(scenario, evaluation,

@@ -16,38 +16,6 @@ namespace garst::io {
 using nlohmann::json;
 
 namespace {
-// Keeps an error on one printable line: control and non-ASCII bytes become \xNN.
-std::string printable(const std::string& text) {
-  std::string out;
-  for (const unsigned char ch : text) {
-    if (ch >= 0x20 && ch < 0x7f) {
-      out += static_cast<char>(ch);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", ch);
-      out += hex;
-    }
-  }
-  return out;
-}
-}  // namespace
-
-std::string show(const json& value) {
-  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
-    const double d = value.get<double>();
-    return std::isnan(d) ? "NaN" : (d > 0 ? "inf" : "-inf");
-  }
-  std::string text;
-  try {
-    text = value.dump();
-  } catch (const json::exception&) {
-    text = "<unprintable>";
-  }
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
-}
-
-namespace {
 
 // Follows the parser through the document (nlohmann's parser callback sees every event) to refuse
 // what nlohmann accepts but a garst file must not contain: an object key given twice (nlohmann
@@ -72,7 +40,7 @@ class ParseGuard {
         Frame& frame = frames_.back();
         frame.key = parsed.get<std::string>();
         if (!frame.keys.insert(frame.key).second)
-          fail(container_path() + " has the key \"" + shorten(printable(frame.key)) + "\" twice");
+          fail(container_path() + " has the key \"" + shorten(one_line(frame.key)) + "\" twice");
         break;
       }
       case E::value:
@@ -106,7 +74,7 @@ class ParseGuard {
     for (std::size_t i = 0; i + 1 < frames_.size(); ++i) {
       const Frame& f = frames_[i];
       if (f.is_object)
-        path += (path.empty() ? "" : ".") + shorten(printable(f.key));
+        path += (path.empty() ? "" : ".") + shorten(one_line(f.key));
       else
         path += "[" + std::to_string(f.count - 1) + "]";
     }
@@ -156,7 +124,7 @@ json parse_json_text(std::string_view text, const std::string& file) {
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
-    what = printable(what);
+    what = one_line(what);
     if (what.size() > 200) what = what.substr(0, 197) + "...";  // a huge bad token stays one short line
     throw InputError(file + ": not valid JSON: " + what);
   }
@@ -231,6 +199,14 @@ std::optional<std::string> Fields::optional_string(std::string_view key) const {
   const json& v = object_.at(key);
   if (!v.is_string()) fail(key, "must be a string (got " + show(v) + ")");
   return v.get<std::string>();
+}
+
+std::optional<std::string> Fields::optional_id(std::string_view key) const {
+  if (!has(key)) return std::nullopt;
+  const json& v = object_.at(key);
+  if (v.is_string() && !v.get<std::string>().empty()) return v.get<std::string>();
+  if (v.is_number_integer()) return v.dump();
+  fail(key, "must be a non-empty string or a whole number (got " + show(v) + ")");
 }
 
 const json& Fields::array(std::string_view key, std::size_t max_size) const {

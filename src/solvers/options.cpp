@@ -4,17 +4,12 @@
 #include <cstdio>
 #include <limits>
 
+#include "garst/util/json_text.hpp"
+
 namespace garst::detail {
 namespace {
 
 using nlohmann::json;
-
-// A value for a one-line message: JSON text, cut to 60 bytes.
-std::string shown(const json& value) {
-  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return one_line(text);
-}
 
 // "solver "cbba": option "reward" must be a number in [0, 1e+12] (got "x")".
 [[noreturn]] void refuse(std::string_view solver, const OptionInfo& info, const json& value) {
@@ -24,7 +19,7 @@ std::string shown(const json& value) {
   if (info.type != "boolean")
     what += " in [" + show_value(info.min) + ", " + show_value(info.max) + "]";
   throw InputError("solver \"" + std::string(solver) + "\": option \"" + info.name + "\" must be " +
-                   what + " (got " + shown(value) + ")");
+                   what + " (got " + show_json(value) + ")");
 }
 
 double checked_number(const json& value, std::string_view solver, const OptionInfo& info) {
@@ -82,7 +77,7 @@ std::string unknown_option(std::string_view solver, std::string_view name,
                            const std::vector<std::string>& known) {
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-  return "solver \"" + std::string(solver) + "\" has no option " + shown(json(std::string(name))) + " (" +
+  return "solver \"" + std::string(solver) + "\" has no option " + show_json(json(std::string(name))) + " (" +
          (known.empty() ? std::string("it takes none") : "it takes " + list) + ")";
 }
 

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "garst/util/json_text.hpp"
+
 namespace garst::io {
 
 class Fields {
@@ -24,6 +26,9 @@ class Fields {
   std::optional<double> optional_positive(std::string_view key) const;
   double coordinate(std::string_view key) const;  // finite, |value| ≤ kMaxCoordinate
   std::optional<std::string> optional_string(std::string_view key) const;
+  // An id (model/ids.hpp): a non-empty string, or a whole number kept as its decimal text, so
+  // that 7 and "7" are one id in every reader.
+  std::optional<std::string> optional_id(std::string_view key) const;
   const nlohmann::json& array(std::string_view key, std::size_t max_size) const;
   const nlohmann::json& object(std::string_view key) const;
 
@@ -44,7 +49,7 @@ class Fields {
 };
 
 // The value as it would appear in the file, shortened to keep the error on one line.
-std::string show(const nlohmann::json& value);
+inline std::string show(const nlohmann::json& value) { return show_json(value); }
 
 // Limits of every JSON reader (docs/limits.md). The parser is iterative, but dump(), copies and
 // comparisons of nlohmann::json recurse, so nesting is capped far above what any garst file needs

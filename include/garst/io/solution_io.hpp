@@ -6,7 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "garst/schedule/evaluator.hpp"
-#include "garst/solvers/solver.hpp"
+#include "garst/schedule/history.hpp"
+#include "garst/schedule/report.hpp"
 
 namespace garst::io {
 
@@ -18,7 +19,8 @@ Routes parse_routes(const nlohmann::json& doc, const std::string& file, const Sc
 Routes read_routes_file(const std::string& path, const Scenario& scenario);
 
 nlohmann::json metrics_to_json(const Metrics& m);
-nlohmann::json schedule_to_json(const std::vector<Task>& schedule);
+// One entry per task; beside the indices "uav" and "fire", their ids "uav_id" and "fire_id".
+nlohmann::json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedule);
 nlohmann::json history_to_json(const std::vector<GenerationRecord>& history);
 // The solution file's "info": the typed facts under their own names (the population records as
 // "initial" and "final"), then the solver's extra facts.
@@ -28,9 +30,14 @@ struct SolutionRecord {
   std::string solver;
   std::uint64_t seed = 0;
   double runtime_s = 0;
-  const SolveResult* result = nullptr;
+  const Scenario* scenario = nullptr;
+  const Routes* routes = nullptr;                         // the plan, as the solver returned it
+  const std::vector<GenerationRecord>* history = nullptr;  // written when not empty
+  const SolveReport* report = nullptr;                     // the solver's report, as "info"
   const Evaluation* evaluation = nullptr;
 };
+// Beside "routes" (fire indices per UAV), "uav_ids" (one per route) and "route_fire_ids" (the
+// routes with fire ids), so that the plan reads without the scenario; parse_routes ignores them.
 nlohmann::json solution_to_json(const SolutionRecord& record);
 
 // Writes `content` to `path` whole or not at all: a temporary file in the same folder, flushed,

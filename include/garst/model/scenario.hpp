@@ -13,6 +13,7 @@ struct UavSpec {
   double x = 0, y = 0;
   std::optional<double> speed;        // overrides ScenarioSpec::speed
   std::optional<double> quench_rate;  // overrides ScenarioSpec::quench_rate
+  std::string id = "";                // a label for people (model/ids.hpp); "" = uav-<k>
   double available_s = 0;             // when it can leave its start (docs/model.md#release-times)
 };
 
@@ -21,6 +22,7 @@ struct FireSpec {
   double initial_area = 0;            // m², A_j0 (= pi·radius² when a radius was given)
   std::optional<double> radius;       // m, as the file gave it (kept for exact round trips)
   std::optional<double> spread_rate;  // overrides ScenarioSpec::spread_rate
+  std::string id = "";                // a label for people (model/ids.hpp); "" = fire-<k>
   double appears_s = 0;               // when it is reported; initial_area is its size then
 };
 
@@ -28,12 +30,19 @@ struct AreaSpec {
   double width = 0, height = 0;
 };
 
+// The mission's rates where nothing else is said: the paper's v and φq, and the φs that
+// follows from the same group's MSCIDC constants (the paper gives none). The one place of these
+// values: ScenarioSpec, the generator, the GeoJSON reader and the FIRMS import refer to them.
+inline constexpr double kDefaultSpeed = 20;         // v, m/s
+inline constexpr double kDefaultQuenchRate = 20;    // φq, m²/s
+inline constexpr double kDefaultSpreadRate = 0.07;  // φs, m/s
+
 struct ScenarioSpec {
   std::string name;
   std::optional<AreaSpec> area;
-  double speed = 20;         // v, m/s
-  double quench_rate = 20;   // φq, m²/s
-  double spread_rate = 0.07; // φs, m/s
+  double speed = kDefaultSpeed;
+  double quench_rate = kDefaultQuenchRate;
+  double spread_rate = kDefaultSpreadRate;
   std::vector<UavSpec> uavs;
   std::vector<FireSpec> fires;
 };

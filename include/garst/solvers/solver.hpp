@@ -16,6 +16,8 @@
 #include "garst/model/scenario.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/solvers/options.hpp"
+#include "garst/schedule/history.hpp"
+#include "garst/schedule/report.hpp"
 #include "garst/util/random.hpp"
 
 namespace garst {
@@ -26,28 +28,6 @@ struct SolveOptions {
   EvaluationOptions evaluation;
   // Progress lines for stderr on long runs; may be empty.
   std::function<void(const std::string&)> progress;
-};
-
-// One generation of a population-based solver (the solution file's "history").
-struct GenerationRecord {
-  int generation = 0;
-  double best_J = 0, mean_J = 0;
-  int feasible = 0;  // chromosomes with no infeasible task
-  int population = 0;
-  friend bool operator==(const GenerationRecord&, const GenerationRecord&) = default;
-};
-
-// The facts about a run that any solver may report, typed so that studies and benchmarks read
-// them by name with the compiler's help. A fact a solver does not have stays unset. The solution
-// file's "info" holds these under the same names, then `extra`.
-struct SolveReport {
-  bool stopped_by_time_limit = false;          // the clock cut the run; the plan is the best so far
-  std::optional<bool> proven_optimal;          // solvers that can prove optimality say if they did
-  std::optional<std::int64_t> iterations;      // the solver's own unit of search (see its doc)
-  std::optional<std::int64_t> evaluations;     // plans scored by the evaluator
-  std::optional<GenerationRecord> initial_population, final_population;
-  nlohmann::json extra = nlohmann::json::object();  // solver-specific facts only
-  friend bool operator==(const SolveReport&, const SolveReport&) = default;
 };
 
 struct SolveResult {

@@ -1,0 +1,22 @@
+#include "garst/util/json_text.hpp"
+
+#include <cmath>
+
+namespace garst {
+
+std::string show_json(const nlohmann::json& value) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    const double d = value.get<double>();
+    return std::isnan(d) ? "NaN" : (d > 0 ? "inf" : "-inf");
+  }
+  std::string text;
+  try {
+    text = value.dump();
+  } catch (const nlohmann::json::exception&) {
+    text = "<unprintable>";
+  }
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return text;
+}
+
+}  // namespace garst
