@@ -29,21 +29,18 @@ std::string table(const MonteCarloResult& r) {
     out << line;
   }
   bool any = false;
-  for (const auto& row : r.rows) any = any || !row.table1.is_null();
+  for (const auto& row : r.rows) any = any || row.table1.has_value();
   if (any) {
     out << "\nTable I (run 0 of each n; J in minutes)\n";
     std::snprintf(line, sizeof line, "%5s %10s %10s %10s %10s %12s %12s\n", "n", "J0_best", "J0_mean", "JN_best",
                   "JN_mean", "feasible_0", "feasible_N");
     out << line;
     for (const auto& row : r.rows) {
-      if (row.table1.is_null()) continue;
-      const auto feasible = [&](const char* key) {
-        return row.table1.contains(key) ? row.table1[key].dump() : std::string("-");
-      };
-      std::snprintf(line, sizeof line, "%5d %10.2f %10.2f %10.2f %10.2f %12s %12s\n", row.fires,
-                    row.table1["J0_best_min"].get<double>(), row.table1["J0_mean_min"].get<double>(),
-                    row.table1["JN_best_min"].get<double>(), row.table1["JN_mean_min"].get<double>(),
-                    feasible("initial_feasible").c_str(), feasible("final_feasible").c_str());
+      if (!row.table1) continue;
+      const TableOneRow& t = *row.table1;
+      std::snprintf(line, sizeof line, "%5d %10.2f %10.2f %10.2f %10.2f %12d %12d\n", row.fires,
+                    t.J0_best_min, t.J0_mean_min, t.JN_best_min, t.JN_mean_min, t.initial_feasible,
+                    t.final_feasible);
       out << line;
     }
   }

@@ -86,7 +86,10 @@ json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, st
   json doc = {{"solver", solver}, {"seed", seed}, {"rows", json::array()}};
   for (const auto& row : r.rows) {
     json j = row_to_json(row);
-    if (!row.table1.is_null()) j["table1"] = row.table1;
+    if (const auto& t = row.table1)
+      j["table1"] = {{"J0_best_min", t->J0_best_min},   {"J0_mean_min", t->J0_mean_min},
+                     {"JN_best_min", t->JN_best_min},   {"JN_mean_min", t->JN_mean_min},
+                     {"initial_feasible", t->initial_feasible}, {"final_feasible", t->final_feasible}};
     doc["rows"].push_back(j);
   }
   for (const auto& run : r.runs) {

@@ -62,9 +62,8 @@ MonteCarloRow summarise(int fires, int uavs, const std::vector<MonteCarloRun>& r
     const auto& first = r.report.initial_population;
     const auto& last = r.report.final_population;
     if (row.runs == 0 && first && last)
-      row.table1 = {{"J0_best_min", to_min(first->best_J)}, {"J0_mean_min", to_min(first->mean_J)},
-                    {"JN_best_min", to_min(last->best_J)},  {"JN_mean_min", to_min(last->mean_J)},
-                    {"initial_feasible", first->feasible},  {"final_feasible", last->feasible}};
+      row.table1 = TableOneRow{to_min(first->best_J), to_min(first->mean_J), to_min(last->best_J),
+                               to_min(last->mean_J),  first->feasible,      last->feasible};
     ++row.runs;
     row.success_rate += r.metrics.success;
     row.mean_completion_min += to_min(r.metrics.completion_time_s);

@@ -102,11 +102,12 @@ TEST(MonteCarlo, TableOneIsRunZeroOfEachN) {
     const MonteCarloRun& run0 = r.runs[k * 5];
     ASSERT_EQ(run0.run, 0);
     const auto& t1 = r.rows[k].table1;
-    ASSERT_TRUE(t1.is_object());
-    EXPECT_DOUBLE_EQ(t1["J0_best_min"].get<double>(), run0.report.initial_population->best_J / 60);
-    EXPECT_DOUBLE_EQ(t1["JN_mean_min"].get<double>(), run0.report.final_population->mean_J / 60);
+    ASSERT_TRUE(t1.has_value());
+    EXPECT_DOUBLE_EQ(t1->J0_best_min, run0.report.initial_population->best_J / 60);
+    EXPECT_DOUBLE_EQ(t1->JN_mean_min, run0.report.final_population->mean_J / 60);
+    EXPECT_EQ(t1->final_feasible, run0.report.final_population->feasible);
     // The GA keeps its elites, so the final best is never worse than the initial best.
-    EXPECT_LE(t1["JN_best_min"].get<double>(), t1["J0_best_min"].get<double>());
+    EXPECT_LE(t1->JN_best_min, t1->J0_best_min);
   }
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,13 +34,21 @@ struct MonteCarloRun {
   SolveReport report;  // the solver's report (garst: initial and final population records)
 };
 
+// The paper's Table I for one n: J (in minutes) of the best and mean chromosome of run 0's
+// initial and final populations, and how many of their chromosomes are feasible.
+struct TableOneRow {
+  double J0_best_min = 0, J0_mean_min = 0, JN_best_min = 0, JN_mean_min = 0;
+  int initial_feasible = 0, final_feasible = 0;
+  friend bool operator==(const TableOneRow&, const TableOneRow&) = default;
+};
+
 // One row per n, like the paper's Table II; means over all runs (a failed run's quench and
 // completion times cover its served fires only).
 struct MonteCarloRow {
   int fires = 0, uavs = 0, runs = 0;
   double success_rate = 0;  // %
   double mean_completion_min = 0, mean_quench_min = 0, mean_fer = 0, mean_infeasible = 0;
-  nlohmann::json table1;  // run 0's initial/final best and mean J (min), if the solver reports them
+  std::optional<TableOneRow> table1;  // run 0's, when the solver reports its populations
 };
 
 struct MonteCarloResult {
