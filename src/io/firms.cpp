@@ -53,7 +53,7 @@ std::optional<std::int64_t> parse_date(std::string_view t) {
   if (!y || !m || !d || *y < 1900 || *m < 1 || *m > 12 || *d < 1) return std::nullopt;
   static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
   if (*d > kDays[*m - 1] + (*m == 2 && leap(*y) ? 1 : 0)) return std::nullopt;
-  return std::int64_t{*y} * 10000 + *m * 100 + *d;
+  return std::int64_t{*y} * 10000 + std::int64_t{*m} * 100 + *d;
 }
 
 // FIRMS acq_time "hhmm" (leading zeros sometimes dropped: "5" is 00:05) as hhmm, or nullopt.
