@@ -10,6 +10,7 @@ packages=(
   librsvg2-bin
   libproj-dev gdal-bin
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
+  clang-format-14 clang-tidy-14  # scripts/lint.sh: version 14, as .clang-format is tuned for it
 )
 
 missing=()

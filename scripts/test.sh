@@ -6,8 +6,10 @@ bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGARST_WERROR=ON >/dev/null
 cmake --build build -j "$(nproc)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
-# CI (CI=true) also runs the sanitizer build and every fuzz target for 60 s (docs/fuzzing.md).
+# CI (CI=true) also runs the style and static checks (docs/contributing.md), the sanitizer build
+# and every fuzz target for 60 s (docs/fuzzing.md).
 if [ "${CI:-}" = "true" ]; then
+  time bash scripts/lint.sh --tidy-only build  # the tree is not clang-formatted yet: tidy only
   time bash scripts/sanitize.sh
   time bash scripts/fuzz.sh 60
 fi
