@@ -76,6 +76,7 @@ UavSpec parse_uav_properties(const Fields& p) {
   UavSpec uav;
   uav.speed = p.optional_positive("speed");
   uav.quench_rate = p.optional_positive("quench_rate");
+  uav.available_s = p.time_or_zero("available_s");
   return uav;
 }
 
@@ -152,6 +153,7 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
   if (role == "fire") {
     out.spec.fires.push_back(parse_fire_size(properties));
     out.spec.fires.back().id = parse_id(feature, properties);
+    out.spec.fires.back().appears_s = properties.time_or_zero("appears_s");
     out.fires.push_back(point);
   } else if (role == "uav") {
     out.spec.uavs.push_back(parse_uav_properties(properties));
@@ -262,7 +264,7 @@ json route_feature(const Scenario& s, const LocalProjection& projection, const s
     quench += t.quench_s;
   }
   json properties = {{"role", "route"},         {"uav", base.id}, {"uav_index", uav},
-                     {"start_s", 0.0},          {"end_s", end},            {"quench_s", quench},
+                     {"start_s", s.available(uav)}, {"end_s", end},            {"quench_s", quench},
                      {"served_count", served.size()}, {"fires", served},         {"skipped", skipped}};
   // RFC 7946 wants two or more positions in a LineString: a UAV that serves nothing is its base.
   json geometry = line.size() >= 2 ? json{{"type", "LineString"}, {"coordinates", line}} : point_geometry(line[0]);
@@ -274,6 +276,7 @@ json fire_feature(const Scenario& s, const LocalProjection& projection, const Ta
   json p = {{"role", "fire"},
             {"id", f.id},
             {"fire_index", fire},
+            {"appears_s", f.appears_s},
             {"initial_area_m2", f.initial_area},
             {"initial_radius_m", std::sqrt(f.initial_area / std::numbers::pi)},
             {"served", task != nullptr && task->feasible},

@@ -194,6 +194,14 @@ double Fields::coordinate(std::string_view key) const {
   return d;
 }
 
+double Fields::time_or_zero(std::string_view key) const {
+  if (!has(key)) return 0.0;
+  const double d = number(key);
+  if (!(d >= 0 && d <= kMaxTime))
+    fail(key, "must be a time in [0, 1e9] s (got " + show(object_.at(key)) + ")");
+  return d;
+}
+
 std::optional<std::string> Fields::optional_string(std::string_view key) const {
   if (!has(key)) return std::nullopt;
   const json& v = object_.at(key);

@@ -18,18 +18,20 @@ std::string item(const char* list, std::size_t k) { return std::string(list) + "
 
 UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("uavs", k));
-  f.allow_only({"x", "y", "speed", "quench_rate", "id"});
+  f.allow_only({"x", "y", "speed", "quench_rate", "id", "available_s"});
   return {f.coordinate("x"), f.coordinate("y"), f.optional_positive("speed"),
-          f.optional_positive("quench_rate"), f.optional_id("id").value_or("")};
+          f.optional_positive("quench_rate"), f.optional_id("id").value_or(""),
+          f.time_or_zero("available_s")};
 }
 
 FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("fires", k));
-  f.allow_only({"x", "y", "radius", "area", "spread_rate", "id"});
+  f.allow_only({"x", "y", "radius", "area", "spread_rate", "id", "appears_s"});
   FireSpec fire = parse_fire_size(f);
   fire.x = f.coordinate("x");
   fire.y = f.coordinate("y");
   fire.id = f.optional_id("id").value_or("");
+  fire.appears_s = f.time_or_zero("appears_s");
   return fire;
 }
 
@@ -121,6 +123,7 @@ json scenario_to_json(const ScenarioSpec& spec) {
     if (u.speed) j["speed"] = *u.speed;
     if (u.quench_rate) j["quench_rate"] = *u.quench_rate;
     if (!u.id.empty() && u.id != default_uav_id(doc["uavs"].size())) j["id"] = u.id;
+    if (u.available_s != 0) j["available_s"] = u.available_s;
     doc["uavs"].push_back(j);
   }
   doc["fires"] = json::array();
@@ -132,6 +135,7 @@ json scenario_to_json(const ScenarioSpec& spec) {
       j["area"] = f.initial_area;
     if (f.spread_rate) j["spread_rate"] = *f.spread_rate;
     if (!f.id.empty() && f.id != default_fire_id(doc["fires"].size())) j["id"] = f.id;
+    if (f.appears_s != 0) j["appears_s"] = f.appears_s;
     doc["fires"].push_back(j);
   }
   return doc;

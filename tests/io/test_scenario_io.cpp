@@ -49,6 +49,19 @@ TEST(ScenarioIo, RoundTripsExactly) {
   EXPECT_EQ(again, valid());
 }
 
+// Release times (docs/model.md#release-times) read and written back; absent ones read as 0.
+TEST(ScenarioIo, RoundTripKeepsReleaseTimes) {
+  json doc = valid();
+  doc["fires"][1]["appears_s"] = 120.5;
+  doc["uavs"][0]["available_s"] = 30;
+  const ScenarioSpec s = parse_scenario(doc, "s.json");
+  EXPECT_EQ(s.fires[0].appears_s, 0.0);
+  EXPECT_EQ(s.fires[1].appears_s, 120.5);
+  EXPECT_EQ(s.uavs[0].available_s, 30.0);
+  EXPECT_EQ(s.uavs[1].available_s, 0.0);
+  EXPECT_EQ(scenario_to_json(s), doc);
+}
+
 // Ids survive a write and a read: as given (a whole number as its text), the default of the
 // position where none is given, which the writer leaves out since it reads back the same.
 TEST(ScenarioIo, RoundTripKeepsIds) {
@@ -150,7 +163,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"AreaWidthNegative", "/area/width", -1,
                 "s.json: area.width must be > 0 (got -1)"},
         BadCase{"NameNotAString", "/name", 5,
-                "s.json: name must be a string (got 5)"}),
+                "s.json: name must be a string (got 5)"},
+        BadCase{"FireAppearsNegative", "/fires/0/appears_s", -1,
+                "s.json: fires[0].appears_s must be a time in [0, 1e9] s (got -1)"},
+        BadCase{"FireAppearsPastTheHorizon", "/fires/1/appears_s", 2e9,
+                "s.json: fires[1].appears_s must be a time in [0, 1e9] s (got 2000000000.0)"},
+        BadCase{"UavAvailableIsAString", "/uavs/0/available_s", "soon",
+                "s.json: uavs[0].available_s must be a number (got \"soon\")"}),
     [](const ::testing::TestParamInfo<BadCase>& c) { return std::string(c.param.name); });
 
 TEST(ScenarioIo, RejectsNonFiniteNumbers) {

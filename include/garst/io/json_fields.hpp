@@ -25,6 +25,7 @@ class Fields {
   double positive(std::string_view key) const;  // finite, in [kMinMagnitude, kMaxMagnitude]
   std::optional<double> optional_positive(std::string_view key) const;
   double coordinate(std::string_view key) const;  // finite, |value| ≤ kMaxCoordinate
+  double time_or_zero(std::string_view key) const;  // absent: 0; else in [0, kMaxTime] s
   std::optional<std::string> optional_string(std::string_view key) const;
   // An id (model/ids.hpp): a non-empty string, or a whole number kept as its decimal text, so
   // that 7 and "7" are one id in every reader.
@@ -36,6 +37,7 @@ class Fields {
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
 
   static constexpr double kMaxCoordinate = 1e8;  // m: 100 000 km, far past any mission
+  static constexpr double kMaxTime = 1e9;        // s: 31 years, far past any mission
   // Speeds, rates, radii, areas and sizes, in SI units. Within these every derived quantity
   // (critical area, deadline, quench time, FER) stays a finite double.
   static constexpr double kMinMagnitude = 1e-12, kMaxMagnitude = 1e12;
