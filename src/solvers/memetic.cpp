@@ -31,6 +31,8 @@ std::vector<int> pair_keys(const Routes& routes, int n) {
   return keys;
 }
 
+// A plan of the population, with its pair keys for the broken-pairs distance. (The paper's GA
+// in garst_ga.cpp has its own scored chromosomes; the two share no operation, so no type.)
 struct Individual {
   Routes routes;
   Objective objective;
