@@ -53,7 +53,8 @@ void BM_EvaluateChromosome(benchmark::State& state) {
     const Chromosome& c = chromosomes[k++ & 1023];
     benchmark::DoNotOptimize(evaluate_objective(s, c.order, c.counts));
   }
-  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EvaluateChromosome)->Args({25, 5})->Args({15, 5})->Args({200, 20});
 

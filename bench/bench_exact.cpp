@@ -21,11 +21,14 @@ int main(int argc, char** argv) {
     const garst::Scenario scenario(garst::generate_scenario(o, rng));
     const auto t0 = std::chrono::steady_clock::now();
     const garst::SolveResult r = garst::ExactSolver().solve(scenario, rng, {});
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const garst::Objective obj = garst::evaluate_objective(scenario, r.routes);
-    std::printf("n=%d m=%d seed=%d proven=%d labels=%lld sets=%lld work=%lld infeasible=%d quench=%.6f s wall=%.2f s\n",
-                o.fires, o.uavs, seed, r.report.proven_optimal.value_or(false) ? 1 : 0,
-                r.report.extra["labels"].get<long long>(), r.report.extra["feasible_sets"].get<long long>(),
-                r.report.extra["work"].get<long long>(), obj.infeasible, obj.total_quench, wall);
+    std::printf(
+        "n=%d m=%d seed=%d proven=%d labels=%lld sets=%lld work=%lld infeasible=%d quench=%.6f s "
+        "wall=%.2f s\n",
+        o.fires, o.uavs, seed, r.report.proven_optimal.value_or(false) ? 1 : 0,
+        r.report.extra["labels"].get<long long>(), r.report.extra["feasible_sets"].get<long long>(),
+        r.report.extra["work"].get<long long>(), obj.infeasible, obj.total_quench, wall);
   }
 }

@@ -7,12 +7,12 @@
 // for N >= 100; 1 km² otherwise (the paper's sizes). Prints per-instance lines and a summary:
 // success rates, mean quench over instances both solve fully, mean time per solve and per
 // local-search move (solve time / moves evaluated, so an upper bound).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
-#include <algorithm>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -29,7 +29,9 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   using namespace garst;
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s N M INSTANCES [THREADS] [k] [stop_after] [restart_after] [initial]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s N M INSTANCES [THREADS] [k] [stop_after] [restart_after] [initial]\n",
+                 argv[0]);
     return 2;
   }
   const int n = std::atoi(argv[1]), m = std::atoi(argv[2]), instances = std::atoi(argv[3]);
@@ -75,16 +77,20 @@ int main(int argc, char** argv) {
       greedy_q += greedy.total_quench;
       memetic_q += got.total_quench;
     }
-    std::printf("instance %d: greedy (%d, %.2f) memetic (%d, %.2f) %.3f s (cpu %.3f s), %lld children, %d restarts\n", i,
-                greedy.infeasible, greedy.total_quench, got.infeasible, got.total_quench, t, cpu,
-                static_cast<long long>(r.report.iterations.value_or(0)), r.report.extra["restarts"].get<int>());
+    std::printf(
+        "instance %d: greedy (%d, %.2f) memetic (%d, %.2f) %.3f s (cpu %.3f s), %lld children, %d "
+        "restarts\n",
+        i, greedy.infeasible, greedy.total_quench, got.infeasible, got.total_quench, t, cpu,
+        static_cast<long long>(r.report.iterations.value_or(0)),
+        r.report.extra["restarts"].get<int>());
   }
   std::printf(
-      "n=%d m=%d instances=%d threads=%d: success greedy %d memetic %d; infeasible greedy %d memetic %d; "
+      "n=%d m=%d instances=%d threads=%d: success greedy %d memetic %d; infeasible greedy %d "
+      "memetic %d; "
       "mean quench where both succeed (%d): greedy %.2f memetic %.2f (%.2f%% less); "
       "time mean %.3f s max %.3f s; cpu mean %.3f s median %.3f s; %.3f us cpu per move\n",
-      n, m, instances, options.threads, greedy_success, memetic_success, greedy_inf, memetic_inf, both,
-      both ? greedy_q / both : 0.0, both ? memetic_q / both : 0.0,
+      n, m, instances, options.threads, greedy_success, memetic_success, greedy_inf, memetic_inf,
+      both, both ? greedy_q / both : 0.0, both ? memetic_q / both : 0.0,
       both ? 100.0 * (1 - memetic_q / greedy_q) : 0.0, total_time / instances, max_time,
       total_cpu / instances, median(cpus), 1e6 * total_cpu / std::max(1.0, moves));
 }

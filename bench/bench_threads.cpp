@@ -76,11 +76,13 @@ int main(int argc, char** argv) {
   const double serial = cpu - jobs;
   const double pool = serial + replay(batches, workers, true);
   const double old = serial + replay(batches, workers, false);
-  std::printf("%s seed %llu: %zu batches, %zu local searches, CPU %.2f s (local search %.2f s, serial %.2f s, %.1f %%)\n",
-              argv[1], static_cast<unsigned long long>(seed), batches.size(), count, cpu, jobs, serial,
-              100.0 * serial / cpu);
-  std::printf("predicted on %d idle cores: pool %.2f s (x%.2f), static j mod T %.2f s (x%.2f)\n", workers, pool,
-              cpu / pool, old, cpu / old);
+  std::printf(
+      "%s seed %llu: %zu batches, %zu local searches, CPU %.2f s (local search %.2f s, serial %.2f "
+      "s, %.1f %%)\n",
+      argv[1], static_cast<unsigned long long>(seed), batches.size(), count, cpu, jobs, serial,
+      100.0 * serial / cpu);
+  std::printf("predicted on %d idle cores: pool %.2f s (x%.2f), static j mod T %.2f s (x%.2f)\n",
+              workers, pool, cpu / pool, old, cpu / old);
   std::printf("iterations %lld\n", static_cast<long long>(result.report.iterations.value_or(0)));
   return 0;
 }

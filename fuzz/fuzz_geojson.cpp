@@ -10,8 +10,8 @@
 
 GARST_FUZZ_READER(text) {
   garst::io::GeoContext geo;
-  const garst::Scenario scenario(
-      garst::io::parse_geojson_scenario(garst::io::parse_json_text(text, "fuzz.geojson"), "fuzz.geojson", &geo));
+  const garst::Scenario scenario(garst::io::parse_geojson_scenario(
+      garst::io::parse_json_text(text, "fuzz.geojson"), "fuzz.geojson", &geo));
   garst::Routes routes(scenario.num_uavs());
   routes[0].resize(scenario.num_fires());
   std::iota(routes[0].begin(), routes[0].end(), 0);

@@ -11,7 +11,8 @@
 #include "garst/schedule/evaluator.hpp"
 
 GARST_FUZZ_READER(text) {
-  const garst::Scenario scenario(garst::io::parse_scenario(garst::io::parse_json_text(text, "fuzz.json"), "fuzz.json"));
+  const garst::Scenario scenario(
+      garst::io::parse_scenario(garst::io::parse_json_text(text, "fuzz.json"), "fuzz.json"));
   garst::Routes routes(scenario.num_uavs());
   routes[0].resize(scenario.num_fires());
   std::iota(routes[0].begin(), routes[0].end(), 0);

@@ -19,6 +19,7 @@ garst::Scenario fixed_scenario() {
 
 GARST_FUZZ_READER(text) {
   static const garst::Scenario scenario = fixed_scenario();
-  const garst::Routes routes = garst::io::parse_routes(garst::io::parse_json_text(text, "fuzz.json"), "fuzz.json", scenario);
+  const garst::Routes routes =
+      garst::io::parse_routes(garst::io::parse_json_text(text, "fuzz.json"), "fuzz.json", scenario);
   (void)garst::evaluate(scenario, routes);
 }

@@ -9,7 +9,7 @@ ctest --test-dir build --output-on-failure -j "$(nproc)"
 # CI (CI=true) also runs the style and static checks (docs/contributing.md), the sanitizer build
 # and every fuzz target for 60 s (docs/fuzzing.md).
 if [ "${CI:-}" = "true" ]; then
-  time bash scripts/lint.sh --tidy-only build  # the tree is not clang-formatted yet: tidy only
+  time bash scripts/lint.sh build
   time bash scripts/sanitize.sh
   time bash scripts/fuzz.sh 60
 fi

@@ -14,18 +14,20 @@ namespace {
 
 void print_header() {
   std::printf("%9s %8s", "phi_s", "score");
-  for (const auto& p : paper_table2()) std::printf(" | n=%-2d succ%%  compl  quench   FER", p.fires);
+  for (const auto& p : paper_table2())
+    std::printf(" | n=%-2d succ%%  compl  quench   FER", p.fires);
   std::printf("\n%9s %8s", "paper", "");
   for (const auto& p : paper_table2())
-    std::printf(" |      %5.1f %6.2f %7.2f %5.2f", p.success_rate, p.mean_completion_min, p.mean_quench_min, p.mean_fer);
+    std::printf(" |      %5.1f %6.2f %7.2f %5.2f", p.success_rate, p.mean_completion_min,
+                p.mean_quench_min, p.mean_fer);
   std::printf("\n");
 }
 
 void print_point(const CalibrationPoint& point) {
   std::printf("%9.4f %8.4f", point.spread_rate, point.score);
   for (const auto& row : point.rows)
-    std::printf(" | n=%-2d %5.1f %6.2f %7.2f %5.2f", row.fires, row.success_rate, row.mean_completion_min,
-                row.mean_quench_min, row.mean_fer);
+    std::printf(" | n=%-2d %5.1f %6.2f %7.2f %5.2f", row.fires, row.success_rate,
+                row.mean_completion_min, row.mean_quench_min, row.mean_fer);
   std::printf("\n");
   std::fflush(stdout);
 }
@@ -40,29 +42,47 @@ void add_calibrate(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   args->options.study.runs = 100;
-  auto* cmd = app.add_subcommand(
-      "calibrate", "Sweep the spread rate and score our Table II against the paper's (sum of squared log-ratios)");
-  cmd->add_option("--from", args->from, "First spread rate, m/s")->capture_default_str()->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--to", args->to, "Last spread rate, m/s")->capture_default_str()->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--step", args->step, "Step, m/s")->capture_default_str()->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--seeds", args->options.seeds, "Study seeds (fire layouts), comma-separated; results pooled")
-      ->delimiter(',')->capture_default_str();
-  cmd->add_option("--fires", args->options.study.fires, "Numbers of fires, comma-separated")->delimiter(',')
-      ->capture_default_str()->check(CLI::Range(1, 10000));
-  cmd->add_option("--uavs", args->options.study.generator.uavs, "UAVs")->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--runs", args->options.study.runs, "Runs per number of fires and seed")->capture_default_str()
+  auto* cmd = app.add_subcommand("calibrate",
+                                 "Sweep the spread rate and score our Table II against the paper's "
+                                 "(sum of squared log-ratios)");
+  cmd->add_option("--from", args->from, "First spread rate, m/s")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1e3));
+  cmd->add_option("--to", args->to, "Last spread rate, m/s")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1e3));
+  cmd->add_option("--step", args->step, "Step, m/s")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1e3));
+  cmd->add_option("--seeds", args->options.seeds,
+                  "Study seeds (fire layouts), comma-separated; results pooled")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--fires", args->options.study.fires, "Numbers of fires, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--uavs", args->options.study.generator.uavs, "UAVs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--runs", args->options.study.runs, "Runs per number of fires and seed")
+      ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--solver", args->options.study.solver, "Solver")->capture_default_str();
-  cmd->add_option("--threads", args->options.study.threads, "Threads (same result for any)")->capture_default_str()
+  cmd->add_option("--threads", args->options.study.threads, "Threads (same result for any)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--json", args->json_out, "Write every point (spread rate, score, pooled rows) as JSON");
+  cmd->add_option("--json", args->json_out,
+                  "Write every point (spread rate, score, pooled rows) as JSON");
   add_evaluation_options(*cmd, args->options.study.solve.evaluation);
   cmd->callback([args] {
     args->options.spread_rates = spread_rate_grid(args->from, args->to, args->step);
     print_header();
     const CalibrationResult r = calibrate_spread_rate(args->options, print_point);
-    std::printf("best phi_s = %.4f m/s (score %.4f)\n", r.points[r.best].spread_rate, r.points[r.best].score);
-    if (!args->json_out.empty()) io::write_file_atomic(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
+    std::printf("best phi_s = %.4f m/s (score %.4f)\n", r.points[r.best].spread_rate,
+                r.points[r.best].score);
+    if (!args->json_out.empty())
+      io::write_file_atomic(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
   });
 }
 

@@ -22,18 +22,21 @@ namespace {
 std::string table(const CompareResult& r) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-8s %9s %9s %11s %12s %9s %9s %12s %12s\n", "solver", "success",
-                "mean_inf", "mean_Q_min", "mean_gap_%", "gap_over", "best_hit", "median_t_s", "median_cpu_s");
+  std::snprintf(line, sizeof line, "%-8s %9s %9s %11s %12s %9s %9s %12s %12s\n", "solver",
+                "success", "mean_inf", "mean_Q_min", "mean_gap_%", "gap_over", "best_hit",
+                "median_t_s", "median_cpu_s");
   out << line;
   for (const CompareRow& row : r.rows) {
     std::snprintf(line, sizeof line, "%-8s %4d/%-4d %9.3f %11.2f %12.3f %9d %9d %12.4f %12.4f\n",
-                  row.solver.c_str(), row.successes, row.ran, row.mean_infeasible, row.mean_quench_s / 60,
-                  row.mean_gap_pct, row.gap_defined, row.best_hits, row.median_runtime_s, row.median_cpu_s);
+                  row.solver.c_str(), row.successes, row.ran, row.mean_infeasible,
+                  row.mean_quench_s / 60, row.mean_gap_pct, row.gap_defined, row.best_hits,
+                  row.median_runtime_s, row.median_cpu_s);
     out << line;
   }
   int proven = 0;
   for (bool p : r.best_proven) proven += p;
-  out << "best known: proven optimal on " << proven << "/" << r.best_proven.size() << " instances\n";
+  out << "best known: proven optimal on " << proven << "/" << r.best_proven.size()
+      << " instances\n";
   return out.str();
 }
 
@@ -41,14 +44,16 @@ std::string table(const CompareResult& r) {
 std::vector<NamedScenario> read_scenario_folder(const std::string& folder) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw InputError("--scenarios must be a folder (got " + folder + ")");
+  if (!fs::is_directory(folder, ec))
+    throw InputError("--scenarios must be a folder (got " + folder + ")");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(folder))
     if (e.path().extension() == ".json") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError("--scenarios folder has no .json files (got " + folder + ")");
   std::vector<NamedScenario> scenarios;
-  for (const auto& f : files) scenarios.push_back({f.filename().string(), io::read_scenario_file(f.string())});
+  for (const auto& f : files)
+    scenarios.push_back({f.filename().string(), io::read_scenario_file(f.string())});
   return scenarios;
 }
 
@@ -61,19 +66,38 @@ void add_compare(CLI::App& app) {
     SolverOptionArgs solver_options;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("compare", "Run several solvers on the same instances and tabulate them");
-  cmd->add_option("--fires", args->options.generator.fires, "Fires per generated instance")->capture_default_str()->check(CLI::Range(1, 10000));
-  cmd->add_option("--uavs", args->options.generator.uavs, "UAVs per generated instance")->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--instances", args->options.instances, "Generated instances")->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", args->options.seed, "Seed of the instances and of the solvers")->capture_default_str();
-  cmd->add_option("--spread-rate", args->options.generator.spread_rate, "Spread rate of generated instances, m/s")
-      ->capture_default_str()->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--width", args->options.generator.width, "Area width, m")->capture_default_str()->check(CLI::Range(1.0, 1e7));
-  cmd->add_option("--height", args->options.generator.height, "Area height, m")->capture_default_str()->check(CLI::Range(1.0, 1e7));
-  cmd->add_option("--solvers", args->solvers, "Comma-separated solver names")->capture_default_str();
-  cmd->add_option("--scenarios", args->scenarios_dir, "Read the instances from this folder's *.json instead");
-  cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-solve wall-clock limit, s")->check(CLI::Range(0.0, 1e9));
-  cmd->add_option("--threads", args->options.solve.threads, "Threads per solve")->capture_default_str()->check(CLI::Range(1, 256));
+  auto* cmd =
+      app.add_subcommand("compare", "Run several solvers on the same instances and tabulate them");
+  cmd->add_option("--fires", args->options.generator.fires, "Fires per generated instance")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--uavs", args->options.generator.uavs, "UAVs per generated instance")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--instances", args->options.instances, "Generated instances")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", args->options.seed, "Seed of the instances and of the solvers")
+      ->capture_default_str();
+  cmd->add_option("--spread-rate", args->options.generator.spread_rate,
+                  "Spread rate of generated instances, m/s")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1e3));
+  cmd->add_option("--width", args->options.generator.width, "Area width, m")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
+  cmd->add_option("--height", args->options.generator.height, "Area height, m")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
+  cmd->add_option("--solvers", args->solvers, "Comma-separated solver names")
+      ->capture_default_str();
+  cmd->add_option("--scenarios", args->scenarios_dir,
+                  "Read the instances from this folder's *.json instead");
+  cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-solve wall-clock limit, s")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--threads", args->options.solve.threads, "Threads per solve")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--json", args->json_out, "Write every run and the table as JSON");
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   add_evaluation_options(*cmd, args->options.solve.evaluation);
@@ -84,11 +108,13 @@ void add_compare(CLI::App& app) {
       if (!name.empty()) args->options.solvers.push_back(name);
     // The library says "compare needs at least one solver"; here the user is told which flag.
     if (args->options.solvers.empty()) throw InputError("--solvers must name at least one solver");
-    if (!args->scenarios_dir.empty()) args->options.scenarios = read_scenario_folder(args->scenarios_dir);
+    if (!args->scenarios_dir.empty())
+      args->options.scenarios = read_scenario_folder(args->scenarios_dir);
     args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);
-    if (!args->json_out.empty()) io::write_file_atomic(args->json_out, io::compare_to_json(r).dump(2) + "\n");
+    if (!args->json_out.empty())
+      io::write_file_atomic(args->json_out, io::compare_to_json(r).dump(2) + "\n");
     if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::compare_to_csv(r));
     std::cout << table(r);
   });

@@ -18,7 +18,8 @@ void add_evaluate(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("evaluate", "Print the metrics of a solution's routes as JSON");
   cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
-  cmd->add_option("SOLUTION", args->solution, "Solution JSON (only \"routes\" is read)")->required();
+  cmd->add_option("SOLUTION", args->solution, "Solution JSON (only \"routes\" is read)")
+      ->required();
   add_evaluation_options(*cmd, args->evaluation);
   cmd->add_flag("--schedule", args->with_schedule, "Also print the schedule");
   cmd->callback([args] {
@@ -26,7 +27,8 @@ void add_evaluate(CLI::App& app) {
     const Routes routes = io::read_routes_file(args->solution, scenario);
     const Evaluation e = evaluate(scenario, routes, args->evaluation);
     nlohmann::json out = io::metrics_to_json(e.metrics);
-    if (args->with_schedule) out = {{"metrics", out}, {"schedule", io::schedule_to_json(scenario, e.schedule)}};
+    if (args->with_schedule)
+      out = {{"metrics", out}, {"schedule", io::schedule_to_json(scenario, e.schedule)}};
     std::cout << out.dump(2) << "\n";
   });
 }

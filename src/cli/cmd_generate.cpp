@@ -16,13 +16,22 @@ void add_generate(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("generate", "Generate a random scenario like the paper's (JSON)");
-  cmd->add_option("--fires", args->gen.fires, "Number of fires")->required()->check(CLI::Range(1, 10000));
-  cmd->add_option("--uavs", args->gen.uavs, "Number of UAVs")->required()->check(CLI::Range(1, 1000));
+  cmd->add_option("--fires", args->gen.fires, "Number of fires")
+      ->required()
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--uavs", args->gen.uavs, "Number of UAVs")
+      ->required()
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
   cmd->add_option("--spread-rate", args->gen.spread_rate, "Radial spread rate, m/s")
-      ->capture_default_str()->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--width", args->gen.width, "Area width, m")->capture_default_str()->check(CLI::Range(1.0, 1e7));
-  cmd->add_option("--height", args->gen.height, "Area height, m")->capture_default_str()->check(CLI::Range(1.0, 1e7));
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1e3));
+  cmd->add_option("--width", args->gen.width, "Area width, m")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
+  cmd->add_option("--height", args->gen.height, "Area height, m")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
   cmd->add_option("-o,--output", args->output, "Output file (default: stdout)");
   cmd->callback([args] {
     Rng rng(args->seed);

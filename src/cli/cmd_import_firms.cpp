@@ -18,16 +18,20 @@ void add_import_firms(CLI::App& app) {
     double cluster_distance = 0;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("import-firms", "Turn NASA FIRMS active-fire detections (CSV) into a GeoJSON scenario");
+  auto* cmd = app.add_subcommand(
+      "import-firms", "Turn NASA FIRMS active-fire detections (CSV) into a GeoJSON scenario");
   cmd->add_option("FILE", args->csv, "FIRMS CSV (MODIS or VIIRS columns)")->required();
   cmd->add_option("--bbox", args->bbox, "Keep detections in W,S,E,N (degrees, edges included)");
-  cmd->add_option("--since", args->since, "Keep detections acquired at or after YYYY-MM-DD[Thh:mm] (UTC)");
+  cmd->add_option("--since", args->since,
+                  "Keep detections acquired at or after YYYY-MM-DD[Thh:mm] (UTC)");
   cmd->add_option("--uav", args->uavs, "A UAV base LON,LAT (repeat once per UAV; at least one)");
-  cmd->add_option("--radius-from", args->radius, "Initial fire radius: frp (from fire radiative power) or fixed:R (m)")
+  cmd->add_option("--radius-from", args->radius,
+                  "Initial fire radius: frp (from fire radiative power) or fixed:R (m)")
       ->capture_default_str();
   cmd->add_option("--cluster-distance", args->cluster_distance,
                   "Merge detections closer than this (m) into one fire; 0 = one fire per detection")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e5));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e5));
   cmd->add_option("-o,--output", args->output, "Scenario file (.geojson; default: stdout)");
   cmd->callback([args] {
     io::FirmsImport options;
@@ -37,19 +41,23 @@ void add_import_firms(CLI::App& app) {
     options.cluster_distance = args->cluster_distance;
     for (const auto& u : args->uavs) options.uavs.push_back(parse_lonlat(u, "--uav"));
     if (options.uavs.empty())
-      throw InputError("import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
+      throw InputError(
+          "import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
 
     io::FirmsImportReport report;
-    const nlohmann::json doc = io::firms_to_geojson(io::read_firms_csv(args->csv), options, &report);
-    io::parse_geojson_scenario(doc, args->output.empty() ? "<output>" : args->output);  // it must read back
+    const nlohmann::json doc =
+        io::firms_to_geojson(io::read_firms_csv(args->csv), options, &report);
+    io::parse_geojson_scenario(doc, args->output.empty() ? "<output>"
+                                                         : args->output);  // it must read back
     const std::string text = doc.dump(1) + "\n";
     if (args->output.empty())
       std::cout << text;
     else
       io::write_file_atomic(args->output, text);
-    std::cerr << args->csv << ": " << report.rows << " detections, " << report.kept << " kept by the filters, "
-              << report.fires << " fires, " << options.uavs.size() << " UAV bases"
-              << (args->output.empty() ? "" : "; written to " + args->output) << "\n";
+    std::cerr << args->csv << ": " << report.rows << " detections, " << report.kept
+              << " kept by the filters, " << report.fires << " fires, " << options.uavs.size()
+              << " UAV bases" << (args->output.empty() ? "" : "; written to " + args->output)
+              << "\n";
   });
 }
 

@@ -20,20 +20,21 @@ std::string table(const MonteCarloResult& r) {
   std::ostringstream out;
   char line[256];
   out << "Table II (means over all runs)\n";
-  std::snprintf(line, sizeof line, "%5s %5s %6s %9s %16s %13s %9s %9s\n", "n", "m", "runs", "success%",
-                "completion_min", "quench_min", "FER", "mean_inf");
+  std::snprintf(line, sizeof line, "%5s %5s %6s %9s %16s %13s %9s %9s\n", "n", "m", "runs",
+                "success%", "completion_min", "quench_min", "FER", "mean_inf");
   out << line;
   for (const auto& row : r.rows) {
-    std::snprintf(line, sizeof line, "%5d %5d %6d %9.1f %16.2f %13.2f %9.2f %9.3f\n", row.fires, row.uavs, row.runs,
-                  row.success_rate, row.mean_completion_min, row.mean_quench_min, row.mean_fer, row.mean_infeasible);
+    std::snprintf(line, sizeof line, "%5d %5d %6d %9.1f %16.2f %13.2f %9.2f %9.3f\n", row.fires,
+                  row.uavs, row.runs, row.success_rate, row.mean_completion_min,
+                  row.mean_quench_min, row.mean_fer, row.mean_infeasible);
     out << line;
   }
   bool any = false;
   for (const auto& row : r.rows) any = any || row.table1.has_value();
   if (any) {
     out << "\nTable I (run 0 of each n; J in minutes)\n";
-    std::snprintf(line, sizeof line, "%5s %10s %10s %10s %10s %12s %12s\n", "n", "J0_best", "J0_mean", "JN_best",
-                  "JN_mean", "feasible_0", "feasible_N");
+    std::snprintf(line, sizeof line, "%5s %10s %10s %10s %10s %12s %12s\n", "n", "J0_best",
+                  "J0_mean", "JN_best", "JN_mean", "feasible_0", "feasible_N");
     out << line;
     for (const auto& row : r.rows) {
       if (!row.table1) continue;
@@ -51,11 +52,13 @@ std::string table(const MonteCarloResult& r) {
 class ProgressBar {
  public:
   void operator()(int done, int total) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double rate = elapsed > 0 ? done / elapsed : 0;
     const int width = 30, filled = total > 0 ? width * done / total : width;
-    std::fprintf(stderr, "\r[%s%s] %d/%d runs  %.1f runs/s  %.0f s left ", std::string(filled, '#').c_str(),
-                 std::string(width - filled, '.').c_str(), done, total, rate, rate > 0 ? (total - done) / rate : 0.0);
+    std::fprintf(stderr, "\r[%s%s] %d/%d runs  %.1f runs/s  %.0f s left ",
+                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
+                 total, rate, rate > 0 ? (total - done) / rate : 0.0);
     if (done == total) std::fprintf(stderr, "\n");
   }
 
@@ -74,17 +77,27 @@ void add_montecarlo(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("montecarlo", "The paper's Monte-Carlo study (Tables I and II)");
-  cmd->add_option("--fires", args->options.fires, "Numbers of fires, comma-separated")->delimiter(',')->capture_default_str()
+  cmd->add_option("--fires", args->options.fires, "Numbers of fires, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str()
       ->check(CLI::Range(1, 10000));
-  cmd->add_option("--uavs", args->options.generator.uavs, "UAVs")->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--runs", args->options.runs, "Runs per number of fires")->capture_default_str()->check(CLI::Range(1, 1000000));
+  cmd->add_option("--uavs", args->options.generator.uavs, "UAVs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--runs", args->options.runs, "Runs per number of fires")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--solver", args->options.solver, "Solver")->capture_default_str();
   cmd->add_option("--seed", args->options.seed, "Seed of the whole study")->capture_default_str();
-  cmd->add_option("--threads", args->options.threads, "Threads (runs are spread over them; same result for any)")
-      ->capture_default_str()->check(CLI::Range(1, 256));
-  cmd->add_option("--spread-rate", args->options.generator.spread_rate, "Spread rate, m/s")->capture_default_str()
+  cmd->add_option("--threads", args->options.threads,
+                  "Threads (runs are spread over them; same result for any)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--spread-rate", args->options.generator.spread_rate, "Spread rate, m/s")
+      ->capture_default_str()
       ->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-run wall-clock limit, s")->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-run wall-clock limit, s")
+      ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--json", args->json_out, "Write the rows and every run (with seeds) as JSON");
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
@@ -97,7 +110,9 @@ void add_montecarlo(CLI::App& app) {
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
     const MonteCarloResult r = run_montecarlo(args->options);
     if (!args->json_out.empty())
-      io::write_file_atomic(args->json_out, io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
+      io::write_file_atomic(
+          args->json_out,
+          io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
     if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::montecarlo_to_csv(r));
     std::cout << table(r);
   });

@@ -48,12 +48,16 @@ void add_plot(CLI::App& app) {
     EvaluationOptions evaluation;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("plot", "Draw a solution as SVG: route map, schedule, convergence or fire areas");
+  auto* cmd = app.add_subcommand(
+      "plot", "Draw a solution as SVG: route map, schedule, convergence or fire areas");
   cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
-  cmd->add_option("SOLUTION", args->solution, "Solution JSON (its routes are re-evaluated)")->required();
+  cmd->add_option("SOLUTION", args->solution, "Solution JSON (its routes are re-evaluated)")
+      ->required();
   cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
-  const std::map<std::string, View> views = {
-      {"map", View::map}, {"gantt", View::gantt}, {"convergence", View::convergence}, {"areas", View::areas}};
+  const std::map<std::string, View> views = {{"map", View::map},
+                                             {"gantt", View::gantt},
+                                             {"convergence", View::convergence},
+                                             {"areas", View::areas}};
   cmd->add_option("--view", args->view, "map (default), gantt, convergence or areas")
       ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
   add_evaluation_options(*cmd, args->evaluation);

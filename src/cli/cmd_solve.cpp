@@ -1,9 +1,9 @@
 #include <chrono>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "garst/io/geojson.hpp"
@@ -37,21 +37,27 @@ void add_solve(CLI::App& app) {
     SolverOptionArgs solver_options;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("solve", "Plan routes and schedules; print a summary and write the solution JSON");
+  auto* cmd = app.add_subcommand(
+      "solve", "Plan routes and schedules; print a summary and write the solution JSON");
   cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
   std::string names;
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--solver", args->solver, "Solver: " + names)->capture_default_str();
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--time-limit", args->options.time_limit_s, "Wall-clock limit, s")->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--time-limit", args->options.time_limit_s, "Wall-clock limit, s")
+      ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--threads", args->options.threads, "Threads (the result does not depend on it)")
-      ->capture_default_str()->check(CLI::Range(1, 256));
-  cmd->add_option("-o,--output", args->output, "Solution file (default: <scenario stem>.solution.json)");
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("-o,--output", args->output,
+                  "Solution file (default: <scenario stem>.solution.json)");
   cmd->add_option("--svg", args->svg, "Also draw the route map to this SVG file");
-  cmd->add_option("--comm-radius", args->comm_radius,
-                  "cbba: UAVs whose starts are at most this far apart (m) talk (= --option comm_radius=R)");
+  cmd->add_option(
+      "--comm-radius", args->comm_radius,
+      "cbba: UAVs whose starts are at most this far apart (m) talk (= --option comm_radius=R)");
   add_solver_options(*cmd, args->solver_options, false);
-  cmd->add_option("--geojson", args->geojson, "Also write the plan as GeoJSON (needs a .geojson scenario)");
+  cmd->add_option("--geojson", args->geojson,
+                  "Also write the plan as GeoJSON (needs a .geojson scenario)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
@@ -66,18 +72,22 @@ void add_solve(CLI::App& app) {
     Rng rng(args->seed);
     const auto t0 = std::chrono::steady_clock::now();
     const SolveResult result = solver->solve(scenario, rng, args->options);
-    const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double runtime =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
 
     const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
-    const nlohmann::json doc = io::solution_to_json({solver->name(), args->seed, runtime, &scenario,
-                                                     &result.routes, &result.history, &result.report, &evaluation});
+    const nlohmann::json doc =
+        io::solution_to_json({solver->name(), args->seed, runtime, &scenario, &result.routes,
+                              &result.history, &result.report, &evaluation});
     io::write_file_atomic(output, doc.dump(2) + "\n");
     if (!args->svg.empty())
       io::write_file_atomic(args->svg, plot::route_map_svg(scenario, evaluation,
-                                                           {args->options.evaluation.policy, args->options.evaluation.kappa}));
+                                                           {args->options.evaluation.policy,
+                                                            args->options.evaluation.kappa}));
     if (!args->geojson.empty()) {
-      io::write_plan_geojson(args->geojson, scenario, geo, evaluation, {solver->name(), args->seed});
+      io::write_plan_geojson(args->geojson, scenario, geo, evaluation,
+                             {solver->name(), args->seed});
       std::cerr << "plan written to " << args->geojson << "\n";
     }
     if (!args->quiet) print_summary(std::cout, scenario, evaluation, solver->name(), runtime);

@@ -11,13 +11,14 @@ namespace garst::cli {
 namespace {
 
 std::optional<int> two_digits(std::string_view text) {
-  if (text.size() != 2 || text[0] < '0' || text[0] > '9' || text[1] < '0' || text[1] > '9') return std::nullopt;
+  if (text.size() != 2 || text[0] < '0' || text[0] > '9' || text[1] < '0' || text[1] > '9')
+    return std::nullopt;
   return (text[0] - '0') * 10 + (text[1] - '0');
 }
 
 // `count` comma-separated numbers (spaces around them allowed), else InputError.
-std::vector<double> numbers_list(const std::string& text, const std::string& option, std::size_t count,
-                                 const char* form) {
+std::vector<double> numbers_list(const std::string& text, const std::string& option,
+                                 std::size_t count, const char* form) {
   std::vector<double> out;
   std::size_t begin = 0;
   bool ok = true;
@@ -33,14 +34,16 @@ std::vector<double> numbers_list(const std::string& text, const std::string& opt
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
-  if (!ok || out.size() != count) throw InputError(option + " must be " + form + " (got " + in_quotes(text) + ")");
+  if (!ok || out.size() != count)
+    throw InputError(option + " must be " + form + " (got " + in_quotes(text) + ")");
   return out;
 }
 
 void check_lonlat(double lon, double lat, const std::string& option, const std::string& text) {
   if (lon < -180 || lon > 180 || lat < -90 || lat > 90)
-    throw InputError(option + " needs a longitude in [-180, 180] and a latitude in [-90, 90] (got " + in_quotes(text) +
-                     ")");
+    throw InputError(option +
+                     " needs a longitude in [-180, 180] and a latitude in [-90, 90] (got " +
+                     in_quotes(text) + ")");
 }
 
 }  // namespace
@@ -75,7 +78,8 @@ io::FirmsTime parse_firms_time(const std::string& text, const std::string& optio
     }
   }
   if (!date || !hhmm)
-    throw InputError(option + " must be a UTC time YYYY-MM-DD or YYYY-MM-DDThh:mm (got " + in_quotes(text) + ")");
+    throw InputError(option + " must be a UTC time YYYY-MM-DD or YYYY-MM-DDThh:mm (got " +
+                     in_quotes(text) + ")");
   return *date * 10000 + *hhmm;
 }
 
@@ -85,7 +89,8 @@ io::RadiusRule parse_radius_rule(const std::string& text, const std::string& opt
     const auto r = finite_number(std::string_view(text).substr(6));
     if (r && *r >= 1e-3 && *r <= 1e5) return {false, *r};
   }
-  throw InputError(option + " must be frp or fixed:R with R in [0.001, 1e5] metres (got " + in_quotes(text) + ")");
+  throw InputError(option + " must be frp or fixed:R with R in [0.001, 1e5] metres (got " +
+                   in_quotes(text) + ")");
 }
 
 }  // namespace garst::cli

@@ -12,10 +12,12 @@ namespace garst::cli {
 inline void add_evaluation_options(CLI::App& cmd, EvaluationOptions& e) {
   const std::map<std::string, InfeasiblePolicy> policies = {{"skip", InfeasiblePolicy::skip},
                                                             {"visit", InfeasiblePolicy::visit}};
-  cmd.add_option("--policy", e.policy, "What a UAV does with a task it reaches too late: skip (default) or visit")
+  cmd.add_option("--policy", e.policy,
+                 "What a UAV does with a task it reaches too late: skip (default) or visit")
       ->transform(CLI::CheckedTransformer(policies, CLI::ignore_case));
   cmd.add_option("--kappa", e.kappa, "Penalty per infeasible task in J, s")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e12));  // keeps J = Q + κ·(infeasible) finite
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e12));  // keeps J = Q + κ·(infeasible) finite
 }
 
 }  // namespace garst::cli

@@ -27,7 +27,8 @@ void read_file(const std::string& path, std::map<std::string, OptionMap>& out) {
     if (std::find(known.begin(), known.end(), solver) == known.end())
       throw InputError(path + ": " + io::show(json(solver)) + " is not a solver");
     if (!values.is_object())
-      throw InputError(path + ": " + solver + " must be an object of options (got " + io::show(values) + ")");
+      throw InputError(path + ": " + solver + " must be an object of options (got " +
+                       io::show(values) + ")");
     for (const auto& [name, value] : values.items()) out[solver][name] = value;
   }
 }
@@ -36,8 +37,9 @@ void read_file(const std::string& path, std::map<std::string, OptionMap>& out) {
 
 void add_solver_options(CLI::App& cmd, SolverOptionArgs& args, bool prefixed) {
   cmd.add_option("--option", args.assignments,
-                 prefixed ? "A solver option, SOLVER.NAME=VALUE (repeatable; `garst solvers` lists them)"
-                          : "A solver option, NAME=VALUE (repeatable; `garst solvers` lists them)");
+                 prefixed
+                     ? "A solver option, SOLVER.NAME=VALUE (repeatable; `garst solvers` lists them)"
+                     : "A solver option, NAME=VALUE (repeatable; `garst solvers` lists them)");
   cmd.add_option("--options", args.file,
                  "JSON file of solver options: {\"SOLVER\": {\"NAME\": VALUE, ...}, ...}");
 }
@@ -63,7 +65,8 @@ std::map<std::string, OptionMap> solver_option_map(const SolverOptionArgs& args,
       owner = name.substr(0, dot);
       name = name.substr(dot + 1);
     } else if (solver.empty()) {
-      throw InputError("--option must name its solver, SOLVER.NAME=VALUE (got " + io::show(json(a)) + ")");
+      throw InputError("--option must name its solver, SOLVER.NAME=VALUE (got " +
+                       io::show(json(a)) + ")");
     }
     if (std::find(solvers.begin(), solvers.end(), owner) == solvers.end())
       throw InputError("--option " + io::show(json(a)) + " is for solver " + io::show(json(owner)) +

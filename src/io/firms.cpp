@@ -48,7 +48,8 @@ namespace {
 
 // FIRMS acq_time "hhmm" (leading zeros sometimes dropped: "5" is 00:05) as hhmm, or nullopt.
 std::optional<int> parse_hhmm(std::string_view t) {
-  if (t.empty() || t.size() > 4 || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  if (t.empty() || t.size() > 4 ||
+      !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return std::nullopt;
   const int v = *to_int(t);
   if (v / 100 > 23 || v % 100 > 59) return std::nullopt;
@@ -58,8 +59,8 @@ std::optional<int> parse_hhmm(std::string_view t) {
 std::string format_time(FirmsTime t) {
   char text[32];
   std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02dZ", static_cast<int>(t / 100000000),
-                static_cast<int>(t / 1000000 % 100), static_cast<int>(t / 10000 % 100), static_cast<int>(t / 100 % 100),
-                static_cast<int>(t % 100));
+                static_cast<int>(t / 1000000 % 100), static_cast<int>(t / 10000 % 100),
+                static_cast<int>(t / 100 % 100), static_cast<int>(t % 100));
   return text;
 }
 
@@ -68,11 +69,15 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = line.find(',', begin);
-    std::string_view field = line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
-    while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) field.remove_prefix(1);
+    std::string_view field = line.substr(
+        begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
+    while (!field.empty() && (field.front() == ' ' || field.front() == '\t'))
+      field.remove_prefix(1);
     while (!field.empty() && (field.back() == ' ' || field.back() == '\t')) field.remove_suffix(1);
-    // Some exports quote every field; FIRMS fields never contain commas, so quotes are just dropped.
-    if (field.size() >= 2 && field.front() == '"' && field.back() == '"') field = field.substr(1, field.size() - 2);
+    // Some exports quote every field; FIRMS fields never contain commas, so quotes are just
+    // dropped.
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
+      field = field.substr(1, field.size() - 2);
     fields.push_back(field);
     if (comma == std::string_view::npos) return fields;
     begin = comma + 1;
@@ -94,31 +99,38 @@ void for_each_line(std::string_view text, F&& f) {
 }
 
 struct Columns {
-  std::size_t latitude = 0, longitude = 0, acq_date = 0, acq_time = 0, frp = 0, satellite = 0, confidence = 0;
+  std::size_t latitude = 0, longitude = 0, acq_date = 0, acq_time = 0, frp = 0, satellite = 0,
+              confidence = 0;
   std::size_t count = 0;
 };
 
 Columns read_header(std::string_view header, const std::string& file) {
-  if (header.size() >= 3 && header.substr(0, 3) == "\xEF\xBB\xBF") header.remove_prefix(3);  // UTF-8 BOM
+  if (header.size() >= 3 && header.substr(0, 3) == "\xEF\xBB\xBF")
+    header.remove_prefix(3);  // UTF-8 BOM
   const auto names = split_fields(header);
   Columns c;
   c.count = names.size();
-  std::map<std::string, std::size_t*> wanted = {{"latitude", &c.latitude},   {"longitude", &c.longitude},
-                                                {"acq_date", &c.acq_date},   {"acq_time", &c.acq_time},
-                                                {"frp", &c.frp},             {"satellite", &c.satellite},
+  std::map<std::string, std::size_t*> wanted = {{"latitude", &c.latitude},
+                                                {"longitude", &c.longitude},
+                                                {"acq_date", &c.acq_date},
+                                                {"acq_time", &c.acq_time},
+                                                {"frp", &c.frp},
+                                                {"satellite", &c.satellite},
                                                 {"confidence", &c.confidence}};
   for (std::size_t k = 0; k < names.size(); ++k) {
     const auto it = wanted.find(std::string(names[k]));
     if (it == wanted.end()) continue;
     if (*it->second != 0)
-      throw InputError(file + ":1:" + std::to_string(k + 1) + ": column " + in_quotes(names[k]) + " appears twice");
+      throw InputError(file + ":1:" + std::to_string(k + 1) + ": column " + in_quotes(names[k]) +
+                       " appears twice");
     *it->second = k + 1;
   }
   for (const char* required : {"latitude", "longitude", "acq_date", "acq_time"})
     if (*wanted[required] == 0)
-      throw InputError(file + ":1: the header has no " + required +
-                       " column (a FIRMS CSV has latitude,longitude,...,acq_date,acq_time,...; got " +
-                       in_quotes(header) + ")");
+      throw InputError(
+          file + ":1: the header has no " + required +
+          " column (a FIRMS CSV has latitude,longitude,...,acq_date,acq_time,...; got " +
+          in_quotes(header) + ")");
   return c;
 }
 
@@ -127,17 +139,21 @@ class Row {
   Row(const std::string& file, std::size_t line, std::vector<std::string_view> fields)
       : file_(file), line_(line), fields_(std::move(fields)) {}
 
-  std::string_view text(std::size_t column) const { return column ? fields_[column - 1] : std::string_view(); }
+  std::string_view text(std::size_t column) const {
+    return column ? fields_[column - 1] : std::string_view();
+  }
 
-  [[noreturn]] void fail(std::size_t column, const std::string& name, const std::string& what) const {
-    throw InputError(file_ + ":" + std::to_string(line_) + ":" + std::to_string(column) + ": " + name + " " + what +
-                     " (got " + in_quotes(text(column)) + ")");
+  [[noreturn]] void fail(std::size_t column, const std::string& name,
+                         const std::string& what) const {
+    throw InputError(file_ + ":" + std::to_string(line_) + ":" + std::to_string(column) + ": " +
+                     name + " " + what + " (got " + in_quotes(text(column)) + ")");
   }
 
   // A short text copied into the scenario: printable ASCII only, so the JSON stays valid UTF-8.
   std::string label(std::size_t column, const std::string& name) const {
     const std::string_view t = text(column);
-    if (t.size() > 32 || !std::all_of(t.begin(), t.end(), [](char ch) { return ch >= 0x20 && ch < 0x7f; }))
+    if (t.size() > 32 ||
+        !std::all_of(t.begin(), t.end(), [](char ch) { return ch >= 0x20 && ch < 0x7f; }))
       fail(column, name, "must be at most 32 printable ASCII characters");
     return std::string(t);
   }
@@ -179,8 +195,10 @@ FirmsDetection read_detection(const Row& row, const Columns& c, std::size_t line
 }  // namespace
 
 FirmsTable parse_firms_csv(std::string_view text, const std::string& file) {
-  if (text.size() > kMaxFirmsBytes) throw InputError(file + ": is larger than the limit of 512 MiB");
-  if (text.find('\0') != std::string_view::npos) throw InputError(file + ": is not a text file (it holds NUL bytes)");
+  if (text.size() > kMaxFirmsBytes)
+    throw InputError(file + ": is larger than the limit of 512 MiB");
+  if (text.find('\0') != std::string_view::npos)
+    throw InputError(file + ": is not a text file (it holds NUL bytes)");
   FirmsTable table;
   table.file = file;
   std::optional<Columns> columns;
@@ -193,8 +211,9 @@ FirmsTable parse_firms_csv(std::string_view text, const std::string& file) {
     if (content.empty()) return;  // blank lines, e.g. at the end
     auto fields = split_fields(content);
     if (fields.size() != columns->count)
-      throw InputError(file + ":" + std::to_string(line) + ": has " + std::to_string(fields.size()) +
-                       " fields, the header has " + std::to_string(columns->count));
+      throw InputError(file + ":" + std::to_string(line) + ": has " +
+                       std::to_string(fields.size()) + " fields, the header has " +
+                       std::to_string(columns->count));
     ++table.rows;
     table.detections.push_back(read_detection(Row(file, line, std::move(fields)), *columns, line));
   });
@@ -204,29 +223,33 @@ FirmsTable parse_firms_csv(std::string_view text, const std::string& file) {
 
 FirmsTable read_firms_csv(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFirmsBytes) throw InputError(path + ": is larger than the limit of 512 MiB");
+  if (!ec && size > kMaxFirmsBytes)
+    throw InputError(path + ": is larger than the limit of 512 MiB");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return parse_firms_csv(buffer.str(), path);
 }
 
 double frp_area(double frp_mw) {
-  constexpr double kStefanBoltzmann = 5.670374419e-8;  // W m⁻² K⁻⁴
+  constexpr double kStefanBoltzmann = 5.670374419e-8;                     // W m⁻² K⁻⁴
   const double flux = kStefanBoltzmann * std::pow(kFlameTemperature, 4);  // W/m²
   return frp_mw * 1e6 / flux;
 }
 
 // ---- filtering, clustering, the scenario -----------------------------------------------------
 
-std::vector<FirmsDetection> filter_detections(const std::vector<FirmsDetection>& all, const std::optional<BBox>& bbox,
+std::vector<FirmsDetection> filter_detections(const std::vector<FirmsDetection>& all,
+                                              const std::optional<BBox>& bbox,
                                               const std::optional<FirmsTime>& since) {
   std::vector<FirmsDetection> kept;
   for (const FirmsDetection& d : all) {
-    if (bbox && (d.at.lon < bbox->west || d.at.lon > bbox->east || d.at.lat < bbox->south || d.at.lat > bbox->north))
+    if (bbox && (d.at.lon < bbox->west || d.at.lon > bbox->east || d.at.lat < bbox->south ||
+                 d.at.lat > bbox->north))
       continue;
     if (since && d.acquired < *since) continue;
     kept.push_back(d);
@@ -252,15 +275,19 @@ struct DisjointSets {
 
 }  // namespace
 
-std::vector<std::size_t> cluster_detections(const std::vector<PlanePoint>& points, double distance) {
+std::vector<std::size_t> cluster_detections(const std::vector<PlanePoint>& points,
+                                            double distance) {
   DisjointSets sets(points.size());
   if (distance > 0) {
     // A grid of cells `distance` wide: a partner closer than `distance` is in one of the 3×3
     // cells around a point, so the work is linear for spread-out data.
     auto cell = [&](double v) { return static_cast<std::int64_t>(std::floor(v / distance)); };
-    auto key = [](std::int64_t cx, std::int64_t cy) { return cx * 4000003 + cy; };  // |c| ≪ 2e6 here
+    auto key = [](std::int64_t cx, std::int64_t cy) {
+      return cx * 4000003 + cy;
+    };  // |c| ≪ 2e6 here
     std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
-    for (std::size_t k = 0; k < points.size(); ++k) grid[key(cell(points[k].x), cell(points[k].y))].push_back(k);
+    for (std::size_t k = 0; k < points.size(); ++k)
+      grid[key(cell(points[k].x), cell(points[k].y))].push_back(k);
     for (std::size_t k = 0; k < points.size(); ++k) {
       const std::int64_t cx = cell(points[k].x), cy = cell(points[k].y);
       for (std::int64_t dx = -1; dx <= 1; ++dx)
@@ -268,7 +295,8 @@ std::vector<std::size_t> cluster_detections(const std::vector<PlanePoint>& point
           const auto it = grid.find(key(cx + dx, cy + dy));
           if (it == grid.end()) continue;
           for (std::size_t other : it->second)
-            if (other > k && std::hypot(points[k].x - points[other].x, points[k].y - points[other].y) < distance)
+            if (other > k &&
+                std::hypot(points[k].x - points[other].x, points[k].y - points[other].y) < distance)
               sets.join(k, other);
         }
     }
@@ -288,13 +316,17 @@ namespace {
 
 double detection_area(const FirmsTable& table, const FirmsDetection& d, const RadiusRule& rule) {
   if (!rule.from_frp) return std::numbers::pi * rule.fixed_radius * rule.fixed_radius;
-  if (!d.frp) throw InputError(table.file + ": has no frp column, needed to size fires from their FRP (give a fixed radius)");
+  if (!d.frp)
+    throw InputError(
+        table.file +
+        ": has no frp column, needed to size fires from their FRP (give a fixed radius)");
   // 1 W: the smallest power whose blackbody area (1.8e-5 m²) a scenario file still accepts
   // with margin (sizes must be at least 1e-12); real detections are above 0.1 MW.
   if (!(*d.frp >= 1e-6))
-    throw InputError(table.file + ":" + std::to_string(d.line) + ":" + std::to_string(table.frp_column) +
-                     ": frp must be at least 1e-6 MW to size a fire from its FRP (got " + in_quotes(json(*d.frp).dump()) +
-                     "); give a fixed radius");
+    throw InputError(table.file + ":" + std::to_string(d.line) + ":" +
+                     std::to_string(table.frp_column) +
+                     ": frp must be at least 1e-6 MW to size a fire from its FRP (got " +
+                     in_quotes(json(*d.frp).dump()) + "); give a fixed radius");
   return frp_area(*d.frp);
 }
 
@@ -307,10 +339,12 @@ struct Cluster {
 json fire_feature(const Cluster& c, const LocalProjection& projection, std::size_t number) {
   const LonLat at = projection.inverse({c.wx / c.weight, c.wy / c.weight});
   FirmsTime first = c.members.front()->acquired, last = first;
-  for (const auto* m : c.members) first = std::min(first, m->acquired), last = std::max(last, m->acquired);
+  for (const auto* m : c.members)
+    first = std::min(first, m->acquired), last = std::max(last, m->acquired);
   const FirmsDetection& head = *c.members.front();
   json p = {{"role", "fire"},
-            {"id", c.members.size() == 1 ? "firms-line-" + std::to_string(head.line) : "cluster-" + std::to_string(number)},
+            {"id", c.members.size() == 1 ? "firms-line-" + std::to_string(head.line)
+                                         : "cluster-" + std::to_string(number)},
             {"radius", std::sqrt(c.area / std::numbers::pi)},
             {"detections", c.members.size()},
             {"first_line", head.line},
@@ -331,8 +365,8 @@ json uav_feature(LonLat at, std::size_t k) {
           {"properties", {{"role", "uav"}, {"id", "base-" + std::to_string(k + 1)}}}};
 }
 
-LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const std::vector<LonLat>& uavs,
-                               std::vector<PlanePoint>& fire_xy) {
+LocalProjection projection_for(const std::vector<FirmsDetection>& kept,
+                               const std::vector<LonLat>& uavs, std::vector<PlanePoint>& fire_xy) {
   std::vector<LonLat> all = uavs;
   for (const auto& d : kept) all.push_back(d.at);
   LocalProjection projection(centre_of(all));
@@ -348,8 +382,9 @@ LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const st
   }
   if (!(farthest <= LocalProjection::kMaxRadius)) {
     char text[160];
-    std::snprintf(text, sizeof text, "reach %.0f km from their centre; garst plans within %.0f km of it", farthest / 1000,
-                  LocalProjection::kMaxRadius / 1000);
+    std::snprintf(text, sizeof text,
+                  "reach %.0f km from their centre; garst plans within %.0f km of it",
+                  farthest / 1000, LocalProjection::kMaxRadius / 1000);
     throw InputError(std::string("import-firms: the detections kept and the UAV bases ") + text +
                      ": narrow the bounding box");
   }
@@ -362,23 +397,29 @@ LocalProjection projection_for(const std::vector<FirmsDetection>& kept, const st
 namespace {
 
 std::vector<FirmsDetection> kept_detections(const FirmsTable& table, const FirmsImport& options) {
-  std::vector<FirmsDetection> kept = filter_detections(table.detections, options.bbox, options.since);
+  std::vector<FirmsDetection> kept =
+      filter_detections(table.detections, options.bbox, options.since);
   if (kept.empty())
-    throw InputError(table.file + ": no detection passes the filters (" + std::to_string(table.rows) +
+    throw InputError(table.file + ": no detection passes the filters (" +
+                     std::to_string(table.rows) +
                      " rows; check the bounding box and the start time)");
   if (kept.size() > kMaxFirmsDetections)
-    throw InputError(table.file + ": " + std::to_string(kept.size()) + " detections pass the filters, more than " +
-                     std::to_string(kMaxFirmsDetections) + ": narrow the bounding box or the time span");
+    throw InputError(table.file + ": " + std::to_string(kept.size()) +
+                     " detections pass the filters, more than " +
+                     std::to_string(kMaxFirmsDetections) +
+                     ": narrow the bounding box or the time span");
   return kept;
 }
 
 std::vector<Cluster> build_clusters(const FirmsTable& table, const FirmsImport& options,
-                                    const std::vector<FirmsDetection>& kept, const std::vector<PlanePoint>& xy) {
+                                    const std::vector<FirmsDetection>& kept,
+                                    const std::vector<PlanePoint>& xy) {
   const std::vector<std::size_t> cluster_of = cluster_detections(xy, options.cluster_distance);
   std::vector<Cluster> clusters(*std::max_element(cluster_of.begin(), cluster_of.end()) + 1);
   if (clusters.size() > kMaxFires)
-    throw InputError(table.file + ": " + std::to_string(clusters.size()) + " fires, more than the limit " +
-                     std::to_string(kMaxFires) + ": narrow the bounding box or the time span, or raise the cluster distance");
+    throw InputError(table.file + ": " + std::to_string(clusters.size()) +
+                     " fires, more than the limit " + std::to_string(kMaxFires) +
+                     ": narrow the bounding box or the time span, or raise the cluster distance");
   for (std::size_t k = 0; k < kept.size(); ++k) {
     Cluster& c = clusters[cluster_of[k]];
     c.members.push_back(&kept[k]);
@@ -399,24 +440,26 @@ std::vector<Cluster> build_clusters(const FirmsTable& table, const FirmsImport& 
 }
 
 // The mission: the default rates written out, and how the scenario was made.
-json mission_properties(const FirmsTable& table, const FirmsImport& options, std::size_t detections) {
+json mission_properties(const FirmsTable& table, const FirmsImport& options,
+                        std::size_t detections) {
   const std::filesystem::path source(table.file);
   return {{"name", one_line(source.stem().string())},
           {"speed", kDefaultSpeed},
           {"quench_rate", kDefaultQuenchRate},
           {"spread_rate", kDefaultSpreadRate},
           {"source", one_line(source.filename().string())},
-          {"radius_rule",
-           options.radius.from_frp ? std::string("frp") : "fixed:" + json(options.radius.fixed_radius).dump()},
+          {"radius_rule", options.radius.from_frp
+                              ? std::string("frp")
+                              : "fixed:" + json(options.radius.fixed_radius).dump()},
           {"cluster_distance_m", options.cluster_distance},
           {"detections", detections}};
 }
 
 }  // namespace
 
-json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, FirmsImportReport* report) {
-  if (options.uavs.empty())
-    throw InputError("import-firms needs at least one UAV base");
+json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
+                      FirmsImportReport* report) {
+  if (options.uavs.empty()) throw InputError("import-firms needs at least one UAV base");
   if (options.uavs.size() > kMaxUavs)
     throw InputError("import-firms: at most " + std::to_string(kMaxUavs) + " UAV bases");
   const std::vector<FirmsDetection> kept = kept_detections(table, options);
@@ -425,8 +468,10 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options, Firms
   const std::vector<Cluster> clusters = build_clusters(table, options, kept, xy);
 
   json features = json::array();
-  for (std::size_t k = 0; k < clusters.size(); ++k) features.push_back(fire_feature(clusters[k], projection, k + 1));
-  for (std::size_t k = 0; k < options.uavs.size(); ++k) features.push_back(uav_feature(options.uavs[k], k));
+  for (std::size_t k = 0; k < clusters.size(); ++k)
+    features.push_back(fire_feature(clusters[k], projection, k + 1));
+  for (std::size_t k = 0; k < options.uavs.size(); ++k)
+    features.push_back(uav_feature(options.uavs[k], k));
   if (report) *report = {table.rows, kept.size(), clusters.size()};
   return {{"type", "FeatureCollection"},
           {"properties", mission_properties(table, options, kept.size())},

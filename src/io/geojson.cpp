@@ -42,7 +42,8 @@ std::string required_string(const Fields& f, std::string_view key) {
   return *f.optional_string(key);
 }
 
-double bounded(const Fields& f, const json& value, std::string_view key, double limit, const char* what) {
+double bounded(const Fields& f, const json& value, std::string_view key, double limit,
+               const char* what) {
   if (!value.is_number()) f.fail(key, "must be a number (got " + show(value) + ")");
   const double d = value.get<double>();
   if (!std::isfinite(d) || std::abs(d) > limit)
@@ -51,18 +52,21 @@ double bounded(const Fields& f, const json& value, std::string_view key, double 
   return d;
 }
 
-LonLat parse_point_geometry(const Fields& feature, const std::string& file, const std::string& where) {
+LonLat parse_point_geometry(const Fields& feature, const std::string& file,
+                            const std::string& where) {
   const Fields geometry(feature.object("geometry"), file, where + ".geometry");
   const std::string type = required_string(geometry, "type");
   if (type != "Point") geometry.fail("type", "must be \"Point\" (got " + show(type) + ")");
   const json& coordinates = geometry.array("coordinates", 3);
   if (coordinates.size() < 2)
-    geometry.fail("coordinates", "must be [longitude, latitude] or [longitude, latitude, altitude] (got " +
-                                     show(coordinates) + ")");
+    geometry.fail("coordinates",
+                  "must be [longitude, latitude] or [longitude, latitude, altitude] (got " +
+                      show(coordinates) + ")");
   LonLat at;
   at.lon = bounded(geometry, coordinates[0], "coordinates[0]", 180, "longitude");
   at.lat = bounded(geometry, coordinates[1], "coordinates[1]", 90, "latitude");
-  if (coordinates.size() == 3 && !(coordinates[2].is_number() && std::isfinite(coordinates[2].get<double>())))
+  if (coordinates.size() == 3 &&
+      !(coordinates[2].is_number() && std::isfinite(coordinates[2].get<double>())))
     geometry.fail("coordinates[2]", "must be a finite altitude (got " + show(coordinates[2]) + ")");
   return at;
 }
@@ -80,7 +84,8 @@ UavSpec parse_uav_properties(const Fields& p) {
   return uav;
 }
 
-void parse_mission(const json& doc, const Fields& top, const std::string& file, ScenarioSpec& spec) {
+void parse_mission(const json& doc, const Fields& top, const std::string& file,
+                   ScenarioSpec& spec) {
   spec.speed = kDefaultSpeed;
   spec.quench_rate = kDefaultQuenchRate;
   spec.spread_rate = kDefaultSpreadRate;
@@ -95,21 +100,25 @@ void parse_mission(const json& doc, const Fields& top, const std::string& file, 
 
 // Ids are unique over all the features, fires and UAVs alike (RFC 7946 makes an id name a
 // feature): the file's own, then "fire-<k>" / "uav-<k>" (model/ids.hpp) for those without one.
-void settle_feature_ids(ScenarioSpec& spec, const std::vector<GeoPoint>& fires, const std::vector<GeoPoint>& uavs,
-                        const std::string& file) {
+void settle_feature_ids(ScenarioSpec& spec, const std::vector<GeoPoint>& fires,
+                        const std::vector<GeoPoint>& uavs, const std::string& file) {
   std::vector<std::pair<std::size_t, IdSlot>> slots;  // by feature index
   for (std::size_t k = 0; k < fires.size(); ++k)
-    slots.push_back({fires[k].feature, {feature_path(fires[k].feature), &spec.fires[k].id, default_fire_id(k)}});
+    slots.push_back({fires[k].feature,
+                     {feature_path(fires[k].feature), &spec.fires[k].id, default_fire_id(k)}});
   for (std::size_t k = 0; k < uavs.size(); ++k)
-    slots.push_back({uavs[k].feature, {feature_path(uavs[k].feature), &spec.uavs[k].id, default_uav_id(k)}});
-  std::sort(slots.begin(), slots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    slots.push_back(
+        {uavs[k].feature, {feature_path(uavs[k].feature), &spec.uavs[k].id, default_uav_id(k)}});
+  std::sort(slots.begin(), slots.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<IdSlot> in_file_order;
   for (auto& [feature, slot] : slots) in_file_order.push_back(std::move(slot));
   settle_ids(in_file_order, file);
 }
 
 // Projects every point; rejects points too far from the centre for the plane to be accurate.
-std::vector<PlanePoint> project_all(const LocalProjection& projection, const std::vector<const GeoPoint*>& points,
+std::vector<PlanePoint> project_all(const LocalProjection& projection,
+                                    const std::vector<const GeoPoint*>& points,
                                     const std::string& file) {
   std::vector<PlanePoint> out;
   for (const GeoPoint* p : points) {
@@ -165,8 +174,10 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
 }
 
 void check_counts(const Fields& top, const ReadFeatures& r) {
-  if (r.fires.empty()) top.fail("features", "has no fire (a Point feature with properties.role \"fire\")");
-  if (r.uavs.empty()) top.fail("features", "has no UAV (a Point feature with properties.role \"uav\")");
+  if (r.fires.empty())
+    top.fail("features", "has no fire (a Point feature with properties.role \"fire\")");
+  if (r.uavs.empty())
+    top.fail("features", "has no UAV (a Point feature with properties.role \"uav\")");
   if (r.fires.size() > kMaxFires)
     top.fail("features", "has " + std::to_string(r.fires.size()) + " fires, more than the limit " +
                              std::to_string(kMaxFires));
@@ -187,7 +198,8 @@ LocalProjection place_on_plane(ReadFeatures& r, const std::string& file) {
   LocalProjection projection(centre_of(positions));
   const std::vector<PlanePoint> xy = project_all(projection, all, file);
   const std::size_t n = r.spec.fires.size();
-  for (std::size_t k = 0; k < n; ++k) std::tie(r.spec.fires[k].x, r.spec.fires[k].y) = std::tie(xy[k].x, xy[k].y);
+  for (std::size_t k = 0; k < n; ++k)
+    std::tie(r.spec.fires[k].x, r.spec.fires[k].y) = std::tie(xy[k].x, xy[k].y);
   for (std::size_t k = 0; k < r.spec.uavs.size(); ++k)
     std::tie(r.spec.uavs[k].x, r.spec.uavs[k].y) = std::tie(xy[n + k].x, xy[n + k].y);
   return projection;
@@ -198,7 +210,8 @@ LocalProjection place_on_plane(ReadFeatures& r, const std::string& file) {
 ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, GeoContext* geo) {
   const Fields top(doc, file, "");
   const std::string type = required_string(top, "type");
-  if (type != "FeatureCollection") top.fail("type", "must be \"FeatureCollection\" (got " + show(type) + ")");
+  if (type != "FeatureCollection")
+    top.fail("type", "must be \"FeatureCollection\" (got " + show(type) + ")");
   ScenarioSpec spec;
   parse_mission(doc, top, file, spec);
 
@@ -218,7 +231,8 @@ ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo) {
 
 bool is_geojson_path(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".geojson";
 }
 
@@ -240,13 +254,18 @@ json position(const LocalProjection& projection, double x, double y) {
   return json::array({round_degrees(p.lon), round_degrees(p.lat)});
 }
 
-json point_geometry(json coordinates) { return {{"type", "Point"}, {"coordinates", std::move(coordinates)}}; }
-
-json feature(json geometry, json properties) {
-  return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
+json point_geometry(json coordinates) {
+  return {{"type", "Point"}, {"coordinates", std::move(coordinates)}};
 }
 
-json route_feature(const Scenario& s, const LocalProjection& projection, const std::vector<Task>& schedule, int uav) {
+json feature(json geometry, json properties) {
+  return {{"type", "Feature"},
+          {"geometry", std::move(geometry)},
+          {"properties", std::move(properties)}};
+}
+
+json route_feature(const Scenario& s, const LocalProjection& projection,
+                   const std::vector<Task>& schedule, int uav) {
   const UavSpec& base = s.spec().uavs[uav];
   json line = json::array({position(projection, base.x, base.y)});
   json served = json::array(), skipped = json::array();
@@ -263,15 +282,23 @@ json route_feature(const Scenario& s, const LocalProjection& projection, const s
     end = t.end_s;
     quench += t.quench_s;
   }
-  json properties = {{"role", "route"},         {"uav", base.id}, {"uav_index", uav},
-                     {"start_s", s.available(uav)}, {"end_s", end},            {"quench_s", quench},
-                     {"served_count", served.size()}, {"fires", served},         {"skipped", skipped}};
+  json properties = {{"role", "route"},
+                     {"uav", base.id},
+                     {"uav_index", uav},
+                     {"start_s", s.available(uav)},
+                     {"end_s", end},
+                     {"quench_s", quench},
+                     {"served_count", served.size()},
+                     {"fires", served},
+                     {"skipped", skipped}};
   // RFC 7946 wants two or more positions in a LineString: a UAV that serves nothing is its base.
-  json geometry = line.size() >= 2 ? json{{"type", "LineString"}, {"coordinates", line}} : point_geometry(line[0]);
+  json geometry = line.size() >= 2 ? json{{"type", "LineString"}, {"coordinates", line}}
+                                   : point_geometry(line[0]);
   return feature(std::move(geometry), std::move(properties));
 }
 
-json fire_feature(const Scenario& s, const LocalProjection& projection, const Task* task, int fire) {
+json fire_feature(const Scenario& s, const LocalProjection& projection, const Task* task,
+                  int fire) {
   const FireSpec& f = s.spec().fires[fire];
   json p = {{"role", "fire"},
             {"id", f.id},
@@ -280,7 +307,9 @@ json fire_feature(const Scenario& s, const LocalProjection& projection, const Ta
             {"initial_area_m2", f.initial_area},
             {"initial_radius_m", std::sqrt(f.initial_area / std::numbers::pi)},
             {"served", task != nullptr && task->feasible},
-            {"status", task == nullptr ? "unassigned" : task->feasible ? "served" : "too_late"},
+            {"status", task == nullptr  ? "unassigned"
+                       : task->feasible ? "served"
+                                        : "too_late"},
             {"uav", task ? json(s.spec().uavs[task->uav].id) : json(nullptr)},
             {"deadline_s", task ? json(s.deadline(task->uav, fire)) : json(nullptr)}};
   const bool served = task != nullptr && task->feasible;
@@ -293,12 +322,15 @@ json fire_feature(const Scenario& s, const LocalProjection& projection, const Ta
 
 }  // namespace
 
-json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation& evaluation, const PlanInfo& info) {
+json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation& evaluation,
+                     const PlanInfo& info) {
   std::vector<const Task*> task_of(s.num_fires(), nullptr);
   for (const Task& t : evaluation.schedule) task_of[t.fire] = &t;
   json features = json::array();
-  for (int i = 0; i < s.num_uavs(); ++i) features.push_back(route_feature(s, *geo.projection, evaluation.schedule, i));
-  for (int j = 0; j < s.num_fires(); ++j) features.push_back(fire_feature(s, *geo.projection, task_of[j], j));
+  for (int i = 0; i < s.num_uavs(); ++i)
+    features.push_back(route_feature(s, *geo.projection, evaluation.schedule, i));
+  for (int j = 0; j < s.num_fires(); ++j)
+    features.push_back(fire_feature(s, *geo.projection, task_of[j], j));
   json properties = {{"name", s.spec().name},
                      {"solver", info.solver},
                      {"seed", info.seed},
@@ -310,7 +342,9 @@ json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation&
 void write_plan_geojson(const std::string& path, const Scenario& scenario, const GeoContext& geo,
                         const Evaluation& evaluation, const PlanInfo& info) {
   if (!geo.projection)
-    throw InputError(path + ": the scenario has no longitude/latitude to draw the plan with (give a .geojson scenario)");
+    throw InputError(path +
+                     ": the scenario has no longitude/latitude to draw the plan with (give a "
+                     ".geojson scenario)");
   write_file_atomic(path, plan_to_geojson(scenario, geo, evaluation, info).dump(1) + "\n");
 }
 

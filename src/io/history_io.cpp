@@ -41,7 +41,8 @@ GenerationRecord parse_record(const json& entry, const std::string& file, std::s
 
 }  // namespace
 
-std::optional<std::vector<GenerationRecord>> parse_history(const json& doc, const std::string& file) {
+std::optional<std::vector<GenerationRecord>> parse_history(const json& doc,
+                                                           const std::string& file) {
   const Fields top(doc, file, "");
   if (!top.has("history")) return std::nullopt;
   const json& list = top.array("history", kMaxHistory);

@@ -43,13 +43,9 @@ class ParseGuard {
           fail(container_path() + " has the key \"" + shorten(one_line(frame.key)) + "\" twice");
         break;
       }
-      case E::value:
-        count_value();
-        break;
+      case E::value: count_value(); break;
       case E::object_end:
-      case E::array_end:
-        frames_.pop_back();
-        break;
+      case E::array_end: frames_.pop_back(); break;
     }
     return true;
   }
@@ -63,7 +59,8 @@ class ParseGuard {
   };
 
   void count_value() {
-    if (++values_ > kMaxJsonValues) fail("has more than " + std::to_string(kMaxJsonValues) + " JSON values");
+    if (++values_ > kMaxJsonValues)
+      fail("has more than " + std::to_string(kMaxJsonValues) + " JSON values");
     if (!frames_.empty() && !frames_.back().is_object) ++frames_.back().count;
   }
 
@@ -97,10 +94,13 @@ class ParseGuard {
 // refused without reading it all.
 std::string read_capped(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a file");
   const auto size = std::filesystem::file_size(path, ec);
-  const std::string too_big = path + ": is larger than the limit of " + std::to_string(kMaxFileBytes >> 20) + " MiB";
-  if (!ec && size > kMaxFileBytes) throw InputError(too_big + " (got " + std::to_string(size) + " bytes)");
+  const std::string too_big =
+      path + ": is larger than the limit of " + std::to_string(kMaxFileBytes >> 20) + " MiB";
+  if (!ec && size > kMaxFileBytes)
+    throw InputError(too_big + " (got " + std::to_string(size) + " bytes)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::string text;
@@ -125,7 +125,8 @@ json parse_json_text(std::string_view text, const std::string& file) {
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
     what = one_line(what);
-    if (what.size() > 200) what = what.substr(0, 197) + "...";  // a huge bad token stays one short line
+    if (what.size() > 200)
+      what = what.substr(0, 197) + "...";  // a huge bad token stays one short line
     throw InputError(file + ": not valid JSON: " + what);
   }
 }
@@ -221,7 +222,8 @@ const json& Fields::array(std::string_view key, std::size_t max_size) const {
   const json& v = require(key);
   if (!v.is_array()) fail(key, "must be a list (got " + show(v) + ")");
   if (v.size() > max_size)
-    fail(key, "must have at most " + std::to_string(max_size) + " entries (got " + std::to_string(v.size()) + ")");
+    fail(key, "must have at most " + std::to_string(max_size) + " entries (got " +
+                  std::to_string(v.size()) + ")");
   return v;
 }
 

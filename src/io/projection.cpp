@@ -24,8 +24,9 @@ namespace {
 
 std::string aeqd_definition(LonLat c) {
   char text[160];
-  std::snprintf(text, sizeof text, "+proj=aeqd +lat_0=%.17g +lon_0=%.17g +x_0=0 +y_0=0 +ellps=WGS84 +units=m",
-                c.lat, c.lon);
+  std::snprintf(text, sizeof text,
+                "+proj=aeqd +lat_0=%.17g +lon_0=%.17g +x_0=0 +y_0=0 +ellps=WGS84 +units=m", c.lat,
+                c.lon);
   return text;
 }
 

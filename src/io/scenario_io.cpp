@@ -14,13 +14,18 @@ using nlohmann::json;
 
 namespace {
 
-std::string item(const char* list, std::size_t k) { return std::string(list) + "[" + std::to_string(k) + "]"; }
+std::string item(const char* list, std::size_t k) {
+  return std::string(list) + "[" + std::to_string(k) + "]";
+}
 
 UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("uavs", k));
   f.allow_only({"x", "y", "speed", "quench_rate", "id", "available_s"});
-  return {f.coordinate("x"), f.coordinate("y"), f.optional_positive("speed"),
-          f.optional_positive("quench_rate"), f.optional_id("id").value_or(""),
+  return {f.coordinate("x"),
+          f.coordinate("y"),
+          f.optional_positive("speed"),
+          f.optional_positive("quench_rate"),
+          f.optional_id("id").value_or(""),
           f.time_or_zero("available_s")};
 }
 
@@ -41,7 +46,8 @@ template <class Item>
 void settle_list_ids(std::vector<Item>& list, const std::string& file, const char* name,
                      std::string (*fallback)(std::size_t)) {
   std::vector<IdSlot> slots;
-  for (std::size_t k = 0; k < list.size(); ++k) slots.push_back({item(name, k), &list[k].id, fallback(k)});
+  for (std::size_t k = 0; k < list.size(); ++k)
+    slots.push_back({item(name, k), &list[k].id, fallback(k)});
   settle_ids(slots, file);
 }
 
@@ -103,12 +109,15 @@ ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
 
   const json& fires = top.array("fires", kMaxFires);
   if (fires.empty()) top.fail("fires", "must not be empty");
-  for (std::size_t k = 0; k < fires.size(); ++k) spec.fires.push_back(parse_fire(fires[k], file, k));
+  for (std::size_t k = 0; k < fires.size(); ++k)
+    spec.fires.push_back(parse_fire(fires[k], file, k));
   settle_list_ids(spec.fires, file, "fires", default_fire_id);
   return spec;
 }
 
-ScenarioSpec read_scenario_file(const std::string& path) { return parse_scenario(read_json_file(path), path); }
+ScenarioSpec read_scenario_file(const std::string& path) {
+  return parse_scenario(read_json_file(path), path);
+}
 
 json scenario_to_json(const ScenarioSpec& spec) {
   json doc = json::object();

@@ -20,13 +20,15 @@ Routes parse_routes(const json& doc, const std::string& file, const Scenario& sc
   for (std::size_t i = 0; i < routes_json.size(); ++i) {
     const json& r = routes_json[i];
     const std::string where = "routes[" + std::to_string(i) + "]";
-    if (!r.is_array()) throw InputError(file + ": " + where + " must be a list (got " + show(r) + ")");
+    if (!r.is_array())
+      throw InputError(file + ": " + where + " must be a list (got " + show(r) + ")");
     Route route;
     for (std::size_t k = 0; k < r.size(); ++k) {
       const json& f = r[k];
       if (!f.is_number_integer() || f.get<double>() < 0 || f.get<double>() >= scenario.num_fires())
-        throw InputError(file + ": " + where + "[" + std::to_string(k) + "] must be a fire index in [0, " +
-                         std::to_string(scenario.num_fires()) + ") (got " + show(f) + ")");
+        throw InputError(file + ": " + where + "[" + std::to_string(k) +
+                         "] must be a fire index in [0, " + std::to_string(scenario.num_fires()) +
+                         ") (got " + show(f) + ")");
       route.push_back(f.get<int>());
     }
     routes.push_back(std::move(route));

@@ -46,8 +46,10 @@ json compare_to_json(const CompareResult& r) {
                            {"median_runtime_s", number_or_null(row.median_runtime_s)},
                            {"median_cpu_s", number_or_null(row.median_cpu_s)}});
   for (const CompareRun& run : r.runs) {
-    json j = {{"instance", r.instance_names[run.instance]}, {"solver", run.solver}, {"seed", run.seed},
-                        {"ran", run.ran}};
+    json j = {{"instance", r.instance_names[run.instance]},
+              {"solver", run.solver},
+              {"seed", run.seed},
+              {"ran", run.ran}};
     if (run.ran) {
       j["metrics"] = metrics_to_json(run.metrics);
       j["runtime_s"] = run.runtime_s;
@@ -66,15 +68,18 @@ json compare_to_json(const CompareResult& r) {
 
 std::string compare_to_csv(const CompareResult& r) {
   std::ostringstream out;
-  start_csv(out, "instance,solver,seed,ran,success,infeasible,total_quench_time_s,completion_time_s,mean_fer,"
-                 "runtime_s,proven_optimal,gap_pct,cpu_s");
+  start_csv(
+      out,
+      "instance,solver,seed,ran,success,infeasible,total_quench_time_s,completion_time_s,mean_fer,"
+      "runtime_s,proven_optimal,gap_pct,cpu_s");
   for (const CompareRun& run : r.runs) {
-    out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran << ",";
+    out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran
+        << ",";
     if (run.ran)
-      out << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
-          << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.runtime_s << ","
-          << run.proven_optimal() << "," << gap_pct(run.objective(), r.best_known[run.instance]) << ","
-          << run.cpu_s;
+      out << run.metrics.success << "," << run.metrics.infeasible << ","
+          << run.metrics.total_quench_time_s << "," << run.metrics.completion_time_s << ","
+          << run.metrics.mean_fer << "," << run.runtime_s << "," << run.proven_optimal() << ","
+          << gap_pct(run.objective(), r.best_known[run.instance]) << "," << run.cpu_s;
     else
       out << ",,,,,,,,";
     out << "\n";
@@ -87,9 +92,10 @@ json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, st
   for (const auto& row : r.rows) {
     json j = row_to_json(row);
     if (const auto& t = row.table1)
-      j["table1"] = {{"J0_best_min", t->J0_best_min},   {"J0_mean_min", t->J0_mean_min},
-                     {"JN_best_min", t->JN_best_min},   {"JN_mean_min", t->JN_mean_min},
-                     {"initial_feasible", t->initial_feasible}, {"final_feasible", t->final_feasible}};
+      j["table1"] = {
+          {"J0_best_min", t->J0_best_min},           {"J0_mean_min", t->J0_mean_min},
+          {"JN_best_min", t->JN_best_min},           {"JN_mean_min", t->JN_mean_min},
+          {"initial_feasible", t->initial_feasible}, {"final_feasible", t->final_feasible}};
     doc["rows"].push_back(j);
   }
   for (const auto& run : r.runs) {
@@ -105,12 +111,15 @@ json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, st
 
 std::string montecarlo_to_csv(const MonteCarloResult& r) {
   std::ostringstream out;
-  start_csv(out, "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,total_quench_time_s,"
-                 "completion_time_s,mean_fer,J");
+  start_csv(
+      out,
+      "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,total_quench_time_s,"
+      "completion_time_s,mean_fer,J");
   for (const auto& run : r.runs)
-    out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << "," << run.solver_seed
-        << "," << run.metrics.success << "," << run.metrics.infeasible << "," << run.metrics.total_quench_time_s << ","
-        << run.metrics.completion_time_s << "," << run.metrics.mean_fer << "," << run.metrics.J << "\n";
+    out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << ","
+        << run.solver_seed << "," << run.metrics.success << "," << run.metrics.infeasible << ","
+        << run.metrics.total_quench_time_s << "," << run.metrics.completion_time_s << ","
+        << run.metrics.mean_fer << "," << run.metrics.J << "\n";
   return out.str();
 }
 
@@ -119,7 +128,8 @@ json calibration_to_json(const CalibrationResult& r) {
   for (const auto& point : r.points) {
     json rows = json::array();
     for (const auto& row : point.rows) rows.push_back(row_to_json(row));
-    doc["points"].push_back({{"spread_rate", point.spread_rate}, {"score", point.score}, {"rows", rows}});
+    doc["points"].push_back(
+        {{"spread_rate", point.spread_rate}, {"score", point.score}, {"rows", rows}});
   }
   return doc;
 }

@@ -9,7 +9,8 @@
 namespace garst {
 
 Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
-  fill_default_ids(spec_);  // so that every plan written from this scenario names its UAVs and fires
+  fill_default_ids(
+      spec_);  // so that every plan written from this scenario names its UAVs and fires
   m_ = static_cast<int>(spec_.uavs.size());
   n_ = static_cast<int>(spec_.fires.size());
 
@@ -34,7 +35,8 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
           std::hypot(spec_.fires[a].x - spec_.fires[b].x, spec_.fires[a].y - spec_.fires[b].y);
 
   const std::size_t pairs = static_cast<std::size_t>(m_) * n_;
-  for (auto* v : {&start_flight_, &critical_area_, &deadline_, &load0_, &load_rate_, &quench_scale_})
+  for (auto* v :
+       {&start_flight_, &critical_area_, &deadline_, &load0_, &load_rate_, &quench_scale_})
     v->resize(pairs);
   for (int i = 0; i < m_; ++i) {
     for (int j = 0; j < n_; ++j) {

@@ -20,12 +20,12 @@ using detail::Frame;
 using detail::minutes;
 
 constexpr double kWidth = 900, kHeight = 560;
-constexpr int kSamples = 48;           // points per curve segment
-constexpr double kHeadroom = 1.15;     // y axis top = 1.15 × the largest of A_c and served peaks
+constexpr int kSamples = 48;        // points per curve segment
+constexpr double kHeadroom = 1.15;  // y axis top = 1.15 × the largest of A_c and served peaks
 
 struct Curve {
   int fire = 0;
-  int uav = -1;  // -1: unserved
+  int uav = -1;                                   // -1: unserved
   std::vector<std::pair<double, double>> points;  // (t s, A m²)
   double peak_t = 0, peak_a = 0;
 };
@@ -84,7 +84,8 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   if (s.num_uavs() == 0 || s.num_fires() == 0) a_max = std::max(a_max, 1.0);
 
   SvgWriter svg(kWidth, kHeight);
-  detail::draw_title(svg, detail::view_title(s, "fire areas"), detail::plan_subtitle(s, e, options.kappa));
+  detail::draw_title(svg, detail::view_title(s, "fire areas"),
+                     detail::plan_subtitle(s, e, options.kappa));
   const Frame frame{100, 70, kWidth - 100 - 30, kHeight - 70 - 110};
   const LinearScale x(0, minutes(t_end), frame.left, frame.right());
   const auto [y_lo, y_hi] = nice_range(0, a_max * kHeadroom, 6);
@@ -102,7 +103,8 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   svg.open("g", {{"class", "critical-area"}});
   if (s.homogeneous() && s.num_uavs() > 0 && s.num_fires() > 0) {
     const double ac = s.critical_area(0, 0), py = y(ac);
-    svg.line({frame.left, py}, {frame.right(), py}, {{"stroke", kInkColour}, {"stroke-width", "1.5"}, {"stroke-dasharray", "8 4"}});
+    svg.line({frame.left, py}, {frame.right(), py},
+             {{"stroke", kInkColour}, {"stroke-width", "1.5"}, {"stroke-dasharray", "8 4"}});
     svg.text({frame.right() - 6, py - 6}, "A_c = " + label_number(ac, 4) + " m\u00b2",
              {{"text-anchor", "end"}, {"font-size", "12"}, {"fill", kInkColour}});
   } else {
@@ -119,8 +121,10 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   for (const auto& c : curves) {
     std::vector<Point> points;
     for (const auto& [t, a] : c.points) points.push_back({x(minutes(t)), y(a)});
-    Attributes style = {{"class", c.uav >= 0 ? "area-curve" : "area-curve unserved"}, {"fill", "none"},
-                        {"stroke", c.uav >= 0 ? palette(c.uav) : kUnservedColour}, {"stroke-width", "1.6"}};
+    Attributes style = {{"class", c.uav >= 0 ? "area-curve" : "area-curve unserved"},
+                        {"fill", "none"},
+                        {"stroke", c.uav >= 0 ? palette(c.uav) : kUnservedColour},
+                        {"stroke-width", "1.6"}};
     if (c.uav < 0) style.push_back({"stroke-dasharray", "5 3"});
     svg.polyline(points, style);
   }
@@ -133,9 +137,12 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
       // An unserved fire is named where it passes the smallest A_c over the UAVs (its deadline).
       double ac = INFINITY;
       for (int u = 0; u < s.num_uavs(); ++u) ac = std::min(ac, s.critical_area(u, c.fire));
-      const double a = std::min(ac, y_hi), t = std::max(physics::deadline(s.initial_area(c.fire), a, s.spread_rate(c.fire)), 0.0);
+      const double a = std::min(ac, y_hi),
+                   t = std::max(physics::deadline(s.initial_area(c.fire), a, s.spread_rate(c.fire)),
+                                0.0);
       const std::string name = detail::fire_name(c.fire) + " unserved";
-      svg.text(labels.place({x(minutes(t)), y(a)}, name, 10, 4), name, {{"font-size", "10"}, {"fill", kUnservedColour}});
+      svg.text(labels.place({x(minutes(t)), y(a)}, name, 10, 4), name,
+               {{"font-size", "10"}, {"fill", kUnservedColour}});
       continue;
     }
     const std::string name = detail::fire_name(c.fire);
@@ -146,7 +153,8 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   detail::draw_frame_border(svg, frame);
 
   std::vector<detail::LegendEntry> legend;
-  for (int u = 0; u < s.num_uavs(); ++u) legend.push_back({Swatch::line, palette(u), "served by UAV " + std::to_string(u)});
+  for (int u = 0; u < s.num_uavs(); ++u)
+    legend.push_back({Swatch::line, palette(u), "served by UAV " + std::to_string(u)});
   if (std::any_of(curves.begin(), curves.end(), [](const Curve& c) { return c.uav < 0; }))
     legend.push_back({Swatch::dashed_line, kUnservedColour, "unserved (free growth)"});
   legend.push_back({Swatch::dashed_line, s.homogeneous() ? kInkColour : "#777777",

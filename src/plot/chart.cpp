@@ -9,34 +9,40 @@ namespace {
 constexpr double kTickFont = 11;
 constexpr double kLabelFont = 13;
 constexpr double kLegendFont = 12;
-constexpr double kLegendRow = 18;     // px per legend line
-constexpr double kSwatchWidth = 22;   // px of symbol before each legend label
+constexpr double kLegendRow = 18;    // px per legend line
+constexpr double kSwatchWidth = 22;  // px of symbol before each legend label
 }  // namespace
 
 std::string default_tick_format(double value) { return label_number(value, 4); }
 
 void draw_title(SvgWriter& svg, const std::string& title, const std::string& subtitle) {
-  svg.text({20, 26}, title, {{"font-size", "17"}, {"font-weight", "bold"}, {"fill", kInkColour}, {"class", "title"}});
+  svg.text(
+      {20, 26}, title,
+      {{"font-size", "17"}, {"font-weight", "bold"}, {"fill", kInkColour}, {"class", "title"}});
   if (!subtitle.empty()) svg.text({20, 46}, subtitle, {{"font-size", "12"}, {"fill", "#555555"}});
 }
 
-void draw_x_axis(SvgWriter& svg, const Frame& frame, const LinearScale& x, const std::vector<double>& ticks,
-                 const std::string& label, const TickFormat& format) {
+void draw_x_axis(SvgWriter& svg, const Frame& frame, const LinearScale& x,
+                 const std::vector<double>& ticks, const std::string& label,
+                 const TickFormat& format) {
   svg.open("g", {{"class", "x-axis"}});
   for (const double t : ticks) {
     const double px = x(t);
     svg.line({px, frame.top}, {px, frame.bottom()}, {{"stroke", kGridColour}});
     svg.line({px, frame.bottom()}, {px, frame.bottom() + 5}, {{"stroke", kInkColour}});
-    svg.text({px, frame.bottom() + 18}, format(t),
-             {{"text-anchor", "middle"}, {"font-size", svg_number(kTickFont)}, {"fill", kInkColour}});
+    svg.text(
+        {px, frame.bottom() + 18}, format(t),
+        {{"text-anchor", "middle"}, {"font-size", svg_number(kTickFont)}, {"fill", kInkColour}});
   }
-  svg.text({frame.left + frame.width / 2, frame.bottom() + 38}, label,
-           {{"text-anchor", "middle"}, {"font-size", svg_number(kLabelFont)}, {"fill", kInkColour}});
+  svg.text(
+      {frame.left + frame.width / 2, frame.bottom() + 38}, label,
+      {{"text-anchor", "middle"}, {"font-size", svg_number(kLabelFont)}, {"fill", kInkColour}});
   svg.close();
 }
 
-void draw_y_axis(SvgWriter& svg, const Frame& frame, const LinearScale& y, const std::vector<double>& ticks,
-                 const std::string& label, const TickFormat& format) {
+void draw_y_axis(SvgWriter& svg, const Frame& frame, const LinearScale& y,
+                 const std::vector<double>& ticks, const std::string& label,
+                 const TickFormat& format) {
   svg.open("g", {{"class", "y-axis"}});
   double widest = 0;
   for (const double t : ticks) {
@@ -50,7 +56,9 @@ void draw_y_axis(SvgWriter& svg, const Frame& frame, const LinearScale& y, const
   }
   const Point at{frame.left - widest - 20, frame.top + frame.height / 2};
   svg.text(at, label,
-           {{"text-anchor", "middle"}, {"font-size", svg_number(kLabelFont)}, {"fill", kInkColour},
+           {{"text-anchor", "middle"},
+            {"font-size", svg_number(kLabelFont)},
+            {"fill", kInkColour},
             {"transform", "rotate(-90 " + svg_number(at.x) + " " + svg_number(at.y) + ")"}});
   svg.close();
 }
@@ -60,8 +68,12 @@ void draw_frame_border(SvgWriter& svg, const Frame& frame) {
            {{"fill", "none"}, {"stroke", kInkColour}, {"stroke-width", "1"}, {"class", "frame"}});
 }
 
-void draw_cross(SvgWriter& svg, Point at, double half, const std::string& colour, const std::string& css_class) {
-  svg.open("g", {{"class", css_class}, {"stroke", colour}, {"stroke-width", "2.5"}, {"stroke-linecap", "round"}});
+void draw_cross(SvgWriter& svg, Point at, double half, const std::string& colour,
+                const std::string& css_class) {
+  svg.open("g", {{"class", css_class},
+                 {"stroke", colour},
+                 {"stroke-width", "2.5"},
+                 {"stroke-linecap", "round"}});
   svg.line({at.x - half, at.y - half}, {at.x + half, at.y + half});
   svg.line({at.x - half, at.y + half}, {at.x + half, at.y - half});
   svg.close();
@@ -80,20 +92,29 @@ void draw_swatch(SvgWriter& svg, Point at, Swatch swatch, const std::string& col
       svg.circle(at, 6, {{"fill", colour}, {"fill-opacity", "0.55"}, {"stroke", "#8a3b00"}});
       break;
     case Swatch::faint_circle:
-      svg.circle(at, 6, {{"fill", colour}, {"fill-opacity", "0.3"}, {"stroke", colour}, {"stroke-opacity", "0.6"}});
+      svg.circle(at, 6,
+                 {{"fill", colour},
+                  {"fill-opacity", "0.3"},
+                  {"stroke", colour},
+                  {"stroke-opacity", "0.6"}});
       break;
     case Swatch::cross: draw_cross(svg, at, 5, colour, "legend-cross"); break;
     case Swatch::triangle:
-      svg.element("polygon", {{"points", svg_number(at.x) + "," + svg_number(at.y - 7) + " " +
-                                             svg_number(at.x - 6) + "," + svg_number(at.y + 5) + " " +
-                                             svg_number(at.x + 6) + "," + svg_number(at.y + 5)},
-                              {"fill", colour}, {"stroke", kInkColour}});
+      svg.element("polygon",
+                  {{"points", svg_number(at.x) + "," + svg_number(at.y - 7) + " " +
+                                  svg_number(at.x - 6) + "," + svg_number(at.y + 5) + " " +
+                                  svg_number(at.x + 6) + "," + svg_number(at.y + 5)},
+                   {"fill", colour},
+                   {"stroke", kInkColour}});
       break;
     case Swatch::badge:
       svg.circle(at, 7, {{"fill", "white"}, {"stroke", colour}, {"stroke-width", "1.5"}});
-      svg.text({at.x, at.y + 3.5}, "1", {{"text-anchor", "middle"}, {"font-size", "10"}, {"fill", colour}});
+      svg.text({at.x, at.y + 3.5}, "1",
+               {{"text-anchor", "middle"}, {"font-size", "10"}, {"fill", colour}});
       break;
-    case Swatch::tick: svg.line({at.x, at.y - 7}, {at.x, at.y + 7}, {{"stroke", colour}, {"stroke-width", "2"}}); break;
+    case Swatch::tick:
+      svg.line({at.x, at.y - 7}, {at.x, at.y + 7}, {{"stroke", colour}, {"stroke-width", "2"}});
+      break;
     case Swatch::text: break;
   }
 }
@@ -110,11 +131,13 @@ void draw_entry(SvgWriter& svg, double x, double y, const LegendEntry& e) {
   }
   // Text-only entries carry their colour in the text (e.g. the red list of unserved fires).
   svg.text({text_x, y}, e.label,
-           {{"font-size", svg_number(kLegendFont)}, {"fill", e.swatch == Swatch::text ? e.colour : kInkColour}});
+           {{"font-size", svg_number(kLegendFont)},
+            {"fill", e.swatch == Swatch::text ? e.colour : kInkColour}});
 }
 }  // namespace
 
-double draw_legend_column(SvgWriter& svg, double x, double y, const std::vector<LegendEntry>& entries) {
+double draw_legend_column(SvgWriter& svg, double x, double y,
+                          const std::vector<LegendEntry>& entries) {
   svg.open("g", {{"class", "legend"}});
   double row_y = y + 12;
   for (const auto& e : entries) {
@@ -138,7 +161,8 @@ double legend_rows_height(double width, const std::vector<LegendEntry>& entries)
   return lines * kLegendRow;
 }
 
-double draw_legend_rows(SvgWriter& svg, double x, double y, double width, const std::vector<LegendEntry>& entries) {
+double draw_legend_rows(SvgWriter& svg, double x, double y, double width,
+                        const std::vector<LegendEntry>& entries) {
   svg.open("g", {{"class", "legend"}});
   double line_x = 0, row_y = y + 12;
   for (const auto& e : entries) {
@@ -159,19 +183,25 @@ bool LabelPlacer::free(const Box& b) const {
   });
 }
 
-void LabelPlacer::reserve(double x, double y, double w, double h) { boxes_.push_back({x, y, w, h}); }
+void LabelPlacer::reserve(double x, double y, double w, double h) {
+  boxes_.push_back({x, y, w, h});
+}
 
 Point LabelPlacer::place(Point anchor, const std::string& text, double size, double clearance) {
   const double w = text_width(text, size), h = size;
   const double c = clearance + 2;
   // Top-left corners of the candidate boxes: upper right, lower right, upper left, lower left,
   // above, below, then further out.
-  const std::vector<Point> candidates = {
-      {anchor.x + c * 0.7, anchor.y - c * 0.7 - h}, {anchor.x + c * 0.7, anchor.y + c * 0.7},
-      {anchor.x - c * 0.7 - w, anchor.y - c * 0.7 - h}, {anchor.x - c * 0.7 - w, anchor.y + c * 0.7},
-      {anchor.x - w / 2, anchor.y - c - h}, {anchor.x - w / 2, anchor.y + c},
-      {anchor.x + c + 6, anchor.y - h / 2}, {anchor.x - c - 6 - w, anchor.y - h / 2},
-      {anchor.x - w / 2, anchor.y - c - 2 * h}, {anchor.x - w / 2, anchor.y + c + h}};
+  const std::vector<Point> candidates = {{anchor.x + c * 0.7, anchor.y - c * 0.7 - h},
+                                         {anchor.x + c * 0.7, anchor.y + c * 0.7},
+                                         {anchor.x - c * 0.7 - w, anchor.y - c * 0.7 - h},
+                                         {anchor.x - c * 0.7 - w, anchor.y + c * 0.7},
+                                         {anchor.x - w / 2, anchor.y - c - h},
+                                         {anchor.x - w / 2, anchor.y + c},
+                                         {anchor.x + c + 6, anchor.y - h / 2},
+                                         {anchor.x - c - 6 - w, anchor.y - h / 2},
+                                         {anchor.x - w / 2, anchor.y - c - 2 * h},
+                                         {anchor.x - w / 2, anchor.y + c + h}};
   Box chosen{candidates[0].x, candidates[0].y, w, h};
   for (const Point& p : candidates) {
     const Box b{p.x, p.y, w, h};

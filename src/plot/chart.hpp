@@ -24,14 +24,28 @@ void draw_title(SvgWriter& svg, const std::string& title, const std::string& sub
 
 // Axes along the frame's bottom / left edge with tick labels, light grid lines across the frame
 // and the axis label (which should carry the unit, e.g. "time (min)").
-void draw_x_axis(SvgWriter& svg, const Frame& frame, const LinearScale& x, const std::vector<double>& ticks,
-                 const std::string& label, const TickFormat& format = default_tick_format);
-void draw_y_axis(SvgWriter& svg, const Frame& frame, const LinearScale& y, const std::vector<double>& ticks,
-                 const std::string& label, const TickFormat& format = default_tick_format);
+void draw_x_axis(SvgWriter& svg, const Frame& frame, const LinearScale& x,
+                 const std::vector<double>& ticks, const std::string& label,
+                 const TickFormat& format = default_tick_format);
+void draw_y_axis(SvgWriter& svg, const Frame& frame, const LinearScale& y,
+                 const std::vector<double>& ticks, const std::string& label,
+                 const TickFormat& format = default_tick_format);
 void draw_frame_border(SvgWriter& svg, const Frame& frame);
 
 // A legend entry's symbol.
-enum class Swatch { line, dashed_line, bar, thin_bar, circle, faint_circle, cross, triangle, badge, tick, text };
+enum class Swatch {
+  line,
+  dashed_line,
+  bar,
+  thin_bar,
+  circle,
+  faint_circle,
+  cross,
+  triangle,
+  badge,
+  tick,
+  text
+};
 
 struct LegendEntry {
   Swatch swatch;
@@ -40,15 +54,18 @@ struct LegendEntry {
 };
 
 // Entries stacked in one column at (x, y); returns the height used.
-double draw_legend_column(SvgWriter& svg, double x, double y, const std::vector<LegendEntry>& entries);
+double draw_legend_column(SvgWriter& svg, double x, double y,
+                          const std::vector<LegendEntry>& entries);
 // Entries laid out in rows across `width`, starting at (x, y); returns the height used.
-double draw_legend_rows(SvgWriter& svg, double x, double y, double width, const std::vector<LegendEntry>& entries);
+double draw_legend_rows(SvgWriter& svg, double x, double y, double width,
+                        const std::vector<LegendEntry>& entries);
 // Height draw_legend_rows would use, to size the canvas first.
 double legend_rows_height(double width, const std::vector<LegendEntry>& entries);
 
 // Draws one symbol centred at `at`.
 void draw_swatch(SvgWriter& svg, Point at, Swatch swatch, const std::string& colour);
-void draw_cross(SvgWriter& svg, Point at, double half, const std::string& colour, const std::string& css_class);
+void draw_cross(SvgWriter& svg, Point at, double half, const std::string& colour,
+                const std::string& css_class);
 
 // Greedy label placement: a label goes to the first of a few candidate offsets around its anchor
 // whose box overlaps no label placed before (else to the first candidate).

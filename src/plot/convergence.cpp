@@ -28,7 +28,8 @@ struct JAxis {
 JAxis j_axis(const std::vector<GenerationRecord>& history) {
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& g : history)
-    for (const double j : {g.best_J / 60, g.mean_J / 60}) lo = std::min(lo, j), hi = std::max(hi, j);
+    for (const double j : {g.best_J / 60, g.mean_J / 60})
+      lo = std::min(lo, j), hi = std::max(hi, j);
   JAxis a;
   a.log = lo > 0 && hi / lo > kLogRatio;
   if (a.log) {
@@ -60,7 +61,10 @@ void draw_series(SvgWriter& svg, const LinearScale& x, const LinearScale& y, con
   for (const auto& g : history)
     points.push_back({x(g.generation), y(axis.value((best ? g.best_J : g.mean_J) / 60))});
   const char* colour = best ? kBestColour : kMeanColour;
-  Attributes style = {{"class", best ? "best-J" : "mean-J"}, {"fill", "none"}, {"stroke", colour}, {"stroke-width", "2.2"}};
+  Attributes style = {{"class", best ? "best-J" : "mean-J"},
+                      {"fill", "none"},
+                      {"stroke", colour},
+                      {"stroke-width", "2.2"}};
   if (!best) style.push_back({"stroke-dasharray", "6 3"});
   svg.polyline(points, style);
   if (history.size() <= 120)
@@ -69,7 +73,8 @@ void draw_series(SvgWriter& svg, const LinearScale& x, const LinearScale& y, con
 
 }  // namespace
 
-std::string convergence_svg(const std::vector<GenerationRecord>& history, const std::string& title) {
+std::string convergence_svg(const std::vector<GenerationRecord>& history,
+                            const std::string& title) {
   using detail::Swatch;
   SvgWriter svg(kWidth, kHeight);
   detail::draw_title(svg, (title.empty() ? std::string("garst") : title) + ": convergence",
@@ -77,12 +82,17 @@ std::string convergence_svg(const std::vector<GenerationRecord>& history, const 
   const Frame frame{100, 70, kWidth - 100 - 30, kHeight - 70 - 100};
   if (history.empty()) {
     detail::draw_frame_border(svg, frame);
-    svg.text({frame.left + frame.width / 2, frame.top + frame.height / 2}, "no history in this solution",
-             {{"class", "no-history"}, {"text-anchor", "middle"}, {"font-size", "18"}, {"fill", "#666666"}});
+    svg.text({frame.left + frame.width / 2, frame.top + frame.height / 2},
+             "no history in this solution",
+             {{"class", "no-history"},
+              {"text-anchor", "middle"},
+              {"font-size", "18"},
+              {"fill", "#666666"}});
     return svg.str();
   }
   double g_lo = INFINITY, g_hi = -INFINITY;
-  for (const auto& g : history) g_lo = std::min(g_lo, double(g.generation)), g_hi = std::max(g_hi, double(g.generation));
+  for (const auto& g : history)
+    g_lo = std::min(g_lo, double(g.generation)), g_hi = std::max(g_hi, double(g.generation));
   const LinearScale x(g_lo, std::max(g_hi, g_lo + 1), frame.left, frame.right());
   const JAxis axis = j_axis(history);
   const LinearScale y(axis.lo, axis.hi, frame.bottom(), frame.top);
@@ -103,7 +113,8 @@ std::string convergence_svg(const std::vector<GenerationRecord>& history, const 
   const auto& last = history.back();
   const std::vector<detail::LegendEntry> legend = {
       {Swatch::line, kBestColour, "best J (final " + label_number(last.best_J / 60, 5) + " min)"},
-      {Swatch::dashed_line, kMeanColour, "mean J (final " + label_number(last.mean_J / 60, 5) + " min)"},
+      {Swatch::dashed_line, kMeanColour,
+       "mean J (final " + label_number(last.mean_J / 60, 5) + " min)"},
       {Swatch::text, kInkColour, "J = total quench + \u03ba \u00b7 infeasible"}};
   detail::draw_legend_rows(svg, frame.left, frame.bottom() + 50, frame.width, legend);
   return svg.str();

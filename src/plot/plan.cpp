@@ -41,11 +41,11 @@ std::string plan_subtitle(const Scenario& scenario, const Evaluation& evaluation
   const Metrics& m = evaluation.metrics;
   const int n = scenario.num_fires();
   const int served = n - static_cast<int>(unserved_fires(scenario, evaluation).size());
-  return std::to_string(n) + " fires, " + std::to_string(scenario.num_uavs()) + " UAVs \u00b7 served " +
-         std::to_string(served) + "/" + std::to_string(n) + " \u00b7 total quench " +
-         label_number(minutes(m.total_quench_time_s), 4) + " min \u00b7 completion " +
-         label_number(minutes(m.completion_time_s), 4) + " min \u00b7 J = " +
-         label_number(minutes(evaluation.objective().J(kappa)), 5) + " min";
+  return std::to_string(n) + " fires, " + std::to_string(scenario.num_uavs()) +
+         " UAVs \u00b7 served " + std::to_string(served) + "/" + std::to_string(n) +
+         " \u00b7 total quench " + label_number(minutes(m.total_quench_time_s), 4) +
+         " min \u00b7 completion " + label_number(minutes(m.completion_time_s), 4) +
+         " min \u00b7 J = " + label_number(minutes(evaluation.objective().J(kappa)), 5) + " min";
 }
 
 }  // namespace garst::plot::detail

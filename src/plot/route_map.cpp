@@ -15,9 +15,9 @@ namespace {
 using detail::Frame;
 
 constexpr double kCanvasWidth = 900;
-constexpr double kMaxPlotSide = 600;   // px, the longer side of the area
-constexpr double kLegendWidth = 200;   // px, the panel right of the map
-constexpr double kMinFireRadius = 3;   // px: a fire stays visible however small it is
+constexpr double kMaxPlotSide = 600;  // px, the longer side of the area
+constexpr double kLegendWidth = 200;  // px, the panel right of the map
+constexpr double kMinFireRadius = 3;  // px: a fire stays visible however small it is
 constexpr double kMinUnservedRadius = 7;
 const char* const kFireFill = "#f08a24";
 const char* const kFireStroke = "#8a3b00";
@@ -32,7 +32,8 @@ Extent map_extent(const Scenario& s) {
   if (s.spec().area) return {0, 0, s.spec().area->width, s.spec().area->height};
   Extent e{INFINITY, INFINITY, -INFINITY, -INFINITY};
   auto include = [&](double x, double y) {
-    e.x0 = std::min(e.x0, x), e.y0 = std::min(e.y0, y), e.x1 = std::max(e.x1, x), e.y1 = std::max(e.y1, y);
+    e.x0 = std::min(e.x0, x), e.y0 = std::min(e.y0, y), e.x1 = std::max(e.x1, x),
+    e.y1 = std::max(e.y1, y);
   };
   for (const auto& u : s.spec().uavs) include(u.x, u.y);
   for (const auto& f : s.spec().fires) include(f.x, f.y);
@@ -65,9 +66,14 @@ void draw_paths(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
   for (int u = 0; u < s.num_uavs(); ++u) {
     if (legs[u].empty()) continue;
     std::vector<Point> points = {g.to_px(s.spec().uavs[u].x, s.spec().uavs[u].y)};
-    for (const auto& leg : legs[u]) points.push_back(g.to_px(s.spec().fires[leg.task->fire].x, s.spec().fires[leg.task->fire].y));
-    svg.polyline(points, {{"class", "uav-path"}, {"fill", "none"}, {"stroke", palette(u)}, {"stroke-width", "2.2"},
-                          {"stroke-linejoin", "round"}, {"stroke-opacity", "0.9"}});
+    for (const auto& leg : legs[u])
+      points.push_back(g.to_px(s.spec().fires[leg.task->fire].x, s.spec().fires[leg.task->fire].y));
+    svg.polyline(points, {{"class", "uav-path"},
+                          {"fill", "none"},
+                          {"stroke", palette(u)},
+                          {"stroke-width", "2.2"},
+                          {"stroke-linejoin", "round"},
+                          {"stroke-opacity", "0.9"}});
   }
   svg.close();
 }
@@ -85,7 +91,10 @@ void draw_visit_order(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
       const Point at{from.x + 0.55 * (to.x - from.x), from.y + 0.55 * (to.y - from.y)};
       svg.circle(at, 7.5, {{"fill", "white"}, {"stroke", palette(u)}, {"stroke-width", "1.5"}});
       svg.text({at.x, at.y + 3.5}, std::to_string(k + 1),
-               {{"text-anchor", "middle"}, {"font-size", "10"}, {"font-weight", "bold"}, {"fill", palette(u)}});
+               {{"text-anchor", "middle"},
+                {"font-size", "10"},
+                {"font-weight", "bold"},
+                {"fill", palette(u)}});
       from = to;
     }
   }
@@ -93,7 +102,8 @@ void draw_visit_order(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
 }
 
 // Returns each fire's drawn radius (px), which its label keeps clear of.
-std::vector<double> draw_fires(SvgWriter& svg, const Scenario& s, const MapGeometry& g, const Evaluation& e) {
+std::vector<double> draw_fires(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
+                               const Evaluation& e) {
   std::vector<double> reached_area(s.num_fires(), -1);
   for (const Task& t : e.schedule)
     if (t.feasible) reached_area[t.fire] = t.start_area_m2;
@@ -105,13 +115,23 @@ std::vector<double> draw_fires(SvgWriter& svg, const Scenario& s, const MapGeome
     const double r0 = std::max(radius_of(spec.initial_area) * g.pixels_per_metre, 1.5);
     if (reached_area[f] >= 0) {
       const double r = std::max(radius_of(reached_area[f]) * g.pixels_per_metre, kMinFireRadius);
-      svg.circle(c, r, {{"class", "fire"}, {"fill", kFireFill}, {"fill-opacity", "0.55"}, {"stroke", kFireStroke}});
-      svg.circle(c, std::min(r0, r), {{"class", "fire-initial"}, {"fill", kFireStroke}, {"fill-opacity", "0.3"}});
+      svg.circle(c, r,
+                 {{"class", "fire"},
+                  {"fill", kFireFill},
+                  {"fill-opacity", "0.55"},
+                  {"stroke", kFireStroke}});
+      svg.circle(c, std::min(r0, r),
+                 {{"class", "fire-initial"}, {"fill", kFireStroke}, {"fill-opacity", "0.3"}});
       clearance[f] = r;
     } else {
       const double r = std::max(r0, kMinUnservedRadius);
-      svg.circle(c, r, {{"class", "fire unserved"}, {"fill", kUnservedColour}, {"fill-opacity", "0.12"},
-                        {"stroke", kUnservedColour}, {"stroke-width", "1.5"}, {"stroke-dasharray", "4 2"}});
+      svg.circle(c, r,
+                 {{"class", "fire unserved"},
+                  {"fill", kUnservedColour},
+                  {"fill-opacity", "0.12"},
+                  {"stroke", kUnservedColour},
+                  {"stroke-width", "1.5"},
+                  {"stroke-dasharray", "4 2"}});
       detail::draw_cross(svg, c, r * 0.75, kUnservedColour, "unserved-mark");
       clearance[f] = r;
     }
@@ -121,28 +141,36 @@ std::vector<double> draw_fires(SvgWriter& svg, const Scenario& s, const MapGeome
 }
 
 // Labels last, so that no path paints over them.
-void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g, const std::vector<int>& unserved,
-                      const std::vector<double>& clearance, detail::LabelPlacer& labels) {
+void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
+                      const std::vector<int>& unserved, const std::vector<double>& clearance,
+                      detail::LabelPlacer& labels) {
   svg.open("g", {{"class", "fire-labels"}});
   for (int f = 0; f < s.num_fires(); ++f) {
     const auto& spec = s.spec().fires[f];
     const bool is_unserved = std::binary_search(unserved.begin(), unserved.end(), f);
     const std::string text = detail::fire_name(f);
     const Point at = labels.place(g.to_px(spec.x, spec.y), text, 11, clearance[f]);
-    svg.text(at, text, {{"class", "fire-label"}, {"font-size", "11"}, {"font-weight", is_unserved ? "bold" : "normal"},
-                        {"fill", is_unserved ? kUnservedColour : kInkColour}});
+    svg.text(at, text,
+             {{"class", "fire-label"},
+              {"font-size", "11"},
+              {"font-weight", is_unserved ? "bold" : "normal"},
+              {"fill", is_unserved ? kUnservedColour : kInkColour}});
   }
   svg.close();
 }
 
-void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g, detail::LabelPlacer& labels) {
+void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
+                     detail::LabelPlacer& labels) {
   svg.open("g", {{"class", "uav-starts"}});
   for (int u = 0; u < s.num_uavs(); ++u) {
     const Point c = g.to_px(s.spec().uavs[u].x, s.spec().uavs[u].y);
     detail::draw_swatch(svg, c, detail::Swatch::triangle, palette(u));
     const std::string text = "U" + std::to_string(u);
     svg.text(labels.place(c, text, 11, 7), text,
-             {{"class", "uav-label"}, {"font-size", "11"}, {"font-weight", "bold"}, {"fill", palette(u)}});
+             {{"class", "uav-label"},
+              {"font-size", "11"},
+              {"font-weight", "bold"},
+              {"fill", palette(u)}});
   }
   svg.close();
 }
@@ -154,28 +182,33 @@ std::string join_fires(const std::vector<int>& fires, std::size_t from, std::siz
   return out;
 }
 
-std::vector<detail::LegendEntry> map_legend(const Scenario& s, const std::vector<std::vector<detail::Leg>>& legs,
+std::vector<detail::LegendEntry> map_legend(const Scenario& s,
+                                            const std::vector<std::vector<detail::Leg>>& legs,
                                             const std::vector<int>& unserved) {
   using detail::Swatch;
   std::vector<detail::LegendEntry> entries;
   for (int u = 0; u < s.num_uavs(); ++u) {
     const std::size_t k = legs[u].size();
-    entries.push_back({Swatch::line, palette(u),
-                       "UAV " + std::to_string(u) + ": " + std::to_string(k) + (k == 1 ? " fire" : " fires")});
+    entries.push_back(
+        {Swatch::line, palette(u),
+         "UAV " + std::to_string(u) + ": " + std::to_string(k) + (k == 1 ? " fire" : " fires")});
   }
   entries.push_back({Swatch::triangle, "#ffffff", "UAV start"});
   entries.push_back({Swatch::badge, kInkColour, "visit order"});
   entries.push_back({Swatch::circle, kFireFill, "fire when reached"});
   entries.push_back({Swatch::faint_circle, kFireStroke, "fire at t = 0"});
-  entries.push_back({Swatch::cross, kUnservedColour, "unserved: " + std::to_string(unserved.size())});
+  entries.push_back(
+      {Swatch::cross, kUnservedColour, "unserved: " + std::to_string(unserved.size())});
   // The unserved fires by name, 5 per line so that the panel keeps its width; past 8 lines
   // the rest is counted, not listed (the map marks every one of them).
   constexpr std::size_t kPerLine = 5, kMaxListed = 8 * kPerLine;
   const std::size_t listed = std::min(unserved.size(), kMaxListed);
   for (std::size_t i = 0; i < listed; i += kPerLine)
-    entries.push_back({Swatch::text, kUnservedColour, "  " + join_fires(unserved, i, std::min(kPerLine, listed - i))});
+    entries.push_back({Swatch::text, kUnservedColour,
+                       "  " + join_fires(unserved, i, std::min(kPerLine, listed - i))});
   if (unserved.size() > listed)
-    entries.push_back({Swatch::text, kUnservedColour, "  and " + std::to_string(unserved.size() - listed) + " more"});
+    entries.push_back({Swatch::text, kUnservedColour,
+                       "  and " + std::to_string(unserved.size() - listed) + " more"});
   entries.push_back({Swatch::text, kInkColour, "circles to scale"});
   entries.push_back({Swatch::text, kInkColour, "(at least " + svg_number(kMinFireRadius) + " px)"});
   return entries;
@@ -193,7 +226,8 @@ std::string route_map_svg(const Scenario& s, const Evaluation& e, const PlotOpti
   const double width = std::max(kCanvasWidth, g.frame.right() + 30 + kLegendWidth);
 
   SvgWriter svg(width, height);
-  detail::draw_title(svg, detail::view_title(s, "route map"), detail::plan_subtitle(s, e, options.kappa));
+  detail::draw_title(svg, detail::view_title(s, "route map"),
+                     detail::plan_subtitle(s, e, options.kappa));
   const auto ticks_x = nice_ticks(g.x.data_lo(), g.x.data_hi(), 6);
   const auto ticks_y = nice_ticks(g.y.data_lo(), g.y.data_hi(), 6);
   detail::draw_x_axis(svg, g.frame, g.x, ticks_x, "x (m)");

@@ -58,7 +58,8 @@ std::string label_number(double value, int digits) {
     return buffer;
   }
   // Enough decimals for `digits` significant digits, none beyond the units for big numbers.
-  const int integer_digits = magnitude >= 1 ? static_cast<int>(std::floor(std::log10(magnitude))) + 1 : 0;
+  const int integer_digits =
+      magnitude >= 1 ? static_cast<int>(std::floor(std::log10(magnitude))) + 1 : 0;
   const int decimals = std::clamp(digits - integer_digits, 0, 6);
   char format[16];
   std::snprintf(format, sizeof format, "%%.%df", decimals);
@@ -109,28 +110,34 @@ void SvgWriter::text(Point at, std::string_view content, const Attributes& attri
 }
 
 void SvgWriter::line(Point a, Point b, const Attributes& attributes) {
-  Attributes all = {{"x1", svg_number(a.x)}, {"y1", svg_number(a.y)},
-                    {"x2", svg_number(b.x)}, {"y2", svg_number(b.y)}};
+  Attributes all = {{"x1", svg_number(a.x)},
+                    {"y1", svg_number(a.y)},
+                    {"x2", svg_number(b.x)},
+                    {"y2", svg_number(b.y)}};
   all.insert(all.end(), attributes.begin(), attributes.end());
   element("line", all);
 }
 
 void SvgWriter::rect(double x, double y, double w, double h, const Attributes& attributes) {
-  Attributes all = {{"x", svg_number(x)}, {"y", svg_number(y)},
-                    {"width", svg_number(std::max(w, 0.0))}, {"height", svg_number(std::max(h, 0.0))}};
+  Attributes all = {{"x", svg_number(x)},
+                    {"y", svg_number(y)},
+                    {"width", svg_number(std::max(w, 0.0))},
+                    {"height", svg_number(std::max(h, 0.0))}};
   all.insert(all.end(), attributes.begin(), attributes.end());
   element("rect", all);
 }
 
 void SvgWriter::circle(Point centre, double radius, const Attributes& attributes) {
-  Attributes all = {{"cx", svg_number(centre.x)}, {"cy", svg_number(centre.y)}, {"r", svg_number(radius)}};
+  Attributes all = {
+      {"cx", svg_number(centre.x)}, {"cy", svg_number(centre.y)}, {"r", svg_number(radius)}};
   all.insert(all.end(), attributes.begin(), attributes.end());
   element("circle", all);
 }
 
 void SvgWriter::polyline(const std::vector<Point>& points, const Attributes& attributes) {
   std::string list;
-  for (const Point& p : points) list += (list.empty() ? "" : " ") + svg_number(p.x) + "," + svg_number(p.y);
+  for (const Point& p : points)
+    list += (list.empty() ? "" : " ") + svg_number(p.x) + "," + svg_number(p.y);
   Attributes all = {{"points", list}};
   all.insert(all.end(), attributes.begin(), attributes.end());
   element("polyline", all);
@@ -160,7 +167,9 @@ double LinearScale::operator()(double value) const {
   return pixel_lo_ + (value - data_lo_) * pixels_per_unit();
 }
 
-double LinearScale::pixels_per_unit() const { return (pixel_hi_ - pixel_lo_) / (data_hi_ - data_lo_); }
+double LinearScale::pixels_per_unit() const {
+  return (pixel_hi_ - pixel_lo_) / (data_hi_ - data_lo_);
+}
 
 double nice_step(double lo, double hi, int target) {
   const double span = hi - lo;
@@ -191,9 +200,9 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 }
 
 const std::string& palette(int index) {
-  static const std::array<std::string, 10> colours = {
-      "#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b",
-      "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#393b79"};
+  static const std::array<std::string, 10> colours = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd",
+                                                      "#8c564b", "#e377c2", "#17becf", "#bcbd22",
+                                                      "#7f7f7f", "#393b79"};
   const int n = static_cast<int>(colours.size());
   return colours[((index % n) + n) % n];
 }

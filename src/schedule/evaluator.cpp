@@ -51,8 +51,8 @@ Objective objective_of(const Scenario& s, int uavs, RouteOf route_of, Infeasible
 
 Objective evaluate_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
   return objective_of(
-      s, static_cast<int>(routes.size()),
-      [&](int i) { return std::span<const int>(routes[i]); }, policy);
+      s, static_cast<int>(routes.size()), [&](int i) { return std::span<const int>(routes[i]); },
+      policy);
 }
 
 Objective evaluate_objective(const Scenario& s, std::span<const int> order,
@@ -75,8 +75,8 @@ Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOpt
   double fer_sum = 0;
   int served = 0;
   for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
-    const RouteResult r = simulate(
-        s, i, routes[i], options.policy, [&](int fire, const TaskStep& step) {
+    const RouteResult r =
+        simulate(s, i, routes[i], options.policy, [&](int fire, const TaskStep& step) {
           const double area = s.area_at(fire, step.start);
           e.schedule.push_back(
               {i, fire, step.start, area, step.quench, step.start + step.quench, step.feasible});
@@ -107,8 +107,8 @@ std::optional<std::string> validate_routes(const Scenario& s, const Routes& rout
       const int f = routes[i][k];
       const std::string where = "routes[" + std::to_string(i) + "][" + std::to_string(k) + "]";
       if (f < 0 || f >= s.num_fires())
-        return where + " must be a fire index in [0, " + std::to_string(s.num_fires()) +
-               ") (got " + std::to_string(f) + ")";
+        return where + " must be a fire index in [0, " + std::to_string(s.num_fires()) + ") (got " +
+               std::to_string(f) + ")";
       if (seen[f]) return where + " names fire " + std::to_string(f) + " twice";
       seen[f] = 1;
     }

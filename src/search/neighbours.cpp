@@ -44,7 +44,8 @@ Neighbours granular_neighbours(const Scenario& s, int k, int k_uavs) {
 
     candidates.clear();
     for (int i = 0; i < m; ++i) candidates.emplace_back(s.flight_time_from_start(i, u), i);
-    const auto keep_uavs = std::min<std::size_t>(candidates.size(), static_cast<std::size_t>(k_uavs));
+    const auto keep_uavs =
+        std::min<std::size_t>(candidates.size(), static_cast<std::size_t>(k_uavs));
     std::partial_sort(candidates.begin(), candidates.begin() + keep_uavs, candidates.end());
     for (std::size_t j = 0; j < keep_uavs; ++j) result.uavs[u].push_back(candidates[j].second);
   }

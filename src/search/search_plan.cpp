@@ -30,8 +30,10 @@ void SearchPlan::strip_skipped() {
     std::vector<int> kept;
     for (int k = 0; k < c.size(); ++k) {
       const int fire = routes_[r][k];
-      if (c.result_before(k + 1).infeasible == c.result_before(k).infeasible) kept.push_back(fire);
-      else where_[fire] = Place{};
+      if (c.result_before(k + 1).infeasible == c.result_before(k).infeasible)
+        kept.push_back(fire);
+      else
+        where_[fire] = Place{};
     }
     if (!stamped) ++version_;
     stamped = true;
@@ -70,15 +72,15 @@ std::optional<Move> SearchPlan::score(int r1, int r2, int pool_change) {
   const int limit_infeasible = old1.infeasible + old2.infeasible - pool_change;
   const double limit_quench = old1.total_quench + old2.total_quench - margin;
 
-  const CostLimit limit1{limit_infeasible - prefix2.infeasible,
-                         limit_quench - prefix2.total_quench, penalty_};
+  const CostLimit limit1{limit_infeasible - prefix2.infeasible, limit_quench - prefix2.total_quench,
+                         penalty_};
   const auto tail1 = std::span<const int>(cand_[0]).subspan(k1);
   const auto new1 = caches_[r1].with_tail(*s_, k1, tail1, limit1);
   if (!new1) return std::nullopt;
   RouteResult new2;
   if (r2 >= 0) {
-    const CostLimit limit2{limit_infeasible - new1->infeasible,
-                           limit_quench - new1->total_quench, penalty_};
+    const CostLimit limit2{limit_infeasible - new1->infeasible, limit_quench - new1->total_quench,
+                           penalty_};
     const auto tail2 = std::span<const int>(cand_[1]).subspan(k2);
     const auto result2 = caches_[r2].with_tail(*s_, k2, tail2, limit2);
     if (!result2) return std::nullopt;

@@ -31,7 +31,8 @@ struct Insertion {
 // the answer: a position whose prefix is already free at or after the fire's deadline is hopeless,
 // and so is every later one (free times only grow along a path); and a suffix is abandoned once
 // its extra quench time reaches the best found, since quench times are never negative.
-Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& path, double path_quench, int fire) {
+Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& path,
+                         double path_quench, int fire) {
   Insertion best;
   RouteState prefix = route_start(s, uav);  // the UAV after path[0, pos)
   RouteResult prefix_total;                 // and the totals of path[0, pos)
@@ -106,8 +107,8 @@ bool build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a, const 
 
 // Choi et al. 2009, Table I: what receiver i does with fire j on a message from sender k.
 // zk, yk: the sender's winner and bid for j; zi, yi: the receiver's. sk, si: the timestamps.
-CbbaAction cbba_decide(int i, int k, int zk, double yk, int zi, double yi, const std::vector<int>& sk,
-              const std::vector<int>& si) {
+CbbaAction cbba_decide(int i, int k, int zk, double yk, int zi, double yi,
+                       const std::vector<int>& sk, const std::vector<int>& si) {
   auto newer = [&](int m) { return sk[m] > si[m]; };
   if (zk == k) {
     if (zi == i) return outbids(yk, k, yi, i) ? CbbaAction::update : CbbaAction::leave;
@@ -149,7 +150,7 @@ void receive(int id, int round, const std::vector<int>& inbox, const std::vector
     const CbbaAgent& msg = sent[k];
     for (int j = 0; j < n; ++j) {
       switch (cbba_decide(id, k, msg.winner[j], msg.winning_bid[j], a.winner[j], a.winning_bid[j],
-                     msg.timestamp, si)) {
+                          msg.timestamp, si)) {
         case CbbaAction::update:
           a.winner[j] = msg.winner[j];
           a.winning_bid[j] = msg.winning_bid[j];
@@ -158,8 +159,7 @@ void receive(int id, int round, const std::vector<int>& inbox, const std::vector
           a.winner[j] = kNone;
           a.winning_bid[j] = 0;
           break;
-        case CbbaAction::leave:
-          break;
+        case CbbaAction::leave: break;
       }
     }
   }
@@ -185,10 +185,12 @@ void release_after_outbid(int id, CbbaAgent& a) {
       a.winning_bid[f] = 0;
     }
   }
-  const std::vector<int> dropped(a.bundle.begin() + static_cast<std::ptrdiff_t>(lost), a.bundle.end());
+  const std::vector<int> dropped(a.bundle.begin() + static_cast<std::ptrdiff_t>(lost),
+                                 a.bundle.end());
   a.bundle.resize(lost);
   a.bundle_bid.resize(lost);
-  std::erase_if(a.path, [&](int f) { return std::find(dropped.begin(), dropped.end(), f) != dropped.end(); });
+  std::erase_if(
+      a.path, [&](int f) { return std::find(dropped.begin(), dropped.end(), f) != dropped.end(); });
 }
 
 bool same_state(const CbbaAgent& a, const CbbaAgent& b) {
@@ -239,7 +241,8 @@ std::vector<std::vector<int>> communication_graph(const Scenario& s, double radi
   return g;
 }
 
-CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock, const ProgressSink& progress) {
+CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock,
+                 const ProgressSink& progress) {
   const int m = s.num_uavs(), n = s.num_fires();
   CbbaRun run;
   run.neighbours = communication_graph(s, params.comm_radius);
@@ -306,7 +309,8 @@ namespace {
 // insertion over all routes costs least (extra quench < R, the bid threshold). Returns the
 // number of fires inserted. With one converged component there is nothing to insert: any such
 // fire would have drawn a positive bid.
-int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stopwatch& clock, bool& cut) {
+int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stopwatch& clock,
+                    bool& cut) {
   const int m = s.num_uavs(), n = s.num_fires();
   std::vector<char> served(n, 0);
   for (const Route& r : routes)
@@ -324,7 +328,8 @@ int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stop
       for (int f = 0; f < n; ++f) {
         if (served[f]) continue;
         const Insertion ins = best_insertion(s, i, routes[i], base, f);
-        if (ins.position >= 0 && ins.extra_quench < reward && ins.extra_quench < best.extra_quench) {
+        if (ins.position >= 0 && ins.extra_quench < reward &&
+            ins.extra_quench < best.extra_quench) {
           best = ins;
           best_uav = i;
           best_fire = f;
@@ -401,15 +406,15 @@ SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions
   result.report.iterations = run.rounds;
   result.report.stopped_by_time_limit = run.timed_out || resolution.insertion_cut;
   result.report.extra = {{"last_change_round", run.last_change_round},
-                 {"messages", run.messages},
-                 {"converged", run.converged},
-                 {"components", run.components},
-                 {"diameter", run.diameter},
-                 {"conflicts_resolved", resolution.conflicts},
-                 {"fires_inserted_after_resolution", resolution.inserted},
-                 {"comm_radius_m", std::isfinite(params_.comm_radius)
-                                       ? nlohmann::json(params_.comm_radius)
-                                       : nlohmann::json("inf")},
+                         {"messages", run.messages},
+                         {"converged", run.converged},
+                         {"components", run.components},
+                         {"diameter", run.diameter},
+                         {"conflicts_resolved", resolution.conflicts},
+                         {"fires_inserted_after_resolution", resolution.inserted},
+                         {"comm_radius_m", std::isfinite(params_.comm_radius)
+                                               ? nlohmann::json(params_.comm_radius)
+                                               : nlohmann::json("inf")},
                          {"reward_s", *params.reward}};
   return result;
 }
@@ -420,9 +425,12 @@ const OptionTable<CbbaParams>& CbbaSolver::option_table() {
       OptionTable<P>()
           .add("comm_radius", &P::comm_radius, 0, 1e9,  // coordinates are within ±1e8 m
                "UAVs whose starts are at most this far apart (m) talk; default: all")
-          .add("reward", &P::reward, 0, 1e12, "R (s): reward for serving a fire; a bid is R minus the "
-               "extra quench time", "kappa")
-          .add("max_rounds", &P::max_rounds, 0, 1e9, "round cap; 0 = automatic (2·n·max(D, 1) + 10)");
+          .add("reward", &P::reward, 0, 1e12,
+               "R (s): reward for serving a fire; a bid is R minus the "
+               "extra quench time",
+               "kappa")
+          .add("max_rounds", &P::max_rounds, 0, 1e9,
+               "round cap; 0 = automatic (2·n·max(D, 1) + 10)");
   return table;
 }
 

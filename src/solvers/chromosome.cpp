@@ -26,8 +26,9 @@ Chromosome to_chromosome(const Routes& routes_in, int num_fires) {
   if (num_fires >= static_cast<int>(routes.size())) {
     for (auto& r : routes) {
       if (!r.empty()) continue;
-      auto longest = std::max_element(routes.begin(), routes.end(),
-                                      [](const Route& a, const Route& b) { return a.size() < b.size(); });
+      auto longest =
+          std::max_element(routes.begin(), routes.end(),
+                           [](const Route& a, const Route& b) { return a.size() < b.size(); });
       r.push_back(longest->back());
       longest->pop_back();
     }

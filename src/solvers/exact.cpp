@@ -73,16 +73,16 @@ class Budget {
 
 struct Label {
   Mask mask;
-  int fire;         // last fire served
-  double cost;      // total quench time so far (summed in route order, as the evaluator does)
-  double done;      // completion time of the last task
+  int fire;             // last fire served
+  double cost;          // total quench time so far (summed in route order, as the evaluator does)
+  double done;          // completion time of the last task
   std::int32_t parent;  // index of the label this one extends, -1 for the first task
 };
 
 struct UavSets {
-  std::vector<Label> labels;   // every kept label, layer after layer
-  std::vector<Mask> masks;     // the non-empty sets this UAV can serve, sorted
-  std::vector<double> cost;    // f_i(mask)
+  std::vector<Label> labels;        // every kept label, layer after layer
+  std::vector<Mask> masks;          // the non-empty sets this UAV can serve, sorted
+  std::vector<double> cost;         // f_i(mask)
   std::vector<std::int32_t> label;  // a label realising f_i(mask)
 };
 
@@ -140,7 +140,8 @@ UavSets single_uav_sets(const Scenario& s, int uav, Budget& budget, std::int64_t
   std::vector<Label> layer;
   for (int j = 0; j < s.num_fires(); ++j) {
     const TaskStep task = next_task(s, uav, route_start(s, uav), j);
-    if (task.feasible) layer.push_back({Mask{1} << j, j, task.quench, task.start + task.quench, -1});
+    if (task.feasible)
+      layer.push_back({Mask{1} << j, j, task.quench, task.start + task.quench, -1});
   }
   std::vector<std::pair<Mask, std::int32_t>> best;  // (mask, label) per set, filled per layer
   while (!layer.empty()) {
@@ -297,8 +298,8 @@ struct Plan {
   std::vector<Mask> sets;  // one per UAV
 };
 
-Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const GroupTable& gb,
-               int n, Budget& budget) {
+Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const GroupTable& gb, int n,
+               Budget& budget) {
   const int m = static_cast<int>(all.size());
   const Mask full = (Mask{1} << n) - 1;
   const BestSubset a = best_subset(ga, n, budget), b = best_subset(gb, n, budget);
@@ -311,7 +312,8 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
   };
   std::vector<Option> options{{0, 0.0}};
   const UavSets& last = all[m - 1];
-  for (std::size_t k = 0; k < last.masks.size(); ++k) options.push_back({last.masks[k], last.cost[k]});
+  for (std::size_t k = 0; k < last.masks.size(); ++k)
+    options.push_back({last.masks[k], last.cost[k]});
   std::stable_sort(options.begin(), options.end(), [](const Option& x, const Option& y) {
     const int cx = std::popcount(x.mask), cy = std::popcount(y.mask);
     return cx != cy ? cx > cy : x.cost < y.cost;
@@ -382,8 +384,10 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
     cost = plan.cost;
   }
   result.report.proven_optimal = true;
-  result.report.extra = {{"labels", labels},           {"feasible_sets", feasible_sets},
-                         {"work", budget.work()},      {"infeasible", n - served},
+  result.report.extra = {{"labels", labels},
+                         {"feasible_sets", feasible_sets},
+                         {"work", budget.work()},
+                         {"infeasible", n - served},
                          {"total_quench_s", cost}};
   return result;
 }
@@ -394,10 +398,13 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
   using P = ExactLimits;
   static const auto table =
       OptionTable<P>()
-          .add("max_fires", &P::max_fires, 0, 26, "refuse larger instances (dense tables have 2^n entries)")
-          .add("max_labels", &P::max_labels, 0, 1e12, "Pareto labels kept over all UAVs (~32 B each)")
+          .add("max_fires", &P::max_fires, 0, 26,
+               "refuse larger instances (dense tables have 2^n entries)")
+          .add("max_labels", &P::max_labels, 0, 1e12,
+               "Pareto labels kept over all UAVs (~32 B each)")
           .add("max_candidates", &P::max_candidates, 0, 1e12, "labels generated for one DP layer")
-          .add("max_work", &P::max_work, 0, 1e15, "elementary steps (table updates, subset probes)");
+          .add("max_work", &P::max_work, 0, 1e15,
+               "elementary steps (table updates, subset probes)");
   return table;
 }
 
@@ -408,7 +415,8 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
   } catch (const OutOfReach& e) {
     const std::string why = "exact: instance out of reach (" + e.reason + ")";
     if (!(options.time_limit_s < kInf))
-      throw InputError(why + "; use a smaller instance, or set a time limit for a best-effort answer");
+      throw InputError(why +
+                       "; use a smaller instance, or set a time limit for a best-effort answer");
     // Best effort: the optimum was not proved, return the greedy plan.
     SolveResult result;
     result.routes = greedy_routes(scenario);

@@ -100,8 +100,10 @@ std::pair<Chromosome, Chromosome> crossover(const Chromosome& a, const Chromosom
   const int n = static_cast<int>(a.order.size()), m = static_cast<int>(a.counts.size());
   const int order_cut = random_cut(n, rng);
   const int counts_cut = random_cut(m, rng);
-  Chromosome first{order_child(a.order, b.order, order_cut), counts_child(a.counts, b.counts, counts_cut)};
-  Chromosome second{order_child(b.order, a.order, order_cut), counts_child(b.counts, a.counts, counts_cut)};
+  Chromosome first{order_child(a.order, b.order, order_cut),
+                   counts_child(a.counts, b.counts, counts_cut)};
+  Chromosome second{order_child(b.order, a.order, order_cut),
+                    counts_child(b.counts, a.counts, counts_cut)};
   repair_counts(first.counts, n, rng);
   repair_counts(second.counts, n, rng);
   return {std::move(first), std::move(second)};
@@ -118,7 +120,9 @@ MutationTarget mutation_target(const Scenario& s, const Chromosome& c, Infeasibl
   for (const Task& t : e.schedule) {
     const double lateness = t.start_s - s.deadline(t.uav, t.fire);
     const MutationTarget here{position[t.fire], t.uav};
-    auto earlier = [&](const MutationTarget& than) { return than.position < 0 || here.position < than.position; };
+    auto earlier = [&](const MutationTarget& than) {
+      return than.position < 0 || here.position < than.position;
+    };
     if (!t.feasible) {
       if (lateness > most_late || (lateness == most_late && earlier(late))) {
         most_late = lateness;

@@ -40,7 +40,8 @@ double mean_J(const Chromosomes& p) {
 // Fitness order: the paper selects and keeps chromosomes by J. A stable sort keeps ties in the
 // order the chromosomes were made, so a run is reproducible.
 void sort_by_fitness(Chromosomes& p) {
-  std::stable_sort(p.begin(), p.end(), [](const ScoredChromosome& a, const ScoredChromosome& b) { return a.J < b.J; });
+  std::stable_sort(p.begin(), p.end(),
+                   [](const ScoredChromosome& a, const ScoredChromosome& b) { return a.J < b.J; });
 }
 
 // One run of the GA: the state shared by its steps.
@@ -69,10 +70,13 @@ class GarstRun {
   Chromosomes initial_population() {
     Chromosomes p;
     const int n = s_.num_fires(), m = s_.num_uavs();
-    if (params_.greedy_seed && params_.population > 0) p.push_back(score(to_chromosome(greedy_routes(s_), n)));
+    if (params_.greedy_seed && params_.population > 0)
+      p.push_back(score(to_chromosome(greedy_routes(s_), n)));
     while (static_cast<int>(p.size()) < params_.population) {
       ScoredChromosome slot = score(ga::random_chromosome(n, m, rng_));
-      for (int t = 1; t < params_.initial_tries && slot.objective.infeasible > params_.max_initial_infeasible; ++t) {
+      for (int t = 1;
+           t < params_.initial_tries && slot.objective.infeasible > params_.max_initial_infeasible;
+           ++t) {
         ScoredChromosome draw = score(ga::random_chromosome(n, m, rng_));
         if (draw.objective < slot.objective) slot = std::move(draw);
       }
@@ -137,8 +141,8 @@ GenerationRecord record(int generation, const Chromosomes& p) {
   r.generation = generation;
   r.best_J = p.empty() ? 0.0 : p.front().J;  // p is sorted by fitness
   r.mean_J = mean_J(p);
-  r.feasible = static_cast<int>(
-      std::count_if(p.begin(), p.end(), [](const ScoredChromosome& x) { return x.objective.infeasible == 0; }));
+  r.feasible = static_cast<int>(std::count_if(
+      p.begin(), p.end(), [](const ScoredChromosome& x) { return x.objective.infeasible == 0; }));
   r.population = static_cast<int>(p.size());
   return r;
 }
@@ -151,7 +155,8 @@ const OptionTable<GarstParams>& GarstSolver::option_table() {
       OptionTable<P>()
           .add("population", &P::population, 0, 1000, "N: initial population, also the parents P")
           .add("generations", &P::generations, 0, 1e6, "N_g: generations")
-          .add("crossover_rate", &P::crossover_rate, 0, 1, "probability that a pair of parents crosses")
+          .add("crossover_rate", &P::crossover_rate, 0, 1,
+               "probability that a pair of parents crosses")
           .add("mutation_rate", &P::mutation_rate, 0, 1, "mu: probability of mutating an offspring")
           .add("infeasible_ratio", &P::infeasible_ratio, 0, 1,
                "gamma: mutate every offspring with (infeasible fires)/n above it")
@@ -160,7 +165,8 @@ const OptionTable<GarstParams>& GarstSolver::option_table() {
                "a random initial chromosome is kept with at most this many infeasible fires")
           .add("initial_tries", &P::initial_tries, 1, 1e6,
                "random draws per initial slot before taking the best seen")
-          .add("greedy_seed", &P::greedy_seed, 0, 1, "seed the initial population with greedy's plan");
+          .add("greedy_seed", &P::greedy_seed, 0, 1,
+               "seed the initial population with greedy's plan");
   return table;
 }
 
@@ -169,7 +175,8 @@ long nominal_evaluations(const GarstParams& params) {
   return p + static_cast<long>(params.generations) * p * (p - 1);
 }
 
-SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const {
+SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
+                               const SolveOptions& options) const {
   const Stopwatch clock(options.time_limit_s);
   auto out_of_time = [&] { return clock.expired(); };
   GarstRun run(scenario, params_, options, rng);

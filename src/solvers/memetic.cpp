@@ -1,9 +1,9 @@
 #include "garst/solvers/memetic.hpp"
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
 #include <ctime>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
@@ -118,7 +118,8 @@ class Population {
       if (j != i) d.push_back(distance_[i][j]);
     const auto take = std::min<std::size_t>(d.size(), static_cast<std::size_t>(closest));
     std::partial_sort(d.begin(), d.begin() + take, d.end());
-    return take > 0 ? std::accumulate(d.begin(), d.begin() + take, 0.0) / static_cast<double>(take) : 0.0;
+    return take > 0 ? std::accumulate(d.begin(), d.begin() + take, 0.0) / static_cast<double>(take)
+                    : 0.0;
   }
 
   int n_;
@@ -131,7 +132,7 @@ class Population {
 struct Job {
   Routes routes;
   std::uint64_t seed = 0;
-  bool explore = false;  // search with the adaptive penalty first
+  bool explore = false;         // search with the adaptive penalty first
   Objective before, objective;  // before and after the local search
   Routes original;              // the plan before the local search
   int explored_infeasible = 0;  // unserved fires after the penalised search
@@ -149,10 +150,15 @@ Job make_job(Routes routes, std::uint64_t seed, bool explore) {
 class Memetic {
  public:
   Memetic(const Scenario& s, Rng& rng, const SolveOptions& options, const MemeticParams& params)
-      : s_(s), rng_(rng), options_(options), params_(params), population_(s.num_fires()),
+      : s_(s),
+        rng_(rng),
+        options_(options),
+        params_(params),
+        population_(s.num_fires()),
         neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
                                                 std::min(params.granular_uavs, s.num_uavs()))),
-        pool_(worker_count(s, options, params)), clock_(options.time_limit_s) {
+        pool_(worker_count(s, options, params)),
+        clock_(options.time_limit_s) {
     for (int t = 0; t < pool_.size(); ++t)
       workers_.push_back(std::make_unique<Scratch>(s, neighbours_, options.evaluation.policy));
   }
@@ -163,7 +169,8 @@ class Memetic {
   // Threads only pay when a child's local search is long against waking a thread (tens of
   // microseconds, more on a busy machine). Which thread runs a child never changes its result,
   // so this choice cannot change the plan.
-  static int worker_count(const Scenario& s, const SolveOptions& options, const MemeticParams& params) {
+  static int worker_count(const Scenario& s, const SolveOptions& options,
+                          const MemeticParams& params) {
     return s.num_fires() >= params.parallel_from_fires ? std::max(1, options.threads) : 1;
   }
   bool out_of_time() const { return clock_.expired(); }
@@ -297,7 +304,8 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
   job.before = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   if (job.explore) {
     worker.run(job.routes, rng, penalty_, &clock_);
-    job.explored_infeasible = evaluate_objective(s_, job.routes, options_.evaluation.policy).infeasible;
+    job.explored_infeasible =
+        evaluate_objective(s_, job.routes, options_.evaluation.policy).infeasible;
   }
   worker.run(job.routes, rng, INFINITY, &clock_);
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
@@ -387,7 +395,8 @@ void Memetic::report_progress() {
 void Memetic::start_population() {
   population_.clear();
   std::vector<Job> jobs;
-  for (int j = 0; j < params_.initial; ++j) jobs.push_back(make_job(random_plan(), rng_.child_seed(), false));
+  for (int j = 0; j < params_.initial; ++j)
+    jobs.push_back(make_job(random_plan(), rng_.child_seed(), false));
   improve(jobs, true);
   for (auto& job : jobs)
     if (job.done) admit(job, false);
@@ -434,7 +443,8 @@ SolveResult Memetic::run() {
   SolveResult result{best_.routes, history_, {}};
   result.report.iterations = iterations_;
   result.report.stopped_by_time_limit = stopped_by_time_limit;
-  result.report.extra = {{"restarts", restarts_}, {"local_search_moves", moves}, {"penalty", penalty_}};
+  result.report.extra = {
+      {"restarts", restarts_}, {"local_search_moves", moves}, {"penalty", penalty_}};
   return result;
 }
 
@@ -459,12 +469,14 @@ const OptionTable<MemeticParams>& MemeticSolver::option_table() {
           .add("closest", &P::closest, 1, 1000, "neighbours averaged in the diversity contribution")
           .add("granular_k", &P::granular_k, 1, 1000, "nearest compatible fires per fire")
           .add("granular_uavs", &P::granular_uavs, 1, 1000, "nearest UAV starts per fire")
-          .add("batch", &P::batch, 1, 256, "children made and improved together (the parallel unit)")
+          .add("batch", &P::batch, 1, 256,
+               "children made and improved together (the parallel unit)")
           .add("parallel_from_fires", &P::parallel_from_fires, 0, 1e6,
                "with fewer fires the solve runs on one thread")
           .add("max_iterations", &P::max_iterations, 0, 1e12, "children in all")
           .add("stop_after", &P::stop_after, 1, 1e12, "children without a new best before stopping")
-          .add("restart_after", &P::restart_after, 1, 1e12, "children without a new best before a restart")
+          .add("restart_after", &P::restart_after, 1, 1e12,
+               "children without a new best before a restart")
           .add("target_feasible", &P::target_feasible, 0, 1,
                "target share of children as feasible as the best so far");
   return table;

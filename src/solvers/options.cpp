@@ -13,7 +13,7 @@ using nlohmann::json;
 
 // "solver "cbba": option "reward" must be a number in [0, 1e+12] (got "x")".
 [[noreturn]] void refuse(std::string_view solver, const OptionInfo& info, const json& value) {
-  std::string what = info.type == "boolean" ? "true or false"
+  std::string what = info.type == "boolean"   ? "true or false"
                      : info.type == "integer" ? "a whole number"
                                               : "a number";
   if (info.type != "boolean")
@@ -46,7 +46,8 @@ void set_option(std::int64_t& target, const json& value, std::string_view solver
   target = value.get<std::int64_t>();
 }
 
-void set_option(double& target, const json& value, std::string_view solver, const OptionInfo& info) {
+void set_option(double& target, const json& value, std::string_view solver,
+                const OptionInfo& info) {
   target = checked_number(value, solver, info);
 }
 
@@ -77,7 +78,8 @@ std::string unknown_option(std::string_view solver, std::string_view name,
                            const std::vector<std::string>& known) {
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-  return "solver \"" + std::string(solver) + "\" has no option " + show_json(json(std::string(name))) + " (" +
+  return "solver \"" + std::string(solver) + "\" has no option " +
+         show_json(json(std::string(name))) + " (" +
          (known.empty() ? std::string("it takes none") : "it takes " + list) + ")";
 }
 

@@ -5,7 +5,8 @@
 
 namespace garst {
 
-SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng, const SolveOptions& options) const {
+SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng,
+                                      const SolveOptions& options) const {
   const Stopwatch clock(options.time_limit_s);
   // The clock is read every 256 draws: often enough for a time limit, rarely enough to cost
   // nothing next to the evaluations.
@@ -30,8 +31,9 @@ SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng, const SolveOp
 }
 
 const OptionTable<RandomSearchParams>& RandomSearchSolver::option_table() {
-  static const auto table = OptionTable<RandomSearchParams>().add(
-      "evaluations", &RandomSearchParams::evaluations, 0, 1e12, "random chromosomes drawn and scored");
+  static const auto table =
+      OptionTable<RandomSearchParams>().add("evaluations", &RandomSearchParams::evaluations, 0,
+                                            1e12, "random chromosomes drawn and scored");
   return table;
 }
 

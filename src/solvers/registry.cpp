@@ -33,11 +33,15 @@ Entry entry(std::string name, std::string summary) {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       entry<GarstSolver>("garst", "the paper's genetic algorithm, faithful (docs/garst-ga.md)"),
-      entry<GreedySolver>("greedy", "the UAV free earliest takes the reachable fire adding the least quench"),
-      entry<ExactSolver>("exact", "proves the lexicographic optimum by dynamic programming (docs/exact.md)"),
+      entry<GreedySolver>("greedy",
+                          "the UAV free earliest takes the reachable fire adding the least quench"),
+      entry<ExactSolver>("exact",
+                         "proves the lexicographic optimum by dynamic programming (docs/exact.md)"),
       entry<RandomSearchSolver>("random", "random chromosomes with the GA's evaluation budget"),
-      entry<CbbaSolver>("cbba", "Consensus-Based Bundle Algorithm, decentralised auction (docs/cbba.md)"),
-      entry<MemeticSolver>("memetic", "hybrid genetic search with granular local search (docs/memetic.md)"),
+      entry<CbbaSolver>("cbba",
+                        "Consensus-Based Bundle Algorithm, decentralised auction (docs/cbba.md)"),
+      entry<MemeticSolver>("memetic",
+                           "hybrid genetic search with granular local search (docs/memetic.md)"),
   };
   return entries;
 }

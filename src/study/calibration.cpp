@@ -61,16 +61,16 @@ std::vector<MonteCarloRow> pool_rows(const std::vector<std::vector<MonteCarloRow
   for (int n : order) {
     MonteCarloRow row = sums[n];
     if (row.runs > 0)
-      for (double* v : {&row.success_rate, &row.mean_completion_min, &row.mean_quench_min, &row.mean_fer,
-                        &row.mean_infeasible})
+      for (double* v : {&row.success_rate, &row.mean_completion_min, &row.mean_quench_min,
+                        &row.mean_fer, &row.mean_infeasible})
         *v /= row.runs;
     pooled.push_back(row);
   }
   return pooled;
 }
 
-CalibrationResult calibrate_spread_rate(const CalibrationOptions& o,
-                                        const std::function<void(const CalibrationPoint&)>& on_point) {
+CalibrationResult calibrate_spread_rate(
+    const CalibrationOptions& o, const std::function<void(const CalibrationPoint&)>& on_point) {
   if (o.spread_rates.empty()) throw InputError("calibrate: no spread rate to try");
   if (o.seeds.empty()) throw InputError("calibrate: no seed");
   CalibrationResult result;
@@ -101,7 +101,8 @@ std::vector<double> spread_rate_grid(double from, double to, double step) {
   const auto count = static_cast<long>(std::floor((to - from) / step + 0.5)) + 1;
   if (count > 10000) throw InputError("calibrate: the grid has more than 10000 points");
   std::vector<double> grid;
-  for (long k = 0; k < count; ++k) grid.push_back(std::round((from + static_cast<double>(k) * step) * 1e9) / 1e9);
+  for (long k = 0; k < count; ++k)
+    grid.push_back(std::round((from + static_cast<double>(k) * step) * 1e9) / 1e9);
   return grid;
 }
 

@@ -18,18 +18,21 @@ struct Instance {
 std::vector<Instance> load_instances(const CompareOptions& o) {
   std::vector<Instance> out;
   if (!o.scenarios.empty()) {
-    for (const NamedScenario& given : o.scenarios) out.push_back({given.name, Scenario(given.spec)});
+    for (const NamedScenario& given : o.scenarios)
+      out.push_back({given.name, Scenario(given.spec)});
     return out;
   }
   Rng rng(o.seed);
   for (int k = 0; k < o.instances; ++k) {
     Rng instance_rng(rng.child_seed());
-    out.push_back({"instance-" + std::to_string(k), Scenario(generate_scenario(o.generator, instance_rng))});
+    out.push_back(
+        {"instance-" + std::to_string(k), Scenario(generate_scenario(o.generator, instance_rng))});
   }
   return out;
 }
 
-CompareRun run_one(const Scenario& s, const Solver& solver, std::uint64_t seed, const SolveOptions& options) {
+CompareRun run_one(const Scenario& s, const Solver& solver, std::uint64_t seed,
+                   const SolveOptions& options) {
   CompareRun run;
   run.solver = solver.name();
   run.seed = seed;
@@ -99,9 +102,11 @@ CompareResult run_comparison(const CompareOptions& o) {
   if (o.solvers.empty()) throw InputError("compare needs at least one solver");
   std::vector<std::unique_ptr<Solver>> solvers;
   for (const auto& name : o.solvers) {
-    if (std::count(o.solvers.begin(), o.solvers.end(), name) > 1) throw InputError("compare: the solver list names " + name + " twice");
+    if (std::count(o.solvers.begin(), o.solvers.end(), name) > 1)
+      throw InputError("compare: the solver list names " + name + " twice");
     const auto given = o.solver_options.find(name);
-    solvers.push_back(make_solver(name, given == o.solver_options.end() ? OptionMap{} : given->second));
+    solvers.push_back(
+        make_solver(name, given == o.solver_options.end() ? OptionMap{} : given->second));
   }
   const std::vector<Instance> instances = load_instances(o);
 
@@ -124,7 +129,8 @@ CompareResult run_comparison(const CompareOptions& o) {
     r.best_known.push_back(best);
     r.best_proven.push_back(proven);
     if (o.progress)
-      o.progress("compare: instance " + std::to_string(k + 1) + "/" + std::to_string(instances.size()) + " done");
+      o.progress("compare: instance " + std::to_string(k + 1) + "/" +
+                 std::to_string(instances.size()) + " done");
   }
   for (const auto& solver : solvers) r.rows.push_back(summarise(solver->name(), r));
   return r;

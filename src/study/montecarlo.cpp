@@ -25,8 +25,10 @@ MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const Sce
   solve.progress = nullptr;
   Rng rng(plan.solver_seed);
   const SolveResult result = solver->solve(scenario, rng, solve);
-  MonteCarloRun run{plan.fires, plan.run, plan.layout_seed, plan.scenario_seed, plan.solver_seed,
-                    evaluate(scenario, result.routes, solve.evaluation).metrics, result.report};
+  MonteCarloRun run{plan.fires,       plan.run,
+                    plan.layout_seed, plan.scenario_seed,
+                    plan.solver_seed, evaluate(scenario, result.routes, solve.evaluation).metrics,
+                    result.report};
   return run;
 }
 
@@ -34,7 +36,8 @@ MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const Sce
 // index and each run draws only from its own seeds, so the outcome is the same for any thread
 // count. Progress is reported by whichever worker ends a run, one call at a time, at most every
 // 100 ms and at once when the last run ends.
-std::vector<MonteCarloRun> execute_all(const MonteCarloOptions& o, const std::vector<RunPlan>& plans,
+std::vector<MonteCarloRun> execute_all(const MonteCarloOptions& o,
+                                       const std::vector<RunPlan>& plans,
                                        const std::vector<ScenarioSpec>& layouts) {
   std::vector<MonteCarloRun> runs(plans.size());
   std::mutex progress_mutex;
@@ -63,7 +66,7 @@ MonteCarloRow summarise(int fires, int uavs, const std::vector<MonteCarloRun>& r
     const auto& last = r.report.final_population;
     if (row.runs == 0 && first && last)
       row.table1 = TableOneRow{to_min(first->best_J), to_min(first->mean_J), to_min(last->best_J),
-                               to_min(last->mean_J),  first->feasible,      last->feasible};
+                               to_min(last->mean_J),  first->feasible,       last->feasible};
     ++row.runs;
     row.success_rate += r.metrics.success;
     row.mean_completion_min += to_min(r.metrics.completion_time_s);
@@ -73,7 +76,9 @@ MonteCarloRow summarise(int fires, int uavs, const std::vector<MonteCarloRun>& r
   }
   if (row.runs > 0) {
     row.success_rate *= 100.0 / row.runs;
-    for (double* v : {&row.mean_completion_min, &row.mean_quench_min, &row.mean_fer, &row.mean_infeasible}) *v /= row.runs;
+    for (double* v :
+         {&row.mean_completion_min, &row.mean_quench_min, &row.mean_fer, &row.mean_infeasible})
+      *v /= row.runs;
   }
   return row;
 }
@@ -101,7 +106,8 @@ MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
     result.layouts.push_back(generate_scenario(g, layout_rng));
     for (int r = 0; r < o.runs; ++r) {
       const std::uint64_t scenario_seed = seeds.child_seed(), solver_seed = seeds.child_seed();
-      plans.push_back({o.fires[k], r, static_cast<int>(k), layout_seed, scenario_seed, solver_seed});
+      plans.push_back(
+          {o.fires[k], r, static_cast<int>(k), layout_seed, scenario_seed, solver_seed});
     }
   }
   result.runs = execute_all(o, plans, result.layouts);

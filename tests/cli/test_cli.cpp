@@ -22,7 +22,8 @@ TEST(Cli, VersionAndHelp) {
   const CliRun v = garst("--version");
   EXPECT_EQ(v.status, 0);
   EXPECT_NE(v.out.find("garst "), std::string::npos);
-  for (const char* cmd : {"generate", "solve", "evaluate", "plot", "compare", "montecarlo", "calibrate", "import-firms"}) {
+  for (const char* cmd : {"generate", "solve", "evaluate", "plot", "compare", "montecarlo",
+                          "calibrate", "import-firms"}) {
     const CliRun h = garst(std::string(cmd) + " --help");
     EXPECT_EQ(h.status, 0) << cmd;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << cmd;
@@ -33,7 +34,8 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(garst("").status, 2);
   EXPECT_EQ(garst("frobnicate").status, 2);
   EXPECT_EQ(garst("generate --fires 0 --uavs 5").status, 2);
-  const CliRun r = garst("solve " + source_path("data/paper-n15.json") + " --solver nope -o /dev/null");
+  const CliRun r =
+      garst("solve " + source_path("data/paper-n15.json") + " --solver nope -o /dev/null");
   EXPECT_EQ(r.status, 2);
   // The message lists every solver; their order in the list is no contract.
   const std::string head = "error: unknown solver \"nope\" (one of ", tail = ")\n";
@@ -45,7 +47,8 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   const std::vector<std::string> all = {"cbba", "exact", "garst", "greedy", "memetic", "random"};
   EXPECT_EQ(listed, all) << r.err;
   // κ is bounded so that J stays finite (1e308 would make J = inf, written as JSON null).
-  const CliRun k = garst("solve " + source_path("data/paper-n15.json") + " --kappa 1e13 -o /dev/null");
+  const CliRun k =
+      garst("solve " + source_path("data/paper-n15.json") + " --kappa 1e13 -o /dev/null");
   EXPECT_EQ(k.status, 2);
   EXPECT_EQ(std::count(k.err.begin(), k.err.end(), '\n'), 1) << k.err;
   EXPECT_NE(k.err.find("--kappa"), std::string::npos) << k.err;
@@ -131,7 +134,8 @@ TEST(Cli, ControlCharactersInArgumentsStayOnOneLine) {
   const CliRun file = garst("solve 'we\nird.json'");
   EXPECT_EQ(file.status, 2);
   EXPECT_EQ(file.err, "error: we\\x0aird.json: cannot open file\n");
-  const CliRun solver = garst("solve " + source_path("data/paper-n15.json") + " --solver \"$(printf 'a\\033b')\" -o /dev/null");
+  const CliRun solver = garst("solve " + source_path("data/paper-n15.json") +
+                              " --solver \"$(printf 'a\\033b')\" -o /dev/null");
   EXPECT_EQ(solver.status, 2);
   EXPECT_EQ(solver.err.rfind("error: unknown solver \"a\\x1bb\" (one of ", 0), 0u) << solver.err;
   EXPECT_EQ(std::count(solver.err.begin(), solver.err.end(), '\n'), 1);
@@ -144,13 +148,19 @@ TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
     std::string file, content, message;
   };
   const std::vector<Case> cases = {
-      {"twice.json", R"({"routes": [[0, 1], [1]]})", "error: twice.json: routes[1][0] names fire 1 twice"},
-      {"unknown.json", R"({"routes": [[0, 7], []]})", "error: unknown.json: routes[0][1] must be a fire index in [0, 3) (got 7)"},
-      {"frac.json", R"({"routes": [[0.5], []]})", "error: frac.json: routes[0][0] must be a fire index in [0, 3) (got 0.5)"},
-      {"count.json", R"({"routes": [[0]]})", "error: count.json: routes must have one list per UAV (2), got 1"},
+      {"twice.json", R"({"routes": [[0, 1], [1]]})",
+       "error: twice.json: routes[1][0] names fire 1 twice"},
+      {"unknown.json", R"({"routes": [[0, 7], []]})",
+       "error: unknown.json: routes[0][1] must be a fire index in [0, 3) (got 7)"},
+      {"frac.json", R"({"routes": [[0.5], []]})",
+       "error: frac.json: routes[0][0] must be a fire index in [0, 3) (got 0.5)"},
+      {"count.json", R"({"routes": [[0]]})",
+       "error: count.json: routes must have one list per UAV (2), got 1"},
       {"missing.json", R"({"rutes": []})", "error: missing.json: routes is missing"},
-      {"truncated.json", R"({"routes": [[0, )", "error: truncated.json: not valid JSON: parse error at line 1, column 17: "
-                                                  "syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+      {"truncated.json", R"({"routes": [[0, )",
+       "error: truncated.json: not valid JSON: parse error at line 1, column 17: "
+       "syntax error while parsing value - unexpected end of input; expected '[', '{', or a "
+       "literal"},
   };
   for (const Case& c : cases) {
     write_text(dir / c.file, c.content);
@@ -180,9 +190,16 @@ TEST(Cli, GarbageNeverCrashes) {
   const TempDir dir;
   std::string binary;
   for (int i = 0; i < 4096; ++i) binary += static_cast<char>((i * 7919) % 256);
-  const std::vector<std::string> inputs = {"", "null", "[]", "{}", "\"x\"", "1e999", binary,
-                                           R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": [[]], "fires": []})",
-                                           R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": "x", "fires": {}})"};
+  const std::vector<std::string> inputs = {
+      "",
+      "null",
+      "[]",
+      "{}",
+      "\"x\"",
+      "1e999",
+      binary,
+      R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": [[]], "fires": []})",
+      R"({"speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": "x", "fires": {}})"};
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     write_text(dir / "s.json", inputs[k]);
     const CliRun r = garst("solve s.json --solver greedy -o out.json", dir);

@@ -12,7 +12,10 @@ using nlohmann::json;
 
 TEST(CliMonteCarlo, JsonHasTheDocumentedFields) {
   const TempDir dir;
-  const CliRun r = garst("montecarlo --fires 6,8 --uavs 3 --runs 3 --solver garst --seed 4 --threads 2 -q --json mc.json", dir);
+  const CliRun r = garst(
+      "montecarlo --fires 6,8 --uavs 3 --runs 3 --solver garst --seed 4 --threads 2 -q --json "
+      "mc.json",
+      dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("Table II"), std::string::npos);
   const json doc = json::parse(read_text(dir / "mc.json"));
@@ -20,7 +23,8 @@ TEST(CliMonteCarlo, JsonHasTheDocumentedFields) {
   EXPECT_EQ(doc["rows"][0]["fires"], 6);
   EXPECT_EQ(doc["rows"][1]["fires"], 8);
   for (const auto& row : doc["rows"]) {
-    for (const char* key : {"fires", "uavs", "runs", "success_rate", "mean_completion_min", "mean_quench_min", "mean_fer"})
+    for (const char* key : {"fires", "uavs", "runs", "success_rate", "mean_completion_min",
+                            "mean_quench_min", "mean_fer"})
       EXPECT_TRUE(row.contains(key)) << key;
     EXPECT_EQ(row["uavs"], 3);
     EXPECT_EQ(row["runs"], 3);
@@ -29,7 +33,8 @@ TEST(CliMonteCarlo, JsonHasTheDocumentedFields) {
   ASSERT_EQ(doc["runs"].size(), 6u);
   double quench_s = 0;
   for (const auto& run : doc["runs"]) {
-    for (const char* key : {"fires", "run", "layout_seed", "scenario_seed", "solver_seed", "metrics"})
+    for (const char* key :
+         {"fires", "run", "layout_seed", "scenario_seed", "solver_seed", "metrics"})
       EXPECT_TRUE(run.contains(key)) << key;
     if (run["fires"] == 6) quench_s += run["metrics"]["total_quench_time_s"].get<double>();
   }
@@ -46,7 +51,10 @@ TEST(CliMonteCarlo, ThreadsDoNotChangeTheJson) {
 
 TEST(CliCalibrate, PrintsEveryPointAndTheBest) {
   const TempDir dir;
-  const CliRun r = garst("calibrate --from 0.05 --to 0.07 --step 0.01 --fires 15 --runs 2 --solver greedy --json c.json", dir);
+  const CliRun r = garst(
+      "calibrate --from 0.05 --to 0.07 --step 0.01 --fires 15 --runs 2 --solver greedy --json "
+      "c.json",
+      dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("best phi_s"), std::string::npos) << r.out;
   const json doc = json::parse(read_text(dir / "c.json"));
@@ -55,7 +63,8 @@ TEST(CliCalibrate, PrintsEveryPointAndTheBest) {
   double best = 1e300;
   for (const auto& p : doc["points"]) best = std::min(best, p["score"].get<double>());
   bool found = false;
-  for (const auto& p : doc["points"]) found = found || (p["score"] == best && p["spread_rate"] == doc["best_spread_rate"]);
+  for (const auto& p : doc["points"])
+    found = found || (p["score"] == best && p["spread_rate"] == doc["best_spread_rate"]);
   EXPECT_TRUE(found);
   EXPECT_EQ(garst("calibrate --from 0.1 --to 0.05", dir).status, 2);
 }

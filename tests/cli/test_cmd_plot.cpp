@@ -28,7 +28,8 @@ class PlotCli : public ::testing::Test {
 };
 
 TEST_F(PlotCli, DrawsEveryView) {
-  write("sol.json", R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 100, "mean_J": 150}]})");
+  write("sol.json",
+        R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 100, "mean_J": 150}]})");
   for (const std::string view : {"map", "gantt", "convergence", "areas"}) {
     const CliRun r = garst("plot s.json sol.json -o " + view + ".svg --view " + view, dir_);
     ASSERT_EQ(r.status, 0) << r.err;
@@ -38,21 +39,27 @@ TEST_F(PlotCli, DrawsEveryView) {
 }
 
 TEST_F(PlotCli, BadHistoryIsExitTwoWithOneLine) {
-  write("sol.json", R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 1, "mean_J": 2}, {"generation": 1, "best_J": null, "mean_J": 2}]})");
-  const CliRun r = garst("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("c.svg") +
-                         " --view convergence");
+  write(
+      "sol.json",
+      R"({"routes": [[0, 1]], "history": [{"generation": 0, "best_J": 1, "mean_J": 2}, {"generation": 1, "best_J": null, "mean_J": 2}]})");
+  const CliRun r = garst("plot " + path("s.json") + " " + path("sol.json") + " -o " +
+                         path("c.svg") + " --view convergence");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: " + path("sol.json") + ": history[1].best_J must be a number (got null)\n");
+  EXPECT_EQ(r.err,
+            "error: " + path("sol.json") + ": history[1].best_J must be a number (got null)\n");
   EXPECT_FALSE(fs::exists(dir_ / "c.svg"));
 }
 
 TEST_F(PlotCli, BadRoutesAreExitTwoWithOneLine) {
   write("sol.json", R"({"routes": [[0, 7]]})");
-  const CliRun r = garst("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("m.svg"));
+  const CliRun r =
+      garst("plot " + path("s.json") + " " + path("sol.json") + " -o " + path("m.svg"));
   EXPECT_EQ(r.status, 2);
   const std::string& err = r.err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_NE(err.find("sol.json: routes[0][1] must be a fire index in [0, 2) (got 7)"), std::string::npos) << err;
+  EXPECT_NE(err.find("sol.json: routes[0][1] must be a fire index in [0, 2) (got 7)"),
+            std::string::npos)
+      << err;
   EXPECT_FALSE(fs::exists(dir_ / "m.svg"));
 }
 

@@ -27,7 +27,8 @@ using Clock = std::chrono::steady_clock;
 std::vector<std::string> temporary_files(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) names.push_back(e.path().filename().string());
+    if (e.path().filename().string().find(".tmp.") != std::string::npos)
+      names.push_back(e.path().filename().string());
   return names;
 }
 
@@ -60,7 +61,8 @@ void kill_at_several_delays(const std::string& name, const std::string& args,
   }
   EXPECT_TRUE(temporary_files(dir).empty()) << name << ": a normal run left a temporary file";
 
-  int complete = 0, absent = 0;  // reported, not asserted: which case a delay hits depends on timing
+  int complete = 0,
+      absent = 0;  // reported, not asserted: which case a delay hits depends on timing
   for (const double fraction : {0.02, 0.1, 0.3, 0.5, 0.7, 0.85, 0.95, 1.0, 1.1}) {
     for (const auto& out : outputs) fs::remove(dir / out);
     Process run(garst_command(args), dir);
@@ -78,12 +80,14 @@ void kill_at_several_delays(const std::string& name, const std::string& args,
     for (const auto& tmp : temporary_files(dir)) {
       // Only the killed process's own temporary file, named after one of the outputs.
       bool expected = false;
-      for (const auto& out : outputs) expected = expected || tmp == "." + out + ".tmp." + std::to_string(pid);
+      for (const auto& out : outputs)
+        expected = expected || tmp == "." + out + ".tmp." + std::to_string(pid);
       EXPECT_TRUE(expected) << tmp;
       fs::remove(dir / tmp);
     }
   }
-  std::cout << name << ": outputs after SIGKILL: " << complete << " complete, " << absent << " absent\n";
+  std::cout << name << ": outputs after SIGKILL: " << complete << " complete, " << absent
+            << " absent\n";
 }
 
 TEST(Kill, MontecarloNeverLeavesAPartialOutput) {

@@ -16,11 +16,16 @@ namespace {
 
 TEST(Regression, GarstOnBundledPaperN25Seed1) {
   const TempDir dir;
-  const CliRun r = garst("solve " + source_path("data/paper-n25.json") + " --solver garst --seed 1 -q -o sol.json", dir);
+  const CliRun r = garst("solve " + source_path("data/paper-n25.json") +
+                             " --solver garst --seed 1 -q -o sol.json",
+                         dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto sol = nlohmann::json::parse(read_text(dir / "sol.json"));
-  const std::vector<std::vector<int>> routes = {
-      {21, 5, 0, 24, 19, 7}, {4, 18, 20, 22}, {8, 17, 10, 2, 23}, {14, 1, 15, 3, 16}, {12, 11, 6, 9, 13}};
+  const std::vector<std::vector<int>> routes = {{21, 5, 0, 24, 19, 7},
+                                                {4, 18, 20, 22},
+                                                {8, 17, 10, 2, 23},
+                                                {14, 1, 15, 3, 16},
+                                                {12, 11, 6, 9, 13}};
   EXPECT_EQ(sol["routes"].get<std::vector<std::vector<int>>>(), routes);
   EXPECT_EQ(sol["metrics"]["infeasible"], 0);
   EXPECT_NEAR(sol["metrics"]["total_quench_time_s"].get<double>(), 1897.3385100231708, 1e-9);

@@ -16,8 +16,10 @@ inline double vincenty_distance(double lon1, double lat1, double lon2, double la
   const double a = 6378137.0, f = 1 / 298.257223563, b = (1 - f) * a;
   const double deg = std::numbers::pi / 180;
   const double L = (lon2 - lon1) * deg;
-  const double U1 = std::atan((1 - f) * std::tan(lat1 * deg)), U2 = std::atan((1 - f) * std::tan(lat2 * deg));
-  const double sinU1 = std::sin(U1), cosU1 = std::cos(U1), sinU2 = std::sin(U2), cosU2 = std::cos(U2);
+  const double U1 = std::atan((1 - f) * std::tan(lat1 * deg)),
+               U2 = std::atan((1 - f) * std::tan(lat2 * deg));
+  const double sinU1 = std::sin(U1), cosU1 = std::cos(U1), sinU2 = std::sin(U2),
+               cosU2 = std::cos(U2);
   double lambda = L, sin_sigma = 0, cos_sigma = 0, sigma = 0, cos2_alpha = 0, cos_2sigma_m = 0;
   for (int iteration = 0; iteration < 200; ++iteration) {
     const double sin_lambda = std::sin(lambda), cos_lambda = std::cos(lambda);
@@ -31,7 +33,9 @@ inline double vincenty_distance(double lon1, double lat1, double lon2, double la
     const double C = f / 16 * cos2_alpha * (4 + f * (4 - 3 * cos2_alpha));
     const double previous = lambda;
     lambda = L + (1 - C) * f * sin_alpha *
-                     (sigma + C * sin_sigma * (cos_2sigma_m + C * cos_sigma * (-1 + 2 * cos_2sigma_m * cos_2sigma_m)));
+                     (sigma +
+                      C * sin_sigma *
+                          (cos_2sigma_m + C * cos_sigma * (-1 + 2 * cos_2sigma_m * cos_2sigma_m)));
     if (std::abs(lambda - previous) < 1e-13) break;
   }
   const double u2 = cos2_alpha * (a * a - b * b) / (b * b);
@@ -40,7 +44,10 @@ inline double vincenty_distance(double lon1, double lat1, double lon2, double la
   const double c2 = cos_2sigma_m * cos_2sigma_m;
   const double delta_sigma =
       B * sin_sigma *
-      (cos_2sigma_m + B / 4 * (cos_sigma * (-1 + 2 * c2) - B / 6 * cos_2sigma_m * (-3 + 4 * sin_sigma * sin_sigma) * (-3 + 4 * c2)));
+      (cos_2sigma_m +
+       B / 4 *
+           (cos_sigma * (-1 + 2 * c2) -
+            B / 6 * cos_2sigma_m * (-3 + 4 * sin_sigma * sin_sigma) * (-3 + 4 * c2)));
   return b * A * (sigma - delta_sigma);
 }
 

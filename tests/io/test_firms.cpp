@@ -10,22 +10,23 @@
 #include <string>
 #include <vector>
 
+#include "firms_options.hpp"  // the command line's parsers of --bbox, --uav, --since, --radius-from
 #include "garst/io/firms.hpp"
 #include "garst/io/geojson.hpp"
 #include "garst/model/scenario.hpp"
-#include "firms_options.hpp"  // the command line's parsers of --bbox, --uav, --since, --radius-from
 #include "garst/util/error.hpp"
 #include "io/geo_test_support.hpp"
 
 namespace garst::io {
 namespace {
 
+using cli::parse_bbox, cli::parse_firms_time, cli::parse_lonlat, cli::parse_radius_rule;
 using nlohmann::json;
 using test::TempDir;
-using cli::parse_bbox, cli::parse_firms_time, cli::parse_lonlat, cli::parse_radius_rule;
 
 constexpr const char* kModisHeader =
-    "latitude,longitude,brightness,scan,track,acq_date,acq_time,satellite,confidence,version,bright_t31,frp,daynight\n";
+    "latitude,longitude,brightness,scan,track,acq_date,acq_time,satellite,confidence,version,"
+    "bright_t31,frp,daynight\n";
 
 // Six detections; with the box W,S,E,N = -123,38,-122,39:
 //  line 2  A 38.50,-122.50  09-30 04:05  in the box
@@ -66,7 +67,8 @@ TEST(Firms, ParsesModisRows) {
 
 TEST(Firms, ParsesViirsColumnsInAnyOrder) {
   const std::string csv =
-      "acq_date,acq_time,latitude,longitude,bright_ti4,scan,track,satellite,instrument,confidence,version,bright_ti5,"
+      "acq_date,acq_time,latitude,longitude,bright_ti4,scan,track,satellite,instrument,confidence,"
+      "version,bright_ti5,"
       "frp,daynight\n"
       "2025-03-25,1012,20.04,-77.49,330.5,0.4,0.37,N,VIIRS,n,2.0NRT,295.1,4.2,N\n";
   const FirmsTable t = parse_firms_csv(csv, "v.csv");
@@ -114,12 +116,15 @@ TEST(Firms, RejectsBadRowsNamingFileLineAndColumn) {
             "f.csv:2:12: frp must be a number in [0, 1e+06] (got \"nan\")");
   EXPECT_EQ(error_of(h + good + "38.5,-122.5,320\n"), "f.csv:3: has 3 fields, the header has 13");
   EXPECT_EQ(error_of("lat,lon,acq_date,acq_time\n"),
-            "f.csv:1: the header has no latitude column (a FIRMS CSV has latitude,longitude,...,acq_date,acq_time,...; "
+            "f.csv:1: the header has no latitude column (a FIRMS CSV has "
+            "latitude,longitude,...,acq_date,acq_time,...; "
             "got \"lat,lon,acq_date,acq_time\")");
-  EXPECT_EQ(error_of(h + "38.5,-122.5,320,1,1,2020-09-30,0405,\xff\xfe,80,6.0NRT,290,10,N\n"),
-            "f.csv:2:8: satellite must be at most 32 printable ASCII characters (got \"\xff\xfe\")");
+  EXPECT_EQ(
+      error_of(h + "38.5,-122.5,320,1,1,2020-09-30,0405,\xff\xfe,80,6.0NRT,290,10,N\n"),
+      "f.csv:2:8: satellite must be at most 32 printable ASCII characters (got \"\xff\xfe\")");
   EXPECT_EQ(error_of(""), "f.csv: is empty (a FIRMS CSV starts with a header line)");
-  EXPECT_EQ(error_of(std::string("lat\0itude", 9)), "f.csv: is not a text file (it holds NUL bytes)");
+  EXPECT_EQ(error_of(std::string("lat\0itude", 9)),
+            "f.csv: is not a text file (it holds NUL bytes)");
 }
 
 TEST(Firms, RejectsBadOptionValues) {
@@ -130,7 +135,8 @@ TEST(Firms, RejectsBadOptionValues) {
   EXPECT_THROW(parse_lonlat("-122.5,91", "--uav"), InputError);
   EXPECT_THROW(parse_firms_time("30/09/2020", "--since"), InputError);
   EXPECT_THROW(parse_radius_rule("fixed:-3", "--radius-from"), InputError);
-  EXPECT_THROW(parse_radius_rule("fixed:1e-300", "--radius-from"), InputError);  // below the scenario floor
+  EXPECT_THROW(parse_radius_rule("fixed:1e-300", "--radius-from"),
+               InputError);  // below the scenario floor
   EXPECT_THROW(parse_radius_rule("brightness", "--radius-from"), InputError);
   EXPECT_EQ(parse_radius_rule("fixed:25", "--radius-from").fixed_radius, 25);
   EXPECT_TRUE(parse_radius_rule("frp", "--radius-from").from_frp);
@@ -146,7 +152,7 @@ TEST(Firms, FrpAreaIsTheStefanBoltzmannArea) {
 // through 1: single linkage), 3–4 are 999.9 m apart (merged), 5 alone, 6–7 exactly 1000 m apart
 // (not closer than 1000: separate).
 TEST(Firms, SingleLinkageClustersOnAHandMadeCase) {
-  const std::vector<PlanePoint> points = {{0, 0},       {900, 0},   {1800, 0},   {5000, 0},
+  const std::vector<PlanePoint> points = {{0, 0},        {900, 0},   {1800, 0},  {5000, 0},
                                           {5000, 999.9}, {10000, 0}, {20000, 0}, {21000, 0}};
   EXPECT_EQ(cluster_detections(points, 1000), (std::vector<std::size_t>{0, 0, 0, 1, 1, 2, 3, 4}));
   EXPECT_EQ(cluster_detections(points, 0), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
@@ -167,7 +173,8 @@ std::vector<std::size_t> brute_force_clusters(const std::vector<PlanePoint>& p, 
       const std::size_t a = stack.back();
       stack.pop_back();
       for (std::size_t b = 0; b < p.size(); ++b)
-        if (label[b] == none && std::hypot(p[a].x - p[b].x, p[a].y - p[b].y) < d) label[b] = next, stack.push_back(b);
+        if (label[b] == none && std::hypot(p[a].x - p[b].x, p[a].y - p[b].y) < d)
+          label[b] = next, stack.push_back(b);
     }
     ++next;
   }
@@ -179,7 +186,8 @@ RC_GTEST_PROP(Firms, ClustersEqualTheBruteForceComponents, ()) {
   const auto coords = *rc::gen::container<std::vector<int>>(2 * n, rc::gen::inRange(-3000, 3000));
   const double d = *rc::gen::inRange(1, 1500);
   std::vector<PlanePoint> points;
-  for (std::size_t k = 0; k < n; ++k) points.push_back({coords[2 * k] * 1.0, coords[2 * k + 1] * 1.0});
+  for (std::size_t k = 0; k < n; ++k)
+    points.push_back({coords[2 * k] * 1.0, coords[2 * k + 1] * 1.0});
   RC_ASSERT(cluster_detections(points, d) == brute_force_clusters(points, d));
 }
 
@@ -238,41 +246,60 @@ TEST(Firms, CommandLineImportsThenSolves) {
   TempDir dir;
   const std::string csv = dir.write("d.csv", six_rows());
   const std::string out = dir.file("s.geojson");
-  auto r = test::garst("import-firms " + csv + " --bbox=-123,38,-122,39 --uav=-122.5,38.45 -o " + out);
+  auto r =
+      test::garst("import-firms " + csv + " --bbox=-123,38,-122,39 --uav=-122.5,38.45 -o " + out);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("6 detections, 4 kept by the filters, 4 fires, 1 UAV bases"), std::string::npos) << r.err;
-  r = test::garst("solve " + out + " --solver greedy -q -o " + dir.file("sol.json") + " --geojson " +
-                               dir.file("plan.geojson"));
+  EXPECT_NE(r.err.find("6 detections, 4 kept by the filters, 4 fires, 1 UAV bases"),
+            std::string::npos)
+      << r.err;
+  r = test::garst("solve " + out + " --solver greedy -q -o " + dir.file("sol.json") +
+                  " --geojson " + dir.file("plan.geojson"));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir.file("plan.geojson")));
 
   // The smallest sizes the import accepts still give a scenario that solve reads back; a
   // smaller power is refused by import-firms itself, not later by solve.
-  const std::string weak = dir.write("weak.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-6,N\n");
+  const std::string weak =
+      dir.write("weak.csv", std::string(kModisHeader) +
+                                "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-6,N\n");
   r = test::garst("import-firms " + weak + " --uav=-122.5,38.45 -o " + dir.file("weak.geojson"));
   ASSERT_EQ(r.status, 0) << r.err;
   r = test::garst("solve " + dir.file("weak.geojson") + " -q -o " + dir.file("weak.sol.json"));
   EXPECT_EQ(r.status, 0) << r.err;
-  const std::string weaker = dir.write("weaker.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-7,N\n");
-  r = test::garst("import-firms " + weaker + " --uav=-122.5,38.45 -o " + dir.file("weaker.geojson"));
+  const std::string weaker =
+      dir.write("weaker.csv", std::string(kModisHeader) +
+                                  "38.5,-122.5,320,1,1,2020-09-30,0405,T,80,6,290,1e-7,N\n");
+  r = test::garst("import-firms " + weaker + " --uav=-122.5,38.45 -o " +
+                  dir.file("weaker.geojson"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: " + weaker + ":2:12: frp must be at least 1e-6 MW to size a fire from its FRP (got \"1e-07\"); give a fixed radius\n");
-  r = test::garst("import-firms " + weak + " --radius-from fixed:0.001 --uav=-122.5,38.45 -o " + dir.file("tiny.geojson"));
+  EXPECT_EQ(r.err, "error: " + weaker +
+                       ":2:12: frp must be at least 1e-6 MW to size a fire from its FRP (got "
+                       "\"1e-07\"); give a fixed radius\n");
+  r = test::garst("import-firms " + weak + " --radius-from fixed:0.001 --uav=-122.5,38.45 -o " +
+                  dir.file("tiny.geojson"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(test::garst("solve " + dir.file("tiny.geojson") + " -q -o " + dir.file("tiny.sol.json")).status, 0);
+  EXPECT_EQ(test::garst("solve " + dir.file("tiny.geojson") + " -q -o " + dir.file("tiny.sol.json"))
+                .status,
+            0);
 
   r = test::garst("import-firms " + csv + " -o " + dir.file("none.geojson"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)\n");
+  EXPECT_EQ(r.err,
+            "error: import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)\n");
   EXPECT_FALSE(std::filesystem::exists(dir.file("none.geojson")));
 
-  const std::string bad = dir.write("bad.csv", std::string(kModisHeader) + "38.5,-122.5,320,1,1,2020-09-31,0405,T,80,6,290,10,N\n");
+  const std::string bad =
+      dir.write("bad.csv", std::string(kModisHeader) +
+                               "38.5,-122.5,320,1,1,2020-09-31,0405,T,80,6,290,10,N\n");
   r = test::garst("import-firms " + bad + " --uav=-122.5,38.45 -o " + dir.file("x.geojson"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: " + bad + ":2:6: acq_date must be a date YYYY-MM-DD (got \"2020-09-31\")\n");
+  EXPECT_EQ(r.err,
+            "error: " + bad + ":2:6: acq_date must be a date YYYY-MM-DD (got \"2020-09-31\")\n");
 }
 
-std::string real_csv() { return std::string(GARST_SOURCE_DIR) + "/data/firms/modis_usa_2020-09-30.csv"; }
+std::string real_csv() {
+  return std::string(GARST_SOURCE_DIR) + "/data/firms/modis_usa_2020-09-30.csv";
+}
 
 // The real Northern California cluster (NASA FIRMS MODIS, 2020-09-30): 164 detections in the box.
 TEST(Firms, RealNorthernCaliforniaClusterImports) {
@@ -291,13 +318,16 @@ TEST(Firms, ExampleScenarioInDataIsReproducible) {
   TempDir dir;
   const std::string out = dir.file("norcal.geojson");
   const auto r = test::garst("import-firms " + real_csv() +
-                                          " --bbox=-123,38,-122,39 --uav=-122.435,38.578 --uav=-122.579,38.579"
-                                          " --uav=-122.470,38.505 -o " + out);
+                             " --bbox=-123,38,-122,39 --uav=-122.435,38.578 --uav=-122.579,38.579"
+                             " --uav=-122.470,38.505 -o " +
+                             out);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(test::read_text(out), test::read_text(std::string(GARST_SOURCE_DIR) + "/data/firms-norcal-2020-09-30.geojson"));
+  EXPECT_EQ(test::read_text(out), test::read_text(std::string(GARST_SOURCE_DIR) +
+                                                  "/data/firms-norcal-2020-09-30.geojson"));
   if (!test::on_path("ogrinfo")) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
   const auto info = test::run("ogrinfo -ro -al -so " + out);
-  EXPECT_NE(info.out.find("Feature Count: 167"), std::string::npos) << info.out;  // 164 fires, 3 bases
+  EXPECT_NE(info.out.find("Feature Count: 167"), std::string::npos)
+      << info.out;  // 164 fires, 3 bases
   EXPECT_NE(info.out.find("Geometry: Point"), std::string::npos) << info.out;
 }
 
@@ -316,7 +346,8 @@ TEST(Firms, ExampleFiresTooLargeFromTheStartMatchTheirFrp) {
     const double lat = std::stod(f[0]), lon = std::stod(f[1]), frp = std::stod(f[11]);
     if (lat >= 38 && lat <= 39 && lon >= -123 && lon <= -122 && frp >= 368.35) ++too_large;
   }
-  const Scenario s(read_any_scenario(std::string(GARST_SOURCE_DIR) + "/data/firms-norcal-2020-09-30.geojson"));
+  const Scenario s(
+      read_any_scenario(std::string(GARST_SOURCE_DIR) + "/data/firms-norcal-2020-09-30.geojson"));
   int unquenchable = 0;
   for (int j = 0; j < s.num_fires(); ++j) unquenchable += s.deadline(0, j) <= 0 ? 1 : 0;
   EXPECT_EQ(s.num_fires(), 164);

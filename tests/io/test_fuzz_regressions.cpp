@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "garst/io/history_io.hpp"
 #include "garst/io/firms.hpp"
 #include "garst/io/geojson.hpp"
+#include "garst/io/history_io.hpp"
 #include "garst/io/json_fields.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
@@ -26,7 +26,8 @@ std::vector<fs::path> files_under(const fs::path& dir) {
   return files;
 }
 
-// The same fixed scenario the solution fuzz target reads routes against (fuzz/fuzz_solution_json.cpp).
+// The same fixed scenario the solution fuzz target reads routes against
+// (fuzz/fuzz_solution_json.cpp).
 Scenario fixed_scenario() {
   ScenarioSpec spec;
   spec.speed = 20;
@@ -62,10 +63,14 @@ TEST(FuzzRegressions, EveryKeptInputParsesOrIsRefused) {
   const Scenario scenario = fixed_scenario();
   for (const fs::path& file : files) {
     const std::string path = file.string();
-    expect_parses_or_input_error(file, "scenario", [&] { evaluate_all_on_first_uav(Scenario(read_scenario_file(path))); });
-    expect_parses_or_input_error(file, "routes", [&] { (void)evaluate(scenario, read_routes_file(path, scenario)); });
-    expect_parses_or_input_error(file, "history", [&] { (void)parse_history(read_json_file(path), path); });
-    expect_parses_or_input_error(file, "geojson", [&] { evaluate_all_on_first_uav(Scenario(read_geojson_scenario(path))); });
+    expect_parses_or_input_error(
+        file, "scenario", [&] { evaluate_all_on_first_uav(Scenario(read_scenario_file(path))); });
+    expect_parses_or_input_error(
+        file, "routes", [&] { (void)evaluate(scenario, read_routes_file(path, scenario)); });
+    expect_parses_or_input_error(file, "history",
+                                 [&] { (void)parse_history(read_json_file(path), path); });
+    expect_parses_or_input_error(
+        file, "geojson", [&] { evaluate_all_on_first_uav(Scenario(read_geojson_scenario(path))); });
     expect_parses_or_input_error(file, "firms", [&] { (void)read_firms_csv(path); });
   }
 }

@@ -101,12 +101,15 @@ TEST(GeoJsonScenario, PlanarDistancesMatchGeodesicsToATenthOfAPercent) {
   for (const auto& u : spec.uavs) plane.emplace_back(u.x, u.y);
   for (const auto& f : spec.fires) plane.emplace_back(f.x, f.y);
   std::vector<std::pair<double, double>> lonlat;
-  for (const auto& f : doc["features"]) lonlat.emplace_back(f["geometry"]["coordinates"][0], f["geometry"]["coordinates"][1]);
+  for (const auto& f : doc["features"])
+    lonlat.emplace_back(f["geometry"]["coordinates"][0], f["geometry"]["coordinates"][1]);
   double worst = 0;
   for (std::size_t a = 0; a < plane.size(); ++a)
     for (std::size_t b = a + 1; b < plane.size(); ++b) {
-      const double planar = std::hypot(plane[a].first - plane[b].first, plane[a].second - plane[b].second);
-      const double geodesic = test::vincenty_distance(lonlat[a].first, lonlat[a].second, lonlat[b].first, lonlat[b].second);
+      const double planar =
+          std::hypot(plane[a].first - plane[b].first, plane[a].second - plane[b].second);
+      const double geodesic = test::vincenty_distance(lonlat[a].first, lonlat[a].second,
+                                                      lonlat[b].first, lonlat[b].second);
       ASSERT_GT(geodesic, 10e3);
       worst = std::max(worst, std::abs(planar - geodesic) / geodesic);
     }
@@ -118,14 +121,17 @@ TEST(GeoJsonScenario, PlanarDistancesMatchGeodesicsToATenthOfAPercent) {
 TEST(GeoJsonScenario, DistancesStayWithinATenthOfAPercentAt300Km) {
   json doc = {{"type", "FeatureCollection"},
               {"features",
-               {point(-124.0, 40.0, {{"role", "uav"}}), point(-118.0, 40.0, {{"role", "fire"}, {"radius", 1}}),
+               {point(-124.0, 40.0, {{"role", "uav"}}),
+                point(-118.0, 40.0, {{"role", "fire"}, {"radius", 1}}),
                 point(-121.0, 42.5, {{"role", "fire"}, {"radius", 1}}),
                 point(-121.0, 37.5, {{"role", "fire"}, {"radius", 1}})}}};
   const ScenarioSpec spec = parse_geojson_scenario(doc, "f.geojson");
-  const double planar = std::hypot(spec.fires[1].x - spec.fires[2].x, spec.fires[1].y - spec.fires[2].y);
+  const double planar =
+      std::hypot(spec.fires[1].x - spec.fires[2].x, spec.fires[1].y - spec.fires[2].y);
   const double geodesic = test::vincenty_distance(-121.0, 42.5, -121.0, 37.5);
   EXPECT_NEAR(planar / geodesic, 1.0, 1e-3);
-  const double across = std::hypot(spec.uavs[0].x - spec.fires[0].x, spec.uavs[0].y - spec.fires[0].y);
+  const double across =
+      std::hypot(spec.uavs[0].x - spec.fires[0].x, spec.uavs[0].y - spec.fires[0].y);
   EXPECT_NEAR(across / test::vincenty_distance(-124.0, 40.0, -118.0, 40.0), 1.0, 1e-3);
 }
 
@@ -164,13 +170,16 @@ TEST(GeoJsonScenario, RejectsBadInputWithOneLineMessages) {
       {"negative radius", [](json& d) { d["features"][4]["properties"]["radius"] = -2; },
        "f.geojson: features[4].properties.radius must be > 0 (got -2)"},
       {"longitude", [](json& d) { d["features"][2]["geometry"]["coordinates"][0] = 200; },
-       "f.geojson: features[2].geometry.coordinates[0] must be a longitude in [-180, 180] (got 200)"},
+       "f.geojson: features[2].geometry.coordinates[0] must be a longitude in [-180, 180] (got "
+       "200)"},
       {"latitude", [](json& d) { d["features"][0]["geometry"]["coordinates"][1] = -91.5; },
-       "f.geojson: features[0].geometry.coordinates[1] must be a latitude in [-90, 90] (got -91.5)"},
+       "f.geojson: features[0].geometry.coordinates[1] must be a latitude in [-90, 90] (got "
+       "-91.5)"},
       {"not a number", [](json& d) { d["features"][0]["geometry"]["coordinates"][1] = "38"; },
        "f.geojson: features[0].geometry.coordinates[1] must be a number (got \"38\")"},
       {"one coordinate", [](json& d) { d["features"][1]["geometry"]["coordinates"] = {1.0}; },
-       "f.geojson: features[1].geometry.coordinates must be [longitude, latitude] or [longitude, latitude, altitude] (got [1.0])"},
+       "f.geojson: features[1].geometry.coordinates must be [longitude, latitude] or [longitude, "
+       "latitude, altitude] (got [1.0])"},
       {"polygon", [](json& d) { d["features"][4]["geometry"]["type"] = "Polygon"; },
        "f.geojson: features[4].geometry.type must be \"Point\" (got \"Polygon\")"},
       {"null geometry", [](json& d) { d["features"][4]["geometry"] = nullptr; },
@@ -180,7 +189,8 @@ TEST(GeoJsonScenario, RejectsBadInputWithOneLineMessages) {
       {"fire and uav share an id", [](json& d) { d["features"][1]["properties"]["id"] = "glass"; },
        "f.geojson: features[2] id \"glass\" is already the id of features[1]"},
       {"bad id", [](json& d) { d["features"][1]["properties"]["id"] = 1.5; },
-       "f.geojson: features[1].properties.id must be a non-empty string or a whole number (got 1.5)"},
+       "f.geojson: features[1].properties.id must be a non-empty string or a whole number (got "
+       "1.5)"},
       {"unknown role", [](json& d) { d["features"][1]["properties"]["role"] = "tree"; },
        "f.geojson: features[1].properties.role must be \"fire\" or \"uav\" (got \"tree\")"},
       {"no role", [](json& d) { d["features"][1]["properties"].erase("role"); },
@@ -193,15 +203,25 @@ TEST(GeoJsonScenario, RejectsBadInputWithOneLineMessages) {
        "f.geojson: features[1].properties.speed must be > 0 (got 0)"},
       {"bad mission", [](json& d) { d["properties"]["spread_rate"] = "fast"; },
        "f.geojson: properties.spread_rate must be a number (got \"fast\")"},
-      {"no uavs", [](json& d) { d["features"].erase(0); d["features"].erase(0); },
+      {"no uavs",
+       [](json& d) {
+         d["features"].erase(0);
+         d["features"].erase(0);
+       },
        "f.geojson: features has no UAV (a Point feature with properties.role \"uav\")"},
       {"no fires", [](json& d) { d["features"] = {d["features"][0]}; },
        "f.geojson: features has no fire (a Point feature with properties.role \"fire\")"},
       {"not a collection", [](json& d) { d["type"] = "Feature"; },
        "f.geojson: type must be \"FeatureCollection\" (got \"Feature\")"},
-      {"features not a list", [](json& d) { d["features"] = {{"a", 1}}; },
+      {"features not a list",
+       [](json& d) {
+         d["features"] = {{"a", 1}};
+       },
        "f.geojson: features must be a list (got {\"a\":1})"},
-      {"too far", [](json& d) { d["features"][4]["geometry"]["coordinates"] = {-112.0, 38.2}; },
+      {"too far",
+       [](json& d) {
+         d["features"][4]["geometry"]["coordinates"] = {-112.0, 38.2};
+       },
        "f.geojson: features[4].geometry.coordinates is"},
   };
   for (const BadCase& c : cases) {
@@ -220,7 +240,8 @@ TEST(GeoJsonScenario, DispatchesOnTheExtension) {
   EXPECT_EQ(read_any_scenario(geo_path, &geo).fires.size(), 3u);
   EXPECT_TRUE(geo.projection);
   const std::string json_path = dir.write(
-      "m.json", R"({"speed":20,"quench_rate":20,"spread_rate":0.1,"uavs":[{"x":0,"y":0}],"fires":[{"x":5,"y":5,"radius":1}]})");
+      "m.json",
+      R"({"speed":20,"quench_rate":20,"spread_rate":0.1,"uavs":[{"x":0,"y":0}],"fires":[{"x":5,"y":5,"radius":1}]})");
   EXPECT_EQ(read_any_scenario(json_path, &geo).fires.size(), 1u);
   EXPECT_FALSE(geo.projection);
 }
@@ -257,7 +278,8 @@ TEST(GeoJsonPlan, SchedulesAndRoutesOnTheMap) {
   EXPECT_EQ(near["served"], true);
   EXPECT_EQ(near["status"], "served");
   EXPECT_EQ(near["uav"], "base");
-  EXPECT_NEAR(near["end_s"].get<double>() - near["arrival_s"].get<double>(), near["quench_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(near["end_s"].get<double>() - near["arrival_s"].get<double>(),
+              near["quench_s"].get<double>(), 1e-9);
   const json& far = plan["features"][2]["properties"];
   EXPECT_EQ(far["served"], false);
   EXPECT_EQ(far["status"], "too_late");
@@ -278,28 +300,31 @@ TEST(GeoJsonPlan, OgrinfoReadsThePlanThatSolveWrites) {
   if (!test::on_path("ogrinfo")) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
   TempDir dir;
   const std::string scenario = dir.write("mission.geojson", one_fire_scenario().dump());
-  const auto solved = test::garst("solve " + scenario + " --solver greedy -q -o " + dir.file("s.json") +
-                                               " --geojson " + dir.file("plan.geojson"));
+  const auto solved = test::garst("solve " + scenario + " --solver greedy -q -o " +
+                                  dir.file("s.json") + " --geojson " + dir.file("plan.geojson"));
   ASSERT_EQ(solved.status, 0) << solved.err;
   const auto info = test::run("ogrinfo -ro -al -so " + dir.file("plan.geojson"));
   ASSERT_EQ(info.status, 0) << info.err;
   EXPECT_NE(info.out.find("Layer name: plan"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("Feature Count: 3"), std::string::npos) << info.out;
-  for (const char* field : {"arrival_s: Real", "quench_s: Real", "end_s: Real", "uav: String", "status: String",
-                            "served: Integer", "fires: StringList", "role: String"})
+  for (const char* field :
+       {"arrival_s: Real", "quench_s: Real", "end_s: Real", "uav: String", "status: String",
+        "served: Integer", "fires: StringList", "role: String"})
     EXPECT_NE(info.out.find(field), std::string::npos) << field << "\n" << info.out;
   // And the geometries: a GIS client sees the route line and the fire points.
   const auto features = test::run("ogrinfo -ro -al " + dir.file("plan.geojson"));
-  EXPECT_NE(features.out.find("LINESTRING (-122.5 38.5,-122.45 38.53)"), std::string::npos) << features.out;
+  EXPECT_NE(features.out.find("LINESTRING (-122.5 38.5,-122.45 38.53)"), std::string::npos)
+      << features.out;
   EXPECT_NE(features.out.find("POINT (-121.5 38.5)"), std::string::npos) << features.out;
 }
 
 TEST(GeoJsonPlan, SolveRejectsGeojsonOutputForAPlaneScenario) {
   TempDir dir;
   const std::string scenario = dir.write(
-      "plane.json", R"({"speed":20,"quench_rate":20,"spread_rate":0.1,"uavs":[{"x":0,"y":0}],"fires":[{"x":5,"y":5,"radius":1}]})");
+      "plane.json",
+      R"({"speed":20,"quench_rate":20,"spread_rate":0.1,"uavs":[{"x":0,"y":0}],"fires":[{"x":5,"y":5,"radius":1}]})");
   const auto r = test::garst("solve " + scenario + " --solver greedy -q -o " + dir.file("s.json") +
-                                          " --geojson " + dir.file("plan.geojson"));
+                             " --geojson " + dir.file("plan.geojson"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--geojson needs a .geojson scenario"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("plan.geojson")));

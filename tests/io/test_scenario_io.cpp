@@ -126,10 +126,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "s.json: fires[0].radius and area are both given: give one"},
         BadCase{"FireSizeMissing", "/fires/0/radius", nullptr,
                 "s.json: fires[0].radius is missing (give radius or area)"},
-        BadCase{"SpeedMissing", "/speed", nullptr,
-                "s.json: speed is missing"},
-        BadCase{"SpeedNegative", "/speed", -20,
-                "s.json: speed must be > 0 (got -20)"},
+        BadCase{"SpeedMissing", "/speed", nullptr, "s.json: speed is missing"},
+        BadCase{"SpeedNegative", "/speed", -20, "s.json: speed must be > 0 (got -20)"},
         BadCase{"QuenchRateIsABoolean", "/quench_rate", true,
                 "s.json: quench_rate must be a number (got true)"},
         BadCase{"SpreadRateAboveTheCeiling", "/spread_rate", 1e300,
@@ -146,24 +144,16 @@ INSTANTIATE_TEST_SUITE_P(
                 "s.json: fires[0].radius must be at least 1e-12 (got 1e-13)"},
         BadCase{"UavXOutOfRange", "/uavs/0/x", 1e300,
                 "s.json: uavs[0].x must be within ±1e8 m (got 1e+300)"},
-        BadCase{"UavYMissing", "/uavs/0/y", nullptr,
-                "s.json: uavs[0].y is missing"},
-        BadCase{"UavSpeedZero", "/uavs/1/speed", 0,
-                "s.json: uavs[1].speed must be > 0 (got 0)"},
-        BadCase{"UavsEmpty", "/uavs", json::array(),
-                "s.json: uavs must not be empty"},
-        BadCase{"UavsNotAList", "/uavs", json::object(),
-                "s.json: uavs must be a list (got {})"},
-        BadCase{"FiresNotAList", "/fires", 3,
-                "s.json: fires must be a list (got 3)"},
-        BadCase{"FireNotAnObject", "/fires/0", 3,
-                "s.json: fires[0] must be an object (got 3)"},
+        BadCase{"UavYMissing", "/uavs/0/y", nullptr, "s.json: uavs[0].y is missing"},
+        BadCase{"UavSpeedZero", "/uavs/1/speed", 0, "s.json: uavs[1].speed must be > 0 (got 0)"},
+        BadCase{"UavsEmpty", "/uavs", json::array(), "s.json: uavs must not be empty"},
+        BadCase{"UavsNotAList", "/uavs", json::object(), "s.json: uavs must be a list (got {})"},
+        BadCase{"FiresNotAList", "/fires", 3, "s.json: fires must be a list (got 3)"},
+        BadCase{"FireNotAnObject", "/fires/0", 3, "s.json: fires[0] must be an object (got 3)"},
         BadCase{"FireUnknownField", "/fires/0/radus", 3,
                 "s.json: fires[0].radus is not a known field"},
-        BadCase{"AreaWidthNegative", "/area/width", -1,
-                "s.json: area.width must be > 0 (got -1)"},
-        BadCase{"NameNotAString", "/name", 5,
-                "s.json: name must be a string (got 5)"},
+        BadCase{"AreaWidthNegative", "/area/width", -1, "s.json: area.width must be > 0 (got -1)"},
+        BadCase{"NameNotAString", "/name", 5, "s.json: name must be a string (got 5)"},
         BadCase{"FireAppearsNegative", "/fires/0/appears_s", -1,
                 "s.json: fires[0].appears_s must be a time in [0, 1e9] s (got -1)"},
         BadCase{"FireAppearsPastTheHorizon", "/fires/1/appears_s", 2e9,
@@ -183,11 +173,14 @@ TEST(ScenarioIo, RejectsNonFiniteNumbers) {
 TEST(ScenarioIo, RejectsTooManyFires) {
   json doc = valid();
   doc["fires"] = json::array();
-  for (std::size_t k = 0; k <= kMaxFires; ++k) doc["fires"].push_back({{"x", 0}, {"y", 0}, {"radius", 1}});
+  for (std::size_t k = 0; k <= kMaxFires; ++k)
+    doc["fires"].push_back({{"x", 0}, {"y", 0}, {"radius", 1}});
   EXPECT_EQ(error_of(doc), "s.json: fires must have at most 10000 entries (got 10001)");
 }
 
-TEST(ScenarioIo, TopLevelMustBeAnObject) { EXPECT_EQ(error_of(json::array()), "s.json: the top level must be an object (got [])"); }
+TEST(ScenarioIo, TopLevelMustBeAnObject) {
+  EXPECT_EQ(error_of(json::array()), "s.json: the top level must be an object (got [])");
+}
 
 }  // namespace
 }  // namespace garst::io

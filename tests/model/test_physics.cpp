@@ -19,7 +19,8 @@ double rk4_quench_time(double area, double quench_rate, double spread_rate, int 
   const double c = 2.0 * std::sqrt(std::numbers::pi) * spread_rate;
   auto rate = [&](double a) { return c * std::sqrt(std::max(a, 0.0)) - quench_rate; };
   auto step = [&](double a, double h) {
-    const double k1 = rate(a), k2 = rate(a + h / 2 * k1), k3 = rate(a + h / 2 * k2), k4 = rate(a + h * k3);
+    const double k1 = rate(a), k2 = rate(a + h / 2 * k1), k3 = rate(a + h / 2 * k2),
+                 k4 = rate(a + h * k3);
     return a + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   };
   // The fire always shrinks at least at the rate φq − c·sqrt(A0) and at most at φq; a step of
@@ -81,7 +82,8 @@ TEST(Physics, PaperFormulaWithAInsteadOfSqrtAIsWrong) {
   const double area = std::numbers::pi * 100;
   const double c = 2 * std::sqrt(std::numbers::pi) * kSpread;
   EXPECT_GT(c * area, kQuench);
-  EXPECT_NEAR(quench_time(area, kQuench, kSpread), rk4_quench_time(area, kQuench, kSpread, 20000), 1e-5);
+  EXPECT_NEAR(quench_time(area, kQuench, kSpread), rk4_quench_time(area, kQuench, kSpread, 20000),
+              1e-5);
 }
 
 TEST(Physics, TinyFiresHaveNoCancellation) {
@@ -141,13 +143,15 @@ TEST(Physics, AtOrAboveCriticalAreaIsInfeasible) {
 
 // A(τ) under mitigation against an RK4 integration of dA/dt = φs·K·sqrt(A) − φq over τ, from
 // small to near-critical fires and at several fractions of the quench time.
-double rk4_area_after(double area, double quench_rate, double spread_rate, double elapsed, int steps) {
+double rk4_area_after(double area, double quench_rate, double spread_rate, double elapsed,
+                      int steps) {
   const double c = 2.0 * std::sqrt(std::numbers::pi) * spread_rate;
   auto rate = [&](double a) { return c * std::sqrt(std::max(a, 0.0)) - quench_rate; };
   const double h = elapsed / steps;
   double a = area;
   for (int i = 0; i < steps; ++i) {
-    const double k1 = rate(a), k2 = rate(a + h / 2 * k1), k3 = rate(a + h / 2 * k2), k4 = rate(a + h * k3);
+    const double k1 = rate(a), k2 = rate(a + h / 2 * k1), k3 = rate(a + h / 2 * k2),
+                 k4 = rate(a + h * k3);
     a += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   return a;

@@ -64,7 +64,9 @@ std::string xml_problem(const std::string& doc) {
 
 int count(const std::string& haystack, const std::string& needle) {
   int n = 0;
-  for (std::size_t at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + 1)) ++n;
+  for (std::size_t at = haystack.find(needle); at != std::string::npos;
+       at = haystack.find(needle, at + 1))
+    ++n;
   return n;
 }
 
@@ -84,18 +86,21 @@ ScenarioSpec small_spec() {
 }
 
 // (cx, cy) of every <circle> whose class is exactly `css_class`.
-std::vector<std::pair<double, double>> circle_centres(const std::string& svg, const std::string& css_class) {
+std::vector<std::pair<double, double>> circle_centres(const std::string& svg,
+                                                      const std::string& css_class) {
   std::vector<std::pair<double, double>> out;
-  const std::regex circle("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\" r=\"[-0-9.]+\" class=\"" + css_class + "\"");
+  const std::regex circle("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\" r=\"[-0-9.]+\" class=\"" +
+                          css_class + "\"");
   for (std::sregex_iterator it(svg.begin(), svg.end(), circle), end; it != end; ++it)
     out.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
   return out;
 }
 
 std::vector<std::string> all_views(const Scenario& s, const Evaluation& e) {
-  const std::vector<GenerationRecord> history = {{0, 9e5, 2e6, 0, 10}, {1, 800, 1e6, 1, 12}, {2, 700, 900, 5, 11}};
-  return {route_map_svg(s, e), gantt_svg(s, e), areas_svg(s, e), convergence_svg(history, s.spec().name),
-          convergence_svg({}, "")};
+  const std::vector<GenerationRecord> history = {
+      {0, 9e5, 2e6, 0, 10}, {1, 800, 1e6, 1, 12}, {2, 700, 900, 5, 11}};
+  return {route_map_svg(s, e), gantt_svg(s, e), areas_svg(s, e),
+          convergence_svg(history, s.spec().name), convergence_svg({}, "")};
 }
 
 TEST(Svg, EscapesMarkupCharacters) {
@@ -136,7 +141,8 @@ TEST(Views, RsvgRendersEveryView) {
   const test::TempDir dir;
   int k = 0;
   for (const auto& svg : all_views(s, e)) {
-    const fs::path in = dir / ("v" + std::to_string(k) + ".svg"), out = dir / ("v" + std::to_string(k) + ".png");
+    const fs::path in = dir / ("v" + std::to_string(k) + ".svg"),
+                   out = dir / ("v" + std::to_string(k) + ".png");
     std::ofstream(in) << svg;
     const test::CliRun r = test::run("rsvg-convert -w 300 " + test::shell_quoted(in.string()) +
                                      " -o " + test::shell_quoted(out.string()));
@@ -152,8 +158,12 @@ TEST(RouteMap, LabelsEveryFireAndDrawsOnePathPerFlyingUav) {
   const Evaluation e = evaluate(s, {{0, 1, 2}, {}});
   const std::string svg = route_map_svg(s, e);
   for (int f = 0; f < 3; ++f)
-    EXPECT_EQ(count(svg, "class=\"fire-label\" font-size=\"11\" font-weight=\"normal\" fill=\"#222222\">F" +
-                             std::to_string(f) + "<"), 1) << f;
+    EXPECT_EQ(
+        count(svg,
+              "class=\"fire-label\" font-size=\"11\" font-weight=\"normal\" fill=\"#222222\">F" +
+                  std::to_string(f) + "<"),
+        1)
+        << f;
   EXPECT_EQ(count(svg, "class=\"uav-path\""), 1);
   const Evaluation both = evaluate(s, {{0, 1}, {2}});
   EXPECT_EQ(count(route_map_svg(s, both), "class=\"uav-path\""), 2);
@@ -193,7 +203,8 @@ TEST(RouteMap, AreaCornersLandOnFrameCorners) {
   EXPECT_EQ(centres[0], (std::pair<double, double>{680, 70}));
   EXPECT_EQ(centres[1], (std::pair<double, double>{80, 370}));
   EXPECT_EQ(centres[2], (std::pair<double, double>{140, 130}));
-  EXPECT_NE(svg.find("<rect x=\"80\" y=\"70\" width=\"600\" height=\"300\" fill=\"none\""), std::string::npos);
+  EXPECT_NE(svg.find("<rect x=\"80\" y=\"70\" width=\"600\" height=\"300\" fill=\"none\""),
+            std::string::npos);
 }
 
 TEST(Views, EscapesTheScenarioName) {
@@ -222,7 +233,8 @@ TEST(Convergence, SaysSoWithoutHistory) {
 TEST(History, ParsesAndRejectsWithFieldNames) {
   using nlohmann::json;
   EXPECT_FALSE(io::parse_history(json{{"routes", json::array()}}, "s.json").has_value());
-  const auto h = io::parse_history(json::parse(R"({"history":[{"generation":0,"best_J":5,"mean_J":7.5}]})"), "s.json");
+  const auto h = io::parse_history(
+      json::parse(R"({"history":[{"generation":0,"best_J":5,"mean_J":7.5}]})"), "s.json");
   ASSERT_TRUE(h.has_value());
   ASSERT_EQ(h->size(), 1u);
   EXPECT_EQ((*h)[0].mean_J, 7.5);
@@ -238,7 +250,8 @@ TEST(History, ParsesAndRejectsWithFieldNames) {
   EXPECT_EQ(message(R"({"history": [1]})"), "s.json: history[0] must be an object (got 1)");
   EXPECT_EQ(message(R"({"history": [{"generation":0,"best_J":"x","mean_J":1}]})"),
             "s.json: history[0].best_J must be a number (got \"x\")");
-  EXPECT_EQ(message(R"({"history": [{"generation":0,"best_J":1}]})"), "s.json: history[0].mean_J is missing");
+  EXPECT_EQ(message(R"({"history": [{"generation":0,"best_J":1}]})"),
+            "s.json: history[0].mean_J is missing");
   EXPECT_EQ(message(R"({"history": [{"generation":0.5,"best_J":1,"mean_J":1}]})"),
             "s.json: history[0].generation must be a whole number >= 0 (got 0.5)");
 }

@@ -16,7 +16,8 @@ constexpr double kSpeed = 10, kQuench = 20, kSpread = 0.07;
 // Closed form of docs/model.md#quench-time: Q(A) = 2φq/(Kφs)²·ln(φq/(φq − Kφs√A)) − 2√A/(Kφs).
 double hand_quench(double area) {
   const double k = 2 * std::sqrt(kPi);
-  return 2 * kQuench / std::pow(k * kSpread, 2) * std::log(kQuench / (kQuench - k * kSpread * std::sqrt(area))) -
+  return 2 * kQuench / std::pow(k * kSpread, 2) *
+             std::log(kQuench / (kQuench - k * kSpread * std::sqrt(area))) -
          2 * std::sqrt(area) / (k * kSpread);
 }
 // Area of a fire of initial radius r0 at time t: π·(r0 + φs·t)².
@@ -139,7 +140,8 @@ TEST(Evaluator, HeterogeneousUavUsesItsOwnSpeedAndQuenchRate) {
   EXPECT_FALSE(s.homogeneous());
   // Arrives at 5 s; radius 10 + 0.05·5 = 10.25 m; Q with φq = 40, φs = 0.05.
   const double area = kPi * 10.25 * 10.25, c = 2 * std::sqrt(kPi) * 0.05;
-  const double q = 2 * 40 / (c * c) * std::log(40 / (40 - c * std::sqrt(area))) - 2 * std::sqrt(area) / c;
+  const double q =
+      2 * 40 / (c * c) * std::log(40 / (40 - c * std::sqrt(area))) - 2 * std::sqrt(area) / c;
   EXPECT_NEAR(evaluate(s, {{0}}).metrics.total_quench_time_s, q, 1e-9);
   // Its own deadline: critical radius 40/(2π·0.05) = 127.3 m reached at (127.32 - 10)/0.05 s.
   EXPECT_NEAR(s.deadline(0, 0), (40 / (2 * kPi * 0.05) - 10) / 0.05, 1e-6);

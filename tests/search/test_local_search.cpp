@@ -16,7 +16,9 @@ namespace {
 using testing::random_plan;
 using testing::random_scenario;
 
-double penalised(const Objective& o, double penalty) { return o.total_quench + penalty * o.infeasible; }
+double penalised(const Objective& o, double penalty) {
+  return o.total_quench + penalty * o.infeasible;
+}
 
 TEST(LocalSearch, NeverWorsensAndKeepsPlansValid) {
   Rng rng(7);

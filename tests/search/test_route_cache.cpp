@@ -52,7 +52,8 @@ bool at_or_above(const RouteResult& r, const CostLimit& limit) {
   if (std::isinf(limit.penalty))
     return r.infeasible > limit.infeasible ||
            (r.infeasible == limit.infeasible && r.total_quench >= limit.quench);
-  return r.total_quench + limit.penalty * r.infeasible >= limit.quench + limit.penalty * limit.infeasible;
+  return r.total_quench + limit.penalty * r.infeasible >=
+         limit.quench + limit.penalty * limit.infeasible;
 }
 
 TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {

@@ -39,8 +39,10 @@ inline Objective brute_force_optimum(const Scenario& s, bool every_uav_busy = fa
     std::vector<unsigned> sets(m, 0);
     Objective total{0, 0};
     for (int j = 0; j < n; ++j) {
-      if (owner[j] == m) ++total.infeasible;
-      else sets[owner[j]] |= 1u << j;
+      if (owner[j] == m)
+        ++total.infeasible;
+      else
+        sets[owner[j]] |= 1u << j;
     }
     bool allowed = true;
     for (int i = 0; i < m; ++i) {
@@ -59,8 +61,8 @@ inline Objective brute_force_optimum(const Scenario& s, bool every_uav_busy = fa
 // Equal infeasible counts and quench times equal to `relative` (sums in another order round
 // differently).
 inline bool same_objective(const Objective& a, const Objective& b, double relative = 1e-9) {
-  return a.infeasible == b.infeasible &&
-         std::abs(a.total_quench - b.total_quench) <= relative * std::max(1.0, std::abs(b.total_quench));
+  return a.infeasible == b.infeasible && std::abs(a.total_quench - b.total_quench) <=
+                                             relative * std::max(1.0, std::abs(b.total_quench));
 }
 
 // A paper-style generated scenario.

@@ -122,7 +122,8 @@ TEST(Cbba, CommunicationGraphLinksStartsWithinTheRadius) {
 TEST(Cbba, DecisionTableFollowsThePaper) {
   using A = CbbaAction;
   const int i = 0, k = 1, m = 2, n = 3, none = -1;
-  const std::vector<int> old_t{0, 0, 0, 0}, new_m{0, 0, 5, 0}, new_n{0, 0, 0, 5}, new_mn{0, 0, 5, 5};
+  const std::vector<int> old_t{0, 0, 0, 0}, new_m{0, 0, 5, 0}, new_n{0, 0, 0, 5},
+      new_mn{0, 0, 5, 5};
   auto d = [&](int zk, double yk, int zi, double yi, const std::vector<int>& sk,
                const std::vector<int>& si = std::vector<int>{0, 0, 0, 0}) {
     return cbba_decide(i, k, zk, yk, zi, yi, sk, si);
@@ -154,7 +155,7 @@ TEST(Cbba, DecisionTableFollowsThePaper) {
   EXPECT_EQ(d(m, 9, n, 1, new_m), A::update);   // fresher on m and higher than n's
   EXPECT_EQ(d(m, 1, n, 9, new_m), A::leave);
   EXPECT_EQ(d(m, 1, n, 9, new_n, {0, 0, 7, 0}), A::reset);  // fresher on n, older on m
-  EXPECT_EQ(d(m, 1, n, 9, new_n), A::leave);               // fresher on n, same on m
+  EXPECT_EQ(d(m, 1, n, 9, new_n), A::leave);                // fresher on n, same on m
   EXPECT_EQ(d(m, 5, none, 0, new_m), A::update);
   EXPECT_EQ(d(m, 5, none, 0, old_t), A::leave);
   // Sender knows no winner.
@@ -236,8 +237,8 @@ TEST(Cbba, ConvergesConflictFreeOnRandomInstances) {
         CbbaParams p;
         p.comm_radius = radius;
         expect_conflict_free(s, run_cbba(s, p),
-                             "n=" + std::to_string(n) + " m=" + std::to_string(m) +
-                                 " radius=" + std::to_string(radius) + " seed=" + std::to_string(seed));
+                             "n=" + std::to_string(n) + " m=" + std::to_string(m) + " radius=" +
+                                 std::to_string(radius) + " seed=" + std::to_string(seed));
       }
     }
   }
@@ -262,7 +263,8 @@ TEST(Cbba, CompleteGraphIsNoWorseThanTheSequentialGreedy) {
   }
   // With bids that never increase along a bundle, CBBA on a complete graph reproduces the
   // sequential greedy (Choi et al., Thm. 1); record how often that held here.
-  RecordProperty("identical_to_sequential", std::to_string(identical) + "/" + std::to_string(instances));
+  RecordProperty("identical_to_sequential",
+                 std::to_string(identical) + "/" + std::to_string(instances));
   EXPECT_EQ(identical, instances);
 }
 
@@ -293,7 +295,8 @@ TEST(Cbba, IsolatedUavsEachPlanAloneAndConflictsGoToTheBetterClaimant) {
   ASSERT_EQ(run.components, 3);
   EXPECT_EQ(run.messages, 0);
   for (int i = 0; i < 3; ++i)
-    EXPECT_EQ(run.agents[i].path, sequential_greedy(s, isolated.reward_value(), {i})[i]) << "agent " << i;
+    EXPECT_EQ(run.agents[i].path, sequential_greedy(s, isolated.reward_value(), {i})[i])
+        << "agent " << i;
   // Alone, each UAV claims every fire it can serve in time, so conflicts are certain here.
   CbbaResolution resolution;
   const Routes routes = cbba_routes(s, run, CbbaParams{}.reward_value(), &resolution);
@@ -355,7 +358,8 @@ TEST(Cbba, CliTakesTheCommunicationRadius) {
   std::ifstream in(solution);
   const nlohmann::json doc = nlohmann::json::parse(in);
   EXPECT_EQ(doc.at("info").at("diameter"), 2);
-  EXPECT_EQ(doc.at("info").at("messages").get<int>(), 4 * doc.at("info").at("iterations").get<int>());
+  EXPECT_EQ(doc.at("info").at("messages").get<int>(),
+            4 * doc.at("info").at("iterations").get<int>());
   EXPECT_EQ(test::garst(solve + " --comm-radius -1").status, 2);
 }
 
@@ -390,7 +394,9 @@ TEST(Cbba, ReportsProgressPerAgentAndRound) {
   const SolveResult r = CbbaSolver(params).solve(s, rng, options);
   ASSERT_EQ(lines.size(), 4u * static_cast<std::size_t>(r.report.iterations.value()));
   EXPECT_EQ(lines.front().rfind("cbba: round 1, agent 1/4, 0 messages, ", 0), 0u) << lines.front();
-  EXPECT_EQ(lines.back().rfind("cbba: round " + std::to_string(r.report.iterations.value()) + ", agent 4/4", 0), 0u)
+  EXPECT_EQ(lines.back().rfind(
+                "cbba: round " + std::to_string(r.report.iterations.value()) + ", agent 4/4", 0),
+            0u)
       << lines.back();
 }
 

@@ -51,17 +51,20 @@ void expect_matches_brute_force(const Scenario& s, const std::string& what) {
   EXPECT_TRUE(r.report.proven_optimal.value()) << what;
   EXPECT_EQ(r.report.extra.at("infeasible").get<int>(), got.infeasible) << what;
   EXPECT_NEAR(r.report.extra.at("total_quench_s").get<double>(), got.total_quench,
-              1e-9 * std::max(1.0, got.total_quench)) << what;
+              1e-9 * std::max(1.0, got.total_quench))
+      << what;
 }
 
 TEST(Exact, MatchesBruteForceOnPaperInstances) {
   for (std::uint64_t seed = 1; seed <= 150; ++seed)
-    expect_matches_brute_force(tiny_instance(seed, false, false), "paper seed " + std::to_string(seed));
+    expect_matches_brute_force(tiny_instance(seed, false, false),
+                               "paper seed " + std::to_string(seed));
 }
 
 TEST(Exact, MatchesBruteForceOnHeterogeneousInstances) {
   for (std::uint64_t seed = 1000; seed < 1150; ++seed)
-    expect_matches_brute_force(tiny_instance(seed, true, false), "hetero seed " + std::to_string(seed));
+    expect_matches_brute_force(tiny_instance(seed, true, false),
+                               "hetero seed " + std::to_string(seed));
 }
 
 TEST(Exact, MatchesBruteForceWhenSomeFiresAreOutOfReach) {

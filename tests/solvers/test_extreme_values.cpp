@@ -42,8 +42,9 @@ ScenarioSpec corner(double speed, double quench_rate, double spread_rate, double
 }
 
 bool finite(const Metrics& m) {
-  return std::isfinite(m.total_quench_time_s) && std::isfinite(m.completion_time_s) && std::isfinite(m.mean_fer) &&
-         std::isfinite(m.J) && m.total_quench_time_s >= 0 && m.mean_fer >= 0;
+  return std::isfinite(m.total_quench_time_s) && std::isfinite(m.completion_time_s) &&
+         std::isfinite(m.mean_fer) && std::isfinite(m.J) && m.total_quench_time_s >= 0 &&
+         m.mean_fer >= 0;
 }
 
 TEST(ExtremeValues, EveryAcceptedCornerGivesFiniteMetricsAndTheTrueOptimum) {
@@ -55,8 +56,9 @@ TEST(ExtremeValues, EveryAcceptedCornerGivesFiniteMetricsAndTheTrueOptimum) {
           const ScenarioSpec spec = corner(speed, quench, spread, radius);
           // The reader accepts the corner (it is inside the documented limits).
           const Scenario s(io::parse_scenario(io::scenario_to_json(spec), "corner.json"));
-          const std::string label = "speed " + std::to_string(speed) + " quench " + std::to_string(quench) +
-                                    " spread " + std::to_string(spread) + " radius " + std::to_string(radius);
+          const std::string label = "speed " + std::to_string(speed) + " quench " +
+                                    std::to_string(quench) + " spread " + std::to_string(spread) +
+                                    " radius " + std::to_string(radius);
           const Objective optimum = testing::brute_force_optimum(s);
           served_somewhere += optimum.infeasible < s.num_fires();
           for (const std::string& name : solver_names()) {
@@ -64,12 +66,14 @@ TEST(ExtremeValues, EveryAcceptedCornerGivesFiniteMetricsAndTheTrueOptimum) {
             const SolveResult r = make_solver(name)->solve(s, rng, {});
             ASSERT_FALSE(validate_routes(s, r.routes).has_value()) << name << ", " << label;
             const Evaluation e = evaluate(s, r.routes);
-            EXPECT_TRUE(finite(e.metrics)) << name << ", " << label << ": quench " << e.metrics.total_quench_time_s
-                                           << " fer " << e.metrics.mean_fer << " J " << e.metrics.J;
+            EXPECT_TRUE(finite(e.metrics))
+                << name << ", " << label << ": quench " << e.metrics.total_quench_time_s << " fer "
+                << e.metrics.mean_fer << " J " << e.metrics.J;
             if (name == "exact") {
               EXPECT_TRUE(testing::same_objective(e.objective(), optimum)) << label;
             }
-            EXPECT_FALSE(e.objective() < optimum && !testing::same_objective(e.objective(), optimum))
+            EXPECT_FALSE(e.objective() < optimum &&
+                         !testing::same_objective(e.objective(), optimum))
                 << name << " beats brute force, " << label;
           }
           ++cases;

@@ -100,7 +100,8 @@ RC_GTEST_PROP(GaOperators, RepairIsValidAndMinimal, ()) {
   ga::repair_counts(counts, n, rng);
   RC_ASSERT(counts_ok(counts, n));
   int up = 0, down = 0;
-  for (int i = 0; i < m; ++i) (counts[i] > raised[i] ? up : down) += std::abs(counts[i] - raised[i]);
+  for (int i = 0; i < m; ++i)
+    (counts[i] > raised[i] ? up : down) += std::abs(counts[i] - raised[i]);
   RC_ASSERT(up + down == std::abs(raised_sum - n));
   RC_ASSERT(up == 0 || down == 0);
 }
@@ -121,8 +122,9 @@ RC_GTEST_PROP(GaOperators, SwapMutationIsValidAndMovesTheTargetEarlier, ()) {
     if (after.order[k] != before.order[k]) changed.push_back(k);
   if (n >= 2) {
     RC_ASSERT(changed.size() == 2u);
-    const int moved_to = static_cast<int>(std::find(after.order.begin(), after.order.end(),
-                                                    before.order[target.position]) - after.order.begin());
+    const int moved_to = static_cast<int>(
+        std::find(after.order.begin(), after.order.end(), before.order[target.position]) -
+        after.order.begin());
     const bool moved_earlier = target.position == 0 ? moved_to > 0 : moved_to < target.position;
     RC_ASSERT(moved_earlier);
   } else {
@@ -170,14 +172,16 @@ TEST(GaOperators, RandomCountsAreUniformCompositions) {
   EXPECT_EQ(first_counts[0], 0);
   for (int k = 1; k <= 3; ++k) EXPECT_NEAR(first_counts[k] / double(draws), 1.0 / 3, 0.02) << k;
   int idle_first = 0;
-  for (int i = 0; i < draws; ++i) idle_first += ga::random_chromosome(1, 2, rng).counts[0] == 0 ? 1 : 0;
+  for (int i = 0; i < draws; ++i)
+    idle_first += ga::random_chromosome(1, 2, rng).counts[0] == 0 ? 1 : 0;
   EXPECT_NEAR(idle_first / double(draws), 0.5, 0.02);
 }
 
 // Hand-built line scenarios. Paper constants: v = 20 m/s, φq = 20 m²/s, φs = 0.07 m/s, so
 // A_c = (φq / (2·sqrt(pi)·φs))² ≈ 80.6² m² and, for a 10 m fire (sqrt(A0) ≈ 17.7),
 // T_d = (80.6 − 17.7) / (sqrt(pi)·0.07) ≈ 507 s. A quench of a 10 m fire takes about 16–20 s.
-ScenarioSpec line_spec(std::vector<std::pair<double, double>> uavs, std::vector<std::pair<double, double>> fires) {
+ScenarioSpec line_spec(std::vector<std::pair<double, double>> uavs,
+                       std::vector<std::pair<double, double>> fires) {
   ScenarioSpec spec;
   for (auto [x, y] : uavs) spec.uavs.push_back({x, y, {}, {}});
   for (auto [x, y] : fires) spec.fires.push_back({x, y, 3.14159265358979 * 100, 10.0, {}});

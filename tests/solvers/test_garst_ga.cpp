@@ -18,7 +18,8 @@ using testing::brute_force_optimum;
 using testing::generated;
 using testing::same_objective;
 
-SolveResult solve_garst(const Scenario& s, std::uint64_t seed, GarstParams params = {}, SolveOptions options = {}) {
+SolveResult solve_garst(const Scenario& s, std::uint64_t seed, GarstParams params = {},
+                        SolveOptions options = {}) {
   Rng rng(seed);
   return GarstSolver(params).solve(s, rng, options);
 }
@@ -76,7 +77,8 @@ TEST(GarstGa, FindsTheBruteForceOptimumOnTinyInstances) {
     const Scenario s = generated(n, m, spread, 1000 + k);
     const Objective best = brute_force_optimum(s);
     const Objective garst = evaluate_objective(s, solve_garst(s, k).routes);
-    EXPECT_FALSE(garst < best && !same_objective(garst, best)) << "beat brute force on instance " << k;
+    EXPECT_FALSE(garst < best && !same_objective(garst, best))
+        << "beat brute force on instance " << k;
     optimal += same_objective(garst, best) ? 1 : 0;
   }
   EXPECT_GE(optimal, instances * 9 / 10);
@@ -139,7 +141,8 @@ TEST(GarstGa, UsesTheRequestedInfeasiblePolicy) {
   const Objective seeded = evaluate_objective(s, seed.order, seed.counts, InfeasiblePolicy::visit);
   EXPECT_FALSE(seeded < evaluate_objective(s, r.routes, InfeasiblePolicy::visit));
   // The history's J is the visit-policy J of the population's best.
-  EXPECT_LE(evaluate_objective(s, r.routes, InfeasiblePolicy::visit).J(1e6), r.history.back().best_J * (1 + 1e-12));
+  EXPECT_LE(evaluate_objective(s, r.routes, InfeasiblePolicy::visit).J(1e6),
+            r.history.back().best_J * (1 + 1e-12));
 }
 
 TEST(GarstGa, WithoutSeedingStillReturnsValidPlans) {

@@ -88,7 +88,8 @@ TEST(Memetic, NeverWorseThanGreedy) {
       options.time_limit_s = limit;
       Rng rng(static_cast<std::uint64_t>(i));
       const SolveResult r = solve_memetic(s, rng, options, quick_params());
-      EXPECT_FALSE(greedy < evaluate_objective(s, r.routes)) << "instance " << i << " limit " << limit;
+      EXPECT_FALSE(greedy < evaluate_objective(s, r.routes))
+          << "instance " << i << " limit " << limit;
       EXPECT_EQ(r.report.stopped_by_time_limit, limit == 0.0);
     }
   }

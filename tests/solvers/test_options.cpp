@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "support/run.hpp"
-#include "support/temp_dir.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
+#include "support/run.hpp"
+#include "support/temp_dir.hpp"
 
 namespace garst {
 namespace {
@@ -34,7 +34,8 @@ std::string refusal(std::string_view solver, const OptionMap& options) {
 TEST(SolverOptions, AValueReachesTheSolver) {
   const Scenario s = small_scenario();
   Rng rng(1);
-  const SolveResult r = make_solver("garst", {{"population", 4}, {"generations", 3}})->solve(s, rng, {});
+  const SolveResult r =
+      make_solver("garst", {{"population", 4}, {"generations", 3}})->solve(s, rng, {});
   ASSERT_EQ(r.history.size(), 4u);  // generation 0 and three more
   EXPECT_EQ(r.history.front().population, 4);
 }
@@ -47,23 +48,28 @@ TEST(SolverOptions, CbbaRewardIsKappaUnlessGiven) {
   options.evaluation.kappa = 1234.5;
   Rng rng(1);
   EXPECT_EQ(make_solver("cbba")->solve(s, rng, options).report.extra.at("reward_s"), 1234.5);
-  EXPECT_EQ(make_solver("cbba", {{"reward", 99.0}})->solve(s, rng, options).report.extra.at("reward_s"), 99.0);
+  EXPECT_EQ(
+      make_solver("cbba", {{"reward", 99.0}})->solve(s, rng, options).report.extra.at("reward_s"),
+      99.0);
   // With a reward of 0 no bid is positive, so CBBA serves nothing: the value is really used.
   const SolveResult none = make_solver("cbba", {{"reward", 0.0}})->solve(s, rng, options);
   for (const Route& route : none.routes) EXPECT_TRUE(route.empty());
 }
 
 TEST(SolverOptions, AnOptionTheSolverDoesNotTakeIsRefused) {
-  EXPECT_EQ(refusal("greedy", {{"comm_radius", 5}}), "solver \"greedy\" has no option \"comm_radius\" (it takes none)");
+  EXPECT_EQ(refusal("greedy", {{"comm_radius", 5}}),
+            "solver \"greedy\" has no option \"comm_radius\" (it takes none)");
   EXPECT_EQ(refusal("random", {{"population", 5}}),
             "solver \"random\" has no option \"population\" (it takes evaluations)");
 }
 
 TEST(SolverOptions, ValuesOfTheWrongKindOrOutOfRangeAreRefused) {
-  EXPECT_EQ(refusal("garst", {{"population", 2.5}}),
-            "solver \"garst\": option \"population\" must be a whole number in [0, 1000] (got 2.5)");
-  EXPECT_EQ(refusal("garst", {{"population", 1001}}),
-            "solver \"garst\": option \"population\" must be a whole number in [0, 1000] (got 1001)");
+  EXPECT_EQ(
+      refusal("garst", {{"population", 2.5}}),
+      "solver \"garst\": option \"population\" must be a whole number in [0, 1000] (got 2.5)");
+  EXPECT_EQ(
+      refusal("garst", {{"population", 1001}}),
+      "solver \"garst\": option \"population\" must be a whole number in [0, 1000] (got 1001)");
   EXPECT_EQ(refusal("garst", {{"greedy_seed", 1}}),
             "solver \"garst\": option \"greedy_seed\" must be true or false (got 1)");
   EXPECT_EQ(refusal("garst", {{"mutation_rate", "high"}}),
@@ -90,14 +96,25 @@ TEST(SolverOptions, EveryDefaultIsAcceptedBack) {
 TEST(SolverOptionsCli, OptionsReachTheSolverFromFlagsAndFiles) {
   const test::TempDir dir;
   ASSERT_EQ(test::garst("generate --fires 8 --uavs 2 --seed 4 -o s.json", dir).status, 0);
-  ASSERT_EQ(test::garst("solve s.json --solver garst --option population=4 --option generations=2 -q -o a.json", dir).status, 0);
+  ASSERT_EQ(
+      test::garst(
+          "solve s.json --solver garst --option population=4 --option generations=2 -q -o a.json",
+          dir)
+          .status,
+      0);
   const auto a = nlohmann::json::parse(test::read_text(dir / "a.json"));
   EXPECT_EQ(a["history"].size(), 3u);
   EXPECT_EQ(a["history"][0]["population"], 4);
 
   // The file's section for the solver is used, --option wins over it, other sections wait.
-  test::write_text(dir / "p.json", R"({"garst": {"population": 6, "generations": 1}, "memetic": {"population": 3}})");
-  ASSERT_EQ(test::garst("solve s.json --solver garst --options p.json --option generations=2 -q -o b.json", dir).status, 0);
+  test::write_text(
+      dir / "p.json",
+      R"({"garst": {"population": 6, "generations": 1}, "memetic": {"population": 3}})");
+  ASSERT_EQ(
+      test::garst(
+          "solve s.json --solver garst --options p.json --option generations=2 -q -o b.json", dir)
+          .status,
+      0);
   const auto b = nlohmann::json::parse(test::read_text(dir / "b.json"));
   EXPECT_EQ(b["history"].size(), 3u);
   EXPECT_EQ(b["history"][0]["population"], 6);
@@ -106,7 +123,8 @@ TEST(SolverOptionsCli, OptionsReachTheSolverFromFlagsAndFiles) {
 TEST(SolverOptionsCli, OptionsTheSolverDoesNotTakeExitWithTwo) {
   const test::TempDir dir;
   ASSERT_EQ(test::garst("generate --fires 8 --uavs 2 --seed 4 -o s.json", dir).status, 0);
-  const test::CliRun greedy = test::garst("solve s.json --solver greedy --comm-radius 500 -o out.json", dir);
+  const test::CliRun greedy =
+      test::garst("solve s.json --solver greedy --comm-radius 500 -o out.json", dir);
   EXPECT_EQ(greedy.status, 2);
   EXPECT_EQ(greedy.err, "error: solver \"greedy\" has no option \"comm_radius\" (it takes none)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
@@ -116,7 +134,8 @@ TEST(SolverOptionsCli, OptionsTheSolverDoesNotTakeExitWithTwo) {
   EXPECT_EQ(typo.status, 2);
   EXPECT_EQ(typo.err, "error: p.json: \"memetc\" is not a solver\n");
 
-  const test::CliRun other = test::garst("solve s.json --solver memetic --option garst.population=3", dir);
+  const test::CliRun other =
+      test::garst("solve s.json --solver memetic --option garst.population=3", dir);
   EXPECT_EQ(other.status, 2);
   EXPECT_NE(other.err.find("is for solver \"garst\""), std::string::npos) << other.err;
 }

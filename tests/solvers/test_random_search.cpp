@@ -32,7 +32,8 @@ TEST(RandomSearch, SpendsTheGaNominalBudget) {
 TEST(RandomSearch, SameSeedGivesTheSameRoutes) {
   const Scenario s = generated(20, 5, 0.1, 2);
   Rng a(9), b(9);
-  EXPECT_EQ(RandomSearchSolver().solve(s, a, {}).routes, RandomSearchSolver().solve(s, b, {}).routes);
+  EXPECT_EQ(RandomSearchSolver().solve(s, a, {}).routes,
+            RandomSearchSolver().solve(s, b, {}).routes);
 }
 
 // With 3 fires and 1 UAV there are 6 plans; 4510 uniform draws miss one with probability

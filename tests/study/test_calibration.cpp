@@ -9,7 +9,8 @@
 namespace garst {
 namespace {
 
-MonteCarloRow row(int fires, int runs, double completion, double quench, double fer, double success = 100) {
+MonteCarloRow row(int fires, int runs, double completion, double quench, double fer,
+                  double success = 100) {
   MonteCarloRow r;
   r.fires = fires;
   r.uavs = 5;
@@ -23,13 +24,14 @@ MonteCarloRow row(int fires, int runs, double completion, double quench, double 
 
 TEST(Calibration, PaperTableScoresZero) {
   std::vector<MonteCarloRow> rows;
-  for (const auto& p : paper_table2()) rows.push_back(row(p.fires, 100, p.mean_completion_min, p.mean_quench_min, p.mean_fer));
+  for (const auto& p : paper_table2())
+    rows.push_back(row(p.fires, 100, p.mean_completion_min, p.mean_quench_min, p.mean_fer));
   EXPECT_NEAR(table2_score(rows), 0, 1e-12);
 }
 
 TEST(Calibration, ScoreIsSumOfSquaredLogRatios) {
-  // n = 15 twice the paper's completion (ln 2)² = 0.480453; n = 25 half its FER, (ln ½)² = 0.480453;
-  // n = 20 quench ×e, 1. Success differs and is not scored. Total 1.960906.
+  // n = 15 twice the paper's completion (ln 2)² = 0.480453; n = 25 half its FER, (ln ½)² =
+  // 0.480453; n = 20 quench ×e, 1. Success differs and is not scored. Total 1.960906.
   const std::vector<MonteCarloRow> rows = {row(15, 100, 2 * 5.18, 13.75, 1.10, 50),
                                            row(20, 100, 9.86, std::exp(1.0) * 29.03, 1.90),
                                            row(25, 100, 15.23, 42.88, 1.95 / 2)};

@@ -43,7 +43,8 @@ TEST(Compare, BestKnownIsTheBruteForceOptimumAndGapsFollow) {
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const Objective optimum = testing::brute_force_optimum(scenarios[k]);
     EXPECT_EQ(r.best_known[k].infeasible, optimum.infeasible) << "instance " << k;
-    EXPECT_NEAR(r.best_known[k].total_quench, optimum.total_quench, 1e-9 * (1 + optimum.total_quench));
+    EXPECT_NEAR(r.best_known[k].total_quench, optimum.total_quench,
+                1e-9 * (1 + optimum.total_quench));
     EXPECT_TRUE(r.best_proven[k]);
   }
   for (const CompareRun& run : r.runs) {
@@ -55,8 +56,10 @@ TEST(Compare, BestKnownIsTheBruteForceOptimumAndGapsFollow) {
     EXPECT_GE(run.cpu_s, 0.0);
     const Objective best = r.best_known[run.instance];
     const double gap = gap_pct(run.objective(), best);
-    if (run.objective().infeasible != best.infeasible) EXPECT_TRUE(std::isnan(gap));
-    else EXPECT_GE(gap, -1e-7);  // nobody beats a proven optimum
+    if (run.objective().infeasible != best.infeasible)
+      EXPECT_TRUE(std::isnan(gap));
+    else
+      EXPECT_GE(gap, -1e-7);  // nobody beats a proven optimum
   }
 }
 

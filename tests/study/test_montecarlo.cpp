@@ -95,7 +95,8 @@ TEST(MonteCarlo, RowsAreTheMeansOfTheirRuns) {
   }
 }
 
-// Table I comes from run 0 of each n: the garst solver's initial and final population J, in minutes.
+// Table I comes from run 0 of each n: the garst solver's initial and final population J, in
+// minutes.
 TEST(MonteCarlo, TableOneIsRunZeroOfEachN) {
   const MonteCarloResult r = run_montecarlo(small_study(1));
   for (std::size_t k = 0; k < r.rows.size(); ++k) {
@@ -120,7 +121,8 @@ TEST(MonteCarlo, AnyRunCanBeRedoneAloneFromItsSeeds) {
     ASSERT_EQ(static_cast<int>(scenario.spec().fires.size()), run.fires);
     Rng rng(run.solver_seed);
     const SolveResult alone = make_solver(o.solver)->solve(scenario, rng, SolveOptions{});
-    expect_same_metrics(evaluate(scenario, alone.routes).metrics, run.metrics, "run index " + std::to_string(k));
+    expect_same_metrics(evaluate(scenario, alone.routes).metrics, run.metrics,
+                        "run index " + std::to_string(k));
   }
 }
 
@@ -138,7 +140,8 @@ TEST(MonteCarlo, RunsShareFireLocationsButNotRadiiOrStarts) {
     EXPECT_EQ(a.fires[j].x, r.layouts[1].fires[j].x);
     radius_differs = radius_differs || a.fires[j].initial_area != b.fires[j].initial_area;
   }
-  for (std::size_t i = 0; i < a.uavs.size(); ++i) start_differs = start_differs || a.uavs[i].x != b.uavs[i].x;
+  for (std::size_t i = 0; i < a.uavs.size(); ++i)
+    start_differs = start_differs || a.uavs[i].x != b.uavs[i].x;
   EXPECT_TRUE(radius_differs);
   EXPECT_TRUE(start_differs);
 }

@@ -5,16 +5,16 @@
 // another's output, and the test's own folder holds only what the program wrote).
 #pragma once
 
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <signal.h>
 #include <stdexcept>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <spawn.h>
 
 #include "support/temp_dir.hpp"
 
@@ -46,7 +46,8 @@ class Process {
     const char* argv[] = {"sh", "-c", line.c_str(), nullptr};
     const int error =
         ::posix_spawn(&pid_, "/bin/sh", nullptr, nullptr, const_cast<char* const*>(argv), environ);
-    if (error != 0) throw std::runtime_error(std::string("cannot start /bin/sh: ") + std::strerror(error));
+    if (error != 0)
+      throw std::runtime_error(std::string("cannot start /bin/sh: ") + std::strerror(error));
   }
   ~Process() {
     if (pid_ <= 0) return;

@@ -14,13 +14,16 @@ TEST(OneLine, EscapesControlBytesKeepsPrintableText) {
 }
 
 TEST(OneLine, KeepsWellFormedUtf8EscapesTheRest) {
-  EXPECT_EQ(one_line("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x94\xa5"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x94\xa5");
-  EXPECT_EQ(one_line("\xff"), "\\xff");                        // never in UTF-8
-  EXPECT_EQ(one_line("\xc0\xaf"), "\\xc0\\xaf");               // overlong '/'
-  EXPECT_EQ(one_line("\xe2\x82"), "\\xe2\\x82");               // cut short
-  EXPECT_EQ(one_line("\xed\xa0\x80"), "\\xed\\xa0\\x80");      // a surrogate, U+D800
+  EXPECT_EQ(one_line("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x94\xa5"),
+            "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x94\xa5");
+  EXPECT_EQ(one_line("\xff"), "\\xff");                             // never in UTF-8
+  EXPECT_EQ(one_line("\xc0\xaf"), "\\xc0\\xaf");                    // overlong '/'
+  EXPECT_EQ(one_line("\xe2\x82"), "\\xe2\\x82");                    // cut short
+  EXPECT_EQ(one_line("\xed\xa0\x80"), "\\xed\\xa0\\x80");           // a surrogate, U+D800
   EXPECT_EQ(one_line("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");  // above U+10FFFF
-  EXPECT_EQ(one_line("\x80" "a"), "\\x80a");                   // a stray continuation byte
+  EXPECT_EQ(one_line("\x80"
+                     "a"),
+            "\\x80a");  // a stray continuation byte
 }
 
 TEST(OneLine, XmlEscapingAppliesItThenTheEntities) {

@@ -29,7 +29,8 @@ TEST(WorkerPool, EveryIndexOnceOnAValidWorkerOverManyRuns) {
         if (worker < 0 || worker >= workers) bad_worker = true;
         ++calls[index];
       });
-      for (int i = 0; i < count; ++i) ASSERT_EQ(calls[i].load(), 1) << "run " << run << " index " << i;
+      for (int i = 0; i < count; ++i)
+        ASSERT_EQ(calls[i].load(), 1) << "run " << run << " index " << i;
       ASSERT_FALSE(bad_worker);
     }
   }
@@ -50,7 +51,8 @@ TEST(WorkerPool, HelpersReallyWork) {
     }
     if (index == 1) other_ran = true;
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (index == 0 && !other_ran && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
+    while (index == 0 && !other_ran && std::chrono::steady_clock::now() < give_up)
+      std::this_thread::yield();
   });
   EXPECT_TRUE(other_ran);
   EXPECT_EQ(workers_seen, (std::set<int>{0, 1}));
@@ -58,9 +60,10 @@ TEST(WorkerPool, HelpersReallyWork) {
 
 TEST(WorkerPool, ExceptionReachesTheCallerAndThePoolStaysUsable) {
   WorkerPool pool(2);
-  EXPECT_THROW(pool.run(8, [](int, int index) {
-    if (index == 3) throw std::runtime_error("task failed");
-  }),
+  EXPECT_THROW(pool.run(8,
+                        [](int, int index) {
+                          if (index == 3) throw std::runtime_error("task failed");
+                        }),
                std::runtime_error);
   std::atomic<int> sum{0};
   pool.run(5, [&](int, int index) { sum += index; });

@@ -27,13 +27,13 @@ struct FirmsDetection {
   std::size_t line = 0;  // 1-based line in the file, for messages and ids
   LonLat at;
   FirmsTime acquired = 0;
-  std::optional<double> frp;  // MW; absent when the file has no frp column
+  std::optional<double> frp;          // MW; absent when the file has no frp column
   std::string satellite, confidence;  // as written (MODIS: 0–100, VIIRS: l/n/h)
 };
 
 struct FirmsTable {
   std::string file;
-  std::size_t rows = 0;     // data rows read
+  std::size_t rows = 0;        // data rows read
   std::size_t frp_column = 0;  // 1-based; 0 when there is none
   std::vector<FirmsDetection> detections;
 };
@@ -49,8 +49,8 @@ struct BBox {
 };
 
 struct RadiusRule {
-  bool from_frp = true;       // area = FRP / (σ·T⁴), see kFlameTemperature
-  double fixed_radius = 0;    // m, when !from_frp
+  bool from_frp = true;     // area = FRP / (σ·T⁴), see kFlameTemperature
+  double fixed_radius = 0;  // m, when !from_frp
 };
 
 // A FIRMS acq_date "YYYY-MM-DD" (a real calendar day, year ≥ 1900) as YYYYMMDD, or nullopt.
@@ -79,7 +79,8 @@ nlohmann::json firms_to_geojson(const FirmsTable& table, const FirmsImport& opti
                                 FirmsImportReport* report = nullptr);
 
 // Detections inside `bbox` (edges included) and acquired at or after `since`.
-std::vector<FirmsDetection> filter_detections(const std::vector<FirmsDetection>& all, const std::optional<BBox>& bbox,
+std::vector<FirmsDetection> filter_detections(const std::vector<FirmsDetection>& all,
+                                              const std::optional<BBox>& bbox,
                                               const std::optional<FirmsTime>& since);
 
 // Single-linkage clusters: two detections closer than `distance` m (in the local plane) are in

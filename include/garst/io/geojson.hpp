@@ -28,7 +28,8 @@ struct GeoContext {
   std::optional<LocalProjection> projection;
 };
 
-ScenarioSpec parse_geojson_scenario(const nlohmann::json& doc, const std::string& file, GeoContext* geo = nullptr);
+ScenarioSpec parse_geojson_scenario(const nlohmann::json& doc, const std::string& file,
+                                    GeoContext* geo = nullptr);
 ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo = nullptr);
 
 // By extension: ".geojson" (any case) is GeoJSON, anything else the JSON scenario format.
@@ -44,8 +45,8 @@ struct PlanInfo {
 // The plan as a FeatureCollection: one feature per UAV (role "route": a LineString from its
 // base through the fires it serves, or a Point at its base when it serves none) and one Point
 // per fire (role "fire") with its schedule. `geo` must hold a projection.
-nlohmann::json plan_to_geojson(const Scenario& scenario, const GeoContext& geo, const Evaluation& evaluation,
-                               const PlanInfo& info);
+nlohmann::json plan_to_geojson(const Scenario& scenario, const GeoContext& geo,
+                               const Evaluation& evaluation, const PlanInfo& info);
 
 }  // namespace garst::io
 

@@ -17,6 +17,7 @@ inline constexpr std::size_t kMaxHistory = 1000000;  // generations
 // numeric "generation", "best_J" and "mean_J" (and, if present, numeric "feasible" and
 // "population"); else InputError naming the file and the field, e.g.
 // "sol.json: history[2].best_J must be a number (got "x")".
-std::optional<std::vector<GenerationRecord>> parse_history(const nlohmann::json& doc, const std::string& file);
+std::optional<std::vector<GenerationRecord>> parse_history(const nlohmann::json& doc,
+                                                           const std::string& file);
 
 }  // namespace garst::io

@@ -24,7 +24,7 @@ class Fields {
 
   double positive(std::string_view key) const;  // finite, in [kMinMagnitude, kMaxMagnitude]
   std::optional<double> optional_positive(std::string_view key) const;
-  double coordinate(std::string_view key) const;  // finite, |value| ≤ kMaxCoordinate
+  double coordinate(std::string_view key) const;    // finite, |value| ≤ kMaxCoordinate
   double time_or_zero(std::string_view key) const;  // absent: 0; else in [0, kMaxTime] s
   std::optional<std::string> optional_string(std::string_view key) const;
   // An id (model/ids.hpp): a non-empty string, or a whole number kept as its decimal text, so
@@ -33,7 +33,7 @@ class Fields {
   const nlohmann::json& array(std::string_view key, std::size_t max_size) const;
   const nlohmann::json& object(std::string_view key) const;
 
-  std::string path(std::string_view key) const;                  // "fires[3].radius"
+  std::string path(std::string_view key) const;  // "fires[3].radius"
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
 
   static constexpr double kMaxCoordinate = 1e8;  // m: 100 000 km, far past any mission

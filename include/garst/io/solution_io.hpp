@@ -31,7 +31,7 @@ struct SolutionRecord {
   std::uint64_t seed = 0;
   double runtime_s = 0;
   const Scenario* scenario = nullptr;
-  const Routes* routes = nullptr;                         // the plan, as the solver returned it
+  const Routes* routes = nullptr;                          // the plan, as the solver returned it
   const std::vector<GenerationRecord>* history = nullptr;  // written when not empty
   const SolveReport* report = nullptr;                     // the solver's report, as "info"
   const Evaluation* evaluation = nullptr;

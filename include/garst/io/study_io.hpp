@@ -21,7 +21,8 @@ std::string compare_to_csv(const CompareResult& result);
 
 // "solver", "seed", "rows" (Table II, with Table I when the solver reports it) and "runs" (every
 // run's seeds and metrics).
-nlohmann::json montecarlo_to_json(const MonteCarloResult& result, const std::string& solver, std::uint64_t seed);
+nlohmann::json montecarlo_to_json(const MonteCarloResult& result, const std::string& solver,
+                                  std::uint64_t seed);
 std::string montecarlo_to_csv(const MonteCarloResult& result);
 
 // "best_spread_rate" and every point (spread rate, score, pooled rows).

@@ -15,11 +15,13 @@ struct GeneratorOptions {
   double speed = kDefaultSpeed, quench_rate = kDefaultQuenchRate, spread_rate = kDefaultSpreadRate;
 };
 
-// Draw order (part of the format's meaning, keep it): all fires (x, y, radius), then all UAVs (x, y).
+// Draw order (part of the format's meaning, keep it): all fires (x, y, radius), then all UAVs (x,
+// y).
 ScenarioSpec generate_scenario(const GeneratorOptions& options, Rng& rng);
 
 // The paper's Monte-Carlo protocol (Section V): the fire locations of `base` kept, new initial
 // radii and new UAV starts drawn (order: all radii, then all UAVs (x, y)).
-ScenarioSpec redraw_radii_and_uavs(const ScenarioSpec& base, const GeneratorOptions& options, Rng& rng);
+ScenarioSpec redraw_radii_and_uavs(const ScenarioSpec& base, const GeneratorOptions& options,
+                                   Rng& rng);
 
 }  // namespace garst

@@ -64,7 +64,9 @@ class Scenario {
   double appears(int fire) const { return appears_[fire]; }  // dense: read in the inner loop
   double available(int uav) const { return spec_.uavs[uav].available_s; }
 
-  double distance(int from_fire, int to_fire) const { return fire_distance_[from_fire * n_ + to_fire]; }
+  double distance(int from_fire, int to_fire) const {
+    return fire_distance_[from_fire * n_ + to_fire];
+  }
   double flight_time_from_start(int uav, int fire) const { return start_flight_[pair(uav, fire)]; }
   double flight_time(int uav, int from_fire, int to_fire) const {
     return fire_distance_[from_fire * n_ + to_fire] * inv_speed_[uav];
@@ -79,8 +81,9 @@ class Scenario {
   double load_rate(int uav, int fire) const { return load_rate_[pair(uav, fire)]; }
   double quench_scale(int uav, int fire) const { return quench_scale_[pair(uav, fire)]; }
 
-  // The area of a free fire at time t (before it appears: its size when it appears). (Whether and how fast a UAV can quench it then is the
-  // schedule's rule: next_task() in schedule/evaluator.hpp.)
+  // The area of a free fire at time t (before it appears: its size when it appears). (Whether and
+  // how fast a UAV can quench it then is the schedule's rule: next_task() in
+  // schedule/evaluator.hpp.)
   double area_at(int fire, double t) const;
 
  private:
@@ -91,7 +94,8 @@ class Scenario {
   bool homogeneous_ = true;
   std::vector<double> inv_speed_, quench_rate_, spread_rate_, appears_;
   std::vector<double> fire_distance_;  // n × n
-  std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_, quench_scale_;  // m × n
+  std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_,
+      quench_scale_;  // m × n
 };
 
 }  // namespace garst

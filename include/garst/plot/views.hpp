@@ -21,11 +21,15 @@ struct PlotOptions {
   double kappa = 1e6;  // s, only for the subtitle's J
 };
 
-std::string route_map_svg(const Scenario& scenario, const Evaluation& evaluation, const PlotOptions& options = {});
-std::string gantt_svg(const Scenario& scenario, const Evaluation& evaluation, const PlotOptions& options = {});
+std::string route_map_svg(const Scenario& scenario, const Evaluation& evaluation,
+                          const PlotOptions& options = {});
+std::string gantt_svg(const Scenario& scenario, const Evaluation& evaluation,
+                      const PlotOptions& options = {});
 // An empty history draws the message "no history in this solution". `title` names the plot.
-std::string convergence_svg(const std::vector<GenerationRecord>& history, const std::string& title = "");
-std::string areas_svg(const Scenario& scenario, const Evaluation& evaluation, const PlotOptions& options = {});
+std::string convergence_svg(const std::vector<GenerationRecord>& history,
+                            const std::string& title = "");
+std::string areas_svg(const Scenario& scenario, const Evaluation& evaluation,
+                      const PlotOptions& options = {});
 
 // Fires that no UAV serves in time: in no route, or reached too late. Sorted, no duplicates.
 std::vector<int> unserved_fires(const Scenario& scenario, const Evaluation& evaluation);

@@ -38,7 +38,6 @@ struct Objective {
   double J(double kappa) const { return total_quench + kappa * infeasible; }
 };
 
-
 struct Task {
   int uav = 0, fire = 0;
   double start_s = 0;        // arrival time (T_s)
@@ -139,8 +138,7 @@ inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, i
 inline TaskStep advance(const Scenario& s, int uav, RouteState& state, int fire,
                         InfeasiblePolicy policy) {
   const TaskStep step = next_task(s, uav, state, fire);
-  if (step.feasible || policy == InfeasiblePolicy::visit)
-    state = {fire, step.start + step.quench};
+  if (step.feasible || policy == InfeasiblePolicy::visit) state = {fire, step.start + step.quench};
   return step;
 }
 

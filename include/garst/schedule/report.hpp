@@ -16,10 +16,10 @@ namespace garst {
 // them by name with the compiler's help. A fact a solver does not have stays unset. The solution
 // file's "info" holds these under the same names, then `extra`.
 struct SolveReport {
-  bool stopped_by_time_limit = false;          // the clock cut the run; the plan is the best so far
-  std::optional<bool> proven_optimal;          // solvers that can prove optimality say if they did
-  std::optional<std::int64_t> iterations;      // the solver's own unit of search (see its doc)
-  std::optional<std::int64_t> evaluations;     // plans scored by the evaluator
+  bool stopped_by_time_limit = false;       // the clock cut the run; the plan is the best so far
+  std::optional<bool> proven_optimal;       // solvers that can prove optimality say if they did
+  std::optional<std::int64_t> iterations;   // the solver's own unit of search (see its doc)
+  std::optional<std::int64_t> evaluations;  // plans scored by the evaluator
   std::optional<GenerationRecord> initial_population, final_population;
   nlohmann::json extra = nlohmann::json::object();  // solver-specific facts only
   friend bool operator==(const SolveReport&, const SolveReport&) = default;

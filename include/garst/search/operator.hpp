@@ -58,8 +58,7 @@ constexpr int kRouteEnd = 1 << 30;  // "to the end of the route" for append_rang
 
 // Appends route[from, to) to out (bounds clamped to the route). Inline: moves build routes
 // from a few such ranges each, and a call per range cost ≈ 10 % of a solve's instructions.
-inline void append_range(std::vector<int>& out, const std::vector<int>& route, int from,
-                         int to) {
+inline void append_range(std::vector<int>& out, const std::vector<int>& route, int from, int to) {
   from = std::clamp(from, 0, static_cast<int>(route.size()));
   to = std::clamp(to, from, static_cast<int>(route.size()));
   out.insert(out.end(), route.begin() + from, route.begin() + to);

@@ -26,7 +26,9 @@ struct CbbaParams {
   // default is the evaluation's κ (SolveOptions; the bare run_cbba below takes the default κ),
   // which makes the team score −J + const.
   std::optional<double> reward;
-  double reward_value(double kappa = EvaluationOptions{}.kappa) const { return reward.value_or(kappa); }
+  double reward_value(double kappa = EvaluationOptions{}.kappa) const {
+    return reward.value_or(kappa);
+  }
   // Round cap; 0 = automatic (2·n·max(D, 1) + 10 with D the graph's diameter; Choi et al. bound
   // the rounds of CBBA by n·D).
   int max_rounds = 0;
@@ -35,9 +37,9 @@ struct CbbaParams {
 
 // One agent's local knowledge (Choi et al.'s b_i, p_i, y_i, z_i, s_i).
 struct CbbaAgent {
-  std::vector<int> bundle;        // fires in the order they were added
-  std::vector<double> bundle_bid; // the (warped) bid made for each bundle item
-  std::vector<int> path;          // the same fires in visit order
+  std::vector<int> bundle;          // fires in the order they were added
+  std::vector<double> bundle_bid;   // the (warped) bid made for each bundle item
+  std::vector<int> path;            // the same fires in visit order
   std::vector<double> winning_bid;  // y: per fire, highest bid known (0 = none)
   std::vector<int> winner;          // z: per fire, who made it (-1 = none)
   std::vector<int> timestamp;       // s: per agent, round of the newest information from it
@@ -47,8 +49,8 @@ struct CbbaRun {
   std::vector<CbbaAgent> agents;
   std::vector<std::vector<int>> neighbours;  // the communication graph, sorted lists
   int components = 0;
-  int diameter = 0;         // largest diameter over the components (0 for isolated UAVs)
-  int rounds = 0;           // rounds executed (including the quiet rounds that confirm)
+  int diameter = 0;           // largest diameter over the components (0 for isolated UAVs)
+  int rounds = 0;             // rounds executed (including the quiet rounds that confirm)
   int last_change_round = 0;  // last round in which some agent's (bundle, y, z) changed
   std::int64_t messages = 0;  // one per directed edge per round
   bool converged = false;     // stopped because no state changed for max(D, 1) rounds
@@ -76,8 +78,9 @@ struct CbbaResolution {
   int inserted = 0;            // unserved fires inserted afterwards
   bool insertion_cut = false;  // the clock stopped the insertion
 };
-Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward = CbbaParams{}.reward_value(),
-                   CbbaResolution* report = nullptr, const Stopwatch& clock = Stopwatch());
+Routes cbba_routes(const Scenario& scenario, const CbbaRun& run,
+                   double reward = CbbaParams{}.reward_value(), CbbaResolution* report = nullptr,
+                   const Stopwatch& clock = Stopwatch());
 
 // One rule of the consensus: what a receiver does with one fire on one message (Choi et al.
 // 2009, Table I). update: copy the sender's (winner, bid); reset: no winner, bid 0; leave.
@@ -85,8 +88,8 @@ Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward =
 // bids go to the lower agent index.
 enum class CbbaAction { leave, update, reset };
 CbbaAction cbba_decide(int receiver, int sender, int sender_winner, double sender_bid,
-                       int receiver_winner, double receiver_bid, const std::vector<int>& sender_time,
-                       const std::vector<int>& receiver_time);
+                       int receiver_winner, double receiver_bid,
+                       const std::vector<int>& sender_time, const std::vector<int>& receiver_time);
 
 // report: iterations = rounds; extra: the run's graph, convergence and conflict facts.
 class CbbaSolver final : public Solver {

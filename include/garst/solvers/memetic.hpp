@@ -14,24 +14,24 @@ namespace garst {
 
 // Measurement only (bench/bench_threads.cpp): one record per parallel batch of local searches.
 struct BatchTiming {
-  bool start = false;            // a (re)start population (else a batch of children)
-  std::vector<double> cpu_s;     // each job's thread CPU time, in job order
+  bool start = false;         // a (re)start population (else a batch of children)
+  std::vector<double> cpu_s;  // each job's thread CPU time, in job order
 };
 
 struct MemeticParams {
-  int population = 25;         // μ: survivors after each selection
-  int generation = 40;         // λ: children added before a selection
-  int initial = 25;            // random plans built (and improved) at each (re)start
-  int elite = 4;               // individuals protected by cost in the biased fitness
-  int closest = 5;             // neighbours averaged in the diversity contribution
-  int granular_k = 10;         // nearest compatible fires per fire
-  int granular_uavs = 5;       // nearest UAV starts per fire (front-of-route moves)
-  int batch = 4;               // children made and improved together (parallel unit)
-  int parallel_from_fires = 100;  // fewer fires: SolveOptions::threads is not used
+  int population = 25;                  // μ: survivors after each selection
+  int generation = 40;                  // λ: children added before a selection
+  int initial = 25;                     // random plans built (and improved) at each (re)start
+  int elite = 4;                        // individuals protected by cost in the biased fitness
+  int closest = 5;                      // neighbours averaged in the diversity contribution
+  int granular_k = 10;                  // nearest compatible fires per fire
+  int granular_uavs = 5;                // nearest UAV starts per fire (front-of-route moves)
+  int batch = 4;                        // children made and improved together (parallel unit)
+  int parallel_from_fires = 100;        // fewer fires: SolveOptions::threads is not used
   std::int64_t max_iterations = 20000;  // children in all
   std::int64_t stop_after = 300;        // children without a new best before stopping
-  std::int64_t restart_after = 150;    // children without a new best before a restart
-  double target_feasible = 0.5;  // target share of children as feasible as the best so far
+  std::int64_t restart_after = 150;     // children without a new best before a restart
+  double target_feasible = 0.5;         // target share of children as feasible as the best so far
   double progress_every_s = 2.0;
   std::vector<BatchTiming>* timings = nullptr;  // if set, every batch's job times are appended
 };
@@ -48,7 +48,8 @@ class MemeticSolver final : public Solver {
 
   explicit MemeticSolver(MemeticParams params = {}) : params_(params) {}
   std::string name() const override { return "memetic"; }
-  SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override {
+  SolveResult solve(const Scenario& scenario, Rng& rng,
+                    const SolveOptions& options) const override {
     return solve_memetic(scenario, rng, options, params_);
   }
 

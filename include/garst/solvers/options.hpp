@@ -33,11 +33,14 @@ struct OptionInfo {
 
 namespace detail {
 // Each sets `target` from `value`, or throws InputError naming the solver, option and value.
-void set_option(int& target, const nlohmann::json& value, std::string_view solver, const OptionInfo& info);
+void set_option(int& target, const nlohmann::json& value, std::string_view solver,
+                const OptionInfo& info);
 void set_option(std::int64_t& target, const nlohmann::json& value, std::string_view solver,
                 const OptionInfo& info);
-void set_option(double& target, const nlohmann::json& value, std::string_view solver, const OptionInfo& info);
-void set_option(bool& target, const nlohmann::json& value, std::string_view solver, const OptionInfo& info);
+void set_option(double& target, const nlohmann::json& value, std::string_view solver,
+                const OptionInfo& info);
+void set_option(bool& target, const nlohmann::json& value, std::string_view solver,
+                const OptionInfo& info);
 void set_option(std::optional<double>& target, const nlohmann::json& value, std::string_view solver,
                 const OptionInfo& info);
 std::string type_of(int);
@@ -57,14 +60,15 @@ std::string unknown_option(std::string_view solver, std::string_view name,
 template <class Params>
 class OptionTable {
  public:
-  using Member = std::variant<int Params::*, std::int64_t Params::*, double Params::*, bool Params::*,
-                              std::optional<double> Params::*>;
+  using Member = std::variant<int Params::*, std::int64_t Params::*, double Params::*,
+                              bool Params::*, std::optional<double> Params::*>;
 
   // Declares option `name` as the field `member`, accepted in [min, max]. For an optional field
   // `unset_default` says in words what an unset value means (e.g. "kappa").
   OptionTable& add(std::string name, Member member, double min, double max, std::string help,
                    std::string unset_default = "") {
-    entries_.push_back({std::move(name), member, min, max, std::move(help), std::move(unset_default)});
+    entries_.push_back(
+        {std::move(name), member, min, max, std::move(help), std::move(unset_default)});
     return *this;
   }
 

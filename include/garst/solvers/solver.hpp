@@ -15,9 +15,9 @@
 
 #include "garst/model/scenario.hpp"
 #include "garst/schedule/evaluator.hpp"
-#include "garst/solvers/options.hpp"
 #include "garst/schedule/history.hpp"
 #include "garst/schedule/report.hpp"
+#include "garst/solvers/options.hpp"
 #include "garst/util/random.hpp"
 
 namespace garst {
@@ -41,7 +41,8 @@ class Solver {
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
   // `rng` is the run's one random generator: a solver draws every random number from it.
-  virtual SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const = 0;
+  virtual SolveResult solve(const Scenario& scenario, Rng& rng,
+                            const SolveOptions& options) const = 0;
 };
 
 // The registry: the solvers `garst solve --solver` knows, each with the options it takes.

@@ -28,9 +28,9 @@ double table2_score(const std::vector<MonteCarloRow>& rows);
 std::vector<MonteCarloRow> pool_rows(const std::vector<std::vector<MonteCarloRow>>& studies);
 
 struct CalibrationOptions {
-  MonteCarloOptions study;               // everything but the spread rate and the seed
-  std::vector<double> spread_rates;      // φs values to try, m/s
-  std::vector<std::uint64_t> seeds = {1};  // one study per seed, pooled
+  MonteCarloOptions study;                            // everything but the spread rate and the seed
+  std::vector<double> spread_rates;                   // φs values to try, m/s
+  std::vector<std::uint64_t> seeds = {1};             // one study per seed, pooled
   std::function<void(int done, int total)> progress;  // studies done
 };
 
@@ -45,8 +45,9 @@ struct CalibrationResult {
   std::size_t best = 0;                  // index of the lowest score (first one on ties)
 };
 
-CalibrationResult calibrate_spread_rate(const CalibrationOptions& options,
-                                        const std::function<void(const CalibrationPoint&)>& on_point = nullptr);
+CalibrationResult calibrate_spread_rate(
+    const CalibrationOptions& options,
+    const std::function<void(const CalibrationPoint&)>& on_point = nullptr);
 
 // from, from + step, ..., up to `to` (inclusive within half a step), each rounded to 1e-9 m/s so
 // that 0.03 + 4·0.01 prints as 0.07.

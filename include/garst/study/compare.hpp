@@ -28,7 +28,7 @@ struct CompareOptions {
   std::vector<std::string> solvers;
   std::map<std::string, OptionMap> solver_options;  // by solver name; a solver not named: defaults
   std::vector<NamedScenario> scenarios;  // solved in this order instead of generated instances
-  SolveOptions solve;         // time limit, threads, evaluation options for each solve
+  SolveOptions solve;                    // time limit, threads, evaluation options for each solve
   std::function<void(const std::string&)> progress;
 };
 
@@ -36,14 +36,14 @@ struct CompareRun {
   int instance = 0;
   std::string solver;
   std::uint64_t seed = 0;
-  bool ran = false;        // false when the solver refused the instance (e.g. too large for exact)
-  std::string refusal;     // its message
+  bool ran = false;     // false when the solver refused the instance (e.g. too large for exact)
+  std::string refusal;  // its message
   Metrics metrics;
-  double runtime_s = 0;   // wall clock
-  double cpu_s = 0;       // process CPU time (std::clock) of the solve: robust to a loaded machine
-                          // with --threads 1; with more threads it sums them
-  Routes routes;          // the plan returned
-  SolveReport report;     // the solver's own report (e.g. exact's proof, memetic's moves)
+  double runtime_s = 0;  // wall clock
+  double cpu_s = 0;      // process CPU time (std::clock) of the solve: robust to a loaded machine
+                         // with --threads 1; with more threads it sums them
+  Routes routes;         // the plan returned
+  SolveReport report;    // the solver's own report (e.g. exact's proof, memetic's moves)
   Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
   bool proven_optimal() const { return report.proven_optimal.value_or(false); }
 };
@@ -54,9 +54,9 @@ struct CompareRow {
   std::string solver;
   int ran = 0, successes = 0;
   double mean_infeasible = 0, mean_quench_s = 0;
-  int gap_defined = 0;       // instances where the run matched the best infeasible count
-  double mean_gap_pct = 0;   // over those
-  int best_hits = 0;         // instances where it equals the best known (to 1e-9 relative)
+  int gap_defined = 0;      // instances where the run matched the best infeasible count
+  double mean_gap_pct = 0;  // over those
+  int best_hits = 0;        // instances where it equals the best known (to 1e-9 relative)
   double median_runtime_s = 0;
   double median_cpu_s = 0;
 };

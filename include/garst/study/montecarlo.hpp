@@ -20,9 +20,9 @@ struct MonteCarloOptions {
   int runs = 100;
   std::uint64_t seed = 1;
   std::string solver = "garst";
-  OptionMap solver_options;   // over the solver's defaults
-  int threads = 1;            // runs spread over threads; the result does not depend on it
-  SolveOptions solve;         // per-run options (its threads stay 1 inside a run)
+  OptionMap solver_options;  // over the solver's defaults
+  int threads = 1;           // runs spread over threads; the result does not depend on it
+  SolveOptions solve;        // per-run options (its threads stay 1 inside a run)
   // Runs done so far, called from the worker that ended a run (one call at a time).
   std::function<void(int done, int total)> progress;
 };
@@ -53,14 +53,14 @@ struct MonteCarloRow {
 
 struct MonteCarloResult {
   std::vector<MonteCarloRow> rows;
-  std::vector<MonteCarloRun> runs;  // n-major, run order
+  std::vector<MonteCarloRun> runs;    // n-major, run order
   std::vector<ScenarioSpec> layouts;  // the fixed fire locations per n (radii of run 0 aside)
 };
 
 MonteCarloResult run_montecarlo(const MonteCarloOptions& options);
 
 // The scenario of one run, from its seeds: redo any run alone.
-ScenarioSpec montecarlo_scenario(const MonteCarloOptions& options, int fires, std::uint64_t layout_seed,
-                                 std::uint64_t scenario_seed);
+ScenarioSpec montecarlo_scenario(const MonteCarloOptions& options, int fires,
+                                 std::uint64_t layout_seed, std::uint64_t scenario_seed);
 
 }  // namespace garst

@@ -12,7 +12,8 @@ class Stopwatch {
   using Clock = std::chrono::steady_clock;
 
   // An infinite limit never expires.
-  explicit Stopwatch(double limit_s = INFINITY) : start_(Clock::now()), last_report_(start_), limit_s_(limit_s) {}
+  explicit Stopwatch(double limit_s = INFINITY)
+      : start_(Clock::now()), last_report_(start_), limit_s_(limit_s) {}
 
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   bool expired() const { return std::isfinite(limit_s_) && elapsed_s() >= limit_s_; }

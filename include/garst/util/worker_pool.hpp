@@ -18,8 +18,8 @@
 #include <exception>
 #include <functional>
 #include <mutex>
-#include <utility>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace garst {
@@ -49,7 +49,7 @@ class WorkerPool {
   const Task* task_ = nullptr;
   int count_ = 0;
   std::atomic<int> next_{0};
-  int running_helpers_ = 0;      // helpers not yet done with the current run
+  int running_helpers_ = 0;       // helpers not yet done with the current run
   std::uint64_t generation_ = 0;  // one per run(), so a helper never runs a batch twice
   bool stopping_ = false;
   std::exception_ptr error_;
