@@ -30,6 +30,13 @@ void start_csv(std::ostringstream& out, const char* header) {
   out.precision(17);
   out << header << "\n";
 }
+
+// success,infeasible,total_quench_time_s,completion_time_s,mean_fer: the metrics columns that
+// compare's and montecarlo's run tables share.
+void metrics_csv(std::ostringstream& out, const Metrics& m) {
+  out << m.success << "," << m.infeasible << "," << m.total_quench_time_s << ","
+      << m.completion_time_s << "," << m.mean_fer;
+}
 }  // namespace
 
 json compare_to_json(const CompareResult& r) {
@@ -75,13 +82,13 @@ std::string compare_to_csv(const CompareResult& r) {
   for (const CompareRun& run : r.runs) {
     out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran
         << ",";
-    if (run.ran)
-      out << run.metrics.success << "," << run.metrics.infeasible << ","
-          << run.metrics.total_quench_time_s << "," << run.metrics.completion_time_s << ","
-          << run.metrics.mean_fer << "," << run.runtime_s << "," << run.proven_optimal() << ","
+    if (run.ran) {
+      metrics_csv(out, run.metrics);
+      out << "," << run.runtime_s << "," << run.proven_optimal() << ","
           << gap_pct(run.objective(), r.best_known[run.instance]) << "," << run.cpu_s;
-    else
+    } else {
       out << ",,,,,,,,";
+    }
     out << "\n";
   }
   return out.str();
@@ -115,11 +122,12 @@ std::string montecarlo_to_csv(const MonteCarloResult& r) {
       out,
       "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,total_quench_time_s,"
       "completion_time_s,mean_fer,J");
-  for (const auto& run : r.runs)
+  for (const auto& run : r.runs) {
     out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << ","
-        << run.solver_seed << "," << run.metrics.success << "," << run.metrics.infeasible << ","
-        << run.metrics.total_quench_time_s << "," << run.metrics.completion_time_s << ","
-        << run.metrics.mean_fer << "," << run.metrics.J << "\n";
+        << run.solver_seed << ",";
+    metrics_csv(out, run.metrics);
+    out << "," << run.metrics.J << "\n";
+  }
   return out.str();
 }
 

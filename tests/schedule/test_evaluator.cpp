@@ -164,14 +164,20 @@ TEST(Evaluator, ValidateRoutesNamesTheProblem) {
 // Release times (docs/model.md#release-times), by hand: the UAV leaves its start at 30 s; fire 2
 // is reported at 200 s with radius 5 m, so the UAV, there early, waits and starts on a 5 m fire,
 // and that fire's deadline counts from 200 s: 200 + (45.47 − 5)/0.07 s.
-TEST(Evaluator, ReleaseTimesByHand) {
+// One UAV at the origin, available at `available_s`, and no fire yet.
+ScenarioSpec one_uav(double available_s) {
   ScenarioSpec spec;
   spec.speed = kSpeed;
   spec.quench_rate = kQuench;
   spec.spread_rate = kSpread;
   UavSpec uav{0, 0, {}, {}};
-  uav.available_s = 30;
+  uav.available_s = available_s;
   spec.uavs = {uav};
+  return spec;
+}
+
+TEST(Evaluator, ReleaseTimesByHand) {
+  ScenarioSpec spec = one_uav(30);
   spec.fires.push_back({100, 0, kPi * 100, 10.0, {}});
   FireSpec late{100, 100, kPi * 25, 5.0, {}};
   late.appears_s = 200;
@@ -198,13 +204,7 @@ TEST(Evaluator, ReleaseTimesByHand) {
 // A fire reported late is served late: with the UAV available only after that fire's deadline
 // measured from t = 0, the fire is still feasible, since its deadline counts from its report.
 TEST(Evaluator, ALateReportMovesTheDeadline) {
-  ScenarioSpec spec;
-  spec.speed = kSpeed;
-  spec.quench_rate = kQuench;
-  spec.spread_rate = kSpread;
-  UavSpec uav{0, 0, {}, {}};
-  uav.available_s = 1000;  // past (45.47 − 10)/0.07 = 506.7 s
-  spec.uavs = {uav};
+  ScenarioSpec spec = one_uav(1000);  // past (45.47 − 10)/0.07 = 506.7 s
   FireSpec fire{100, 0, kPi * 100, 10.0, {}};
   spec.fires = {fire};
   EXPECT_FALSE(evaluate(Scenario(spec), {{0}}).schedule[0].feasible);
