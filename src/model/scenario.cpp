@@ -20,6 +20,7 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
     homogeneous_ = homogeneous_ && v == spec_.speed && q == spec_.quench_rate;
     inv_speed_.push_back(1.0 / v);
     quench_rate_.push_back(q);
+    available_.push_back(u.available_s);
   }
   for (const auto& f : spec_.fires) {
     const double s = f.spread_rate.value_or(spec_.spread_rate);

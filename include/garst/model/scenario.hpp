@@ -13,7 +13,7 @@ struct UavSpec {
   double x = 0, y = 0;
   std::optional<double> speed;        // overrides ScenarioSpec::speed
   std::optional<double> quench_rate;  // overrides ScenarioSpec::quench_rate
-  std::string id = "";                // a label for people (model/ids.hpp); "" = uav-<k>
+  std::string id{};                   // a label for people (model/ids.hpp); "" = uav-<k>
   double available_s = 0;             // when it can leave its start (docs/model.md#release-times)
 };
 
@@ -22,7 +22,7 @@ struct FireSpec {
   double initial_area = 0;            // m², A_j0 (= pi·radius² when a radius was given)
   std::optional<double> radius;       // m, as the file gave it (kept for exact round trips)
   std::optional<double> spread_rate;  // overrides ScenarioSpec::spread_rate
-  std::string id = "";                // a label for people (model/ids.hpp); "" = fire-<k>
+  std::string id{};                   // a label for people (model/ids.hpp); "" = fire-<k>
   double appears_s = 0;               // when it is reported; initial_area is its size then
 };
 
@@ -62,7 +62,7 @@ class Scenario {
   double spread_rate(int fire) const { return spread_rate_[fire]; }
   double initial_area(int fire) const { return spec_.fires[fire].initial_area; }
   double appears(int fire) const { return appears_[fire]; }  // dense: read in the inner loop
-  double available(int uav) const { return spec_.uavs[uav].available_s; }
+  double available(int uav) const { return available_[uav]; }
 
   double distance(int from_fire, int to_fire) const {
     return fire_distance_[from_fire * n_ + to_fire];
@@ -92,7 +92,7 @@ class Scenario {
   ScenarioSpec spec_;
   int m_ = 0, n_ = 0;
   bool homogeneous_ = true;
-  std::vector<double> inv_speed_, quench_rate_, spread_rate_, appears_;
+  std::vector<double> inv_speed_, quench_rate_, available_, spread_rate_, appears_;
   std::vector<double> fire_distance_;  // n × n
   std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_,
       quench_scale_;  // m × n

@@ -40,7 +40,7 @@ struct Objective {
 
 struct Task {
   int uav = 0, fire = 0;
-  double start_s = 0;        // arrival time (T_s)
+  double start_s = 0;        // T_s: arrival, or the fire's report if later (the UAV waits)
   double start_area_m2 = 0;  // A(T_s)
   double quench_s = 0;       // Q (0 when infeasible)
   double end_s = 0;          // T_s + Q (= T_s when infeasible)

@@ -82,10 +82,11 @@ class OptionTable {
   // `params` with every option in `values` set; throws InputError at the first name the solver
   // does not take or value out of its range.
   Params fill(std::string_view solver, const OptionMap& values, Params params = {}) const {
-    for (const auto& [name, value] : values) {
-      const Entry* e = find(name);
-      if (!e) throw InputError(detail::unknown_option(solver, name, names()));
+    for (const auto& given : values) {  // not a structured binding: clang 14 cannot capture one
+      const Entry* e = find(given.first);
+      if (!e) throw InputError(detail::unknown_option(solver, given.first, names()));
       const OptionInfo described = info(*e, params);
+      const nlohmann::json& value = given.second;
       std::visit([&](auto member) { detail::set_option(params.*member, value, solver, described); },
                  e->member);
     }
