@@ -3,6 +3,7 @@
 // population size in its history, the reward its bids used), not at the table itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "garst/model/generator.hpp"
@@ -138,6 +139,24 @@ TEST(SolverOptionsCli, OptionsTheSolverDoesNotTakeExitWithTwo) {
       test::garst("solve s.json --solver memetic --option garst.population=3", dir);
   EXPECT_EQ(other.status, 2);
   EXPECT_NE(other.err.find("is for solver \"garst\""), std::string::npos) << other.err;
+}
+
+// `garst solvers --json` lists every registered solver with the options its table declares.
+TEST(SolverOptionsCli, SolversCommandListsEveryOption) {
+  const test::CliRun r = test::garst("solvers --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  ASSERT_EQ(doc.size(), solver_catalogue().size());
+  for (const SolverInfo& solver : solver_catalogue()) {
+    const auto listed = std::find_if(doc.begin(), doc.end(),
+                                     [&](const auto& j) { return j["name"] == solver.name; });
+    ASSERT_NE(listed, doc.end()) << solver.name;
+    ASSERT_EQ((*listed)["options"].size(), solver.options.size()) << solver.name;
+  }
+  const auto cbba =
+      std::find_if(doc.begin(), doc.end(), [](const auto& j) { return j["name"] == "cbba"; });
+  EXPECT_EQ((*cbba)["options"][1]["name"], "reward");
+  EXPECT_EQ((*cbba)["options"][1]["default"], "kappa");
 }
 
 }  // namespace
