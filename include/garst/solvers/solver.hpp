@@ -28,6 +28,13 @@ struct SolveOptions {
   EvaluationOptions evaluation;
   // Progress lines for stderr on long runs; may be empty.
   std::function<void(const std::string&)> progress;
+  // A plan to start from (a warm start, docs/dynamic.md#warm-start), valid for the scenario
+  // (validate_routes): a searching solver takes it into its first population or as its
+  // incumbent, and never returns a plan worse than it. Empty = a cold start.
+  std::optional<Routes> initial_routes;
+  // A work budget that does not depend on the machine: stop once this many plans have been
+  // evaluated (0 = no such limit). Unlike the clock it gives the same result on every run.
+  std::int64_t evaluation_limit = 0;
 };
 
 struct SolveResult {
