@@ -81,6 +81,7 @@ UavSpec parse_uav_properties(const Fields& p) {
   uav.speed = p.optional_positive("speed");
   uav.quench_rate = p.optional_positive("quench_rate");
   uav.available_s = p.time_or_zero("available_s");
+  uav.lost_s = p.optional_loss_time("lost_s", "available_s");
   return uav;
 }
 

@@ -203,6 +203,17 @@ double Fields::time_or_zero(std::string_view key) const {
   return d;
 }
 
+std::optional<double> Fields::optional_loss_time(std::string_view key,
+                                                 std::string_view after_key) const {
+  if (!has(key)) return std::nullopt;
+  const double d = time_or_zero(key), after = time_or_zero(after_key);
+  if (!(d > after))
+    fail(key, "must be after " + std::string(after_key) + " = " +
+                  (has(after_key) ? show(object_.at(after_key)) : std::string("0")) + " (got " +
+                  show(object_.at(key)) + ")");
+  return d;
+}
+
 std::optional<std::string> Fields::optional_string(std::string_view key) const {
   if (!has(key)) return std::nullopt;
   const json& v = object_.at(key);

@@ -20,13 +20,14 @@ std::string item(const char* list, std::size_t k) {
 
 UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("uavs", k));
-  f.allow_only({"x", "y", "speed", "quench_rate", "id", "available_s"});
+  f.allow_only({"x", "y", "speed", "quench_rate", "id", "available_s", "lost_s"});
   return {f.coordinate("x"),
           f.coordinate("y"),
           f.optional_positive("speed"),
           f.optional_positive("quench_rate"),
           f.optional_id("id").value_or(""),
-          f.time_or_zero("available_s")};
+          f.time_or_zero("available_s"),
+          f.optional_loss_time("lost_s", "available_s")};
 }
 
 FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
@@ -133,6 +134,7 @@ json scenario_to_json(const ScenarioSpec& spec) {
     if (u.quench_rate) j["quench_rate"] = *u.quench_rate;
     if (!u.id.empty() && u.id != default_uav_id(doc["uavs"].size())) j["id"] = u.id;
     if (u.available_s != 0) j["available_s"] = u.available_s;
+    if (u.lost_s) j["lost_s"] = *u.lost_s;
     doc["uavs"].push_back(j);
   }
   doc["fires"] = json::array();

@@ -21,6 +21,7 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
     inv_speed_.push_back(1.0 / v);
     quench_rate_.push_back(q);
     available_.push_back(u.available_s);
+    lost_.push_back(u.lost_s.value_or(INFINITY));
   }
   for (const auto& f : spec_.fires) {
     const double s = f.spread_rate.value_or(spec_.spread_rate);

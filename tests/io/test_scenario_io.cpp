@@ -62,6 +62,19 @@ TEST(ScenarioIo, RoundTripKeepsReleaseTimes) {
   EXPECT_EQ(scenario_to_json(s), doc);
 }
 
+// A loss (docs/model.md#losses) read and written back; it must come after the release time.
+TEST(ScenarioIo, RoundTripKeepsLosses) {
+  json doc = valid();
+  doc["uavs"][0]["available_s"] = 30;
+  doc["uavs"][0]["lost_s"] = 900.5;
+  const ScenarioSpec s = parse_scenario(doc, "s.json");
+  EXPECT_EQ(s.uavs[0].lost_s, 900.5);
+  EXPECT_FALSE(s.uavs[1].lost_s.has_value());
+  EXPECT_EQ(scenario_to_json(s), doc);
+  doc["uavs"][0]["lost_s"] = 20;
+  EXPECT_EQ(error_of(doc), "s.json: uavs[0].lost_s must be after available_s = 30 (got 20)");
+}
+
 // Ids survive a write and a read: as given (a whole number as its text), the default of the
 // position where none is given, which the writer leaves out since it reads back the same.
 TEST(ScenarioIo, RoundTripKeepsIds) {
@@ -159,7 +172,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"FireAppearsPastTheHorizon", "/fires/1/appears_s", 2e9,
                 "s.json: fires[1].appears_s must be a time in [0, 1e9] s (got 2000000000.0)"},
         BadCase{"UavAvailableIsAString", "/uavs/0/available_s", "soon",
-                "s.json: uavs[0].available_s must be a number (got \"soon\")"}),
+                "s.json: uavs[0].available_s must be a number (got \"soon\")"},
+        BadCase{"UavLostNegative", "/uavs/0/lost_s", -5,
+                "s.json: uavs[0].lost_s must be a time in [0, 1e9] s (got -5)"},
+        BadCase{"UavLostAtTheStart", "/uavs/1/lost_s", 0,
+                "s.json: uavs[1].lost_s must be after available_s = 0 (got 0)"}),
     [](const ::testing::TestParamInfo<BadCase>& c) { return std::string(c.param.name); });
 
 TEST(ScenarioIo, RejectsNonFiniteNumbers) {

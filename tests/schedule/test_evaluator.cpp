@@ -215,5 +215,26 @@ TEST(Evaluator, ALateReportMovesTheDeadline) {
   EXPECT_NEAR(e.schedule[0].start_area_m2, hand_area(10, 110), 1e-9);
 }
 
+// A UAV known to be lost (docs/model.md#losses) serves only the quenches it finishes by then:
+// by hand, the first fire ends at 20 + Q0; lost just after, the UAV still serves it, and the
+// second fire becomes infeasible and is skipped (the UAV does not fly there).
+TEST(Evaluator, AUavServesOnlyTheQuenchesItFinishesBeforeItIsLost) {
+  ScenarioSpec spec = one_uav(0);
+  spec.fires.push_back({200, 0, kPi * 100, 10.0, {}});
+  spec.fires.push_back({400, 0, kPi * 100, 10.0, {}});
+  const double end0 = 20 + hand_quench(hand_area(10, 20));
+  spec.uavs[0].lost_s = end0 + 1e-6;
+  const Evaluation e = evaluate(Scenario(spec), {{0, 1}});
+  ASSERT_EQ(e.schedule.size(), 2u);
+  EXPECT_TRUE(e.schedule[0].feasible);
+  EXPECT_NEAR(e.schedule[0].end_s, end0, 1e-9);
+  EXPECT_FALSE(e.schedule[1].feasible);
+  EXPECT_EQ(e.metrics.infeasible, 1);
+  spec.uavs[0].lost_s = end0 - 1e-6;  // lost a microsecond before the first quench would end
+  EXPECT_EQ(evaluate(Scenario(spec), {{0, 1}}).metrics.infeasible, 2);
+  spec.uavs[0].lost_s.reset();
+  EXPECT_EQ(evaluate(Scenario(spec), {{0, 1}}).metrics.infeasible, 0);
+}
+
 }  // namespace
 }  // namespace garst

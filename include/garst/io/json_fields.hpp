@@ -26,6 +26,8 @@ class Fields {
   std::optional<double> optional_positive(std::string_view key) const;
   double coordinate(std::string_view key) const;    // finite, |value| ≤ kMaxCoordinate
   double time_or_zero(std::string_view key) const;  // absent: 0; else in [0, kMaxTime] s
+  // A time in [0, kMaxTime] s strictly after the time `after_key` gives (time_or_zero).
+  std::optional<double> optional_loss_time(std::string_view key, std::string_view after_key) const;
   std::optional<std::string> optional_string(std::string_view key) const;
   // An id (model/ids.hpp): a non-empty string, or a whole number kept as its decimal text, so
   // that 7 and "7" are one id in every reader.

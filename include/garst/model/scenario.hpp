@@ -15,6 +15,7 @@ struct UavSpec {
   std::optional<double> quench_rate;  // overrides ScenarioSpec::quench_rate
   std::string id{};                   // a label for people (model/ids.hpp); "" = uav-<k>
   double available_s = 0;             // when it can leave its start (docs/model.md#release-times)
+  std::optional<double> lost_s{};     // when it leaves the mission (docs/model.md#losses)
 };
 
 struct FireSpec {
@@ -63,6 +64,7 @@ class Scenario {
   double initial_area(int fire) const { return spec_.fires[fire].initial_area; }
   double appears(int fire) const { return appears_[fire]; }  // dense: read in the inner loop
   double available(int uav) const { return available_[uav]; }
+  double lost(int uav) const { return lost_[uav]; }  // infinity when it is never lost
 
   double distance(int from_fire, int to_fire) const {
     return fire_distance_[from_fire * n_ + to_fire];
@@ -92,7 +94,7 @@ class Scenario {
   ScenarioSpec spec_;
   int m_ = 0, n_ = 0;
   bool homogeneous_ = true;
-  std::vector<double> inv_speed_, quench_rate_, available_, spread_rate_, appears_;
+  std::vector<double> inv_speed_, quench_rate_, available_, lost_, spread_rate_, appears_;
   std::vector<double> fire_distance_;  // n × n
   std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_,
       quench_scale_;  // m × n

@@ -127,8 +127,12 @@ inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, i
   // Feasible iff T_s < T_d. The load x reaches 1 exactly at T_d; testing x < 1 as well keeps
   // a start a rounding error before T_d from producing an infinite quench time.
   const double x = s.load0(uav, fire) + s.load_rate(uav, fire) * start;
-  if (start < s.deadline(uav, fire) && x < 1.0)
-    return {start, s.quench_scale(uav, fire) * physics::quench_shape(x), true};
+  if (start < s.deadline(uav, fire) && x < 1.0) {
+    const double quench = s.quench_scale(uav, fire) * physics::quench_shape(x);
+    // A UAV known to be lost before the quench would end cannot serve the fire: a plan counts
+    // only the quenches it finishes (docs/model.md#losses).
+    if (start + quench <= s.lost(uav)) return {start, quench, true};
+  }
   return {start, 0.0, false};
 }
 
