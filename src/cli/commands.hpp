@@ -14,5 +14,7 @@ void add_plot(CLI::App& app);
 void add_import_firms(CLI::App& app);
 void add_calibrate(CLI::App& app);
 void add_solvers(CLI::App& app);
+void add_simulate(CLI::App& app);
+void add_replan(CLI::App& app);
 
 }  // namespace garst::cli

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   garst::cli::add_import_firms(app);
   garst::cli::add_calibrate(app);
   garst::cli::add_solvers(app);
+  garst::cli::add_simulate(app);
+  garst::cli::add_replan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

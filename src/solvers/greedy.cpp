@@ -4,13 +4,20 @@
 
 namespace garst {
 
-Routes greedy_routes(const Scenario& s) {
+Routes greedy_routes(const Scenario& s) { return greedy_extend(s, Routes(s.num_uavs())); }
+
+Routes greedy_extend(const Scenario& s, Routes routes) {
   const int m = s.num_uavs(), n = s.num_fires();
-  Routes routes(m);
   std::vector<RouteState> state;  // where each UAV is and when it is free there
-  for (int i = 0; i < m; ++i) state.push_back(route_start(s, i));
-  std::vector<char> active(m, 1);  // still able to take a fire
   std::vector<char> taken(n, 0);
+  for (int i = 0; i < m; ++i) {
+    state.push_back(route_start(s, i));
+    for (const int f : routes[i]) {
+      advance(s, i, state[i], f, InfeasiblePolicy::skip);
+      taken[f] = 1;
+    }
+  }
+  std::vector<char> active(m, 1);  // still able to take a fire
 
   for (;;) {
     int uav = -1;

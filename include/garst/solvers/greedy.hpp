@@ -9,6 +9,9 @@
 namespace garst {
 
 Routes greedy_routes(const Scenario& scenario);
+// The same rule continuing `routes` (one per UAV, kept as they are): each UAV takes its next fire
+// from where its route leaves it. A mission that never re-plans hands new fires out this way.
+Routes greedy_extend(const Scenario& scenario, Routes routes);
 
 struct GreedyParams {};  // greedy takes no option
 

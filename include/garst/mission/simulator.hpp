@@ -1,0 +1,92 @@
+// A mission run through time (docs/dynamic.md): the planner knows only the fires reported so far
+// and none of the losses to come; at every event (a fire appears, a UAV is lost) it re-plans
+// from the mission state, and the simulator executes the plan until the next event. Execution
+// is the evaluator's schedule of the re-plan problem (mission/state.hpp), cut at the event: the
+// schedule rule has one home even here.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "garst/mission/state.hpp"
+#include "garst/schedule/evaluator.hpp"
+#include "garst/solvers/options.hpp"
+#include "garst/util/random.hpp"
+
+namespace garst::mission {
+
+// How the mission answers an event:
+//  reoptimise: the solver re-plans from the state, warm-started from `insert`'s plan;
+//  insert: the plan's remainder with each new (or orphaned) fire at its cheapest place;
+//  none: the plan's remainder is never changed; a new fire waits until a UAV has finished its
+//        route and is then handed out by greedy's rule.
+enum class ReplanPolicy { reoptimise, insert, none };
+const char* policy_name(ReplanPolicy p);
+
+struct SimulateOptions {
+  std::string solver = "memetic";
+  OptionMap solver_options;
+  ReplanPolicy replan = ReplanPolicy::reoptimise;
+  double plan_time_limit_s = INFINITY;  // wall-clock budget of each plan (the first one too)
+  std::int64_t plan_evaluations = 0;    // or a machine-independent one (0 = the solver's own)
+  int threads = 1;
+  EvaluationOptions evaluation;  // κ of the plans' objective; the policy is always skip
+  bool clairvoyant = true;       // also solve the mission knowing every event in advance
+  std::function<void(const std::string&)> progress;
+};
+
+using Point = std::array<double, 2>;
+
+// One quench that started. A UAV lost during it leaves it unfinished (completed = false, end_s
+// the loss).
+struct ExecutedTask {
+  int uav = 0, fire = 0;
+  double start_s = 0, start_area_m2 = 0, quench_s = 0, end_s = 0;
+  bool completed = true;
+};
+
+// One flight leg. A leg ends at its fire, or where the UAV turned away (diverted) or was lost.
+struct Flight {
+  int uav = 0, fire = 0;
+  double depart_s = 0, arrive_s = 0;
+  Point from{}, to{};
+  bool diverted = false, lost = false;
+};
+
+struct Replan {
+  double t_s = 0;
+  std::string trigger;      // "start", "fire <id> appears", "uav <id> lost"
+  int known_fires = 0;      // fires reported so far
+  int planned_fires = 0;    // burning fires in the re-plan problem
+  double cpu_s = 0;         // processor time of the re-plan, all threads
+  bool budget_cut = false;  // the budget ended the search: the best plan so far was used
+};
+
+struct MissionResult {
+  std::vector<ExecutedTask> tasks;
+  std::vector<Flight> flights;
+  std::vector<Replan> replans;
+  std::vector<FireStatus> final_status;  // per mission fire: out or escaped (or burning)
+  Metrics metrics;                       // of the executed mission (docs/dynamic.md#metrics)
+  std::optional<Metrics> clairvoyant;
+};
+
+MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options);
+
+// The plan the solver makes from `state` (the command `garst replan`): the problem's routes, in
+// mission indices. `warm` (mission indices) is its warm start; empty for a cold one.
+struct ReplanResult {
+  Routes routes;          // mission indices
+  Evaluation evaluation;  // of the problem's plan (absolute times)
+  ReplanProblem problem;
+  bool budget_cut = false;
+};
+ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
+                    const SimulateOptions& options, const Routes& warm = {});
+
+}  // namespace garst::mission

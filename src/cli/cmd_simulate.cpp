@@ -1,0 +1,120 @@
+// `garst simulate` and `garst replan`: missions that change while they run (docs/dynamic.md).
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "commands.hpp"
+#include "garst/io/geojson.hpp"
+#include "garst/io/mission_io.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/solvers/solver.hpp"
+#include "options.hpp"
+#include "solver_options.hpp"
+
+namespace garst::cli {
+
+namespace {
+
+// The options simulate and replan share: the solver, its options and each plan's budget.
+struct PlanArgs {
+  std::string solver = "memetic", output;
+  std::uint64_t seed = 1;
+  mission::SimulateOptions options;
+  SolverOptionArgs solver_options;
+};
+
+void add_plan_options(CLI::App& cmd, PlanArgs& a) {
+  std::string names;
+  for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
+  cmd.add_option("--solver", a.solver, "Solver of every plan: " + names)->capture_default_str();
+  cmd.add_option("--seed", a.seed, "Random seed")->capture_default_str();
+  cmd.add_option("--replan-time-limit", a.options.plan_time_limit_s,
+                 "Wall-clock budget of each plan, s (default: the solver's own stopping rule)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd.add_option("--replan-evaluations", a.options.plan_evaluations,
+                 "Budget of each plan in plan evaluations: the same mission on every machine")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 50));
+  cmd.add_option("--threads", a.options.threads, "Threads (the result does not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  cmd.add_option("--kappa", a.options.evaluation.kappa, "Penalty per infeasible task in J, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e12));
+  add_solver_options(cmd, a.solver_options, false);
+}
+
+void finish_plan_options(PlanArgs& a) {
+  a.options.solver = a.solver;
+  a.options.solver_options = solver_option_map(a.solver_options, {a.solver})[a.solver];
+  make_solver(a.solver, a.options.solver_options);  // refuses a bad name or option now
+  a.options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+}
+
+}  // namespace
+
+void add_simulate(CLI::App& app) {
+  struct Args : PlanArgs {
+    std::string scenario;
+    bool no_clairvoyant = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "simulate", "Run a mission through time, re-planning as fires appear and UAVs are lost");
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
+  cmd->add_option("-o,--output", args->output, "Mission file (executed tasks, flights, re-plans)")
+      ->required();
+  const std::map<std::string, mission::ReplanPolicy> policies = {
+      {"reoptimise", mission::ReplanPolicy::reoptimise},
+      {"insert", mission::ReplanPolicy::insert},
+      {"none", mission::ReplanPolicy::none}};
+  cmd->add_option("--replan", args->options.replan,
+                  "At an event: reoptimise (default), insert (cheapest insertion only) or none")
+      ->transform(CLI::CheckedTransformer(policies, CLI::ignore_case));
+  cmd->add_flag("--no-clairvoyant", args->no_clairvoyant,
+                "Do not solve the mission knowing every event in advance");
+  add_plan_options(*cmd, *args);
+  cmd->callback([args] {
+    const Scenario scenario(io::read_any_scenario(args->scenario));
+    finish_plan_options(*args);
+    args->options.clairvoyant = !args->no_clairvoyant;
+    Rng rng(args->seed);
+    const mission::MissionResult result = mission::simulate(scenario, rng, args->options);
+    const nlohmann::json doc = io::mission_to_json(
+        {args->solver, mission::policy_name(args->options.replan), args->seed, &scenario, &result});
+    io::write_file_atomic(args->output, doc.dump(2) + "\n");
+    const Metrics& m = result.metrics;
+    std::cout << "executed: " << (m.success ? "success" : "not every fire put out") << ", "
+              << m.infeasible << " fire(s) never put out, total quench " << m.total_quench_time_s
+              << " s, " << result.replans.size() << " plan(s)\n";
+    if (result.clairvoyant)
+      std::cout << "clairvoyant: " << result.clairvoyant->infeasible
+                << " fire(s) never put out, total quench "
+                << result.clairvoyant->total_quench_time_s << " s\n";
+    std::cerr << "mission written to " << args->output << "\n";
+  });
+}
+
+void add_replan(CLI::App& app) {
+  struct Args : PlanArgs {
+    std::string state;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("replan", "Plan from a mission state given in a file");
+  cmd->add_option("STATE", args->state, "Mission state JSON (docs/dynamic.md#state-files)")
+      ->required();
+  cmd->add_option("-o,--output", args->output, "Plan file")->required();
+  add_plan_options(*cmd, *args);
+  cmd->callback([args] {
+    const io::StateFile file = io::read_state_file(args->state);
+    finish_plan_options(*args);
+    Rng rng(args->seed);
+    const mission::ReplanResult plan =
+        mission::replan(file.scenario, file.state, rng, args->options);
+    io::write_file_atomic(
+        args->output,
+        io::replan_to_json(file.scenario, plan, args->solver, args->seed).dump(2) + "\n");
+    std::cerr << "plan written to " << args->output << "\n";
+  });
+}
+
+}  // namespace garst::cli

@@ -1,0 +1,155 @@
+#include "garst/mission/state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "garst/model/physics.hpp"
+
+namespace garst::mission {
+
+const char* activity_name(UavActivity a) {
+  switch (a) {
+    case UavActivity::idle: return "idle";
+    case UavActivity::flying: return "flying";
+    case UavActivity::quenching: return "quenching";
+    case UavActivity::lost: return "lost";
+  }
+  return "?";
+}
+
+const char* status_name(FireStatus s) {
+  switch (s) {
+    case FireStatus::unknown: return "unknown";
+    case FireStatus::burning: return "burning";
+    case FireStatus::quenching: return "quenching";
+    case FireStatus::out: return "out";
+    case FireStatus::escaped: return "escaped";
+  }
+  return "?";
+}
+
+namespace {
+
+// The UAV as the re-plan sees it: where it will next be free, and when.
+UavSpec replan_uav(const ScenarioSpec& mission, const UavState& u, int index, double t) {
+  UavSpec spec = mission.uavs[index];
+  if (u.activity == UavActivity::quenching) {
+    spec.x = mission.fires[u.fire].x;
+    spec.y = mission.fires[u.fire].y;
+    spec.available_s = u.until_s;
+  } else {
+    spec.x = u.x;
+    spec.y = u.y;
+    spec.available_s = std::max(t, spec.available_s);  // not before it was released
+  }
+  if (spec.lost_s && !(*spec.lost_s > spec.available_s)) spec.lost_s = spec.available_s;
+  return spec;
+}
+
+// The fire as the re-plan sees it: reported now, at its current size.
+FireSpec replan_fire(const ScenarioSpec& mission, const FireState& f, int index, double t) {
+  FireSpec spec = mission.fires[index];
+  spec.initial_area = f.area_m2;
+  spec.radius.reset();  // the size is the current area, not the reported radius
+  spec.appears_s = t;
+  return spec;
+}
+
+std::string at(const char* list, std::size_t k, const char* field) {
+  return std::string(list) + "[" + std::to_string(k) + "]." + field;
+}
+
+}  // namespace
+
+ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionState& state) {
+  ScenarioSpec spec = mission;
+  spec.uavs.clear();
+  spec.fires.clear();
+  std::vector<int> uavs, fires;
+  for (std::size_t i = 0; i < state.uavs.size(); ++i) {
+    if (state.uavs[i].activity == UavActivity::lost) continue;
+    spec.uavs.push_back(replan_uav(mission, state.uavs[i], static_cast<int>(i), state.t_s));
+    uavs.push_back(static_cast<int>(i));
+  }
+  for (std::size_t j = 0; j < state.fires.size(); ++j) {
+    if (state.fires[j].status != FireStatus::burning) continue;
+    spec.fires.push_back(replan_fire(mission, state.fires[j], static_cast<int>(j), state.t_s));
+    fires.push_back(static_cast<int>(j));
+  }
+  return {Scenario(std::move(spec)), std::move(uavs), std::move(fires)};
+}
+
+Routes ReplanProblem::to_mission(const Routes& problem_routes, int mission_uavs) const {
+  Routes out(mission_uavs);
+  for (std::size_t k = 0; k < problem_routes.size(); ++k)
+    for (const int f : problem_routes[k]) out[mission_uav[k]].push_back(mission_fire[f]);
+  return out;
+}
+
+Routes ReplanProblem::from_mission(const Routes& mission_routes) const {
+  std::vector<int> problem_fire_of;
+  for (std::size_t k = 0; k < mission_fire.size(); ++k) {
+    if (mission_fire[k] >= static_cast<int>(problem_fire_of.size()))
+      problem_fire_of.resize(mission_fire[k] + 1, -1);
+    problem_fire_of[mission_fire[k]] = static_cast<int>(k);
+  }
+  Routes out(mission_uav.size());
+  for (std::size_t k = 0; k < mission_uav.size(); ++k) {
+    const int uav = mission_uav[k];
+    if (uav >= static_cast<int>(mission_routes.size())) continue;
+    for (const int f : mission_routes[uav])
+      if (f < static_cast<int>(problem_fire_of.size()) && problem_fire_of[f] >= 0)
+        out[k].push_back(problem_fire_of[f]);
+  }
+  return out;
+}
+
+std::optional<std::string> state_problem(const ScenarioSpec& mission, const MissionState& state) {
+  const std::size_t m = mission.uavs.size(), n = mission.fires.size();
+  if (state.uavs.size() != m)
+    return "uavs must have one entry per UAV of the scenario (" + std::to_string(m) + "), got " +
+           std::to_string(state.uavs.size());
+  if (state.fires.size() != n)
+    return "fires must have one entry per fire of the scenario (" + std::to_string(n) + "), got " +
+           std::to_string(state.fires.size());
+  std::vector<int> quenched_by(n, -1);
+  for (std::size_t i = 0; i < m; ++i) {
+    const UavState& u = state.uavs[i];
+    const bool has_fire = u.activity == UavActivity::flying || u.activity == UavActivity::quenching;
+    if (has_fire && (u.fire < 0 || u.fire >= static_cast<int>(n)))
+      return at("uavs", i, "fire") + " must be a fire index in [0, " + std::to_string(n) +
+             ") (got " + std::to_string(u.fire) + ")";
+    if (u.activity == UavActivity::flying && state.fires[u.fire].status != FireStatus::burning)
+      return at("uavs", i, "fire") + " is fire " + std::to_string(u.fire) + ", which is " +
+             status_name(state.fires[u.fire].status) + ", not burning";
+    if (u.activity != UavActivity::quenching) continue;
+    if (state.fires[u.fire].status != FireStatus::quenching)
+      return at("uavs", i, "fire") + " is fire " + std::to_string(u.fire) + ", which is " +
+             status_name(state.fires[u.fire].status) + ", not quenching";
+    if (quenched_by[u.fire] >= 0)
+      return at("uavs", i, "fire") + " is fire " + std::to_string(u.fire) +
+             ", already quenched by uavs[" + std::to_string(quenched_by[u.fire]) + "]";
+    quenched_by[u.fire] = static_cast<int>(i);
+    if (!(u.until_s > state.t_s))
+      return at("uavs", i, "until_s") + " must be after t_s (got " + std::to_string(u.until_s) +
+             ")";
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const FireState& f = state.fires[j];
+    if (f.status == FireStatus::quenching && quenched_by[j] < 0)
+      return at("fires", j, "status") + " is quenching, but no UAV quenches it";
+    if (f.status == FireStatus::burning && !(f.area_m2 > 0 && std::isfinite(f.area_m2)))
+      return at("fires", j, "area_m2") + " must be > 0 for a burning fire";
+  }
+  return std::nullopt;
+}
+
+double largest_critical_area(const Scenario& mission, const MissionState& state, int fire) {
+  double largest = 0;
+  for (int i = 0; i < mission.num_uavs(); ++i)
+    if (state.uavs[i].activity != UavActivity::lost)
+      largest = std::max(largest, mission.critical_area(i, fire));
+  return largest;
+}
+
+}  // namespace garst::mission
