@@ -54,7 +54,7 @@ void finish_plan_options(PlanArgs& a) {
 
 void add_simulate(CLI::App& app) {
   struct Args : PlanArgs {
-    std::string scenario;
+    std::string scenario, state_output;
     bool no_clairvoyant = false;
   };
   auto args = std::make_shared<Args>();
@@ -72,6 +72,13 @@ void add_simulate(CLI::App& app) {
       ->transform(CLI::CheckedTransformer(policies, CLI::ignore_case));
   cmd->add_flag("--no-clairvoyant", args->no_clairvoyant,
                 "Do not solve the mission knowing every event in advance");
+  auto* state_at = cmd->add_option("--state-at", args->options.snapshot_at_s,
+                                   "Also write the mission state at this time, s (--state)")
+                       ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--state", args->state_output,
+                  "State file to write (for garst replan; needs --state-at)")
+      ->needs(state_at);
+  state_at->needs(cmd->get_option("--state"));
   add_plan_options(*cmd, *args);
   cmd->callback([args] {
     const Scenario scenario(io::read_any_scenario(args->scenario));
@@ -81,7 +88,14 @@ void add_simulate(CLI::App& app) {
     const mission::MissionResult result = mission::simulate(scenario, rng, args->options);
     const nlohmann::json doc = io::mission_to_json(
         {args->solver, mission::policy_name(args->options.replan), args->seed, &scenario, &result});
+    std::optional<std::string> state_text;
+    if (result.snapshot) {
+      ScenarioSpec known = scenario.spec();  // what the planner knows: no loss to come
+      for (UavSpec& u : known.uavs) u.lost_s.reset();
+      state_text = io::state_to_json(known, *result.snapshot).dump(2) + "\n";
+    }
     io::write_file_atomic(args->output, doc.dump(2) + "\n");
+    if (state_text) io::write_file_atomic(args->state_output, *state_text);
     const Metrics& m = result.metrics;
     std::cout << "executed: " << (m.success ? "success" : "not every fire put out") << ", "
               << m.infeasible << " fire(s) never put out, total quench " << m.total_quench_time_s

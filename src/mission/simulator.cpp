@@ -129,7 +129,7 @@ class Simulation {
     const std::vector<Event> events = events_of(world_);
     for (std::size_t e = 0; e < events.size();) {
       const double t = events[e].t;
-      execute_until(t);
+      advance_to(t);
       std::string trigger;
       for (; e < events.size() && events[e].t == t; ++e) {
         if (events[e].fire >= 0) {
@@ -143,14 +143,33 @@ class Simulation {
         }
       }
       mark_escaped();
+      if (snapshot_pending() && *options_.snapshot_at_s == t) take_snapshot();
       replan_now(trigger, false);
     }
-    execute_until(INFINITY);
+    advance_to(INFINITY);
     finish();
     return std::move(result_);
   }
 
  private:
+  bool snapshot_pending() const { return options_.snapshot_at_s && !result_.snapshot; }
+
+  void take_snapshot() {
+    mark_escaped();
+    result_.snapshot = state_;
+    result_.snapshot_plan = plan_;
+  }
+
+  // Executes to `t`, stopping at the snapshot time on the way. Cutting the execution there
+  // changes nothing: the state at any time is where the plan's schedule continues from.
+  void advance_to(double t) {
+    if (snapshot_pending() && *options_.snapshot_at_s < t) {
+      execute_until(*options_.snapshot_at_s);
+      take_snapshot();
+    }
+    execute_until(t);
+  }
+
   void fire_appears(int j) {
     state_.fires[j] = {FireStatus::burning, world_.initial_area(j)};
     ++known_;

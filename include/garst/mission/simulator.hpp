@@ -37,6 +37,9 @@ struct SimulateOptions {
   int threads = 1;
   EvaluationOptions evaluation;  // κ of the plans' objective; the policy is always skip
   bool clairvoyant = true;       // also solve the mission knowing every event in advance
+  // Keep the state at this time (after the events at it, before their re-plan), with the plan
+  // then in force: a state file for `garst replan`, or a re-plan to measure.
+  std::optional<double> snapshot_at_s;
   std::function<void(const std::string&)> progress;
 };
 
@@ -74,6 +77,8 @@ struct MissionResult {
   std::vector<FireStatus> final_status;  // per mission fire: out or escaped (or burning)
   Metrics metrics;                       // of the executed mission (docs/dynamic.md#metrics)
   std::optional<Metrics> clairvoyant;
+  std::optional<MissionState> snapshot;  // at SimulateOptions::snapshot_at_s
+  Routes snapshot_plan;                  // mission indices: the plan's remainder then
 };
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options);
