@@ -131,16 +131,9 @@ json mission_to_json(const MissionRecord& r) {
   const MissionResult& m = *r.result;
   json status = json::array();
   for (const FireStatus f : m.final_status) status.push_back(status_name(f));
-  json routes = json::array();  // what each UAV put out, in order: comparable with `solve`'s
-  for (int i = 0; i < s.num_uavs(); ++i) {
-    json route = json::array();
-    for (const ExecutedTask& t : m.tasks)
-      if (t.uav == i && t.completed) route.push_back(t.fire);
-    routes.push_back(route);
-  }
   json doc = {{"solver", r.solver},
               {"replan", r.replan},
-              {"routes", routes},
+              {"routes", m.executed_routes(s.num_uavs())},
               {"seed", r.seed},
               {"tasks", tasks_to_json(s, m.tasks)},
               {"flights", flights_to_json(m.flights)},

@@ -52,6 +52,11 @@ json compare_to_json(const CompareResult& r) {
                            {"best_hits", row.best_hits},
                            {"median_runtime_s", number_or_null(row.median_runtime_s)},
                            {"median_cpu_s", number_or_null(row.median_cpu_s)}});
+  for (std::size_t k = 0; k < r.rows.size(); ++k)
+    if (const auto& c = r.rows[k].clairvoyant)
+      doc["rows"][k]["clairvoyant"] = {{"successes", c->successes},
+                                       {"mean_infeasible", c->mean_infeasible},
+                                       {"mean_quench_s", c->mean_quench_s}};
   for (const CompareRun& run : r.runs) {
     json j = {{"instance", r.instance_names[run.instance]},
               {"solver", run.solver},
@@ -65,6 +70,7 @@ json compare_to_json(const CompareResult& r) {
       j["info"] = report_to_json(run.report);
       j["proven_optimal"] = run.proven_optimal();
       j["gap_pct"] = number_or_null(gap_pct(run.objective(), r.best_known[run.instance]));
+      if (run.clairvoyant) j["clairvoyant"] = metrics_to_json(*run.clairvoyant);
     } else {
       j["refusal"] = run.refusal;
     }
@@ -75,10 +81,13 @@ json compare_to_json(const CompareResult& r) {
 
 std::string compare_to_csv(const CompareResult& r) {
   std::ostringstream out;
-  start_csv(
-      out,
-      "instance,solver,seed,ran,success,infeasible,total_quench_time_s,completion_time_s,mean_fer,"
-      "runtime_s,proven_optimal,gap_pct,cpu_s");
+  // An online study adds the clairvoyant plan's two figures to every run.
+  const bool online = !r.rows.empty() && r.rows[0].clairvoyant;
+  start_csv(out, online ? "instance,solver,seed,ran,success,infeasible,total_quench_time_s,"
+                          "completion_time_s,mean_fer,runtime_s,proven_optimal,gap_pct,cpu_s,"
+                          "clairvoyant_infeasible,clairvoyant_total_quench_time_s"
+                        : "instance,solver,seed,ran,success,infeasible,total_quench_time_s,"
+                          "completion_time_s,mean_fer,runtime_s,proven_optimal,gap_pct,cpu_s");
   for (const CompareRun& run : r.runs) {
     out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran
         << ",";
@@ -86,8 +95,10 @@ std::string compare_to_csv(const CompareResult& r) {
       metrics_csv(out, run.metrics);
       out << "," << run.runtime_s << "," << run.proven_optimal() << ","
           << gap_pct(run.objective(), r.best_known[run.instance]) << "," << run.cpu_s;
+      if (online && run.clairvoyant)
+        out << "," << run.clairvoyant->infeasible << "," << run.clairvoyant->total_quench_time_s;
     } else {
-      out << ",,,,,,,,";
+      out << (online ? ",,,,,,,,,," : ",,,,,,,,");
     }
     out << "\n";
   }

@@ -344,6 +344,13 @@ class Simulation {
 
 }  // namespace
 
+Routes MissionResult::executed_routes(int uavs) const {
+  Routes routes(uavs);
+  for (const ExecutedTask& t : tasks)
+    if (t.completed) routes[t.uav].push_back(t.fire);
+  return routes;
+}
+
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options) {
   return Simulation(mission, rng, options).run();
 }

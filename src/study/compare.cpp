@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "garst/study/study_run.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst {
@@ -31,21 +32,22 @@ std::vector<Instance> load_instances(const CompareOptions& o) {
   return out;
 }
 
-CompareRun run_one(const Scenario& s, const Solver& solver, std::uint64_t seed,
-                   const SolveOptions& options) {
+CompareRun run_one(const Scenario& s, const std::string& solver, const OptionMap& solver_options,
+                   std::uint64_t seed, const CompareOptions& o) {
   CompareRun run;
-  run.solver = solver.name();
+  run.solver = solver;
   run.seed = seed;
   Rng rng(seed);
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   try {
-    SolveResult result = solver.solve(s, rng, options);
+    StudyRunResult result = run_study_solver(s, solver, solver_options, rng, o.solve, o.online);
     run.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     run.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.routes = std::move(result.routes);
     run.report = std::move(result.report);
-    run.metrics = evaluate(s, run.routes, options.evaluation).metrics;
+    run.metrics = result.metrics;
+    run.clairvoyant = result.clairvoyant;
     run.ran = true;
   } catch (const InputError& e) {
     run.refusal = e.what();
@@ -73,6 +75,12 @@ CompareRow summarise(const std::string& solver, const CompareResult& r) {
     row.mean_quench_s += run.metrics.total_quench_time_s;
     runtimes.push_back(run.runtime_s);
     cpu_times.push_back(run.cpu_s);
+    if (run.clairvoyant) {
+      if (!row.clairvoyant) row.clairvoyant = CompareRow::Clairvoyant{};
+      row.clairvoyant->successes += run.clairvoyant->success;
+      row.clairvoyant->mean_infeasible += run.clairvoyant->infeasible;
+      row.clairvoyant->mean_quench_s += run.clairvoyant->total_quench_time_s;
+    }
     const double gap = gap_pct(run.objective(), r.best_known[run.instance]);
     if (!std::isnan(gap)) {
       ++row.gap_defined;
@@ -83,6 +91,10 @@ CompareRow summarise(const std::string& solver, const CompareResult& r) {
   if (row.ran > 0) {
     row.mean_infeasible /= row.ran;
     row.mean_quench_s /= row.ran;
+    if (row.clairvoyant) {
+      row.clairvoyant->mean_infeasible /= row.ran;
+      row.clairvoyant->mean_quench_s /= row.ran;
+    }
   }
   row.mean_gap_pct = row.gap_defined > 0 ? gap_sum / row.gap_defined : NAN;
   row.median_runtime_s = median(runtimes);
@@ -100,13 +112,13 @@ double gap_pct(const Objective& run, const Objective& best) {
 
 CompareResult run_comparison(const CompareOptions& o) {
   if (o.solvers.empty()) throw InputError("compare needs at least one solver");
-  std::vector<std::unique_ptr<Solver>> solvers;
+  std::vector<OptionMap> options;  // per solver of the list
   for (const auto& name : o.solvers) {
     if (std::count(o.solvers.begin(), o.solvers.end(), name) > 1)
       throw InputError("compare: the solver list names " + name + " twice");
     const auto given = o.solver_options.find(name);
-    solvers.push_back(
-        make_solver(name, given == o.solver_options.end() ? OptionMap{} : given->second));
+    options.push_back(given == o.solver_options.end() ? OptionMap{} : given->second);
+    make_solver(name, options.back());  // fail fast on an unknown name or option
   }
   const std::vector<Instance> instances = load_instances(o);
 
@@ -117,8 +129,8 @@ CompareResult run_comparison(const CompareOptions& o) {
     r.instance_names.push_back(instances[k].name);
     Objective best{instances[k].scenario.num_fires() + 1, 0};
     bool proven = false;
-    for (const auto& solver : solvers) {
-      CompareRun run = run_one(instances[k].scenario, *solver, seed, o.solve);
+    for (std::size_t v = 0; v < o.solvers.size(); ++v) {
+      CompareRun run = run_one(instances[k].scenario, o.solvers[v], options[v], seed, o);
       run.instance = static_cast<int>(k);
       if (run.ran && !proven && (run.proven_optimal() || run.objective() < best)) {
         best = run.objective();
@@ -132,7 +144,7 @@ CompareResult run_comparison(const CompareOptions& o) {
       o.progress("compare: instance " + std::to_string(k + 1) + "/" +
                  std::to_string(instances.size()) + " done");
   }
-  for (const auto& solver : solvers) r.rows.push_back(summarise(solver->name(), r));
+  for (const auto& solver : o.solvers) r.rows.push_back(summarise(solver, r));
   return r;
 }
 

@@ -79,6 +79,9 @@ struct MissionResult {
   std::optional<Metrics> clairvoyant;
   std::optional<MissionState> snapshot;  // at SimulateOptions::snapshot_at_s
   Routes snapshot_plan;                  // mission indices: the plan's remainder then
+
+  // Per UAV, the fires it put out, in order: with no event, the routes of `solve`'s plan.
+  Routes executed_routes(int uavs) const;
 };
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options);

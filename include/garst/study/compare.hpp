@@ -4,11 +4,13 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "garst/mission/simulator.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/solver.hpp"
 
@@ -29,6 +31,9 @@ struct CompareOptions {
   std::map<std::string, OptionMap> solver_options;  // by solver name; a solver not named: defaults
   std::vector<NamedScenario> scenarios;  // solved in this order instead of generated instances
   SolveOptions solve;                    // time limit, threads, evaluation options for each solve
+  // Run every scenario as a mission (docs/dynamic.md) with this re-plan policy, `solve`'s budget
+  // for each plan; every run then reports the clairvoyant plan's metrics too.
+  std::optional<mission::ReplanPolicy> online;
   std::function<void(const std::string&)> progress;
 };
 
@@ -39,11 +44,12 @@ struct CompareRun {
   bool ran = false;     // false when the solver refused the instance (e.g. too large for exact)
   std::string refusal;  // its message
   Metrics metrics;
-  double runtime_s = 0;  // wall clock
-  double cpu_s = 0;      // process CPU time (std::clock) of the solve: robust to a loaded machine
-                         // with --threads 1; with more threads it sums them
-  Routes routes;         // the plan returned
-  SolveReport report;    // the solver's own report (e.g. exact's proof, memetic's moves)
+  std::optional<Metrics> clairvoyant;  // online runs: the plan that knew every event
+  double runtime_s = 0;                // wall clock
+  double cpu_s = 0;    // process CPU time (std::clock) of the solve: robust to a loaded machine
+                       // with --threads 1; with more threads it sums them
+  Routes routes;       // the plan returned
+  SolveReport report;  // the solver's own report (e.g. exact's proof, memetic's moves)
   Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
   bool proven_optimal() const { return report.proven_optimal.value_or(false); }
 };
@@ -59,6 +65,12 @@ struct CompareRow {
   int best_hits = 0;        // instances where it equals the best known (to 1e-9 relative)
   double median_runtime_s = 0;
   double median_cpu_s = 0;
+  // Online studies: the same figures for the clairvoyant plans of the same runs.
+  struct Clairvoyant {
+    int successes = 0;
+    double mean_infeasible = 0, mean_quench_s = 0;
+  };
+  std::optional<Clairvoyant> clairvoyant;
 };
 
 struct CompareResult {

@@ -1,0 +1,32 @@
+#include "garst/study/study_run.hpp"
+
+namespace garst {
+
+StudyRunResult run_study_solver(const Scenario& s, const std::string& solver,
+                                const OptionMap& solver_options, Rng& rng,
+                                const SolveOptions& options,
+                                std::optional<mission::ReplanPolicy> online) {
+  StudyRunResult out;
+  if (!online) {
+    SolveResult r = make_solver(solver, solver_options)->solve(s, rng, options);
+    out.routes = std::move(r.routes);
+    out.report = std::move(r.report);
+    out.metrics = evaluate(s, out.routes, options.evaluation).metrics;
+    return out;
+  }
+  mission::SimulateOptions m;
+  m.solver = solver;
+  m.solver_options = solver_options;
+  m.replan = *online;
+  m.plan_time_limit_s = options.time_limit_s;
+  m.plan_evaluations = options.evaluation_limit;
+  m.threads = options.threads;
+  m.evaluation = options.evaluation;
+  const mission::MissionResult r = mission::simulate(s, rng, m);
+  out.routes = r.executed_routes(s.num_uavs());
+  out.metrics = r.metrics;
+  out.clairvoyant = r.clairvoyant;
+  return out;
+}
+
+}  // namespace garst
