@@ -4,6 +4,8 @@
 #include <limits>
 #include <queue>
 
+#include "garst/solvers/warm_start.hpp"
+
 namespace garst {
 namespace {
 
@@ -260,7 +262,12 @@ CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock,
   const int cap = params.max_rounds > 0 ? params.max_rounds : 2 * n * quiet_needed + 10;
   int quiet = 0;
   while (run.rounds < cap) {
+    if (params.max_bundle_builds > 0 && run.bundle_builds + m > params.max_bundle_builds) {
+      run.budget_spent = true;
+      break;
+    }
     const int round = ++run.rounds;
+    run.bundle_builds += m;
     const std::vector<CbbaAgent> before = run.agents;
     for (int i = 0; i < m; ++i) {
       // Out of time mid-round: the bundles stand as they are, unreconciled; cbba_routes settles
@@ -399,12 +406,18 @@ SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions
   const Stopwatch clock(options.time_limit_s);
   CbbaParams params = params_;
   params.reward = params_.reward_value(options.evaluation.kappa);
+  params.max_bundle_builds = options.evaluation_limit;
   const CbbaRun run = run_cbba(scenario, params, clock, options.progress);
   SolveResult result;
   CbbaResolution resolution;
   result.routes = cbba_routes(scenario, run, *params.reward, &resolution, clock);
+  // CBBA builds its bundles from scratch and has no place for a plan: the warm start is only
+  // the floor of the result (docs/cbba.md#warm-start-and-budget).
+  keep_initial_if_better(scenario, options, result);
   result.report.iterations = run.rounds;
+  result.report.evaluations = run.bundle_builds;
   result.report.stopped_by_time_limit = run.timed_out || resolution.insertion_cut;
+  result.report.stopped_by_evaluation_limit = run.budget_spent;
   result.report.extra = {{"last_change_round", run.last_change_round},
                          {"messages", run.messages},
                          {"converged", run.converged},

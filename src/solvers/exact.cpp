@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "garst/solvers/greedy.hpp"
+#include "garst/solvers/warm_start.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/stopwatch.hpp"
 
@@ -408,18 +409,24 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
   return table;
 }
 
+// options.evaluation_limit does not apply: the DP scores no plans (docs/exact.md). A warm start
+// is only the floor of the result (an optimum is never beaten; a best-effort answer may be).
 SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
+  checked_initial_routes(scenario, options);
   Budget budget(limits_, options.time_limit_s);
   try {
-    return solve_exact(scenario, limits_, budget);
+    SolveResult result = solve_exact(scenario, limits_, budget);
+    keep_initial_if_better(scenario, options, result);
+    return result;
   } catch (const OutOfReach& e) {
     const std::string why = "exact: instance out of reach (" + e.reason + ")";
     if (!(options.time_limit_s < kInf))
       throw InputError(why +
                        "; use a smaller instance, or set a time limit for a best-effort answer");
-    // Best effort: the optimum was not proved, return the greedy plan.
+    // Best effort: the optimum was not proved, return the greedy plan (or the warm start).
     SolveResult result;
     result.routes = greedy_routes(scenario);
+    keep_initial_if_better(scenario, options, result);
     const Objective o = evaluate_objective(scenario, result.routes);
     result.report.proven_optimal = false;
     result.report.stopped_by_time_limit = e.by_clock;

@@ -6,6 +6,7 @@
 
 #include "garst/solvers/ga_operators.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "garst/solvers/warm_start.hpp"
 #include "garst/util/stopwatch.hpp"
 
 namespace garst {
@@ -63,14 +64,17 @@ class GarstRun {
     return x;
   }
 
-  // Generation 0: the greedy seed, then random chromosomes kept only with at most
+  // Generation 0: the warm start's chromosome (if any), the greedy seed, then random chromosomes
+  // kept only with at most
   // max_initial_infeasible infeasible tasks. A slot gets initial_tries draws; when none passes,
   // it takes the best draw by the lexicographic objective (the paper does not say what happens
   // when the filter cannot be met, e.g. in crowded scenarios where every order misses some fire).
-  Chromosomes initial_population() {
+  // The warm start is one of the N, not an extra one; the elites keep it (or better) to the end.
+  Chromosomes initial_population(const Routes* warm_start) {
     Chromosomes p;
     const int n = s_.num_fires(), m = s_.num_uavs();
-    if (params_.greedy_seed && params_.population > 0)
+    if (warm_start && params_.population > 0) p.push_back(score(to_chromosome(*warm_start, n)));
+    if (params_.greedy_seed && static_cast<int>(p.size()) < params_.population)
       p.push_back(score(to_chromosome(greedy_routes(s_), n)));
     while (static_cast<int>(p.size()) < params_.population) {
       ScoredChromosome slot = score(ga::random_chromosome(n, m, rng_));
@@ -179,18 +183,25 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
                                const SolveOptions& options) const {
   const Stopwatch clock(options.time_limit_s);
   auto out_of_time = [&] { return clock.expired(); };
+  const Routes* warm_start = checked_initial_routes(scenario, options);
   GarstRun run(scenario, params_, options, rng);
   SolveResult result;
-  Chromosomes population = run.initial_population();
+  Chromosomes population = run.initial_population(warm_start);
   sort_by_fitness(population);
   result.history.push_back(record(0, population));
   const auto initial = result.history.front();
 
   int generation = 0;
-  bool stopped_early = false;
+  bool stopped_early = false, budget_spent = false;
   while (generation < params_.generations) {
     if (out_of_time()) {  // checked between generations only
       stopped_early = true;
+      break;
+    }
+    // The evaluation budget too: a generation once begun is finished, so a run may pass the
+    // limit by one generation's evaluations (docs/garst-ga.md#warm-start-and-budget).
+    if (evaluation_budget_spent(options, run.evaluations())) {
+      budget_spent = true;
       break;
     }
     population = run.next_generation(population);
@@ -203,9 +214,13 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
   } else {
     result.routes = to_routes(run.best().chromosome);
   }
+  // to_chromosome may make a warm start worse (it gives every UAV a fire), so the plan itself is
+  // the floor, not only its chromosome.
+  keep_initial_if_better(scenario, options, result);
   result.report.iterations = generation;
   result.report.evaluations = run.evaluations();
   result.report.stopped_by_time_limit = stopped_early;
+  result.report.stopped_by_evaluation_limit = budget_spent;
   result.report.initial_population = initial;
   result.report.final_population = result.history.back();
   return result;

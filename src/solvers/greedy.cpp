@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "garst/solvers/warm_start.hpp"
+
 namespace garst {
 
 Routes greedy_routes(const Scenario& s) {
@@ -46,9 +48,11 @@ const OptionTable<GreedyParams>& GreedySolver::option_table() {
   return table;
 }
 
-SolveResult GreedySolver::solve(const Scenario& scenario, Rng&, const SolveOptions&) const {
+// A construction: a warm start is only the floor of its result.
+SolveResult GreedySolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   SolveResult result;
   result.routes = greedy_routes(scenario);
+  keep_initial_if_better(scenario, options, result);
   return result;
 }
 

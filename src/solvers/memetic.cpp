@@ -10,6 +10,7 @@
 #include "garst/search/local_search.hpp"
 #include "garst/search/neighbours.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "garst/solvers/warm_start.hpp"
 #include "garst/util/worker_pool.hpp"
 
 namespace garst {
@@ -174,12 +175,21 @@ class Memetic {
     return s.num_fires() >= params.parallel_from_fires ? std::max(1, options.threads) : 1;
   }
   bool out_of_time() const { return clock_.expired(); }
+  // The evaluation budget counts searched plans (admit), checked between batches only: the
+  // jobs of a batch all run to the end, so where the run stops never depends on thread timing.
+  bool budget_spent() const { return evaluation_budget_spent(options_, evaluations_); }
   bool should_stop() const {
-    return out_of_time() || iterations_ >= params_.max_iterations ||
+    return out_of_time() || budget_spent() || iterations_ >= params_.max_iterations ||
            since_best_ >= params_.stop_after;
   }
+  // At most `wanted` more jobs beside `pending` ones, fewer when the budget has less left.
+  int jobs_within_budget(int wanted, std::size_t pending = 0) const {
+    const auto pending_jobs = static_cast<std::int64_t>(pending);
+    return static_cast<int>(
+        std::min<std::int64_t>(wanted, evaluations_left(options_, evaluations_ + pending_jobs)));
+  }
 
-  void start_population();
+  void start_population(const Routes* warm_start = nullptr);
   Routes random_plan();
   Routes crossover(const Individual& a, const Individual& b);
   int tournament(const std::vector<double>& fitness);
@@ -211,6 +221,7 @@ class Memetic {
   double penalty_ = 1;
   int best_infeasible_at_batch_ = 0;  // the best's infeasible count when the batch began
   std::int64_t iterations_ = 0, since_best_ = 0, since_restart_ = 0;
+  std::int64_t evaluations_ = 0;  // plans searched and admitted: the evaluation budget's unit
   int restarts_ = 0, generations_ = 0;
   int window_children_ = 0, window_feasible_ = 0;
   double last_share_ = 0;
@@ -327,6 +338,7 @@ void Memetic::improve(std::vector<Job>& jobs, bool check_time) {
 }
 
 void Memetic::admit(Job& job, bool count_as_child) {
+  ++evaluations_;
   if (count_as_child) {
     ++iterations_;
     ++since_best_;
@@ -392,10 +404,14 @@ void Memetic::report_progress() {
 // children, and the same random draws in the same order as building them `batch` at a time
 // (nothing between two batches used the Rng), so the plan is the same as with small batches.
 // The time limit is checked before each plan's search instead of between batches.
-void Memetic::start_population() {
+// A warm start (the first start only) joins the random plans and is searched like them; the
+// evaluation budget may cut the random plans, never the warm start.
+void Memetic::start_population(const Routes* warm_start) {
   population_.clear();
   std::vector<Job> jobs;
-  for (int j = 0; j < params_.initial; ++j)
+  if (warm_start) jobs.push_back(make_job(*warm_start, rng_.child_seed(), false));
+  const int random_plans = jobs_within_budget(params_.initial, jobs.size());
+  for (int j = 0; j < random_plans; ++j)
     jobs.push_back(make_job(random_plan(), rng_.child_seed(), false));
   improve(jobs, true);
   for (auto& job : jobs)
@@ -404,16 +420,24 @@ void Memetic::start_population() {
 }
 
 SolveResult Memetic::run() {
-  // The greedy plan is the floor: the result is never worse than it.
+  // The greedy plan and the warm start are the floor: the result is never worse than either,
+  // even when the clock stops the run before their local search.
   Job seed = make_job(greedy_routes(s_), rng_.child_seed(), false);
   best_ = {seed.routes, evaluate_objective(s_, seed.routes, options_.evaluation.policy), {}};
+  const Routes* warm_start = checked_initial_routes(s_, options_);
+  if (warm_start) {
+    const Objective warm = evaluate_objective(s_, *warm_start, options_.evaluation.policy);
+    if (warm < best_.objective) best_ = {*warm_start, warm, {}};
+  }
   double served = std::max(1, s_.num_fires() - best_.objective.infeasible);
   penalty_ = best_.objective.total_quench > 0 ? 2.0 * best_.objective.total_quench / served : 100.0;
   std::vector<Job> first{seed};
   best_infeasible_at_batch_ = best_.objective.infeasible;
   improve(first);
   admit(first[0], false);
-  start_population();
+  // Restarts begin from random plans only: they are there to leave the basin the search is in,
+  // and best_ already keeps the warm start.
+  start_population(warm_start);
 
   while (!should_stop()) {
     if (since_restart_ >= params_.restart_after) {
@@ -424,7 +448,8 @@ SolveResult Memetic::run() {
     }
     const auto fitness = population_.biased_fitness(params_.elite, params_.closest);
     std::vector<Job> jobs;
-    for (int j = 0; j < params_.batch; ++j) {
+    const int children = jobs_within_budget(params_.batch);
+    for (int j = 0; j < children; ++j) {
       const int a = tournament(fitness), b = tournament(fitness);
       jobs.push_back(make_job(crossover(population_[a], population_[b]), rng_.child_seed(), true));
     }
@@ -442,7 +467,9 @@ SolveResult Memetic::run() {
   for (const auto& w : workers_) moves += w->search.moves_evaluated();
   SolveResult result{best_.routes, history_, {}};
   result.report.iterations = iterations_;
+  result.report.evaluations = evaluations_;
   result.report.stopped_by_time_limit = stopped_by_time_limit;
+  result.report.stopped_by_evaluation_limit = budget_spent();
   result.report.extra = {
       {"restarts", restarts_}, {"local_search_moves", moves}, {"penalty", penalty_}};
   return result;
@@ -452,8 +479,11 @@ SolveResult Memetic::run() {
 
 SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
                           const MemeticParams& params) {
-  if (scenario.num_fires() == 0 || scenario.num_uavs() == 0)
-    return {greedy_routes(scenario), {}, {}};
+  if (scenario.num_fires() == 0 || scenario.num_uavs() == 0) {
+    SolveResult trivial{greedy_routes(scenario), {}, {}};
+    keep_initial_if_better(scenario, options, trivial);
+    return trivial;
+  }
   Memetic search(scenario, rng, options, params);
   return search.run();
 }

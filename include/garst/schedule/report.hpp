@@ -22,6 +22,8 @@ struct SolveReport {
   std::optional<std::int64_t> evaluations;  // plans scored by the evaluator
   std::optional<GenerationRecord> initial_population, final_population;
   nlohmann::json extra = nlohmann::json::object();  // solver-specific facts only
+  // SolveOptions::evaluation_limit cut the run (its unit: `evaluations`, see the solver's doc)
+  bool stopped_by_evaluation_limit = false;
   friend bool operator==(const SolveReport&, const SolveReport&) = default;
 };
 

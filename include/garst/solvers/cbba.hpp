@@ -33,6 +33,9 @@ struct CbbaParams {
   // the rounds of CBBA by n·D).
   int max_rounds = 0;
   double progress_every_s = 2.0;  // seconds between progress lines on stderr
+  // Bundle builds allowed (one agent building its bundle in one round; 0 = no limit). Checked
+  // before each round: a round that would pass it is not begun (SolveOptions::evaluation_limit).
+  std::int64_t max_bundle_builds = 0;
 };
 
 // One agent's local knowledge (Choi et al.'s b_i, p_i, y_i, z_i, s_i).
@@ -55,6 +58,10 @@ struct CbbaRun {
   std::int64_t messages = 0;  // one per directed edge per round
   bool converged = false;     // stopped because no state changed for max(D, 1) rounds
   bool timed_out = false;     // stopped by the clock (possibly mid-round)
+  // One per agent per round begun; budget_spent: stopped because the next round would pass
+  // CbbaParams::max_bundle_builds.
+  std::int64_t bundle_builds = 0;
+  bool budget_spent = false;
 };
 
 // Neighbour lists: i and k are neighbours iff their starts are at most `radius` metres apart.
@@ -91,7 +98,9 @@ CbbaAction cbba_decide(int receiver, int sender, int sender_winner, double sende
                        int receiver_winner, double receiver_bid,
                        const std::vector<int>& sender_time, const std::vector<int>& receiver_time);
 
-// report: iterations = rounds; extra: the run's graph, convergence and conflict facts.
+// report: iterations = rounds; evaluations = bundle builds (the unit of
+// SolveOptions::evaluation_limit, docs/cbba.md#warm-start-and-budget); extra: the run's graph,
+// convergence and conflict facts.
 class CbbaSolver final : public Solver {
  public:
   using Params = CbbaParams;

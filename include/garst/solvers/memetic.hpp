@@ -40,7 +40,9 @@ struct MemeticParams {
 SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
                           const MemeticParams& params);
 
-// report: iterations = children made; extra: restarts, local_search_moves, penalty.
+// report: iterations = children made; evaluations = plans searched (greedy, warm start, start
+// plans, children: the unit of SolveOptions::evaluation_limit); extra: restarts,
+// local_search_moves, penalty.
 class MemeticSolver final : public Solver {
  public:
   using Params = MemeticParams;

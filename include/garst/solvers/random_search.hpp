@@ -15,7 +15,7 @@ struct RandomSearchParams {
   std::int64_t evaluations = nominal_evaluations(GarstParams{});
 };
 
-// report: evaluations (= iterations).
+// report: iterations = draws; evaluations = draws, plus one for a warm start (its incumbent).
 class RandomSearchSolver final : public Solver {
  public:
   using Params = RandomSearchParams;

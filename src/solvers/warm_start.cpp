@@ -1,0 +1,31 @@
+#include "garst/solvers/warm_start.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace garst {
+
+const Routes* checked_initial_routes(const Scenario& scenario, const SolveOptions& options) {
+  if (!options.initial_routes) return nullptr;
+  if (auto problem = validate_routes(scenario, *options.initial_routes))
+    throw std::invalid_argument("SolveOptions::initial_routes: " + *problem);
+  return &*options.initial_routes;
+}
+
+void keep_initial_if_better(const Scenario& scenario, const SolveOptions& options,
+                            SolveResult& result) {
+  const Routes* initial = checked_initial_routes(scenario, options);
+  if (!initial) return;
+  const InfeasiblePolicy policy = options.evaluation.policy;
+  if (evaluate_objective(scenario, *initial, policy) <
+      evaluate_objective(scenario, result.routes, policy))
+    result.routes = *initial;
+}
+
+std::int64_t evaluations_left(const SolveOptions& options, std::int64_t evaluations) {
+  if (options.evaluation_limit <= 0) return std::numeric_limits<std::int64_t>::max();
+  return std::max<std::int64_t>(0, options.evaluation_limit - evaluations);
+}
+
+}  // namespace garst
