@@ -29,7 +29,7 @@ std::string default_output(const std::string& scenario_path) {
 
 void add_solve(CLI::App& app) {
   struct Args {
-    std::string scenario, output, svg, geojson, solver = "memetic";
+    std::string scenario, output, svg, geojson, initial, solver = "memetic";
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
@@ -46,6 +46,13 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
   cmd->add_option("--time-limit", args->options.time_limit_s, "Wall-clock limit, s")
       ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--evaluation-limit", args->options.evaluation_limit,
+                  "Stop after about this many plans scored (0 = none); unlike the clock, the "
+                  "same on every machine")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000'000}));
+  cmd->add_option("--initial", args->initial,
+                  "Warm start: a solution file whose routes the solver starts from and never "
+                  "returns worse than");
   cmd->add_option("--threads", args->options.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
@@ -65,6 +72,9 @@ void add_solve(CLI::App& app) {
     const Scenario scenario(io::read_any_scenario(args->scenario, &geo));
     if (!args->geojson.empty() && !geo.projection)
       throw InputError("--geojson needs a .geojson scenario (got " + args->scenario + ")");
+    // Checked here against the scenario, so that a bad file is an InputError naming it.
+    if (!args->initial.empty())
+      args->options.initial_routes = io::read_routes_file(args->initial, scenario);
     OptionMap options = solver_option_map(args->solver_options, {args->solver})[args->solver];
     if (args->comm_radius) options["comm_radius"] = *args->comm_radius;
     const std::unique_ptr<Solver> solver = make_solver(args->solver, options);
