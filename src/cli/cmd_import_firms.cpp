@@ -1,4 +1,5 @@
 // garst import-firms: NASA FIRMS active-fire CSV -> GeoJSON scenario (docs/geo.md).
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -11,11 +12,23 @@
 
 namespace garst::cli {
 
+namespace {
+
+// ", appearing over 0–144000 s from t0 2020-09-30T05:45Z", or "" for a static scenario.
+std::string appearances(const io::FirmsImportReport& report) {
+  if (!report.t0) return "";
+  return ", appearing over 0-" + std::to_string(std::llround(report.last_appears_s)) + " s from t0 " +
+         io::firms_time_text(*report.t0);
+}
+
+}  // namespace
+
 void add_import_firms(CLI::App& app) {
   struct Args {
-    std::string csv, output, bbox, since, radius = "frp";
+    std::string csv, output, bbox, since, t0, radius = "frp";
     std::vector<std::string> uavs;
     double cluster_distance = 0;
+    bool static_fires = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -32,6 +45,12 @@ void add_import_firms(CLI::App& app) {
                   "Merge detections closer than this (m) into one fire; 0 = one fire per detection")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e5));
+  cmd->add_flag("--static", args->static_fires,
+                "Every fire at t = 0 (no appears_s): drop the acquisition times");
+  cmd->add_option("--t0", args->t0,
+                  "t = 0 of appears_s, YYYY-MM-DD[Thh:mm] (UTC; default: the earliest detection "
+                  "kept)")
+      ->excludes("--static");
   cmd->add_option("-o,--output", args->output, "Scenario file (.geojson; default: stdout)");
   cmd->callback([args] {
     io::FirmsImport options;
@@ -39,6 +58,8 @@ void add_import_firms(CLI::App& app) {
     if (!args->since.empty()) options.since = parse_firms_time(args->since, "--since");
     options.radius = parse_radius_rule(args->radius, "--radius-from");
     options.cluster_distance = args->cluster_distance;
+    options.keep_times = !args->static_fires;
+    if (!args->t0.empty()) options.time_origin = parse_firms_time(args->t0, "--t0");
     for (const auto& u : args->uavs) options.uavs.push_back(parse_lonlat(u, "--uav"));
     if (options.uavs.empty())
       throw InputError(
@@ -56,8 +77,8 @@ void add_import_firms(CLI::App& app) {
       io::write_file_atomic(args->output, text);
     std::cerr << args->csv << ": " << report.rows << " detections, " << report.kept
               << " kept by the filters, " << report.fires << " fires, " << options.uavs.size()
-              << " UAV bases" << (args->output.empty() ? "" : "; written to " + args->output)
-              << "\n";
+              << " UAV bases" << appearances(report)
+              << (args->output.empty() ? "" : "; written to " + args->output) << "\n";
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -56,13 +57,26 @@ std::optional<int> parse_hhmm(std::string_view t) {
   return v;
 }
 
-std::string format_time(FirmsTime t) {
+}  // namespace
+
+std::int64_t firms_epoch_seconds(FirmsTime t) {
+  using namespace std::chrono;
+  const year_month_day day{year(static_cast<int>(t / 100000000)),
+                           month(static_cast<unsigned>(t / 1000000 % 100)),
+                           std::chrono::day(static_cast<unsigned>(t / 10000 % 100))};
+  const std::int64_t days = sys_days(day).time_since_epoch().count();
+  return days * 86400 + (t / 100 % 100) * 3600 + (t % 100) * 60;
+}
+
+std::string firms_time_text(FirmsTime t) {
   char text[32];
   std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02dZ", static_cast<int>(t / 100000000),
                 static_cast<int>(t / 1000000 % 100), static_cast<int>(t / 10000 % 100),
                 static_cast<int>(t / 100 % 100), static_cast<int>(t % 100));
   return text;
 }
+
+namespace {
 
 std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> fields;
@@ -336,7 +350,10 @@ struct Cluster {
   bool all_frp = true;
 };
 
-json fire_feature(const Cluster& c, const LocalProjection& projection, std::size_t number) {
+// A fire appears when its first detection was acquired (a merged fire: its earliest member),
+// counted in seconds from t0; nullopt = a static scenario (no appears_s written).
+json fire_feature(const Cluster& c, const LocalProjection& projection, std::size_t number,
+                  std::optional<FirmsTime> t0) {
   const LonLat at = projection.inverse({c.wx / c.weight, c.wy / c.weight});
   FirmsTime first = c.members.front()->acquired, last = first;
   for (const auto* m : c.members)
@@ -348,9 +365,10 @@ json fire_feature(const Cluster& c, const LocalProjection& projection, std::size
             {"radius", std::sqrt(c.area / std::numbers::pi)},
             {"detections", c.members.size()},
             {"first_line", head.line},
-            {"first_seen", format_time(first)},
-            {"last_seen", format_time(last)}};
+            {"first_seen", firms_time_text(first)},
+            {"last_seen", firms_time_text(last)}};
   if (c.all_frp) p["frp_mw"] = c.frp;
+  if (t0) p["appears_s"] = static_cast<double>(firms_epoch_seconds(first) - firms_epoch_seconds(*t0));
   if (c.members.size() == 1 && !head.confidence.empty()) p["confidence"] = head.confidence;
   if (c.members.size() == 1 && !head.satellite.empty()) p["satellite"] = head.satellite;
   auto round9 = [](double v) { return std::round(v * 1e9) / 1e9; };
@@ -439,11 +457,34 @@ std::vector<Cluster> build_clusters(const FirmsTable& table, const FirmsImport& 
   return clusters;
 }
 
+// t = 0 of appears_s: --t0, else the earliest detection kept (so the mission opens with its first
+// report, whatever the filters cut); nullopt when times are not kept.
+std::optional<FirmsTime> time_origin(const FirmsImport& options,
+                                     const std::vector<FirmsDetection>& kept) {
+  if (!options.keep_times) return std::nullopt;
+  auto by_time = [](const FirmsDetection& a, const FirmsDetection& b) {
+    return a.acquired < b.acquired;
+  };
+  const auto [earliest, latest] = std::minmax_element(kept.begin(), kept.end(), by_time);
+  const FirmsTime t0 = options.time_origin.value_or(earliest->acquired);
+  if (t0 > earliest->acquired)
+    throw InputError("import-firms: --t0 " + firms_time_text(t0) +
+                     " is after the earliest detection kept (" +
+                     firms_time_text(earliest->acquired) + ", line " +
+                     std::to_string(earliest->line) + "): no fire may appear before t = 0");
+  constexpr std::int64_t kMaxAppearance = 1000000000;  // s, the scenario readers' time limit
+  if (firms_epoch_seconds(latest->acquired) - firms_epoch_seconds(t0) > kMaxAppearance)
+    throw InputError("import-firms: --t0 " + firms_time_text(t0) +
+                     " is more than 1e9 s before the latest detection kept (" +
+                     firms_time_text(latest->acquired) + ")");
+  return t0;
+}
+
 // The mission: the default rates written out, and how the scenario was made.
 json mission_properties(const FirmsTable& table, const FirmsImport& options,
-                        std::size_t detections) {
+                        std::size_t detections, std::optional<FirmsTime> t0) {
   const std::filesystem::path source(table.file);
-  return {{"name", one_line(source.stem().string())},
+  json mission = {{"name", one_line(source.stem().string())},
           {"speed", kDefaultSpeed},
           {"quench_rate", kDefaultQuenchRate},
           {"spread_rate", kDefaultSpreadRate},
@@ -453,6 +494,10 @@ json mission_properties(const FirmsTable& table, const FirmsImport& options,
                               : "fixed:" + json(options.radius.fixed_radius).dump()},
           {"cluster_distance_m", options.cluster_distance},
           {"detections", detections}};
+  // Wall-clock time of t = 0, for people: ScenarioSpec has no field for it, so the readers
+  // ignore it like the other provenance properties.
+  if (t0) mission["t0_utc"] = firms_time_text(*t0);
+  return mission;
 }
 
 }  // namespace
@@ -466,15 +511,19 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
   std::vector<PlanePoint> xy;
   const LocalProjection projection = projection_for(kept, options.uavs, xy);
   const std::vector<Cluster> clusters = build_clusters(table, options, kept, xy);
+  const std::optional<FirmsTime> t0 = time_origin(options, kept);
 
   json features = json::array();
-  for (std::size_t k = 0; k < clusters.size(); ++k)
-    features.push_back(fire_feature(clusters[k], projection, k + 1));
+  double last_appears = 0;
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    features.push_back(fire_feature(clusters[k], projection, k + 1, t0));
+    last_appears = std::max(last_appears, features.back()["properties"].value("appears_s", 0.0));
+  }
   for (std::size_t k = 0; k < options.uavs.size(); ++k)
     features.push_back(uav_feature(options.uavs[k], k));
-  if (report) *report = {table.rows, kept.size(), clusters.size()};
+  if (report) *report = {table.rows, kept.size(), clusters.size(), t0, last_appears};
   return {{"type", "FeatureCollection"},
-          {"properties", mission_properties(table, options, kept.size())},
+          {"properties", mission_properties(table, options, kept.size(), t0)},
           {"features", features}};
 }
 

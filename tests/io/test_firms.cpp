@@ -5,6 +5,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -312,14 +313,15 @@ TEST(Firms, RealNorthernCaliforniaClusterImports) {
   EXPECT_EQ(report.kept, 164u);
 }
 
-// data/firms-norcal-2020-09-30.geojson is exactly what the command in docs/geo.md makes, and a
-// GIS client reads it.
+// data/firms-norcal-2020-09-30.geojson (a static scenario: every fire at t = 0, as the results
+// in docs/geo.md were computed) is exactly what the command in docs/geo.md makes, and a GIS
+// client reads it.
 TEST(Firms, ExampleScenarioInDataIsReproducible) {
   TempDir dir;
   const std::string out = dir.file("norcal.geojson");
   const auto r = test::garst("import-firms " + real_csv() +
                              " --bbox=-123,38,-122,39 --uav=-122.435,38.578 --uav=-122.579,38.579"
-                             " --uav=-122.470,38.505 -o " +
+                             " --uav=-122.470,38.505 --static -o " +
                              out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(test::read_text(out), test::read_text(std::string(GARST_SOURCE_DIR) +
@@ -354,6 +356,180 @@ TEST(Firms, ExampleFiresTooLargeFromTheStartMatchTheirFrp) {
   EXPECT_EQ(s.num_uavs(), 3);
   EXPECT_GT(too_large, 0);
   EXPECT_EQ(unquenchable, too_large);
+}
+
+// ---- acquisition times: appears_s ----------------------------------------------------------
+
+// By hand: 2020-01-01T00:00Z is 1 577 836 800 s after the epoch (50 years, 12 leap days); 2020
+// is a leap year, so 2020-09-30 is day 31+29+31+30+31+30+31+31+29 = 273 after it.
+TEST(FirmsTimes, EpochSecondsCountCalendarDaysAndLeapYears) {
+  EXPECT_EQ(firms_epoch_seconds(197001010000), 0);
+  EXPECT_EQ(firms_epoch_seconds(202001010000), 1577836800);
+  EXPECT_EQ(firms_epoch_seconds(202009300545), 1577836800 + 273 * 86400 + 5 * 3600 + 45 * 60);
+  EXPECT_EQ(firms_epoch_seconds(202003010100) - firms_epoch_seconds(202002282300), 26 * 3600);
+  EXPECT_EQ(firms_epoch_seconds(202101010000) - firms_epoch_seconds(202012312359), 60);
+  EXPECT_EQ(firms_epoch_seconds(210003010000) - firms_epoch_seconds(210002280000), 86400);  // 2100
+  EXPECT_EQ(firms_time_text(202010010005), "2020-10-01T00:05Z");
+}
+
+// appears_s of each fire feature, by id.
+std::map<std::string, double> appearances(const json& doc) {
+  std::map<std::string, double> out;
+  for (const json& f : doc["features"])
+    if (f["properties"]["role"] == "fire")
+      out[f["properties"]["id"]] = f["properties"].value("appears_s", -1.0);
+  return out;
+}
+
+// In the box: line 2 at 09-30 04:05 (t0), line 3 at 19:25 (+15 h 20 min = 55 200 s), line 7 at
+// 10-01 00:05 written "5" (+20 h = 72 000 s), line 6 at 10-01 06:30 (+26 h 25 min = 95 100 s).
+TEST(FirmsTimes, EachFireAppearsAtItsAcquisitionFromTheEarliestKept) {
+  FirmsImport options;
+  options.bbox = BBox{-123, 38, -122, 39};
+  options.uavs = {{-122.5, 38.4}};
+  FirmsImportReport report;
+  const json doc = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options, &report);
+  using M = std::map<std::string, double>;
+  EXPECT_EQ(appearances(doc), (M{{"firms-line-2", 0},
+                                 {"firms-line-3", 55200},
+                                 {"firms-line-6", 95100},
+                                 {"firms-line-7", 72000}}));
+  EXPECT_EQ(doc["properties"]["t0_utc"], "2020-09-30T04:05Z");
+  EXPECT_EQ(report.t0, 202009300405);
+  EXPECT_EQ(report.last_appears_s, 95100);
+  // The scenario reader takes them as the fires' report times.
+  const ScenarioSpec spec = parse_geojson_scenario(doc, "out.geojson");
+  EXPECT_EQ(spec.fires[1].appears_s, 55200);
+
+  // An explicit origin: 2020-09-30T00:00, so line 2 appears at 4 h 5 min = 14 700 s.
+  options.time_origin = 202009300000;
+  EXPECT_EQ(appearances(firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options)).at(
+                "firms-line-2"),
+            14700);
+  // Static: no appears_s, no t0_utc, as before times were kept.
+  options.keep_times = false;
+  const json flat = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options);
+  EXPECT_EQ(appearances(flat).at("firms-line-3"), -1);
+  EXPECT_FALSE(flat["properties"].contains("t0_utc"));
+}
+
+// Times without leading zeros: "830" is 08:30, "45" is 00:45. t0 = 09-30 00:45, so 08:30 is
+// 7 h 45 min = 27 900 s later and 10-01 "5" (00:05) is 23 h 20 min = 84 000 s later.
+TEST(FirmsTimes, ShortAcquisitionTimesReadAsHhmmWithoutLeadingZeros) {
+  const std::string csv = std::string(kModisHeader) +
+                          "38.50,-122.50,320,1,1,2020-09-30,830,T,80,6.0NRT,290,10,N\n"
+                          "38.60,-122.60,320,1,1,2020-09-30,45,T,80,6.0NRT,290,10,N\n"
+                          "38.70,-122.40,320,1,1,2020-10-01,5,T,80,6.0NRT,290,10,N\n";
+  FirmsImport options;
+  options.uavs = {{-122.5, 38.4}};
+  using M = std::map<std::string, double>;
+  EXPECT_EQ(appearances(firms_to_geojson(parse_firms_csv(csv, "s.csv"), options)),
+            (M{{"firms-line-2", 27900}, {"firms-line-3", 0}, {"firms-line-4", 84000}}));
+}
+
+// Two detections 0.9 km apart merged at 2 km: the later one (19:25) comes first in the file, the
+// earlier (04:05) second; a third far away at 01:00 is t0. The merged fire appears at its
+// earliest member, 04:05 - 01:00 = 3 h 5 min = 11 100 s.
+TEST(FirmsTimes, AMergedFireAppearsAtItsEarliestDetection) {
+  const std::string csv = std::string(kModisHeader) +
+                          "38.500,-122.500,320,1,1,2020-09-30,1925,T,80,6.0NRT,290,10,N\n"
+                          "38.504,-122.492,320,1,1,2020-09-30,0405,T,80,6.0NRT,290,30,N\n"
+                          "38.900,-122.100,320,1,1,2020-09-30,0100,T,80,6.0NRT,290,10,N\n";
+  FirmsImport options;
+  options.cluster_distance = 2000;
+  options.uavs = {{-122.45, 38.45}};
+  using M = std::map<std::string, double>;
+  EXPECT_EQ(appearances(firms_to_geojson(parse_firms_csv(csv, "m.csv"), options)),
+            (M{{"cluster-1", 11100}, {"firms-line-4", 0}}));
+}
+
+TEST(FirmsTimes, RejectsBadTimesAndOrigins) {
+  auto error_of = [](const std::string& row) {
+    try {
+      parse_firms_csv(std::string(kModisHeader) + row, "t.csv");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  auto row = [](const std::string& date, const std::string& time) {
+    return "38.5,-122.5,320,1,1," + date + "," + time + ",T,80,6.0NRT,290,10,N\n";
+  };
+  for (const char* time : {"2400", "0060", "12345", "8:30", "", "-830", "+830", "08.3"})
+    EXPECT_EQ(error_of(row("2020-09-30", time)),
+              "t.csv:2:7: acq_time must be a UTC time hhmm (got \"" + std::string(time) + "\")");
+  for (const char* date : {"2020-13-01", "2021-02-29", "20200930", "1899-12-31", "2020-9-30"})
+    EXPECT_EQ(error_of(row(date, "0405")),
+              "t.csv:2:6: acq_date must be a date YYYY-MM-DD (got \"" + std::string(date) + "\")");
+  EXPECT_EQ(error_of(row("2020-02-29", "2359")), "(no error)");
+
+  FirmsImport options;
+  options.uavs = {{-122.5, 38.4}};
+  options.time_origin = 202009300406;  // one minute after the earliest detection
+  try {
+    firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "import-firms: --t0 2020-09-30T04:06Z is after the earliest detection kept "
+                 "(2020-09-30T04:05Z, line 2): no fire may appear before t = 0");
+  }
+  options.time_origin = 198801010000;  // 1e9 s is 31.7 years
+  EXPECT_THROW(firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options), InputError);
+}
+
+TEST(FirmsTimes, CommandLineKeepsTimesByDefault) {
+  TempDir dir;
+  const std::string csv = dir.write("d.csv", six_rows());
+  auto r = test::garst("import-firms " + csv + " --uav=-122.5,38.45 -o " + dir.file("t.geojson"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("6 fires, 1 UAV bases, appearing over 0-95100 s from t0 2020-09-30T04:05Z"),
+            std::string::npos)
+      << r.err;
+  const ScenarioSpec spec = read_any_scenario(dir.file("t.geojson"));
+  EXPECT_EQ(spec.fires[4].appears_s, 95100);  // line 6
+  r = test::garst("import-firms " + csv + " --uav=-122.5,38.45 --t0 2020-09-30T00:00 -o " +
+                  dir.file("t0.geojson"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_any_scenario(dir.file("t0.geojson")).fires[0].appears_s, 14700);
+  r = test::garst("import-firms " + csv + " --uav=-122.5,38.45 --static -o " +
+                  dir.file("s.geojson"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const FireSpec& f : read_any_scenario(dir.file("s.geojson")).fires)
+    EXPECT_EQ(f.appears_s, 0);
+  EXPECT_EQ(test::garst("import-firms " + csv + " --uav=-122.5,38.45 --static --t0 2020-09-30 -o " +
+                        dir.file("x.geojson"))
+                .status,
+            2);
+  const std::string bad =
+      dir.write("bad.csv", std::string(kModisHeader) +
+                               "38.5,-122.5,320,1,1,2020-09-30,2400,T,80,6,290,10,N\n");
+  r = test::garst("import-firms " + bad + " --uav=-122.5,38.45 -o " + dir.file("y.geojson"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: " + bad + ":2:7: acq_time must be a UTC time hhmm (got \"2400\")\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("y.geojson")));
+}
+
+// The bundled day: the box's 164 detections come from eight overpasses (counted from the CSV's
+// acq_date/acq_time columns with awk), 2020-09-30 05:45 to 10-01 21:45. By hand from 05:45:
+// 10:00 is +4 h 15 min, 19:25 +13 h 40 min, 21:05 +15 h 20 min, 10-01 06:30 +24 h 45 min,
+// 10:45 +29 h, 18:30 +36 h 45 min, 21:45 +40 h.
+TEST(FirmsTimes, TheBundledDayUnfoldsOverEightOverpasses) {
+  FirmsImport options;
+  options.bbox = BBox{-123, 38, -122, 39};
+  options.uavs = {{-122.435, 38.578}};
+  std::map<double, int> fires_at;
+  for (const auto& [id, t] : appearances(firms_to_geojson(read_firms_csv(real_csv()), options)))
+    ++fires_at[t];
+  const auto h = [](int hours, int minutes) { return hours * 3600.0 + minutes * 60.0; };
+  EXPECT_EQ(fires_at, (std::map<double, int>{{0, 26},
+                                             {h(4, 15), 20},
+                                             {h(13, 40), 21},
+                                             {h(15, 20), 24},
+                                             {h(24, 45), 35},
+                                             {h(29, 0), 10},
+                                             {h(36, 45), 17},
+                                             {h(40, 0), 11}}));
 }
 
 }  // namespace

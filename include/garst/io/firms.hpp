@@ -56,6 +56,11 @@ struct RadiusRule {
 // A FIRMS acq_date "YYYY-MM-DD" (a real calendar day, year ≥ 1900) as YYYYMMDD, or nullopt.
 std::optional<std::int64_t> parse_firms_date(std::string_view text);
 
+// Seconds from 1970-01-01T00:00Z (UTC, no leap seconds, as POSIX counts) to a valid FirmsTime.
+std::int64_t firms_epoch_seconds(FirmsTime t);
+// "YYYY-MM-DDThh:mmZ" (ISO 8601, UTC) of a valid FirmsTime.
+std::string firms_time_text(FirmsTime t);
+
 // The FRP rule: a blackbody at a flaming temperature radiates σT⁴ per m², so a detection of
 // FRP P MW is read as P / (σT⁴) m² of actively burning ground (the Stefan–Boltzmann reading
 // of FRP; 1 MW ≈ 17.6 m² at 1000 K).
@@ -68,10 +73,16 @@ struct FirmsImport {
   RadiusRule radius;
   double cluster_distance = 0;  // m; 0 = one fire per detection
   std::vector<LonLat> uavs;     // at least one
+  // Each fire appears (appears_s) when its first detection was acquired, counted from
+  // `time_origin`, by default the earliest detection kept. false: every fire at 0 (a static plan).
+  bool keep_times = true;
+  std::optional<FirmsTime> time_origin;  // at or before the earliest detection kept
 };
 
 struct FirmsImportReport {
   std::size_t rows = 0, kept = 0, fires = 0;
+  std::optional<FirmsTime> t0;  // the time origin, when times are kept
+  double last_appears_s = 0;    // the latest appearance
 };
 
 // Filter, cluster and build the scenario FeatureCollection (readable by parse_geojson_scenario).
