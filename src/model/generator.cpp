@@ -1,7 +1,10 @@
 #include "garst/model/generator.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace garst {
 
@@ -26,6 +29,60 @@ ScenarioSpec generate_scenario(const GeneratorOptions& o, Rng& rng) {
     u.y = rng.uniform(0, o.height);
     spec.uavs.push_back(u);
   }
+  return spec;
+}
+
+namespace {
+
+constexpr int kSpotTries = 64;  // docs/model.md#dynamic-scenarios
+
+// Spot fire `index` (its place in spec.fires), lit by a fire drawn among the `index` before it.
+FireSpec spot_fire(const ScenarioSpec& spec, const GeneratorOptions& o, double mean_distance,
+                   std::size_t index, double appears_s, Rng& rng) {
+  const std::size_t parent = static_cast<std::size_t>(rng.below(index));
+  FireSpec f;
+  // A jump that leaves the area is drawn again (the law is the exponential given that the spot
+  // lands inside); after kSpotTries the last is clamped, so a tiny area cannot loop for long.
+  for (int attempt = 1;; ++attempt) {
+    // 1 - u is in (0, 1], so the logarithm is finite.
+    const double distance = -mean_distance * std::log(1.0 - rng.uniform01());
+    const double direction = 2 * std::numbers::pi * rng.uniform01();
+    f.x = spec.fires[parent].x + distance * std::cos(direction);
+    f.y = spec.fires[parent].y + distance * std::sin(direction);
+    const bool inside = f.x >= 0 && f.x <= o.width && f.y >= 0 && f.y <= o.height;
+    if (inside || attempt == kSpotTries) break;
+  }
+  f.x = std::clamp(f.x, 0.0, o.width);
+  f.y = std::clamp(f.y, 0.0, o.height);
+  f.radius = rng.uniform(o.radius_min, o.radius_max);
+  f.initial_area = std::numbers::pi * *f.radius * *f.radius;
+  f.appears_s = appears_s;
+  f.id = "spot-" + std::to_string(index) + "-of-" + std::to_string(parent);
+  return f;
+}
+
+// Uniform in (0, window]: never exactly t = 0, so "appears later" and "lost" mean after the start.
+double uniform_after_start(double window, Rng& rng) { return window * (1.0 - rng.uniform01()); }
+
+}  // namespace
+
+ScenarioSpec generate_dynamic_scenario(const GeneratorOptions& o, const DynamicOptions& d,
+                                       Rng& rng) {
+  ScenarioSpec spec = generate_scenario(o, rng);
+  spec.name = "random-n" + std::to_string(o.fires) + "+" + std::to_string(d.late_fires) + "-m" +
+              std::to_string(o.uavs);
+  std::vector<double> times;
+  for (int k = 0; k < d.late_fires; ++k) times.push_back(uniform_after_start(d.appear_window, rng));
+  std::sort(times.begin(), times.end());
+  for (double t : times)
+    spec.fires.push_back(spot_fire(spec, o, d.spot_distance, spec.fires.size(), t, rng));
+
+  std::vector<std::size_t> order(spec.uavs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  rng.shuffle(std::span<std::size_t>(order));
+  for (int k = 0; k < d.uav_losses; ++k)
+    spec.uavs[order[k]].lost_s = uniform_after_start(d.loss_window, rng);
+  if (d.uav_losses > 0) spec.name += "-lost" + std::to_string(d.uav_losses);
   return spec;
 }
 
