@@ -100,12 +100,10 @@ void add_generate(CLI::App& app) {
   cmd->callback([args, dynamic_options] {
     Rng rng(args->seed);
     bool is_dynamic = args->dynamic_flag;
-    for (const CLI::Option* o : dynamic_options)
-      is_dynamic = is_dynamic || o->count() > 0;
+    for (const CLI::Option* o : dynamic_options) is_dynamic = is_dynamic || o->count() > 0;
     if (is_dynamic) check_dynamic(args->dynamic, args->gen);
-    const ScenarioSpec spec = is_dynamic
-                                  ? generate_dynamic_scenario(args->gen, args->dynamic, rng)
-                                  : generate_scenario(args->gen, rng);
+    const ScenarioSpec spec = is_dynamic ? generate_dynamic_scenario(args->gen, args->dynamic, rng)
+                                         : generate_scenario(args->gen, rng);
     const std::string text = io::scenario_to_json(spec).dump(2) + "\n";
     if (args->output.empty())
       std::cout << text;

@@ -17,8 +17,8 @@ namespace {
 // ", appearing over 0–144000 s from t0 2020-09-30T05:45Z", or "" for a static scenario.
 std::string appearances(const io::FirmsImportReport& report) {
   if (!report.t0) return "";
-  return ", appearing over 0-" + std::to_string(std::llround(report.last_appears_s)) + " s from t0 " +
-         io::firms_time_text(*report.t0);
+  return ", appearing over 0-" + std::to_string(std::llround(report.last_appears_s)) +
+         " s from t0 " + io::firms_time_text(*report.t0);
 }
 
 }  // namespace

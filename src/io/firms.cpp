@@ -368,7 +368,8 @@ json fire_feature(const Cluster& c, const LocalProjection& projection, std::size
             {"first_seen", firms_time_text(first)},
             {"last_seen", firms_time_text(last)}};
   if (c.all_frp) p["frp_mw"] = c.frp;
-  if (t0) p["appears_s"] = static_cast<double>(firms_epoch_seconds(first) - firms_epoch_seconds(*t0));
+  if (t0)
+    p["appears_s"] = static_cast<double>(firms_epoch_seconds(first) - firms_epoch_seconds(*t0));
   if (c.members.size() == 1 && !head.confidence.empty()) p["confidence"] = head.confidence;
   if (c.members.size() == 1 && !head.satellite.empty()) p["satellite"] = head.satellite;
   auto round9 = [](double v) { return std::round(v * 1e9) / 1e9; };
@@ -481,19 +482,19 @@ std::optional<FirmsTime> time_origin(const FirmsImport& options,
 }
 
 // The mission: the default rates written out, and how the scenario was made.
-json mission_properties(const FirmsTable& table, const FirmsImport& options,
-                        std::size_t detections, std::optional<FirmsTime> t0) {
+json mission_properties(const FirmsTable& table, const FirmsImport& options, std::size_t detections,
+                        std::optional<FirmsTime> t0) {
   const std::filesystem::path source(table.file);
   json mission = {{"name", one_line(source.stem().string())},
-          {"speed", kDefaultSpeed},
-          {"quench_rate", kDefaultQuenchRate},
-          {"spread_rate", kDefaultSpreadRate},
-          {"source", one_line(source.filename().string())},
-          {"radius_rule", options.radius.from_frp
-                              ? std::string("frp")
-                              : "fixed:" + json(options.radius.fixed_radius).dump()},
-          {"cluster_distance_m", options.cluster_distance},
-          {"detections", detections}};
+                  {"speed", kDefaultSpeed},
+                  {"quench_rate", kDefaultQuenchRate},
+                  {"spread_rate", kDefaultSpreadRate},
+                  {"source", one_line(source.filename().string())},
+                  {"radius_rule", options.radius.from_frp
+                                      ? std::string("frp")
+                                      : "fixed:" + json(options.radius.fixed_radius).dump()},
+                  {"cluster_distance_m", options.cluster_distance},
+                  {"detections", detections}};
   // Wall-clock time of t = 0, for people: ScenarioSpec has no field for it, so the readers
   // ignore it like the other provenance properties.
   if (t0) mission["t0_utc"] = firms_time_text(*t0);

@@ -403,8 +403,8 @@ TEST(FirmsTimes, EachFireAppearsAtItsAcquisitionFromTheEarliestKept) {
 
   // An explicit origin: 2020-09-30T00:00, so line 2 appears at 4 h 5 min = 14 700 s.
   options.time_origin = 202009300000;
-  EXPECT_EQ(appearances(firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options)).at(
-                "firms-line-2"),
+  EXPECT_EQ(appearances(firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options))
+                .at("firms-line-2"),
             14700);
   // Static: no appears_s, no t0_utc, as before times were kept.
   options.keep_times = false;

@@ -168,9 +168,8 @@ TEST(DynamicGenerator, CommandLineMakesThePaperScaleSet) {
   EXPECT_EQ(later, 10);
   EXPECT_EQ(spec.uavs.size(), 5u);
   // Any dynamic option implies --dynamic; none of them gives the static scenario.
-  ASSERT_EQ(test::garst("generate --fires 15 --uavs 5 --seed 1 --late-fires 4 -o c.json", dir)
-                .status,
-            0);
+  ASSERT_EQ(
+      test::garst("generate --fires 15 --uavs 5 --seed 1 --late-fires 4 -o c.json", dir).status, 0);
   EXPECT_EQ(io::read_scenario_file(dir.file("c.json")).fires.size(), 19u);
   ASSERT_EQ(test::garst("generate --fires 15 --uavs 5 --seed 1 -o d.json", dir).status, 0);
   EXPECT_EQ(test::read_text(dir.file("d.json")).find("appears_s"), std::string::npos);
@@ -186,10 +185,12 @@ TEST(DynamicGenerator, BadValuesExitTwoWithOneLine) {
   const test::TempDir dir;
   const std::string base = "generate --fires 15 --uavs 5 ";
   const std::pair<const char*, const char*> cases[] = {
-      {"--late-fires -1", "error: --late-fires must be a count in [0, 9985] (with --fires 15; "
-                          "got -1)\n"},
-      {"--late-fires 9986", "error: --late-fires must be a count in [0, 9985] (with --fires 15; "
-                            "got 9986)\n"},
+      {"--late-fires -1",
+       "error: --late-fires must be a count in [0, 9985] (with --fires 15; "
+       "got -1)\n"},
+      {"--late-fires 9986",
+       "error: --late-fires must be a count in [0, 9985] (with --fires 15; "
+       "got 9986)\n"},
       {"--appear-window 0", "error: --appear-window must be a time in (0, 1e9] s (got 0)\n"},
       {"--appear-window -60", "error: --appear-window must be a time in (0, 1e9] s (got -60)\n"},
       {"--loss-window 0", "error: --loss-window must be a time in (0, 1e9] s (got 0)\n"},
