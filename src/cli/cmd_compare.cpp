@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "dynamic_options.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/io/study_io.hpp"
@@ -32,6 +33,11 @@ std::string table(const CompareResult& r) {
                   row.mean_quench_s / 60, row.mean_gap_pct, row.gap_defined, row.best_hits,
                   row.median_runtime_s, row.median_cpu_s);
     out << line;
+    if (const auto& c = row.clairvoyant) {
+      std::snprintf(line, sizeof line, "%-8s %4d/%-4d %9.3f %11.2f  (clairvoyant)\n", "",
+                    c->successes, row.ran, c->mean_infeasible, c->mean_quench_s / 60);
+      out << line;
+    }
   }
   int proven = 0;
   for (bool p : r.best_proven) proven += p;
@@ -60,6 +66,7 @@ std::vector<NamedScenario> read_scenario_folder(const std::string& folder) {
 }  // namespace
 
 void add_compare(CLI::App& app) {
+  auto dynamic = std::make_shared<DynamicArgs>();
   struct Args {
     CompareOptions options;
     std::string solvers = "garst,greedy", scenarios_dir, json_out, csv_out;
@@ -102,7 +109,10 @@ void add_compare(CLI::App& app) {
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   add_evaluation_options(*cmd, args->options.solve.evaluation);
   add_solver_options(*cmd, args->solver_options, true);
-  cmd->callback([args] {
+  add_dynamic_options(*cmd, *dynamic);
+  add_online_option(*cmd, args->options.online);
+  cmd->callback([args, dynamic] {
+    args->options.dynamic = dynamic->chosen(args->options.generator);
     std::stringstream list(args->solvers);
     for (std::string name; std::getline(list, name, ',');)
       if (!name.empty()) args->options.solvers.push_back(name);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "dynamic_options.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/io/study_io.hpp"
 #include "garst/study/montecarlo.hpp"
@@ -27,6 +28,13 @@ std::string table(const MonteCarloResult& r) {
     std::snprintf(line, sizeof line, "%5d %5d %6d %9.1f %16.2f %13.2f %9.2f %9.3f\n", row.fires,
                   row.uavs, row.runs, row.success_rate, row.mean_completion_min,
                   row.mean_quench_min, row.mean_fer, row.mean_infeasible);
+    out << line;
+  }
+  for (const auto& row : r.rows) {
+    if (!row.clairvoyant) continue;
+    std::snprintf(line, sizeof line, "%5s %5s %6s %9.1f %16s %13.2f %9s %9.3f  (clairvoyant)\n", "",
+                  "", "", row.clairvoyant->success_rate, "", row.clairvoyant->mean_quench_min, "",
+                  row.clairvoyant->mean_infeasible);
     out << line;
   }
   bool any = false;
@@ -74,6 +82,7 @@ void add_montecarlo(CLI::App& app) {
     std::string json_out, csv_out;
     bool quiet = false;
     SolverOptionArgs solver_options;
+    DynamicArgs dynamic;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("montecarlo", "The paper's Monte-Carlo study (Tables I and II)");
@@ -103,7 +112,14 @@ void add_montecarlo(CLI::App& app) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   add_evaluation_options(*cmd, args->options.solve.evaluation);
   add_solver_options(*cmd, args->solver_options, false);
+  add_dynamic_options(*cmd, args->dynamic);
+  add_online_option(*cmd, args->options.online);
   cmd->callback([args] {
+    GeneratorOptions g = args->options.generator;
+    for (const int n : args->options.fires) {  // the dynamic options' limits hold for every n
+      g.fires = n;
+      args->options.dynamic = args->dynamic.chosen(g);
+    }
     args->options.solver_options =
         solver_option_map(args->solver_options, {args->options.solver})[args->options.solver];
     auto bar = std::make_shared<ProgressBar>();

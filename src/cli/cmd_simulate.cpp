@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "dynamic_options.hpp"
 #include "garst/io/geojson.hpp"
 #include "garst/io/mission_io.hpp"
 #include "garst/io/solution_io.hpp"
@@ -63,13 +64,9 @@ void add_simulate(CLI::App& app) {
   cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
   cmd->add_option("-o,--output", args->output, "Mission file (executed tasks, flights, re-plans)")
       ->required();
-  const std::map<std::string, mission::ReplanPolicy> policies = {
-      {"reoptimise", mission::ReplanPolicy::reoptimise},
-      {"insert", mission::ReplanPolicy::insert},
-      {"none", mission::ReplanPolicy::none}};
   cmd->add_option("--replan", args->options.replan,
                   "At an event: reoptimise (default), insert (cheapest insertion only) or none")
-      ->transform(CLI::CheckedTransformer(policies, CLI::ignore_case));
+      ->transform(CLI::CheckedTransformer(replan_policies(), CLI::ignore_case));
   cmd->add_flag("--no-clairvoyant", args->no_clairvoyant,
                 "Do not solve the mission knowing every event in advance");
   auto* state_at = cmd->add_option("--state-at", args->options.snapshot_at_s,

@@ -109,6 +109,10 @@ json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, st
   json doc = {{"solver", solver}, {"seed", seed}, {"rows", json::array()}};
   for (const auto& row : r.rows) {
     json j = row_to_json(row);
+    if (const auto& c = row.clairvoyant)
+      j["clairvoyant"] = {{"success_rate", c->success_rate},
+                          {"mean_quench_min", c->mean_quench_min},
+                          {"mean_infeasible", c->mean_infeasible}};
     if (const auto& t = row.table1)
       j["table1"] = {
           {"J0_best_min", t->J0_best_min},           {"J0_mean_min", t->J0_mean_min},
@@ -123,21 +127,27 @@ json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, st
                            {"scenario_seed", run.scenario_seed},
                            {"solver_seed", run.solver_seed},
                            {"metrics", metrics_to_json(run.metrics)}});
+    if (run.clairvoyant) doc["runs"].back()["clairvoyant"] = metrics_to_json(*run.clairvoyant);
   }
   return doc;
 }
 
 std::string montecarlo_to_csv(const MonteCarloResult& r) {
   std::ostringstream out;
-  start_csv(
-      out,
-      "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,total_quench_time_s,"
-      "completion_time_s,mean_fer,J");
+  const bool online = !r.runs.empty() && r.runs[0].clairvoyant;
+  start_csv(out, online ? "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,"
+                          "total_quench_time_s,completion_time_s,mean_fer,J,"
+                          "clairvoyant_infeasible,clairvoyant_total_quench_time_s"
+                        : "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,"
+                          "total_quench_time_s,completion_time_s,mean_fer,J");
   for (const auto& run : r.runs) {
     out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << ","
         << run.solver_seed << ",";
     metrics_csv(out, run.metrics);
-    out << "," << run.metrics.J << "\n";
+    out << "," << run.metrics.J;
+    if (online && run.clairvoyant)
+      out << "," << run.clairvoyant->infeasible << "," << run.clairvoyant->total_quench_time_s;
+    out << "\n";
   }
   return out.str();
 }

@@ -27,7 +27,9 @@ std::vector<Instance> load_instances(const CompareOptions& o) {
   for (int k = 0; k < o.instances; ++k) {
     Rng instance_rng(rng.child_seed());
     out.push_back(
-        {"instance-" + std::to_string(k), Scenario(generate_scenario(o.generator, instance_rng))});
+        {"instance-" + std::to_string(k),
+         Scenario(o.dynamic ? generate_dynamic_scenario(o.generator, *o.dynamic, instance_rng)
+                            : generate_scenario(o.generator, instance_rng))});
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <mutex>
 
+#include "garst/study/study_run.hpp"
 #include "garst/util/stopwatch.hpp"
 #include "garst/util/worker_pool.hpp"
 
@@ -18,18 +19,16 @@ MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const Sce
   GeneratorOptions g = o.generator;
   g.fires = plan.fires;
   Rng scenario_rng(plan.scenario_seed);
-  const Scenario scenario(redraw_radii_and_uavs(layout, g, scenario_rng));
-  const auto solver = make_solver(o.solver, o.solver_options);
+  const Scenario scenario(o.dynamic ? generate_dynamic_scenario(g, *o.dynamic, scenario_rng)
+                                    : redraw_radii_and_uavs(layout, g, scenario_rng));
   SolveOptions solve = o.solve;
   solve.threads = 1;
   solve.progress = nullptr;
   Rng rng(plan.solver_seed);
-  const SolveResult result = solver->solve(scenario, rng, solve);
-  MonteCarloRun run{plan.fires,       plan.run,
-                    plan.layout_seed, plan.scenario_seed,
-                    plan.solver_seed, evaluate(scenario, result.routes, solve.evaluation).metrics,
-                    result.report};
-  return run;
+  StudyRunResult result =
+      run_study_solver(scenario, o.solver, o.solver_options, rng, solve, o.online);
+  return {plan.fires,       plan.run,       plan.layout_seed,         plan.scenario_seed,
+          plan.solver_seed, result.metrics, std::move(result.report), result.clairvoyant};
 }
 
 // Runs every plan on `threads` workers of the one WorkerPool; results land at their plan's
@@ -73,12 +72,23 @@ MonteCarloRow summarise(int fires, int uavs, const std::vector<MonteCarloRun>& r
     row.mean_quench_min += to_min(r.metrics.total_quench_time_s);
     row.mean_fer += r.metrics.mean_fer;
     row.mean_infeasible += r.metrics.infeasible;
+    if (r.clairvoyant) {
+      if (!row.clairvoyant) row.clairvoyant = MonteCarloRow::Clairvoyant{};
+      row.clairvoyant->success_rate += r.clairvoyant->success;
+      row.clairvoyant->mean_quench_min += to_min(r.clairvoyant->total_quench_time_s);
+      row.clairvoyant->mean_infeasible += r.clairvoyant->infeasible;
+    }
   }
   if (row.runs > 0) {
     row.success_rate *= 100.0 / row.runs;
     for (double* v :
          {&row.mean_completion_min, &row.mean_quench_min, &row.mean_fer, &row.mean_infeasible})
       *v /= row.runs;
+    if (auto& c = row.clairvoyant) {
+      c->success_rate *= 100.0 / row.runs;
+      c->mean_quench_min /= row.runs;
+      c->mean_infeasible /= row.runs;
+    }
   }
   return row;
 }
@@ -90,6 +100,7 @@ ScenarioSpec montecarlo_scenario(const MonteCarloOptions& o, int fires, std::uin
   GeneratorOptions g = o.generator;
   g.fires = fires;
   Rng layout_rng(layout_seed), scenario_rng(scenario_seed);
+  if (o.dynamic) return generate_dynamic_scenario(g, *o.dynamic, scenario_rng);
   return redraw_radii_and_uavs(generate_scenario(g, layout_rng), g, scenario_rng);
 }
 

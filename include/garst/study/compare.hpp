@@ -24,7 +24,8 @@ struct NamedScenario {
 };
 
 struct CompareOptions {
-  GeneratorOptions generator;  // used when `scenarios` is empty
+  GeneratorOptions generator;             // used when `scenarios` is empty
+  std::optional<DynamicOptions> dynamic;  // generated instances are dynamic missions
   int instances = 30;
   std::uint64_t seed = 1;
   std::vector<std::string> solvers;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "garst/mission/simulator.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/solver.hpp"
 
@@ -17,6 +18,12 @@ namespace garst {
 struct MonteCarloOptions {
   std::vector<int> fires = {15, 20, 25};
   GeneratorOptions generator;  // uavs, area, rates (fires is taken from `fires`)
+  // Dynamic missions: every run draws a whole new dynamic scenario from its scenario seed (its
+  // spot fires depend on the fires present, so the paper's fixed layout does not carry over).
+  std::optional<DynamicOptions> dynamic;
+  // Run every scenario as a mission with this re-plan policy (`solve` then gives each plan's
+  // budget); every run also reports the clairvoyant plan's metrics.
+  std::optional<mission::ReplanPolicy> online;
   int runs = 100;
   std::uint64_t seed = 1;
   std::string solver = "garst";
@@ -32,6 +39,7 @@ struct MonteCarloRun {
   std::uint64_t layout_seed = 0, scenario_seed = 0, solver_seed = 0;
   Metrics metrics;
   SolveReport report;  // the solver's report (garst: initial and final population records)
+  std::optional<Metrics> clairvoyant;  // online runs
 };
 
 // The paper's Table I for one n: J (in minutes) of the best and mean chromosome of run 0's
@@ -49,6 +57,11 @@ struct MonteCarloRow {
   double success_rate = 0;  // %
   double mean_completion_min = 0, mean_quench_min = 0, mean_fer = 0, mean_infeasible = 0;
   std::optional<TableOneRow> table1;  // run 0's, when the solver reports its populations
+  // Online studies: the same means for the clairvoyant plans of the same runs.
+  struct Clairvoyant {
+    double success_rate = 0, mean_quench_min = 0, mean_infeasible = 0;
+  };
+  std::optional<Clairvoyant> clairvoyant;
 };
 
 struct MonteCarloResult {

@@ -1,0 +1,86 @@
+#include "dynamic_options.hpp"
+
+#include <cstdio>
+#include <utility>
+
+#include "garst/io/scenario_io.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::cli {
+
+namespace {
+
+std::string shortest(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// The dynamic options' values (docs/cli.md#generate); InputError names the flag and the value.
+void check_dynamic(const DynamicOptions& d, const GeneratorOptions& g) {
+  if (d.late_fires < 0 || d.late_fires > static_cast<int>(io::kMaxFires) - g.fires)
+    throw InputError("--late-fires must be a count in [0, " +
+                     std::to_string(io::kMaxFires - g.fires) + "] (with --fires " +
+                     std::to_string(g.fires) + "; got " + std::to_string(d.late_fires) + ")");
+  auto check_window = [](double v, const char* option) {
+    if (!(v > 0 && v <= 1e9))
+      throw InputError(std::string(option) + " must be a time in (0, 1e9] s (got " + shortest(v) +
+                       ")");
+  };
+  check_window(d.appear_window, "--appear-window");
+  check_window(d.loss_window, "--loss-window");
+  if (!(d.spot_distance > 0 && d.spot_distance <= 1e7))
+    throw InputError("--spot-distance must be a distance in (0, 1e7] m (got " +
+                     shortest(d.spot_distance) + ")");
+  if (d.uav_losses < 0 || d.uav_losses > g.uavs)
+    throw InputError("--uav-losses must be a count in [0, " + std::to_string(g.uavs) +
+                     "] (the --uavs; got " + std::to_string(d.uav_losses) + ")");
+}
+
+}  // namespace
+
+std::optional<DynamicOptions> DynamicArgs::chosen(const GeneratorOptions& g) const {
+  bool dynamic = flag;
+  for (const CLI::Option* o : given) dynamic = dynamic || o->count() > 0;
+  if (!dynamic) return std::nullopt;
+  check_dynamic(options, g);
+  return options;
+}
+
+void add_dynamic_options(CLI::App& cmd, DynamicArgs& args) {
+  const std::string group = "Dynamic missions (docs/model.md#dynamic-scenarios)";
+  cmd.add_flag("--dynamic", args.flag,
+               "Spot fires appear after t = 0 (implied by every option below); --fires are "
+               "those at t = 0")
+      ->group(group);
+  DynamicOptions& d = args.options;
+  const std::pair<const char*, const char*> help[] = {
+      {"--late-fires", "Spot fires reported after t = 0"},
+      {"--appear-window", "Spot fires appear at uniform times in (0, SECONDS]"},
+      {"--spot-distance", "Mean distance (m, exponential) of a spot fire from its parent"},
+      {"--uav-losses", "UAVs lost during the mission (distinct, at random)"},
+      {"--loss-window", "A lost UAV leaves at a uniform time in (0, SECONDS]"}};
+  args.given = {cmd.add_option(help[0].first, d.late_fires, help[0].second),
+                cmd.add_option(help[1].first, d.appear_window, help[1].second),
+                cmd.add_option(help[2].first, d.spot_distance, help[2].second),
+                cmd.add_option(help[3].first, d.uav_losses, help[3].second),
+                cmd.add_option(help[4].first, d.loss_window, help[4].second)};
+  for (CLI::Option* o : args.given) o->capture_default_str()->group(group);
+}
+
+const std::map<std::string, mission::ReplanPolicy>& replan_policies() {
+  static const std::map<std::string, mission::ReplanPolicy> policies = {
+      {"reoptimise", mission::ReplanPolicy::reoptimise},
+      {"insert", mission::ReplanPolicy::insert},
+      {"none", mission::ReplanPolicy::none}};
+  return policies;
+}
+
+void add_online_option(CLI::App& cmd, std::optional<mission::ReplanPolicy>& online) {
+  cmd.add_option("--online", online,
+                 "Run every scenario as a mission (docs/dynamic.md) re-planning with POLICY: "
+                 "reoptimise, insert or none; --time-limit is then each plan's budget")
+      ->transform(CLI::CheckedTransformer(replan_policies(), CLI::ignore_case));
+}
+
+}  // namespace garst::cli
