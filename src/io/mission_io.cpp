@@ -124,6 +124,20 @@ FireState parse_fire_state(const json& j, const std::string& file, std::size_t k
   return s;
 }
 
+// The scenario inside a state file. Its errors name the field from the top of the file
+// ("scenario.uavs[3].lost_s"): the state has `uavs` and `fires` of its own, which a bare
+// "uavs[3].lost_s" would point to instead.
+ScenarioSpec parse_inline_scenario(const json& doc, const std::string& file) {
+  try {
+    return parse_scenario(doc, file);
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    const std::string prefix = file + ": ";
+    if (what.starts_with(prefix)) what.insert(prefix.size(), "scenario.");
+    throw InputError(what);
+  }
+}
+
 }  // namespace
 
 json mission_to_json(const MissionRecord& r) {
@@ -154,7 +168,7 @@ json mission_to_json(const MissionRecord& r) {
 StateFile parse_state(const json& doc, const std::string& file) {
   const Fields top(doc, file, "");
   top.allow_only({"scenario", "t_s", "uavs", "fires"});
-  StateFile out{parse_scenario(top.object("scenario"), file), {}};
+  StateFile out{parse_inline_scenario(top.object("scenario"), file), {}};
   if (!top.has("t_s")) top.fail("t_s", "is missing");
   out.state.t_s = top.time_or_zero("t_s");
   const std::size_t m = out.scenario.uavs.size(), n = out.scenario.fires.size();
