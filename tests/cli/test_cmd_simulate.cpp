@@ -30,7 +30,8 @@ json served_routes(const json& solution, std::size_t uavs) {
   json routes = json::array();
   for (std::size_t i = 0; i < uavs; ++i) routes.push_back(json::array());
   for (const json& task : solution["schedule"])
-    if (task["feasible"].get<bool>()) routes[task["uav"].get<std::size_t>()].push_back(task["fire"]);
+    if (task["feasible"].get<bool>())
+      routes[task["uav"].get<std::size_t>()].push_back(task["fire"]);
   return routes;
 }
 
@@ -79,7 +80,8 @@ bool memetic_honours_evaluation_limit() {
   Rng a(1), b(1);
   SolveOptions bounded;
   bounded.evaluation_limit = 1;
-  return memetic->solve(s, a, bounded).report.iterations != memetic->solve(s, b, {}).report.iterations;
+  return memetic->solve(s, a, bounded).report.iterations !=
+         memetic->solve(s, b, {}).report.iterations;
 }
 
 TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
@@ -135,8 +137,8 @@ TEST(CliReplan, PlansOnlyTheBurningFiresWithTheUavsLeftFromWhenTheyAreFree) {
   dir.write("state.json", hand_state().dump());
   for (const char* solver : {"greedy", "memetic", "exact"}) {
     SCOPED_TRACE(solver);
-    const CliRun r = garst(std::string("replan state.json --solver ") + solver + " -o plan.json",
-                           dir);
+    const CliRun r =
+        garst(std::string("replan state.json --solver ") + solver + " -o plan.json", dir);
     ASSERT_EQ(r.status, 0) << r.err;
     const json plan = json::parse(read_text(dir / "plan.json"));
     ASSERT_EQ(plan["routes"].size(), 5u);  // mission indices: one route per mission UAV

@@ -12,11 +12,11 @@ namespace garst::test {
 
 struct DynamicOptions {
   GeneratorOptions base;
-  double late_share = 0.4;         // chance per fire that it appears after t = 0 ...
-  double appear_until = 900;       // ... at a time uniform in [0, appear_until)
-  double late_uav_share = 0;       // chance per UAV of an available_s uniform in [0, 120)
-  double loss_probability = 0;     // chance that one UAV is lost ...
-  double loss_until = 900;         // ... between 1 s after its release and this much later
+  double late_share = 0.4;      // chance per fire that it appears after t = 0 ...
+  double appear_until = 900;    // ... at a time uniform in [0, appear_until)
+  double late_uav_share = 0;    // chance per UAV of an available_s uniform in [0, 120)
+  double loss_probability = 0;  // chance that one UAV is lost ...
+  double loss_until = 900;      // ... between 1 s after its release and this much later
 };
 
 inline ScenarioSpec dynamic_scenario(const DynamicOptions& o, std::uint64_t seed) {

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <array>
-#include <iostream>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -21,8 +21,8 @@
 namespace garst::mission {
 namespace {
 
-using test::DynamicOptions;
 using test::dynamic_scenario;
+using test::DynamicOptions;
 
 constexpr double kTime = 1e-6;  // s: slack of time comparisons
 const double kSqrtPi = std::sqrt(std::numbers::pi);
@@ -94,8 +94,8 @@ bool on_segment(const Point& a, const Point& b, const Point& p) {
          distance(p, b) <= ab + 1e-6 * scale;
 }
 
-std::vector<const ExecutedTask*> tasks_where(const MissionResult& r, bool (*keep)(
-                                                 const ExecutedTask&, int), int index) {
+std::vector<const ExecutedTask*> tasks_where(const MissionResult& r,
+                                             bool (*keep)(const ExecutedTask&, int), int index) {
   std::vector<const ExecutedTask*> out;
   for (const ExecutedTask& t : r.tasks)
     if (keep(t, index)) out.push_back(&t);

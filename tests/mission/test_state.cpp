@@ -44,8 +44,8 @@ MissionState hand_state() {
              {UavActivity::lost, 20, 0, -1, 0},
              {UavActivity::idle, 30, 0, -1, 0},
              {UavActivity::idle, 45, 5, -1, 0}};
-  st.fires = {{FireStatus::burning, 210},  {FireStatus::quenching, 0}, {FireStatus::burning, 320},
-              {FireStatus::out, 0},        {FireStatus::unknown, 0},   {FireStatus::escaped, 0}};
+  st.fires = {{FireStatus::burning, 210}, {FireStatus::quenching, 0}, {FireStatus::burning, 320},
+              {FireStatus::out, 0},       {FireStatus::unknown, 0},   {FireStatus::escaped, 0}};
   return st;
 }
 
