@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -64,10 +65,13 @@ TEST(CliSimulate, WithNoEventSimulateExecutesSolvesPlan) {
   }
 }
 
-// `doc` without its processor times, the one field that differs from run to run.
-json without_cpu_times(json doc) {
-  for (json& r : doc["replans"]) r.erase("cpu_s");
-  return doc;
+// A mission file without its lines of processor time, the one field that differs between runs.
+std::string without_cpu_times(const std::string& text) {
+  std::istringstream lines(text);
+  std::string out, line;
+  while (std::getline(lines, line))
+    if (line.find("\"cpu_s\":") == std::string::npos) out += line + "\n";
+  return out;
 }
 
 // Whether memetic stops at SolveOptions::evaluation_limit: with a limit of one plan it must stop
@@ -85,8 +89,6 @@ bool memetic_honours_evaluation_limit() {
 }
 
 TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
-  // Without the bound, memetic's own stopping rule makes this run take tens of seconds.
-  if (!memetic_honours_evaluation_limit()) GTEST_SKIP() << "needs evaluation_limit (branch warm)";
   const TempDir dir;
   DynamicOptions o;
   o.base.fires = 130;  // memetic runs on several threads from 100 fires
@@ -96,15 +98,19 @@ TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
   o.appear_until = 600;
   o.loss_probability = 1;
   const std::string s = scenario_file(dir, dynamic_scenario(o, 5), "s.json");
-  const std::string common = "simulate " + s + " --seed 3 --replan-evaluations 3000 ";
+  std::string common = "simulate " + s + " --seed 3 --replan-evaluations 3000 ";
+  // Until memetic stops at the evaluation budget (branch warm), its own stopping rule makes the
+  // two runs take about 20 s: a bound on its children keeps them shorter meanwhile.
+  if (!memetic_honours_evaluation_limit())
+    common += "--option max_iterations=100 --option initial=4 ";
   const CliRun one = garst(common + "--threads 1 -o one.json", dir);
   ASSERT_EQ(one.status, 0) << one.err;
   const CliRun two = garst(common + "--threads 2 -o two.json", dir);
   ASSERT_EQ(two.status, 0) << two.err;
-  const json a = json::parse(read_text(dir / "one.json"));
-  const json b = json::parse(read_text(dir / "two.json"));
-  ASSERT_GT(a["replans"].size(), 3u);
-  EXPECT_EQ(without_cpu_times(a).dump(2), without_cpu_times(b).dump(2));
+  const std::string a = read_text(dir / "one.json"), b = read_text(dir / "two.json");
+  ASSERT_GT(json::parse(a)["replans"].size(), 3u);
+  EXPECT_NE(without_cpu_times(a), a);  // the lines left out are there
+  EXPECT_EQ(without_cpu_times(a), without_cpu_times(b));
 }
 
 // ---- garst replan ----
