@@ -63,7 +63,7 @@ SolveOptions plan_options(const SimulateOptions& o, double budget_factor) {
 
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
                     const SimulateOptions& options, const Routes& warm) {
-  ReplanResult out{{}, {}, make_replan_problem(mission, state), false};
+  ReplanResult out{{}, {}, make_replan_problem(mission, state), false, 0};
   const ReplanProblem& p = out.problem;
   Routes routes;
   if (!warm.empty() && options.replan != ReplanPolicy::reoptimise) {
@@ -75,6 +75,7 @@ ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng&
         make_solver(options.solver, options.solver_options)->solve(p.scenario, rng, so);
     routes = r.routes;
     out.budget_cut = r.report.stopped_by_time_limit;
+    out.evaluations = r.report.evaluations.value_or(0);
   }
   out.evaluation = evaluate(p.scenario, routes, {InfeasiblePolicy::skip, options.evaluation.kappa});
   out.routes = p.to_mission(routes, static_cast<int>(mission.uavs.size()));

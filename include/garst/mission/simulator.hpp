@@ -93,6 +93,7 @@ struct ReplanResult {
   Evaluation evaluation;  // of the problem's plan (absolute times)
   ReplanProblem problem;
   bool budget_cut = false;
+  std::int64_t evaluations = 0;  // the solver's report (0 for insert and none)
 };
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
                     const SimulateOptions& options, const Routes& warm = {});
