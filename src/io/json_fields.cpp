@@ -1,6 +1,7 @@
 #include "garst/io/json_fields.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -170,6 +171,28 @@ double Fields::number(std::string_view key) const {
   const double d = v.get<double>();
   if (!std::isfinite(d)) fail(key, "must be finite (got " + show(v) + ")");
   return d;
+}
+
+int Fields::whole_number(std::string_view key) const {
+  const double d = number(key);
+  if (d < 0 || d >= 2147483648.0 || std::floor(d) != d)
+    fail(key, "must be a whole number >= 0 (got " + show(object_.at(key)) + ")");
+  return static_cast<int>(d);
+}
+
+int Fields::index(std::string_view key, std::size_t count, std::string_view what) const {
+  const json& v = require(key);
+  if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
+      v.get<std::int64_t>() >= static_cast<std::int64_t>(count))
+    fail(key, "must be a " + std::string(what) + " index in [0, " + std::to_string(count) +
+                  ") (got " + show(v) + ")");
+  return v.get<int>();
+}
+
+bool Fields::boolean(std::string_view key) const {
+  const json& v = require(key);
+  if (!v.is_boolean()) fail(key, "must be true or false (got " + show(v) + ")");
+  return v.get<bool>();
 }
 
 double Fields::positive(std::string_view key) const {

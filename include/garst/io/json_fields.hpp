@@ -22,7 +22,12 @@ class Fields {
   void allow_only(std::initializer_list<std::string_view> known) const;
   bool has(std::string_view key) const;
 
+  double number(std::string_view key) const;    // any finite number (J, FER)
   double positive(std::string_view key) const;  // finite, in [kMinMagnitude, kMaxMagnitude]
+  int whole_number(std::string_view key) const;  // a count: a whole number in [0, 2^31)
+  // An index into a list of `count` things, e.g. what = "fire": "must be a fire index in [0, 15)".
+  int index(std::string_view key, std::size_t count, std::string_view what) const;
+  bool boolean(std::string_view key) const;  // true or false
   std::optional<double> optional_positive(std::string_view key) const;
   double coordinate(std::string_view key) const;    // finite, |value| ≤ kMaxCoordinate
   double time_or_zero(std::string_view key) const;  // absent: 0; else in [0, kMaxTime] s
@@ -46,7 +51,6 @@ class Fields {
 
  private:
   const nlohmann::json& require(std::string_view key) const;
-  double number(std::string_view key) const;
 
   const nlohmann::json& object_;
   std::string file_, where_;

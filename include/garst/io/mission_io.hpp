@@ -20,6 +20,13 @@ struct MissionRecord {
 };
 nlohmann::json mission_to_json(const MissionRecord& record);
 
+// A mission file read back (for `garst plot`; src/io/mission_read.cpp): every field checked, every
+// index against `scenario`, and the ids and the number of fires and UAVs compared with its own,
+// so that a mission of another scenario is refused. InputError naming file, field and value.
+mission::MissionResult parse_mission(const nlohmann::json& doc, const std::string& file,
+                                     const Scenario& scenario);
+mission::MissionResult read_mission_file(const std::string& path, const Scenario& scenario);
+
 // A state file: {"scenario": {a scenario}, "t_s": t, "uavs": [...], "fires": [...]}.
 struct StateFile {
   ScenarioSpec scenario;
