@@ -87,6 +87,13 @@ void draw_swatch(SvgWriter& svg, Point at, Swatch swatch, const std::string& col
       svg.line(a, b, {{"stroke", colour}, {"stroke-width", "2"}, {"stroke-dasharray", "5 3"}});
       break;
     case Swatch::bar: svg.rect(at.x - 9, at.y - 6, 18, 12, {{"fill", colour}}); break;
+    case Swatch::hollow_bar:
+      svg.rect(at.x - 9, at.y - 6, 18, 12,
+               {{"fill", colour},
+                {"fill-opacity", "0.25"},
+                {"stroke", colour},
+                {"stroke-dasharray", "3 2"}});
+      break;
     case Swatch::thin_bar: svg.rect(at.x - 9, at.y - 3, 18, 6, {{"fill", colour}}); break;
     case Swatch::circle:
       svg.circle(at, 6, {{"fill", colour}, {"fill-opacity", "0.55"}, {"stroke", "#8a3b00"}});
@@ -97,6 +104,10 @@ void draw_swatch(SvgWriter& svg, Point at, Swatch swatch, const std::string& col
                   {"fill-opacity", "0.3"},
                   {"stroke", colour},
                   {"stroke-opacity", "0.6"}});
+      break;
+    case Swatch::ring:
+      svg.circle(at, 4, {{"fill", colour}, {"fill-opacity", "0.55"}, {"stroke", kFireStroke}});
+      svg.circle(at, 7, {{"fill", "none"}, {"stroke", kFireStroke}, {"stroke-width", "1.5"}});
       break;
     case Swatch::cross: draw_cross(svg, at, 5, colour, "legend-cross"); break;
     case Swatch::triangle:

@@ -101,6 +101,10 @@ void SvgWriter::element(std::string_view tag, const Attributes& attributes) {
   out_ += "/>\n";
 }
 
+void SvgWriter::title(std::string_view content) {
+  out_ += std::string(open_tags_.size(), ' ') + "<title>" + xml_escape(content) + "</title>\n";
+}
+
 void SvgWriter::text(Point at, std::string_view content, const Attributes& attributes) {
   Attributes all = {{"x", svg_number(at.x)}, {"y", svg_number(at.y)}};
   all.insert(all.end(), attributes.begin(), attributes.end());

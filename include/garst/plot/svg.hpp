@@ -40,6 +40,8 @@ class SvgWriter {
   void close();
   // An element with no content, e.g. <circle .../>.
   void element(std::string_view tag, const Attributes& attributes);
+  // <title> with escaped content: the tooltip of the element (group) it is written in.
+  void title(std::string_view content);
   // <text> with escaped content.
   void text(Point at, std::string_view content, const Attributes& attributes = {});
 
@@ -90,6 +92,8 @@ const std::string& palette(int index);
 
 // Colours with a fixed meaning in every view.
 inline constexpr const char* kUnservedColour = "#d62728";  // red: a fire nobody serves in time
+inline constexpr const char* kFireFill = "#f08a24";        // orange: a fire
+inline constexpr const char* kFireStroke = "#8a3b00";      // its outline
 inline constexpr const char* kInkColour = "#222222";       // axes and text
 inline constexpr const char* kGridColour = "#e4e4e4";
 
