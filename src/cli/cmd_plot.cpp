@@ -7,9 +7,11 @@
 #include "garst/io/geojson.hpp"
 #include "garst/io/history_io.hpp"
 #include "garst/io/json_fields.hpp"
+#include "garst/io/mission_io.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/plot/views.hpp"
+#include "garst/util/error.hpp"
 #include "options.hpp"
 
 namespace garst::cli {
@@ -18,10 +20,28 @@ namespace {
 
 enum class View { map, gantt, convergence, areas };
 
+// A mission file (garst simulate) records what was executed; a solution file only the routes.
+bool is_mission(const nlohmann::json& doc) {
+  return doc.is_object() && (doc.contains("tasks") || doc.contains("flights"));
+}
+
+std::string draw_mission(View view, const Scenario& scenario, const nlohmann::json& doc,
+                         const std::string& path) {
+  const mission::MissionResult m = io::parse_mission(doc, path, scenario);
+  switch (view) {
+    case View::map: return plot::mission_map_svg(scenario, m);
+    case View::gantt: return plot::mission_gantt_svg(scenario, m);
+    default:
+      throw InputError(path + ": is a mission file (it has \"tasks\" or \"flights\"); " +
+                       "draw it with --view map or --view gantt");
+  }
+}
+
 std::string draw(View view, const std::string& scenario_path, const std::string& solution_path,
                  const EvaluationOptions& evaluation) {
   const Scenario scenario(io::read_any_scenario(scenario_path));
   const nlohmann::json doc = io::read_json_file(solution_path);
+  if (is_mission(doc)) return draw_mission(view, scenario, doc, solution_path);
   // The routes are always read and checked, so that a solution for another scenario is refused
   // in every view.
   const Routes routes = io::parse_routes(doc, solution_path, scenario);
@@ -49,9 +69,11 @@ void add_plot(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
-      "plot", "Draw a solution as SVG: route map, schedule, convergence or fire areas");
+      "plot", "Draw a solution as SVG: route map, schedule, convergence or fire areas; or a "
+      "simulated mission: map or schedule");
   cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
-  cmd->add_option("SOLUTION", args->solution, "Solution JSON (its routes are re-evaluated)")
+  cmd->add_option("SOLUTION", args->solution, "Solution JSON (its routes are re-evaluated), or a mission JSON from `garst simulate` "
+                  "(it has \"tasks\" or \"flights\"; --view map or gantt)")
       ->required();
   cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
   const std::map<std::string, View> views = {{"map", View::map},

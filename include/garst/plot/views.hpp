@@ -3,12 +3,16 @@
 //   gantt_svg        one row per UAV: flight and quench bars, deadlines
 //   convergence_svg  best and mean J per generation of a population-based solver
 //   areas_svg        every fire's area over time under the plan, with A_c
+//   mission_map_svg  an executed mission (garst simulate): fires (those reported later ringed),
+//                    every flight leg as flown (diverted ones dashed), quench positions
+//   mission_gantt_svg  the executed mission per UAV, with the re-plans and the losses
 // Every view takes the evaluation of the routes by the one evaluator; none recomputes a schedule.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "garst/mission/simulator.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/schedule/history.hpp"
 
@@ -30,6 +34,10 @@ std::string convergence_svg(const std::vector<GenerationRecord>& history,
                             const std::string& title = "");
 std::string areas_svg(const Scenario& scenario, const Evaluation& evaluation,
                       const PlotOptions& options = {});
+
+// The executed mission draws what the file records; nothing is re-simulated.
+std::string mission_map_svg(const Scenario& scenario, const mission::MissionResult& mission);
+std::string mission_gantt_svg(const Scenario& scenario, const mission::MissionResult& mission);
 
 // Fires that no UAV serves in time: in no route, or reached too late. Sorted, no duplicates.
 std::vector<int> unserved_fires(const Scenario& scenario, const Evaluation& evaluation);
