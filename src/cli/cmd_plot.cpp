@@ -69,11 +69,14 @@ void add_plot(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
-      "plot", "Draw a solution as SVG: route map, schedule, convergence or fire areas; or a "
+      "plot",
+      "Draw a solution as SVG: route map, schedule, convergence or fire areas; or a "
       "simulated mission: map or schedule");
   cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
-  cmd->add_option("SOLUTION", args->solution, "Solution JSON (its routes are re-evaluated), or a mission JSON from `garst simulate` "
-                  "(it has \"tasks\" or \"flights\"; --view map or gantt)")
+  cmd->add_option(
+         "SOLUTION", args->solution,
+         "Solution JSON (its routes are re-evaluated), or a mission JSON from `garst simulate` "
+         "(it has \"tasks\" or \"flights\"; --view map or gantt)")
       ->required();
   cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
   const std::map<std::string, View> views = {{"map", View::map},

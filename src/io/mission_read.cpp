@@ -61,8 +61,7 @@ double end_time(const Fields& f, const json& object, const char* key, const char
 Point point(const Fields& f, const json& object, const char* key) {
   if (!f.has(key)) f.fail(key, "is missing");
   const json& v = object.at(key);
-  if (!v.is_array() || v.size() != 2)
-    f.fail(key, "must be a point [x, y] (got " + show(v) + ")");
+  if (!v.is_array() || v.size() != 2) f.fail(key, "must be a point [x, y] (got " + show(v) + ")");
   Point p{};
   for (int i = 0; i < 2; ++i) {
     const json& c = v[static_cast<std::size_t>(i)];
@@ -75,8 +74,8 @@ Point point(const Fields& f, const json& object, const char* key) {
 
 ExecutedTask parse_task(const json& j, const std::string& file, std::size_t k, const Scenario& s) {
   const Fields f(j, file, entry("tasks", k));
-  f.allow_only({"uav", "uav_id", "fire", "fire_id", "start_s", "start_area_m2", "quench_s",
-                "end_s", "completed"});
+  f.allow_only({"uav", "uav_id", "fire", "fire_id", "start_s", "start_area_m2", "quench_s", "end_s",
+                "completed"});
   ExecutedTask t;
   t.uav = uav_index(f, s);
   t.fire = fire_index(f, s);
@@ -166,9 +165,8 @@ MissionResult parse_mission(const json& doc, const std::string& file, const Scen
   // scenario, known fires, none twice.
   parse_routes(doc, file, scenario);
   MissionResult m;
-  m.tasks = parse_list<ExecutedTask>(top, "tasks", [&](const json& j, std::size_t k) {
-    return parse_task(j, file, k, scenario);
-  });
+  m.tasks = parse_list<ExecutedTask>(
+      top, "tasks", [&](const json& j, std::size_t k) { return parse_task(j, file, k, scenario); });
   m.flights = parse_list<Flight>(top, "flights", [&](const json& j, std::size_t k) {
     return parse_flight(j, file, k, scenario);
   });

@@ -77,9 +77,11 @@ double draw_reached_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& f
   const Point c = g.to_px(fire.x, fire.y);
   const double r0 = std::max(radius_of(fire.initial_area) * g.pixels_per_metre, 1.5);
   const double r = std::max(radius_of(reached_area_m2) * g.pixels_per_metre, kMinFireRadius);
-  svg.circle(
-      c, r,
-      {{"class", css_class}, {"fill", kFireFill}, {"fill-opacity", "0.55"}, {"stroke", kFireStroke}});
+  svg.circle(c, r,
+             {{"class", css_class},
+              {"fill", kFireFill},
+              {"fill-opacity", "0.55"},
+              {"stroke", kFireStroke}});
   svg.circle(c, std::min(r0, r),
              {{"class", "fire-initial"}, {"fill", kFireStroke}, {"fill-opacity", "0.3"}});
   return r;
@@ -100,8 +102,7 @@ double draw_unserved_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& 
   return r;
 }
 
-void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
-                     LabelPlacer& labels) {
+void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g, LabelPlacer& labels) {
   svg.open("g", {{"class", "uav-starts"}});
   for (int u = 0; u < s.num_uavs(); ++u) {
     const Point c = g.to_px(s.spec().uavs[u].x, s.spec().uavs[u].y);
@@ -136,7 +137,8 @@ void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
 
 void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
                           const std::vector<int>& unserved) {
-  entries.push_back({Swatch::cross, kUnservedColour, what + ": " + std::to_string(unserved.size())});
+  entries.push_back(
+      {Swatch::cross, kUnservedColour, what + ": " + std::to_string(unserved.size())});
   // The fires by name, 5 per line so that the panel keeps its width; past 8 lines the rest is
   // counted, not listed (the map marks every one of them).
   constexpr std::size_t kPerLine = 5, kMaxListed = 8 * kPerLine;

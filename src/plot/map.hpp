@@ -44,8 +44,7 @@ double draw_reached_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& f
 double draw_unserved_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& fire);
 
 // UAV starts as triangles with their names.
-void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
-                     LabelPlacer& labels);
+void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g, LabelPlacer& labels);
 // Every fire's name, kept `clearance[f]` px from its centre; unserved ones (sorted) in red.
 void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
                       const std::vector<int>& unserved, const std::vector<double>& clearance,

@@ -28,8 +28,8 @@ auto fields(const Replan& r) {
   return std::tuple(r.t_s, r.trigger, r.known_fires, r.planned_fires, r.cpu_s, r.budget_cut);
 }
 auto fields(const Metrics& m) {
-  return std::tuple(m.success, m.infeasible, m.total_quench_time_s, m.completion_time_s,
-                    m.mean_fer, m.J);
+  return std::tuple(m.success, m.infeasible, m.total_quench_time_s, m.completion_time_s, m.mean_fer,
+                    m.J);
 }
 
 template <class Record>

@@ -45,7 +45,8 @@ TEST_F(MissionViews, RealXmlClientsReadThem) {
   if (!xmllint && !rsvg) GTEST_SKIP() << "neither xmllint nor rsvg-convert installed";
   const test::TempDir dir;
   for (const auto& [name, svg] : {std::pair{"map", map}, {"gantt", gantt}}) {
-    const fs::path in = dir / (std::string(name) + ".svg"), out = dir / (std::string(name) + ".png");
+    const fs::path in = dir / (std::string(name) + ".svg"),
+                   out = dir / (std::string(name) + ".png");
     std::ofstream(in) << svg;
     const std::string quoted = test::shell_quoted(in.string());
     if (xmllint) {
@@ -110,7 +111,7 @@ TEST_F(MissionViews, GanttShowsFlightsQuenchesReportsAndLosses) {
   EXPECT_EQ(count(gantt, "class=\"flight diverted\""), 1);
   EXPECT_EQ(count(gantt, "class=\"quench\""), 2);
   EXPECT_EQ(count(gantt, "class=\"quench unfinished\""), 1);
-  EXPECT_EQ(count(gantt, "class=\"uav-lost\""), 2);   // UAVs 1 and 2
+  EXPECT_EQ(count(gantt, "class=\"uav-lost\""), 2);  // UAVs 1 and 2
   EXPECT_EQ(count(gantt, "class=\"after-loss\""), 2);
   EXPECT_EQ(count(gantt, "class=\"appears\""), 1);  // fire 2
 }

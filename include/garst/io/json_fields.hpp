@@ -22,8 +22,8 @@ class Fields {
   void allow_only(std::initializer_list<std::string_view> known) const;
   bool has(std::string_view key) const;
 
-  double number(std::string_view key) const;    // any finite number (J, FER)
-  double positive(std::string_view key) const;  // finite, in [kMinMagnitude, kMaxMagnitude]
+  double number(std::string_view key) const;     // any finite number (J, FER)
+  double positive(std::string_view key) const;   // finite, in [kMinMagnitude, kMaxMagnitude]
   int whole_number(std::string_view key) const;  // a count: a whole number in [0, 2^31)
   // An index into a list of `count` things, e.g. what = "fire": "must be a fire index in [0, 15)".
   int index(std::string_view key, std::size_t count, std::string_view what) const;
