@@ -31,9 +31,10 @@ std::string draw_mission(View view, const Scenario& scenario, const nlohmann::js
   switch (view) {
     case View::map: return plot::mission_map_svg(scenario, m);
     case View::gantt: return plot::mission_gantt_svg(scenario, m);
+    case View::areas: return plot::mission_areas_svg(scenario, m);
     default:
       throw InputError(path + ": is a mission file (it has \"tasks\" or \"flights\"); " +
-                       "draw it with --view map or --view gantt");
+                       "draw it with --view map, gantt or areas");
   }
 }
 
@@ -76,7 +77,7 @@ void add_plot(CLI::App& app) {
   cmd->add_option(
          "SOLUTION", args->solution,
          "Solution JSON (its routes are re-evaluated), or a mission JSON from `garst simulate` "
-         "(it has \"tasks\" or \"flights\"; --view map or gantt)")
+         "(it has \"tasks\" or \"flights\"; --view map, gantt or areas)")
       ->required();
   cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
   const std::map<std::string, View> views = {{"map", View::map},

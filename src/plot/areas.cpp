@@ -10,6 +10,7 @@
 #include "chart.hpp"
 #include "garst/model/physics.hpp"
 #include "garst/plot/views.hpp"
+#include "mission_views.hpp"
 #include "plan.hpp"
 
 namespace garst::plot {
@@ -23,11 +24,14 @@ constexpr double kWidth = 900, kHeight = 560;
 constexpr int kSamples = 48;        // points per curve segment
 constexpr double kHeadroom = 1.15;  // y axis top = 1.15 × the largest of A_c and served peaks
 
+// One curve of the chart: a fire's area over a stretch of time, in the colour of the UAV that
+// quenched it then, or red and dashed where nobody does (uav = -1).
 struct Curve {
   int fire = 0;
   int uav = -1;                                   // -1: unserved
   std::vector<std::pair<double, double>> points;  // (t s, A m²)
   double peak_t = 0, peak_a = 0;
+  double growth_t0 = 0, growth_a0 = 0;  // unserved: where its free growth starts
 };
 
 Curve served_curve(const Scenario& s, const Task& t) {
@@ -45,18 +49,19 @@ Curve served_curve(const Scenario& s, const Task& t) {
   return c;
 }
 
-Curve unserved_curve(const Scenario& s, int fire, double t_end) {
-  Curve c{fire, -1, {}, t_end, s.area_at(fire, t_end)};
+// Free growth of `fire` from area a0 at t0 to t1, drawn for `uav` (-1: nobody).
+Curve growth_curve(const Scenario& s, int fire, int uav, double t0, double a0, double t1) {
+  Curve c{fire, uav, {}, t1, physics::area_at(a0, s.spread_rate(fire), t1 - t0), t0, a0};
   for (int k = 0; k <= kSamples; ++k) {
-    const double time = t_end * k / kSamples;
-    c.points.emplace_back(time, s.area_at(fire, time));
+    const double time = t0 + (t1 - t0) * k / kSamples;
+    c.points.emplace_back(time, physics::area_at(a0, s.spread_rate(fire), time - t0));
   }
   return c;
 }
 
 // The time axis ends a little after the last completion (or the last deadline if none is served).
-double axis_end_s(const Scenario& s, const Evaluation& e) {
-  double end = e.metrics.completion_time_s;
+double axis_end_s(const Scenario& s, double completion_s) {
+  double end = completion_s;
   if (!(end > 0))
     for (int u = 0; u < s.num_uavs(); ++u)
       for (int f = 0; f < s.num_fires(); ++f)
@@ -64,16 +69,10 @@ double axis_end_s(const Scenario& s, const Evaluation& e) {
   return 60 * nice_range(0, std::max(minutes(end) * 1.05, 1e-3), 8).second;
 }
 
-}  // namespace
-
-std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions& options) {
+// The chart of `curves` on [0, t_end] s: axes, A_c, the curves, their labels and the legend.
+std::string area_chart_svg(const Scenario& s, const std::vector<Curve>& curves, double t_end,
+                           const std::string& title, const std::string& subtitle) {
   using detail::Swatch;
-  const double t_end = axis_end_s(s, e);
-  std::vector<Curve> curves;
-  for (const Task& t : e.schedule)
-    if (t.feasible) curves.push_back(served_curve(s, t));
-  for (const int f : unserved_fires(s, e)) curves.push_back(unserved_curve(s, f, t_end));
-
   // A_c: one line when it is the same for every pair (the homogeneous case), else one per served
   // fire for its (UAV, fire) pair, in that UAV's colour.
   double a_max = 0;
@@ -84,8 +83,7 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   if (s.num_uavs() == 0 || s.num_fires() == 0) a_max = std::max(a_max, 1.0);
 
   SvgWriter svg(kWidth, kHeight);
-  detail::draw_title(svg, detail::view_title(s, "fire areas"),
-                     detail::plan_subtitle(s, e, options.kappa));
+  detail::draw_title(svg, title, subtitle);
   const Frame frame{100, 70, kWidth - 100 - 30, kHeight - 70 - 110};
   const LinearScale x(0, minutes(t_end), frame.left, frame.right());
   const auto [y_lo, y_hi] = nice_range(0, a_max * kHeadroom, 6);
@@ -137,9 +135,9 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
       // An unserved fire is named where it passes the smallest A_c over the UAVs (its deadline).
       double ac = INFINITY;
       for (int u = 0; u < s.num_uavs(); ++u) ac = std::min(ac, s.critical_area(u, c.fire));
-      const double a = std::min(ac, y_hi),
-                   t = std::max(physics::deadline(s.initial_area(c.fire), a, s.spread_rate(c.fire)),
-                                0.0);
+      const double a = std::min(ac, y_hi);
+      const double t =
+          c.growth_t0 + std::max(physics::deadline(c.growth_a0, a, s.spread_rate(c.fire)), 0.0);
       const std::string name = detail::fire_name(c.fire) + " unserved";
       svg.text(labels.place({x(minutes(t)), y(a)}, name, 10, 4), name,
                {{"font-size", "10"}, {"fill", kUnservedColour}});
@@ -161,6 +159,51 @@ std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
                     s.homogeneous() ? "critical area A_c" : "A_c of each (UAV, fire) pair"});
   detail::draw_legend_rows(svg, frame.left, frame.bottom() + 50, frame.width, legend);
   return svg.str();
+}
+
+}  // namespace
+
+std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions& options) {
+  const double t_end = axis_end_s(s, e.metrics.completion_time_s);
+  std::vector<Curve> curves;
+  for (const Task& t : e.schedule)
+    if (t.feasible) curves.push_back(served_curve(s, t));
+  for (const int f : unserved_fires(s, e))
+    curves.push_back(growth_curve(s, f, -1, s.appears(f), s.initial_area(f), t_end));
+  return area_chart_svg(s, curves, t_end, detail::view_title(s, "fire areas"),
+                        detail::plan_subtitle(s, e, options.kappa));
+}
+
+std::string mission_areas_svg(const Scenario& s, const mission::MissionResult& m) {
+  double last = m.metrics.completion_time_s;
+  for (const auto& t : m.tasks) last = std::max(last, t.end_s);
+  const double t_end = axis_end_s(s, last);
+  std::vector<Curve> curves;
+  std::vector<char> out(s.num_fires(), 1);
+  for (const int f : detail::fires_not_out(m)) out[f] = 0;
+  for (int f = 0; f < s.num_fires(); ++f) {
+    // From the report on: free growth to each quench, the quench as far as it went, and growth
+    // again from what an unfinished quench left, until the fire is out or the axis ends.
+    double t0 = s.appears(f), a0 = s.initial_area(f);
+    for (const auto& t : m.tasks) {
+      if (t.fire != f) continue;
+      Curve c = growth_curve(s, f, t.uav, t0, a0, t.start_s);
+      c.peak_t = t.start_s, c.peak_a = t.start_area_m2;
+      const double q_rate = s.quench_rate(t.uav), spread = s.spread_rate(f);
+      const double span = t.end_s - t.start_s;
+      for (int k = 0; k <= kSamples; ++k) {
+        const double tau = span * k / kSamples;
+        c.points.emplace_back(t.start_s + tau,
+                              physics::area_under_mitigation(t.start_area_m2, q_rate, spread, tau));
+      }
+      if (t.completed) c.points.back().second = 0;  // the record says it went out
+      t0 = t.end_s, a0 = c.points.back().second;
+      curves.push_back(std::move(c));
+    }
+    if (!out[f] && a0 > 0) curves.push_back(growth_curve(s, f, -1, t0, a0, t_end));
+  }
+  return area_chart_svg(s, curves, t_end, detail::view_title(s, "mission fire areas"),
+                        detail::mission_subtitle(s, m));
 }
 
 }  // namespace garst::plot

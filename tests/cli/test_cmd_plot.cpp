@@ -73,7 +73,9 @@ TEST_F(PlotCli, SolveWritesTheRouteMap) {
 class MissionPlotCli : public PlotCli {
  protected:
   void SetUp() override {
-    write("d.json", R"({"name": "dyn", "speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": [{"x": 0, "y": 0}, {"x": 0, "y": 300, "lost_s": 30}],
+    write(
+        "d.json",
+        R"({"name": "dyn", "speed": 20, "quench_rate": 20, "spread_rate": 0.07, "uavs": [{"x": 0, "y": 0}, {"x": 0, "y": 300, "lost_s": 30}],
       "fires": [{"x": 100, "y": 0, "radius": 10}, {"x": 200, "y": 0, "radius": 10},
                 {"x": 100, "y": 200, "radius": 8, "appears_s": 40}]})");
     const CliRun r = garst("simulate d.json --solver greedy -o m.json", dir_);
@@ -82,7 +84,7 @@ class MissionPlotCli : public PlotCli {
 };
 
 TEST_F(MissionPlotCli, DrawsTheMissionMapAndSchedule) {
-  for (const std::string view : {"map", "gantt"}) {
+  for (const std::string view : {"map", "gantt", "areas"}) {
     const CliRun r = garst("plot d.json m.json -o " + view + ".svg --view " + view, dir_);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(read(view + ".svg").find("</svg>"), std::string::npos) << view;
@@ -93,12 +95,12 @@ TEST_F(MissionPlotCli, DrawsTheMissionMapAndSchedule) {
   EXPECT_NE(read("gantt.svg").find("class=\"replan-line\""), std::string::npos);
 }
 
-TEST_F(MissionPlotCli, OtherViewsOfAMissionAreExitTwoWithOneLine) {
+TEST_F(MissionPlotCli, ConvergenceOfAMissionIsExitTwoWithOneLine) {
   const CliRun r = garst("plot d.json m.json -o c.svg --view convergence", dir_);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
             "error: m.json: is a mission file (it has \"tasks\" or \"flights\"); draw it with "
-            "--view map or --view gantt\n");
+            "--view map, gantt or areas\n");
   EXPECT_FALSE(fs::exists(dir_ / "c.svg"));
 }
 

@@ -33,18 +33,20 @@ class MissionViews : public ::testing::Test {
   const mission::MissionResult mission = test::sample_mission();
   const std::string map = mission_map_svg(scenario, mission);
   const std::string gantt = mission_gantt_svg(scenario, mission);
+  const std::string areas = mission_areas_svg(scenario, mission);
 };
 
 TEST_F(MissionViews, AreWellFormed) {
   EXPECT_EQ(xml_problem(map), "") << map.substr(0, 400);
   EXPECT_EQ(xml_problem(gantt), "") << gantt.substr(0, 400);
+  EXPECT_EQ(xml_problem(areas), "") << areas.substr(0, 400);
 }
 
 TEST_F(MissionViews, RealXmlClientsReadThem) {
   const bool xmllint = test::on_path("xmllint"), rsvg = test::on_path("rsvg-convert");
   if (!xmllint && !rsvg) GTEST_SKIP() << "neither xmllint nor rsvg-convert installed";
   const test::TempDir dir;
-  for (const auto& [name, svg] : {std::pair{"map", map}, {"gantt", gantt}}) {
+  for (const auto& [name, svg] : {std::pair{"map", map}, {"gantt", gantt}, {"areas", areas}}) {
     const fs::path in = dir / (std::string(name) + ".svg"),
                    out = dir / (std::string(name) + ".png");
     std::ofstream(in) << svg;
@@ -116,8 +118,16 @@ TEST_F(MissionViews, GanttShowsFlightsQuenchesReportsAndLosses) {
   EXPECT_EQ(count(gantt, "class=\"appears\""), 1);  // fire 2
 }
 
+TEST_F(MissionViews, AreasDrawEveryQuenchAndTheRegrowthOfFiresNotPutOut) {
+  // One curve per quench (growth to it, then the quench as far as it went), and one of free
+  // growth for fire 1, which UAV 1 left unfinished when it was lost at 300 s and nobody took.
+  EXPECT_EQ(count(areas, "class=\"area-curve\""), 3);
+  EXPECT_EQ(count(areas, "class=\"area-curve unserved\""), 1);
+  EXPECT_NE(areas.find("F1 unserved"), std::string::npos);
+}
+
 TEST_F(MissionViews, EscapeTextFromTheInput) {
-  for (const std::string* svg : {&map, &gantt}) {
+  for (const std::string* svg : {&map, &gantt, &areas}) {
     EXPECT_EQ(svg->find("<&>x"), std::string::npos);
     EXPECT_EQ(xml_problem(*svg), "");
   }

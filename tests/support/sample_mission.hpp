@@ -1,7 +1,7 @@
 // A small executed mission written by hand (not by the simulator), with every kind of record the
 // mission views and the mission reader must handle: a diverted leg, a UAV lost in flight, a UAV
-// lost while quenching (an unfinished quench), a fire reported later whose id needs escaping, a
-// fire never put out. Area 1000 × 500 m.
+// lost while quenching (an unfinished quench: 7.64 s of the ~20 s its fire needed), a fire
+// reported later whose id needs escaping, a fire never put out. Area 1000 × 500 m.
 #pragma once
 
 #include <numbers>
@@ -34,12 +34,12 @@ inline mission::MissionResult sample_mission() {
   m.flights = {{0, 0, 0, 7.0710678118654755, {0, 0}, {100, 100}, false, false},
                {0, 1, 60, 62.5, {100, 100}, {150, 100}, true, false},
                {0, 2, 120, 135.2, {150, 100}, {100, 400}, false, false},
-               {1, 1, 0, 22.36, {0, 500}, {200, 100}, false, false},
+               {1, 1, 270, 292.36, {0, 500}, {200, 100}, false, false},
                {2, 1, 0, 90, {1000, 0}, {640, 0}, false, true}};
   // uav, fire, start, start area, quench, end, completed
   m.tasks = {{0, 0, 7.0710678118654755, 320.5, 49.9, 57.0, true},
              {0, 2, 135.2, 401.25, 100, 235.2, true},
-             {1, 1, 22.36, 330, 277.64, 300, false}};
+             {1, 1, 292.36, 330, 7.64, 300, false}};
   m.replans = {{0, "start", 2, 2, 0.01, false},
                {90, "uav uav-2 lost", 2, 1, 0.002, false},
                {120, "fire <&>x appears", 3, 1, 0.003, true}};

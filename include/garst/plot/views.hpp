@@ -6,6 +6,7 @@
 //   mission_map_svg  an executed mission (garst simulate): fires (those reported later ringed),
 //                    every flight leg as flown (diverted ones dashed), quench positions
 //   mission_gantt_svg  the executed mission per UAV, with the re-plans and the losses
+//   mission_areas_svg  every fire's area through the mission, partial quenches and regrowth
 // Every view takes the evaluation of the routes by the one evaluator; none recomputes a schedule.
 #pragma once
 
@@ -38,6 +39,9 @@ std::string areas_svg(const Scenario& scenario, const Evaluation& evaluation,
 // The executed mission draws what the file records; nothing is re-simulated.
 std::string mission_map_svg(const Scenario& scenario, const mission::MissionResult& mission);
 std::string mission_gantt_svg(const Scenario& scenario, const mission::MissionResult& mission);
+// Every fire's area through the mission: growth from its report, each quench as far as it went
+// (physics::area_under_mitigation), regrowth after an unfinished one, free growth when not put out.
+std::string mission_areas_svg(const Scenario& scenario, const mission::MissionResult& mission);
 
 // Fires that no UAV serves in time: in no route, or reached too late. Sorted, no duplicates.
 std::vector<int> unserved_fires(const Scenario& scenario, const Evaluation& evaluation);
