@@ -102,6 +102,15 @@ Flight parse_flight(const json& j, const std::string& file, std::size_t k, const
   return fl;
 }
 
+// A number of fires: a whole number up to the scenario's.
+int fire_count(const Fields& f, const char* key, const Scenario& s) {
+  const int n = f.whole_number(key);
+  if (n > s.num_fires())
+    f.fail(key, "must be at most the scenario's " + std::to_string(s.num_fires()) + " fires (got " +
+                    std::to_string(n) + ")");
+  return n;
+}
+
 Replan parse_replan(const json& j, const std::string& file, std::size_t k, const Scenario& s) {
   const Fields f(j, file, entry("replans", k));
   f.allow_only({"t_s", "trigger", "known_fires", "planned_fires", "cpu_s", "budget_cut"});
@@ -110,12 +119,8 @@ Replan parse_replan(const json& j, const std::string& file, std::size_t k, const
   const std::optional<std::string> trigger = f.optional_string("trigger");
   if (!trigger) f.fail("trigger", "is missing");
   r.trigger = *trigger;
-  r.known_fires = f.whole_number("known_fires");
-  r.planned_fires = f.whole_number("planned_fires");
-  for (const char* key : {"known_fires", "planned_fires"})
-    if (f.whole_number(key) > s.num_fires())
-      f.fail(key, "must be at most the scenario's " + std::to_string(s.num_fires()) +
-                      " fires (got " + std::to_string(f.whole_number(key)) + ")");
+  r.known_fires = fire_count(f, "known_fires", s);
+  r.planned_fires = fire_count(f, "planned_fires", s);
   r.cpu_s = required_time(f, "cpu_s");
   r.budget_cut = f.boolean("budget_cut");
   return r;
@@ -137,10 +142,7 @@ Metrics parse_metrics(const json& j, const std::string& file, const std::string&
   const Fields f(j, file, where);
   Metrics m;
   m.success = f.boolean("success");
-  m.infeasible = f.whole_number("infeasible");
-  if (m.infeasible > s.num_fires())
-    f.fail("infeasible", "must be at most the scenario's " + std::to_string(s.num_fires()) +
-                             " fires (got " + std::to_string(m.infeasible) + ")");
+  m.infeasible = fire_count(f, "infeasible", s);
   m.total_quench_time_s = required_time(f, "total_quench_time_s");
   m.completion_time_s = required_time(f, "completion_time_s");
   m.mean_fer = f.number("mean_fer");
