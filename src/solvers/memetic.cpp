@@ -191,6 +191,7 @@ class Memetic {
 
   void start_population(const Routes* warm_start = nullptr);
   Routes random_plan();
+  Routes ruined(const Routes& plan);
   Routes crossover(const Individual& a, const Individual& b);
   int tournament(const std::vector<double>& fitness);
   void improve(std::vector<Job>& jobs, bool check_time = false);
@@ -246,6 +247,16 @@ Routes Memetic::random_plan() {
     }
   }
   return routes;
+}
+
+// `plan` with each fire taken out with probability 1/4 (routes keep their order): the local
+// search puts them back where they now cost least, a start near `plan` but not at it.
+Routes Memetic::ruined(const Routes& plan) {
+  Routes out(plan.size());
+  for (std::size_t r = 0; r < plan.size(); ++r)
+    for (const int f : plan[r])
+      if (!rng_.bernoulli(0.25)) out[r].push_back(f);
+  return out;
 }
 
 // Route-based crossover: each UAV's route comes whole from parent a, or as b's route without
@@ -404,15 +415,21 @@ void Memetic::report_progress() {
 // children, and the same random draws in the same order as building them `batch` at a time
 // (nothing between two batches used the Rng), so the plan is the same as with small batches.
 // The time limit is checked before each plan's search instead of between batches.
-// A warm start (the first start only) joins the random plans and is searched like them; the
-// evaluation budget may cut the random plans, never the warm start.
+// A warm start (the first start only) is searched with `initial` − 1 other plans, every other
+// one a ruined copy of it rather than a random plan: a re-plan's warm start is already good, and
+// a population partly around it reaches a cold start's quality in a fraction of the work, while
+// the random half keeps the diversity that lets it leave the warm plan's basin (measured in
+// docs/dynamic.md#re-plan-latency: all ruined copies missed on one instance of five, half and
+// half on none). Restarts stay random. The evaluation budget may cut the other plans, never the
+// warm start.
 void Memetic::start_population(const Routes* warm_start) {
   population_.clear();
   std::vector<Job> jobs;
   if (warm_start) jobs.push_back(make_job(*warm_start, rng_.child_seed(), false));
-  const int random_plans = jobs_within_budget(params_.initial, jobs.size());
-  for (int j = 0; j < random_plans; ++j)
-    jobs.push_back(make_job(random_plan(), rng_.child_seed(), false));
+  const int others = jobs_within_budget(params_.initial - (warm_start ? 1 : 0), jobs.size());
+  for (int j = 0; j < others; ++j)
+    jobs.push_back(make_job(warm_start && j % 2 == 0 ? ruined(*warm_start) : random_plan(),
+                            rng_.child_seed(), false));
   improve(jobs, true);
   for (auto& job : jobs)
     if (job.done) admit(job, false);
