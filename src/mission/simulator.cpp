@@ -322,9 +322,12 @@ class Simulation {
   }
 
   // The best static plan that knew every fire and loss in advance, with the budget of all the
-  // mission's plans together.
+  // mission's plans together. It starts from what the mission did (each UAV's completed quenches
+  // as a static plan), so that it is never worse than that plan: a heuristic that misses a plan
+  // the mission found would otherwise make not knowing look profitable.
   void solve_clairvoyant() {
-    const SolveOptions so = plan_options(options_, static_cast<double>(result_.replans.size()));
+    SolveOptions so = plan_options(options_, static_cast<double>(result_.replans.size()));
+    so.initial_routes = result_.executed_routes(world_.num_uavs());
     const SolveResult r =
         make_solver(options_.solver, options_.solver_options)->solve(world_, rng_, so);
     result_.clairvoyant =
