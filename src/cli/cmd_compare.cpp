@@ -100,6 +100,7 @@ void add_compare(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--scenarios", args->scenarios_dir,
                   "Read the instances from this folder's *.json instead");
+  add_evaluation_limit_option(*cmd, args->options.solve.evaluation_limit);
   cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-solve wall-clock limit, s")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--threads", args->options.solve.threads, "Threads per solve")

@@ -107,6 +107,7 @@ void add_montecarlo(CLI::App& app) {
       ->check(CLI::Range(1e-6, 1e3));
   cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-run wall-clock limit, s")
       ->check(CLI::Range(0.0, 1e9));
+  add_evaluation_limit_option(*cmd, args->options.solve.evaluation_limit);
   cmd->add_option("--json", args->json_out, "Write the rows and every run (with seeds) as JSON");
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");

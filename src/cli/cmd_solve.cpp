@@ -46,10 +46,7 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
   cmd->add_option("--time-limit", args->options.time_limit_s, "Wall-clock limit, s")
       ->check(CLI::Range(0.0, 1e9));
-  cmd->add_option("--evaluation-limit", args->options.evaluation_limit,
-                  "Stop after about this many plans scored (0 = none); unlike the clock, the "
-                  "same on every machine")
-      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000'000}));
+  add_evaluation_limit_option(*cmd, args->options.evaluation_limit);
   cmd->add_option("--initial", args->initial,
                   "Warm start: a solution file whose routes the solver starts from and never "
                   "returns worse than");

@@ -1,6 +1,7 @@
 // Options shared by several subcommands.
 #pragma once
 
+#include <cstdint>
 #include <map>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,14 @@ inline void add_evaluation_options(CLI::App& cmd, EvaluationOptions& e) {
   cmd.add_option("--kappa", e.kappa, "Penalty per infeasible task in J, s")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e12));  // keeps J = Q + κ·(infeasible) finite
+}
+
+// --evaluation-limit N: a solver's budget in plans scored (SolveOptions::evaluation_limit).
+inline void add_evaluation_limit_option(CLI::App& cmd, std::int64_t& limit) {
+  cmd.add_option("--evaluation-limit", limit,
+                 "Stop after about this many plans scored (0 = none); unlike the clock, the "
+                 "same on every machine")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000'000}));
 }
 
 }  // namespace garst::cli
