@@ -90,12 +90,7 @@ void add_compare(CLI::App& app) {
                   "Spread rate of generated instances, m/s")
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--width", args->options.generator.width, "Area width, m")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e7));
-  cmd->add_option("--height", args->options.generator.height, "Area height, m")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e7));
+  add_area_options(*cmd, args->options.generator.width, args->options.generator.height);
   cmd->add_option("--solvers", args->solvers, "Comma-separated solver names")
       ->capture_default_str();
   cmd->add_option("--scenarios", args->scenarios_dir,

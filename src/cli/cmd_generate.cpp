@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "dynamic_options.hpp"
+#include "options.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/model/generator.hpp"
@@ -33,12 +34,7 @@ void add_generate(CLI::App& app) {
   cmd->add_option("--spread-rate", args->gen.spread_rate, "Radial spread rate, m/s")
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 1e3));
-  cmd->add_option("--width", args->gen.width, "Area width, m")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e7));
-  cmd->add_option("--height", args->gen.height, "Area height, m")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e7));
+  add_area_options(*cmd, args->gen.width, args->gen.height);
   add_dynamic_options(*cmd, args->dynamic);
   cmd->add_option("-o,--output", args->output, "Output file (default: stdout)");
   cmd->callback([args] {

@@ -108,6 +108,7 @@ void add_montecarlo(CLI::App& app) {
   cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-run wall-clock limit, s")
       ->check(CLI::Range(0.0, 1e9));
   add_evaluation_limit_option(*cmd, args->options.solve.evaluation_limit);
+  add_area_options(*cmd, args->options.generator.width, args->options.generator.height);
   cmd->add_option("--json", args->json_out, "Write the rows and every run (with seeds) as JSON");
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");

@@ -21,6 +21,16 @@ inline void add_evaluation_options(CLI::App& cmd, EvaluationOptions& e) {
       ->check(CLI::Range(0.0, 1e12));  // keeps J = Q + κ·(infeasible) finite
 }
 
+// --width and --height of generated scenarios.
+inline void add_area_options(CLI::App& cmd, double& width, double& height) {
+  cmd.add_option("--width", width, "Area width, m")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
+  cmd.add_option("--height", height, "Area height, m")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
+}
+
 // --evaluation-limit N: a solver's budget in plans scored (SolveOptions::evaluation_limit).
 inline void add_evaluation_limit_option(CLI::App& cmd, std::int64_t& limit) {
   cmd.add_option("--evaluation-limit", limit,
