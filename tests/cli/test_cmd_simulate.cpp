@@ -98,7 +98,7 @@ TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
   o.appear_until = 600;
   o.loss_probability = 1;
   const std::string s = scenario_file(dir, dynamic_scenario(o, 5), "s.json");
-  std::string common = "simulate " + s + " --seed 3 --replan-evaluations 3000 ";
+  std::string common = "simulate " + s + " --seed 3 --replan-evaluations 200 ";
   // Until memetic stops at the evaluation budget (branch warm), its own stopping rule makes the
   // two runs take about 20 s: a bound on its children keeps them shorter meanwhile.
   if (!memetic_honours_evaluation_limit())
@@ -111,6 +111,28 @@ TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
   ASSERT_GT(json::parse(a)["replans"].size(), 3u);
   EXPECT_NE(without_cpu_times(a), a);  // the lines left out are there
   EXPECT_EQ(without_cpu_times(a), without_cpu_times(b));
+}
+
+// A re-plan the clock cuts short uses the best plan so far and says so; the mission still
+// ends with every task accounted for. (A 1 µs budget cuts every memetic plan at 60 fires.)
+TEST(CliSimulate, AReplanCutByTheClockSaysSo) {
+  const TempDir dir;
+  DynamicOptions o;
+  o.base.fires = 60;
+  o.base.uavs = 6;
+  o.late_share = 0.2;
+  o.appear_until = 600;
+  const std::string s = scenario_file(dir, dynamic_scenario(o, 7), "s.json");
+  const CliRun r =
+      garst("simulate " + s + " --replan-time-limit 0.000001 --no-clairvoyant -o m.json", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json doc = json::parse(read_text(dir / "m.json"));
+  ASSERT_GT(doc["replans"].size(), 1u);
+  for (const auto& replan : doc["replans"]) EXPECT_TRUE(replan["budget_cut"]) << replan.dump();
+  int out = 0;
+  for (const auto& status : doc["fire_status"]) out += status == "out";
+  ASSERT_EQ(doc["fire_status"].size(), 60u);
+  EXPECT_EQ(out + doc["metrics"]["infeasible"].get<int>(), 60);
 }
 
 // ---- garst replan ----
