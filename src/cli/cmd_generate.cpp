@@ -7,11 +7,11 @@
 
 #include "commands.hpp"
 #include "dynamic_options.hpp"
-#include "options.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/util/error.hpp"
+#include "options.hpp"
 
 namespace garst::cli {
 
