@@ -66,7 +66,11 @@ ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng&
   ReplanResult out{{}, {}, make_replan_problem(mission, state), false, 0};
   const ReplanProblem& p = out.problem;
   Routes routes;
-  if (!warm.empty() && options.replan != ReplanPolicy::reoptimise) {
+  if (p.scenario.num_uavs() == 0 || p.scenario.num_fires() == 0) {
+    // Nothing to plan (every UAV lost, or no fire burning): solvers are for real problems, and a
+    // scenario file can never be empty, so none is asked.
+    routes.assign(p.scenario.num_uavs(), {});
+  } else if (!warm.empty() && options.replan != ReplanPolicy::reoptimise) {
     routes = warm_start(p, warm, options.replan);
   } else {
     SolveOptions so = plan_options(options, 1.0);

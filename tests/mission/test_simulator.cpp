@@ -332,6 +332,34 @@ Routes served_routes(const Scenario& s, const Routes& routes) {
   return out;
 }
 
+// Every UAV lost, and fires still to come: the re-plans have nothing to plan with, every solver
+// is spared an empty problem, and the mission ends with those fires never put out.
+TEST(SimulatorReplay, AMissionWithEveryUavLostEnds) {
+  for (const std::string& solver : solver_names()) {
+    ScenarioSpec s;
+    s.uavs.resize(2);
+    s.uavs[0].lost_s = 30;
+    s.uavs[1].lost_s = 40;
+    s.fires.resize(3);
+    for (int j = 0; j < 3; ++j) {
+      s.fires[j].x = 3000.0 * (j + 1);  // 150 s or more away: lost on the way
+      s.fires[j].initial_area = 100;
+    }
+    s.fires[2].appears_s = 100;  // reported when no UAV is left
+    const Scenario world(s);
+    SimulateOptions so;
+    so.solver = solver;
+    Rng rng(1);
+    const MissionResult r = simulate(world, rng, so);
+    replay(world, r);
+    EXPECT_EQ(r.metrics.infeasible, 3) << solver;  // no UAV reaches a fire before it is lost
+    ASSERT_EQ(r.replans.size(), 4u) << solver;     // start, two losses, the late fire
+    // With no UAV left every burning fire has escaped: nothing is planned.
+    EXPECT_EQ(r.replans.back().planned_fires, 0) << solver;
+    EXPECT_TRUE(r.tasks.empty()) << solver;
+  }
+}
+
 TEST(SimulatorStatic, WithNoEventTheMissionIsSolvesPlan) {
   for (const char* solver : {"memetic", "greedy", "garst", "cbba", "random", "exact"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
