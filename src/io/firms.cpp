@@ -295,11 +295,17 @@ std::vector<std::size_t> cluster_detections(const std::vector<PlanePoint>& point
   if (distance > 0) {
     // A grid of cells `distance` wide: a partner closer than `distance` is in one of the 3×3
     // cells around a point, so the work is linear for spread-out data.
-    auto cell = [&](double v) { return static_cast<std::int64_t>(std::floor(v / distance)); };
-    auto key = [](std::int64_t cx, std::int64_t cy) {
-      return cx * 4000003 + cy;
-    };  // |c| ≪ 2e6 here
-    std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
+    // Cells are no narrower than 1 mm, so that a tiny distance (5e-324) cannot make cell
+    // numbers beyond 2^63: a wider cell still holds every partner, only more candidates, each
+    // checked exactly. The clamp keeps the conversion defined for any coordinate.
+    const double width = std::max(distance, 1e-3);
+    auto cell = [width](double v) {
+      return static_cast<std::int64_t>(std::clamp(std::floor(v / width), -1e15, 1e15));
+    };
+    auto key = [](std::int64_t cx, std::int64_t cy) {  // wraps (unsigned) for huge cells
+      return static_cast<std::uint64_t>(cx) * 4000003u + static_cast<std::uint64_t>(cy);
+    };
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
     for (std::size_t k = 0; k < points.size(); ++k)
       grid[key(cell(points[k].x), cell(points[k].y))].push_back(k);
     for (std::size_t k = 0; k < points.size(); ++k) {
