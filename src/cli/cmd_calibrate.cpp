@@ -47,31 +47,32 @@ void add_calibrate(CLI::App& app) {
                                  "(sum of squared log-ratios)");
   cmd->add_option("--from", args->from, "First spread rate, m/s")
       ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1e3));
+      ->check(finite_range(1e-6, 1e3));
   cmd->add_option("--to", args->to, "Last spread rate, m/s")
       ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1e3));
+      ->check(finite_range(1e-6, 1e3));
   cmd->add_option("--step", args->step, "Step, m/s")
       ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1e3));
+      ->check(finite_range(1e-6, 1e3));
   cmd->add_option("--seeds", args->options.seeds,
                   "Study seeds (fire layouts), comma-separated; results pooled")
       ->delimiter(',')
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(seed_value());
   cmd->add_option("--fires", args->options.study.fires, "Numbers of fires, comma-separated")
       ->delimiter(',')
       ->capture_default_str()
-      ->check(CLI::Range(1, 10000));
+      ->check(finite_range(1, 10000));
   cmd->add_option("--uavs", args->options.study.generator.uavs, "UAVs")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
+      ->check(finite_range(1, 1000));
   cmd->add_option("--runs", args->options.study.runs, "Runs per number of fires and seed")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
+      ->check(finite_range(1, 1000000));
   cmd->add_option("--solver", args->options.study.solver, "Solver")->capture_default_str();
   cmd->add_option("--threads", args->options.study.threads, "Threads (same result for any)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 256));
+      ->check(finite_range(1, 256));
   cmd->add_option("--json", args->json_out,
                   "Write every point (spread rate, score, pooled rows) as JSON");
   add_evaluation_options(*cmd, args->options.study.solve.evaluation);

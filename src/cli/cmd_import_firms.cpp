@@ -9,6 +9,7 @@
 #include "garst/io/geojson.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/util/error.hpp"
+#include "options.hpp"
 
 namespace garst::cli {
 
@@ -44,7 +45,7 @@ void add_import_firms(CLI::App& app) {
   cmd->add_option("--cluster-distance", args->cluster_distance,
                   "Merge detections closer than this (m) into one fire; 0 = one fire per detection")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e5));
+      ->check(finite_range(0.0, 1e5));
   cmd->add_flag("--static", args->static_fires,
                 "Every fire at t = 0 (no appears_s): drop the acquisition times");
   cmd->add_option("--t0", args->t0,

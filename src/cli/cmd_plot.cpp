@@ -73,7 +73,7 @@ void add_plot(CLI::App& app) {
       "plot",
       "Draw a solution as SVG: route map, schedule, convergence or fire areas; or a "
       "simulated mission: map or schedule");
-  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
   cmd->add_option(
          "SOLUTION", args->solution,
          "Solution JSON (its routes are re-evaluated), or a mission JSON from `garst simulate` "
@@ -85,7 +85,7 @@ void add_plot(CLI::App& app) {
                                              {"convergence", View::convergence},
                                              {"areas", View::areas}};
   cmd->add_option("--view", args->view, "map (default), gantt, convergence or areas")
-      ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
+      ->transform(one_of(views));
   add_evaluation_options(*cmd, args->evaluation);
   cmd->callback([args] {
     const std::string svg = draw(args->view, args->scenario, args->solution, args->evaluation);

@@ -28,19 +28,19 @@ void add_plan_options(CLI::App& cmd, PlanArgs& a) {
   std::string names;
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd.add_option("--solver", a.solver, "Solver of every plan: " + names)->capture_default_str();
-  cmd.add_option("--seed", a.seed, "Random seed")->capture_default_str();
+  cmd.add_option("--seed", a.seed, "Random seed")->capture_default_str()->check(seed_value());
   cmd.add_option("--replan-time-limit", a.options.plan_time_limit_s,
                  "Wall-clock budget of each plan, s (default: the solver's own stopping rule)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(finite_range(0.0, 1e9));
   cmd.add_option("--replan-evaluations", a.options.plan_evaluations,
                  "Budget of each plan in plan evaluations: the same mission on every machine")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 50));
+      ->check(finite_range(std::int64_t{1}, std::int64_t{1} << 50));
   cmd.add_option("--threads", a.options.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 256));
+      ->check(finite_range(1, 256));
   cmd.add_option("--kappa", a.options.evaluation.kappa, "Penalty per infeasible task in J, s")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e12));
+      ->check(finite_range(0.0, 1e12));
   add_solver_options(cmd, a.solver_options, false);
 }
 
@@ -66,12 +66,12 @@ void add_simulate(CLI::App& app) {
       ->required();
   cmd->add_option("--replan", args->options.replan,
                   "At an event: reoptimise (default), insert (cheapest insertion only) or none")
-      ->transform(CLI::CheckedTransformer(replan_policies(), CLI::ignore_case));
+      ->transform(one_of(replan_policies()));
   cmd->add_flag("--no-clairvoyant", args->no_clairvoyant,
                 "Do not solve the mission knowing every event in advance");
   auto* state_at = cmd->add_option("--state-at", args->options.snapshot_at_s,
                                    "Also write the mission state at this time, s (--state)")
-                       ->check(CLI::Range(0.0, 1e9));
+                       ->check(finite_range(0.0, 1e9));
   cmd->add_option("--state", args->state_output,
                   "State file to write (for garst replan; needs --state-at)")
       ->needs(state_at);

@@ -39,26 +39,27 @@ void add_solve(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
       "solve", "Plan routes and schedules; print a summary and write the solution JSON");
-  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON")->required();
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
   std::string names;
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--solver", args->solver, "Solver: " + names)->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str()->check(seed_value());
   cmd->add_option("--time-limit", args->options.time_limit_s, "Wall-clock limit, s")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(finite_range(0.0, 1e9));
   add_evaluation_limit_option(*cmd, args->options.evaluation_limit);
   cmd->add_option("--initial", args->initial,
                   "Warm start: a solution file whose routes the solver starts from and never "
                   "returns worse than");
   cmd->add_option("--threads", args->options.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 256));
+      ->check(finite_range(1, 256));
   cmd->add_option("-o,--output", args->output,
                   "Solution file (default: <scenario stem>.solution.json)");
   cmd->add_option("--svg", args->svg, "Also draw the route map to this SVG file");
   cmd->add_option(
-      "--comm-radius", args->comm_radius,
-      "cbba: UAVs whose starts are at most this far apart (m) talk (= --option comm_radius=R)");
+         "--comm-radius", args->comm_radius,
+         "cbba: UAVs whose starts are at most this far apart (m) talk (= --option comm_radius=R)")
+      ->check(finite_range(0.0, 1e9));
   add_solver_options(*cmd, args->solver_options, false);
   cmd->add_option("--geojson", args->geojson,
                   "Also write the plan as GeoJSON (needs a .geojson scenario)");

@@ -5,6 +5,7 @@
 
 #include "garst/io/scenario_io.hpp"
 #include "garst/util/error.hpp"
+#include "options.hpp"
 
 namespace garst::cli {
 
@@ -65,6 +66,10 @@ void add_dynamic_options(CLI::App& cmd, DynamicArgs& args) {
                 cmd.add_option(help[2].first, d.spot_distance, help[2].second),
                 cmd.add_option(help[3].first, d.uav_losses, help[3].second),
                 cmd.add_option(help[4].first, d.loss_window, help[4].second)};
+  // The counts must be whole numbers; chosen() checks the ranges, which depend on the other
+  // options (--late-fires against --fires), and refuses NaN in the others.
+  args.given[0]->check(whole_number<int>());
+  args.given[3]->check(whole_number<int>());
   for (CLI::Option* o : args.given) o->capture_default_str()->group(group);
 }
 
@@ -80,7 +85,7 @@ void add_online_option(CLI::App& cmd, std::optional<mission::ReplanPolicy>& onli
   cmd.add_option("--online", online,
                  "Run every scenario as a mission (docs/dynamic.md) re-planning with POLICY: "
                  "reoptimise, insert or none; --time-limit is then each plan's budget")
-      ->transform(CLI::CheckedTransformer(replan_policies(), CLI::ignore_case));
+      ->transform(one_of(replan_policies()));
 }
 
 }  // namespace garst::cli

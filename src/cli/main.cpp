@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "garst/util/error.hpp"
+#include "garst/util/text.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"garst: routes and schedules for a team of firefighting UAVs"};
@@ -31,7 +32,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << garst::one_line(e.what()) << "\n";
+    // A first word that is no subcommand is left over, and CLI11 would only say that a
+    // subcommand is required: name the word instead.
+    const bool unknown_command = app.get_subcommands().empty() && !app.remaining().empty();
+    const std::string message = unknown_command ? garst::in_quotes(app.remaining().front()) +
+                                                      " is not a garst command (garst --help "
+                                                      "lists them)"
+                                                : std::string(e.what());
+    std::cerr << "error: " << garst::one_line(message) << "\n";
     return 2;
   } catch (const garst::InputError& e) {
     std::cerr << "error: " << garst::one_line(e.what()) << "\n";
