@@ -1,7 +1,9 @@
 #include "garst/io/study_io.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <string>
 
 #include "garst/io/solution_io.hpp"
 
@@ -26,7 +28,7 @@ json row_to_json(const MonteCarloRow& row) {
 }
 
 // Every double written back exactly (17 significant digits), after the header line.
-void start_csv(std::ostringstream& out, const char* header) {
+void start_csv(std::ostringstream& out, const std::string& header) {
   out.precision(17);
   out << header << "\n";
 }
@@ -36,6 +38,13 @@ void start_csv(std::ostringstream& out, const char* header) {
 void metrics_csv(std::ostringstream& out, const Metrics& m) {
   out << m.success << "," << m.infeasible << "," << m.total_quench_time_s << ","
       << m.completion_time_s << "," << m.mean_fer;
+}
+
+// An online study's run tables end with the clairvoyant plan's two figures.
+constexpr const char* kClairvoyantColumns =
+    ",clairvoyant_infeasible,clairvoyant_total_quench_time_s";
+void clairvoyant_csv(std::ostringstream& out, const std::optional<Metrics>& m) {
+  if (m) out << "," << m->infeasible << "," << m->total_quench_time_s;
 }
 }  // namespace
 
@@ -81,13 +90,10 @@ json compare_to_json(const CompareResult& r) {
 
 std::string compare_to_csv(const CompareResult& r) {
   std::ostringstream out;
-  // An online study adds the clairvoyant plan's two figures to every run.
   const bool online = !r.rows.empty() && r.rows[0].clairvoyant;
-  start_csv(out, online ? "instance,solver,seed,ran,success,infeasible,total_quench_time_s,"
-                          "completion_time_s,mean_fer,runtime_s,proven_optimal,gap_pct,cpu_s,"
-                          "clairvoyant_infeasible,clairvoyant_total_quench_time_s"
-                        : "instance,solver,seed,ran,success,infeasible,total_quench_time_s,"
-                          "completion_time_s,mean_fer,runtime_s,proven_optimal,gap_pct,cpu_s");
+  start_csv(out, std::string("instance,solver,seed,ran,success,infeasible,total_quench_time_s,"
+                             "completion_time_s,mean_fer,runtime_s,proven_optimal,gap_pct,cpu_s") +
+                     (online ? kClairvoyantColumns : ""));
   for (const CompareRun& run : r.runs) {
     out << r.instance_names[run.instance] << "," << run.solver << "," << run.seed << "," << run.ran
         << ",";
@@ -95,8 +101,7 @@ std::string compare_to_csv(const CompareResult& r) {
       metrics_csv(out, run.metrics);
       out << "," << run.runtime_s << "," << run.proven_optimal() << ","
           << gap_pct(run.objective(), r.best_known[run.instance]) << "," << run.cpu_s;
-      if (online && run.clairvoyant)
-        out << "," << run.clairvoyant->infeasible << "," << run.clairvoyant->total_quench_time_s;
+      if (online) clairvoyant_csv(out, run.clairvoyant);
     } else {
       out << (online ? ",,,,,,,,,," : ",,,,,,,,");
     }
@@ -135,18 +140,15 @@ json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, st
 std::string montecarlo_to_csv(const MonteCarloResult& r) {
   std::ostringstream out;
   const bool online = !r.runs.empty() && r.runs[0].clairvoyant;
-  start_csv(out, online ? "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,"
-                          "total_quench_time_s,completion_time_s,mean_fer,J,"
-                          "clairvoyant_infeasible,clairvoyant_total_quench_time_s"
-                        : "fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,"
-                          "total_quench_time_s,completion_time_s,mean_fer,J");
+  start_csv(out, std::string("fires,run,layout_seed,scenario_seed,solver_seed,success,infeasible,"
+                             "total_quench_time_s,completion_time_s,mean_fer,J") +
+                     (online ? kClairvoyantColumns : ""));
   for (const auto& run : r.runs) {
     out << run.fires << "," << run.run << "," << run.layout_seed << "," << run.scenario_seed << ","
         << run.solver_seed << ",";
     metrics_csv(out, run.metrics);
     out << "," << run.metrics.J;
-    if (online && run.clairvoyant)
-      out << "," << run.clairvoyant->infeasible << "," << run.clairvoyant->total_quench_time_s;
+    if (online) clairvoyant_csv(out, run.clairvoyant);
     out << "\n";
   }
   return out.str();
