@@ -12,6 +12,7 @@
 #include "garst/plot/views.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
 #include "summary.hpp"
@@ -77,6 +78,7 @@ void add_solve(CLI::App& app) {
     if (args->comm_radius) options["comm_radius"] = *args->comm_radius;
     const std::unique_ptr<Solver> solver = make_solver(args->solver, options);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+    args->options.interrupt = catch_interrupts();
     Rng rng(args->seed);
     const auto t0 = std::chrono::steady_clock::now();
     const SolveResult result = solver->solve(scenario, rng, args->options);
@@ -99,6 +101,10 @@ void add_solve(CLI::App& app) {
       std::cerr << "plan written to " << args->geojson << "\n";
     }
     if (!args->quiet) print_summary(std::cout, scenario, evaluation, solver->name(), runtime);
+    if (result.report.interrupted) {
+      std::cerr << "interrupted: the best plan so far is written to " << output << "\n";
+      throw Interrupted{};
+    }
     std::cerr << "solution written to " << output << "\n";
   });
 }

@@ -1,5 +1,6 @@
 // garst: plans routes and schedules for a team of firefighting UAVs.
-// Exit status: 0 done (an infeasible mission is a result), 2 bad usage or input, 1 anything else.
+// Exit status: 0 done (an infeasible mission is a result), 2 bad usage or input, 130 interrupted
+// (docs/cli.md#interrupts), 1 anything else.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include "commands.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/text.hpp"
+#include "interrupt.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"garst: routes and schedules for a team of firefighting UAVs"};
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
                                                 : std::string(e.what());
     std::cerr << "error: " << garst::one_line(message) << "\n";
     return 2;
+  } catch (const garst::cli::Interrupted&) {
+    return 130;
   } catch (const garst::InputError& e) {
     std::cerr << "error: " << garst::one_line(e.what()) << "\n";
     return 2;

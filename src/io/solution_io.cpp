@@ -86,6 +86,7 @@ json history_to_json(const std::vector<GenerationRecord>& history) {
 json report_to_json(const SolveReport& report) {
   json info = {{"stopped_by_time_limit", report.stopped_by_time_limit}};
   if (report.stopped_by_evaluation_limit) info["stopped_by_evaluation_limit"] = true;
+  if (report.interrupted) info["interrupted"] = true;
   if (report.proven_optimal) info["proven_optimal"] = *report.proven_optimal;
   if (report.iterations) info["iterations"] = *report.iterations;
   if (report.evaluations) info["evaluations"] = *report.evaluations;

@@ -403,7 +403,7 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaRes
 }
 
 SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
-  const Stopwatch clock(options.time_limit_s);
+  const Stopwatch clock = solve_clock(options);
   CbbaParams params = params_;
   params.reward = params_.reward_value(options.evaluation.kappa);
   params.max_bundle_builds = options.evaluation_limit;
@@ -416,7 +416,7 @@ SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions
   keep_initial_if_better(scenario, options, result);
   result.report.iterations = run.rounds;
   result.report.evaluations = run.bundle_builds;
-  result.report.stopped_by_time_limit = run.timed_out || resolution.insertion_cut;
+  record_cut(result.report, run.timed_out || resolution.insertion_cut, clock);
   result.report.stopped_by_evaluation_limit = run.budget_spent;
   result.report.extra = {{"last_change_round", run.last_change_round},
                          {"messages", run.messages},

@@ -48,7 +48,8 @@ struct OutOfReach {
 
 class Budget {
  public:
-  Budget(const ExactLimits& limits, double time_limit_s) : limits_(limits), clock_(time_limit_s) {}
+  Budget(const ExactLimits& limits, Stopwatch clock) : limits_(limits), clock_(clock) {}
+  const Stopwatch& clock() const { return clock_; }
 
   const ExactLimits& limits() const { return limits_; }
   std::int64_t work() const { return work_; }
@@ -60,7 +61,8 @@ class Budget {
       throw OutOfReach{"needs more than " + std::to_string(limits_.max_work) + " steps"};
     if ((work_ >> 22) != last_check_) {
       last_check_ = work_ >> 22;
-      if (clock_.expired()) throw OutOfReach{"time limit reached", true};
+      if (clock_.expired())
+        throw OutOfReach{clock_.interrupted() ? "interrupted" : "time limit reached", true};
     }
   }
 
@@ -413,14 +415,14 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
 // is only the floor of the result (an optimum is never beaten; a best-effort answer may be).
 SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   checked_initial_routes(scenario, options);
-  Budget budget(limits_, options.time_limit_s);
+  Budget budget(limits_, solve_clock(options));
   try {
     SolveResult result = solve_exact(scenario, limits_, budget);
     keep_initial_if_better(scenario, options, result);
     return result;
   } catch (const OutOfReach& e) {
     const std::string why = "exact: instance out of reach (" + e.reason + ")";
-    if (!(options.time_limit_s < kInf))
+    if (!(options.time_limit_s < kInf) && !e.by_clock)  // by_clock without a limit: an interrupt
       throw InputError(why +
                        "; use a smaller instance, or set a time limit for a best-effort answer");
     // Best effort: the optimum was not proved, return the greedy plan (or the warm start).
@@ -429,7 +431,7 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
     keep_initial_if_better(scenario, options, result);
     const Objective o = evaluate_objective(scenario, result.routes);
     result.report.proven_optimal = false;
-    result.report.stopped_by_time_limit = e.by_clock;
+    record_cut(result.report, e.by_clock, budget.clock());
     result.report.extra = {
         {"reason", e.reason}, {"infeasible", o.infeasible}, {"total_quench_s", o.total_quench}};
     if (options.progress) options.progress(why + "; returning the greedy plan");

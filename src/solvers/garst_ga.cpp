@@ -181,7 +181,7 @@ long nominal_evaluations(const GarstParams& params) {
 
 SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
                                const SolveOptions& options) const {
-  const Stopwatch clock(options.time_limit_s);
+  const Stopwatch clock = solve_clock(options);
   auto out_of_time = [&] { return clock.expired(); };
   const Routes* warm_start = checked_initial_routes(scenario, options);
   GarstRun run(scenario, params_, options, rng);
@@ -219,7 +219,7 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
   keep_initial_if_better(scenario, options, result);
   result.report.iterations = generation;
   result.report.evaluations = run.evaluations();
-  result.report.stopped_by_time_limit = stopped_early;
+  record_cut(result.report, stopped_early, clock);
   result.report.stopped_by_evaluation_limit = budget_spent;
   result.report.initial_population = initial;
   result.report.final_population = result.history.back();

@@ -159,7 +159,7 @@ class Memetic {
         neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
                                                 std::min(params.granular_uavs, s.num_uavs()))),
         pool_(worker_count(s, options, params)),
-        clock_(options.time_limit_s) {
+        clock_(solve_clock(options)) {
     for (int t = 0; t < pool_.size(); ++t)
       workers_.push_back(std::make_unique<Scratch>(s, neighbours_, options.evaluation.policy));
   }
@@ -485,7 +485,7 @@ SolveResult Memetic::run() {
   SolveResult result{best_.routes, history_, {}};
   result.report.iterations = iterations_;
   result.report.evaluations = evaluations_;
-  result.report.stopped_by_time_limit = stopped_by_time_limit;
+  record_cut(result.report, stopped_by_time_limit, clock_);
   result.report.stopped_by_evaluation_limit = budget_spent();
   result.report.extra = {
       {"restarts", restarts_}, {"local_search_moves", moves}, {"penalty", penalty_}};

@@ -10,7 +10,7 @@ namespace garst {
 
 SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng,
                                       const SolveOptions& options) const {
-  const Stopwatch clock(options.time_limit_s);
+  const Stopwatch clock = solve_clock(options);
   // The clock is read every 256 draws: often enough for a time limit, rarely enough to cost
   // nothing next to the evaluations.
   auto out_of_time = [&](std::int64_t i) { return i % 256 == 0 && clock.expired(); };
@@ -47,7 +47,7 @@ SolveResult RandomSearchSolver::solve(const Scenario& s, Rng& rng,
   result.routes = std::move(best);
   result.report.iterations = done;
   result.report.evaluations = evaluations;
-  result.report.stopped_by_time_limit = timed_out;
+  record_cut(result.report, timed_out, clock);
   result.report.stopped_by_evaluation_limit = budget_spent;
   return result;
 }

@@ -24,6 +24,9 @@ struct SolveReport {
   nlohmann::json extra = nlohmann::json::object();  // solver-specific facts only
   // SolveOptions::evaluation_limit cut the run (its unit: `evaluations`, see the solver's doc)
   bool stopped_by_evaluation_limit = false;
+  // SolveOptions::interrupt stopped the run (Ctrl-C); the plan is the best so far. A run cut by
+  // an interrupt is not also `stopped_by_time_limit`.
+  bool interrupted = false;
   friend bool operator==(const SolveReport&, const SolveReport&) = default;
 };
 

@@ -2,6 +2,7 @@
 // turns them into a schedule and metrics.
 #pragma once
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -19,6 +20,7 @@
 #include "garst/schedule/report.hpp"
 #include "garst/solvers/options.hpp"
 #include "garst/util/random.hpp"
+#include "garst/util/stopwatch.hpp"
 
 namespace garst {
 
@@ -35,7 +37,20 @@ struct SolveOptions {
   // A work budget that does not depend on the machine: stop once this many plans have been
   // evaluated (0 = no such limit). Unlike the clock it gives the same result on every run.
   std::int64_t evaluation_limit = 0;
+  // When set and raised (by another thread), every solver stops as at the time limit and returns
+  // its best plan so far, marked `interrupted` (docs/cli.md#interrupts). Not owned.
+  const std::atomic<bool>* interrupt = nullptr;
 };
+
+// The clock of one solve: its time limit and its interrupt.
+inline Stopwatch solve_clock(const SolveOptions& options) {
+  return Stopwatch(options.time_limit_s, options.interrupt);
+}
+// Records why a run was cut short (`cut`): the interrupt if it was raised, else the clock.
+inline void record_cut(SolveReport& report, bool cut, const Stopwatch& clock) {
+  report.interrupted = cut && clock.interrupted();
+  report.stopped_by_time_limit = cut && !report.interrupted;
+}
 
 struct SolveResult {
   Routes routes;
