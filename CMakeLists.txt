@@ -46,6 +46,20 @@ target_compile_definitions(garst_lib PUBLIC GARST_VERSION="${PROJECT_VERSION}")
 target_link_libraries(garst_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_link_libraries(garst_lib PRIVATE PkgConfig::PROJ)
 
+# The HTML viewer's page template (src/plot/html/), built into the library as a generated header.
+set(GARST_VIEWER_DIR ${CMAKE_SOURCE_DIR}/src/plot/html)
+set(GARST_VIEWER_HEADER ${CMAKE_BINARY_DIR}/generated/viewer_resources.hpp)
+add_custom_command(
+  OUTPUT ${GARST_VIEWER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${GARST_VIEWER_HEADER}
+          "-DINPUTS=kViewerHtml=${GARST_VIEWER_DIR}/viewer.html|kViewerJs=${GARST_VIEWER_DIR}/viewer.js|kViewerCss=${GARST_VIEWER_DIR}/viewer.css"
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${GARST_VIEWER_DIR}/viewer.html ${GARST_VIEWER_DIR}/viewer.js
+          ${GARST_VIEWER_DIR}/viewer.css ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  VERBATIM)
+target_sources(garst_lib PRIVATE ${GARST_VIEWER_HEADER})
+target_include_directories(garst_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
+
 # The thin command-line executable.
 file(GLOB GARST_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(garst ${GARST_CLI_SOURCES})

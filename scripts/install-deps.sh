@@ -9,6 +9,8 @@ packages=(
   googletest libgtest-dev libbenchmark-dev librapidcheck-dev
   librsvg2-bin
   libproj-dev gdal-bin
+  libjs-leaflet  # plot --view html inlines Leaflet into the page
+  chromium chromium-driver  # the viewer's browser test (tests/plot/viewer_browser_test.py)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
   clang-format-14 clang-tidy-14  # scripts/lint.sh: version 14, as .clang-format is tuned for it
 )

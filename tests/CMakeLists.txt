@@ -19,3 +19,10 @@ include(GoogleTest)
 # NO_PRETTY_VALUES: ctest names a parameterised case by its gtest name (every suite gives its
 # cases names), not by a print of its parameter, which for a struct is a byte dump with addresses.
 gtest_discover_tests(garst_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# The HTML viewer in headless Chromium with the network off (tests/plot/viewer_browser_test.py);
+# skipped, with the reason, when chromium, chromium-driver or libjs-leaflet is missing.
+add_test(NAME viewer_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/viewer_browser_test.py
+          $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
+set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

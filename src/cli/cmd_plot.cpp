@@ -2,6 +2,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <regex>
 
 #include "commands.hpp"
 #include "garst/io/geojson.hpp"
@@ -10,6 +11,7 @@
 #include "garst/io/mission_io.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/plot/html.hpp"
 #include "garst/plot/views.hpp"
 #include "garst/util/error.hpp"
 #include "options.hpp"
@@ -18,7 +20,7 @@ namespace garst::cli {
 
 namespace {
 
-enum class View { map, gantt, convergence, areas };
+enum class View { map, gantt, convergence, areas, html };
 
 // A mission file (garst simulate) records what was executed; a solution file only the routes.
 bool is_mission(const nlohmann::json& doc) {
@@ -60,11 +62,70 @@ std::string draw(View view, const std::string& scenario_path, const std::string&
   }
 }
 
+// The wall-clock time of t = 0 a FIRMS import records (docs/geo.md: the mission property
+// `t0_utc`, on the collection or on a feature of role "mission"); "" when the file has none. It is
+// provenance, not a parameter: a value that is not "YYYY-MM-DDThh:mm[:ss]Z" is left out, with a
+// warning.
+std::string t0_utc_of(const std::string& scenario_path) {
+  if (!io::is_geojson_path(scenario_path)) return "";
+  const nlohmann::json doc = io::read_json_file(scenario_path);
+  const nlohmann::json* found = nullptr;
+  if (doc.contains("properties") && doc["properties"].is_object() &&
+      doc["properties"].contains("t0_utc"))
+    found = &doc["properties"]["t0_utc"];
+  if (!found && doc.contains("features") && doc["features"].is_array())
+    for (const auto& f : doc["features"])
+      if (f.is_object() && f.contains("properties") && f["properties"].is_object() &&
+          f["properties"].value("role", nlohmann::json()) == "mission" &&
+          f["properties"].contains("t0_utc"))
+        found = &f["properties"]["t0_utc"];
+  if (!found) return "";
+  static const std::regex utc(R"(\d{4}-\d{2}-\d{2}T\d{2}:\d{2}(:\d{2})?Z)");
+  if (found->is_string() && std::regex_match(found->get<std::string>(), utc))
+    return found->get<std::string>();
+  std::cerr << "warning: " << one_line(scenario_path) << ": t0_utc " << one_line(found->dump())
+            << " is not a UTC time YYYY-MM-DDThh:mmZ; the viewer shows mission time only\n";
+  return "";
+}
+
+// The HTML viewer (docs/plots.md#the-html-viewer). Leaflet is read first, so that a machine without
+// it learns so before any work.
+std::string draw_viewer(const std::string& scenario_path, const std::string& solution_path,
+                        const EvaluationOptions& evaluation, const std::string& tiles) {
+  const plot::LeafletAssets leaflet = plot::read_leaflet(plot::leaflet_dir());
+  io::GeoContext geo;
+  const Scenario scenario(io::read_any_scenario(scenario_path, &geo));
+  const plot::ViewerOptions options{{evaluation.policy, evaluation.kappa},
+                                    geo.projection ? &*geo.projection : nullptr,
+                                    t0_utc_of(scenario_path),
+                                    tiles};
+  if (!tiles.empty() && !options.projection)
+    throw InputError("plot: --tiles needs a geographic scenario (GeoJSON); " +
+                     one_line(scenario_path) + " is in plain metres");
+  const nlohmann::json doc = io::read_json_file(solution_path);
+  if (is_mission(doc)) {
+    const mission::MissionResult m = io::parse_mission(doc, solution_path, scenario);
+    return plot::viewer_html(plot::mission_view_data(scenario, m, options), leaflet);
+  }
+  const Routes routes = io::parse_routes(doc, solution_path, scenario);
+  const Evaluation e = evaluate(scenario, routes, evaluation);
+  return plot::viewer_html(plot::plan_view_data(scenario, e, options), leaflet);
+}
+
+// A tile URL as Leaflet takes it: http(s) with {z}, {x} and {y}.
+void check_tiles(const std::string& url) {
+  const bool web = url.rfind("https://", 0) == 0 || url.rfind("http://", 0) == 0;
+  for (const char* part : {"{z}", "{x}", "{y}"})
+    if (!web || url.find(part) == std::string::npos)
+      throw InputError("plot: --tiles must be an http(s) URL with {z}, {x} and {y} (got \"" +
+                       one_line(url) + "\")");
+}
+
 }  // namespace
 
 void add_plot(CLI::App& app) {
   struct Args {
-    std::string scenario, solution, output;
+    std::string scenario, solution, output, tiles;
     View view = View::map;
     EvaluationOptions evaluation;
   };
@@ -79,17 +140,30 @@ void add_plot(CLI::App& app) {
          "Solution JSON (its routes are re-evaluated), or a mission JSON from `garst simulate` "
          "(it has \"tasks\" or \"flights\"; --view map, gantt or areas)")
       ->required();
-  cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
+  cmd->add_option("-o,--output", args->output, "SVG (or, with --view html, HTML) file to write")
+      ->required();
   const std::map<std::string, View> views = {{"map", View::map},
                                              {"gantt", View::gantt},
                                              {"convergence", View::convergence},
-                                             {"areas", View::areas}};
-  cmd->add_option("--view", args->view, "map (default), gantt, convergence or areas")
+                                             {"areas", View::areas},
+                                             {"html", View::html}};
+  cmd->add_option("--view", args->view,
+                  "map (default), gantt, convergence, areas (SVG) or html (an interactive "
+                  "viewer: one offline HTML file with map, time slider, schedule and table)")
       ->transform(one_of(views));
+  cmd->add_option("--tiles", args->tiles,
+                  "html: a tile basemap URL with {z}/{x}/{y} (fetched when the page is viewed); "
+                  "none by default, so the page works offline");
   add_evaluation_options(*cmd, args->evaluation);
   cmd->callback([args] {
-    const std::string svg = draw(args->view, args->scenario, args->solution, args->evaluation);
-    io::write_file_atomic(args->output, svg);
+    if (!args->tiles.empty() && args->view != View::html)
+      throw InputError("plot: --tiles is only for --view html");
+    if (!args->tiles.empty()) check_tiles(args->tiles);
+    const std::string picture =
+        args->view == View::html
+            ? draw_viewer(args->scenario, args->solution, args->evaluation, args->tiles)
+            : draw(args->view, args->scenario, args->solution, args->evaluation);
+    io::write_file_atomic(args->output, picture);
     std::cerr << "picture written to " << args->output << "\n";
   });
 }

@@ -1,0 +1,323 @@
+// The garst viewer (docs/plots.md#the-html-viewer). It draws the data `garst plot --view html`
+// embedded: the schedule, every UAV's flight legs and every fire's radius sampled by garst's
+// physics. Between two embedded values it interpolates linearly, and that is all it computes:
+// the model's rules live in garst, not here.
+(function () {
+  'use strict';
+  const data = JSON.parse(document.getElementById('garst-data').textContent);
+  const geo = data.crs === 'lonlat';
+  const tEnd = data.t_end_s;
+  const t0Utc = data.t0_utc ? Date.parse(data.t0_utc) : NaN;
+  const UNSERVED = '#d62728', FIRE = '#f08a24', FIRE_EDGE = '#8a3b00', OUT = '#5a8f29';
+  const isPlan = data.kind === 'plan';
+  let now = 0;  // the time shown, s
+  const served = f => (isPlan ? f.status === 'served' : f.status === 'out');
+
+  // ---- text ----------------------------------------------------------------------------------
+  const esc = s => String(s).replace(/[&<>"']/g, c => ({
+    '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' }[c]));
+  const minutes = s => (s === null || s === undefined ? '\u2014' : (s / 60).toFixed(2) + ' min');
+  function clockText(t) {
+    const whole = Math.floor(t), h = Math.floor(whole / 3600);
+    const mm = String(Math.floor(whole / 60) % 60).padStart(2, '0');
+    const ss = String(whole % 60).padStart(2, '0');
+    let text = 't = ' + (h ? h + ':' : '') + mm + ':' + ss + ' (' + (t / 60).toFixed(2) + ' min)';
+    if (!isNaN(t0Utc)) text += ' \u00b7 ' + new Date(t0Utc + t * 1000).toISOString().slice(0, 19).replace('T', ' ') + ' UTC';
+    return text;
+  }
+  const uavName = u => (u === null || u === undefined ? '\u2014' : data.uavs[u].id);
+
+  // ---- interpolation along the embedded values -------------------------------------------------
+  const lerp = (a, b, f) => [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f];
+  function uavPosition(u, t) {
+    let at = data.uavs[u].start;
+    for (const leg of data.legs[u]) {
+      if (t < leg.depart_s) break;
+      if (t < leg.arrive_s) return lerp(leg.from, leg.to, (t - leg.depart_s) / (leg.arrive_s - leg.depart_s));
+      at = leg.to;
+    }
+    return at;
+  }
+  function fireRadius(f, t) {  // metres; null before the fire is reported
+    const s = f.radius;
+    if (t < f.appears_s || s.length === 0) return null;
+    if (t <= s[0][0]) return s[0][1];
+    for (let k = 1; k < s.length; ++k)
+      if (t <= s[k][0]) {
+        const span = s[k][0] - s[k - 1][0];
+        return span > 0 ? s[k - 1][1] + (s[k][1] - s[k - 1][1]) * (t - s[k - 1][0]) / span : s[k][1];
+      }
+    return s[s.length - 1][1];
+  }
+  function fireState(f, t) {
+    if (t < f.appears_s) return 'not reported yet';
+    for (const task of data.tasks)
+      if (task.fire === f.index && t >= task.start_s && t < task.end_s) return 'being quenched by ' + uavName(task.uav);
+    if (f.out_s !== null && t >= f.out_s) return 'out';
+    return 'burning';
+  }
+
+  // ---- map -----------------------------------------------------------------------------------
+  const map = L.map('map', geo ? { zoomSnap: 0.25 } : { crs: L.CRS.Simple, minZoom: -12, maxZoom: 8, zoomSnap: 0.25 });
+  if (geo && data.tiles_url) L.tileLayer(data.tiles_url, { maxZoom: 19, attribution: 'tiles: ' + esc(data.tiles_url) }).addTo(map);
+  L.control.scale({ imperial: false, maxWidth: 160 }).addTo(map);
+  map.attributionControl.setPrefix('garst \u00b7 Leaflet');
+  if (!geo) map.attributionControl.addAttribution('scenario metres (x east, y north)');
+
+  const bounds = L.latLngBounds([]);
+  data.fires.forEach(f => bounds.extend(f.at));
+  data.uavs.forEach(u => bounds.extend(u.start));
+  if (bounds.isValid()) map.fitBounds(bounds.pad(0.08)); else map.setView([0, 0], 0);
+
+  // Routes: each UAV's legs, diverted ones dashed.
+  data.uavs.forEach((u, k) => data.legs[k].forEach(leg => L.polyline([leg.from, leg.to], {
+    color: u.colour, weight: 2.5, opacity: 0.85, dashArray: leg.diverted || leg.lost ? '6 5' : null,
+    interactive: false }).addTo(map)));
+
+  // Fires: the true size as a shaded disc (metres), a symbol of constant size, a label.
+  const fireDiscs = [], fireMarkers = [], fireLabels = [];
+  data.fires.forEach(f => {
+    const bad = !served(f);
+    fireDiscs.push(L.circle(f.at, { radius: 0, stroke: false, fillColor: bad ? UNSERVED : FIRE,
+      fillOpacity: 0.25, interactive: false }).addTo(map));
+    const marker = L.circleMarker(f.at, { radius: 5, weight: 1.5, color: bad ? UNSERVED : FIRE_EDGE,
+      fillColor: bad ? UNSERVED : FIRE, fillOpacity: 0.9, className: 'garst-fire' }).addTo(map);
+    marker.bindPopup(() => firePopup(f), { maxWidth: 340 });
+    marker.bindTooltip(esc(f.id), { direction: 'top', offset: [0, -4] });
+    marker.on('mouseover', () => highlight(f.index, true));
+    marker.on('mouseout', () => highlight(f.index, false));
+    const el = marker.getElement();
+    if (el) { el.setAttribute('data-fire', String(f.index)); el.setAttribute('data-fire-id', f.id); }
+    fireMarkers.push(marker);
+    fireLabels.push(L.marker(f.at, { interactive: false, keyboard: false,
+      icon: L.divIcon({ className: 'fire-label' + (bad ? ' bad' : ''), iconSize: null,
+        html: '<span>' + esc(f.id) + '</span>' }) }).addTo(map));
+  });
+
+  function firePopup(f) {
+    const r = fireRadius(f, now);
+    const row = (k, v) => '<tr><td>' + k + '</td><td>' + v + '</td></tr>';
+    return '<b class="popup-id">' + esc(f.id) + '</b> <span class="popup-status">' + esc(f.status) + '</span>' +
+      '<table>' + row('now', esc(fireState(f, now)) + (r !== null ? ', area ' + (Math.PI * r * r).toFixed(0) + ' m\u00b2' : '')) +
+      row('reported', minutes(f.appears_s)) + row('UAV', esc(uavName(f.uav))) +
+      row('arrival', '<span class="popup-arrival">' + minutes(f.arrive_s) + '</span>') +
+      row('deadline', '<span class="popup-deadline">' + minutes(f.deadline_s) + '</span>') +
+      row('quench', minutes(f.quench_s)) + row('out at', minutes(f.out_s)) + '</table>' +
+      '<div class="popup-why">' + esc(f.why) + '</div>';
+  }
+
+  // Labels decluttered: a label is shown only where it overlaps no label already shown; fires
+  // nobody serves claim their place first, then the others in file order.
+  const labelOrder = data.fires.map(f => f.index).sort((a, b) => served(data.fires[a]) - served(data.fires[b]) || a - b);
+  function declutter() {
+    const kept = [], view = map.getBounds().pad(0.1);
+    for (const i of labelOrder) {
+      const f = data.fires[i], label = fireLabels[i];
+      let show = view.contains(f.at) && now >= f.appears_s;
+      if (show) {
+        const p = map.latLngToContainerPoint(f.at);
+        const box = { x0: p.x + 6, y0: p.y - 8, x1: p.x + 10 + 6.5 * f.id.length, y1: p.y + 7 };
+        show = !kept.some(b => box.x0 < b.x1 && b.x0 < box.x1 && box.y0 < b.y1 && b.y0 < box.y1);
+        if (show) kept.push(box);
+      }
+      label.setOpacity(show ? 1 : 0);
+    }
+  }
+  map.on('zoomend moveend resize', declutter);
+
+  // UAVs.
+  const uavMarkers = data.uavs.map(u => L.marker(u.start, { keyboard: false, zIndexOffset: 1000,
+    icon: L.divIcon({ className: 'uav-icon', iconSize: null,
+      html: '<div style="background:' + u.colour + '"></div><span style="color:' + u.colour + '">' + esc(u.id) + '</span>' }) })
+    .bindTooltip(() => esc(u.id) + ' \u00b7 ' + u.speed_mps + ' m/s').addTo(map));
+
+  // Legend.
+  const legend = L.control({ position: 'bottomright' });
+  legend.onAdd = () => {
+    const div = L.DomUtil.create('div', 'legend');
+    const shown = data.uavs.slice(0, 10).map(u => '<div><i class="line" style="background:' + u.colour + '"></i>' + esc(u.id) + ' route</div>');
+    if (data.uavs.length > 10) shown.push('<div>\u2026 ' + (data.uavs.length - 10) + ' more UAVs</div>');
+    div.innerHTML = shown.join('') +
+      '<div><i class="dot" style="background:' + FIRE + ';border:1px solid ' + FIRE_EDGE + '"></i>fire (' + (isPlan ? 'served' : 'put out') + ')</div>' +
+      '<div><i class="dot" style="background:' + UNSERVED + '"></i>fire ' + (isPlan ? 'not served' : 'not put out') + '</div>' +
+      '<div><i class="dot" style="background:#fff;border:1.5px solid #888"></i>not reported yet</div>' +
+      '<div><i class="dot" style="background:' + OUT + '"></i>out</div>' +
+      '<div><i class="dot" style="background:' + FIRE + ';opacity:.35"></i>its true size now</div>' +
+      '<div><i style="background:#666;transform:rotate(45deg);width:9px;height:9px;margin-left:2px"></i>UAV now</div>';
+    return div;
+  };
+  legend.addTo(map);
+
+  // ---- the clock -------------------------------------------------------------------------------
+  const slider = document.getElementById('slider'), clock = document.getElementById('clock');
+  slider.max = String(tEnd);
+  function setTime(t) {
+    now = Math.min(Math.max(Number(t) || 0, 0), tEnd);
+    if (Number(slider.value) !== now) slider.value = String(now);
+    clock.textContent = clockText(now);
+    data.uavs.forEach((u, k) => {
+      uavMarkers[k].setLatLng(uavPosition(k, now));
+      const lost = u.lost_s !== null && now >= u.lost_s, el = uavMarkers[k].getElement();
+      if (el) el.classList.toggle('lost', lost);
+    });
+    data.fires.forEach((f, k) => {
+      const r = fireRadius(f, now), state = fireState(f, now);
+      fireDiscs[k].setRadius(r === null ? 0 : r);
+      const quenching = state.startsWith('being');
+      const task = quenching ? data.tasks.find(t => t.fire === f.index && now >= t.start_s && now < t.end_s) : null;
+      const bad = !served(f);
+      fireMarkers[k].setStyle(state === 'not reported yet'
+        ? { color: '#888', fillColor: '#fff', fillOpacity: 1, dashArray: '2 2' }
+        : state === 'out' ? { color: '#2f5a10', fillColor: OUT, fillOpacity: 0.9, dashArray: null }
+        : { color: quenching ? data.uavs[task.uav].colour : (bad ? UNSERVED : FIRE_EDGE),
+            fillColor: bad ? UNSERVED : FIRE, fillOpacity: 0.9, dashArray: null, weight: quenching ? 3 : 1.5 });
+    });
+    const cursor = document.getElementById('gantt-cursor');
+    if (cursor) { const x = ganttX(now); cursor.setAttribute('x1', x); cursor.setAttribute('x2', x); }
+    declutter();
+  }
+  slider.addEventListener('input', () => { stop(); setTime(slider.value); });
+
+  let playing = null;
+  const playButton = document.getElementById('play'), speed = document.getElementById('speed');
+  function stop() { if (playing !== null) cancelAnimationFrame(playing); playing = null; playButton.innerHTML = '&#9654;'; }
+  function play() {
+    if (now >= tEnd) setTime(0);
+    let last = performance.now();
+    playButton.innerHTML = '&#10074;&#10074;';
+    const step = ms => {
+      const factor = speed.value === 'fit' ? tEnd / 20 : Number(speed.value);
+      setTime(now + (ms - last) / 1000 * factor);
+      last = ms;
+      playing = now < tEnd ? requestAnimationFrame(step) : (stop(), null);
+    };
+    playing = requestAnimationFrame(step);
+  }
+  playButton.addEventListener('click', () => (playing === null ? play() : stop()));
+
+  // ---- highlight: a fire on the map, its bars in the Gantt chart, its row in the table ---------
+  function highlight(index, on) {
+    const m = fireMarkers[index];
+    if (on) { m.setStyle({ radius: 10, weight: 4 }); m.bringToFront(); } else m.setStyle({ radius: 5, weight: 1.5 });
+    document.querySelectorAll('[data-task-fire="' + index + '"]').forEach(el => el.classList.toggle('hl', on));
+    const row = document.getElementById('fire-row-' + index);
+    if (row) row.classList.toggle('hl', on);
+  }
+
+  // ---- Gantt chart -----------------------------------------------------------------------------
+  const G = { left: 70, right: 12, top: 22, row: 26, width: 620 };
+  const ganttX = t => G.left + (G.width - G.left - G.right) * t / tEnd;
+  function niceStep(span) {
+    const raw = span / 6, p = Math.pow(10, Math.floor(Math.log10(raw))), m = raw / p;
+    return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
+  }
+  function drawGantt() {
+    const ns = 'http://www.w3.org/2000/svg', h = G.top + G.row * Math.max(data.uavs.length, 1) + 8;
+    const svg = document.createElementNS(ns, 'svg');
+    svg.setAttribute('viewBox', '0 0 ' + G.width + ' ' + h);
+    const add = (tag, attrs, parent) => {
+      const el = document.createElementNS(ns, tag);
+      for (const k in attrs) el.setAttribute(k, attrs[k]);
+      (parent || svg).appendChild(el);
+      return el;
+    };
+    const stepMin = niceStep(tEnd / 60);
+    for (let m = 0; m * 60 <= tEnd; m += stepMin) {
+      add('line', { x1: ganttX(m * 60), x2: ganttX(m * 60), y1: G.top - 4, y2: h - 8, stroke: '#e4e4e4' });
+      add('text', { x: ganttX(m * 60), y: G.top - 8, 'font-size': 10, 'text-anchor': 'middle', fill: '#555' }).textContent = +m.toFixed(6) + (m === 0 ? ' min' : '');
+    }
+    data.uavs.forEach((u, k) => {
+      const mid = G.top + G.row * k + G.row / 2;
+      add('text', { x: G.left - 6, y: mid + 4, 'font-size': 11, 'text-anchor': 'end', fill: u.colour, 'font-weight': 'bold' }).textContent = u.id;
+      data.legs[k].forEach(leg => add('rect', { x: ganttX(leg.depart_s), y: mid - 2.5, width: Math.max(ganttX(leg.arrive_s) - ganttX(leg.depart_s), 0.5),
+        height: 5, fill: leg.diverted || leg.lost ? '#c8c8c8' : '#9a9a9a' }));
+      if (u.lost_s !== null && u.lost_s <= tEnd) add('text', { x: ganttX(u.lost_s), y: mid + 4, 'font-size': 12, 'text-anchor': 'middle', fill: UNSERVED }).textContent = '\u2715';
+    });
+    data.tasks.forEach(task => {
+      const mid = G.top + G.row * task.uav + G.row / 2, f = data.fires[task.fire];
+      if (task.end_s <= task.start_s) {  // reached too late: a cross where it would have started
+        add('text', { x: ganttX(task.start_s), y: mid + 4, 'font-size': 11, 'text-anchor': 'middle', fill: UNSERVED, 'data-task-fire': task.fire }).textContent = '\u00d7';
+        return;
+      }
+      const bar = add('rect', { x: ganttX(task.start_s), y: mid - 9, width: Math.max(ganttX(task.end_s) - ganttX(task.start_s), 1.5), height: 18,
+        fill: data.uavs[task.uav].colour, 'fill-opacity': task.completed ? 1 : 0.3, stroke: task.completed ? '#fff' : data.uavs[task.uav].colour,
+        'stroke-dasharray': task.completed ? '' : '3 2', class: 'quench', 'data-task-fire': task.fire });
+      add('title', {}, bar).textContent = f.id + ': ' + minutes(task.start_s) + ' \u2013 ' + minutes(task.end_s) + (task.completed ? '' : ' (unfinished)');
+      bar.addEventListener('mouseenter', () => highlight(task.fire, true));
+      bar.addEventListener('mouseleave', () => highlight(task.fire, false));
+      bar.addEventListener('click', () => { stop(); setTime(task.start_s); });
+    });
+    (data.replans || []).forEach(r => add('path', { d: 'M' + ganttX(r.t_s) + ' ' + (G.top - 3) + 'l-3 -5h6z', fill: '#555' }));
+    add('line', { id: 'gantt-cursor', x1: 0, x2: 0, y1: G.top - 4, y2: h - 4, stroke: '#000', 'stroke-width': 1.2 });
+    document.getElementById('gantt').appendChild(svg);
+  }
+
+  // ---- table of fires --------------------------------------------------------------------------
+  const columns = [
+    ['fire', f => f.id, f => f.id], ['status', f => f.status, f => f.status],
+    ['UAV', f => uavName(f.uav), f => (f.uav === null ? Infinity : f.uav)],
+    ['arrival', f => minutes(f.arrive_s), f => f.arrive_s], ['deadline', f => minutes(f.deadline_s), f => f.deadline_s],
+    ['quench', f => minutes(f.quench_s), f => f.quench_s], ['out at', f => minutes(f.out_s), f => f.out_s]];
+  let sortBy = 0, ascending = true;
+  function drawTable() {
+    const head = document.querySelector('#fires thead'), body = document.querySelector('#fires tbody');
+    head.innerHTML = '<tr>' + columns.map((c, k) => '<th data-col="' + k + '"' + (k === sortBy ? ' class="' + (ascending ? 'asc' : 'desc') + '"' : '') + '>' + c[0] + '</th>').join('') + '</tr>';
+    const key = columns[sortBy][2];
+    const order = data.fires.slice().sort((a, b) => {
+      const x = key(a), y = key(b);
+      const missing = (x === null) - (y === null);  // empty cells last either way
+      if (missing) return missing;
+      const c = typeof x === 'string' ? x.localeCompare(y, undefined, { numeric: true }) : x - y;
+      return (ascending ? c : -c) || a.index - b.index;
+    });
+    body.innerHTML = order.map(f => '<tr id="fire-row-' + f.index + '" data-fire="' + f.index + '"' + (served(f) ? '' : ' class="bad"') + '>' +
+      columns.map((c, k) => '<td class="' + (k === 1 ? 'status' : k >= 3 ? 'num' : '') + '">' + esc(c[1](f)) + '</td>').join('') + '</tr>').join('');
+    head.querySelectorAll('th').forEach(th => th.addEventListener('click', () => {
+      const k = Number(th.dataset.col);
+      ascending = k === sortBy ? !ascending : true;
+      sortBy = k;
+      drawTable();
+    }));
+    body.querySelectorAll('tr').forEach(tr => {
+      const i = Number(tr.dataset.fire);
+      tr.addEventListener('mouseenter', () => highlight(i, true));
+      tr.addEventListener('mouseleave', () => highlight(i, false));
+      tr.addEventListener('click', () => { map.panTo(data.fires[i].at); fireMarkers[i].openPopup(); });
+    });
+  }
+
+  // ---- headline and the fires not served, in words ---------------------------------------------
+  function drawText() {
+    const T = data.totals;
+    document.getElementById('title').textContent = (data.name || 'garst') + (isPlan ? ': plan' : ': executed mission');
+    document.title = document.getElementById('title').textContent;
+    const parts = isPlan
+      ? ['served ' + T.served + ' of ' + T.fires + ' fires with ' + T.uavs + ' UAVs',
+         'total quench ' + minutes(T.total_quench_s), 'all served fires out at ' + minutes(T.completion_s),
+         T.too_late + ' reached too late, ' + T.in_no_route + ' in no route']
+      : ['put out ' + T.put_out + ' of ' + T.fires + ' fires with ' + T.uavs + ' UAVs (' + T.lost_uavs + ' lost)',
+         T.plans + ' plans', 'total quench ' + minutes(T.total_quench_s) +
+         (T.clairvoyant_total_quench_s !== null ? ' (knowing everything in advance: ' + minutes(T.clairvoyant_total_quench_s) + ')' : ''),
+         'last fire out at ' + minutes(T.completion_s)];
+    if (!isNaN(t0Utc)) parts.push('t = 0 is ' + data.t0_utc.replace('T', ' ').replace('Z', ' UTC'));
+    document.getElementById('headline').textContent = parts.join(' \u00b7 ');
+    const bad = data.fires.filter(f => !served(f));
+    document.getElementById('unserved-title').textContent = (isPlan ? 'Fires not served: ' : 'Fires not put out: ') + bad.length;
+    // Fires with the same reason in words ("in no route: ...") are listed together.
+    const groups = new Map();
+    bad.forEach(f => { if (!groups.has(f.why)) groups.set(f.why, []); groups.get(f.why).push(f.id); });
+    document.getElementById('unserved').innerHTML = bad.length === 0 ? '<p>none</p>'
+      : Array.from(groups, ([why, ids]) => '<p><span class="why">' + esc(why) + '</span>' +
+          (ids.length === 1 ? ': <b>' + esc(ids[0]) + '</b>'
+            : ids.length <= 12 ? ' (' + ids.length + '): <b>' + ids.map(esc).join(', ') + '</b>'
+            : '<details><summary>' + ids.length + ' fires</summary><b>' + ids.map(esc).join(', ') + '</b></details>') + '</p>').join('');
+  }
+
+  drawText();
+  drawGantt();
+  drawTable();
+  const hash = /[#&]t=([0-9.]+)/.exec(location.hash);
+  setTime(hash ? Number(hash[1]) : 0);
+  // For scripts and tests: the map, the markers and the clock.
+  window.garstViewer = { data, map, uavMarkers, fireMarkers, setTime, time: () => now, uavPosition, fireRadius };
+})();

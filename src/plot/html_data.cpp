@@ -1,0 +1,361 @@
+// The data the HTML viewer embeds (docs/plots.md#the-html-viewer). Everything the page shows over
+// time comes from here: the evaluator's schedule (or the executed mission), the flight legs with
+// their departure and arrival times, and each fire's radius sampled from the physics functions
+// (model/physics.hpp). The page interpolates linearly between these values: exactly along a
+// leg, and exactly for a free fire too, whose radius grows linearly in time (docs/model.md).
+#include <algorithm>
+#include <cmath>
+
+#include "garst/model/physics.hpp"
+#include "garst/plot/html.hpp"
+#include "map.hpp"
+#include "mission_views.hpp"
+#include "plan.hpp"
+
+namespace garst::plot {
+
+namespace {
+
+using Json = nlohmann::json;
+using detail::minutes;
+
+constexpr int kQuenchSamples = 32;   // radius samples over one quench (the curve is not linear)
+constexpr double kTailFactor = 1.1;  // the slider runs 10 % past the last event
+constexpr double kMinEnd_s = 60;
+
+// A position as the page's map takes it: [lat, lng] for a geographic scenario, [y, x] in metres
+// on the plain metric map (Leaflet's CRS.Simple puts y up, as the scenario does).
+Json map_point(const ViewerOptions& o, double x, double y) {
+  if (o.projection) {
+    const io::LonLat ll = o.projection->inverse({x, y});
+    return Json::array({ll.lat, ll.lon});
+  }
+  return Json::array({y, x});
+}
+
+Json time_or_null(double t) { return std::isfinite(t) ? Json(t) : Json(nullptr); }
+
+std::string min_text(double seconds) { return label_number(minutes(seconds), 4) + " min"; }
+
+using Samples = std::vector<std::pair<double, double>>;  // (t s, radius m)
+
+// Free growth from area a0 at t0 to t1: two samples, exact, as the radius grows linearly.
+void add_growth(Samples& out, const Scenario& s, int fire, double t0, double a0, double t1) {
+  out.emplace_back(t0, detail::radius_of(a0));
+  if (t1 > t0)
+    out.emplace_back(t1, detail::radius_of(physics::area_at(a0, s.spread_rate(fire), t1 - t0)));
+}
+
+// A quench by `uav` from area a0 at t0 for `span` s; `completed`: the fire is then out. Returns
+// the area left.
+double add_quench(Samples& out, const Scenario& s, int uav, int fire, double t0, double a0,
+                  double span, bool completed) {
+  double area = a0;
+  for (int k = 0; k <= kQuenchSamples; ++k) {
+    const double tau = span * k / kQuenchSamples;
+    area = physics::area_under_mitigation(a0, s.quench_rate(uav), s.spread_rate(fire), tau);
+    if (completed && k == kQuenchSamples) area = 0;
+    out.emplace_back(t0 + tau, detail::radius_of(area));
+  }
+  return area;
+}
+
+Json samples_json(const Samples& samples) {
+  Json out = Json::array();
+  for (const auto& [t, r] : samples) out.push_back(Json::array({t, r}));
+  return out;
+}
+
+Json uav_json(const Scenario& s, const ViewerOptions& o, int u) {
+  const UavSpec& spec = s.spec().uavs[u];
+  return {{"index", u},
+          {"id", spec.id},
+          {"colour", palette(u)},
+          {"start", map_point(o, spec.x, spec.y)},
+          {"speed_mps", s.speed(u)},
+          {"available_s", s.available(u)},
+          {"lost_s", time_or_null(s.lost(u))}};
+}
+
+Json fire_base_json(const Scenario& s, const ViewerOptions& o, int f) {
+  const FireSpec& spec = s.spec().fires[f];
+  return {{"index", f},
+          {"id", spec.id},
+          {"at", map_point(o, spec.x, spec.y)},
+          {"appears_s", s.appears(f)},
+          {"initial_area_m2", spec.initial_area}};
+}
+
+// The deadline shown for a fire: that of the UAV it went to, else the latest over the UAVs (the
+// most any UAV has); null with no UAV.
+Json shown_deadline(const Scenario& s, int fire, int uav) {
+  if (uav >= 0) return time_or_null(s.deadline(uav, fire));
+  double best = -INFINITY;
+  for (int u = 0; u < s.num_uavs(); ++u) best = std::max(best, s.deadline(u, fire));
+  return s.num_uavs() > 0 ? time_or_null(best) : Json(nullptr);
+}
+
+Json header_json(const Scenario& s, const ViewerOptions& o, const std::string& kind, double t_end) {
+  return {{"format", "garst-viewer/1"},
+          {"kind", kind},
+          {"name", s.spec().name},
+          {"crs", o.projection ? "lonlat" : "metres"},
+          {"t0_utc", o.t0_utc.empty() ? Json(nullptr) : Json(o.t0_utc)},
+          {"tiles_url", o.tiles_url.empty() ? Json(nullptr) : Json(o.tiles_url)},
+          {"t_end_s", t_end}};
+}
+
+double padded_end(double last, const Scenario& s) {
+  if (!(last > 0))
+    for (int u = 0; u < s.num_uavs(); ++u)
+      for (int f = 0; f < s.num_fires(); ++f)
+        if (std::isfinite(s.deadline(u, f))) last = std::max(last, s.deadline(u, f));
+  for (int f = 0; f < s.num_fires(); ++f) last = std::max(last, s.appears(f));
+  return std::max(last * kTailFactor, kMinEnd_s);
+}
+
+// ---- a plan ----------------------------------------------------------------------------------
+
+// Per UAV, the legs it flies under the plan: from its start when it becomes available, then from
+// each fire it went to when its work there ended (docs/model.md#schedules); the arrival is the
+// departure plus the scenario's flight time, the task's start the later of that and the report.
+struct PlanLeg {
+  const Task* task = nullptr;
+  double depart_s = 0, arrive_s = 0;
+  int from_fire = -1;  // -1: the UAV's start
+};
+
+std::vector<std::vector<PlanLeg>> plan_legs(const Scenario& s, const Evaluation& e,
+                                            InfeasiblePolicy policy) {
+  std::vector<std::vector<PlanLeg>> legs(s.num_uavs());
+  std::vector<RouteState> state(s.num_uavs());
+  for (int u = 0; u < s.num_uavs(); ++u) state[u] = route_start(s, u);
+  for (const Task& t : e.schedule) {  // each UAV's tasks in visit order
+    if (t.uav < 0 || t.uav >= s.num_uavs()) continue;
+    if (!t.feasible && policy == InfeasiblePolicy::skip) continue;  // it does not go there
+    RouteState& at = state[t.uav];
+    const double flight =
+        at.at < 0 ? s.flight_time_from_start(t.uav, t.fire) : s.flight_time(t.uav, at.at, t.fire);
+    legs[t.uav].push_back({&t, at.free, at.free + flight, at.at});
+    at = {t.fire, t.end_s};
+  }
+  return legs;
+}
+
+std::string plan_why(const Scenario& s, const Task* t) {
+  if (!t) return "in no route: no UAV was sent to it";
+  const std::string& uav = s.spec().uavs[t->uav].id;
+  const double td = s.deadline(t->uav, t->fire);
+  if (t->feasible)
+    return "served by " + uav + ": reached at " + min_text(t->start_s) + ", before its deadline " +
+           min_text(td) + "; out at " + min_text(t->end_s);
+  if (!(t->start_s < td))
+    return "reached too late: " + uav + " could start at " + min_text(t->start_s) +
+           ", after the deadline " + min_text(td) +
+           " (by then the fire is too large for one UAV to put out)";
+  return "reached too late: " + uav + " is lost at " + min_text(s.lost(t->uav)) +
+         ", before the quench would end";
+}
+
+}  // namespace
+
+Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions& o) {
+  const auto legs = plan_legs(s, e, o.plot.policy);
+  std::vector<const Task*> task_of(s.num_fires(), nullptr);
+  for (const Task& t : e.schedule) task_of[t.fire] = &t;
+
+  double last = e.metrics.completion_time_s;
+  for (const auto& row : legs)
+    for (const auto& leg : row) last = std::max({last, leg.arrive_s, leg.task->end_s});
+  const double t_end = padded_end(last, s);
+
+  Json doc = header_json(s, o, "plan", t_end);
+  Json uavs = Json::array(), fires = Json::array(), tasks = Json::array(),
+       legs_json = Json::array();
+  for (int u = 0; u < s.num_uavs(); ++u) {
+    Json uav = uav_json(s, o, u);
+    Json row = Json::array();
+    for (const PlanLeg& leg : legs[u]) {
+      const Task& t = *leg.task;
+      const UavSpec& start = s.spec().uavs[u];
+      const FireSpec* from = leg.from_fire >= 0 ? &s.spec().fires[leg.from_fire] : nullptr;
+      const FireSpec& to = s.spec().fires[t.fire];
+      row.push_back(
+          {{"fire", t.fire},
+           {"depart_s", leg.depart_s},
+           {"arrive_s", leg.arrive_s},
+           {"from", from ? map_point(o, from->x, from->y) : map_point(o, start.x, start.y)},
+           {"to", map_point(o, to.x, to.y)},
+           {"diverted", false},
+           {"lost", false}});
+    }
+    legs_json.push_back(std::move(row));
+    uavs.push_back(std::move(uav));
+  }
+  int too_late = 0, no_route = 0;
+  for (int f = 0; f < s.num_fires(); ++f) {
+    const Task* t = task_of[f];
+    Json fire = fire_base_json(s, o, f);
+    Samples samples;
+    const char* status = "in no route";
+    if (t && t->feasible) {
+      status = "served";
+      add_growth(samples, s, f, s.appears(f), s.initial_area(f), t->start_s);
+      add_quench(samples, s, t->uav, f, t->start_s, t->start_area_m2, t->quench_s, true);
+    } else {
+      status = t ? "too late" : "in no route";
+      (t ? too_late : no_route) += 1;
+      add_growth(samples, s, f, s.appears(f), s.initial_area(f), t_end);
+    }
+    fire["status"] = status;
+    fire["uav"] = t ? Json(t->uav) : Json(nullptr);
+    fire["arrive_s"] = t ? Json(t->start_s) : Json(nullptr);
+    fire["deadline_s"] = shown_deadline(s, f, t ? t->uav : -1);
+    fire["quench_s"] = t && t->feasible ? Json(t->quench_s) : Json(nullptr);
+    fire["out_s"] = t && t->feasible ? Json(t->end_s) : Json(nullptr);
+    fire["why"] = plan_why(s, t);
+    fire["radius"] = samples_json(samples);
+    fires.push_back(std::move(fire));
+  }
+  for (const auto& row : legs)
+    for (const PlanLeg& leg : row) {
+      const Task& t = *leg.task;
+      tasks.push_back({{"uav", t.uav},
+                       {"fire", t.fire},
+                       {"depart_s", leg.depart_s},
+                       {"arrive_s", leg.arrive_s},
+                       {"start_s", t.start_s},
+                       {"start_area_m2", t.start_area_m2},
+                       {"quench_s", t.quench_s},
+                       {"end_s", t.end_s},
+                       {"completed", t.feasible}});
+    }
+  const Metrics& m = e.metrics;
+  doc["totals"] = {{"fires", s.num_fires()},
+                   {"uavs", s.num_uavs()},
+                   {"served", s.num_fires() - too_late - no_route},
+                   {"too_late", too_late},
+                   {"in_no_route", no_route},
+                   {"total_quench_s", m.total_quench_time_s},
+                   {"completion_s", m.completion_time_s},
+                   {"mean_fer", m.mean_fer},
+                   {"policy", o.plot.policy == InfeasiblePolicy::skip ? "skip" : "visit"},
+                   {"kappa_s", o.plot.kappa},
+                   {"J_s", e.objective().J(o.plot.kappa)}};
+  doc["uavs"] = std::move(uavs);
+  doc["fires"] = std::move(fires);
+  doc["tasks"] = std::move(tasks);
+  doc["legs"] = std::move(legs_json);
+  return doc;
+}
+
+// ---- an executed mission ---------------------------------------------------------------------
+
+namespace {
+
+std::string mission_why(const Scenario& s, mission::FireStatus status,
+                        const mission::ExecutedTask* last) {
+  using mission::FireStatus;
+  if (status == FireStatus::out)
+    return "put out by " + s.spec().uavs[last->uav].id + " at " + min_text(last->end_s);
+  if (status == FireStatus::escaped)
+    return "escaped: it grew too large for one UAV before any UAV could start on it";
+  if (last)
+    return "still burning at the end: the quench by " + s.spec().uavs[last->uav].id +
+           " stopped at " + min_text(last->end_s) + " (the UAV was lost)";
+  return "still burning at the end: no UAV reached it";
+}
+
+}  // namespace
+
+Json mission_view_data(const Scenario& s, const mission::MissionResult& m, const ViewerOptions& o) {
+  double last = m.metrics.completion_time_s;
+  for (const auto& t : m.tasks) last = std::max(last, t.end_s);
+  for (const auto& f : m.flights) last = std::max(last, f.arrive_s);
+  const double t_end = padded_end(last, s);
+  Json doc = header_json(s, o, "mission", t_end);
+
+  Json uavs = Json::array(), legs = Json::array(), fires = Json::array(), tasks = Json::array();
+  for (int u = 0; u < s.num_uavs(); ++u) {
+    uavs.push_back(uav_json(s, o, u));
+    std::vector<const mission::Flight*> row;
+    for (const auto& f : m.flights)
+      if (f.uav == u) row.push_back(&f);
+    std::stable_sort(row.begin(), row.end(),
+                     [](auto* a, auto* b) { return a->depart_s < b->depart_s; });
+    Json out = Json::array();
+    for (const auto* f : row)
+      out.push_back({{"fire", f->fire},
+                     {"depart_s", f->depart_s},
+                     {"arrive_s", f->arrive_s},
+                     {"from", map_point(o, f->from[0], f->from[1])},
+                     {"to", map_point(o, f->to[0], f->to[1])},
+                     {"diverted", f->diverted},
+                     {"lost", f->lost}});
+    legs.push_back(std::move(out));
+  }
+  int put_out = 0;
+  for (int f = 0; f < s.num_fires(); ++f) {
+    // From the report on: free growth to each quench, the quench as far as it went, and growth
+    // again from what an unfinished one left, until the fire is out or the slider ends.
+    Samples samples;
+    double t0 = s.appears(f), a0 = s.initial_area(f);
+    const mission::ExecutedTask* latest = nullptr;
+    for (const auto& t : m.tasks) {
+      if (t.fire != f) continue;
+      add_growth(samples, s, f, t0, a0, t.start_s);
+      a0 = add_quench(samples, s, t.uav, f, t.start_s, t.start_area_m2, t.end_s - t.start_s,
+                      t.completed);
+      t0 = t.end_s;
+      latest = &t;
+    }
+    if (a0 > 0) add_growth(samples, s, f, t0, a0, t_end);
+    const auto status = f < static_cast<int>(m.final_status.size()) ? m.final_status[f]
+                                                                    : mission::FireStatus::unknown;
+    const bool out = status == mission::FireStatus::out && latest;
+    put_out += out;
+    Json fire = fire_base_json(s, o, f);
+    fire["status"] = mission::status_name(status);
+    fire["uav"] = latest ? Json(latest->uav) : Json(nullptr);
+    fire["arrive_s"] = latest ? Json(latest->start_s) : Json(nullptr);
+    fire["deadline_s"] = shown_deadline(s, f, latest ? latest->uav : -1);
+    fire["quench_s"] = out ? Json(latest->quench_s) : Json(nullptr);
+    fire["out_s"] = out ? Json(latest->end_s) : Json(nullptr);
+    fire["why"] = mission_why(
+        s,
+        out ? status : (status == mission::FireStatus::out ? mission::FireStatus::burning : status),
+        latest);
+    fire["radius"] = samples_json(samples);
+    fires.push_back(std::move(fire));
+  }
+  for (const auto& t : m.tasks)
+    tasks.push_back({{"uav", t.uav},
+                     {"fire", t.fire},
+                     {"start_s", t.start_s},
+                     {"start_area_m2", t.start_area_m2},
+                     {"quench_s", t.quench_s},
+                     {"end_s", t.end_s},
+                     {"completed", t.completed}});
+  int lost = 0;
+  for (int u = 0; u < s.num_uavs(); ++u) lost += std::isfinite(s.lost(u));
+  Json replans = Json::array();
+  for (const auto& r : m.replans) replans.push_back({{"t_s", r.t_s}, {"trigger", r.trigger}});
+  doc["totals"] = {{"fires", s.num_fires()},
+                   {"uavs", s.num_uavs()},
+                   {"put_out", put_out},
+                   {"not_out", s.num_fires() - put_out},
+                   {"lost_uavs", lost},
+                   {"plans", m.replans.size()},
+                   {"total_quench_s", m.metrics.total_quench_time_s},
+                   {"completion_s", m.metrics.completion_time_s},
+                   {"clairvoyant_total_quench_s",
+                    m.clairvoyant ? Json(m.clairvoyant->total_quench_time_s) : Json(nullptr)}};
+  doc["replans"] = std::move(replans);
+  doc["uavs"] = std::move(uavs);
+  doc["fires"] = std::move(fires);
+  doc["tasks"] = std::move(tasks);
+  doc["legs"] = std::move(legs);
+  return doc;
+}
+
+}  // namespace garst::plot

@@ -1,0 +1,190 @@
+// The data the HTML viewer embeds, against hand computations and the evaluator: flight legs at
+// the scenario's speed, each fire's radius growing at φs (r = r0 + φs·t, docs/model.md) and
+// reaching 0 when the evaluator's quench ends, statuses and reasons in words; the page carries
+// that data whole and parseable, Leaflet inlined; `garst plot --view html` refuses what it
+// cannot do with exit status 2. The browser test (viewer_browser_test.py) checks the page itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "garst/io/projection.hpp"
+#include "garst/plot/html.hpp"
+#include "garst/util/error.hpp"
+#include "support/run.hpp"
+
+namespace garst::plot {
+namespace {
+
+using nlohmann::json;
+
+FireSpec fire_at(double x, double y, double radius, const std::string& id) {
+  FireSpec f;
+  f.x = x, f.y = y, f.initial_area = std::numbers::pi * radius * radius, f.id = id;
+  return f;
+}
+
+// One UAV at the origin (20 m/s); fire 0 500 m away (25 s), radius 10 m; fire 1 of radius 60 m,
+// above A_c ≈ 6497 m² (≈ 45.5 m) from the start, so always too late; fire 2 in no route.
+ScenarioSpec spec() {
+  ScenarioSpec s;
+  s.name = "viewer";
+  UavSpec u;
+  u.id = "alpha";
+  s.uavs = {u};
+  s.fires = {fire_at(300, 400, 10, "a</script>b"), fire_at(300, 0, 60, "big"),
+             fire_at(0, 100, 10, "lonely")};
+  return s;
+}
+
+// The radius the page draws at time t: the linear interpolation of the samples.
+double radius_at(const json& samples, double t) {
+  for (std::size_t k = 1; k < samples.size(); ++k)
+    if (t <= samples[k][0].get<double>()) {
+      const double t0 = samples[k - 1][0], t1 = samples[k][0];
+      const double r0 = samples[k - 1][1], r1 = samples[k][1];
+      return t1 > t0 ? r0 + (r1 - r0) * (t - t0) / (t1 - t0) : r1;
+    }
+  return samples.back()[1];
+}
+
+TEST(ViewerData, PlanLegsTimesAndRadiiFollowTheHandComputation) {
+  const Scenario s(spec());
+  const Evaluation e = evaluate(s, {{0, 1}});
+  const json d = plan_view_data(s, e, {});
+  EXPECT_EQ(d["format"], "garst-viewer/1");
+  EXPECT_EQ(d["crs"], "metres");
+  EXPECT_TRUE(d["t0_utc"].is_null());
+  // Under skip the UAV flies only to fire 0: from [y, x] = [0, 0] at t = 0, 500 m at 20 m/s.
+  ASSERT_EQ(d["legs"].size(), 1u);
+  ASSERT_EQ(d["legs"][0].size(), 1u);
+  const json& leg = d["legs"][0][0];
+  EXPECT_EQ(leg["from"], json::array({0.0, 0.0}));
+  EXPECT_EQ(leg["to"], json::array({400.0, 300.0}));
+  EXPECT_DOUBLE_EQ(leg["depart_s"].get<double>(), 0.0);
+  EXPECT_NEAR(leg["arrive_s"].get<double>(), 25.0, 1e-12);
+  // The evaluator starts the quench on arrival; the fire's radius then is 10 + 0.07·25 m.
+  const json& f0 = d["fires"][0];
+  EXPECT_EQ(f0["status"], "served");
+  EXPECT_NEAR(f0["arrive_s"].get<double>(), 25.0, 1e-12);
+  EXPECT_NEAR(radius_at(f0["radius"], 0), 10.0, 1e-12);
+  EXPECT_NEAR(radius_at(f0["radius"], 12.5), 10.0 + 0.07 * 12.5, 1e-9);
+  EXPECT_NEAR(radius_at(f0["radius"], 25), 11.75, 1e-9);
+  EXPECT_NEAR(std::numbers::pi * 11.75 * 11.75, e.schedule[0].start_area_m2, 1e-6);
+  // It shrinks through the quench and is out when the evaluator's quench ends.
+  const double end = e.schedule[0].end_s;
+  EXPECT_DOUBLE_EQ(f0["out_s"].get<double>(), end);
+  EXPECT_LT(radius_at(f0["radius"], (25 + end) / 2), 11.75);
+  EXPECT_GT(radius_at(f0["radius"], (25 + end) / 2), 0.0);
+  EXPECT_EQ(radius_at(f0["radius"], end), 0.0);
+  EXPECT_EQ(radius_at(f0["radius"], end + 100), 0.0);
+  // Fire 1 is reached too late, fire 2 is in no route; both grow freely to the slider's end.
+  const json& f1 = d["fires"][1];
+  EXPECT_EQ(f1["status"], "too late");
+  EXPECT_NE(f1["why"].get<std::string>().find("reached too late"), std::string::npos);
+  EXPECT_LT(f1["deadline_s"].get<double>(), 0.0);
+  const json& f2 = d["fires"][2];
+  EXPECT_EQ(f2["status"], "in no route");
+  EXPECT_NE(f2["why"].get<std::string>().find("in no route"), std::string::npos);
+  const double t_end = d["t_end_s"];
+  EXPECT_GE(t_end, end);
+  EXPECT_NEAR(radius_at(f2["radius"], t_end), 10.0 + 0.07 * t_end, 1e-9);
+  EXPECT_EQ(d["totals"]["served"], 1);
+  EXPECT_EQ(d["totals"]["too_late"], 1);
+  EXPECT_EQ(d["totals"]["in_no_route"], 1);
+  EXPECT_DOUBLE_EQ(d["totals"]["J_s"].get<double>(), e.objective().J(1e6));
+  // The tasks are the evaluator's.
+  ASSERT_EQ(d["tasks"].size(), 1u);
+  EXPECT_DOUBLE_EQ(d["tasks"][0]["start_s"].get<double>(), e.schedule[0].start_s);
+  EXPECT_DOUBLE_EQ(d["tasks"][0]["end_s"].get<double>(), e.schedule[0].end_s);
+}
+
+TEST(ViewerData, UnderVisitTheUavFliesToTheFireItReachesTooLate) {
+  const Scenario s(spec());
+  const Evaluation e = evaluate(s, {{0, 1}}, {InfeasiblePolicy::visit, 1e6});
+  ViewerOptions o;
+  o.plot.policy = InfeasiblePolicy::visit;
+  const json d = plan_view_data(s, e, o);
+  ASSERT_EQ(d["legs"][0].size(), 2u);
+  const json& leg = d["legs"][0][1];
+  EXPECT_DOUBLE_EQ(leg["depart_s"].get<double>(), e.schedule[0].end_s);
+  EXPECT_NEAR(leg["arrive_s"].get<double>(), e.schedule[0].end_s + 400.0 / 20, 1e-9);
+  EXPECT_EQ(leg["to"], json::array({0.0, 300.0}));
+}
+
+TEST(ViewerData, GeographicPositionsAreLatitudeLongitude) {
+  const io::LocalProjection projection({-122.5, 38.4});
+  ScenarioSpec g = spec();
+  const io::PlanePoint p = projection.forward({-122.51, 38.441});
+  g.fires[0].x = p.x, g.fires[0].y = p.y;
+  const Scenario s(g);
+  ViewerOptions o;
+  o.projection = &projection;
+  o.t0_utc = "2020-09-30T05:45Z";
+  const json d = plan_view_data(s, evaluate(s, {{0}}), o);
+  EXPECT_EQ(d["crs"], "lonlat");
+  EXPECT_EQ(d["t0_utc"], "2020-09-30T05:45Z");
+  EXPECT_NEAR(d["fires"][0]["at"][0].get<double>(), 38.441, 1e-9);
+  EXPECT_NEAR(d["fires"][0]["at"][1].get<double>(), -122.51, 1e-9);
+  EXPECT_NEAR(d["uavs"][0]["start"][0].get<double>(), 38.4, 1e-9);  // the origin: the centre
+  EXPECT_EQ(d["legs"][0][0]["to"], d["fires"][0]["at"]);
+}
+
+TEST(ViewerPage, EmbedsTheDataWholeAndLeafletOnce) {
+  const Scenario s(spec());
+  const json d = plan_view_data(s, evaluate(s, {{0, 1}}), {});
+  const std::string page = viewer_html(d, {"/*FAKE LEAFLET JS*/ var x = '</b>';", ".fake-css{}"});
+  const std::string open = "<script type=\"application/json\" id=\"garst-data\">";
+  const std::size_t from = page.find(open);
+  ASSERT_NE(from, std::string::npos);
+  const std::size_t begin = from + open.size(), end = page.find("</script>", begin);
+  ASSERT_NE(end, std::string::npos);
+  // The id "a</script>b" cannot end the element: the data is whole and reads back equal.
+  EXPECT_EQ(json::parse(page.substr(begin, end - begin)), d);
+  EXPECT_EQ(page.find("FAKE LEAFLET JS"), page.rfind("FAKE LEAFLET JS"));
+  EXPECT_NE(page.find("var x = '<\\/b>';"), std::string::npos);
+  EXPECT_NE(page.find(".fake-css{}"), std::string::npos);
+  EXPECT_NE(page.find("garstViewer"), std::string::npos);  // the viewer's script is in
+  EXPECT_EQ(page.find("/*GARST_"), std::string::npos);     // every marker replaced
+  EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"));  // nothing to fetch
+}
+
+TEST(ViewerPage, MissingLeafletNamesThePackage) {
+  try {
+    read_leaflet("/nonexistent-leaflet-dir");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("libjs-leaflet"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-leaflet-dir/leaflet.js"), std::string::npos);
+  }
+}
+
+TEST(ViewerCli, RefusesWhatItCannotDoWithStatus2AndNoFile) {
+  const test::TempDir dir;
+  const std::string scenario = test::source_path("data/paper-n15.json");
+  ASSERT_EQ(test::garst("solve " + scenario + " --solver greedy -q -o sol.json", dir).status, 0);
+  auto r = test::garst("plot " + scenario + " sol.json --view html -o p.html", dir);
+  if (r.status == 2 && r.err.find("libjs-leaflet") != std::string::npos)
+    GTEST_SKIP() << "Leaflet is not installed: " << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(test::read_text(dir / "p.html").find("garst-viewer/1"), std::string::npos);
+  r = test::run("GARST_LEAFLET_DIR=/nonexistent " +
+                    test::garst_command("plot " + scenario + " sol.json --view html -o q.html"),
+                dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("libjs-leaflet"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "q.html"));
+  r = test::garst("plot " + scenario +
+                      " sol.json --view html --tiles https://t/{z}/{x}/{y}.png -o t.html",
+                  dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("geographic"), std::string::npos) << r.err;
+  r = test::garst("plot " + scenario + " sol.json --tiles https://t/{z}/{x}/{y}.png -o t.svg", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.html"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.svg"));
+}
+
+}  // namespace
+}  // namespace garst::plot

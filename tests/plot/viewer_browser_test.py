@@ -1,0 +1,357 @@
+#!/usr/bin/python3
+"""The HTML viewer in a real browser (docs/plots.md#the-html-viewer): headless Chromium driven by
+chromedriver over the W3C WebDriver protocol (standard library only), with the network off.
+
+For a plan on the paper's scenario, the FIRMS detections (longitude/latitude) and a simulated
+mission, it writes the page with `garst plot --view html`, loads it from file://, moves the time
+slider to several times t and checks that every UAV marker stands where the plan puts it at t.
+The expected positions are computed here, independently of the viewer's code: from the
+scenario's coordinates and speed and the schedule in garst's solution file (the evaluator's
+start and end times), or from the flights of the mission file. It clicks a fire and checks its
+popup, and checks that the page logged no error and fetched nothing from the network.
+
+usage: viewer_browser_test.py GARST SOURCE_DIR WORK_DIR [--screenshots DIR]
+Exit 0 on success, 77 (ctest's SKIP_RETURN_CODE) when chromium or chromedriver is missing.
+"""
+import base64
+import datetime
+import json
+import math
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+SKIP = 77
+
+
+def fail(message):
+    print("FAIL: " + message, file=sys.stderr)
+    sys.exit(1)
+
+
+def run(*args):
+    result = subprocess.run(args, capture_output=True, text=True)
+    if result.returncode != 0:
+        fail(" ".join(args) + " exited " + str(result.returncode) + ": " + result.stderr)
+    return result
+
+
+# ---- a minimal W3C WebDriver client --------------------------------------------------------
+
+class Browser:
+    def __init__(self, driver):
+        self.port = free_port()
+        self.driver = subprocess.Popen([driver, "--port=%d" % self.port],
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.base = "http://127.0.0.1:%d" % self.port
+        for _ in range(100):
+            try:
+                self.call("GET", "/status")
+                break
+            except OSError:
+                time.sleep(0.1)
+        options = {"args": ["--headless=new", "--no-sandbox", "--disable-gpu",
+                            "--disable-dev-shm-usage", "--window-size=1400,900",
+                            # The network off: no name resolves, every proxy request fails.
+                            "--host-resolver-rules=MAP * ~NOTFOUND",
+                            "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=<-loopback>",
+                            "--user-data-dir=" + os.environ["VIEWER_PROFILE"]]}
+        chromium = shutil.which("chromium")
+        if chromium:
+            options["binary"] = chromium
+        caps = {"capabilities": {"alwaysMatch": {
+            "browserName": "chrome", "goog:chromeOptions": options,
+            "goog:loggingPrefs": {"browser": "ALL"}}}}
+        self.session = self.call("POST", "/session", caps)["sessionId"]
+
+    def call(self, method, path, body=None):
+        data = json.dumps(body).encode() if body is not None else None
+        request = urllib.request.Request(self.base + path, data=data, method=method,
+                                         headers={"Content-Type": "application/json"})
+        try:
+            with urllib.request.urlopen(request, timeout=120) as response:
+                return json.loads(response.read())["value"]
+        except urllib.error.HTTPError as e:
+            fail("WebDriver %s %s: %s" % (method, path, e.read().decode()[:500]))
+
+    def s(self, method, path, body=None):
+        return self.call(method, "/session/" + self.session + path, body)
+
+    def open(self, url):
+        self.s("POST", "/url", {"url": url})
+
+    def js(self, script, *args):
+        return self.s("POST", "/execute/sync", {"script": script, "args": list(args)})
+
+    def click(self, css):
+        element = self.s("POST", "/element", {"using": "css selector", "value": css})
+        self.s("POST", "/element/" + list(element.values())[0] + "/click", {})
+
+    def logs(self):
+        return self.s("POST", "/se/log", {"type": "browser"})
+
+    def screenshot(self, path):
+        with open(path, "wb") as out:
+            out.write(base64.b64decode(self.s("GET", "/screenshot")))
+
+    def quit(self):
+        try:
+            self.s("DELETE", "")
+        finally:
+            self.driver.terminate()
+            self.driver.wait(10)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+# ---- where the plan puts each UAV, computed here -------------------------------------------
+
+def plan_legs(scenario, solution, position_of_fire, position_of_uav):
+    """Per UAV, (depart, arrive, from, to) from the solution's schedule: a UAV leaves its start at
+    its available time, later each fire when its quench ends, at the scenario's speed; it does
+    not fly to a fire it reaches too late (the default policy, skip)."""
+    legs = []
+    for u, spec in enumerate(scenario["uavs"]):
+        speed = spec.get("speed", scenario.get("speed", 20.0))
+        at, at_xy, free = position_of_uav(u), spec_xy(scenario, "uavs", u), spec.get("available_s", 0.0)
+        row = []
+        for task in solution["schedule"]:
+            if task["uav"] != u or not task["feasible"]:
+                continue
+            to_xy = spec_xy(scenario, "fires", task["fire"])
+            arrive = free + math.dist(at_xy, to_xy) / speed
+            row.append((free, arrive, at, position_of_fire(task["fire"])))
+            at, at_xy, free = position_of_fire(task["fire"]), to_xy, task["end_s"]
+        legs.append((position_of_uav(u), row))
+    return legs
+
+
+def spec_xy(scenario, kind, k):
+    item = scenario[kind][k]
+    return (item["x"], item["y"])
+
+
+def position(legs_of_uav, t):
+    at, legs = legs_of_uav
+    for depart, arrive, start, end in legs:
+        if t < depart:
+            break
+        if t < arrive:
+            f = (t - depart) / (arrive - depart)
+            return (start[0] + (end[0] - start[0]) * f, start[1] + (end[1] - start[1]) * f)
+        at = end
+    return at
+
+
+def check_positions(browser, legs, times, tolerance, what):
+    for t in times:
+        browser.js("const s = document.getElementById('slider'); s.value = String(arguments[0]);"
+                   "s.dispatchEvent(new Event('input'));", t)
+        shown = browser.js("return garstViewer.uavMarkers.map(m => [m.getLatLng().lat, m.getLatLng().lng]);")
+        clock = browser.js("return document.getElementById('clock').textContent;")
+        if "(%.2f min)" % (t / 60) not in clock:
+            fail("%s: at t = %g s the clock says %r" % (what, t, clock))
+        for u, uav in enumerate(legs):
+            want = position(uav, t)
+            if math.dist(want, shown[u]) > tolerance:
+                fail("%s: at t = %g s UAV %d is at %s, the plan puts it at %s" % (what, t, u, shown[u], want))
+    print("%s: %d UAVs at %d times where the plan puts them" % (what, len(legs), len(times)))
+
+
+def times_to_check(legs):
+    """The middle of every flight and of every stay, and a time after the end."""
+    times = [0.0]
+    for _, row in legs:
+        for k, (depart, arrive, _, _) in enumerate(row):
+            times.append((depart + arrive) / 2)
+            if k + 1 < len(row):
+                times.append((arrive + row[k + 1][0]) / 2)
+    return sorted(set(round(t, 3) for t in times))[:60]
+
+
+def check_popup(browser, fire_index, fire_id, arrival_s, what):
+    browser.js("const v = garstViewer; v.map.closePopup(); v.map.setView(v.data.fires[arguments[0]].at, v.map.getMaxZoom() > 18 ? 18 : v.map.getZoom() + 3);", fire_index)
+    browser.click('path[data-fire="%d"]' % fire_index)
+    popup = browser.js("const p = document.querySelector('.leaflet-popup-content');"
+                       "return p ? [p.querySelector('.popup-id').textContent, p.querySelector('.popup-arrival').textContent, p.textContent] : null;")
+    if popup is None:
+        fail("%s: clicking fire %s opened no popup" % (what, fire_id))
+    if popup[0] != fire_id:
+        fail("%s: the popup of fire %s names %r" % (what, fire_id, popup[0]))
+    want = "%.2f min" % (arrival_s / 60) if arrival_s is not None else "\u2014"
+    if popup[1] != want:
+        fail("%s: the popup of %s says arrival %r, the schedule %r" % (what, fire_id, popup[1], want))
+    print("%s: fire %s's popup: %s" % (what, fire_id, popup[2][:120]))
+
+
+def check_clean(browser, what):
+    errors = [e for e in browser.logs() if e.get("level") == "SEVERE"]
+    if errors:
+        fail("%s: the console has errors: %s" % (what, errors[:3]))
+    fetched = browser.js("return performance.getEntriesByType('resource').map(e => e.name).filter(n => !n.startsWith('file:') && !n.startsWith('data:'));")
+    if fetched:
+        fail("%s: the page fetched %s" % (what, fetched[:3]))
+
+
+def screenshot(browser, shots, name, t, pad):
+    """The whole map at time t, nothing highlighted, for docs/img."""
+    browser.js("const v = garstViewer; v.map.closePopup(); v.fireMarkers.forEach(m => m.fire('mouseout'));"
+               "v.map.fitBounds(L.latLngBounds(v.data.fires.map(f => f.at).concat(v.data.uavs.map(u => u.start))).pad(arguments[1]), {animate: false});"
+               "v.setTime(arguments[0]);", t, pad)
+    time.sleep(0.5)
+    browser.screenshot(os.path.join(shots, name))
+
+
+def load(browser, page, what):
+    browser.open("file://" + os.path.abspath(page))
+    ready = browser.js("return typeof garstViewer === 'object' && garstViewer.uavMarkers.length;")
+    if not ready:
+        fail("%s: the viewer did not start (%s)" % (what, browser.logs()[:3]))
+
+
+# ---- the cases -----------------------------------------------------------------------------
+
+def paper_plan(garst, source, work, browser, shots):
+    scenario_path = os.path.join(source, "data", "paper-n15.json")
+    scenario = json.load(open(scenario_path))
+    solution_path, page = os.path.join(work, "paper-sol.json"), os.path.join(work, "paper.html")
+    run(garst, "solve", scenario_path, "--solver", "greedy", "-q", "-o", solution_path)
+    run(garst, "plot", scenario_path, solution_path, "--view", "html", "-o", page)
+    solution = json.load(open(solution_path))
+    # On the plain metric map a position is [y, x] in metres.
+    fire_at = lambda f: (scenario["fires"][f]["y"], scenario["fires"][f]["x"])
+    uav_at = lambda u: (scenario["uavs"][u]["y"], scenario["uavs"][u]["x"])
+    legs = plan_legs(scenario, solution, fire_at, uav_at)
+    load(browser, page, "paper-n15 plan")
+    check_positions(browser, legs, times_to_check(legs), 1e-6, "paper-n15 plan")
+    task = next(t for t in solution["schedule"] if t["feasible"])
+    check_popup(browser, task["fire"], task["fire_id"], task["start_s"], "paper-n15 plan")
+    check_clean(browser, "paper-n15 plan")
+    if shots:
+        screenshot(browser, shots, "viewer-paper-n15.png", 0.35 * solution["metrics"]["completion_time_s"], 0.05)
+
+
+def firms_plan(garst, source, work, browser, shots):
+    scenario_path = os.path.join(source, "data", "firms-norcal-2020-09-30.geojson")
+    doc = json.load(open(scenario_path))
+    solution_path, page = os.path.join(work, "firms-sol.json"), os.path.join(work, "firms.html")
+    run(garst, "solve", scenario_path, "--solver", "greedy", "-q", "-o", solution_path)
+    run(garst, "plot", scenario_path, solution_path, "--view", "html", "-o", page)
+    solution = json.load(open(solution_path))
+    fires = [f for f in doc["features"] if f["properties"]["role"] == "fire"]
+    uavs = [f for f in doc["features"] if f["properties"]["role"] == "uav"]
+    lat_lng = lambda feature: (feature["geometry"]["coordinates"][1], feature["geometry"]["coordinates"][0])
+    load(browser, page, "FIRMS plan")
+    # In longitude/latitude the test has no projection of its own: it checks the UAVs at their
+    # bases at t = 0 and on each fire (its coordinates in the file) through the fire's quench.
+    times = {0.0: [lat_lng(u) for u in uavs]}
+    for task in [t for t in solution["schedule"] if t["feasible"]][:12]:
+        t = (task["start_s"] + task["end_s"]) / 2
+        times.setdefault(t, [None] * len(uavs))[task["uav"]] = lat_lng(fires[task["fire"]])
+    for t, want in sorted(times.items()):
+        browser.js("const s = document.getElementById('slider'); s.value = String(arguments[0]); s.dispatchEvent(new Event('input'));", t)
+        shown = browser.js("return garstViewer.uavMarkers.map(m => [m.getLatLng().lat, m.getLatLng().lng]);")
+        for u, w in enumerate(want):
+            if w is not None and math.dist(w, shown[u]) > 1e-7:
+                fail("FIRMS plan: at t = %g s UAV %d is at %s, the plan puts it at %s" % (t, u, shown[u], w))
+    print("FIRMS plan: UAVs at their bases and on their fires at %d times" % len(times))
+    task = next(t for t in solution["schedule"] if t["feasible"])
+    check_popup(browser, task["fire"], task["fire_id"], task["start_s"], "FIRMS plan")
+    check_clean(browser, "FIRMS plan")
+    if shots:
+        screenshot(browser, shots, "viewer-firms.png", 0.4 * solution["metrics"]["completion_time_s"], 0.02)
+
+
+def mission(garst, source, work, browser, shots):
+    scenario_path = os.path.join(source, "data", "dynamic-n15.json")
+    scenario = json.load(open(scenario_path))
+    mission_path, page = os.path.join(work, "mission.json"), os.path.join(work, "mission.html")
+    run(garst, "simulate", scenario_path, "--solver", "greedy", "--no-clairvoyant", "-o", mission_path)
+    run(garst, "plot", scenario_path, mission_path, "--view", "html", "-o", page)
+    record = json.load(open(mission_path))
+    yx = lambda p: (p[1], p[0])
+    legs = []
+    for u, spec in enumerate(scenario["uavs"]):
+        row = [(f["depart_s"], f["arrive_s"], yx(f["from"]), yx(f["to"]))
+               for f in sorted((f for f in record["flights"] if f["uav"] == u), key=lambda f: f["depart_s"])]
+        legs.append(((spec["y"], spec["x"]), row))
+    load(browser, page, "dynamic-n15 mission")
+    check_positions(browser, legs, times_to_check(legs), 1e-6, "dynamic-n15 mission")
+    task = record["tasks"][0]
+    later = [t for t in record["tasks"] if t["fire"] == task["fire"]][-1]
+    check_popup(browser, task["fire"], task["fire_id"], later["start_s"], "dynamic-n15 mission")
+    check_clean(browser, "dynamic-n15 mission")
+    if shots:
+        screenshot(browser, shots, "viewer-mission.png", 100, 0.05)
+
+
+def firms_mission(garst, source, work, browser, shots):
+    """The FIRMS detections as the day unfolds: fires appear at their overpass, and the clock
+    gives UTC from the import's t0_utc."""
+    scenario_path, mission_path = os.path.join(work, "firms-day.geojson"), os.path.join(work, "firms-day.json")
+    page = os.path.join(work, "firms-day.html")
+    run(garst, "import-firms", os.path.join(source, "data", "firms", "modis_usa_2020-09-30.csv"),
+        "--bbox=-123,38,-122,39", "--uav=-122.435,38.578", "--uav=-122.579,38.579",
+        "--uav=-122.470,38.505", "-o", scenario_path)
+    run(garst, "simulate", scenario_path, "--solver", "greedy", "--no-clairvoyant", "-o", mission_path)
+    run(garst, "plot", scenario_path, mission_path, "--view", "html", "-o", page)
+    doc, record = json.load(open(scenario_path)), json.load(open(mission_path))
+    t0 = datetime.datetime.strptime(doc["properties"]["t0_utc"], "%Y-%m-%dT%H:%MZ")
+    fires = [f for f in doc["features"] if f["properties"]["role"] == "fire"]
+    lat_lng = lambda feature: (feature["geometry"]["coordinates"][1], feature["geometry"]["coordinates"][0])
+    load(browser, page, "FIRMS mission")
+    tasks = [t for t in record["tasks"] if t["completed"]]
+    for task in tasks[::max(len(tasks) // 10, 1)]:
+        t = (task["start_s"] + task["end_s"]) / 2
+        browser.js("const s = document.getElementById('slider'); s.value = String(arguments[0]); s.dispatchEvent(new Event('input'));", t)
+        shown = browser.js("return garstViewer.uavMarkers[arguments[0]].getLatLng();", task["uav"])
+        if math.dist(lat_lng(fires[task["fire"]]), (shown["lat"], shown["lng"])) > 1e-7:
+            fail("FIRMS mission: at t = %g s UAV %d is at %s, not on fire %s" % (t, task["uav"], shown, task["fire_id"]))
+        clock = browser.js("return document.getElementById('clock').textContent;")
+        utc = (t0 + datetime.timedelta(seconds=math.floor(t))).strftime("%Y-%m-%d %H:%M:%S UTC")
+        if utc not in clock:
+            fail("FIRMS mission: at t = %g s the clock says %r, not %s" % (t, clock, utc))
+    print("FIRMS mission: %d quenches, UAVs on their fires, the clock in UTC" % len(tasks))
+    check_clean(browser, "FIRMS mission")
+    if shots:
+        screenshot(browser, shots, "viewer-firms-mission.png", tasks[len(tasks) // 2]["start_s"], 0.02)
+
+
+def main():
+    if len(sys.argv) < 4:
+        print(__doc__, file=sys.stderr)
+        return 2
+    garst, source, work = sys.argv[1:4]
+    shots = sys.argv[5] if len(sys.argv) > 5 and sys.argv[4] == "--screenshots" else None
+    driver = shutil.which("chromedriver")
+    if not driver or not (shutil.which("chromium") or shutil.which("chromium-browser")):
+        print("SKIP: chromium and chromium-driver are needed (Debian packages chromium, chromium-driver)")
+        return SKIP
+    if not os.path.exists("/usr/share/javascript/leaflet/leaflet.js") and "GARST_LEAFLET_DIR" not in os.environ:
+        print("SKIP: Leaflet is needed (Debian package libjs-leaflet)")
+        return SKIP
+    os.makedirs(work, exist_ok=True)
+    os.environ["VIEWER_PROFILE"] = os.path.join(work, "profile")
+    shutil.rmtree(os.environ["VIEWER_PROFILE"], ignore_errors=True)
+    browser = Browser(driver)
+    try:
+        paper_plan(garst, source, work, browser, shots)
+        firms_plan(garst, source, work, browser, shots)
+        mission(garst, source, work, browser, shots)
+        firms_mission(garst, source, work, browser, shots)
+    finally:
+        browser.quit()
+    print("viewer: all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
