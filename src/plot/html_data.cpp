@@ -95,6 +95,18 @@ Json shown_deadline(const Scenario& s, int fire, int uav) {
   return s.num_uavs() > 0 ? time_or_null(best) : Json(nullptr);
 }
 
+// A task as the Gantt chart reads it; `completed`: the fire is out when it ends.
+Json task_json(int uav, int fire, double start_s, double start_area_m2, double quench_s,
+               double end_s, bool completed) {
+  return {{"uav", uav},
+          {"fire", fire},
+          {"start_s", start_s},
+          {"start_area_m2", start_area_m2},
+          {"quench_s", quench_s},
+          {"end_s", end_s},
+          {"completed", completed}};
+}
+
 Json header_json(const Scenario& s, const ViewerOptions& o, const std::string& kind, double t_end) {
   return {{"format", "garst-viewer/1"},
           {"kind", kind},
@@ -220,15 +232,11 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
   for (const auto& row : legs)
     for (const PlanLeg& leg : row) {
       const Task& t = *leg.task;
-      tasks.push_back({{"uav", t.uav},
-                       {"fire", t.fire},
-                       {"depart_s", leg.depart_s},
-                       {"arrive_s", leg.arrive_s},
-                       {"start_s", t.start_s},
-                       {"start_area_m2", t.start_area_m2},
-                       {"quench_s", t.quench_s},
-                       {"end_s", t.end_s},
-                       {"completed", t.feasible}});
+      Json task =
+          task_json(t.uav, t.fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, t.feasible);
+      task["depart_s"] = leg.depart_s;
+      task["arrive_s"] = leg.arrive_s;
+      tasks.push_back(std::move(task));
     }
   const Metrics& m = e.metrics;
   doc["totals"] = {{"fires", s.num_fires()},
@@ -321,21 +329,16 @@ Json mission_view_data(const Scenario& s, const mission::MissionResult& m, const
     fire["deadline_s"] = shown_deadline(s, f, latest ? latest->uav : -1);
     fire["quench_s"] = out ? Json(latest->quench_s) : Json(nullptr);
     fire["out_s"] = out ? Json(latest->end_s) : Json(nullptr);
+    // A fire the file marks out but whose quench it does not record is told as still burning.
     fire["why"] = mission_why(
-        s,
-        out ? status : (status == mission::FireStatus::out ? mission::FireStatus::burning : status),
+        s, out || status != mission::FireStatus::out ? status : mission::FireStatus::burning,
         latest);
     fire["radius"] = samples_json(samples);
     fires.push_back(std::move(fire));
   }
   for (const auto& t : m.tasks)
-    tasks.push_back({{"uav", t.uav},
-                     {"fire", t.fire},
-                     {"start_s", t.start_s},
-                     {"start_area_m2", t.start_area_m2},
-                     {"quench_s", t.quench_s},
-                     {"end_s", t.end_s},
-                     {"completed", t.completed}});
+    tasks.push_back(
+        task_json(t.uav, t.fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, t.completed));
   int lost = 0;
   for (int u = 0; u < s.num_uavs(); ++u) lost += std::isfinite(s.lost(u));
   Json replans = Json::array();

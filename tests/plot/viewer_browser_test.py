@@ -151,10 +151,22 @@ def position(legs_of_uav, t):
     return at
 
 
+def move_slider(browser, t):
+    browser.js("const s = document.getElementById('slider'); s.value = String(arguments[0]);"
+               "s.dispatchEvent(new Event('input'));", t)
+
+
+def solve_and_plot(garst, scenario_path, work, name):
+    """The greedy plan of the scenario and its page: (solution, page path)."""
+    solution_path, page = os.path.join(work, name + "-sol.json"), os.path.join(work, name + ".html")
+    run(garst, "solve", scenario_path, "--solver", "greedy", "-q", "-o", solution_path)
+    run(garst, "plot", scenario_path, solution_path, "--view", "html", "-o", page)
+    return json.load(open(solution_path)), page
+
+
 def check_positions(browser, legs, times, tolerance, what):
     for t in times:
-        browser.js("const s = document.getElementById('slider'); s.value = String(arguments[0]);"
-                   "s.dispatchEvent(new Event('input'));", t)
+        move_slider(browser, t)
         shown = browser.js("return garstViewer.uavMarkers.map(m => [m.getLatLng().lat, m.getLatLng().lng]);")
         clock = browser.js("return document.getElementById('clock').textContent;")
         if "(%.2f min)" % (t / 60) not in clock:
@@ -178,7 +190,8 @@ def times_to_check(legs):
 
 
 def check_popup(browser, fire_index, fire_id, arrival_s, what):
-    browser.js("const v = garstViewer; v.map.closePopup(); v.map.setView(v.data.fires[arguments[0]].at, v.map.getMaxZoom() > 18 ? 18 : v.map.getZoom() + 3);", fire_index)
+    # At t = 0 the UAVs are at their bases, not on the fire: the click reaches the fire.
+    browser.js("const v = garstViewer; v.setTime(0); v.map.closePopup(); v.map.setView(v.data.fires[arguments[0]].at, v.map.getMaxZoom() > 18 ? 18 : v.map.getZoom() + 3);", fire_index)
     browser.click('path[data-fire="%d"]' % fire_index)
     popup = browser.js("const p = document.querySelector('.leaflet-popup-content');"
                        "return p ? [p.querySelector('.popup-id').textContent, p.querySelector('.popup-arrival').textContent, p.textContent] : null;")
@@ -190,6 +203,13 @@ def check_popup(browser, fire_index, fire_id, arrival_s, what):
     if popup[1] != want:
         fail("%s: the popup of %s says arrival %r, the schedule %r" % (what, fire_id, popup[1], want))
     print("%s: fire %s's popup: %s" % (what, fire_id, popup[2][:120]))
+
+
+def popup_and_console(browser, solution, what):
+    """The popup of the plan's first served fire, then the console and the network."""
+    task = next(t for t in solution["schedule"] if t["feasible"])
+    check_popup(browser, task["fire"], task["fire_id"], task["start_s"], what)
+    check_clean(browser, what)
 
 
 def check_clean(browser, what):
@@ -222,19 +242,14 @@ def load(browser, page, what):
 def paper_plan(garst, source, work, browser, shots):
     scenario_path = os.path.join(source, "data", "paper-n15.json")
     scenario = json.load(open(scenario_path))
-    solution_path, page = os.path.join(work, "paper-sol.json"), os.path.join(work, "paper.html")
-    run(garst, "solve", scenario_path, "--solver", "greedy", "-q", "-o", solution_path)
-    run(garst, "plot", scenario_path, solution_path, "--view", "html", "-o", page)
-    solution = json.load(open(solution_path))
+    solution, page = solve_and_plot(garst, scenario_path, work, "paper")
     # On the plain metric map a position is [y, x] in metres.
     fire_at = lambda f: (scenario["fires"][f]["y"], scenario["fires"][f]["x"])
     uav_at = lambda u: (scenario["uavs"][u]["y"], scenario["uavs"][u]["x"])
     legs = plan_legs(scenario, solution, fire_at, uav_at)
     load(browser, page, "paper-n15 plan")
     check_positions(browser, legs, times_to_check(legs), 1e-6, "paper-n15 plan")
-    task = next(t for t in solution["schedule"] if t["feasible"])
-    check_popup(browser, task["fire"], task["fire_id"], task["start_s"], "paper-n15 plan")
-    check_clean(browser, "paper-n15 plan")
+    popup_and_console(browser, solution, "paper-n15 plan")
     if shots:
         screenshot(browser, shots, "viewer-paper-n15.png", 0.35 * solution["metrics"]["completion_time_s"], 0.05)
 
@@ -242,10 +257,7 @@ def paper_plan(garst, source, work, browser, shots):
 def firms_plan(garst, source, work, browser, shots):
     scenario_path = os.path.join(source, "data", "firms-norcal-2020-09-30.geojson")
     doc = json.load(open(scenario_path))
-    solution_path, page = os.path.join(work, "firms-sol.json"), os.path.join(work, "firms.html")
-    run(garst, "solve", scenario_path, "--solver", "greedy", "-q", "-o", solution_path)
-    run(garst, "plot", scenario_path, solution_path, "--view", "html", "-o", page)
-    solution = json.load(open(solution_path))
+    solution, page = solve_and_plot(garst, scenario_path, work, "firms")
     fires = [f for f in doc["features"] if f["properties"]["role"] == "fire"]
     uavs = [f for f in doc["features"] if f["properties"]["role"] == "uav"]
     lat_lng = lambda feature: (feature["geometry"]["coordinates"][1], feature["geometry"]["coordinates"][0])
@@ -257,15 +269,13 @@ def firms_plan(garst, source, work, browser, shots):
         t = (task["start_s"] + task["end_s"]) / 2
         times.setdefault(t, [None] * len(uavs))[task["uav"]] = lat_lng(fires[task["fire"]])
     for t, want in sorted(times.items()):
-        browser.js("const s = document.getElementById('slider'); s.value = String(arguments[0]); s.dispatchEvent(new Event('input'));", t)
+        move_slider(browser, t)
         shown = browser.js("return garstViewer.uavMarkers.map(m => [m.getLatLng().lat, m.getLatLng().lng]);")
         for u, w in enumerate(want):
             if w is not None and math.dist(w, shown[u]) > 1e-7:
                 fail("FIRMS plan: at t = %g s UAV %d is at %s, the plan puts it at %s" % (t, u, shown[u], w))
     print("FIRMS plan: UAVs at their bases and on their fires at %d times" % len(times))
-    task = next(t for t in solution["schedule"] if t["feasible"])
-    check_popup(browser, task["fire"], task["fire_id"], task["start_s"], "FIRMS plan")
-    check_clean(browser, "FIRMS plan")
+    popup_and_console(browser, solution, "FIRMS plan")
     if shots:
         screenshot(browser, shots, "viewer-firms.png", 0.4 * solution["metrics"]["completion_time_s"], 0.02)
 
@@ -311,7 +321,7 @@ def firms_mission(garst, source, work, browser, shots):
     tasks = [t for t in record["tasks"] if t["completed"]]
     for task in tasks[::max(len(tasks) // 10, 1)]:
         t = (task["start_s"] + task["end_s"]) / 2
-        browser.js("const s = document.getElementById('slider'); s.value = String(arguments[0]); s.dispatchEvent(new Event('input'));", t)
+        move_slider(browser, t)
         shown = browser.js("return garstViewer.uavMarkers[arguments[0]].getLatLng();", task["uav"])
         if math.dist(lat_lng(fires[task["fire"]]), (shown["lat"], shown["lng"])) > 1e-7:
             fail("FIRMS mission: at t = %g s UAV %d is at %s, not on fire %s" % (t, task["uav"], shown, task["fire_id"]))
