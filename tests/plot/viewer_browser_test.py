@@ -76,7 +76,7 @@ class Browser:
             with urllib.request.urlopen(request, timeout=120) as response:
                 return json.loads(response.read())["value"]
         except urllib.error.HTTPError as e:
-            fail("WebDriver %s %s: %s" % (method, path, e.read().decode()[:500]))
+            fail("WebDriver %s %s: %s" % (method, path, e.read().decode()[:900]))
 
     def s(self, method, path, body=None):
         return self.call(method, "/session/" + self.session + path, body)
@@ -191,7 +191,7 @@ def times_to_check(legs):
 
 def check_popup(browser, fire_index, fire_id, arrival_s, what):
     # At t = 0 the UAVs are at their bases, not on the fire: the click reaches the fire.
-    browser.js("const v = garstViewer; v.setTime(0); v.map.closePopup(); v.map.setView(v.data.fires[arguments[0]].at, v.map.getMaxZoom() > 18 ? 18 : v.map.getZoom() + 3);", fire_index)
+    browser.js("const v = garstViewer; v.setTime(0); v.map.closePopup(); v.map.setView(v.data.fires[arguments[0]].at, v.map.getMaxZoom() > 18 ? 18 : v.map.getZoom() + 3, {animate: false});", fire_index)
     browser.click('path[data-fire="%d"]' % fire_index)
     popup = browser.js("const p = document.querySelector('.leaflet-popup-content');"
                        "return p ? [p.querySelector('.popup-id').textContent, p.querySelector('.popup-arrival').textContent, p.textContent] : null;")

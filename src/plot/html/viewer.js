@@ -106,11 +106,16 @@
       '<div class="popup-why">' + esc(f.why) + '</div>';
   }
 
-  // Labels decluttered: a label is shown only where it overlaps no label already shown; fires
-  // nobody serves claim their place first, then the others in file order.
+  // Labels decluttered: a label is shown only where it overlaps no label already shown; the UAVs'
+  // names claim their place first, then the fires nobody serves, then the others in file order.
   const labelOrder = data.fires.map(f => f.index).sort((a, b) => served(data.fires[a]) - served(data.fires[b]) || a - b);
   function declutter() {
-    const kept = [], view = map.getBounds().pad(0.1);
+    const view = map.getBounds().pad(0.1);
+    // The UAVs' names, where they are now, come first.
+    const kept = uavMarkers.map((m, k) => {
+      const p = map.latLngToContainerPoint(m.getLatLng());
+      return { x0: p.x - 9, y0: p.y - 9, x1: p.x + 14 + 6.5 * data.uavs[k].id.length, y1: p.y + 9 };
+    });
     for (const i of labelOrder) {
       const f = data.fires[i], label = fireLabels[i];
       let show = view.contains(f.at) && now >= f.appears_s;
