@@ -205,6 +205,26 @@ def check_popup(browser, fire_index, fire_id, arrival_s, what):
     print("%s: fire %s's popup: %s" % (what, fire_id, popup[2][:120]))
 
 
+def gantt_and_table(browser, solution, what):
+    """Hovering a quench in the Gantt chart lights its fire up on the map and in the table; a click
+    on the arrival column sorts the table by the schedule's arrival times."""
+    task = next(t for t in solution["schedule"] if t["feasible"])
+    lit = browser.js("const bar = document.querySelector('#gantt rect.quench[data-task-fire=\"' + arguments[0] + '\"]');"
+                     "bar.dispatchEvent(new MouseEvent('mouseenter'));"
+                     "const on = [garstViewer.fireMarkers[arguments[0]].getRadius(), document.getElementById('fire-row-' + arguments[0]).className];"
+                     "bar.dispatchEvent(new MouseEvent('mouseleave'));"
+                     "return on.concat([garstViewer.fireMarkers[arguments[0]].getRadius()]);", task["fire"])
+    if lit[0] <= lit[2] or "hl" not in lit[1]:
+        fail("%s: hovering the quench of %s lit nothing up (%s)" % (what, task["fire_id"], lit))
+    browser.click("#fires th:nth-child(4)")  # arrival
+    rows = browser.js("return Array.from(document.querySelectorAll('#fires tbody tr')).map(r => r.cells[0].textContent);")
+    arrival = {t["fire_id"]: t["start_s"] for t in solution["schedule"]}
+    want = sorted(arrival, key=lambda f: arrival[f])
+    if rows[:len(want)] != want:
+        fail("%s: sorted by arrival the table reads %s, the schedule %s" % (what, rows[:5], want[:5]))
+    print("%s: the Gantt chart lights fires up, the table sorts by arrival" % what)
+
+
 def popup_and_console(browser, solution, what):
     """The popup of the plan's first served fire, then the console and the network."""
     task = next(t for t in solution["schedule"] if t["feasible"])
@@ -249,6 +269,7 @@ def paper_plan(garst, source, work, browser, shots):
     legs = plan_legs(scenario, solution, fire_at, uav_at)
     load(browser, page, "paper-n15 plan")
     check_positions(browser, legs, times_to_check(legs), 1e-6, "paper-n15 plan")
+    gantt_and_table(browser, solution, "paper-n15 plan")
     popup_and_console(browser, solution, "paper-n15 plan")
     if shots:
         screenshot(browser, shots, "viewer-paper-n15.png", 0.35 * solution["metrics"]["completion_time_s"], 0.05)
