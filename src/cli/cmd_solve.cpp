@@ -10,6 +10,7 @@
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/plot/views.hpp"
+#include "garst/solvers/bound.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 #include "options.hpp"
@@ -83,11 +84,14 @@ void add_solve(CLI::App& app) {
     const double runtime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
+    // The certificate of docs/bound.md: valid under either policy (a late task only delays).
+    const PlanCertificate bound =
+        certify(scenario, plan_lower_bound(scenario), evaluation.objective());
 
     const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
     const nlohmann::json doc =
         io::solution_to_json({solver->name(), args->seed, runtime, &scenario, &result.routes,
-                              &result.history, &result.report, &evaluation});
+                              &result.history, &result.report, &evaluation, &bound});
     io::write_file_atomic(output, doc.dump(2) + "\n");
     if (!args->svg.empty())
       io::write_file_atomic(args->svg, plot::route_map_svg(scenario, evaluation,
@@ -98,7 +102,8 @@ void add_solve(CLI::App& app) {
                              {solver->name(), args->seed});
       std::cerr << "plan written to " << args->geojson << "\n";
     }
-    if (!args->quiet) print_summary(std::cout, scenario, evaluation, solver->name(), runtime);
+    if (!args->quiet)
+      print_summary(std::cout, scenario, evaluation, solver->name(), runtime, &bound);
     std::cerr << "solution written to " << output << "\n";
   });
 }

@@ -15,7 +15,7 @@ std::string format(const char* fmt, auto... values) {
 }  // namespace
 
 void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
-                   const std::string& solver, double runtime_s) {
+                   const std::string& solver, double runtime_s, const PlanCertificate* bound) {
   out << format("solver %s: %d UAVs, %d fires, %.3f s\n", solver.c_str(), s.num_uavs(),
                 s.num_fires(), runtime_s);
   std::vector<std::string> routes(s.num_uavs());
@@ -40,6 +40,12 @@ void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
       "mean FER %.3f, J %.1f\n",
       m.success ? "yes" : "no", m.infeasible, m.total_quench_time_s, m.total_quench_time_s / 60,
       m.completion_time_s, m.completion_time_s / 60, m.mean_fer, m.J);
+  if (bound)
+    out << format(
+        "bound (%s): at least %d unserved; serving %d fires takes at least %.1f s of quench; "
+        "gap %.2f %%\n",
+        bound->method.c_str(), bound->unserved_at_least, s.num_fires() - m.infeasible,
+        bound->quench_time_s_at_least, 100 * bound->gap);
 }
 
 }  // namespace garst::cli

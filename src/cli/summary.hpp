@@ -3,13 +3,15 @@
 #include <ostream>
 #include <string>
 
+#include "garst/schedule/certificate.hpp"
 #include "garst/schedule/evaluator.hpp"
 
 namespace garst::cli {
 
 // The readable summary of `garst solve`: one line per UAV with its route, one line per task,
-// then the metrics.
+// then the metrics, then the plan's certificate when given (docs/bound.md).
 void print_summary(std::ostream& out, const Scenario& scenario, const Evaluation& evaluation,
-                   const std::string& solver, double runtime_s);
+                   const std::string& solver, double runtime_s,
+                   const PlanCertificate* bound = nullptr);
 
 }  // namespace garst::cli

@@ -95,6 +95,13 @@ json report_to_json(const SolveReport& report) {
   return info;
 }
 
+json certificate_to_json(const PlanCertificate& c) {
+  return {{"unserved_at_least", c.unserved_at_least},
+          {"quench_time_s_at_least", c.quench_time_s_at_least},
+          {"gap", c.gap},
+          {"method", c.method}};
+}
+
 json solution_to_json(const SolutionRecord& r) {
   json doc = {{"solver", r.solver}, {"seed", r.seed}, {"runtime_s", r.runtime_s}};
   doc["routes"] = *r.routes;
@@ -110,6 +117,7 @@ json solution_to_json(const SolutionRecord& r) {
   doc["schedule"] = schedule_to_json(*r.scenario, r.evaluation->schedule);
   if (r.history && !r.history->empty()) doc["history"] = history_to_json(*r.history);
   if (r.report) doc["info"] = report_to_json(*r.report);
+  if (r.bound) doc["bound"] = certificate_to_json(*r.bound);
   return doc;
 }
 

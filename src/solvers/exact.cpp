@@ -299,8 +299,11 @@ struct Plan {
   std::vector<Mask> sets;  // one per UAV
 };
 
+// `incumbent`: a plan already known (served, cost); only strictly better plans are searched for,
+// which lets the count bound below skip options from the start. Plan::served stays -1 when
+// nothing beats it.
 Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const GroupTable& gb, int n,
-               Budget& budget) {
+               const Objective& incumbent, Budget& budget) {
   const int m = static_cast<int>(all.size());
   const Mask full = (Mask{1} << n) - 1;
   const BestSubset a = best_subset(ga, n, budget), b = best_subset(gb, n, budget);
@@ -320,8 +323,9 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
     return cx != cy ? cx > cy : x.cost < y.cost;
   });
 
-  int best_served = -1;
-  double best_cost = kInf;
+  int best_served = n - incumbent.infeasible;
+  double best_cost = incumbent.total_quench;
+  bool found = false;
   Mask best_t = 0, best_x = 0, best_rest = 0;
   for (const Option& o : options) {
     const Mask rest = full & ~o.mask;
@@ -338,6 +342,7 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
         if (served > best_served || cost < best_cost) {
           best_served = served;
           best_cost = cost;
+          found = true;
           best_t = o.mask;
           best_x = X;
           best_rest = rest;
@@ -349,6 +354,7 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
   }
 
   Plan plan;
+  if (!found) return plan;
   plan.served = best_served;
   plan.cost = best_cost;
   const std::vector<Mask> parts_a = split_group(ga, a.subset[best_x]);
@@ -379,10 +385,20 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
     const int split = m / 2;
     const GroupTable ga = group_table(all, 0, split, n, budget);
     const GroupTable gb = group_table(all, split, m - 1, n, budget);
-    const Plan plan = best_plan(all, ga, gb, n, budget);
-    for (int i = 0; i < m; ++i) result.routes[i] = route_of(all[i], plan.sets[i]);
-    served = plan.served;
-    cost = plan.cost;
+    // The greedy plan as the incumbent: the search only looks for strictly better plans, so
+    // the count bound of step 3 prunes from the first option on (docs/exact.md).
+    const Routes greedy = greedy_routes(s);
+    const Objective incumbent = evaluate_objective(s, greedy);
+    const Plan plan = best_plan(all, ga, gb, n, incumbent, budget);
+    if (plan.served < 0) {
+      result.routes = greedy;
+      served = n - incumbent.infeasible;
+      cost = incumbent.total_quench;
+    } else {
+      for (int i = 0; i < m; ++i) result.routes[i] = route_of(all[i], plan.sets[i]);
+      served = plan.served;
+      cost = plan.cost;
+    }
   }
   result.report.proven_optimal = true;
   result.report.extra = {{"labels", labels},
@@ -394,6 +410,21 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
 }
 
 }  // namespace
+
+std::vector<UavSetCost> exact_uav_sets(const Scenario& scenario, int uav,
+                                       const ExactLimits& limits) {
+  Budget budget(limits, kInf);
+  std::int64_t labels = 0;
+  try {
+    const UavSets sets = single_uav_sets(scenario, uav, budget, labels);
+    std::vector<UavSetCost> out;
+    for (std::size_t k = 0; k < sets.masks.size(); ++k)
+      out.push_back({sets.masks[k], sets.cost[k]});
+    return out;
+  } catch (const OutOfReach& e) {
+    throw InputError("exact: instance out of reach (" + e.reason + ")");
+  }
+}
 
 const OptionTable<ExactLimits>& ExactSolver::option_table() {
   using P = ExactLimits;

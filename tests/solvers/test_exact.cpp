@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -113,6 +115,48 @@ TEST(Exact, PicksTheCheaperOrderOfTwoFires) {
   Rng rng(1);
   const SolveResult r = ExactSolver().solve(s, rng, {});
   EXPECT_EQ(r.routes, (Routes{{0, 1}}));
+}
+
+// Steps 2–3 (the group tables, the last UAV against them, the greedy incumbent) against a plain
+// combination of exact's own per-UAV sets f_i: g_i(S) = min over T ⊆ S of g_{i−1}(S ∖ T) + f_i(T),
+// then the lexicographic best over all S. Reduced cases (n ≤ 13) where this O(m·3^n) DP is quick,
+// up to m = 5 so that both groups have two members.
+Objective combine_uav_sets(const Scenario& s) {
+  const int n = s.num_fires();
+  const std::size_t size = std::size_t{1} << n;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(size, inf);
+  g[0] = 0;
+  for (int i = 0; i < s.num_uavs(); ++i) {
+    std::vector<double> f(size, inf);
+    f[0] = 0;
+    for (const UavSetCost& c : exact_uav_sets(s, i)) f[c.mask] = c.cost;
+    std::vector<double> next(size, inf);
+    for (std::uint32_t S = 0; S < size; ++S)
+      for (std::uint32_t T = S;; T = (T - 1) & S) {
+        next[S] = std::min(next[S], g[S & ~T] + f[T]);
+        if (T == 0) break;
+      }
+    g = std::move(next);
+  }
+  Objective best{n + 1, 0};
+  for (std::uint32_t S = 0; S < size; ++S)
+    if (g[S] < inf) best = std::min(best, Objective{n - std::popcount(S), g[S]});
+  return best;
+}
+
+TEST(Exact, MatchesACombinationOfItsOwnPerUavSets) {
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const Scenario s =
+        testing::generated(10 + static_cast<int>(seed % 4), 2 + static_cast<int>(seed % 4),
+                           seed % 2 ? 0.07 : 0.1, seed);
+    Rng rng(1);
+    const Objective got = evaluate_objective(s, ExactSolver().solve(s, rng, {}).routes);
+    const Objective want = combine_uav_sets(s);
+    EXPECT_EQ(got.infeasible, want.infeasible) << "seed " << seed;
+    EXPECT_NEAR(got.total_quench, want.total_quench, 1e-9 * std::max(1.0, want.total_quench))
+        << "seed " << seed;
+  }
 }
 
 TEST(Exact, RefusesInstancesOutOfReach) {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "garst/schedule/certificate.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/schedule/history.hpp"
 #include "garst/schedule/report.hpp"
@@ -25,6 +26,8 @@ nlohmann::json history_to_json(const std::vector<GenerationRecord>& history);
 // The solution file's "info": the typed facts under their own names (the population records as
 // "initial" and "final"), then the solver's extra facts.
 nlohmann::json report_to_json(const SolveReport& report);
+// {"unserved_at_least", "quench_time_s_at_least", "gap", "method"} (docs/bound.md).
+nlohmann::json certificate_to_json(const PlanCertificate& c);
 
 struct SolutionRecord {
   std::string solver;
@@ -35,6 +38,7 @@ struct SolutionRecord {
   const std::vector<GenerationRecord>* history = nullptr;  // written when not empty
   const SolveReport* report = nullptr;                     // the solver's report, as "info"
   const Evaluation* evaluation = nullptr;
+  const PlanCertificate* bound = nullptr;  // written as "bound" when set (docs/bound.md)
 };
 // Beside "routes" (fire indices per UAV), "uav_ids" (one per route) and "route_fire_ids" (the
 // routes with fire ids), so that the plan reads without the scenario; parse_routes ignores them.

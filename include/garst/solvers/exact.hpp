@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "garst/solvers/solver.hpp"
 
@@ -28,6 +29,15 @@ struct ExactLimits {
   std::int64_t max_candidates = 60'000'000;  // labels generated for one DP layer
   std::int64_t max_work = 20'000'000'000;    // elementary steps (table updates, subset probes)
 };
+
+// Step 1 alone, for tests and tools: every non-empty set (bit mask of fires) UAV `uav` can serve
+// with all tasks feasible, with f_i(set), its least total quench time. Sorted by mask.
+struct UavSetCost {
+  std::uint32_t mask = 0;
+  double cost = 0;
+};
+std::vector<UavSetCost> exact_uav_sets(const Scenario& scenario, int uav,
+                                       const ExactLimits& limits = {});
 
 class ExactSolver final : public Solver {
  public:
