@@ -9,11 +9,14 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "garst/model/generator.hpp"
 #include "garst/model/physics.hpp"
 #include "garst/solvers/bound.hpp"
 #include "garst/solvers/exact.hpp"
 #include "garst/solvers/solver.hpp"
+#include "support/run.hpp"
 
 namespace garst {
 namespace {
@@ -178,6 +181,27 @@ TEST(Bound, IsFarAboveTheTrivialBoundWhenFiresOutnumberUavs) {
   const PlanBound b = plan_lower_bound(s), t = plan_lower_bound(s, BoundMethod::trivial);
   const int q = s.num_fires() - b.unserved_at_least;
   EXPECT_GT(b.quench_for(q), 1.5 * t.quench_for(q));
+}
+
+// solve writes the certificate into the solution file and the summary: below exact's optimal
+// plan, with the gap computed from the two.
+TEST(Bound, SolveReportsItInTheSolutionFileAndTheSummary) {
+  const test::TempDir dir;
+  ASSERT_EQ(test::garst("generate --fires 8 --uavs 2 --seed 3 -o s.json", dir).status, 0);
+  const test::CliRun run = test::garst("solve s.json --solver exact -o out.json", dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("bound (slots-per-uav): at least 0 unserved"), std::string::npos)
+      << run.out;
+  const nlohmann::json doc = nlohmann::json::parse(test::read_text(dir / "out.json"));
+  const nlohmann::json& bound = doc.at("bound");
+  const double quench = doc.at("metrics").at("total_quench_time_s").get<double>();
+  EXPECT_LE(bound.at("unserved_at_least").get<int>(),
+            doc.at("metrics").at("infeasible").get<int>());
+  EXPECT_LE(bound.at("quench_time_s_at_least").get<double>(), quench);
+  EXPECT_GT(bound.at("quench_time_s_at_least").get<double>(), 0.0);
+  EXPECT_NEAR(bound.at("gap").get<double>(),
+              (quench - bound.at("quench_time_s_at_least").get<double>()) / quench, 1e-12);
+  EXPECT_EQ(bound.at("method").get<std::string>(), "slots-per-uav");
 }
 
 }  // namespace
