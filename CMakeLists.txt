@@ -46,6 +46,19 @@ target_compile_definitions(garst_lib PUBLIC GARST_VERSION="${PROJECT_VERSION}")
 target_link_libraries(garst_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_link_libraries(garst_lib PRIVATE PkgConfig::PROJ)
 
+# MPI (libopenmpi-dev): studies spread their runs over the processes of an mpirun/srun job
+# (docs/cluster.md). Built in when found; without it every study runs in one process.
+find_package(MPI COMPONENTS CXX QUIET)
+option(GARST_MPI "Spread study runs over MPI processes (needs MPI)" ${MPI_CXX_FOUND})
+if(GARST_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "GARST_MPI=ON but no MPI found: install libopenmpi-dev or set -DGARST_MPI=OFF")
+  endif()
+  target_link_libraries(garst_lib PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(garst_lib PRIVATE GARST_HAVE_MPI)
+endif()
+message(STATUS "garst: MPI studies ${GARST_MPI}")
+
 # The thin command-line executable.
 file(GLOB GARST_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(garst ${GARST_CLI_SOURCES})

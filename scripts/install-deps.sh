@@ -9,6 +9,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev librapidcheck-dev
   librsvg2-bin
   libproj-dev gdal-bin
+  libopenmpi-dev openmpi-bin  # docs/cluster.md: studies over MPI processes (optional at build)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
   clang-format-14 clang-tidy-14  # scripts/lint.sh: version 14, as .clang-format is tuned for it
 )

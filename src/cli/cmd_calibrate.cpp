@@ -7,6 +7,7 @@
 #include "garst/io/study_io.hpp"
 #include "garst/study/calibration.hpp"
 #include "options.hpp"
+#include "study_output.hpp"
 
 namespace garst::cli {
 
@@ -39,6 +40,7 @@ void add_calibrate(CLI::App& app) {
     CalibrationOptions options;
     double from = 0.03, to = 0.15, step = 0.01;
     std::string json_out;
+    bool quiet = false;
   };
   auto args = std::make_shared<Args>();
   args->options.study.runs = 100;
@@ -75,15 +77,25 @@ void add_calibrate(CLI::App& app) {
       ->check(finite_range(1, 256));
   cmd->add_option("--json", args->json_out,
                   "Write every point (spread rate, score, pooled rows) as JSON");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   add_evaluation_options(*cmd, args->options.study.solve.evaluation);
   cmd->callback([args] {
     args->options.spread_rates = spread_rate_grid(args->from, args->to, args->step);
+    auto bar = std::make_shared<ProgressBar>();
+    if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
+    const CalibrationResult r = calibrate_spread_rate(args->options);
+    if (!is_output_process()) return;
+    StudyOutput out(r.failure);
+    if (!args->json_out.empty())
+      out.write(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
+    std::size_t runs = 0;
+    for (const auto& point : r.points)
+      for (const auto& row : point.rows) runs += static_cast<std::size_t>(row.runs);
+    out.finish(runs);
     print_header();
-    const CalibrationResult r = calibrate_spread_rate(args->options, print_point);
+    for (const auto& point : r.points) print_point(point);
     std::printf("best phi_s = %.4f m/s (score %.4f)\n", r.points[r.best].spread_rate,
                 r.points[r.best].score);
-    if (!args->json_out.empty())
-      io::write_file_atomic(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
   });
 }
 

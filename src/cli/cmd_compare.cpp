@@ -15,6 +15,7 @@
 #include "garst/util/error.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
+#include "study_output.hpp"
 
 namespace garst::cli {
 
@@ -120,9 +121,11 @@ void add_compare(CLI::App& app) {
     args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);
-    if (!args->json_out.empty())
-      io::write_file_atomic(args->json_out, io::compare_to_json(r).dump(2) + "\n");
-    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::compare_to_csv(r));
+    if (!is_output_process()) return;
+    StudyOutput out(r.failure);
+    if (!args->json_out.empty()) out.write(args->json_out, io::compare_to_json(r).dump(2) + "\n");
+    if (!args->csv_out.empty()) out.write(args->csv_out, io::compare_to_csv(r));
+    out.finish(r.runs.size());
     std::cout << table(r);
   });
 }

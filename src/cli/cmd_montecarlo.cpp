@@ -1,4 +1,3 @@
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,6 +11,7 @@
 #include "garst/util/error.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
+#include "study_output.hpp"
 
 namespace garst::cli {
 
@@ -55,24 +55,6 @@ std::string table(const MonteCarloResult& r) {
   }
   return out.str();
 }
-
-// "[#########...........]  120/300 runs  35.2 runs/s  5 s left" on one stderr line.
-class ProgressBar {
- public:
-  void operator()(int done, int total) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = elapsed > 0 ? done / elapsed : 0;
-    const int width = 30, filled = total > 0 ? width * done / total : width;
-    std::fprintf(stderr, "\r[%s%s] %d/%d runs  %.1f runs/s  %.0f s left ",
-                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
-                 total, rate, rate > 0 ? (total - done) / rate : 0.0);
-    if (done == total) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 }  // namespace
 
@@ -129,11 +111,13 @@ void add_montecarlo(CLI::App& app) {
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
     const MonteCarloResult r = run_montecarlo(args->options);
+    if (!is_output_process()) return;
+    StudyOutput out(r.failure);
     if (!args->json_out.empty())
-      io::write_file_atomic(
-          args->json_out,
-          io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
-    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::montecarlo_to_csv(r));
+      out.write(args->json_out,
+                io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
+    if (!args->csv_out.empty()) out.write(args->csv_out, io::montecarlo_to_csv(r));
+    out.finish(r.runs.size());
     std::cout << table(r);
   });
 }

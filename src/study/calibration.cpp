@@ -1,10 +1,14 @@
 #include "garst/study/calibration.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 
 #include "garst/util/error.hpp"
+#include "montecarlo_plan.hpp"
+#include "run_codec.hpp"
 
 namespace garst {
 
@@ -69,24 +73,82 @@ std::vector<MonteCarloRow> pool_rows(const std::vector<std::vector<MonteCarloRow
   return pooled;
 }
 
+namespace {
+
+// One Monte-Carlo study of the sweep: a spread rate and a study seed.
+struct SweepStudy {
+  std::size_t point = 0;
+  MonteCarloOptions options;
+  detail::MonteCarloPlan plan;
+  int first_run = 0;  // its runs' indices in the sweep's one list of runs
+};
+
+std::vector<SweepStudy> plan_sweep(const CalibrationOptions& o) {
+  std::vector<SweepStudy> studies;
+  int runs = 0;
+  for (std::size_t p = 0; p < o.spread_rates.size(); ++p)
+    for (std::uint64_t seed : o.seeds) {
+      MonteCarloOptions study = o.study;
+      study.generator.spread_rate = o.spread_rates[p];
+      study.seed = seed;
+      study.progress = nullptr;
+      detail::MonteCarloPlan plan = detail::plan_montecarlo(study);
+      const int first = runs;
+      runs += static_cast<int>(plan.runs.size());
+      studies.push_back({p, std::move(study), std::move(plan), first});
+    }
+  return studies;
+}
+
+// The study that sweep run r belongs to.
+const SweepStudy& study_of(const std::vector<SweepStudy>& studies, int r) {
+  auto it = std::upper_bound(studies.begin(), studies.end(), r,
+                             [](int run, const SweepStudy& s) { return run < s.first_run; });
+  return *std::prev(it);
+}
+
+}  // namespace
+
+// Every run of every (spread rate, seed) study goes into one list for distribute_runs, so that
+// threads and processes stay busy across study boundaries; each study is then assembled from
+// its runs exactly as run_montecarlo would.
 CalibrationResult calibrate_spread_rate(
     const CalibrationOptions& o, const std::function<void(const CalibrationPoint&)>& on_point) {
   if (o.spread_rates.empty()) throw InputError("calibrate: no spread rate to try");
   if (o.seeds.empty()) throw InputError("calibrate: no seed");
+  make_solver(o.study.solver, o.study.solver_options);  // fail fast on an unknown name or option
+  const std::vector<SweepStudy> studies = plan_sweep(o);
+  const int total = studies.back().first_run + static_cast<int>(studies.back().plan.runs.size());
+  DistributeOptions d;
+  d.slots = o.study.threads;
+  d.progress = o.progress;
+  d.describe = [&](int r) {
+    const SweepStudy& s = study_of(studies, r);
+    return "spread rate " + std::to_string(s.options.generator.spread_rate) + ", study seed " +
+           std::to_string(s.options.seed) + ", " +
+           detail::describe_montecarlo_run(s.options, s.plan.runs[r - s.first_run]);
+  };
+  const DistributedRuns done = distribute_runs(
+      total,
+      [&](int r) {
+        const SweepStudy& s = study_of(studies, r);
+        return codec::encode(detail::execute_montecarlo_run(s.options, s.plan, r - s.first_run));
+      },
+      d);
+
   CalibrationResult result;
-  const int total = static_cast<int>(o.spread_rates.size() * o.seeds.size());
-  int done = 0;
-  for (double phi : o.spread_rates) {
-    std::vector<std::vector<MonteCarloRow>> studies;
-    for (std::uint64_t seed : o.seeds) {
-      MonteCarloOptions study = o.study;
-      study.generator.spread_rate = phi;
-      study.seed = seed;
-      study.progress = nullptr;
-      studies.push_back(run_montecarlo(study).rows);
-      if (o.progress) o.progress(++done, total);
-    }
-    CalibrationPoint point{phi, pool_rows(studies), 0};
+  result.failure = done.failure;
+  std::vector<std::vector<std::vector<MonteCarloRow>>> rows(o.spread_rates.size());  // by point
+  for (const SweepStudy& s : studies) {
+    std::vector<MonteCarloRun> finished;
+    for (std::size_t k = 0; k < s.plan.runs.size(); ++k)
+      if (const auto& bytes = done.results[s.first_run + k])
+        finished.push_back(codec::decode_montecarlo_run(*bytes));
+    rows[s.point].push_back(
+        detail::assemble_montecarlo(s.options, s.plan, std::move(finished)).rows);
+  }
+  for (std::size_t p = 0; p < o.spread_rates.size(); ++p) {
+    CalibrationPoint point{o.spread_rates[p], pool_rows(rows[p]), 0};
     point.score = table2_score(point.rows);
     if (on_point) on_point(point);
     result.points.push_back(point);

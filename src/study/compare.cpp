@@ -7,6 +7,7 @@
 
 #include "garst/study/study_run.hpp"
 #include "garst/util/error.hpp"
+#include "run_codec.hpp"
 
 namespace garst {
 namespace {
@@ -104,6 +105,21 @@ CompareRow summarise(const std::string& solver, const CompareResult& r) {
   return row;
 }
 
+// The best objective of instance k's runs (in solver order), and whether it is a proven optimum:
+// a proven run's objective stands, else the lowest.
+std::pair<Objective, bool> best_known(const std::vector<CompareRun>& runs, int k,
+                                      const Scenario& s) {
+  Objective best{s.num_fires() + 1, 0};
+  bool proven = false;
+  for (const CompareRun& run : runs)
+    if (run.instance == k && run.ran && !proven &&
+        (run.proven_optimal() || run.objective() < best)) {
+      best = run.objective();
+      proven = run.proven_optimal();
+    }
+  return {best, proven};
+}
+
 }  // namespace
 
 double gap_pct(const Objective& run, const Objective& best) {
@@ -123,28 +139,40 @@ CompareResult run_comparison(const CompareOptions& o) {
     make_solver(name, options.back());  // fail fast on an unknown name or option
   }
   const std::vector<Instance> instances = load_instances(o);
+  std::vector<std::uint64_t> seeds;  // solver seeds, one per instance, drawn in order
+  Rng seed_rng(o.seed ^ 0x5eed5eedULL);
+  for (std::size_t k = 0; k < instances.size(); ++k) seeds.push_back(seed_rng.child_seed());
+
+  // Run r is instance r / solvers, solver r % solvers: instance-major, solver order as given.
+  const auto solvers = static_cast<int>(o.solvers.size());
+  const auto run = [&](int r) {
+    const int k = r / solvers, v = r % solvers;
+    CompareRun one = run_one(instances[k].scenario, o.solvers[v], options[v], seeds[k], o);
+    one.instance = k;
+    return codec::encode(one);
+  };
+  DistributeOptions d;  // one run at a time per process: o.solve.threads work inside each solve
+  d.describe = [&](int r) {
+    const int k = r / solvers;
+    return "instance " + instances[k].name + " (seed " + std::to_string(seeds[k]) + "), solver " +
+           o.solvers[r % solvers];
+  };
+  if (o.progress)
+    d.progress = [&](int done, int total) {
+      o.progress("compare: " + std::to_string(done) + "/" + std::to_string(total) + " runs done");
+    };
+  const DistributedRuns done =
+      distribute_runs(static_cast<int>(instances.size()) * solvers, run, d);
 
   CompareResult r;
-  Rng seeds(o.seed ^ 0x5eed5eedULL);  // solver seeds, one per instance, drawn in order
+  r.failure = done.failure;
+  for (const Instance& instance : instances) r.instance_names.push_back(instance.name);
+  for (const auto& bytes : done.results)
+    if (bytes) r.runs.push_back(codec::decode_compare_run(*bytes));
   for (std::size_t k = 0; k < instances.size(); ++k) {
-    const std::uint64_t seed = seeds.child_seed();
-    r.instance_names.push_back(instances[k].name);
-    Objective best{instances[k].scenario.num_fires() + 1, 0};
-    bool proven = false;
-    for (std::size_t v = 0; v < o.solvers.size(); ++v) {
-      CompareRun run = run_one(instances[k].scenario, o.solvers[v], options[v], seed, o);
-      run.instance = static_cast<int>(k);
-      if (run.ran && !proven && (run.proven_optimal() || run.objective() < best)) {
-        best = run.objective();
-        proven = run.proven_optimal();
-      }
-      r.runs.push_back(std::move(run));
-    }
+    const auto [best, proven] = best_known(r.runs, static_cast<int>(k), instances[k].scenario);
     r.best_known.push_back(best);
     r.best_proven.push_back(proven);
-    if (o.progress)
-      o.progress("compare: instance " + std::to_string(k + 1) + "/" +
-                 std::to_string(instances.size()) + " done");
   }
   for (const auto& solver : o.solvers) r.rows.push_back(summarise(solver, r));
   return r;

@@ -1,57 +1,12 @@
 #include "garst/study/montecarlo.hpp"
 
-#include <algorithm>
-#include <mutex>
-
+#include "garst/study/distribute.hpp"
 #include "garst/study/study_run.hpp"
-#include "garst/util/stopwatch.hpp"
-#include "garst/util/worker_pool.hpp"
+#include "montecarlo_plan.hpp"
+#include "run_codec.hpp"
 
 namespace garst {
 namespace {
-
-struct RunPlan {
-  int fires = 0, run = 0, layout = 0;
-  std::uint64_t layout_seed = 0, scenario_seed = 0, solver_seed = 0;
-};
-
-MonteCarloRun execute(const MonteCarloOptions& o, const RunPlan& plan, const ScenarioSpec& layout) {
-  GeneratorOptions g = o.generator;
-  g.fires = plan.fires;
-  Rng scenario_rng(plan.scenario_seed);
-  const Scenario scenario(o.dynamic ? generate_dynamic_scenario(g, *o.dynamic, scenario_rng)
-                                    : redraw_radii_and_uavs(layout, g, scenario_rng));
-  SolveOptions solve = o.solve;
-  solve.threads = 1;
-  solve.progress = nullptr;
-  Rng rng(plan.solver_seed);
-  StudyRunResult result =
-      run_study_solver(scenario, o.solver, o.solver_options, rng, solve, o.online);
-  return {plan.fires,       plan.run,       plan.layout_seed,         plan.scenario_seed,
-          plan.solver_seed, result.metrics, std::move(result.report), result.clairvoyant};
-}
-
-// Runs every plan on `threads` workers of the one WorkerPool; results land at their plan's
-// index and each run draws only from its own seeds, so the outcome is the same for any thread
-// count. Progress is reported by whichever worker ends a run, one call at a time, at most every
-// 100 ms and at once when the last run ends.
-std::vector<MonteCarloRun> execute_all(const MonteCarloOptions& o,
-                                       const std::vector<RunPlan>& plans,
-                                       const std::vector<ScenarioSpec>& layouts) {
-  std::vector<MonteCarloRun> runs(plans.size());
-  std::mutex progress_mutex;
-  int done = 0;  // guarded by progress_mutex
-  Stopwatch since_report;
-  const int total = static_cast<int>(plans.size());
-  WorkerPool pool(std::max(1, o.threads));
-  pool.run(total, [&](int /*worker*/, int k) {
-    runs[k] = execute(o, plans[k], layouts[plans[k].layout]);
-    if (!o.progress) return;
-    const std::lock_guard lock(progress_mutex);
-    if (++done == total || since_report.report_due(0.1)) o.progress(done, total);
-  });
-  return runs;
-}
 
 double to_min(double s) { return s / 60.0; }
 
@@ -104,25 +59,84 @@ ScenarioSpec montecarlo_scenario(const MonteCarloOptions& o, int fires, std::uin
   return redraw_radii_and_uavs(generate_scenario(g, layout_rng), g, scenario_rng);
 }
 
-MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
-  make_solver(o.solver, o.solver_options);  // fail fast on an unknown name or option
-  MonteCarloResult result;
-  std::vector<RunPlan> plans;
+namespace detail {
+
+MonteCarloPlan plan_montecarlo(const MonteCarloOptions& o) {
+  MonteCarloPlan plan;
   Rng seeds(o.seed);
   for (std::size_t k = 0; k < o.fires.size(); ++k) {
     GeneratorOptions g = o.generator;
     g.fires = o.fires[k];
     const std::uint64_t layout_seed = seeds.child_seed();
     Rng layout_rng(layout_seed);
-    result.layouts.push_back(generate_scenario(g, layout_rng));
+    plan.layouts.push_back(generate_scenario(g, layout_rng));
     for (int r = 0; r < o.runs; ++r) {
       const std::uint64_t scenario_seed = seeds.child_seed(), solver_seed = seeds.child_seed();
-      plans.push_back(
+      plan.runs.push_back(
           {o.fires[k], r, static_cast<int>(k), layout_seed, scenario_seed, solver_seed});
     }
   }
-  result.runs = execute_all(o, plans, result.layouts);
+  return plan;
+}
+
+// Each run draws only from its own seeds, so it comes out the same on any thread or process.
+MonteCarloRun execute_montecarlo_run(const MonteCarloOptions& o, const MonteCarloPlan& plan,
+                                     int k) {
+  const MonteCarloRunPlan& p = plan.runs[k];
+  GeneratorOptions g = o.generator;
+  g.fires = p.fires;
+  Rng scenario_rng(p.scenario_seed);
+  const Scenario scenario(o.dynamic
+                              ? generate_dynamic_scenario(g, *o.dynamic, scenario_rng)
+                              : redraw_radii_and_uavs(plan.layouts[p.layout], g, scenario_rng));
+  SolveOptions solve = o.solve;
+  solve.threads = 1;
+  solve.progress = nullptr;
+  Rng rng(p.solver_seed);
+  StudyRunResult result =
+      run_study_solver(scenario, o.solver, o.solver_options, rng, solve, o.online);
+  return {p.fires,
+          p.run,
+          p.layout_seed,
+          p.scenario_seed,
+          p.solver_seed,
+          result.metrics,
+          std::move(result.report),
+          result.clairvoyant};
+}
+
+std::string describe_montecarlo_run(const MonteCarloOptions& o, const MonteCarloRunPlan& p) {
+  return "fires " + std::to_string(p.fires) + ", run " + std::to_string(p.run) + " (layout seed " +
+         std::to_string(p.layout_seed) + ", scenario seed " + std::to_string(p.scenario_seed) +
+         ", solver seed " + std::to_string(p.solver_seed) + "), solver " + o.solver;
+}
+
+MonteCarloResult assemble_montecarlo(const MonteCarloOptions& o, MonteCarloPlan plan,
+                                     std::vector<MonteCarloRun> finished) {
+  MonteCarloResult result;
+  result.layouts = std::move(plan.layouts);
+  result.runs = std::move(finished);
   for (int n : o.fires) result.rows.push_back(summarise(n, o.generator.uavs, result.runs));
+  return result;
+}
+
+}  // namespace detail
+
+MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
+  make_solver(o.solver, o.solver_options);  // fail fast on an unknown name or option
+  detail::MonteCarloPlan plan = detail::plan_montecarlo(o);
+  DistributeOptions d;
+  d.slots = o.threads;
+  d.progress = o.progress;
+  d.describe = [&](int k) { return detail::describe_montecarlo_run(o, plan.runs[k]); };
+  const DistributedRuns done = distribute_runs(
+      static_cast<int>(plan.runs.size()),
+      [&](int k) { return codec::encode(detail::execute_montecarlo_run(o, plan, k)); }, d);
+  std::vector<MonteCarloRun> finished;
+  for (const auto& bytes : done.results)
+    if (bytes) finished.push_back(codec::decode_montecarlo_run(*bytes));
+  MonteCarloResult result = detail::assemble_montecarlo(o, std::move(plan), std::move(finished));
+  result.failure = done.failure;
   return result;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "garst/study/montecarlo.hpp"
@@ -31,7 +32,7 @@ struct CalibrationOptions {
   MonteCarloOptions study;                            // everything but the spread rate and the seed
   std::vector<double> spread_rates;                   // φs values to try, m/s
   std::vector<std::uint64_t> seeds = {1};             // one study per seed, pooled
-  std::function<void(int done, int total)> progress;  // studies done
+  std::function<void(int done, int total)> progress;  // runs done, over every study
 };
 
 struct CalibrationPoint {
@@ -43,6 +44,8 @@ struct CalibrationPoint {
 struct CalibrationResult {
   std::vector<CalibrationPoint> points;  // in the order of `spread_rates`
   std::size_t best = 0;                  // index of the lowest score (first one on ties)
+  // Set when a run threw: the points then pool the runs that finished.
+  std::optional<StudyFailure> failure;
 };
 
 CalibrationResult calibrate_spread_rate(

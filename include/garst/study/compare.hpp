@@ -13,6 +13,7 @@
 #include "garst/mission/simulator.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/solver.hpp"
+#include "garst/study/distribute.hpp"
 
 namespace garst {
 
@@ -35,7 +36,7 @@ struct CompareOptions {
   // Run every scenario as a mission (docs/dynamic.md) with this re-plan policy, `solve`'s budget
   // for each plan; every run then reports the clairvoyant plan's metrics too.
   std::optional<mission::ReplanPolicy> online;
-  std::function<void(const std::string&)> progress;
+  std::function<void(const std::string&)> progress;  // "compare: 3/12 runs done"
 };
 
 struct CompareRun {
@@ -80,6 +81,8 @@ struct CompareResult {
   std::vector<bool> best_proven;      // per instance: best_known is a proven optimum
   std::vector<CompareRun> runs;       // instance-major, solver order as given
   std::vector<CompareRow> rows;       // one per solver
+  // Set when a run threw: `runs`, `best_known` and `rows` then cover the runs that finished.
+  std::optional<StudyFailure> failure;
 };
 
 CompareResult run_comparison(const CompareOptions& options);

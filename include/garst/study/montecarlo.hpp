@@ -12,6 +12,7 @@
 #include "garst/mission/simulator.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/solvers/solver.hpp"
+#include "garst/study/distribute.hpp"
 
 namespace garst {
 
@@ -28,9 +29,11 @@ struct MonteCarloOptions {
   std::uint64_t seed = 1;
   std::string solver = "garst";
   OptionMap solver_options;  // over the solver's defaults
-  int threads = 1;           // runs spread over threads; the result does not depend on it
-  SolveOptions solve;        // per-run options (its threads stay 1 inside a run)
-  // Runs done so far, called from the worker that ended a run (one call at a time).
+  int threads = 1;     // runs spread over threads (per process under MPI); the result does not
+                       // depend on it
+  SolveOptions solve;  // per-run options (its threads stay 1 inside a run)
+  // Runs done so far, called from the worker that ended a run (one call at a time; under MPI on
+  // rank 0 only).
   std::function<void(int done, int total)> progress;
 };
 
@@ -68,6 +71,8 @@ struct MonteCarloResult {
   std::vector<MonteCarloRow> rows;
   std::vector<MonteCarloRun> runs;    // n-major, run order
   std::vector<ScenarioSpec> layouts;  // the fixed fire locations per n (radii of run 0 aside)
+  // Set when a run threw: `runs` and `rows` then hold only the runs that finished.
+  std::optional<StudyFailure> failure;
 };
 
 MonteCarloResult run_montecarlo(const MonteCarloOptions& options);

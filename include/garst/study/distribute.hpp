@@ -1,0 +1,48 @@
+// Where the runs of a study (montecarlo, compare, calibrate) are done: the one place that hands
+// them out, on threads in this process and, when garst was started by mpirun or srun and built
+// with MPI, over every process of the job (docs/cluster.md). A study numbers its runs 0..count-1
+// and says how to do run k and how to name it; it gets back every run's result as bytes, by
+// index, so the study assembles the same result whatever the number of processes and threads.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace garst {
+
+// A run that threw: the study stops handing out runs, keeps those that finished and reports this.
+struct StudyFailure {
+  std::string message;  // "run 7 (fires 10, run 3, scenario seed 42, solver garst) failed: ..."
+  bool input_error = false;  // the run threw an InputError (e.g. a solver refused the instance)
+};
+
+// Does run k and returns its result, serialised (run_codec.hpp); may throw.
+using StudyRunTask = std::function<std::string(int index)>;
+
+struct DistributeOptions {
+  int slots = 1;  // runs at a time in each process (threads); each run stays on one thread
+  std::function<std::string(int index)> describe;     // names run k in a failure message
+  std::function<void(int done, int total)> progress;  // output process only, one call at a time,
+                                                      // at most every 100 ms and at the last run
+};
+
+struct DistributedRuns {
+  // By run index; set for the runs that finished. Only the output process holds results.
+  std::vector<std::optional<std::string>> results;
+  std::optional<StudyFailure> failure;  // the first run that threw
+};
+
+// Runs 0..count-1. Under MPI every process of the job must call this once with the same count,
+// and MPI is finalised when it returns (a study is one such call per process).
+DistributedRuns distribute_runs(int count, const StudyRunTask& run,
+                                const DistributeOptions& options);
+
+// False on the processes of an MPI job other than rank 0: they write no file and print nothing.
+bool is_output_process();
+
+// The number of processes the runs are spread over (1 without MPI).
+int study_processes();
+
+}  // namespace garst

@@ -1,0 +1,40 @@
+#include "study_output.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "garst/io/solution_io.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::cli {
+
+void StudyOutput::write(const std::string& path, const std::string& text) {
+  if (path.empty()) return;
+  const std::string target = failure_ ? path + ".partial" : path;
+  io::write_file_atomic(target, text);
+  written_.push_back(target);
+}
+
+void StudyOutput::finish(std::size_t finished_runs) const {
+  if (!failure_) return;
+  std::fputc('\n', stderr);  // end a progress bar's line
+  std::string message =
+      failure_->message + "; " + std::to_string(finished_runs) + " runs had finished";
+  for (std::size_t k = 0; k < written_.size(); ++k)
+    message += (k == 0 ? ", written to " : ", ") + written_[k];
+  if (failure_->input_error) throw InputError(message);
+  throw std::runtime_error(message);
+}
+
+void ProgressBar::operator()(int done, int total) {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed > 0 ? done / elapsed : 0;
+  const int width = 30, filled = total > 0 ? width * done / total : width;
+  std::fprintf(stderr, "\r[%s%s] %d/%d runs  %.1f runs/s  %.0f s left ",
+               std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
+               total, rate, rate > 0 ? (total - done) / rate : 0.0);
+  if (done == total) std::fprintf(stderr, "\n");
+}
+
+}  // namespace garst::cli
