@@ -10,6 +10,10 @@ target_include_directories(garst_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The CLI's option parsers are unit-tested directly; the rest of the CLI through the binary.
 target_sources(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/firms_options.cpp)
 target_include_directories(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+target_include_directories(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/study)  # run_codec.hpp
+if(GARST_MPI)  # tests/cli/test_cmd_mpi.cpp starts the studies under mpirun; without MPI it skips
+  target_compile_definitions(garst_tests PRIVATE GARST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 target_compile_definitions(garst_tests PRIVATE
   GARST_BINARY="$<TARGET_FILE:garst>"
   GARST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
