@@ -17,6 +17,9 @@
 #include "garst/util/worker_pool.hpp"
 
 #ifdef GARST_HAVE_MPI
+// The C API only: the deprecated C++ bindings' header does not compile warning-free.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
 
@@ -279,8 +282,10 @@ DistributedRuns run_in_job(int count, const StudyRunTask& run, const DistributeO
   DistributedRuns runs;
   if (w.rank == 0)
     runs = dispatch(count, run, o, w);
-  else
+  else {
     serve(run, o);
+    runs.results.resize(count);  // none here: rank 0 holds them
+  }
   // A process is done with MPI after its study; finalising here (not at exit) means a rank that
   // later fails to write a file cannot leave the others waiting in MPI_Finalize.
   MPI_Finalize();

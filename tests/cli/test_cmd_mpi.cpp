@@ -57,7 +57,9 @@ void expect_same_files(const std::string& args, const std::vector<std::string>& 
     for (std::size_t k = 0; k < files.size(); ++k)
       EXPECT_EQ(same(read_text(mpi / files[k])), expected[k])
           << files[k] << " with " << processes << " processes, " << threads << " threads";
-    if (same_stdout) EXPECT_EQ(many.out, one.out) << "printed once, by rank 0";
+    if (same_stdout) {
+      EXPECT_EQ(many.out, one.out) << "printed once, by rank 0";
+    }
   }
 }
 
@@ -153,7 +155,9 @@ void expect_failed_run_named_and_finished_runs_kept(const std::string& launch,
   const json partial = json::parse(untimed_json(read_text(failing / "c.json.partial")));
   // Runs 0..2 were handed out before run 3, so they finished; run 3 did not.
   ASSERT_GE(partial["runs"].size(), 3u);
-  if (exactly > 0) EXPECT_EQ(partial["runs"].size(), exactly);
+  if (exactly > 0) {
+    EXPECT_EQ(partial["runs"].size(), exactly);
+  }
   for (std::size_t k = 0; k < 3; ++k)
     EXPECT_EQ(run_alone(partial["runs"][k]), run_alone(full["runs"][k])) << k;
   for (const auto& one : partial["runs"]) {

@@ -29,7 +29,8 @@ struct DistributeOptions {
 };
 
 struct DistributedRuns {
-  // By run index; set for the runs that finished. Only the output process holds results.
+  // By run index (`count` entries); set for the runs that finished. Only the output process
+  // holds results: elsewhere every entry is unset.
   std::vector<std::optional<std::string>> results;
   std::optional<StudyFailure> failure;  // the first run that threw
 };
