@@ -45,6 +45,8 @@ target_compile_options(garst_lib PRIVATE ${GARST_WARNINGS})
 target_compile_definitions(garst_lib PUBLIC GARST_VERSION="${PROJECT_VERSION}")
 target_link_libraries(garst_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_link_libraries(garst_lib PRIVATE PkgConfig::PROJ)
+# Position-independent so that the Python module (python/, a shared object) can link it.
+set_target_properties(garst_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The thin command-line executable.
 file(GLOB GARST_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
@@ -56,6 +58,7 @@ if(GARST_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)  # the Python module, when pybind11 is there (docs/python.md)
 if(GARST_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,122 @@
+// The evaluator from Python: routes made anywhere scored exactly as `garst evaluate` scores a
+// solution file (the same route checks, io::parse_routes, and the one evaluator).
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/schedule/report.hpp"
+#include "garst/util/json_text.hpp"
+#include "schedule.hpp"
+
+namespace garst::python {
+
+namespace {
+
+std::string metrics_repr(const Metrics& m) {
+  return std::string("Metrics(success=") + (m.success ? "True" : "False") +
+         ", infeasible=" + std::to_string(m.infeasible) +
+         ", total_quench_time_s=" + short_number(m.total_quench_time_s) +
+         ", completion_time_s=" + short_number(m.completion_time_s) +
+         ", mean_fer=" + short_number(m.mean_fer) + ", J=" + short_number(m.J) + ")";
+}
+
+std::string task_repr(const Task& t) {
+  return "Task(uav=" + std::to_string(t.uav) + ", fire=" + std::to_string(t.fire) +
+         ", start_s=" + short_number(t.start_s) + ", quench_s=" + short_number(t.quench_s) +
+         ", end_s=" + short_number(t.end_s) + ", feasible=" + (t.feasible ? "True" : "False") + ")";
+}
+
+void bind_records(py::module_& m) {
+  py::class_<Metrics>(m, "Metrics", "A plan's metrics, as `garst evaluate` prints them")
+      .def_readonly("success", &Metrics::success, "every fire served before its deadline")
+      .def_readonly("infeasible", &Metrics::infeasible, "fires not served in time")
+      .def_readonly("total_quench_time_s", &Metrics::total_quench_time_s,
+                    "sum of the feasible quench times, s")
+      .def_readonly("completion_time_s", &Metrics::completion_time_s,
+                    "end of the last served task, s")
+      .def_readonly("mean_fer", &Metrics::mean_fer, "mean fire extinguish ratio")
+      .def_readonly("J", &Metrics::J, "total quench time + kappa · infeasible, s")
+      .def("to_dict", [](const Metrics& x) { return from_json(io::metrics_to_json(x)); })
+      .def("__eq__",
+           [](const Metrics& a, const Metrics& b) {
+             return io::metrics_to_json(a) == io::metrics_to_json(b);
+           })
+      .def("__repr__", &metrics_repr);
+
+  py::class_<Task>(m, "Task", "One task of the schedule: a UAV quenching a fire")
+      .def_readonly("uav", &Task::uav)
+      .def_readonly("fire", &Task::fire)
+      .def_readonly("start_s", &Task::start_s, "T_s: arrival, or the fire's report if later")
+      .def_readonly("start_area_m2", &Task::start_area_m2, "A(T_s)")
+      .def_readonly("quench_s", &Task::quench_s, "Q (0 when infeasible)")
+      .def_readonly("end_s", &Task::end_s, "T_s + Q")
+      .def_readonly("feasible", &Task::feasible)
+      .def("__repr__", &task_repr);
+
+  PYBIND11_NUMPY_DTYPE(Task, uav, fire, start_s, start_area_m2, quench_s, end_s, feasible);
+  py::class_<Schedule>(m, "Schedule", "The schedule: a sequence of Task, in the evaluator's order")
+      .def("__len__", [](const Schedule& s) { return s.tasks.size(); })
+      .def("__getitem__",
+           [](const Schedule& s, long k) {
+             const long n = static_cast<long>(s.tasks.size());
+             if (k < 0) k += n;
+             if (k < 0 || k >= n) throw py::index_error("schedule index out of range");
+             return s.tasks[static_cast<std::size_t>(k)];
+           })
+      .def(
+          "__iter__",
+          [](const Schedule& s) { return py::make_iterator(s.tasks.begin(), s.tasks.end()); },
+          py::keep_alive<0, 1>())
+      .def(
+          "to_numpy",
+          [](const Schedule& s) {
+            py::array_t<Task> out(static_cast<py::ssize_t>(s.tasks.size()));
+            std::copy(s.tasks.begin(), s.tasks.end(), out.mutable_data());
+            return out;
+          },
+          "A numpy structured array, one row per task: uav, fire, start_s, start_area_m2, "
+          "quench_s, end_s, feasible")
+      .def("__repr__", [](const Schedule& s) {
+        return "Schedule(" + std::to_string(s.tasks.size()) + " tasks)";
+      });
+
+  py::class_<Evaluation>(m, "Evaluation", "Routes scored by the evaluator: schedule and metrics")
+      .def_readonly("metrics", &Evaluation::metrics)
+      .def_property_readonly("schedule", [](const Evaluation& e) { return Schedule{e.schedule}; })
+      .def_property_readonly(
+          "objective",
+          [](const Evaluation& e) {
+            const Objective o = e.objective();
+            return std::pair{o.infeasible, o.total_quench};
+          },
+          "(infeasible, total quench time): compared lexicographically")
+      .def("__repr__",
+           [](const Evaluation& e) { return "Evaluation(" + metrics_repr(e.metrics) + ")"; });
+}
+
+}  // namespace
+
+Routes routes_from_python(py::handle routes, const Scenario& scenario, const std::string& label) {
+  return io::parse_routes({{"routes", to_json(routes)}}, label, scenario);
+}
+
+void bind_evaluation(py::module_& m) {
+  bind_records(m);
+  m.def(
+      "evaluate",
+      [](const Scenario& s, py::handle routes, const std::string& policy, double kappa) {
+        const Routes checked = routes_from_python(routes, s, "evaluate");
+        return evaluate(s, checked, evaluation_options(policy, kappa));
+      },
+      py::arg("scenario"), py::arg("routes"), py::kw_only(), py::arg("policy") = "skip",
+      py::arg("kappa") = EvaluationOptions{}.kappa,
+      "Score routes (one list of fire indices per UAV) as `garst evaluate` does. InputError "
+      "for routes that are not a plan (a fire twice, an unknown fire, a missing route).");
+}
+
+}  // namespace garst::python

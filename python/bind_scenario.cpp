@@ -1,0 +1,280 @@
+// Scenarios from Python: built from lists, dicts or numpy arrays (checked by the scenario file's
+// own reader, io::parse_scenario, so a bad value gets the file's message), generated, loaded from
+// every format garst reads, and saved.
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "garst/io/geojson.hpp"
+#include "garst/io/scenario_io.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/model/generator.hpp"
+#include "garst/util/error.hpp"
+#include "garst/util/json_text.hpp"
+
+namespace garst::python {
+
+namespace {
+
+using nlohmann::json;
+
+// What messages call a scenario that came from Python rather than from a file.
+constexpr const char* kLabel = "scenario";
+
+// A fire or UAV given as a row, (x, y, radius) or (x, y), as the object the file format holds.
+json row_to_object(const json& row, const char* list, std::size_t k) {
+  if (!row.is_array()) return row;  // an object (or a wrong value parse_scenario then names)
+  const bool fire = std::string(list) == "fires";
+  const std::size_t width = fire ? 3 : 2;
+  if (row.size() != width)
+    throw InputError(std::string(kLabel) + ": " + list + "[" + std::to_string(k) + "] must be " +
+                     (fire ? "(x, y, radius)" : "(x, y)") + " or an object (got " + show_json(row) +
+                     ")");
+  json out = {{"x", row[0]}, {"y", row[1]}};
+  if (fire) out["radius"] = row[2];
+  return out;
+}
+
+json rows_to_list(py::handle rows, const char* list) {
+  json out = to_json(rows);
+  if (!out.is_array()) return out;  // parse_scenario names the wrong type
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = row_to_object(out[k], list, k);
+  return out;
+}
+
+Scenario from_python(const py::object& doc, const py::object& fires, const py::object& uavs,
+                     double speed, double quench_rate, double spread_rate, const py::object& area,
+                     const std::string& name) {
+  json j;
+  if (!doc.is_none()) {
+    if (!fires.is_none() || !uavs.is_none())
+      throw py::type_error("Scenario: give either a document or fires= and uavs=, not both");
+    j = to_json(doc);
+  } else {
+    if (fires.is_none() || uavs.is_none())
+      throw py::type_error("Scenario: fires= and uavs= are required");
+    j = {{"speed", speed},
+         {"quench_rate", quench_rate},
+         {"spread_rate", spread_rate},
+         {"fires", rows_to_list(fires, "fires")},
+         {"uavs", rows_to_list(uavs, "uavs")}};
+    if (!name.empty()) j["name"] = name;
+    if (!area.is_none()) {
+      json a = to_json(area);
+      if (a.is_array() && a.size() == 2) a = {{"width", a[0]}, {"height", a[1]}};
+      j["area"] = a;
+    }
+  }
+  return Scenario(io::parse_scenario(j, kLabel));
+}
+
+// The ranges of `garst generate`'s options (src/cli/cmd_generate.cpp), as InputError.
+void check_generator(const GeneratorOptions& g) {
+  auto count = [](int v, int hi, const char* what) {
+    if (v < 1 || v > hi)
+      throw InputError(std::string(what) + " must be a count in [1, " + std::to_string(hi) +
+                       "] (got " + std::to_string(v) + ")");
+  };
+  count(g.fires, static_cast<int>(io::kMaxFires), "fires");
+  count(g.uavs, static_cast<int>(io::kMaxUavs), "uavs");
+  auto within = [](double v, double lo, double hi, const char* what) {
+    if (!(std::isfinite(v) && v >= lo && v <= hi))
+      throw InputError(std::string(what) + " must be a finite number in [" + show_json(lo) + ", " +
+                       show_json(hi) + "] (got " + show_json(v) + ")");
+  };
+  within(g.width, 1, 1e7, "width");
+  within(g.height, 1, 1e7, "height");
+  within(g.spread_rate, 1e-6, 1e3, "spread_rate");
+  within(g.speed, 1e-6, 1e6, "speed");
+  within(g.quench_rate, 1e-6, 1e6, "quench_rate");
+  within(g.radius_min, 1e-3, 1e6, "radius_min");
+  within(g.radius_max, g.radius_min, 1e6, "radius_max");
+}
+
+// The checks of `garst generate --dynamic` (src/cli/dynamic_options.cpp).
+void check_dynamic(const DynamicOptions& d, const GeneratorOptions& g) {
+  if (d.late_fires < 0 || d.late_fires > static_cast<int>(io::kMaxFires) - g.fires)
+    throw InputError("late_fires must be a count in [0, " +
+                     std::to_string(io::kMaxFires - g.fires) + "] (got " +
+                     std::to_string(d.late_fires) + ")");
+  if (d.uav_losses < 0 || d.uav_losses > g.uavs)
+    throw InputError("uav_losses must be a count in [0, " + std::to_string(g.uavs) + "] (got " +
+                     std::to_string(d.uav_losses) + ")");
+  auto window = [](double v, const char* what) {
+    if (!(v > 0 && v <= 1e9))
+      throw InputError(std::string(what) + " must be a time in (0, 1e9] s (got " + show_json(v) +
+                       ")");
+  };
+  window(d.appear_window, "appear_window");
+  window(d.loss_window, "loss_window");
+  if (!(d.spot_distance > 0 && d.spot_distance <= 1e7))
+    throw InputError("spot_distance must be a distance in (0, 1e7] m (got " +
+                     show_json(d.spot_distance) + ")");
+}
+
+void check_index(int k, int count, const char* what) {
+  if (k < 0 || k >= count)
+    throw py::index_error(std::string(what) + " index " + std::to_string(k) + " not in [0, " +
+                          std::to_string(count) + ")");
+}
+
+std::string scenario_repr(const Scenario& s) {
+  std::string out = "Scenario(";
+  if (!s.spec().name.empty()) out += "name=" + show_json(s.spec().name) + ", ";
+  return out + "fires=" + std::to_string(s.num_fires()) + ", uavs=" + std::to_string(s.num_uavs()) +
+         ")";
+}
+
+void bind_specs(py::module_& m) {
+  py::class_<UavSpec>(m, "Uav", "A UAV as the scenario gives it (docs/formats.md)")
+      .def_readonly("x", &UavSpec::x)
+      .def_readonly("y", &UavSpec::y)
+      .def_readonly("speed", &UavSpec::speed, "m/s; None = the mission's")
+      .def_readonly("quench_rate", &UavSpec::quench_rate, "m²/s; None = the mission's")
+      .def_readonly("id", &UavSpec::id)
+      .def_readonly("available_s", &UavSpec::available_s)
+      .def_readonly("lost_s", &UavSpec::lost_s)
+      .def("__repr__", [](const UavSpec& u) {
+        return "Uav(id=" + show_json(u.id) + ", x=" + show_json(u.x) + ", y=" + show_json(u.y) +
+               ")";
+      });
+  py::class_<FireSpec>(m, "Fire", "A fire as the scenario gives it (docs/formats.md)")
+      .def_readonly("x", &FireSpec::x)
+      .def_readonly("y", &FireSpec::y)
+      .def_readonly("initial_area", &FireSpec::initial_area, "m², A_j0")
+      .def_readonly("radius", &FireSpec::radius, "m, as given (None when an area was)")
+      .def_readonly("spread_rate", &FireSpec::spread_rate, "m/s; None = the mission's")
+      .def_readonly("id", &FireSpec::id)
+      .def_readonly("appears_s", &FireSpec::appears_s)
+      .def("__repr__", [](const FireSpec& f) {
+        return "Fire(id=" + show_json(f.id) + ", x=" + show_json(f.x) + ", y=" + show_json(f.y) +
+               ", initial_area=" + show_json(f.initial_area) + ")";
+      });
+}
+
+void bind_scenario_class(py::module_& m) {
+  py::class_<Scenario>(m, "Scenario", "An immutable problem: UAVs, fires and the mission's rates")
+      .def(py::init(&from_python), py::arg("doc") = py::none(), py::kw_only(),
+           py::arg("fires") = py::none(), py::arg("uavs") = py::none(),
+           py::arg("speed") = kDefaultSpeed, py::arg("quench_rate") = kDefaultQuenchRate,
+           py::arg("spread_rate") = kDefaultSpreadRate, py::arg("area") = py::none(),
+           py::arg("name") = "",
+           "Scenario(doc) from a dict in the scenario file format, or Scenario(fires=, uavs=, "
+           "...) with fires as (x, y, radius) rows or dicts and UAVs as (x, y) rows or dicts "
+           "(lists or numpy arrays). Checked like a scenario file; InputError otherwise.")
+      .def_property_readonly("name", [](const Scenario& s) { return s.spec().name; })
+      .def_property_readonly("num_fires", &Scenario::num_fires)
+      .def_property_readonly("num_uavs", &Scenario::num_uavs)
+      .def_property_readonly("fires", [](const Scenario& s) { return s.spec().fires; })
+      .def_property_readonly("uavs", [](const Scenario& s) { return s.spec().uavs; })
+      .def_property_readonly("mission_speed", [](const Scenario& s) { return s.spec().speed; })
+      .def_property_readonly("mission_quench_rate",
+                             [](const Scenario& s) { return s.spec().quench_rate; })
+      .def_property_readonly("mission_spread_rate",
+                             [](const Scenario& s) { return s.spec().spread_rate; })
+      .def_property_readonly("area",
+                             [](const Scenario& s) -> std::optional<std::pair<double, double>> {
+                               if (!s.spec().area) return std::nullopt;
+                               return std::pair{s.spec().area->width, s.spec().area->height};
+                             })
+      .def(
+          "to_dict", [](const Scenario& s) { return from_json(io::scenario_to_json(s.spec())); },
+          "The scenario file's document")
+      .def("to_json", [](const Scenario& s) { return io::scenario_to_json(s.spec()).dump(2); })
+      .def(
+          "save",
+          [](const Scenario& s, const std::string& path) {
+            if (io::is_geojson_path(path))
+              throw InputError(path + ": garst writes scenarios as JSON only (not GeoJSON)");
+            io::write_file_atomic(path, io::scenario_to_json(s.spec()).dump(2) + "\n");
+          },
+          py::arg("path"), "Write the scenario file (JSON), whole or not at all")
+      // The physics of each (UAV, fire) pair (docs/model.md), indices checked.
+      .def(
+          "deadline",
+          [](const Scenario& s, int uav, int fire) {
+            check_index(uav, s.num_uavs(), "uav");
+            check_index(fire, s.num_fires(), "fire");
+            return s.deadline(uav, fire);
+          },
+          py::arg("uav"), py::arg("fire"), "T_d, s from t = 0")
+      .def(
+          "critical_area",
+          [](const Scenario& s, int uav, int fire) {
+            check_index(uav, s.num_uavs(), "uav");
+            check_index(fire, s.num_fires(), "fire");
+            return s.critical_area(uav, fire);
+          },
+          py::arg("uav"), py::arg("fire"), "A_c, m²")
+      .def(
+          "flight_time_from_start",
+          [](const Scenario& s, int uav, int fire) {
+            check_index(uav, s.num_uavs(), "uav");
+            check_index(fire, s.num_fires(), "fire");
+            return s.flight_time_from_start(uav, fire);
+          },
+          py::arg("uav"), py::arg("fire"))
+      .def(
+          "distance",
+          [](const Scenario& s, int a, int b) {
+            check_index(a, s.num_fires(), "fire");
+            check_index(b, s.num_fires(), "fire");
+            return s.distance(a, b);
+          },
+          py::arg("from_fire"), py::arg("to_fire"))
+      .def(
+          "area_at",
+          [](const Scenario& s, int fire, double t) {
+            check_index(fire, s.num_fires(), "fire");
+            return s.area_at(fire, t);
+          },
+          py::arg("fire"), py::arg("t"), "A free fire's area at time t, m²")
+      .def("__repr__", &scenario_repr);
+}
+
+Scenario generate(int fires, int uavs, std::uint64_t seed, double width, double height,
+                  double radius_min, double radius_max, double speed, double quench_rate,
+                  double spread_rate, int late_fires, double appear_window, double spot_distance,
+                  int uav_losses, double loss_window) {
+  const GeneratorOptions g{fires,      uavs,  width,       height,     radius_min,
+                           radius_max, speed, quench_rate, spread_rate};
+  check_generator(g);
+  Rng rng(seed);
+  if (late_fires == 0 && uav_losses == 0) return Scenario(generate_scenario(g, rng));
+  const DynamicOptions d{late_fires, appear_window, spot_distance, uav_losses, loss_window};
+  check_dynamic(d, g);
+  return Scenario(generate_dynamic_scenario(g, d, rng));
+}
+
+}  // namespace
+
+void bind_scenario(py::module_& m) {
+  bind_specs(m);
+  bind_scenario_class(m);
+  const GeneratorOptions g;
+  const DynamicOptions d;
+  m.def("generate", &generate, py::kw_only(), py::arg("fires"), py::arg("uavs"),
+        py::arg("seed") = 1, py::arg("width") = g.width, py::arg("height") = g.height,
+        py::arg("radius_min") = g.radius_min, py::arg("radius_max") = g.radius_max,
+        py::arg("speed") = g.speed, py::arg("quench_rate") = g.quench_rate,
+        py::arg("spread_rate") = g.spread_rate, py::arg("late_fires") = 0,
+        py::arg("appear_window") = d.appear_window, py::arg("spot_distance") = d.spot_distance,
+        py::arg("uav_losses") = 0, py::arg("loss_window") = d.loss_window,
+        "The generator of `garst generate` (docs/model.md): the same seed gives the same "
+        "scenario. late_fires or uav_losses > 0 make it dynamic (`--dynamic`).");
+  m.def(
+      "load", [](const std::string& path) { return Scenario(io::read_any_scenario(path)); },
+      py::arg("path"),
+      "A scenario file: JSON, or GeoJSON by its .geojson extension (as `garst solve` reads it)");
+  m.def(
+      "load_routes",
+      [](const std::string& path, const Scenario& s) { return io::read_routes_file(path, s); },
+      py::arg("path"), py::arg("scenario"),
+      "The routes of a solution file, checked against the scenario");
+}
+
+}  // namespace garst::python

@@ -1,0 +1,223 @@
+// Solvers from Python: every solver of the registry by name with its own options (the names and
+// meanings of `--option NAME=VALUE`), run with the GIL released, scored by the one evaluator.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/solvers/solver.hpp"
+#include "garst/util/error.hpp"
+#include "garst/util/json_text.hpp"
+#include "interrupt.hpp"
+#include "schedule.hpp"
+
+namespace garst::python {
+
+namespace {
+
+// TEMP until the lead's SolveOptions::interrupt is merged: whether the solvers honour a stop flag.
+template <class O>
+constexpr bool kHasInterrupt = requires(O o, const std::atomic<bool>* flag) {
+  o.interrupt = flag;
+};
+constexpr bool kInterruptible = kHasInterrupt<SolveOptions>;
+template <class O>
+void set_interrupt(O& o, std::atomic<bool>* flag) {
+  if constexpr (requires { o.interrupt = flag; }) o.interrupt = flag;
+}
+
+// A solve as Python sees it: the solution file's content, typed.
+struct Result {
+  std::string solver;
+  std::uint64_t seed = 0;
+  double runtime_s = 0;
+  Routes routes;
+  Evaluation evaluation;
+  std::vector<GenerationRecord> history;
+  SolveReport report;
+  py::object scenario;  // the Scenario solved, kept for to_dict() and save()
+};
+
+nlohmann::json solution_json(const Result& r) {
+  const Scenario& s = r.scenario.cast<const Scenario&>();
+  return io::solution_to_json(
+      {r.solver, r.seed, r.runtime_s, &s, &r.routes, &r.history, &r.report, &r.evaluation});
+}
+
+std::string result_repr(const Result& r) {
+  const Metrics& m = r.evaluation.metrics;
+  std::string out = "Result(solver=" + show_json(r.solver) + ", seed=" + std::to_string(r.seed) +
+                    ", success=" + (m.success ? "True" : "False") +
+                    ", infeasible=" + std::to_string(m.infeasible) +
+                    ", total_quench_time_s=" + short_number(m.total_quench_time_s) +
+                    ", J=" + short_number(m.J) + ", runtime_s=" + short_number(r.runtime_s);
+  if (r.report.stopped_by_time_limit) out += ", stopped_by_time_limit=True";
+  return out + ")";
+}
+
+// The ranges of `garst solve`'s options (src/cli/cmd_solve.cpp), as InputError.
+SolveOptions solve_options(std::optional<double> time_limit, int threads,
+                           std::int64_t evaluation_limit, const EvaluationOptions& evaluation) {
+  SolveOptions o;
+  if (time_limit) {
+    if (!(std::isfinite(*time_limit) && *time_limit >= 0 && *time_limit <= 1e9))
+      throw InputError("time_limit must be a finite number in [0, 1e9] (got " +
+                       show_json(*time_limit) + ")");
+    o.time_limit_s = *time_limit;
+  }
+  if (threads < 1 || threads > 256)
+    throw InputError("threads must be in [1, 256] (got " + std::to_string(threads) + ")");
+  if (evaluation_limit < 0 || evaluation_limit > 1'000'000'000'000)
+    throw InputError("evaluation_limit must be in [0, 1000000000000] (got " +
+                     std::to_string(evaluation_limit) + ")");
+  o.threads = threads;
+  o.evaluation_limit = evaluation_limit;
+  o.evaluation = evaluation;
+  return o;
+}
+
+OptionMap option_map(py::handle options) {
+  OptionMap out;
+  if (options.is_none()) return out;
+  if (!py::isinstance<py::dict>(options))
+    throw py::type_error("options must be a dict of option names to values");
+  for (const auto& [name, value] : options.cast<py::dict>())
+    out[py::str(name).cast<std::string>()] = to_json(value);
+  return out;
+}
+
+Result solve(const py::object& scenario_object, const std::string& solver_name, std::uint64_t seed,
+             std::optional<double> time_limit, int threads, const py::object& options,
+             const py::object& initial_routes, std::int64_t evaluation_limit,
+             const std::string& policy, double kappa, bool progress) {
+  const Scenario& scenario = scenario_object.cast<const Scenario&>();
+  const std::unique_ptr<Solver> solver = make_solver(solver_name, option_map(options));
+  SolveOptions o =
+      solve_options(time_limit, threads, evaluation_limit, evaluation_options(policy, kappa));
+  if (!initial_routes.is_none())
+    o.initial_routes = routes_from_python(initial_routes, scenario, "initial_routes");
+  if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  std::atomic<bool> stop{false};
+  set_interrupt(o, &stop);  // TEMP until the lead's SolveOptions::interrupt is merged
+
+  Result r;
+  r.solver = solver->name();
+  r.seed = seed;
+  SolveResult solved;
+  run_interruptible(
+      [&] {
+        Rng rng(seed);
+        const auto t0 = std::chrono::steady_clock::now();
+        solved = solver->solve(scenario, rng, o);
+        r.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      },
+      stop);
+  r.routes = std::move(solved.routes);
+  r.history = std::move(solved.history);
+  r.report = std::move(solved.report);
+  r.evaluation = evaluate(scenario, r.routes, o.evaluation);
+  r.scenario = scenario_object;
+  return r;
+}
+
+void bind_report(py::module_& m) {
+  py::class_<GenerationRecord>(m, "GenerationRecord", "One generation of a population solver")
+      .def_readonly("generation", &GenerationRecord::generation)
+      .def_readonly("best_J", &GenerationRecord::best_J)
+      .def_readonly("mean_J", &GenerationRecord::mean_J)
+      .def_readonly("feasible", &GenerationRecord::feasible)
+      .def_readonly("population", &GenerationRecord::population)
+      .def("__repr__", [](const GenerationRecord& g) {
+        return "GenerationRecord(generation=" + std::to_string(g.generation) +
+               ", best_J=" + short_number(g.best_J) + ", mean_J=" + short_number(g.mean_J) + ")";
+      });
+  py::class_<SolveReport>(m, "SolveReport", "What the solver reports beside the plan")
+      .def_readonly("stopped_by_time_limit", &SolveReport::stopped_by_time_limit)
+      .def_readonly("stopped_by_evaluation_limit", &SolveReport::stopped_by_evaluation_limit)
+      .def_readonly("proven_optimal", &SolveReport::proven_optimal)
+      .def_readonly("iterations", &SolveReport::iterations)
+      .def_readonly("evaluations", &SolveReport::evaluations)
+      .def_readonly("initial_population", &SolveReport::initial_population)
+      .def_readonly("final_population", &SolveReport::final_population)
+      .def_property_readonly("extra", [](const SolveReport& r) { return from_json(r.extra); })
+      .def("to_dict", [](const SolveReport& r) { return from_json(io::report_to_json(r)); })
+      .def("__repr__", [](const SolveReport& r) {
+        return "SolveReport(" + io::report_to_json(r).dump() + ")";
+      });
+}
+
+void bind_result(py::module_& m) {
+  py::class_<Result>(m, "Result", "A solve: the routes, their evaluation and the solver's report")
+      .def_readonly("solver", &Result::solver)
+      .def_readonly("seed", &Result::seed)
+      .def_readonly("runtime_s", &Result::runtime_s, "the solver's wall-clock time, s")
+      .def_readonly("routes", &Result::routes, "one list of fire indices per UAV")
+      .def_readonly("evaluation", &Result::evaluation)
+      .def_property_readonly("metrics", [](const Result& r) { return r.evaluation.metrics; })
+      .def_property_readonly("schedule",
+                             [](const Result& r) { return Schedule{r.evaluation.schedule}; })
+      .def_readonly("history", &Result::history, "population solvers: one record per generation")
+      .def_readonly("report", &Result::report)
+      .def_readonly("scenario", &Result::scenario)
+      .def(
+          "to_dict", [](const Result& r) { return from_json(solution_json(r)); },
+          "The solution file's document (docs/formats.md#solution)")
+      .def(
+          "save",
+          [](const Result& r, const std::string& path) {
+            io::write_file_atomic(path, solution_json(r).dump(2) + "\n");
+          },
+          py::arg("path"), "Write the solution file `garst solve -o` writes")
+      .def("__repr__", &result_repr);
+}
+
+void bind_catalogue(py::module_& m) {
+  py::class_<OptionInfo>(m, "OptionInfo", "One solver option, as `garst solvers` lists it")
+      .def_readonly("name", &OptionInfo::name)
+      .def_readonly("type", &OptionInfo::type, "integer, number or boolean")
+      .def_readonly("min", &OptionInfo::min)
+      .def_readonly("max", &OptionInfo::max)
+      .def_readonly("default", &OptionInfo::default_value, "as JSON text, or words")
+      .def_readonly("help", &OptionInfo::help)
+      .def("__repr__", [](const OptionInfo& o) {
+        return "OptionInfo(name=" + show_json(o.name) + ", type=" + show_json(o.type) +
+               ", default=" + show_json(o.default_value) + ")";
+      });
+  py::class_<SolverInfo>(m, "SolverInfo", "A solver of the registry and its options")
+      .def_readonly("name", &SolverInfo::name)
+      .def_readonly("summary", &SolverInfo::summary)
+      .def_readonly("options", &SolverInfo::options)
+      .def("__repr__", [](const SolverInfo& s) {
+        return "SolverInfo(name=" + show_json(s.name) + ", " + std::to_string(s.options.size()) +
+               " options)";
+      });
+  m.def("solvers", &solver_catalogue, "Every solver `garst solve --solver` knows, with options");
+}
+
+}  // namespace
+
+void bind_solve(py::module_& m) {
+  m.attr("_interruptible") = kInterruptible;
+  bind_report(m);
+  bind_result(m);
+  bind_catalogue(m);
+  m.def("solve", &solve, py::arg("scenario"), py::kw_only(), py::arg("solver") = "memetic",
+        py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("threads") = 1,
+        py::arg("options") = py::none(), py::arg("initial_routes") = py::none(),
+        py::arg("evaluation_limit") = 0, py::arg("policy") = "skip",
+        py::arg("kappa") = EvaluationOptions{}.kappa, py::arg("progress") = false,
+        "Plan routes with a solver of the registry, as `garst solve` does: the same scenario, "
+        "solver, seed and options give the same routes. `options` are the solver's own "
+        "(`garst solvers`), e.g. {\"generations\": 50}. The GIL is released while it runs; "
+        "Ctrl-C raises KeyboardInterrupt within a fraction of a second.");
+}
+
+}  // namespace garst::python

@@ -1,0 +1,85 @@
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "bindings.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::python {
+
+using nlohmann::json;
+
+json to_json(py::handle value) {
+  if (value.is_none()) return nullptr;
+  // bool before int: Python's True is an int too.
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
+  if (py::isinstance<py::int_>(value)) {
+    // Beyond int64 the value is kept as a double, which the readers then range-check.
+    try {
+      return value.cast<std::int64_t>();
+    } catch (const py::cast_error&) {
+      return value.cast<double>();
+    }
+  }
+  if (py::isinstance<py::float_>(value)) return value.cast<double>();
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::dict>(value)) {
+    json out = json::object();
+    for (const auto& [key, item] : value.cast<py::dict>())
+      out[py::str(key).cast<std::string>()] = to_json(item);
+    return out;
+  }
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    json out = json::array();
+    for (const auto& item : value) out.push_back(to_json(item));
+    return out;
+  }
+  // numpy arrays and scalars (numpy.int64 is no Python int): their Python equivalent.
+  if (py::hasattr(value, "tolist")) return to_json(value.attr("tolist")());
+  throw py::type_error("cannot use a " + py::type::of(value).attr("__name__").cast<std::string>() +
+                       " as a garst value (give numbers, strings, lists and dicts)");
+}
+
+py::object from_json(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null: return py::none();
+    case json::value_t::boolean: return py::bool_(value.get<bool>());
+    case json::value_t::number_integer: return py::int_(value.get<std::int64_t>());
+    case json::value_t::number_unsigned: return py::int_(value.get<std::uint64_t>());
+    case json::value_t::number_float: return py::float_(value.get<double>());
+    case json::value_t::string: return py::str(value.get<std::string>());
+    case json::value_t::array: {
+      py::list out;
+      for (const json& item : value) out.append(from_json(item));
+      return out;
+    }
+    case json::value_t::object: {
+      py::dict out;
+      for (const auto& [key, item] : value.items()) out[py::str(key)] = from_json(item);
+      return out;
+    }
+    default: return py::none();
+  }
+}
+
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+InfeasiblePolicy policy_from_name(const std::string& name) {
+  if (name == "skip") return InfeasiblePolicy::skip;
+  if (name == "visit") return InfeasiblePolicy::visit;
+  throw InputError("policy must be skip or visit (got \"" + one_line(name) + "\")");
+}
+
+EvaluationOptions evaluation_options(const std::string& policy, double kappa) {
+  // The range of --kappa (src/cli/options.hpp): it keeps J = Q + κ·infeasible finite.
+  if (!std::isfinite(kappa) || kappa < 0 || kappa > 1e12)
+    throw InputError("kappa must be a finite number in [0, 1e12] (got " + std::to_string(kappa) +
+                     ")");
+  return {policy_from_name(policy), kappa};
+}
+
+}  // namespace garst::python

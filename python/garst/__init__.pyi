@@ -1,0 +1,187 @@
+# Type stubs of the garst package (the compiled _garst re-exported, and the pure-Python helpers).
+from typing import Any, Callable, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence, Tuple, Union, overload
+
+import numpy as np
+
+__version__: str
+
+class InputError(ValueError):
+    """Bad input: the one-line message `garst` prints after "error: "."""
+
+class Uav:
+    x: float
+    y: float
+    speed: Optional[float]
+    quench_rate: Optional[float]
+    id: str
+    available_s: float
+    lost_s: Optional[float]
+
+class Fire:
+    x: float
+    y: float
+    initial_area: float
+    radius: Optional[float]
+    spread_rate: Optional[float]
+    id: str
+    appears_s: float
+
+Row = Union[Sequence[float], Mapping[str, Any]]
+
+class Scenario:
+    @overload
+    def __init__(self, doc: Mapping[str, Any]) -> None: ...
+    @overload
+    def __init__(self, *, fires: Union[Sequence[Row], np.ndarray], uavs: Union[Sequence[Row], np.ndarray],
+                 speed: float = 20.0, quench_rate: float = 20.0, spread_rate: float = 0.07,
+                 area: Optional[Union[Tuple[float, float], Mapping[str, float]]] = None,
+                 name: str = "") -> None: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def num_fires(self) -> int: ...
+    @property
+    def num_uavs(self) -> int: ...
+    @property
+    def fires(self) -> List[Fire]: ...
+    @property
+    def uavs(self) -> List[Uav]: ...
+    @property
+    def mission_speed(self) -> float: ...
+    @property
+    def mission_quench_rate(self) -> float: ...
+    @property
+    def mission_spread_rate(self) -> float: ...
+    @property
+    def area(self) -> Optional[Tuple[float, float]]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_json(self) -> str: ...
+    def save(self, path: str) -> None: ...
+    def deadline(self, uav: int, fire: int) -> float: ...
+    def critical_area(self, uav: int, fire: int) -> float: ...
+    def flight_time_from_start(self, uav: int, fire: int) -> float: ...
+    def distance(self, from_fire: int, to_fire: int) -> float: ...
+    def area_at(self, fire: int, t: float) -> float: ...
+
+class Metrics:
+    success: bool
+    infeasible: int
+    total_quench_time_s: float
+    completion_time_s: float
+    mean_fer: float
+    J: float
+    def to_dict(self) -> Dict[str, Any]: ...
+
+class Task:
+    uav: int
+    fire: int
+    start_s: float
+    start_area_m2: float
+    quench_s: float
+    end_s: float
+    feasible: bool
+
+class Schedule:
+    def __len__(self) -> int: ...
+    def __getitem__(self, k: int) -> Task: ...
+    def __iter__(self) -> Iterator[Task]: ...
+    def to_numpy(self) -> np.ndarray:
+        """Structured array: uav, fire, start_s, start_area_m2, quench_s, end_s, feasible."""
+
+class Evaluation:
+    metrics: Metrics
+    @property
+    def schedule(self) -> Schedule: ...
+    @property
+    def objective(self) -> Tuple[int, float]: ...
+
+class GenerationRecord:
+    generation: int
+    best_J: float
+    mean_J: float
+    feasible: int
+    population: int
+
+class SolveReport:
+    stopped_by_time_limit: bool
+    stopped_by_evaluation_limit: bool
+    interrupted: bool
+    proven_optimal: Optional[bool]
+    iterations: Optional[int]
+    evaluations: Optional[int]
+    initial_population: Optional[GenerationRecord]
+    final_population: Optional[GenerationRecord]
+    @property
+    def extra(self) -> Dict[str, Any]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+class Result:
+    solver: str
+    seed: int
+    runtime_s: float
+    routes: List[List[int]]
+    evaluation: Evaluation
+    history: List[GenerationRecord]
+    report: SolveReport
+    scenario: Scenario
+    @property
+    def metrics(self) -> Metrics: ...
+    @property
+    def schedule(self) -> Schedule: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def save(self, path: str) -> None: ...
+
+class OptionInfo:
+    name: str
+    type: str
+    min: float
+    max: float
+    default: str
+    help: str
+
+class SolverInfo:
+    name: str
+    summary: str
+    options: List[OptionInfo]
+
+Routes = Sequence[Sequence[int]]
+
+def generate(*, fires: int, uavs: int, seed: int = 1, width: float = 1000.0, height: float = 1000.0,
+             radius_min: float = 5.0, radius_max: float = 15.0, speed: float = 20.0,
+             quench_rate: float = 20.0, spread_rate: float = 0.07, late_fires: int = 0,
+             appear_window: float = 600.0, spot_distance: float = 200.0, uav_losses: int = 0,
+             loss_window: float = 600.0) -> Scenario: ...
+def load(path: str) -> Scenario: ...
+def load_routes(path: str, scenario: Scenario) -> List[List[int]]: ...
+def save(scenario: Scenario, path: str) -> None: ...
+def evaluate(scenario: Scenario, routes: Routes, *, policy: str = "skip", kappa: float = 1e6) -> Evaluation: ...
+def solve(scenario: Scenario, *, solver: str = "memetic", seed: int = 1,
+          time_limit: Optional[float] = None, threads: int = 1,
+          options: Optional[Mapping[str, Union[int, float, bool]]] = None,
+          initial_routes: Optional[Routes] = None, evaluation_limit: int = 0,
+          policy: str = "skip", kappa: float = 1e6, progress: bool = False) -> Result: ...
+def solvers() -> List[SolverInfo]: ...
+
+class Svg(str):
+    def _repr_svg_(self) -> str: ...
+    def save(self, path: str) -> None: ...
+
+Plan = Union[Result, Evaluation, Routes]
+def route_map(scenario: Scenario, plan: Plan, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
+def gantt(scenario: Scenario, plan: Plan, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
+def areas(scenario: Scenario, plan: Plan, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
+def convergence(result_or_history: Union[Result, Sequence[GenerationRecord]], title: str = "") -> Svg: ...
+
+PythonSolver = Callable[[Scenario, int], Routes]
+
+class Comparison:
+    solver: str
+    seed: int
+    metrics: Metrics
+    runtime_s: float
+    routes: List[List[int]]
+
+def compare(scenario: Scenario, solvers: Union[Mapping[str, Union[str, PythonSolver]], Iterable[str]], *,
+            seeds: Iterable[int] = (1,), time_limit: Optional[float] = None,
+            options: Optional[Mapping[str, Mapping[str, Any]]] = None, policy: str = "skip",
+            kappa: float = 1e6) -> List[Comparison]: ...

@@ -1,0 +1,101 @@
+"""The Python-side API: generation like `garst generate`, scenarios from lists, dicts and numpy
+arrays, save/load round trips, the solver catalogue, results and views."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import garst
+
+
+def test_generate_is_garst_generate(cli):
+    made = garst.generate(fires=12, uavs=4, seed=9)
+    doc = json.loads(cli("generate", "--fires", 12, "--uavs", 4, "--seed", 9).stdout)
+    assert made.to_dict() == doc
+    dynamic = garst.generate(fires=6, uavs=3, seed=4, late_fires=3, uav_losses=1)
+    doc = json.loads(cli("generate", "--fires", 6, "--uavs", 3, "--seed", 4, "--late-fires", 3,
+                         "--uav-losses", 1).stdout)
+    assert dynamic.to_dict() == doc
+
+
+def test_rows_dicts_and_arrays_agree():
+    fires = [(100.0, 200.0, 5.0), (300.0, 50.0, 8.0)]
+    uavs = [(0.0, 0.0), (500.0, 500.0)]
+    from_rows = garst.Scenario(fires=fires, uavs=uavs, area=(1000, 1000), name="t")
+    from_arrays = garst.Scenario(fires=np.array(fires), uavs=np.array(uavs), area=(1000, 1000),
+                                 name="t")
+    from_doc = garst.Scenario({
+        "name": "t", "area": {"width": 1000, "height": 1000}, "speed": 20, "quench_rate": 20,
+        "spread_rate": 0.07, "fires": [{"x": x, "y": y, "radius": r} for x, y, r in fires],
+        "uavs": [{"x": x, "y": y} for x, y in uavs]})
+    assert from_rows.to_dict() == from_arrays.to_dict() == from_doc.to_dict()
+    assert from_rows.num_fires == 2 and from_rows.num_uavs == 2
+    assert from_rows.fires[1].initial_area == pytest.approx(math.pi * 64)
+    assert [u.id for u in from_rows.uavs] == ["uav-0", "uav-1"]
+    assert from_rows.area == (1000, 1000)
+
+
+def test_physics_by_hand():
+    # One UAV at the origin, one fire 200 m away: flight 10 s at 20 m/s; the fire's area after t s
+    # is pi·(r + φs·t)² (docs/model.md).
+    s = garst.Scenario(fires=[(200, 0, 5)], uavs=[(0, 0)])
+    assert s.flight_time_from_start(0, 0) == pytest.approx(10.0)
+    assert s.area_at(0, 100.0) == pytest.approx(math.pi * (5 + 0.07 * 100) ** 2)
+    # A_c = (φq / (K·φs))² with K = 2·sqrt(pi) (include/garst/model/physics.hpp).
+    assert s.critical_area(0, 0) == pytest.approx((20 / (2 * math.sqrt(math.pi) * 0.07)) ** 2)
+
+
+def test_save_load_round_trip(tmp_path):
+    s = garst.generate(fires=5, uavs=2, seed=1)
+    path = tmp_path / "s.json"
+    garst.save(s, str(path))
+    assert garst.load(str(path)).to_dict() == s.to_dict()
+    with pytest.raises(garst.InputError, match="JSON only"):
+        s.save(str(tmp_path / "s.geojson"))
+
+
+def test_catalogue_is_garst_solvers(cli):
+    listed = json.loads(cli("solvers", "--json").stdout)
+    mine = [{"name": s.name, "summary": s.summary,
+             "options": [{"name": o.name, "type": o.type, "min": o.min, "max": o.max,
+                          "default": o.default, "help": o.help} for o in s.options]}
+            for s in garst.solvers()]
+    assert mine == listed
+
+
+def test_result_is_typed(data, tmp_path):
+    s = garst.load(str(data / "paper-n15.json"))
+    r = garst.solve(s, solver="memetic", seed=1, evaluation_limit=2000)
+    assert isinstance(r.metrics.success, bool)
+    assert isinstance(r.metrics.total_quench_time_s, float)
+    assert isinstance(r.report.evaluations, int) and r.report.evaluations > 0
+    assert not r.report.stopped_by_time_limit
+    assert r.history and isinstance(r.history[0], garst.GenerationRecord)
+    assert "memetic" in repr(r) and "J=" in repr(r)
+    # The metrics are the evaluator's for these routes, and the solution file reads back.
+    assert garst.evaluate(s, r.routes).metrics == r.metrics
+    r.save(str(tmp_path / "sol.json"))
+    assert garst.load_routes(str(tmp_path / "sol.json"), s) == r.routes
+
+
+def test_time_limit_reported(data):
+    s = garst.load(str(data / "paper-n25.json"))
+    r = garst.solve(s, solver="memetic", seed=1, time_limit=0.2)
+    assert r.report.stopped_by_time_limit
+
+
+def test_warm_start_is_never_worse(data):
+    s = garst.load(str(data / "paper-n15.json"))
+    start = garst.solve(s, solver="greedy")
+    r = garst.solve(s, solver="random", seed=2, evaluation_limit=50, initial_routes=start.routes)
+    assert r.evaluation.objective <= start.evaluation.objective
+
+
+def test_svg_views(data):
+    s = garst.load(str(data / "paper-n15.json"))
+    r = garst.solve(s, solver="memetic", seed=1, evaluation_limit=500)
+    for view in (garst.route_map(s, r), garst.gantt(s, r.routes), garst.areas(s, r.evaluation),
+                 garst.convergence(r)):
+        assert isinstance(view, str) and "<svg" in view and view._repr_svg_() == view

@@ -1,0 +1,112 @@
+"""Bad input from Python raises garst.InputError (a ValueError) with the one-line message the
+command line prints after "error: ", the file name replaced by what took its place."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import garst
+from conftest import write_json
+
+GOOD_UAVS = [(0, 0), (100, 100)]
+
+
+def cli_error(cli, *args):
+    done = cli(*args, check=False)
+    assert done.returncode == 2, done
+    line = done.stderr.strip().splitlines()[-1]
+    assert line.startswith("error: ")
+    return line[len("error: "):]
+
+
+def test_input_error_is_value_error():
+    assert issubclass(garst.InputError, ValueError)
+
+
+@pytest.mark.parametrize("radius", [math.nan, math.inf, np.float64("nan")])
+def test_non_finite_radius(radius):
+    with pytest.raises(garst.InputError) as caught:
+        garst.Scenario(fires=[(10, 10, 5), (20, 20, radius)], uavs=GOOD_UAVS)
+    shown = {"nan": "NaN", "inf": "inf"}[str(float(radius))]
+    assert str(caught.value) == f"scenario: fires[1].radius must be finite (got {shown})"
+
+
+def test_nan_in_a_numpy_array():
+    fires = np.array([[10.0, 10.0, 5.0], [20.0, 20.0, np.nan]])
+    with pytest.raises(garst.InputError, match=r"^scenario: fires\[1\]\.radius must be finite"):
+        garst.Scenario(fires=fires, uavs=np.array(GOOD_UAVS, dtype=float))
+
+
+def test_same_message_as_the_file_reader(cli, tmp_path):
+    # A negative radius: the file reader's message, after the file name, is the Python one.
+    doc = {"speed": 20, "quench_rate": 20, "spread_rate": 0.07,
+           "uavs": [{"x": 0, "y": 0}], "fires": [{"x": 1, "y": 2, "radius": -2}]}
+    path = write_json(tmp_path / "bad.json", doc)
+    from_cli = cli_error(cli, "solve", path, "-q", "-o", tmp_path / "out.json")
+    with pytest.raises(garst.InputError) as caught:
+        garst.Scenario(doc)
+    assert from_cli == f"{path}: " + str(caught.value)[len("scenario: "):]
+    with pytest.raises(garst.InputError) as loaded:
+        garst.load(str(path))
+    assert str(loaded.value) == from_cli
+    assert not (tmp_path / "out.json").exists()
+
+
+def test_fire_twice_in_routes(cli, tmp_path, data):
+    path = data / "paper-n15.json"
+    s = garst.load(str(path))
+    routes = [[0, 1], [2, 0]] + [[] for _ in range(s.num_uavs - 2)]
+    solution = write_json(tmp_path / "sol.json", {"routes": routes})
+    from_cli = cli_error(cli, "evaluate", path, solution)
+    with pytest.raises(garst.InputError) as caught:
+        garst.evaluate(s, routes)
+    assert str(caught.value) == "evaluate: routes[1][1] names fire 0 twice"
+    assert from_cli == f"{solution}: routes[1][1] names fire 0 twice"
+
+
+def test_bad_routes_shapes(data):
+    s = garst.load(str(data / "paper-n15.json"))
+    with pytest.raises(garst.InputError, match="one list per UAV"):
+        garst.evaluate(s, [[0]])
+    with pytest.raises(garst.InputError, match=r"routes\[0\]\[0\] must be a fire index in \[0, 15\)"):
+        garst.evaluate(s, [[99]] + [[] for _ in range(s.num_uavs - 1)])
+    with pytest.raises(garst.InputError, match=r"routes\[0\]\[0\] must be a fire index"):
+        garst.evaluate(s, [[1.5]] + [[] for _ in range(s.num_uavs - 1)])
+
+
+def test_unknown_solver_option(cli, tmp_path, data):
+    path = data / "paper-n15.json"
+    s = garst.load(str(path))
+    from_cli = cli_error(cli, "solve", path, "--option", "bogus=1", "-o", tmp_path / "o.json")
+    with pytest.raises(garst.InputError) as caught:
+        garst.solve(s, options={"bogus": 1})
+    assert str(caught.value) == from_cli
+    # A value out of range, and a solver that does not exist.
+    from_cli = cli_error(cli, "solve", path, "--option", "population=0", "-o", tmp_path / "o.json")
+    with pytest.raises(garst.InputError) as caught:
+        garst.solve(s, options={"population": 0})
+    assert str(caught.value) == from_cli
+    from_cli = cli_error(cli, "solve", path, "--solver", "nope", "-o", tmp_path / "o.json")
+    with pytest.raises(garst.InputError) as caught:
+        garst.solve(s, solver="nope")
+    assert str(caught.value) in from_cli
+
+
+def test_other_bad_arguments(data):
+    s = garst.load(str(data / "paper-n15.json"))
+    with pytest.raises(garst.InputError, match="policy must be skip or visit"):
+        garst.evaluate(s, [[] for _ in range(s.num_uavs)], policy="maybe")
+    with pytest.raises(garst.InputError, match="time_limit"):
+        garst.solve(s, time_limit=math.nan)
+    with pytest.raises(garst.InputError, match="fires must be a count"):
+        garst.generate(fires=0, uavs=2)
+    with pytest.raises(garst.InputError, match=r"uavs\[0\] must be \(x, y\)"):
+        garst.Scenario(fires=[(1, 2, 3)], uavs=[(1, 2, 3)])
+    with pytest.raises(garst.InputError, match="no-such-file"):
+        garst.load("no-such-file.json")
+    with pytest.raises(IndexError):
+        s.deadline(99, 0)
+    with pytest.raises(TypeError):
+        garst.Scenario(fires=[(1, 2, object())], uavs=GOOD_UAVS)
