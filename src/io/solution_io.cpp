@@ -86,6 +86,7 @@ json history_to_json(const std::vector<GenerationRecord>& history) {
 json report_to_json(const SolveReport& report) {
   json info = {{"stopped_by_time_limit", report.stopped_by_time_limit}};
   if (report.stopped_by_evaluation_limit) info["stopped_by_evaluation_limit"] = true;
+  if (report.interrupted) info["interrupted"] = true;
   if (report.proven_optimal) info["proven_optimal"] = *report.proven_optimal;
   if (report.iterations) info["iterations"] = *report.iterations;
   if (report.evaluations) info["evaluations"] = *report.evaluations;
@@ -93,6 +94,13 @@ json report_to_json(const SolveReport& report) {
   if (report.final_population) info["final"] = generation_to_json(*report.final_population);
   for (const auto& [key, value] : report.extra.items()) info[key] = value;
   return info;
+}
+
+json certificate_to_json(const PlanCertificate& c) {
+  return {{"unserved_at_least", c.unserved_at_least},
+          {"quench_time_s_at_least", c.quench_time_s_at_least},
+          {"gap", c.gap},
+          {"method", c.method}};
 }
 
 json solution_to_json(const SolutionRecord& r) {
@@ -110,6 +118,7 @@ json solution_to_json(const SolutionRecord& r) {
   doc["schedule"] = schedule_to_json(*r.scenario, r.evaluation->schedule);
   if (r.history && !r.history->empty()) doc["history"] = history_to_json(*r.history);
   if (r.report) doc["info"] = report_to_json(*r.report);
+  if (r.bound) doc["bound"] = certificate_to_json(*r.bound);
   return doc;
 }
 
