@@ -23,17 +23,6 @@ namespace garst::python {
 
 namespace {
 
-// TEMP until the lead's SolveOptions::interrupt is merged: whether the solvers honour a stop flag.
-template <class O>
-constexpr bool kHasInterrupt = requires(O o, const std::atomic<bool>* flag) {
-  o.interrupt = flag;
-};
-constexpr bool kInterruptible = kHasInterrupt<SolveOptions>;
-template <class O>
-void set_interrupt(O& o, std::atomic<bool>* flag) {
-  if constexpr (requires { o.interrupt = flag; }) o.interrupt = flag;
-}
-
 // A solve as Python sees it: the solution file's content, typed.
 struct Result {
   std::string solver;
@@ -106,7 +95,7 @@ Result solve(const py::object& scenario_object, const std::string& solver_name, 
     o.initial_routes = routes_from_python(initial_routes, scenario, "initial_routes");
   if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   std::atomic<bool> stop{false};
-  set_interrupt(o, &stop);  // TEMP until the lead's SolveOptions::interrupt is merged
+  o.interrupt = &stop;
 
   Result r;
   r.solver = solver->name();
@@ -142,6 +131,7 @@ void bind_report(py::module_& m) {
   py::class_<SolveReport>(m, "SolveReport", "What the solver reports beside the plan")
       .def_readonly("stopped_by_time_limit", &SolveReport::stopped_by_time_limit)
       .def_readonly("stopped_by_evaluation_limit", &SolveReport::stopped_by_evaluation_limit)
+      .def_readonly("interrupted", &SolveReport::interrupted, "Ctrl-C cut the run (best so far)")
       .def_readonly("proven_optimal", &SolveReport::proven_optimal)
       .def_readonly("iterations", &SolveReport::iterations)
       .def_readonly("evaluations", &SolveReport::evaluations)
@@ -205,7 +195,6 @@ void bind_catalogue(py::module_& m) {
 }  // namespace
 
 void bind_solve(py::module_& m) {
-  m.attr("_interruptible") = kInterruptible;
   bind_report(m);
   bind_result(m);
   bind_catalogue(m);

@@ -13,7 +13,6 @@ import garst
 
 
 @pytest.mark.skipif(not hasattr(signal, "SIGINT"), reason="needs SIGINT")
-@pytest.mark.skipif(not garst._garst._interruptible, reason="TEMP: SolveOptions::interrupt not merged")
 def test_sigint_stops_a_long_memetic_solve():
     s = garst.generate(fires=60, uavs=6, seed=2)
     sent = {}
@@ -25,8 +24,9 @@ def test_sigint_stops_a_long_memetic_solve():
     timer = threading.Timer(0.5, interrupt)
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        # Without the interrupt this runs for its whole time limit.
-        garst.solve(s, solver="memetic", seed=1, time_limit=120)
+        # Without the interrupt this runs for its whole time limit (no other stopping rule).
+        garst.solve(s, solver="memetic", seed=1, time_limit=120,
+                    options={"max_iterations": 10**12, "stop_after": 10**12})
     stopped = time.monotonic()
     timer.join()
     print(f"stopped {stopped - sent['at']:.3f} s after SIGINT")
