@@ -14,7 +14,7 @@ packages=(
   libopenmpi-dev openmpi-bin  # docs/cluster.md: studies over MPI processes (optional at build)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
   clang-format-14 clang-tidy-14  # scripts/lint.sh: version 14, as .clang-format is tuned for it
-  pybind11-dev python3-dev python3-pytest python3-numpy  # the Python module and its tests (docs/python.md)
+  pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib  # the Python module and its tests (docs/python.md)
 )
 
 missing=()

@@ -415,7 +415,7 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
 
 std::vector<UavSetCost> exact_uav_sets(const Scenario& scenario, int uav,
                                        const ExactLimits& limits) {
-  Budget budget(limits, kInf);
+  Budget budget(limits, Stopwatch{});
   std::int64_t labels = 0;
   try {
     const UavSets sets = single_uav_sets(scenario, uav, budget, labels);
