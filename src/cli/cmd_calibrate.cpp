@@ -6,6 +6,7 @@
 #include "garst/io/solution_io.hpp"
 #include "garst/io/study_io.hpp"
 #include "garst/study/calibration.hpp"
+#include "garst/util/error.hpp"
 #include "options.hpp"
 
 namespace garst::cli {
@@ -77,6 +78,10 @@ void add_calibrate(CLI::App& app) {
                   "Write every point (spread rate, score, pooled rows) as JSON");
   add_evaluation_options(*cmd, args->options.study.solve.evaluation);
   cmd->callback([args] {
+    io::check_output_paths({args->json_out});
+    // Its table is printed on stdout as the points are scored, so stdout cannot carry the JSON.
+    if (io::is_stdio(args->json_out))
+      throw InputError("calibrate prints its table on stdout: give --json a file, not -");
     args->options.spread_rates = spread_rate_grid(args->from, args->to, args->step);
     print_header();
     const CalibrationResult r = calibrate_spread_rate(args->options, print_point);

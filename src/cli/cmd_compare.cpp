@@ -15,6 +15,7 @@
 #include "garst/util/error.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
+#include "summary.hpp"
 
 namespace garst::cli {
 
@@ -109,6 +110,7 @@ void add_compare(CLI::App& app) {
   add_dynamic_options(*cmd, *dynamic);
   add_online_option(*cmd, args->options.online);
   cmd->callback([args, dynamic] {
+    io::check_output_paths({args->json_out, args->csv_out}, {args->solver_options.file});
     args->options.dynamic = dynamic->chosen(args->options.generator);
     std::stringstream list(args->solvers);
     for (std::string name; std::getline(list, name, ',');)
@@ -120,10 +122,12 @@ void add_compare(CLI::App& app) {
     args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);
+    std::vector<io::OutputFile> files;
     if (!args->json_out.empty())
-      io::write_file_atomic(args->json_out, io::compare_to_json(r).dump(2) + "\n");
-    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::compare_to_csv(r));
-    std::cout << table(r);
+      files.push_back({args->json_out, io::compare_to_json(r).dump(2) + "\n"});
+    if (!args->csv_out.empty()) files.push_back({args->csv_out, io::compare_to_csv(r)});
+    io::write_outputs(files);  // all or none
+    report_stream({args->json_out, args->csv_out}) << table(r);
   });
 }
 

@@ -23,6 +23,7 @@ void add_evaluate(CLI::App& app) {
   add_evaluation_options(*cmd, args->evaluation);
   cmd->add_flag("--schedule", args->with_schedule, "Also print the schedule");
   cmd->callback([args] {
+    io::check_output_paths({}, {args->scenario, args->solution});  // stdin once at most
     const Scenario scenario(io::read_any_scenario(args->scenario));
     const Routes routes = io::read_routes_file(args->solution, scenario);
     const Evaluation e = evaluate(scenario, routes, args->evaluation);

@@ -36,17 +36,15 @@ void add_generate(CLI::App& app) {
       ->check(finite_range(1e-6, 1e3));
   add_area_options(*cmd, args->gen.width, args->gen.height);
   add_dynamic_options(*cmd, args->dynamic);
-  cmd->add_option("-o,--output", args->output, "Output file (default: stdout)");
+  cmd->add_option("-o,--output", args->output, "Output file (default and - : stdout)");
   cmd->callback([args] {
+    io::check_output_paths({args->output});
     Rng rng(args->seed);
     const std::optional<DynamicOptions> dynamic = args->dynamic.chosen(args->gen);
     const ScenarioSpec spec = dynamic ? generate_dynamic_scenario(args->gen, *dynamic, rng)
                                       : generate_scenario(args->gen, rng);
     const std::string text = io::scenario_to_json(spec).dump(2) + "\n";
-    if (args->output.empty())
-      std::cout << text;
-    else
-      io::write_file_atomic(args->output, text);
+    io::write_file_atomic(args->output.empty() ? "-" : args->output, text);
   });
 }
 

@@ -52,8 +52,9 @@ void add_import_firms(CLI::App& app) {
                   "t = 0 of appears_s, YYYY-MM-DD[Thh:mm] (UTC; default: the earliest detection "
                   "kept)")
       ->excludes("--static");
-  cmd->add_option("-o,--output", args->output, "Scenario file (.geojson; default: stdout)");
+  cmd->add_option("-o,--output", args->output, "Scenario file (.geojson; default and - : stdout)");
   cmd->callback([args] {
+    io::check_output_paths({args->output}, {args->csv});
     io::FirmsImport options;
     if (!args->bbox.empty()) options.bbox = parse_bbox(args->bbox, "--bbox");
     if (!args->since.empty()) options.since = parse_firms_time(args->since, "--since");
@@ -71,15 +72,12 @@ void add_import_firms(CLI::App& app) {
         io::firms_to_geojson(io::read_firms_csv(args->csv), options, &report);
     io::parse_geojson_scenario(doc, args->output.empty() ? "<output>"
                                                          : args->output);  // it must read back
-    const std::string text = doc.dump(1) + "\n";
-    if (args->output.empty())
-      std::cout << text;
-    else
-      io::write_file_atomic(args->output, text);
+    const std::string output = args->output.empty() ? "-" : args->output;
+    io::write_file_atomic(output, doc.dump(1) + "\n");
     std::cerr << args->csv << ": " << report.rows << " detections, " << report.kept
               << " kept by the filters, " << report.fires << " fires, " << options.uavs.size()
               << " UAV bases" << appearances(report)
-              << (args->output.empty() ? "" : "; written to " + args->output) << "\n";
+              << (io::is_stdio(output) ? "" : "; written to " + output) << "\n";
   });
 }
 

@@ -12,6 +12,7 @@
 #include "garst/util/error.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
+#include "summary.hpp"
 
 namespace garst::cli {
 
@@ -119,6 +120,7 @@ void add_montecarlo(CLI::App& app) {
   add_dynamic_options(*cmd, args->dynamic);
   add_online_option(*cmd, args->options.online);
   cmd->callback([args] {
+    io::check_output_paths({args->json_out, args->csv_out}, {args->solver_options.file});
     GeneratorOptions g = args->options.generator;
     for (const int n : args->options.fires) {  // the dynamic options' limits hold for every n
       g.fires = n;
@@ -129,12 +131,14 @@ void add_montecarlo(CLI::App& app) {
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
     const MonteCarloResult r = run_montecarlo(args->options);
+    std::vector<io::OutputFile> files;
     if (!args->json_out.empty())
-      io::write_file_atomic(
-          args->json_out,
-          io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
-    if (!args->csv_out.empty()) io::write_file_atomic(args->csv_out, io::montecarlo_to_csv(r));
-    std::cout << table(r);
+      files.push_back(
+          {args->json_out,
+           io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n"});
+    if (!args->csv_out.empty()) files.push_back({args->csv_out, io::montecarlo_to_csv(r)});
+    io::write_outputs(files);  // all or none
+    report_stream({args->json_out, args->csv_out}) << table(r);
   });
 }
 

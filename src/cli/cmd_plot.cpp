@@ -88,6 +88,7 @@ void add_plot(CLI::App& app) {
       ->transform(one_of(views));
   add_evaluation_options(*cmd, args->evaluation);
   cmd->callback([args] {
+    io::check_output_paths({args->output}, {args->scenario, args->solution});
     const std::string svg = draw(args->view, args->scenario, args->solution, args->evaluation);
     io::write_file_atomic(args->output, svg);
     std::cerr << "picture written to " << args->output << "\n";

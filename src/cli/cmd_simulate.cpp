@@ -11,6 +11,7 @@
 #include "garst/solvers/solver.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
+#include "summary.hpp"
 
 namespace garst::cli {
 
@@ -78,6 +79,8 @@ void add_simulate(CLI::App& app) {
   state_at->needs(cmd->get_option("--state"));
   add_plan_options(*cmd, *args);
   cmd->callback([args] {
+    io::check_output_paths({args->output, args->state_output},
+                           {args->scenario, args->solver_options.file});
     const Scenario scenario(io::read_any_scenario(args->scenario));
     finish_plan_options(*args);
     args->options.clairvoyant = !args->no_clairvoyant;
@@ -91,17 +94,20 @@ void add_simulate(CLI::App& app) {
       for (UavSpec& u : known.uavs) u.lost_s.reset();
       state_text = io::state_to_json(known, *result.snapshot).dump(2) + "\n";
     }
-    io::write_file_atomic(args->output, doc.dump(2) + "\n");
-    if (state_text) io::write_file_atomic(args->state_output, *state_text);
+    std::vector<io::OutputFile> files{{args->output, doc.dump(2) + "\n"}};
+    if (state_text) files.push_back({args->state_output, *state_text});
+    io::write_outputs(files);  // all or none
     const Metrics& m = result.metrics;
-    std::cout << "executed: " << (m.success ? "success" : "not every fire put out") << ", "
-              << m.infeasible << " fire(s) never put out, total quench " << m.total_quench_time_s
-              << " s, " << result.replans.size() << " plan(s)\n";
+    std::ostream& report = report_stream({args->output, args->state_output});
+    report << "executed: " << (m.success ? "success" : "not every fire put out") << ", "
+           << m.infeasible << " fire(s) never put out, total quench " << m.total_quench_time_s
+           << " s, " << result.replans.size() << " plan(s)\n";
     if (result.clairvoyant)
-      std::cout << "clairvoyant: " << result.clairvoyant->infeasible
-                << " fire(s) never put out, total quench "
-                << result.clairvoyant->total_quench_time_s << " s\n";
-    std::cerr << "mission written to " << args->output << "\n";
+      report << "clairvoyant: " << result.clairvoyant->infeasible
+             << " fire(s) never put out, total quench " << result.clairvoyant->total_quench_time_s
+             << " s\n";
+    std::cerr << "mission written to " << (io::is_stdio(args->output) ? "stdout" : args->output)
+              << "\n";
   });
 }
 
@@ -116,6 +122,7 @@ void add_replan(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Plan file")->required();
   add_plan_options(*cmd, *args);
   cmd->callback([args] {
+    io::check_output_paths({args->output}, {args->state, args->solver_options.file});
     const io::StateFile file = io::read_state_file(args->state);
     finish_plan_options(*args);
     Rng rng(args->seed);

@@ -7,6 +7,8 @@
 
 #include "commands.hpp"
 #include "garst/io/geojson.hpp"
+#include "garst/io/kml.hpp"
+#include "garst/io/output.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/plot/views.hpp"
@@ -20,16 +22,22 @@ namespace garst::cli {
 
 namespace {
 
-// Without -o the solution goes next to the working directory as <scenario stem>.solution.json.
+// Without -o the solution goes into the working directory as <scenario stem>.solution.json
+// (stdin.solution.json for a scenario read from stdin).
 std::string default_output(const std::string& scenario_path) {
+  if (io::is_stdio(scenario_path)) return "stdin.solution.json";
   return std::filesystem::path(scenario_path).stem().string() + ".solution.json";
+}
+
+std::string where(const std::string& path) {
+  return io::is_stdio(path) ? std::string("stdout") : path;
 }
 
 }  // namespace
 
 void add_solve(CLI::App& app) {
   struct Args {
-    std::string scenario, output, svg, geojson, initial, solver = "memetic";
+    std::string scenario, output, svg, geojson, kml, initial, solver = "memetic";
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false;
@@ -39,7 +47,7 @@ void add_solve(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
       "solve", "Plan routes and schedules; print a summary and write the solution JSON");
-  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson (- : stdin)")->required();
   std::string names;
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--solver", args->solver, "Solver: " + names)->capture_default_str();
@@ -54,7 +62,7 @@ void add_solve(CLI::App& app) {
       ->capture_default_str()
       ->check(finite_range(1, 256));
   cmd->add_option("-o,--output", args->output,
-                  "Solution file (default: <scenario stem>.solution.json)");
+                  "Solution file (default: <scenario stem>.solution.json; - : stdout)");
   cmd->add_option("--svg", args->svg, "Also draw the route map to this SVG file");
   cmd->add_option(
          "--comm-radius", args->comm_radius,
@@ -63,13 +71,19 @@ void add_solve(CLI::App& app) {
   add_solver_options(*cmd, args->solver_options, false);
   cmd->add_option("--geojson", args->geojson,
                   "Also write the plan as GeoJSON (needs a .geojson scenario)");
+  cmd->add_option("--kml", args->kml,
+                  "Also write the plan as KML for Google Earth (needs a .geojson scenario)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
+    const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
+    // Every output is checked before any work (docs/cli.md#atomic-output).
+    io::check_output_paths({output, args->svg, args->geojson, args->kml},
+                           {args->scenario, args->initial, args->solver_options.file});
     io::GeoContext geo;
     const Scenario scenario(io::read_any_scenario(args->scenario, &geo));
-    if (!args->geojson.empty() && !geo.projection)
-      throw InputError("--geojson needs a .geojson scenario (got " + args->scenario + ")");
+    if (!args->geojson.empty()) io::require_projection(geo, "--geojson");
+    if (!args->kml.empty()) io::require_projection(geo, "--kml");
     // Checked here against the scenario, so that a bad file is an InputError naming it.
     if (!args->initial.empty())
       args->options.initial_routes = io::read_routes_file(args->initial, scenario);
@@ -84,22 +98,27 @@ void add_solve(CLI::App& app) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
 
-    const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
     const nlohmann::json doc =
         io::solution_to_json({solver->name(), args->seed, runtime, &scenario, &result.routes,
                               &result.history, &result.report, &evaluation});
-    io::write_file_atomic(output, doc.dump(2) + "\n");
+    std::vector<io::OutputFile> files{{output, doc.dump(2) + "\n"}};
     if (!args->svg.empty())
-      io::write_file_atomic(args->svg, plot::route_map_svg(scenario, evaluation,
-                                                           {args->options.evaluation.policy,
-                                                            args->options.evaluation.kappa}));
-    if (!args->geojson.empty()) {
-      io::write_plan_geojson(args->geojson, scenario, geo, evaluation,
-                             {solver->name(), args->seed});
-      std::cerr << "plan written to " << args->geojson << "\n";
+      files.push_back({args->svg, plot::route_map_svg(scenario, evaluation,
+                                                      {args->options.evaluation.policy,
+                                                       args->options.evaluation.kappa})});
+    if (!args->geojson.empty() || !args->kml.empty()) {
+      const nlohmann::json plan =
+          io::plan_to_geojson(scenario, geo, evaluation, {solver->name(), args->seed});
+      if (!args->geojson.empty()) files.push_back({args->geojson, plan.dump(1) + "\n"});
+      if (!args->kml.empty()) files.push_back({args->kml, io::plan_geojson_to_kml(plan)});
     }
-    if (!args->quiet) print_summary(std::cout, scenario, evaluation, solver->name(), runtime);
-    std::cerr << "solution written to " << output << "\n";
+    io::write_outputs(files);  // all or none
+    for (const std::string& plan_file : {args->geojson, args->kml})
+      if (!plan_file.empty()) std::cerr << "plan written to " << where(plan_file) << "\n";
+    if (!args->quiet)
+      print_summary(report_stream({output, args->svg, args->geojson, args->kml}), scenario,
+                    evaluation, solver->name(), runtime);
+    std::cerr << "solution written to " << where(output) << "\n";
   });
 }
 

@@ -1,8 +1,12 @@
 #include "summary.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <string>
 #include <vector>
+
+#include "garst/io/output.hpp"
 
 namespace garst::cli {
 
@@ -13,6 +17,11 @@ std::string format(const char* fmt, auto... values) {
   return buffer;
 }
 }  // namespace
+
+std::ostream& report_stream(const std::vector<std::string>& outputs) {
+  const bool taken = std::any_of(outputs.begin(), outputs.end(), io::is_stdio);
+  return taken ? std::cerr : std::cout;
+}
 
 void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
                    const std::string& solver, double runtime_s) {

@@ -2,6 +2,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "garst/schedule/evaluator.hpp"
 
@@ -9,6 +10,10 @@ namespace garst::cli {
 
 // The readable summary of `garst solve`: one line per UAV with its route, one line per task,
 // then the metrics.
+// Where a command's readable report goes: stdout, or stderr when one of its `outputs` is "-"
+// (stdout then carries that file alone, e.g. `garst solve s.json -o - | jq`; docs/cli.md).
+std::ostream& report_stream(const std::vector<std::string>& outputs);
+
 void print_summary(std::ostream& out, const Scenario& scenario, const Evaluation& evaluation,
                    const std::string& solver, double runtime_s);
 

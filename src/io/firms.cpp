@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -14,6 +15,8 @@
 #include <unordered_map>
 
 #include "garst/io/geojson.hpp"
+#include "garst/io/json_fields.hpp"
+#include "garst/io/output.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/text.hpp"
@@ -236,6 +239,9 @@ FirmsTable parse_firms_csv(std::string_view text, const std::string& file) {
 }
 
 FirmsTable read_firms_csv(const std::string& path) {
+  if (is_stdio(path))
+    return parse_firms_csv(read_stream_capped(std::cin, input_label(path), kMaxFirmsBytes),
+                           input_label(path));
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path + ": is a directory, not a file");
@@ -529,9 +535,8 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
   for (std::size_t k = 0; k < options.uavs.size(); ++k)
     features.push_back(uav_feature(options.uavs[k], k));
   if (report) *report = {table.rows, kept.size(), clusters.size(), t0, last_appears};
-  return {{"type", "FeatureCollection"},
-          {"properties", mission_properties(table, options, kept.size(), t0)},
-          {"features", features}};
+  features.push_back(mission_feature(mission_properties(table, options, kept.size(), t0)));
+  return feature_collection(std::move(features));
 }
 
 }  // namespace garst::io

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -85,18 +86,69 @@ UavSpec parse_uav_properties(const Fields& p) {
   return uav;
 }
 
-void parse_mission(const json& doc, const Fields& top, const std::string& file,
-                   ScenarioSpec& spec) {
-  spec.speed = kDefaultSpeed;
-  spec.quench_rate = kDefaultQuenchRate;
-  spec.spread_rate = kDefaultSpreadRate;
-  spec.name = std::filesystem::path(file).stem().string();
-  if (!top.has("properties") || doc.at("properties").is_null()) return;  // RFC 7946 allows null
-  const Fields mission(top.object("properties"), file, "properties");
-  spec.name = mission.optional_string("name").value_or(spec.name);
-  spec.speed = mission.optional_positive("speed").value_or(kDefaultSpeed);
-  spec.quench_rate = mission.optional_positive("quench_rate").value_or(kDefaultQuenchRate);
-  spec.spread_rate = mission.optional_positive("spread_rate").value_or(kDefaultSpreadRate);
+// The mission parameters as the file gives them: the "mission" feature's properties (written
+// by garst since RFC 7946 §7.1 forbids collection properties), else, for files written before,
+// the collection's "properties". Values the file leaves out take the mission defaults, each with
+// a warning when the scenario uses it (docs/geo.md).
+struct MissionValues {
+  std::optional<std::string> name;
+  std::optional<double> speed, quench_rate, spread_rate;
+  std::string where;  // "features[7].properties" or "properties", for the warnings
+};
+
+MissionValues parse_mission_fields(const Fields& mission, std::string where) {
+  MissionValues m;
+  // GDAL's KML reader hands a Placemark's <name> back as "Name".
+  m.name = mission.optional_string(mission.has("name") ? "name" : "Name");
+  m.speed = mission.optional_positive("speed");
+  m.quench_rate = mission.optional_positive("quench_rate");
+  m.spread_rate = mission.optional_positive("spread_rate");
+  m.where = std::move(where);
+  return m;
+}
+
+// GIS tools fill every field of their table on every feature, with null where a feature has no
+// value (ogr2ogr via GeoPackage): a null property is read as an absent one.
+json without_nulls(const json& properties) {
+  if (!properties.is_object()) return properties;
+  json out = json::object();
+  for (const auto& [key, value] : properties.items())
+    if (!value.is_null()) out[key] = value;
+  return out;
+}
+
+std::optional<MissionValues> parse_collection_properties(const json& doc, const Fields& top,
+                                                         const std::string& file) {
+  if (!top.has("properties") || doc.at("properties").is_null()) return std::nullopt;
+  top.object("properties");  // an object, or the error names it
+  const json properties = without_nulls(doc.at("properties"));
+  return parse_mission_fields(Fields(properties, file, "properties"), "properties");
+}
+
+void warn_default(std::vector<std::string>& warnings, const std::string& file,
+                  const MissionValues& m, const char* field, double value, const char* unit) {
+  warnings.push_back(file + ": " + field + " is not given (" +
+                     (m.where.empty() ? std::string("no mission feature") : "not in " + m.where) +
+                     "): using the default " + format_number(value, "%g") + " " + unit);
+}
+
+void apply_mission(const MissionValues& m, const std::string& file, ScenarioSpec& spec,
+                   std::vector<std::string>& warnings) {
+  spec.name = m.name.value_or(std::filesystem::path(file).stem().string());
+  spec.speed = m.speed.value_or(kDefaultSpeed);
+  spec.quench_rate = m.quench_rate.value_or(kDefaultQuenchRate);
+  spec.spread_rate = m.spread_rate.value_or(kDefaultSpreadRate);
+  // A default no UAV or fire uses (each sets its own) changes nothing and is not worth a warning.
+  auto any = [](const auto& list, auto has_own) {
+    return std::any_of(list.begin(), list.end(), [&](const auto& x) { return !has_own(x); });
+  };
+  if (!m.speed && any(spec.uavs, [](const UavSpec& u) { return u.speed.has_value(); }))
+    warn_default(warnings, file, m, "speed", kDefaultSpeed, "m/s");
+  if (!m.quench_rate && any(spec.uavs, [](const UavSpec& u) { return u.quench_rate.has_value(); }))
+    warn_default(warnings, file, m, "quench_rate", kDefaultQuenchRate, "m^2/s");
+  if (!m.spread_rate &&
+      any(spec.fires, [](const FireSpec& f) { return f.spread_rate.has_value(); }))
+    warn_default(warnings, file, m, "spread_rate", kDefaultSpreadRate, "m/s");
 }
 
 // Ids are unique over all the features, fires and UAVs alike (RFC 7946 makes an id name a
@@ -149,16 +201,28 @@ namespace {
 struct ReadFeatures {
   ScenarioSpec& spec;
   std::vector<GeoPoint> fires, uavs;  // parallel to spec.fires / spec.uavs
+  std::optional<MissionValues> mission;
+  std::size_t mission_feature = 0;
 };
+
+void read_mission_feature(const Fields& properties, const std::string& where, std::size_t k,
+                          ReadFeatures& out) {
+  if (out.mission && out.mission->where != "properties")
+    properties.fail("role", "\"mission\" is given twice (also by " +
+                                feature_path(out.mission_feature) + ")");
+  out.mission = parse_mission_fields(properties, where + ".properties");
+  out.mission_feature = k;
+}
 
 void read_feature(const json& j, const std::string& file, std::size_t k, ReadFeatures& out) {
   const std::string where = feature_path(k);
   const Fields feature(j, file, where);
   const std::string type = required_string(feature, "type");
   if (type != "Feature") feature.fail("type", "must be \"Feature\" (got " + show(type) + ")");
-  const json& properties_json = feature.object("properties");
+  const json properties_json = without_nulls(feature.object("properties"));
   const Fields properties(properties_json, file, where + ".properties");
   const std::string role = required_string(properties, "role");
+  if (role == "mission") return read_mission_feature(properties, where, k, out);
   const GeoPoint point{k, parse_point_geometry(feature, file, where)};
   if (role == "fire") {
     out.spec.fires.push_back(parse_fire_size(properties));
@@ -170,7 +234,7 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
     out.spec.uavs.back().id = parse_id(feature, properties);
     out.uavs.push_back(point);
   } else {
-    properties.fail("role", "must be \"fire\" or \"uav\" (got " + show(role) + ")");
+    properties.fail("role", "must be \"fire\", \"uav\" or \"mission\" (got " + show(role) + ")");
   }
 }
 
@@ -214,20 +278,27 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
   if (type != "FeatureCollection")
     top.fail("type", "must be \"FeatureCollection\" (got " + show(type) + ")");
   ScenarioSpec spec;
-  parse_mission(doc, top, file, spec);
-
-  ReadFeatures read{spec, {}, {}};
+  ReadFeatures read{spec, {}, {}, parse_collection_properties(doc, top, file), 0};
   const json& features = top.array("features", kMaxFeatures);
   for (std::size_t k = 0; k < features.size(); ++k) read_feature(features[k], file, k, read);
   check_counts(top, read);
+  std::vector<std::string> warnings;
+  apply_mission(read.mission.value_or(MissionValues{}), file, spec, warnings);
   settle_feature_ids(spec, read.fires, read.uavs, file);
   LocalProjection projection = place_on_plane(read, file);
-  if (geo) geo->projection = std::move(projection);
+  if (geo) {
+    geo->projection = std::move(projection);
+    geo->warnings = std::move(warnings);
+  }
   return spec;
 }
 
 ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo) {
-  return parse_geojson_scenario(read_json_file(path), path, geo);
+  GeoContext local;
+  GeoContext& context = geo ? *geo : local;
+  ScenarioSpec spec = parse_geojson_scenario(read_json_file(path), input_label(path), &context);
+  for (const std::string& w : context.warnings) std::cerr << "warning: " << one_line(w) << "\n";
+  return spec;
 }
 
 bool is_geojson_path(const std::string& path) {
@@ -237,7 +308,27 @@ bool is_geojson_path(const std::string& path) {
   return ext == ".geojson";
 }
 
+namespace {
+
+// stdin has no name to tell the formats apart: a FeatureCollection is GeoJSON.
+ScenarioSpec read_stdin_scenario(GeoContext* geo) {
+  const json doc = read_json_file("-");
+  const std::string label = input_label("-");
+  if (doc.is_object() && doc.value("type", json()) == "FeatureCollection") {
+    GeoContext local;
+    GeoContext& context = geo ? *geo : local;
+    ScenarioSpec spec = parse_geojson_scenario(doc, label, &context);
+    for (const std::string& w : context.warnings) std::cerr << "warning: " << one_line(w) << "\n";
+    return spec;
+  }
+  if (geo) *geo = GeoContext{};
+  return parse_scenario(doc, label);
+}
+
+}  // namespace
+
 ScenarioSpec read_any_scenario(const std::string& path, GeoContext* geo) {
+  if (is_stdio(path)) return read_stdin_scenario(geo);
   if (is_geojson_path(path)) return read_geojson_scenario(path, geo);
   if (geo) *geo = GeoContext{};
   return read_scenario_file(path);
@@ -323,6 +414,15 @@ json fire_feature(const Scenario& s, const LocalProjection& projection, const Ta
 
 }  // namespace
 
+json mission_feature(json properties) {
+  properties["role"] = "mission";
+  return {{"type", "Feature"}, {"geometry", nullptr}, {"properties", std::move(properties)}};
+}
+
+json feature_collection(json features) {
+  return {{"type", "FeatureCollection"}, {"features", std::move(features)}};
+}
+
 json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation& evaluation,
                      const PlanInfo& info) {
   std::vector<const Task*> task_of(s.num_fires(), nullptr);
@@ -332,21 +432,24 @@ json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation&
     features.push_back(route_feature(s, *geo.projection, evaluation.schedule, i));
   for (int j = 0; j < s.num_fires(); ++j)
     features.push_back(fire_feature(s, *geo.projection, task_of[j], j));
-  json properties = {{"name", s.spec().name},
-                     {"solver", info.solver},
-                     {"seed", info.seed},
-                     {"projection", geo.projection->definition()},
-                     {"metrics", metrics_to_json(evaluation.metrics)}};
-  return {{"type", "FeatureCollection"}, {"properties", properties}, {"features", features}};
+  // Flat properties (GIS tables have no nested fields): the mission, then the metrics.
+  json mission = {{"name", s.spec().name},
+                  {"speed", s.spec().speed},
+                  {"quench_rate", s.spec().quench_rate},
+                  {"spread_rate", s.spec().spread_rate},
+                  {"solver", info.solver},
+                  {"seed", seed_to_json(info.seed)},
+                  {"projection", geo.projection->definition()}};
+  mission.update(metrics_to_json(evaluation.metrics));
+  features.push_back(mission_feature(std::move(mission)));
+  return feature_collection(std::move(features));
 }
 
-void write_plan_geojson(const std::string& path, const Scenario& scenario, const GeoContext& geo,
-                        const Evaluation& evaluation, const PlanInfo& info) {
+void require_projection(const GeoContext& geo, const std::string& option) {
   if (!geo.projection)
-    throw InputError(path +
-                     ": the scenario has no longitude/latitude to draw the plan with (give a "
-                     ".geojson scenario)");
-  write_file_atomic(path, plan_to_geojson(scenario, geo, evaluation, info).dump(1) + "\n");
+    throw InputError(option +
+                     " needs a .geojson scenario: a plain JSON scenario has no longitude/latitude "
+                     "to draw the plan with");
 }
 
 }  // namespace garst::io

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <string_view>
 #include <unordered_set>
 #include <vector>
 
+#include "garst/io/output.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst::io {
@@ -91,9 +93,27 @@ class ParseGuard {
   std::size_t values_ = 0;
 };
 
+}  // namespace
+
+std::string read_stream_capped(std::istream& in, const std::string& file, std::size_t max_bytes) {
+  const std::string too_big =
+      file + ": is larger than the limit of " + std::to_string(max_bytes >> 20) + " MiB";
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes) throw InputError(too_big);
+  }
+  if (in.bad()) throw InputError(file + ": cannot read file");
+  return text;
+}
+
+namespace {
+
 // Reads at most kMaxFileBytes + 1 bytes, so that a huge file or an endless device (/dev/zero) is
 // refused without reading it all.
 std::string read_capped(const std::string& path) {
+  if (is_stdio(path)) return read_stream_capped(std::cin, input_label(path), kMaxFileBytes);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path + ": is a directory, not a file");
@@ -104,14 +124,7 @@ std::string read_capped(const std::string& path) {
     throw InputError(too_big + " (got " + std::to_string(size) + " bytes)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) throw InputError(too_big);
-  }
-  if (in.bad()) throw InputError(path + ": cannot read file");
-  return text;
+  return read_stream_capped(in, path, kMaxFileBytes);
 }
 
 }  // namespace
@@ -132,7 +145,9 @@ json parse_json_text(std::string_view text, const std::string& file) {
   }
 }
 
-json read_json_file(const std::string& path) { return parse_json_text(read_capped(path), path); }
+json read_json_file(const std::string& path) {
+  return parse_json_text(read_capped(path), input_label(path));
+}
 
 Fields::Fields(const json& object, std::string file, std::string where)
     : object_(object), file_(std::move(file)), where_(std::move(where)) {

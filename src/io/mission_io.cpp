@@ -3,6 +3,7 @@
 #include <map>
 
 #include "garst/io/json_fields.hpp"
+#include "garst/io/output.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/util/error.hpp"
@@ -148,7 +149,7 @@ json mission_to_json(const MissionRecord& r) {
   json doc = {{"solver", r.solver},
               {"replan", r.replan},
               {"routes", m.executed_routes(s.num_uavs())},
-              {"seed", r.seed},
+              {"seed", seed_to_json(r.seed)},
               {"tasks", tasks_to_json(s, m.tasks)},
               {"flights", flights_to_json(m.flights)},
               {"replans", replans_to_json(m.replans)},
@@ -176,7 +177,7 @@ StateFile parse_state(const json& doc, const std::string& file) {
 }
 
 StateFile read_state_file(const std::string& path) {
-  return parse_state(read_json_file(path), path);
+  return parse_state(read_json_file(path), input_label(path));
 }
 
 json state_to_json(const ScenarioSpec& scenario, const MissionState& state) {
@@ -218,7 +219,7 @@ json replan_to_json(const ScenarioSpec& scenario, const ReplanResult& plan,
     fire_ids.push_back(route);
   }
   return {{"solver", solver},
-          {"seed", seed},
+          {"seed", seed_to_json(seed)},
           {"routes", plan.routes},
           {"uav_ids", ids},
           {"route_fire_ids", fire_ids},

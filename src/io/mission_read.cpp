@@ -8,6 +8,7 @@
 
 #include "garst/io/json_fields.hpp"
 #include "garst/io/mission_io.hpp"
+#include "garst/io/output.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/util/error.hpp"
 
@@ -189,7 +190,7 @@ MissionResult parse_mission(const json& doc, const std::string& file, const Scen
 }
 
 MissionResult read_mission_file(const std::string& path, const Scenario& scenario) {
-  return parse_mission(read_json_file(path), path, scenario);
+  return parse_mission(read_json_file(path), input_label(path), scenario);
 }
 
 }  // namespace garst::io

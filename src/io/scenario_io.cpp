@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "garst/io/json_fields.hpp"
+#include "garst/io/output.hpp"
 #include "garst/model/ids.hpp"
 #include "garst/util/error.hpp"
 
@@ -117,7 +118,7 @@ ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
 }
 
 ScenarioSpec read_scenario_file(const std::string& path) {
-  return parse_scenario(read_json_file(path), path);
+  return parse_scenario(read_json_file(path), input_label(path));
 }
 
 json scenario_to_json(const ScenarioSpec& spec) {

@@ -1,5 +1,6 @@
 #include "garst/io/solution_io.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,7 +39,25 @@ Routes parse_routes(const json& doc, const std::string& file, const Scenario& sc
 }
 
 Routes read_routes_file(const std::string& path, const Scenario& scenario) {
-  return parse_routes(read_json_file(path), path, scenario);
+  return parse_routes(read_json_file(path), input_label(path), scenario);
+}
+
+json seed_to_json(std::uint64_t seed) {
+  if (seed <= kMaxExactSeed) return seed;
+  return std::to_string(seed);
+}
+
+std::uint64_t parse_seed(const json& value, const std::string& file, const std::string& field) {
+  std::uint64_t seed = 0;
+  if (value.is_number_unsigned()) return value.get<std::uint64_t>();
+  if (value.is_string()) {
+    const std::string& text = value.get_ref<const std::string&>();
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) return seed;
+  }
+  throw InputError(file + ": " + field +
+                   " must be a whole number in [0, 2^64) or its decimal text (got " + show(value) +
+                   ")");
 }
 
 json metrics_to_json(const Metrics& m) {
@@ -61,6 +80,7 @@ json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedul
                    {"start_area_m2", t.start_area_m2},
                    {"quench_s", t.quench_s},
                    {"end_s", t.end_s},
+                   {"deadline_s", scenario.deadline(t.uav, t.fire)},
                    {"feasible", t.feasible}});
   return out;
 }
@@ -96,7 +116,7 @@ json report_to_json(const SolveReport& report) {
 }
 
 json solution_to_json(const SolutionRecord& r) {
-  json doc = {{"solver", r.solver}, {"seed", r.seed}, {"runtime_s", r.runtime_s}};
+  json doc = {{"solver", r.solver}, {"seed", seed_to_json(r.seed)}, {"runtime_s", r.runtime_s}};
   doc["routes"] = *r.routes;
   doc["uav_ids"] = json::array();
   doc["route_fire_ids"] = json::array();
@@ -111,30 +131,6 @@ json solution_to_json(const SolutionRecord& r) {
   if (r.history && !r.history->empty()) doc["history"] = history_to_json(*r.history);
   if (r.report) doc["info"] = report_to_json(*r.report);
   return doc;
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() /
-                       ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + path);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + path);
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path + ": " + ec.message());
-  }
 }
 
 }  // namespace garst::io

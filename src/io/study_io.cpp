@@ -69,7 +69,7 @@ json compare_to_json(const CompareResult& r) {
   for (const CompareRun& run : r.runs) {
     json j = {{"instance", r.instance_names[run.instance]},
               {"solver", run.solver},
-              {"seed", run.seed},
+              {"seed", seed_to_json(run.seed)},
               {"ran", run.ran}};
     if (run.ran) {
       j["metrics"] = metrics_to_json(run.metrics);
@@ -111,7 +111,7 @@ std::string compare_to_csv(const CompareResult& r) {
 }
 
 json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, std::uint64_t seed) {
-  json doc = {{"solver", solver}, {"seed", seed}, {"rows", json::array()}};
+  json doc = {{"solver", solver}, {"seed", seed_to_json(seed)}, {"rows", json::array()}};
   for (const auto& row : r.rows) {
     json j = row_to_json(row);
     if (const auto& c = row.clairvoyant)
@@ -128,9 +128,9 @@ json montecarlo_to_json(const MonteCarloResult& r, const std::string& solver, st
   for (const auto& run : r.runs) {
     doc["runs"].push_back({{"fires", run.fires},
                            {"run", run.run},
-                           {"layout_seed", run.layout_seed},
-                           {"scenario_seed", run.scenario_seed},
-                           {"solver_seed", run.solver_seed},
+                           {"layout_seed", seed_to_json(run.layout_seed)},
+                           {"scenario_seed", seed_to_json(run.scenario_seed)},
+                           {"solver_seed", seed_to_json(run.solver_seed)},
                            {"metrics", metrics_to_json(run.metrics)}});
     if (run.clairvoyant) doc["runs"].back()["clairvoyant"] = metrics_to_json(*run.clairvoyant);
   }

@@ -204,7 +204,7 @@ TEST(Firms, ClusterIsOneFireAtTheFrpWeightedCentroidWithTheSummedArea) {
   FirmsImportReport report;
   const json doc = firms_to_geojson(parse_firms_csv(csv, "two.csv"), options, &report);
   EXPECT_EQ(report.fires, 1u);
-  ASSERT_EQ(doc["features"].size(), 2u);  // the fire, then the UAV base
+  ASSERT_EQ(doc["features"].size(), 3u);  // the fire, the UAV base, the mission
   const json& fire = doc["features"][0];
   EXPECT_NEAR(fire["properties"]["radius"].get<double>(), 14.985, 1e-3);
   EXPECT_EQ(fire["properties"]["detections"], 2);
@@ -225,7 +225,7 @@ TEST(Firms, FixedRadiusAndNoClusteringGiveOneFirePerDetection) {
   options.radius = {false, 25};
   options.uavs = {{-122.5, 38.4}, {-122.6, 38.6}};
   const json doc = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options);
-  ASSERT_EQ(doc["features"].size(), 6u);  // 4 detections in the box + 2 bases
+  ASSERT_EQ(doc["features"].size(), 7u);  // 4 detections in the box + 2 bases + the mission
   EXPECT_EQ(doc["features"][0]["properties"]["radius"], 25.0);
   EXPECT_EQ(doc["features"][0]["properties"]["id"], "firms-line-2");
   EXPECT_EQ(doc["features"][2]["properties"]["id"], "firms-line-6");
@@ -394,7 +394,8 @@ TEST(FirmsTimes, EachFireAppearsAtItsAcquisitionFromTheEarliestKept) {
                                  {"firms-line-3", 55200},
                                  {"firms-line-6", 95100},
                                  {"firms-line-7", 72000}}));
-  EXPECT_EQ(doc["properties"]["t0_utc"], "2020-09-30T04:05Z");
+  EXPECT_FALSE(doc.contains("properties"));  // RFC 7946 §7.1: on the mission feature instead
+  EXPECT_EQ(doc["features"].back()["properties"]["t0_utc"], "2020-09-30T04:05Z");
   EXPECT_EQ(report.t0, 202009300405);
   EXPECT_EQ(report.last_appears_s, 95100);
   // The scenario reader takes them as the fires' report times.
@@ -410,7 +411,7 @@ TEST(FirmsTimes, EachFireAppearsAtItsAcquisitionFromTheEarliestKept) {
   options.keep_times = false;
   const json flat = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options);
   EXPECT_EQ(appearances(flat).at("firms-line-3"), -1);
-  EXPECT_FALSE(flat["properties"].contains("t0_utc"));
+  EXPECT_FALSE(flat["features"].back()["properties"].contains("t0_utc"));
 }
 
 // Times without leading zeros: "830" is 08:30, "45" is 00:45. t0 = 09-30 00:45, so 08:30 is

@@ -192,7 +192,8 @@ TEST(GeoJsonScenario, RejectsBadInputWithOneLineMessages) {
        "f.geojson: features[1].properties.id must be a non-empty string or a whole number (got "
        "1.5)"},
       {"unknown role", [](json& d) { d["features"][1]["properties"]["role"] = "tree"; },
-       "f.geojson: features[1].properties.role must be \"fire\" or \"uav\" (got \"tree\")"},
+       "f.geojson: features[1].properties.role must be \"fire\", \"uav\" or \"mission\" (got "
+       "\"tree\")"},
       {"no role", [](json& d) { d["features"][1]["properties"].erase("role"); },
        "f.geojson: features[1].properties.role is missing"},
       {"radius and area", [](json& d) { d["features"][2]["properties"]["area"] = 3; },
@@ -262,7 +263,7 @@ TEST(GeoJsonPlan, SchedulesAndRoutesOnTheMap) {
   const Scenario s(parse_geojson_scenario(one_fire_scenario(), "f.geojson", &geo));
   const Evaluation e = evaluate(s, {{0, 1}});
   const json plan = plan_to_geojson(s, geo, e, {"greedy", 3});
-  ASSERT_EQ(plan["features"].size(), 3u);  // one route, two fires
+  ASSERT_EQ(plan["features"].size(), 4u);  // one route, two fires, the mission
   const json& route = plan["features"][0];
   EXPECT_EQ(route["geometry"]["type"], "LineString");
   // The far fire (87 km, 4350 s of flight) is far past its deadline (~600 s): skipped, so the
@@ -284,7 +285,14 @@ TEST(GeoJsonPlan, SchedulesAndRoutesOnTheMap) {
   EXPECT_EQ(far["served"], false);
   EXPECT_EQ(far["status"], "too_late");
   EXPECT_TRUE(far["arrival_s"].is_null());
-  EXPECT_EQ(plan["properties"]["solver"], "greedy");
+  EXPECT_FALSE(plan.contains("properties"));  // RFC 7946 §7.1
+  const json& mission = plan["features"][3];
+  EXPECT_TRUE(mission["geometry"].is_null());
+  EXPECT_EQ(mission["properties"]["role"], "mission");
+  EXPECT_EQ(mission["properties"]["solver"], "greedy");
+  EXPECT_EQ(mission["properties"]["seed"], 3);
+  EXPECT_EQ(mission["properties"]["spread_rate"], 0.07);
+  EXPECT_EQ(mission["properties"]["infeasible"], 1);
 }
 
 TEST(GeoJsonPlan, IdleUavIsAPointAtItsBase) {
@@ -306,7 +314,7 @@ TEST(GeoJsonPlan, OgrinfoReadsThePlanThatSolveWrites) {
   const auto info = test::run("ogrinfo -ro -al -so " + dir.file("plan.geojson"));
   ASSERT_EQ(info.status, 0) << info.err;
   EXPECT_NE(info.out.find("Layer name: plan"), std::string::npos) << info.out;
-  EXPECT_NE(info.out.find("Feature Count: 3"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("Feature Count: 4"), std::string::npos) << info.out;
   for (const char* field :
        {"arrival_s: Real", "quench_s: Real", "end_s: Real", "uav: String", "status: String",
         "served: Integer", "fires: StringList", "role: String"})
@@ -327,6 +335,7 @@ TEST(GeoJsonPlan, SolveRejectsGeojsonOutputForAPlaneScenario) {
                              " --geojson " + dir.file("plan.geojson"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--geojson needs a .geojson scenario"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("s.json")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("plan.geojson")));
 }
 

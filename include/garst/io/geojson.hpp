@@ -20,12 +20,19 @@
 
 namespace garst::io {
 
-// Mission parameters a GeoJSON file may leave out (the JSON format requires them) take the
-// mission defaults (kDefaultSpeed, ... in model/scenario.hpp): a map drawn in a GIS editor
-// often cannot set collection properties at all.
+// Mission parameters (name, speed, quench_rate, spread_rate) are the properties of the feature
+// whose properties.role is "mission" (null geometry), or, in files written before garst followed
+// RFC 7946 §7.1, of the collection. Those a file leaves out (the JSON format requires them) take
+// the mission defaults (kDefaultSpeed, ... in model/scenario.hpp), with a warning: a map drawn
+// in a GIS editor often has no mission feature at all. Null properties count as absent (GIS
+// tools write null for every field a feature lacks). See docs/geo.md.
 
 struct GeoContext {
   std::optional<LocalProjection> projection;
+  // One line per mission value the file does not give and the scenario takes a default for
+  // ("f.geojson: spread_rate is not given (no mission feature): using the default 0.07 m/s").
+  // read_geojson_scenario also prints them on stderr.
+  std::vector<std::string> warnings;
 };
 
 ScenarioSpec parse_geojson_scenario(const nlohmann::json& doc, const std::string& file,
@@ -37,6 +44,12 @@ ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo = nu
 ScenarioSpec read_any_scenario(const std::string& path, GeoContext* geo = nullptr);
 bool is_geojson_path(const std::string& path);
 
+// The feature that carries a collection's mission parameters: null geometry (RFC 7946 §3.2),
+// `properties` plus "role": "mission".
+nlohmann::json mission_feature(nlohmann::json properties);
+// An RFC 7946 FeatureCollection: "type" and "features", no "properties" member (§7.1).
+nlohmann::json feature_collection(nlohmann::json features);
+
 struct PlanInfo {
   std::string solver;
   std::uint64_t seed = 0;
@@ -44,7 +57,8 @@ struct PlanInfo {
 
 // The plan as a FeatureCollection: one feature per UAV (role "route": a LineString from its
 // base through the fires it serves, or a Point at its base when it serves none) and one Point
-// per fire (role "fire") with its schedule. `geo` must hold a projection.
+// per fire (role "fire") with its schedule, then the mission feature (the mission, solver,
+// seed, projection and metrics). `geo` must hold a projection.
 nlohmann::json plan_to_geojson(const Scenario& scenario, const GeoContext& geo,
                                const Evaluation& evaluation, const PlanInfo& info);
 
@@ -52,9 +66,8 @@ nlohmann::json plan_to_geojson(const Scenario& scenario, const GeoContext& geo,
 
 namespace garst::io {
 
-// plan_to_geojson written whole or not at all to `path`; InputError when `geo` has no
-// projection (the scenario was not GeoJSON, so there is nothing to put the plan on a map with).
-void write_plan_geojson(const std::string& path, const Scenario& scenario, const GeoContext& geo,
-                        const Evaluation& evaluation, const PlanInfo& info);
+// InputError "<option> needs a .geojson scenario ..." when `geo` has no projection (the scenario
+// was not GeoJSON, so there is nothing to put a plan on a map with).
+void require_projection(const GeoContext& geo, const std::string& option);
 
 }  // namespace garst::io

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <istream>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,7 +73,11 @@ inline constexpr std::size_t kMaxJsonValues = 10'000'000;
 nlohmann::json parse_json_text(std::string_view text, const std::string& file);
 
 // Parse a whole file as JSON; InputError with the file name on a missing file, a file larger
-// than kMaxFileBytes, or any error of parse_json_text.
+// than kMaxFileBytes, or any error of parse_json_text. "-" is stdin, under the same limit.
 nlohmann::json read_json_file(const std::string& path);
+
+// The whole of `in`, or InputError "<file>: is larger than the limit of N MiB" past `max_bytes`
+// (read no further: an endless stream is refused, not read to the end).
+std::string read_stream_capped(std::istream& in, const std::string& file, std::size_t max_bytes);
 
 }  // namespace garst::io

@@ -1,10 +1,11 @@
-// Solution files (docs/formats.md#solution) and whole-or-nothing output files.
+// Solution files (docs/formats.md#solution). (Output files: garst/io/output.hpp.)
 #pragma once
 
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "garst/io/output.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/schedule/history.hpp"
 #include "garst/schedule/report.hpp"
@@ -18,8 +19,17 @@ inline constexpr std::size_t kMaxRoutes = 1000;  // = the UAV limit of scenario 
 Routes parse_routes(const nlohmann::json& doc, const std::string& file, const Scenario& scenario);
 Routes read_routes_file(const std::string& path, const Scenario& scenario);
 
+// Seeds in files garst writes (docs/formats.md#conventions): a JSON number when at most 2^53, so
+// that readers holding numbers as doubles (jq, JavaScript) get it exactly, else its decimal text.
+inline constexpr std::uint64_t kMaxExactSeed = std::uint64_t{1} << 53;
+nlohmann::json seed_to_json(std::uint64_t seed);
+// A seed as written by seed_to_json (or by older garst, always a number): either form.
+std::uint64_t parse_seed(const nlohmann::json& value, const std::string& file,
+                         const std::string& field);
+
 nlohmann::json metrics_to_json(const Metrics& m);
-// One entry per task; beside the indices "uav" and "fire", their ids "uav_id" and "fire_id".
+// One entry per task; beside the indices "uav" and "fire", their ids "uav_id" and "fire_id",
+// and the task's deadline "deadline_s" (Scenario::deadline of that UAV and fire).
 nlohmann::json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedule);
 nlohmann::json history_to_json(const std::vector<GenerationRecord>& history);
 // The solution file's "info": the typed facts under their own names (the population records as
@@ -39,9 +49,5 @@ struct SolutionRecord {
 // Beside "routes" (fire indices per UAV), "uav_ids" (one per route) and "route_fire_ids" (the
 // routes with fire ids), so that the plan reads without the scenario; parse_routes ignores them.
 nlohmann::json solution_to_json(const SolutionRecord& record);
-
-// Writes `content` to `path` whole or not at all: a temporary file in the same folder, flushed,
-// then renamed over `path`. Throws std::runtime_error naming the path on failure.
-void write_file_atomic(const std::string& path, const std::string& content);
 
 }  // namespace garst::io
