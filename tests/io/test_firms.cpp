@@ -328,8 +328,8 @@ TEST(Firms, ExampleScenarioInDataIsReproducible) {
                                                   "/data/firms-norcal-2020-09-30.geojson"));
   if (!test::on_path("ogrinfo")) GTEST_SKIP() << "ogrinfo (gdal-bin) is not installed";
   const auto info = test::run("ogrinfo -ro -al -so " + out);
-  EXPECT_NE(info.out.find("Feature Count: 167"), std::string::npos)
-      << info.out;  // 164 fires, 3 bases
+  EXPECT_NE(info.out.find("Feature Count: 168"), std::string::npos)
+      << info.out;  // 164 fires, 3 bases, the mission
   EXPECT_NE(info.out.find("Geometry: Point"), std::string::npos) << info.out;
 }
 
