@@ -158,8 +158,9 @@ TEST(CliOutput, AReadOnlyFolderExitsTwo) {
     if (!test::on_path("setpriv")) GTEST_SKIP() << "running as root without setpriv (util-linux)";
     prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
   }
-  const auto r = test::run(
-      prefix + test::shell_quoted(GARST_BINARY) + " solve s.json -o ro/s.json --solver greedy", dir);
+  const auto r = test::run(prefix + test::shell_quoted(GARST_BINARY) +
+                               " solve s.json -o ro/s.json --solver greedy",
+                           dir);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(r.err,
             "error: cannot write ro/s.json: folder ro is not writable (Permission denied)\n");
