@@ -16,6 +16,7 @@
 #include "options.hpp"
 #include "solver_options.hpp"
 #include "study_output.hpp"
+#include "summary.hpp"
 
 namespace garst::cli {
 
@@ -110,6 +111,7 @@ void add_compare(CLI::App& app) {
   add_dynamic_options(*cmd, *dynamic);
   add_online_option(*cmd, args->options.online);
   cmd->callback([args, dynamic] {
+    io::check_output_paths({args->json_out, args->csv_out}, {args->solver_options.file});
     args->options.dynamic = dynamic->chosen(args->options.generator);
     std::stringstream list(args->solvers);
     for (std::string name; std::getline(list, name, ',');)
@@ -126,7 +128,7 @@ void add_compare(CLI::App& app) {
     if (!args->json_out.empty()) out.write(args->json_out, io::compare_to_json(r).dump(2) + "\n");
     if (!args->csv_out.empty()) out.write(args->csv_out, io::compare_to_csv(r));
     out.finish(r.runs.size());
-    std::cout << table(r);
+    report_stream({args->json_out, args->csv_out}) << table(r);
   });
 }
 

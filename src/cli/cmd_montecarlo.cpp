@@ -12,6 +12,7 @@
 #include "options.hpp"
 #include "solver_options.hpp"
 #include "study_output.hpp"
+#include "summary.hpp"
 
 namespace garst::cli {
 
@@ -101,6 +102,7 @@ void add_montecarlo(CLI::App& app) {
   add_dynamic_options(*cmd, args->dynamic);
   add_online_option(*cmd, args->options.online);
   cmd->callback([args] {
+    io::check_output_paths({args->json_out, args->csv_out}, {args->solver_options.file});
     GeneratorOptions g = args->options.generator;
     for (const int n : args->options.fires) {  // the dynamic options' limits hold for every n
       g.fires = n;
@@ -118,7 +120,7 @@ void add_montecarlo(CLI::App& app) {
                 io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
     if (!args->csv_out.empty()) out.write(args->csv_out, io::montecarlo_to_csv(r));
     out.finish(r.runs.size());
-    std::cout << table(r);
+    report_stream({args->json_out, args->csv_out}) << table(r);
   });
 }
 

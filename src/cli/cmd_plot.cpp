@@ -156,6 +156,7 @@ void add_plot(CLI::App& app) {
                   "none by default, so the page works offline");
   add_evaluation_options(*cmd, args->evaluation);
   cmd->callback([args] {
+    io::check_output_paths({args->output}, {args->scenario, args->solution});
     if (!args->tiles.empty() && args->view != View::html)
       throw InputError("plot: --tiles is only for --view html");
     if (!args->tiles.empty()) check_tiles(args->tiles);

@@ -10,18 +10,18 @@ namespace garst::cli {
 
 void StudyOutput::write(const std::string& path, const std::string& text) {
   if (path.empty()) return;
-  const std::string target = failure_ ? path + ".partial" : path;
-  io::write_file_atomic(target, text);
-  written_.push_back(target);
+  const std::string target = failure_ && path != "-" ? path + ".partial" : path;
+  files_.push_back({target, text});
 }
 
 void StudyOutput::finish(std::size_t finished_runs) const {
+  io::write_outputs(files_);  // all or none
   if (!failure_) return;
   std::fputc('\n', stderr);  // end a progress bar's line
   std::string message =
       failure_->message + "; " + std::to_string(finished_runs) + " runs had finished";
-  for (std::size_t k = 0; k < written_.size(); ++k)
-    message += (k == 0 ? ", written to " : ", ") + written_[k];
+  for (std::size_t k = 0; k < files_.size(); ++k)
+    message += (k == 0 ? ", written to " : ", ") + files_[k].path;
   if (failure_->input_error) throw InputError(message);
   throw std::runtime_error(message);
 }

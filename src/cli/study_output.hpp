@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "garst/io/output.hpp"
 #include "garst/study/distribute.hpp"
 
 namespace garst::cli {
@@ -17,15 +18,16 @@ class StudyOutput {
   explicit StudyOutput(const std::optional<StudyFailure>& failure) : failure_(failure) {}
 
   bool complete() const { return !failure_; }
-  // Writes `text` to `path` (to `path`.partial after a failure); an empty path writes nothing.
+  // Queues `text` for `path` (for `path`.partial after a failure); an empty path queues nothing.
   void write(const std::string& path, const std::string& text);
-  // After a failure: throws it (an InputError when the run's was one: exit 2, else exit 1),
-  // naming the partial files and how many runs they hold.
+  // Writes every queued file or none (io::write_outputs). After a failure, then throws it (an
+  // InputError when the run's was one: exit 2, else exit 1), naming the partial files and how
+  // many runs they hold.
   void finish(std::size_t finished_runs) const;
 
  private:
   std::optional<StudyFailure> failure_;
-  std::vector<std::string> written_;
+  std::vector<io::OutputFile> files_;
 };
 
 // "[#########...........]  120/300 runs  35.2 runs/s  5 s left" on one stderr line.
