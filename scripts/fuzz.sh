@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/fuzz_*.cpp) with clang in build-fuzz and runs each for
-# SECONDS (default 60). Seeds: data/ and tests/data/ (read only; new inputs go to
-# build-fuzz/corpus/<target>/). A crash, sanitizer report, leak or hang (> 10 s on one input) is
+# SECONDS (default 60). Seeds: data/, tests/data/ and fuzz/seeds/<target>/ (read only; new
+# inputs go to build-fuzz/corpus/<target>/). A crash, sanitizer report, leak or hang (> 10 s on one input) is
 # written to fuzz/crashes/<target>/ and makes the script fail once every target has run.
 # Copy such an input into tests/data/regressions/ so that garst_tests replays it forever.
 set -euo pipefail
@@ -21,7 +21,9 @@ for source in fuzz/fuzz_*.cpp; do
   crashes="fuzz/crashes/$target"
   mkdir -p "$corpus" "$crashes"
   echo "== $target: ${seconds}s" >&2
-  if ! "build-fuzz/fuzz/$target" "$corpus" data tests/data \
+  seeds=(data tests/data)
+  [ -d "fuzz/seeds/$target" ] && seeds+=("fuzz/seeds/$target")  # inputs of its own format (argv)
+  if ! "build-fuzz/fuzz/$target" "$corpus" "${seeds[@]}" \
       -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
       -artifact_prefix="$crashes/" -print_final_stats=1 2>"build-fuzz/$target.log"; then
     failed+=("$target")

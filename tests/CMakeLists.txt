@@ -19,3 +19,5 @@ include(GoogleTest)
 # NO_PRETTY_VALUES: ctest names a parameterised case by its gtest name (every suite gives its
 # cases names), not by a print of its parameter, which for a struct is a byte dump with addresses.
 gtest_discover_tests(garst_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+# Per-test timeouts, set once discovery has made the tests (after the include file above).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/timeouts.cmake)

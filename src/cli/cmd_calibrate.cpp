@@ -1,11 +1,15 @@
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/io/study_io.hpp"
 #include "garst/study/calibration.hpp"
+#include "garst/util/error.hpp"
 #include "options.hpp"
 
 namespace garst::cli {
@@ -32,6 +36,38 @@ void print_point(const CalibrationPoint& point) {
   std::fflush(stdout);
 }
 
+// The score compares with the paper's Table II only: a number of fires it has no row for would
+// score 0 at every spread rate and make the first one "best" (docs/limits.md).
+void refuse_fires_without_paper_row(const std::vector<int>& fires) {
+  std::string rows;
+  for (const auto& p : paper_table2()) rows += (rows.empty() ? "" : ", ") + std::to_string(p.fires);
+  for (const int n : fires) {
+    bool found = false;
+    for (const auto& p : paper_table2()) found = found || p.fires == n;
+    if (!found)
+      throw InputError("--fires: the paper's Table II has no row for " + std::to_string(n) +
+                       " fires, so it cannot be scored (it has " + rows + ")");
+  }
+}
+
+// "calibrate: 120/3900 runs, about 95 s left" on stderr, at most every 5 s and at the end; whole
+// lines, as the table goes to stdout on the same terminal.
+class ProgressLines {
+ public:
+  void operator()(int done, int total) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (done < total && elapsed < next_s_) return;
+    next_s_ = elapsed + 5;
+    const double left = done > 0 ? elapsed * (total - done) / done : 0;
+    std::fprintf(stderr, "calibrate: %d/%d runs, about %.0f s left\n", done, total, left);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  double next_s_ = 5;
+};
+
 }  // namespace
 
 void add_calibrate(CLI::App& app) {
@@ -39,6 +75,7 @@ void add_calibrate(CLI::App& app) {
     CalibrationOptions options;
     double from = 0.03, to = 0.15, step = 0.01;
     std::string json_out;
+    bool quiet = false;
   };
   auto args = std::make_shared<Args>();
   args->options.study.runs = 100;
@@ -75,8 +112,12 @@ void add_calibrate(CLI::App& app) {
       ->check(finite_range(1, 256));
   cmd->add_option("--json", args->json_out,
                   "Write every point (spread rate, score, pooled rows) as JSON");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   add_evaluation_options(*cmd, args->options.study.solve.evaluation);
   cmd->callback([args] {
+    refuse_fires_without_paper_row(args->options.study.fires);
+    auto progress = std::make_shared<ProgressLines>();
+    if (!args->quiet) args->options.progress = [progress](int d, int t) { (*progress)(d, t); };
     args->options.spread_rates = spread_rate_grid(args->from, args->to, args->step);
     print_header();
     const CalibrationResult r = calibrate_spread_rate(args->options, print_point);

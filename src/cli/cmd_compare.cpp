@@ -63,6 +63,21 @@ std::vector<NamedScenario> read_scenario_folder(const std::string& folder) {
   return scenarios;
 }
 
+// run_comparison builds every generated instance before the first solve, and a Scenario holds its
+// n × n fire distances: refuse up front what would not fit rather than fail on bad_alloc after
+// minutes (docs/limits.md). The estimate counts the distance tables and the per-UAV starts only.
+void refuse_instances_beyond_memory(const CompareOptions& o) {
+  constexpr double kMaxBytes = 4.0 * (1u << 30);
+  const double n = o.generator.fires, m = o.generator.uavs;
+  const double bytes = double(o.instances) * 8 * (n * n + n * m);
+  if (bytes > kMaxBytes)
+    throw InputError("--instances: " + std::to_string(o.instances) + " instances of " +
+                     std::to_string(o.generator.fires) + " fires would hold about " +
+                     std::to_string(static_cast<long long>(bytes / (1u << 30))) +
+                     " GiB at once (every instance is built before the first solve; the limit " +
+                     "is 4 GiB): use fewer instances or fewer fires");
+}
+
 }  // namespace
 
 void add_compare(CLI::App& app) {
@@ -117,6 +132,8 @@ void add_compare(CLI::App& app) {
     if (args->options.solvers.empty()) throw InputError("--solvers must name at least one solver");
     if (!args->scenarios_dir.empty())
       args->options.scenarios = read_scenario_folder(args->scenarios_dir);
+    else
+      refuse_instances_beyond_memory(args->options);
     args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);

@@ -17,7 +17,7 @@ void add_evaluate(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("evaluate", "Print the metrics of a solution's routes as JSON");
-  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or GeoJSON (.geojson)")->required();
   cmd->add_option("SOLUTION", args->solution, "Solution JSON (only \"routes\" is read)")
       ->required();
   add_evaluation_options(*cmd, args->evaluation);

@@ -61,7 +61,7 @@ void add_simulate(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
       "simulate", "Run a mission through time, re-planning as fires appear and UAVs are lost");
-  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or GeoJSON (.geojson)")->required();
   cmd->add_option("-o,--output", args->output, "Mission file (executed tasks, flights, re-plans)")
       ->required();
   cmd->add_option("--replan", args->options.replan,

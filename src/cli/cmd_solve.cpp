@@ -39,7 +39,7 @@ void add_solve(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
       "solve", "Plan routes and schedules; print a summary and write the solution JSON");
-  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or .geojson")->required();
+  cmd->add_option("SCENARIO", args->scenario, "Scenario JSON or GeoJSON (.geojson)")->required();
   std::string names;
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--solver", args->solver, "Solver: " + names)->capture_default_str();

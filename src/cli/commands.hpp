@@ -1,9 +1,17 @@
 // The command-line front end: one file per subcommand, each adding itself to the app.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace garst::cli {
+
+// Every subcommand and the --version flag (src/cli/app.cpp): the app of main.cpp, and of
+// fuzz/fuzz_cli.cpp, which parses fuzzed command lines without running them.
+void add_commands(CLI::App& app);
+// What main prints after "error: " when the command line does not parse.
+std::string parse_error_message(const CLI::App& app, const CLI::ParseError& error);
 
 void add_generate(CLI::App& app);
 void add_solve(CLI::App& app);

@@ -6,14 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <numeric>
-#include <sstream>
 #include <unordered_map>
 
 #include "garst/io/geojson.hpp"
+#include "garst/io/json_fields.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/text.hpp"
@@ -98,17 +97,16 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   }
 }
 
-// Lines of `text` without their "\n" or "\r\n", with 1-based numbers.
+// Lines of `text` without their end, with 1-based numbers. A line ends with "\n", "\r\n" or a
+// lone "\r" (old Mac files, some spreadsheet exports), so a CR-only file is not one long line.
 template <class F>
 void for_each_line(std::string_view text, F&& f) {
   std::size_t begin = 0, number = 0;
   while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
+    std::size_t end = text.find_first_of("\r\n", begin);
     if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(begin, end - begin);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    f(++number, line);
-    begin = end + 1;
+    f(++number, text.substr(begin, end - begin));
+    begin = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
   }
 }
 
@@ -209,8 +207,9 @@ FirmsDetection read_detection(const Row& row, const Columns& c, std::size_t line
 }  // namespace
 
 FirmsTable parse_firms_csv(std::string_view text, const std::string& file) {
-  if (text.size() > kMaxFirmsBytes)
-    throw InputError(file + ": is larger than the limit of 512 MiB");
+  if (text.size() > kMaxFileBytes)
+    throw InputError(file + ": is larger than the limit of " + std::to_string(kMaxFileBytes >> 20) +
+                     " MiB");
   if (text.find('\0') != std::string_view::npos)
     throw InputError(file + ": is not a text file (it holds NUL bytes)");
   FirmsTable table;
@@ -236,17 +235,7 @@ FirmsTable parse_firms_csv(std::string_view text, const std::string& file) {
 }
 
 FirmsTable read_firms_csv(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFirmsBytes)
-    throw InputError(path + ": is larger than the limit of 512 MiB");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_firms_csv(buffer.str(), path);
+  return parse_firms_csv(read_input_file(path, kMaxFileBytes), path);
 }
 
 double frp_area(double frp_mw) {

@@ -10,6 +10,9 @@ namespace {
 
 GenerationRecord parse_record(const json& entry, const std::string& file, std::size_t index) {
   const Fields fields(entry, file, "history[" + std::to_string(index) + "]");
+  // Unknown keys are refused as in a scenario file: a misspelt "best_j" is an error, not a
+  // record whose best J silently reads as missing.
+  fields.allow_only({"generation", "best_J", "mean_J", "feasible", "population"});
   GenerationRecord g;
   g.generation = fields.whole_number("generation");
   g.best_J = fields.number("best_J");

@@ -5,12 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <string_view>
-#include <unordered_set>
 #include <vector>
 
 #include "garst/util/error.hpp"
+#include "garst/util/text.hpp"
 
 namespace garst::io {
 
@@ -18,51 +17,89 @@ using nlohmann::json;
 
 namespace {
 
-// Follows the parser through the document (nlohmann's parser callback sees every event) to refuse
-// what nlohmann accepts but a garst file must not contain: an object key given twice (nlohmann
-// keeps the last one silently, so a typo'd copy would win unnoticed), nesting deep enough to make
-// the recursive dump()/copy/compare of nlohmann::json overflow the stack, and documents so large
-// that memory runs out before any size limit of a reader applies.
-class ParseGuard {
+// Builds the document from the parser's SAX events and refuses, as it goes, what nlohmann accepts
+// but a garst file must not contain: an object key given twice (nlohmann keeps the last one
+// silently, so a typo'd copy would win unnoticed), nesting deep enough to make the recursive
+// dump()/copy/compare of nlohmann::json overflow the stack, and documents so large that memory
+// runs out before any size limit of a reader applies.
+// Not nlohmann's parser callback: after every closed object or list its callback mode scans the
+// enclosing list from the start for discarded values, so a list of n objects took O(n²) — minutes
+// for 10^6 history records (docs/limits.md, "Reading is linear"). Every step here is O(1) or a
+// lookup in the object being built.
+class GuardedBuilder : public nlohmann::json_sax<json> {
  public:
-  explicit ParseGuard(const std::string& file) : file_(file) {}
+  explicit GuardedBuilder(const std::string& file) : file_(file) {}
 
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-    using E = json::parse_event_t;
-    switch (event) {
-      case E::object_start:
-      case E::array_start:
-        count_value();
-        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
-          fail("lists and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        frames_.push_back(Frame{event == E::object_start, {}, {}, 0});
-        break;
-      case E::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second)
-          fail(container_path() + " has the key \"" + shorten(one_line(frame.key)) + "\" twice");
-        break;
-      }
-      case E::value: count_value(); break;
-      case E::object_end:
-      case E::array_end: frames_.pop_back(); break;
-    }
+  json take() { return std::move(root_); }
+
+  bool null() override { return add(json(nullptr)); }
+  bool boolean(bool v) override { return add(json(v)); }
+  bool number_integer(number_integer_t v) override { return add(json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return add(json(v)); }
+  bool number_float(number_float_t v, const string_t& /*text*/) override { return add(json(v)); }
+  bool string(string_t& v) override { return add(json(std::move(v))); }
+  bool binary(binary_t& v) override { return add(json::binary(std::move(v))); }
+  bool start_object(std::size_t /*elements*/) override { return open(json::object()); }
+  bool start_array(std::size_t /*elements*/) override { return open(json::array()); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+
+  bool key(string_t& name) override {
+    Frame& frame = frames_.back();
+    if (frame.container->contains(name))
+      fail(container_path() + " has the key \"" + shorten(name) + "\" twice");
+    frame.member = &(*frame.container)[name];
+    frame.key = std::move(name);
     return true;
+  }
+
+  bool parse_error(std::size_t /*position*/, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& error) override {
+    throw error;  // caught as json::exception by parse_json_text
   }
 
  private:
   struct Frame {
-    bool is_object;
-    std::unordered_set<std::string> keys;  // objects: keys seen so far
-    std::string key;                       // objects: key of the current member
-    std::size_t count;                     // lists: elements seen so far
+    json* container = nullptr;  // the open object or list
+    json* member = nullptr;     // objects: the value of the current key
+    std::string key;            // objects: the current key
   };
 
-  void count_value() {
+  // Places `value` where the parser is (the root, the end of a list, the current key's value)
+  // and returns where it now lives.
+  json* place(json&& value) {
     if (++values_ > kMaxJsonValues)
       fail("has more than " + std::to_string(kMaxJsonValues) + " JSON values");
-    if (!frames_.empty() && !frames_.back().is_object) ++frames_.back().count;
+    if (frames_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Frame& frame = frames_.back();
+    if (frame.container->is_array()) {
+      frame.container->push_back(std::move(value));
+      return &frame.container->back();
+    }
+    *frame.member = std::move(value);
+    return frame.member;
+  }
+
+  bool add(json&& value) {
+    place(std::move(value));
+    return true;
+  }
+
+  bool open(json&& empty) {
+    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
+      fail("lists and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    // Pointers into a list stay valid: nothing is added to a list while one of its elements is
+    // open.
+    frames_.push_back(Frame{place(std::move(empty)), nullptr, {}});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    return true;
   }
 
   // Where the innermost open object or list sits, in the notation of field errors: "fires[2]".
@@ -71,36 +108,49 @@ class ParseGuard {
     std::string path;
     for (std::size_t i = 0; i + 1 < frames_.size(); ++i) {
       const Frame& f = frames_[i];
-      if (f.is_object)
-        path += (path.empty() ? "" : ".") + shorten(one_line(f.key));
+      if (f.container->is_object())
+        path += (path.empty() ? "" : ".") + shorten(f.key);
       else
-        path += "[" + std::to_string(f.count - 1) + "]";
+        path += "[" + std::to_string(f.container->size() - 1) + "]";
     }
     return path;
   }
 
-  static std::string shorten(std::string text) {
-    if (text.size() > 60) text = text.substr(0, 57) + "...";
-    return text;
-  }
+  static std::string shorten(const std::string& text) { return shorten_utf8(one_line(text), 60); }
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
 
   const std::string& file_;
+  json root_;
   std::vector<Frame> frames_;
   std::size_t values_ = 0;
 };
 
-// Reads at most kMaxFileBytes + 1 bytes, so that a huge file or an endless device (/dev/zero) is
-// refused without reading it all.
-std::string read_capped(const std::string& path) {
+}  // namespace
+
+json parse_json_text(std::string_view text, const std::string& file) {
+  GuardedBuilder builder(file);
+  try {
+    json::sax_parse(text.begin(), text.end(), &builder);
+    return builder.take();
+  } catch (const json::exception& e) {
+    // nlohmann's message is "[json.exception.parse_error.101] parse error at line 1, ...".
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    what = shorten_utf8(one_line(what), 200);  // a huge bad token stays one short line
+    throw InputError(file + ": not valid JSON: " + what);
+  }
+}
+
+std::string read_input_file(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path + ": is a directory, not a file");
   const auto size = std::filesystem::file_size(path, ec);
   const std::string too_big =
-      path + ": is larger than the limit of " + std::to_string(kMaxFileBytes >> 20) + " MiB";
-  if (!ec && size > kMaxFileBytes)
+      path + ": is larger than the limit of " + std::to_string(max_bytes >> 20) + " MiB";
+  if (!ec && size > max_bytes)
     throw InputError(too_big + " (got " + std::to_string(size) + " bytes)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
@@ -108,31 +158,15 @@ std::string read_capped(const std::string& path) {
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) throw InputError(too_big);
+    if (text.size() > max_bytes) throw InputError(too_big);
   }
   if (in.bad()) throw InputError(path + ": cannot read file");
   return text;
 }
 
-}  // namespace
-
-json parse_json_text(std::string_view text, const std::string& file) {
-  ParseGuard guard(file);
-  try {
-    return json::parse(text.begin(), text.end(), std::ref(guard));
-  } catch (const json::exception& e) {
-    // nlohmann's message is "[json.exception.parse_error.101] parse error at line 1, ...".
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    what = one_line(what);
-    if (what.size() > 200)
-      what = what.substr(0, 197) + "...";  // a huge bad token stays one short line
-    throw InputError(file + ": not valid JSON: " + what);
-  }
+json read_json_file(const std::string& path) {
+  return parse_json_text(read_input_file(path, kMaxFileBytes), path);
 }
-
-json read_json_file(const std::string& path) { return parse_json_text(read_capped(path), path); }
 
 Fields::Fields(const json& object, std::string file, std::string where)
     : object_(object), file_(std::move(file)), where_(std::move(where)) {
@@ -142,7 +176,9 @@ Fields::Fields(const json& object, std::string file, std::string where)
 }
 
 std::string Fields::path(std::string_view key) const {
-  return where_.empty() ? std::string(key) : where_ + "." + std::string(key);
+  // An unknown key comes from the file and may be a megabyte long: shown cut, as values are.
+  const std::string shown = shorten_utf8(one_line(key), 60);
+  return where_.empty() ? shown : where_ + "." + shown;
 }
 
 void Fields::fail(std::string_view key, const std::string& what) const {

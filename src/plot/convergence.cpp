@@ -55,11 +55,38 @@ std::vector<double> log_ticks(double lo, double hi) {
   return ticks;
 }
 
+// The points of a series, at most about 4·kMaxBuckets of them: a history of 10^6 records would
+// make a 27 MB SVG that no viewer renders, while the frame is under 800 px wide. Consecutive
+// records are grouped into kMaxBuckets runs and each run keeps its first, lowest, highest and
+// last point (in record order), so the drawn line has the same envelope and ends as the full one.
+constexpr std::size_t kMaxBuckets = 1000;
+
+std::vector<Point> thinned(const std::vector<Point>& points) {
+  if (points.size() <= 4 * kMaxBuckets) return points;
+  std::vector<Point> kept;
+  const std::size_t n = points.size();
+  for (std::size_t b = 0; b < kMaxBuckets; ++b) {
+    const std::size_t first = n * b / kMaxBuckets, last = n * (b + 1) / kMaxBuckets - 1;
+    std::size_t low = first, high = first;
+    for (std::size_t i = first; i <= last; ++i) {
+      if (points[i].y < points[low].y) low = i;
+      if (points[i].y > points[high].y) high = i;
+    }
+    std::vector<std::size_t> picks = {first, low, high, last};
+    std::sort(picks.begin(), picks.end());
+    picks.erase(std::unique(picks.begin(), picks.end()), picks.end());
+    for (const std::size_t i : picks) kept.push_back(points[i]);
+  }
+  return kept;
+}
+
 void draw_series(SvgWriter& svg, const LinearScale& x, const LinearScale& y, const JAxis& axis,
                  const std::vector<GenerationRecord>& history, bool best) {
   std::vector<Point> points;
+  points.reserve(history.size());
   for (const auto& g : history)
     points.push_back({x(g.generation), y(axis.value((best ? g.best_J : g.mean_J) / 60))});
+  points = thinned(points);
   const char* colour = best ? kBestColour : kMeanColour;
   Attributes style = {{"class", best ? "best-J" : "mean-J"},
                       {"fill", "none"},

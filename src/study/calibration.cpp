@@ -82,9 +82,13 @@ CalibrationResult calibrate_spread_rate(
       MonteCarloOptions study = o.study;
       study.generator.spread_rate = phi;
       study.seed = seed;
-      study.progress = nullptr;
+      // Runs of this study counted on from the studies done, so the caller hears every run.
+      if (o.progress)
+        study.progress = [&o, &done, total](int runs, int runs_per_study) {
+          o.progress(done * runs_per_study + runs, total * runs_per_study);
+        };
       studies.push_back(run_montecarlo(study).rows);
-      if (o.progress) o.progress(++done, total);
+      ++done;
     }
     CalibrationPoint point{phi, pool_rows(studies), 0};
     point.score = table2_score(point.rows);

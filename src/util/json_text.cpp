@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "garst/util/text.hpp"
+
 namespace garst {
 
 std::string show_json(const nlohmann::json& value) {
@@ -15,8 +17,7 @@ std::string show_json(const nlohmann::json& value) {
   } catch (const nlohmann::json::exception&) {
     text = "<unprintable>";
   }
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
+  return shorten_utf8(text, 60);  // never half a UTF-8 letter
 }
 
 }  // namespace garst

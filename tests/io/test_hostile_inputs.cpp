@@ -5,6 +5,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +20,7 @@ namespace garst::io {
 namespace {
 
 namespace fs = std::filesystem;
+using garst::test::CliRun;
 using garst::test::garst;
 using garst::test::TempDir;
 using garst::test::write_text;
@@ -302,6 +304,263 @@ TEST(HostileInputs, CliExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: hist.json: history[0].mean_J must be a number (got [[]])\n");
   EXPECT_FALSE(fs::exists(dir / "out.svg"));
+}
+
+// ---- issue 12 §4: no input breaks it ------------------------------------------------------
+
+// Whether `text` is well-formed UTF-8 (RFC 3629: no overlong forms, surrogates or code points
+// above U+10FFFF), written out independently of garst::one_line.
+bool valid_utf8(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = 0;
+    std::uint32_t code = 0;
+    if (c < 0x80)
+      n = 1, code = c;
+    else if ((c & 0xe0) == 0xc0)
+      n = 2, code = c & 0x1f;
+    else if ((c & 0xf0) == 0xe0)
+      n = 3, code = c & 0x0f;
+    else if ((c & 0xf8) == 0xf0)
+      n = 4, code = c & 0x07;
+    else
+      return false;
+    if (i + n > text.size()) return false;
+    for (std::size_t k = 1; k < n; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + k]);
+      if ((d & 0xc0) != 0x80) return false;
+      code = (code << 6) | (d & 0x3f);
+    }
+    const std::uint32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < least[n] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return false;
+    i += n;
+  }
+  return true;
+}
+
+std::string repeated(const std::string& piece, std::size_t times) {
+  std::string out;
+  out.reserve(piece.size() * times);
+  for (std::size_t k = 0; k < times; ++k) out += piece;
+  return out;
+}
+
+TEST(HostileInputs, LongListsOfObjectsAreReadInLinearTime) {
+  // nlohmann's callback mode rescanned the enclosing list after every closed object: 10^6 `{}`
+  // (3 MB) took ~160 s of CPU. ctest gives this test 60 s (tests/timeouts.cmake); linear reading
+  // needs well under a second.
+  const std::string empties = "[" + repeated("{},", 999999) + "{}]";
+  const nlohmann::json list = parse_json_text(empties, "s.json");
+  ASSERT_TRUE(list.is_array());
+  EXPECT_EQ(list.size(), 1000000u);
+  EXPECT_TRUE(list[999999].is_object());
+  // A history at its documented cap of 10^6 records reads whole.
+  std::string history = R"({"history": [)";
+  for (int g = 0; g < 1000000; ++g)
+    history += (g ? "," : "") + std::string(R"({"generation":)") + std::to_string(g) +
+               R"(,"best_J":)" + std::to_string(1000000 - g) + R"(,"mean_J":2000000})";
+  history += "]}";
+  const auto records = parse_history(parse_json_text(history, "s.json"), "s.json");
+  ASSERT_TRUE(records.has_value());
+  ASSERT_EQ(records->size(), 1000000u);
+  EXPECT_EQ(records->back().generation, 999999);
+  EXPECT_EQ(records->back().best_J, 1.0);
+}
+
+TEST(HostileInputs, TheBuilderKeepsWhatThePlainParserReads) {
+  // The guarded reader builds the same document as nlohmann's own parser on valid input.
+  const std::string text =
+      R"({"a": [1, -2, 3.5, "x", true, false, null, {"b": {"c": []}}], "d": {}, "e": 18446744073709551615})";
+  EXPECT_EQ(parse_json_text(text, "s.json"), nlohmann::json::parse(text));
+  EXPECT_EQ(parse_json_text("7", "s.json"), nlohmann::json(7));
+  EXPECT_EQ(history_error(R"({"history": [{"a": [{"c": 1}, {"c": 2, "c": 3}]}]})"),
+            "s.json: history[0].a[1] has the key \"c\" twice");
+}
+
+TEST(HostileInputs, HistoryRecordsRefuseUnknownKeys) {
+  EXPECT_EQ(history_error(R"({"history": [{"generation": 0, "best_J": 1, "mean_J": 1,
+      "feasible": 2, "population": 3}, {"generation": 1, "best_j": 1, "best_J": 1, "mean_J": 1}]})"),
+            "s.json: history[1].best_j is not a known field");
+}
+
+TEST(HostileInputs, EchoedKeysAndTokensAreCutToOneValidUtf8Line) {
+  const TempDir dir;
+  // A 1 MB unknown key of two-byte letters, after one ASCII letter or none, so that a cut at a
+  // byte count falls inside a letter in one of the two.
+  for (const std::string lead : {"", "x"}) {
+    const std::string key = lead + repeated("\xc3\xa9", 500000);
+    write_text(dir / "s.json",
+               scenario_with(R"("speed": 20)", "\"" + key + "\": 1, \"speed\": 20"));
+    const auto r = garst("solve s.json --solver greedy -o out.json", dir);
+    EXPECT_EQ(r.status, 2);
+    // The key is shown cut to 60 bytes at a letter boundary: "..." after 57 bytes or fewer.
+    const std::string shown = lead + repeated("\xc3\xa9", 28) + "...";
+    EXPECT_EQ(r.err, "error: s.json: " + shown + " is not a known field\n");
+    EXPECT_FALSE(fs::exists(dir / "out.json"));
+  }
+  // A 1 MB string that the parser refuses at its end echoes its token: one short valid line.
+  for (const std::string lead : {"", "x"}) {
+    write_text(dir / "t.json", "{\"name\": \"" + lead + repeated("\xc3\xa9", 500000) + "\xff\"}");
+    const auto r = garst("solve t.json --solver greedy", dir);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_LE(r.err.size(), 420u);
+    EXPECT_TRUE(valid_utf8(r.err)) << r.err;
+    EXPECT_EQ(r.err.find("\\x"), std::string::npos) << r.err;  // no letter cut in half
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  }
+}
+
+TEST(HostileInputs, EveryReaderSharesTheInputLimit) {
+  const TempDir dir;
+  // An endless device is refused after the cap, as solve refuses it.
+  for (const std::string command :
+       {"solve /dev/zero --solver greedy", "import-firms /dev/zero --uav=-120,38 -o f.geojson"}) {
+    const auto r = garst(command, dir);
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_EQ(r.err, "error: /dev/zero: is larger than the limit of 256 MiB\n") << command;
+  }
+  EXPECT_FALSE(fs::exists(dir / "f.geojson"));
+  // A regular file over the cap is refused from its size, unread.
+  const fs::path huge = dir / "huge.csv";
+  write_text(huge, "latitude,longitude\n");
+  fs::resize_file(huge, (256u << 20) + 1);
+  const auto r = garst("import-firms huge.csv --uav=-120,38 -o f.geojson", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: huge.csv: is larger than the limit of 256 MiB (got 268435457 bytes)\n");
+}
+
+// `plot --view convergence` of `records` (the text of a history list) for kScenario.
+CliRun plot_convergence(const TempDir& dir, const std::string& records) {
+  write_text(dir / "s.json", kScenario);
+  write_text(dir / "sol.json", R"({"routes": [[0], [1, 2]], "history": [)" + records + "]}");
+  fs::remove(dir / "c.svg");
+  return garst("plot s.json sol.json --view convergence -o c.svg", dir);
+}
+
+// A reader outside garst (librsvg, scripts/install-deps.sh) parses the file as XML and renders it.
+bool xml_reader_accepts(const TempDir& dir, const std::string& file) {
+  return garst::test::run("rsvg-convert -o /dev/null " + file, dir).status == 0;
+}
+
+std::string record(long long generation, const std::string& best, const std::string& mean) {
+  return R"({"generation": )" + std::to_string(generation) + R"(, "best_J": )" + best +
+         R"(, "mean_J": )" + mean + "}";
+}
+
+TEST(HostileInputs, ConvergenceOfAMillionRecordsIsAPictureOfBoundedSize) {
+  // Before: minutes to read and plot, and a 27 MB SVG no viewer renders. ctest gives this test
+  // 60 s (tests/timeouts.cmake).
+  const TempDir dir;
+  std::string records;
+  for (int g = 0; g < 1000000; ++g)
+    records += (g ? "," : "") + record(g, std::to_string(2000000 - g), "3000000");
+  const auto r = plot_convergence(dir, records);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = garst::test::read_text(dir / "c.svg");
+  // Two series of at most 4 points per each of 1000 runs, ~20 bytes a point, plus the frame.
+  EXPECT_LT(svg.size(), 250000u);
+  EXPECT_NE(svg.find("1000000 generations"), std::string::npos);
+  EXPECT_TRUE(xml_reader_accepts(dir, "c.svg"));
+}
+
+TEST(HostileInputs, ConvergenceOfOddHistoriesIsAPictureOrAnInputError) {
+  const TempDir dir;
+  const std::vector<std::string> histories = {
+      record(0, "100", "200"),                                            // one record
+      record(3, "100", "200") + "," + record(3, "90", "150"),             // generation twice
+      record(0, "1e300", "1e308") + "," + record(1, "1", "1e308"),        // huge J
+      record(0, "-1e308", "1e308") + "," + record(1, "1e308", "-1e308"),  // huge both ways
+      record(0, "0", "0") + "," + record(1, "0", "0"),                    // flat at zero
+      record(5, "7", "7") + "," + record(2, "7", "7") + "," + record(9, "7", "7"),  // unsorted
+  };
+  for (const std::string& history : histories) {
+    const auto r = plot_convergence(dir, history);
+    EXPECT_TRUE(r.status == 0 || r.status == 2) << history << ": " << r.status << " " << r.err;
+    if (r.status == 0) {
+      EXPECT_TRUE(xml_reader_accepts(dir, "c.svg")) << history;
+      EXPECT_EQ(garst::test::read_text(dir / "c.svg").find("nan"), std::string::npos) << history;
+    } else {
+      EXPECT_FALSE(fs::exists(dir / "c.svg"));
+    }
+  }
+}
+
+TEST(HostileInputs, ControlBytesInTheScenarioNameMakeValidSvg) {
+  const TempDir dir;
+  for (const std::string name : {R"(a\u0000b)", R"(\u0001\u001b[31m\u007f<&>\"')"}) {
+    write_text(dir / "s.json",
+               scenario_with(R"("speed": 20)", "\"name\": \"" + name + "\", \"speed\": 20"));
+    write_text(
+        dir / "sol.json",
+        R"({"routes": [[0], [1, 2]], "history": [{"generation": 0, "best_J": 1, "mean_J": 2}]})");
+    for (const std::string view : {"map", "gantt", "convergence", "areas"}) {
+      const auto r = garst("plot s.json sol.json --view " + view + " -o v.svg", dir);
+      ASSERT_EQ(r.status, 0) << name << " " << view << ": " << r.err;
+      EXPECT_TRUE(xml_reader_accepts(dir, "v.svg")) << name << " " << view;
+    }
+  }
+}
+
+TEST(HostileInputs, FirmsFilesWithAnyLineEndingsReadAlike) {
+  // The same detections with "\n", "\r\n" and lone "\r" line ends make the same scenario.
+  const TempDir dir;
+  const std::string lf =
+      garst::test::read_text(garst::test::source_path("tests/data/tiny-firms.csv"));
+  std::string crlf, cr;
+  for (const char c : lf) {
+    crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    cr += c == '\n' ? '\r' : c;
+  }
+  std::vector<std::string> outputs;
+  for (const auto& [name, text] : {std::pair{"lf.csv", lf}, {"crlf.csv", crlf}, {"cr.csv", cr}}) {
+    write_text(dir / name, text);
+    const auto r = garst(std::string("import-firms ") + name + " --uav=-122,38", dir);
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    std::string out = r.out;
+    // The source file's name is part of the scenario: put the same one back.
+    for (std::size_t at; (at = out.find(name)) != std::string::npos;)
+      out.replace(at, std::string(name).size(), "f.csv");
+    outputs.push_back(out);
+  }
+  EXPECT_EQ(outputs[1], outputs[0]);
+  EXPECT_EQ(outputs[2], outputs[0]);
+}
+
+TEST(HostileInputs, CalibrateRefusesFireCountsThePaperHasNoRowFor) {
+  // Table II has rows for 15, 20 and 25 fires only; 7 would score 0 at every spread rate.
+  const auto r = garst("calibrate --fires 15,7 --runs 1 --from 0.07 --to 0.07");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "error: --fires: the paper's Table II has no row for 7 fires, so it cannot be scored "
+            "(it has 15, 20, 25)\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(HostileInputs, CalibrateReportsProgressUnlessQuiet) {
+  const std::string run = "calibrate --fires 15 --runs 2 --from 0.07 --to 0.08 --solver greedy";
+  const auto loud = garst(run);
+  ASSERT_EQ(loud.status, 0) << loud.err;
+  // 2 spread rates × 1 seed × 1 number of fires × 2 runs: the last line says all 4 are done.
+  EXPECT_NE(loud.err.find("calibrate: 4/4 runs"), std::string::npos) << loud.err;
+  const auto quiet = garst(run + " -q");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_EQ(quiet.out, loud.out);
+}
+
+TEST(HostileInputs, CompareRefusesUpFrontWhatCannotFitInMemory) {
+  // 100 000 instances of 10 000 fires hold 8·(10^8 + 5·10^4) bytes of distances each: 74 543 GiB in
+  // all.
+  const TempDir dir;
+  const auto r = garst("compare --instances 100000 --fires 10000 --uavs 5 --json c.json", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(
+      r.err,
+      "error: --instances: 100000 instances of 10000 fires would hold about 74543 GiB at once "
+      "(every instance is built before the first solve; the limit is 4 GiB): use fewer "
+      "instances or fewer fires\n");
+  EXPECT_FALSE(fs::exists(dir / "c.json"));
 }
 
 }  // namespace

@@ -14,10 +14,9 @@
 
 namespace garst::io {
 
-// Limits: the file is read whole, so it must be at most kMaxFirmsBytes; at most
-// kMaxFirmsDetections rows may pass the filters (clustering is linear in them, the scenario's
-// fire limit kMaxFires applies after clustering).
-inline constexpr std::size_t kMaxFirmsBytes = std::size_t{512} << 20;  // 512 MiB
+// Limits: the file is read whole, so it must be at most kMaxFileBytes, the limit of every reader
+// (io::read_input_file, docs/limits.md); at most kMaxFirmsDetections rows may pass the filters
+// (clustering is linear in them, the scenario's fire limit kMaxFires applies after clustering).
 inline constexpr std::size_t kMaxFirmsDetections = 200000;
 
 // Acquisition time in UTC as one sortable number, YYYYMMDDhhmm (FIRMS times are UTC).

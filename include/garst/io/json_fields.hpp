@@ -71,6 +71,12 @@ inline constexpr std::size_t kMaxJsonValues = 10'000'000;
 // kMaxJsonDepth or more than kMaxJsonValues values.
 nlohmann::json parse_json_text(std::string_view text, const std::string& file);
 
+// The whole of a file that a reader is about to parse, for every reader (JSON, FIRMS CSV): one
+// place that refuses a directory, a missing file, and anything larger than `max_bytes` — from
+// its size when it has one, else (a pipe, /dev/zero) after reading max_bytes + 1 bytes, so an
+// endless device is refused without reading it all. "s.json: is larger than the limit of 256 MiB".
+std::string read_input_file(const std::string& path, std::size_t max_bytes);
+
 // Parse a whole file as JSON; InputError with the file name on a missing file, a file larger
 // than kMaxFileBytes, or any error of parse_json_text.
 nlohmann::json read_json_file(const std::string& path);

@@ -31,7 +31,7 @@ struct CalibrationOptions {
   MonteCarloOptions study;                            // everything but the spread rate and the seed
   std::vector<double> spread_rates;                   // φs values to try, m/s
   std::vector<std::uint64_t> seeds = {1};             // one study per seed, pooled
-  std::function<void(int done, int total)> progress;  // studies done
+  std::function<void(int done, int total)> progress;  // runs done, over all studies
 };
 
 struct CalibrationPoint {

@@ -1,4 +1,5 @@
-// Small text helpers shared by the readers of text formats (FIRMS CSV) and the command line.
+// Small text helpers shared by the readers of text formats (FIRMS CSV), the JSON reader's
+// messages and the command line.
 #pragma once
 
 #include <charconv>
@@ -6,6 +7,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "garst/util/error.hpp"
 
 namespace garst {
 
@@ -24,6 +27,24 @@ inline std::string in_quotes(std::string_view value) {
   std::string v(value.substr(0, 40));
   if (value.size() > 40) v += "...";
   return "\"" + v + "\"";
+}
+
+// `text` cut to at most `max_bytes` bytes, "..." marking the cut, which never splits a UTF-8
+// character, so valid UTF-8 stays valid.
+inline std::string shorten_utf8(std::string text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return text;
+  std::size_t end = max_bytes > 3 ? max_bytes - 3 : 0;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80) --end;
+  text.resize(end);
+  return text + "...";
+}
+
+// How every error reaches the user (src/cli/main.cpp): one line of valid UTF-8 (one_line), at
+// most kMaxMessageBytes long, however long the key or value the message echoes (a 1 MB unknown
+// key stays a readable line; docs/limits.md).
+inline constexpr std::size_t kMaxMessageBytes = 400;
+inline std::string message_line(std::string_view text) {
+  return shorten_utf8(one_line(text), kMaxMessageBytes);
 }
 
 }  // namespace garst
