@@ -440,7 +440,7 @@ CliRun plot_convergence(const TempDir& dir, const std::string& records) {
 
 // A reader outside garst (librsvg, scripts/install-deps.sh) parses the file as XML and renders it.
 bool xml_reader_accepts(const TempDir& dir, const std::string& file) {
-  return garst::test::run("rsvg-convert -o /dev/null " + file, dir).status == 0;
+  return garst::test::run("rsvg-convert " + file, dir).status == 0;
 }
 
 std::string record(long long generation, const std::string& best, const std::string& mean) {
@@ -512,16 +512,14 @@ TEST(HostileInputs, FirmsFilesWithAnyLineEndingsReadAlike) {
     crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
     cr += c == '\n' ? '\r' : c;
   }
+  // One file name in three folders: the name is part of the scenario.
   std::vector<std::string> outputs;
-  for (const auto& [name, text] : {std::pair{"lf.csv", lf}, {"crlf.csv", crlf}, {"cr.csv", cr}}) {
-    write_text(dir / name, text);
-    const auto r = garst(std::string("import-firms ") + name + " --uav=-122,38", dir);
-    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
-    std::string out = r.out;
-    // The source file's name is part of the scenario: put the same one back.
-    for (std::size_t at; (at = out.find(name)) != std::string::npos;)
-      out.replace(at, std::string(name).size(), "f.csv");
-    outputs.push_back(out);
+  for (const auto& [folder, text] : {std::pair{"lf", lf}, {"crlf", crlf}, {"cr", cr}}) {
+    fs::create_directories(dir / folder);
+    write_text(dir / folder / "f.csv", text);
+    const auto r = garst("import-firms f.csv --uav=-122,38", dir / folder);
+    ASSERT_EQ(r.status, 0) << folder << ": " << r.err;
+    outputs.push_back(r.out);
   }
   EXPECT_EQ(outputs[1], outputs[0]);
   EXPECT_EQ(outputs[2], outputs[0]);
