@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "garst/util/text.hpp"
 
 namespace {
 
