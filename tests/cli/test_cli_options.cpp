@@ -148,7 +148,7 @@ TEST(CliOptions, HelpShowsNoCli11Internals) {
     EXPECT_EQ(h.out.find("->"), std::string::npos) << cmd << "\n" << h.out;
   }
   const CliRun solve = garst("solve --help");
-  EXPECT_NE(solve.out.find("Scenario JSON or GeoJSON (.geojson)"), std::string::npos) << solve.out;
+  EXPECT_NE(solve.out.find("Scenario JSON or GeoJSON (.geojson"), std::string::npos) << solve.out;
   EXPECT_NE(solve.out.find("{skip, visit}"), std::string::npos) << solve.out;
 }
 

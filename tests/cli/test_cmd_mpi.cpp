@@ -109,7 +109,7 @@ TEST(CliMpi, CompareFilesAreThoseOfOneProcessButTheClock) {
 TEST(CliMpi, CalibrateFileIsThatOfOneProcess) {
   REQUIRE_MPI();
   expect_same_files(
-      "calibrate --from 0.05 --to 0.07 --step 0.01 --fires 6 --runs 2 --seeds 1,2 --solver "
+      "calibrate --from 0.05 --to 0.07 --step 0.01 --fires 15 --runs 2 --seeds 1,2 --solver "
       "greedy -q --json cal.json",
       {"cal.json"}, as_is, true);
 }

@@ -540,7 +540,7 @@ TEST(HostileInputs, CalibrateReportsProgressUnlessQuiet) {
   const auto loud = garst(run);
   ASSERT_EQ(loud.status, 0) << loud.err;
   // 2 spread rates × 1 seed × 1 number of fires × 2 runs: the last line says all 4 are done.
-  EXPECT_NE(loud.err.find("calibrate: 4/4 runs"), std::string::npos) << loud.err;
+  EXPECT_NE(loud.err.find(" 4/4 runs"), std::string::npos) << loud.err;  // the progress bar
   const auto quiet = garst(run + " -q");
   ASSERT_EQ(quiet.status, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");

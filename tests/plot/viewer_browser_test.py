@@ -335,7 +335,8 @@ def firms_mission(garst, source, work, browser, shots):
     run(garst, "simulate", scenario_path, "--solver", "greedy", "--no-clairvoyant", "-o", mission_path)
     run(garst, "plot", scenario_path, mission_path, "--view", "html", "-o", page)
     doc, record = json.load(open(scenario_path)), json.load(open(mission_path))
-    t0 = datetime.datetime.strptime(doc["properties"]["t0_utc"], "%Y-%m-%dT%H:%MZ")
+    mission = next(f for f in doc["features"] if f["properties"].get("role") == "mission")  # RFC 7946 layout
+    t0 = datetime.datetime.strptime(mission["properties"]["t0_utc"], "%Y-%m-%dT%H:%MZ")
     fires = [f for f in doc["features"] if f["properties"]["role"] == "fire"]
     lat_lng = lambda feature: (feature["geometry"]["coordinates"][1], feature["geometry"]["coordinates"][0])
     load(browser, page, "FIRMS mission")
