@@ -10,6 +10,7 @@
 #include "garst/io/study_io.hpp"
 #include "garst/study/calibration.hpp"
 #include "garst/util/error.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "study_output.hpp"
 
@@ -104,6 +105,7 @@ void add_calibrate(CLI::App& app) {
     if (io::is_stdio(args->json_out))
       throw InputError("calibrate prints its table on stdout: give --json a file, not -");
     args->options.spread_rates = spread_rate_grid(args->from, args->to, args->step);
+    args->options.study.solve.interrupt = catch_interrupts();
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
     const CalibrationResult r = calibrate_spread_rate(args->options);

@@ -13,6 +13,7 @@
 #include "garst/io/study_io.hpp"
 #include "garst/study/compare.hpp"
 #include "garst/util/error.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
 #include "study_output.hpp"
@@ -138,6 +139,7 @@ void add_compare(CLI::App& app) {
     else
       refuse_instances_beyond_memory(args->options);
     args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
+    args->options.solve.interrupt = catch_interrupts();
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);
     if (!is_output_process()) return;

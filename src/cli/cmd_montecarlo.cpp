@@ -9,6 +9,7 @@
 #include "garst/io/study_io.hpp"
 #include "garst/study/montecarlo.hpp"
 #include "garst/util/error.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
 #include "study_output.hpp"
@@ -110,6 +111,7 @@ void add_montecarlo(CLI::App& app) {
     }
     args->options.solver_options =
         solver_option_map(args->solver_options, {args->options.solver})[args->options.solver];
+    args->options.solve.interrupt = catch_interrupts();
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
     const MonteCarloResult r = run_montecarlo(args->options);

@@ -22,7 +22,7 @@ class StudyOutput {
   void write(const std::string& path, const std::string& text);
   // Writes every queued file or none (io::write_outputs). After a failure, then throws it (an
   // InputError when the run's was one: exit 2, else exit 1), naming the partial files and how
-  // many runs they hold.
+  // many runs they hold; after the interrupt, prints that line and throws Interrupted (exit 130).
   void finish(std::size_t finished_runs) const;
 
  private:

@@ -122,6 +122,7 @@ CalibrationResult calibrate_spread_rate(
   DistributeOptions d;
   d.slots = o.study.threads;
   d.progress = o.progress;
+  d.interrupt = o.study.solve.interrupt;
   d.describe = [&](int r) {
     const SweepStudy& s = study_of(studies, r);
     return "spread rate " + std::to_string(s.options.generator.spread_rate) + ", study seed " +

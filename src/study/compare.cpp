@@ -152,6 +152,7 @@ CompareResult run_comparison(const CompareOptions& o) {
     return codec::encode(one);
   };
   DistributeOptions d;  // one run at a time per process: o.solve.threads work inside each solve
+  d.interrupt = o.solve.interrupt;
   d.describe = [&](int r) {
     const int k = r / solvers;
     return "instance " + instances[k].name + " (seed " + std::to_string(seeds[k]) + "), solver " +

@@ -67,16 +67,23 @@ class Ledger {
     runs_.results.resize(count);
   }
 
-  // The next run to do; none once every run is handed out or a run has failed.
+  // The next run to do; none once every run is handed out, a run has failed or the interrupt
+  // was raised.
   std::optional<int> next() {
     const std::lock_guard lock(mutex_);
     if (runs_.failure || next_ >= count_) return std::nullopt;
+    if (raised()) {
+      interrupted_ = true;
+      return std::nullopt;
+    }
     return next_++;
   }
 
   void record(Outcome&& outcome) {
     const std::lock_guard lock(mutex_);
-    if (outcome.ok)
+    if (raised())  // the run may have been cut mid-solve: not a finished run of the study
+      interrupted_ = true;
+    else if (outcome.ok)
       runs_.results[outcome.index] = std::move(outcome.bytes);
     else if (!runs_.failure)
       runs_.failure = StudyFailure{std::move(outcome.bytes), outcome.input_error};
@@ -85,11 +92,19 @@ class Ledger {
       options_.progress(done_, count_);
   }
 
-  DistributedRuns take() { return std::move(runs_); }
+  DistributedRuns take() {
+    if (interrupted_ && !runs_.failure) runs_.failure = StudyFailure{"interrupted", false, true};
+    return std::move(runs_);
+  }
 
  private:
   std::mutex mutex_;
+  bool raised() const {
+    return options_.interrupt && options_.interrupt->load(std::memory_order_relaxed);
+  }
+
   int count_ = 0, next_ = 0, done_ = 0;
+  bool interrupted_ = false;
   const DistributeOptions& options_;
   DistributedRuns runs_;
   Stopwatch since_report_;

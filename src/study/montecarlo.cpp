@@ -128,6 +128,7 @@ MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
   DistributeOptions d;
   d.slots = o.threads;
   d.progress = o.progress;
+  d.interrupt = o.solve.interrupt;
   d.describe = [&](int k) { return detail::describe_montecarlo_run(o, plan.runs[k]); };
   const DistributedRuns done = distribute_runs(
       static_cast<int>(plan.runs.size()),

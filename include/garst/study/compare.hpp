@@ -32,7 +32,9 @@ struct CompareOptions {
   std::vector<std::string> solvers;
   std::map<std::string, OptionMap> solver_options;  // by solver name; a solver not named: defaults
   std::vector<NamedScenario> scenarios;  // solved in this order instead of generated instances
-  SolveOptions solve;                    // time limit, threads, evaluation options for each solve
+  SolveOptions
+      solve;  // time limit, threads, evaluation options for each solve; its interrupt
+              // also stops the study (DistributeOptions::interrupt, docs/cli.md#interrupts)
   // Run every scenario as a mission (docs/dynamic.md) with this re-plan policy, `solve`'s budget
   // for each plan; every run then reports the clairvoyant plan's metrics too.
   std::optional<mission::ReplanPolicy> online;

@@ -5,6 +5,7 @@
 // index, so the study assembles the same result whatever the number of processes and threads.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -12,10 +13,12 @@
 
 namespace garst {
 
-// A run that threw: the study stops handing out runs, keeps those that finished and reports this.
+// A run that threw, or the interrupt (docs/cli.md#interrupts): the study stops handing out runs,
+// keeps those that finished and reports this.
 struct StudyFailure {
   std::string message;  // "run 7 (fires 10, run 3, scenario seed 42, solver garst) failed: ..."
   bool input_error = false;  // the run threw an InputError (e.g. a solver refused the instance)
+  bool interrupted = false;  // no run failed: the interrupt was raised before the last run ended
 };
 
 // Does run k and returns its result, serialised (run_codec.hpp); may throw.
@@ -26,6 +29,10 @@ struct DistributeOptions {
   std::function<std::string(int index)> describe;     // names run k in a failure message
   std::function<void(int done, int total)> progress;  // output process only, one call at a time,
                                                       // at most every 100 ms and at the last run
+  // Once raised, no run is handed out and a run that ends is dropped (its solve was cut short, so
+  // it is not the run the study asked for); `failure` then says `interrupted`. The runs' own
+  // SolveOptions::interrupt should be the same flag, so that running solves stop soon. Not owned.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct DistributedRuns {

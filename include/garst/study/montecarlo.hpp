@@ -31,7 +31,8 @@ struct MonteCarloOptions {
   OptionMap solver_options;  // over the solver's defaults
   int threads = 1;     // runs spread over threads (per process under MPI); the result does not
                        // depend on it
-  SolveOptions solve;  // per-run options (its threads stay 1 inside a run)
+  SolveOptions solve;  // per-run options (its threads stay 1 inside a run); its interrupt also
+                       // stops the study (DistributeOptions::interrupt, docs/cli.md#interrupts)
   // Runs done so far, called from the worker that ended a run (one call at a time; under MPI on
   // rank 0 only).
   std::function<void(int done, int total)> progress;
