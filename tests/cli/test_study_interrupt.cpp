@@ -62,7 +62,8 @@ TEST(CliStudyInterrupt, CompareWritesOnlyFinishedRunsAndExits130) {
   const auto full = nlohmann::json::parse(read_text(dir / "full.json"));
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto &cut = runs[k], &whole = full["runs"][k];
-    EXPECT_FALSE(cut["info"].value("interrupted", false)) << "run " << k;
+    EXPECT_FALSE(cut.value("info", nlohmann::json::object()).value("interrupted", false))
+        << "run " << k;
     // Times differ from run to run, and gap_pct depends on the instance's other runs.
     for (const char* field : {"instance", "solver", "seed", "metrics", "routes"})
       EXPECT_EQ(cut.value(field, nlohmann::json()), whole.value(field, nlohmann::json()))
