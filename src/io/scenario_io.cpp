@@ -70,8 +70,12 @@ void settle_ids(const std::vector<IdSlot>& slots, const std::string& file) {
     else
       claim(slot, " id ");
   }
+  // A default never collides with an id the file gives: the next free "<default>-2", "-3", ...
+  // is taken instead (docs/formats.md, "Ids"). Defaults ("fire-<k>") never look like these.
   for (const IdSlot* slot : defaulted) {
     *slot->id = slot->fallback;
+    for (int m = 2; owner.contains(*slot->id); ++m)
+      *slot->id = slot->fallback + "-" + std::to_string(m);
     claim(*slot, " has no id and its default id ");
   }
 }

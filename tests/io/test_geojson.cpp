@@ -66,6 +66,15 @@ TEST(GeoJsonScenario, ReadsFiresUavsMissionAndIds) {
   EXPECT_EQ(spec.fires[2].id, "7");
   EXPECT_EQ(spec.uavs[0].id, "santa-rosa");
   EXPECT_EQ(spec.uavs[1].id, "uav-1");
+  // A default the file gives to another feature moves to the next free "-2", "-3", ...
+  json taken = norcal();
+  taken["features"][0]["properties"]["id"] = "fire-1";
+  taken["features"][4]["properties"]["id"] = "uav-1";
+  const ScenarioSpec moved = parse_geojson_scenario(taken, "f.geojson", nullptr);
+  EXPECT_EQ(moved.fires[1].id, "fire-1-2");
+  EXPECT_EQ(moved.uavs[1].id, "uav-1-2");
+  EXPECT_EQ(moved.uavs[0].id, "fire-1");
+  EXPECT_EQ(moved.fires[2].id, "uav-1");
   ASSERT_TRUE(geo.projection);
   // Centred on the data: the plane's origin lies inside the points' bounding box.
   EXPECT_GT(geo.projection->centre().lon, -122.9);
@@ -157,6 +166,49 @@ TEST(GeoJsonScenario, CentreOfPointsAcrossTheAntimeridianIsBetweenThem) {
   const LonLat c = centre_of(points);
   EXPECT_NEAR(std::abs(c.lon), 180.0, 1e-9);  // not 0, which a plain mean would give
   EXPECT_NEAR(c.lat, -17.0, 0.01);
+}
+
+// Fires at 179.9° E and 179.9° W, a UAV between them: about 21 km apart on the ground (0.2° of
+// longitude at 17° S: 0.2 · 111.3 km · cos 17° = 21.3 km), not the 38 000 km of their plain
+// longitude difference.
+json across_the_antimeridian() {
+  return {{"type", "FeatureCollection"},
+          {"features",
+           {point(179.9, -17.0, {{"role", "fire"}, {"radius", 10}}),
+            point(-179.9, -17.0, {{"role", "fire"}, {"radius", 10}}),
+            point(179.99, -17.02, {{"role", "uav"}}),
+            {{"type", "Feature"},
+             {"geometry", nullptr},
+             {"properties",
+              {{"role", "mission"},
+               {"name", "fiji"},
+               {"speed", 20},
+               {"quench_rate", 20},
+               {"spread_rate", 0.05}}}}}}};
+}
+
+TEST(GeoJsonScenario, FiresAcrossTheAntimeridianAreTheirGroundDistanceApart) {
+  const ScenarioSpec spec = parse_geojson_scenario(across_the_antimeridian(), "f.geojson", nullptr);
+  const double plane =
+      std::hypot(spec.fires[0].x - spec.fires[1].x, spec.fires[0].y - spec.fires[1].y);
+  EXPECT_NEAR(plane, 21.3e3, 0.1e3);
+  EXPECT_NEAR(plane, test::vincenty_distance(179.9, -17.0, -179.9, -17.0), 1.0);
+  // The UAV sits between the fires, nearer the eastern one (179.99° is 0.11° from -179.9°).
+  EXPECT_LT(std::hypot(spec.uavs[0].x - spec.fires[1].x, spec.uavs[0].y - spec.fires[1].y), plane);
+}
+
+TEST(GeoJsonPlan, SolvePlansAScenarioAcrossTheAntimeridian) {
+  TempDir dir;
+  const std::string scenario = dir.write("fiji.geojson", across_the_antimeridian().dump());
+  const auto r = test::garst("solve " + scenario + " --solver greedy -q -o " + dir.file("s.json") +
+                             " --geojson " + dir.file("plan.geojson"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The plan's positions come back in [-180, 180], on the side each fire was given.
+  const json plan = json::parse(test::read_text(dir.file("plan.geojson")));
+  std::vector<double> fire_lons;
+  for (const json& f : plan["features"])
+    if (f["properties"]["role"] == "fire") fire_lons.push_back(f["geometry"]["coordinates"][0]);
+  EXPECT_EQ(fire_lons, (std::vector<double>{179.9, -179.9}));
 }
 
 struct BadCase {

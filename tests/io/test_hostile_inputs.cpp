@@ -169,10 +169,18 @@ TEST(HostileInputs, DuplicateIdsNameBothPositions) {
                 scenario_with(R"({"x": 0, "y": 0}, {"x": 500, "y": 500})",
                               R"({"x": 0, "y": 0, "id": 7}, {"x": 500, "y": 500, "id": "7"})")),
             "s.json: uavs[1] id \"7\" is already the id of uavs[0]");
-  // A fire without an id has the id of its position, which no other fire may take.
-  EXPECT_EQ(
-      scenario_error(scenario_with(R"("radius": 10})", R"("radius": 10, "id": "fire-1"})")),
-      "s.json: fires[1] has no id and its default id \"fire-1\" is already the id of fires[0]");
+  // A fire without an id has the id of its position, unless the file gives that id to another
+  // fire: then the first free "<default>-2", "-3", ... (docs/formats.md).
+  const std::string taken = scenario_with(R"("radius": 10})", R"("radius": 10, "id": "fire-1"})");
+  EXPECT_EQ(scenario_error(taken), "(no error)");
+  const ScenarioSpec spec = parse_scenario(nlohmann::json::parse(taken), "s.json");
+  EXPECT_EQ(spec.fires[0].id, "fire-1");
+  EXPECT_EQ(spec.fires[1].id, "fire-1-2");
+  EXPECT_EQ(spec.fires[2].id, "fire-2");
+  std::string both = taken;
+  both.replace(both.find(R"("radius": 5})"), 12, R"("radius": 5, "id": "fire-1-2"})");
+  const ScenarioSpec spec2 = parse_scenario(nlohmann::json::parse(both), "s.json");
+  EXPECT_EQ(spec2.fires[1].id, "fire-1-3");
   EXPECT_EQ(scenario_error(scenario_with(R"("radius": 8})", R"("radius": 8, "id": ""})")),
             "s.json: fires[1].id must be a non-empty string or a whole number (got \"\")");
   EXPECT_EQ(scenario_error(scenario_with(R"("radius": 8})", R"("radius": 8, "id": 1.5})")),

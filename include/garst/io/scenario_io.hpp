@@ -32,8 +32,8 @@ struct IdSlot {
 };
 // The ids of `slots` (in file order) made unique, shared by the JSON and GeoJSON readers: the
 // given ids are claimed first, so that of two equal ones the later is named, then the defaults
-// of the others. InputError, e.g. "s.json: fires[2] id "a" is already the id of fires[0]" or
-// "s.json: fires[1] has no id and its default id "fire-0" is already the id of fires[0]".
+// of the others, each moved to the first free "<default>-2", "-3", ... when the file gives it to
+// another. InputError, e.g. "s.json: fires[2] id "a" is already the id of fires[0]".
 void settle_ids(const std::vector<IdSlot>& slots, const std::string& file);
 
 ScenarioSpec read_scenario_file(const std::string& path);
