@@ -95,27 +95,6 @@ void check_generator(const GeneratorOptions& g) {
   within(g.radius_max, g.radius_min, 1e6, "radius_max");
 }
 
-// The checks of `garst generate --dynamic` (src/cli/dynamic_options.cpp).
-void check_dynamic(const DynamicOptions& d, const GeneratorOptions& g) {
-  if (d.late_fires < 0 || d.late_fires > static_cast<int>(io::kMaxFires) - g.fires)
-    throw InputError("late_fires must be a count in [0, " +
-                     std::to_string(io::kMaxFires - g.fires) + "] (got " +
-                     std::to_string(d.late_fires) + ")");
-  if (d.uav_losses < 0 || d.uav_losses > g.uavs)
-    throw InputError("uav_losses must be a count in [0, " + std::to_string(g.uavs) + "] (got " +
-                     std::to_string(d.uav_losses) + ")");
-  auto window = [](double v, const char* what) {
-    if (!(v > 0 && v <= 1e9))
-      throw InputError(std::string(what) + " must be a time in (0, 1e9] s (got " + show_json(v) +
-                       ")");
-  };
-  window(d.appear_window, "appear_window");
-  window(d.loss_window, "loss_window");
-  if (!(d.spot_distance > 0 && d.spot_distance <= 1e7))
-    throw InputError("spot_distance must be a distance in (0, 1e7] m (got " +
-                     show_json(d.spot_distance) + ")");
-}
-
 void check_index(int k, int count, const char* what) {
   if (k < 0 || k >= count)
     throw py::index_error(std::string(what) + " index " + std::to_string(k) + " not in [0, " +
@@ -246,7 +225,8 @@ Scenario generate(int fires, int uavs, std::uint64_t seed, double width, double 
   Rng rng(seed);
   if (late_fires == 0 && uav_losses == 0) return Scenario(generate_scenario(g, rng));
   const DynamicOptions d{late_fires, appear_window, spot_distance, uav_losses, loss_window};
-  check_dynamic(d, g);
+  check_dynamic_options(d, g, static_cast<int>(io::kMaxFires),
+                        [](const std::string& field) { return field; });
   return Scenario(generate_dynamic_scenario(g, d, rng));
 }
 

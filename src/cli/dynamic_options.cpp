@@ -1,6 +1,5 @@
 #include "dynamic_options.hpp"
 
-#include <cstdio>
 #include <utility>
 
 #include "garst/io/scenario_io.hpp"
@@ -11,31 +10,12 @@ namespace garst::cli {
 
 namespace {
 
-std::string shortest(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
-// The dynamic options' values (docs/cli.md#generate); InputError names the flag and the value.
-void check_dynamic(const DynamicOptions& d, const GeneratorOptions& g) {
-  if (d.late_fires < 0 || d.late_fires > static_cast<int>(io::kMaxFires) - g.fires)
-    throw InputError("--late-fires must be a count in [0, " +
-                     std::to_string(io::kMaxFires - g.fires) + "] (with --fires " +
-                     std::to_string(g.fires) + "; got " + std::to_string(d.late_fires) + ")");
-  auto check_window = [](double v, const char* option) {
-    if (!(v > 0 && v <= 1e9))
-      throw InputError(std::string(option) + " must be a time in (0, 1e9] s (got " + shortest(v) +
-                       ")");
-  };
-  check_window(d.appear_window, "--appear-window");
-  check_window(d.loss_window, "--loss-window");
-  if (!(d.spot_distance > 0 && d.spot_distance <= 1e7))
-    throw InputError("--spot-distance must be a distance in (0, 1e7] m (got " +
-                     shortest(d.spot_distance) + ")");
-  if (d.uav_losses < 0 || d.uav_losses > g.uavs)
-    throw InputError("--uav-losses must be a count in [0, " + std::to_string(g.uavs) +
-                     "] (the --uavs; got " + std::to_string(d.uav_losses) + ")");
+// A field as its flag: late_fires → --late-fires.
+std::string flag_of(const std::string& field) {
+  std::string flag = "--" + field;
+  for (char& c : flag)
+    if (c == '_') c = '-';
+  return flag;
 }
 
 }  // namespace
@@ -44,7 +24,7 @@ std::optional<DynamicOptions> DynamicArgs::chosen(const GeneratorOptions& g) con
   bool dynamic = flag;
   for (const CLI::Option* o : given) dynamic = dynamic || o->count() > 0;
   if (!dynamic) return std::nullopt;
-  check_dynamic(options, g);
+  check_dynamic_options(options, g, static_cast<int>(io::kMaxFires), flag_of);
   return options;
 }
 

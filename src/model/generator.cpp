@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include "garst/util/error.hpp"
 
 namespace garst {
 
@@ -65,6 +68,31 @@ FireSpec spot_fire(const ScenarioSpec& spec, const GeneratorOptions& o, double m
 double uniform_after_start(double window, Rng& rng) { return window * (1.0 - rng.uniform01()); }
 
 }  // namespace
+
+void check_dynamic_options(const DynamicOptions& d, const GeneratorOptions& g, int max_fires,
+                           const std::function<std::string(const std::string& field)>& name) {
+  auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return std::string(text);
+  };
+  if (d.late_fires < 0 || d.late_fires > max_fires - g.fires)
+    throw InputError(name("late_fires") + " must be a count in [0, " +
+                     std::to_string(max_fires - g.fires) + "] (with " + name("fires") + " " +
+                     std::to_string(g.fires) + "; got " + std::to_string(d.late_fires) + ")");
+  auto check_window = [&](double v, const char* field) {
+    if (!(v > 0 && v <= 1e9))
+      throw InputError(name(field) + " must be a time in (0, 1e9] s (got " + number(v) + ")");
+  };
+  check_window(d.appear_window, "appear_window");
+  check_window(d.loss_window, "loss_window");
+  if (!(d.spot_distance > 0 && d.spot_distance <= 1e7))
+    throw InputError(name("spot_distance") + " must be a distance in (0, 1e7] m (got " +
+                     number(d.spot_distance) + ")");
+  if (d.uav_losses < 0 || d.uav_losses > g.uavs)
+    throw InputError(name("uav_losses") + " must be a count in [0, " + std::to_string(g.uavs) +
+                     "] (the " + name("uavs") + "; got " + std::to_string(d.uav_losses) + ")");
+}
 
 ScenarioSpec generate_dynamic_scenario(const GeneratorOptions& o, const DynamicOptions& d,
                                        Rng& rng) {

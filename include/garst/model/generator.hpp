@@ -3,6 +3,8 @@
 // v = 20 m/s, φq = 20 m²/s, φs = 0.07 m/s: the mission defaults of scenario.hpp.
 #pragma once
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "garst/model/scenario.hpp"
@@ -42,6 +44,13 @@ struct DynamicOptions {
 //     [radius_min, radius_max). Its id is "spot-<its index>-of-<the parent's index>".
 //  3. the lost UAVs: a Fisher–Yates shuffle of the UAV indices (Rng::shuffle), the first L of it
 //     lost, then their lost_s in that order.
+// The ranges of the dynamic options for `g` (docs/model.md#dynamic-scenarios), with at most
+// `max_fires` fires in all: InputError naming the field as `name` shows it ("late_fires" is
+// "--late-fires" on the command line, "late_fires" in Python) and the value. The one check of
+// `generate --dynamic`, of montecarlo/compare --dynamic and of Python's garst.generate.
+void check_dynamic_options(const DynamicOptions& d, const GeneratorOptions& g, int max_fires,
+                           const std::function<std::string(const std::string& field)>& name);
+
 ScenarioSpec generate_dynamic_scenario(const GeneratorOptions& options,
                                        const DynamicOptions& dynamic, Rng& rng);
 
