@@ -31,4 +31,12 @@ add_test(NAME viewer_browser
           $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
 set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Per-test timeouts, set once discovery has made the tests (after the include file above).
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/timeouts.cmake)
+# The sanitizer build (scripts/sanitize.sh) runs several times slower, so its limits are 4× as long;
+# a quadratic reader still overruns them (it took minutes in an optimised build).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(GARST_READ_TIMEOUT 240)
+else()
+  set(GARST_READ_TIMEOUT 60)
+endif()
+configure_file(timeouts.cmake ${CMAKE_CURRENT_BINARY_DIR}/timeouts.cmake @ONLY)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/timeouts.cmake)

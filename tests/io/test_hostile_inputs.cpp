@@ -356,8 +356,8 @@ std::string repeated(const std::string& piece, std::size_t times) {
 
 TEST(HostileInputs, LongListsOfObjectsAreReadInLinearTime) {
   // nlohmann's callback mode rescanned the enclosing list after every closed object: 10^6 `{}`
-  // (3 MB) took ~160 s of CPU. ctest gives this test 60 s (tests/timeouts.cmake); linear reading
-  // needs well under a second.
+  // (3 MB) took ~160 s of CPU. ctest gives this test 60 s, 240 s when sanitized
+  // (tests/timeouts.cmake); linear reading needs well under a second.
   const std::string empties = "[" + repeated("{},", 999999) + "{}]";
   const nlohmann::json list = parse_json_text(empties, "s.json");
   ASSERT_TRUE(list.is_array());
