@@ -1,6 +1,6 @@
 // The command line: the bytes are split at NUL into argv words and parsed by garst's own CLI11
-// app (every subcommand, option and validator of src/cli) with every command's action replaced
-// by nothing, so that only parsing runs. A CLI::ParseError (bad usage, --help, --version) or an
+// app (every subcommand, option and validator of src/cli), stopped once the words are parsed and
+// before any command runs. A CLI::ParseError (bad usage, --help, --version) or an
 // InputError is the parser doing its job; anything else escaping, a crash or a sanitizer report
 // is a bug. The message main would print is built too (parse_error_message, message_line).
 #include "harness.hpp"
@@ -13,13 +13,10 @@
 
 namespace {
 
-// Every subcommand at any depth does nothing once parsed.
-void disarm(CLI::App& app) {
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
-    sub->callback([] {});
-    disarm(*sub);
-  }
-}
+// Thrown by the root app once parsing is complete. The root's parse-complete callback runs
+// before any subcommand's callback; the commands' callbacks stay in place because they own the
+// storage their options write into (replacing them freed it under the parser).
+struct Parsed {};
 
 }  // namespace
 
@@ -39,9 +36,10 @@ GARST_FUZZ_READER(text) {
   std::vector<std::string> reversed(words.rbegin(), words.rend());
   CLI::App app{"garst"};
   garst::cli::add_commands(app);
-  disarm(app);
+  app.parse_complete_callback([] { throw Parsed{}; });
   try {
     app.parse(reversed);
+  } catch (const Parsed&) {
   } catch (const CLI::ParseError& e) {
     (void)garst::message_line(garst::cli::parse_error_message(app, e));
   }
