@@ -2,7 +2,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <regex>
 
 #include "commands.hpp"
 #include "garst/io/geojson.hpp"
@@ -62,32 +61,6 @@ std::string draw(View view, const std::string& scenario_path, const std::string&
   }
 }
 
-// The wall-clock time of t = 0 a FIRMS import records (docs/geo.md: the mission property
-// `t0_utc`, on the collection or on a feature of role "mission"); "" when the file has none. It is
-// provenance, not a parameter: a value that is not "YYYY-MM-DDThh:mm[:ss]Z" is left out, with a
-// warning.
-std::string t0_utc_of(const std::string& scenario_path) {
-  if (!io::is_geojson_path(scenario_path)) return "";
-  const nlohmann::json doc = io::read_json_file(scenario_path);
-  const nlohmann::json* found = nullptr;
-  if (doc.contains("properties") && doc["properties"].is_object() &&
-      doc["properties"].contains("t0_utc"))
-    found = &doc["properties"]["t0_utc"];
-  if (!found && doc.contains("features") && doc["features"].is_array())
-    for (const auto& f : doc["features"])
-      if (f.is_object() && f.contains("properties") && f["properties"].is_object() &&
-          f["properties"].value("role", nlohmann::json()) == "mission" &&
-          f["properties"].contains("t0_utc"))
-        found = &f["properties"]["t0_utc"];
-  if (!found) return "";
-  static const std::regex utc(R"(\d{4}-\d{2}-\d{2}T\d{2}:\d{2}(:\d{2})?Z)");
-  if (found->is_string() && std::regex_match(found->get<std::string>(), utc))
-    return found->get<std::string>();
-  std::cerr << "warning: " << one_line(scenario_path) << ": t0_utc " << one_line(found->dump())
-            << " is not a UTC time YYYY-MM-DDThh:mmZ; the viewer shows mission time only\n";
-  return "";
-}
-
 // The HTML viewer (docs/plots.md#the-html-viewer). Leaflet is read first, so that a machine without
 // it learns so before any work.
 std::string draw_viewer(const std::string& scenario_path, const std::string& solution_path,
@@ -97,7 +70,7 @@ std::string draw_viewer(const std::string& scenario_path, const std::string& sol
   const Scenario scenario(io::read_any_scenario(scenario_path, &geo));
   const plot::ViewerOptions options{{evaluation.policy, evaluation.kappa},
                                     geo.projection ? &*geo.projection : nullptr,
-                                    t0_utc_of(scenario_path),
+                                    geo.t0_utc,
                                     tiles};
   if (!tiles.empty() && !options.projection)
     throw InputError("plot: --tiles needs a geographic scenario (GeoJSON); " +

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <regex>
 #include <tuple>
 
 #include "garst/io/json_fields.hpp"
@@ -93,10 +94,37 @@ UavSpec parse_uav_properties(const Fields& p) {
 struct MissionValues {
   std::optional<std::string> name;
   std::optional<double> speed, quench_rate, spread_rate;
-  std::string where;  // "features[7].properties" or "properties", for the warnings
+  std::string t0_utc;          // GeoContext::t0_utc
+  std::string t0_utc_warning;  // why a t0_utc the file gives is left out ("" if none)
+  std::string where;           // "features[7].properties" or "properties", for the warnings
 };
 
-MissionValues parse_mission_fields(const Fields& mission, std::string where) {
+// `t0_utc`, the wall-clock time of t = 0 that a FIRMS import records, is provenance, not a
+// parameter (docs/geo.md): read as "YYYY-MM-DDThh:mm[:ss]Z", and also as GIS tools hand a
+// datetime field back after a round trip (GeoPackage: "2020-09-30T05:45:00", no zone; KML:
+// "2020/09/30 05:45:00"), which garst wrote in UTC. It is normalised to
+// "YYYY-MM-DDThh:mm[:ss]Z" without ":00" seconds, so a round trip gives back what was written.
+// Any other value is left out with a warning rather than refused: no plan depends on it.
+void read_t0_utc(const json& mission, const std::string& file, MissionValues& m) {
+  if (!mission.is_object() || !mission.contains("t0_utc")) return;
+  const json& value = mission.at("t0_utc");
+  static const std::regex utc(
+      R"((\d{4})([-/])(\d{2})\2(\d{2})[T ](\d{2}):(\d{2})(:(\d{2}))?(Z|\+00(:?00)?)?)");
+  std::smatch part;
+  const std::string text = value.is_string() ? value.get<std::string>() : std::string();
+  if (value.is_string() && std::regex_match(text, part, utc)) {
+    const std::string seconds = part[8].matched && part[8] != "00" ? ":" + part[8].str() : "";
+    m.t0_utc = part[1].str() + "-" + part[3].str() + "-" + part[4].str() + "T" + part[5].str() +
+               ":" + part[6].str() + seconds + "Z";
+    return;
+  }
+  m.t0_utc_warning = file + ": " + m.where + ".t0_utc " + value.dump() +
+                     " is not a UTC time YYYY-MM-DDThh:mmZ; it is left out (the viewer shows "
+                     "mission time only)";
+}
+
+MissionValues parse_mission_fields(const Fields& mission, const json& raw, const std::string& file,
+                                   std::string where) {
   MissionValues m;
   // GDAL's KML reader hands a Placemark's <name> back as "Name".
   m.name = mission.optional_string(mission.has("name") ? "name" : "Name");
@@ -104,6 +132,7 @@ MissionValues parse_mission_fields(const Fields& mission, std::string where) {
   m.quench_rate = mission.optional_positive("quench_rate");
   m.spread_rate = mission.optional_positive("spread_rate");
   m.where = std::move(where);
+  read_t0_utc(raw, file, m);
   return m;
 }
 
@@ -122,7 +151,8 @@ std::optional<MissionValues> parse_collection_properties(const json& doc, const 
   if (!top.has("properties") || doc.at("properties").is_null()) return std::nullopt;
   top.object("properties");  // an object, or the error names it
   const json properties = without_nulls(doc.at("properties"));
-  return parse_mission_fields(Fields(properties, file, "properties"), "properties");
+  return parse_mission_fields(Fields(properties, file, "properties"), properties, file,
+                              "properties");
 }
 
 void warn_default(std::vector<std::string>& warnings, const std::string& file,
@@ -205,12 +235,12 @@ struct ReadFeatures {
   std::size_t mission_feature = 0;
 };
 
-void read_mission_feature(const Fields& properties, const std::string& where, std::size_t k,
-                          ReadFeatures& out) {
+void read_mission_feature(const Fields& properties, const json& raw, const std::string& file,
+                          const std::string& where, std::size_t k, ReadFeatures& out) {
   if (out.mission && out.mission->where != "properties")
     properties.fail("role", "\"mission\" is given twice (also by " +
                                 feature_path(out.mission_feature) + ")");
-  out.mission = parse_mission_fields(properties, where + ".properties");
+  out.mission = parse_mission_fields(properties, raw, file, where + ".properties");
   out.mission_feature = k;
 }
 
@@ -222,7 +252,8 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
   const json properties_json = without_nulls(feature.object("properties"));
   const Fields properties(properties_json, file, where + ".properties");
   const std::string role = required_string(properties, "role");
-  if (role == "mission") return read_mission_feature(properties, where, k, out);
+  if (role == "mission")
+    return read_mission_feature(properties, properties_json, file, where, k, out);
   const GeoPoint point{k, parse_point_geometry(feature, file, where)};
   if (role == "fire") {
     out.spec.fires.push_back(parse_fire_size(properties));
@@ -283,12 +314,15 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
   for (std::size_t k = 0; k < features.size(); ++k) read_feature(features[k], file, k, read);
   check_counts(top, read);
   std::vector<std::string> warnings;
-  apply_mission(read.mission.value_or(MissionValues{}), file, spec, warnings);
+  const MissionValues mission = read.mission.value_or(MissionValues{});
+  apply_mission(mission, file, spec, warnings);
+  if (!mission.t0_utc_warning.empty()) warnings.push_back(mission.t0_utc_warning);
   settle_feature_ids(spec, read.fires, read.uavs, file);
   LocalProjection projection = place_on_plane(read, file);
   if (geo) {
     geo->projection = std::move(projection);
     geo->warnings = std::move(warnings);
+    geo->t0_utc = mission.t0_utc;
   }
   return spec;
 }

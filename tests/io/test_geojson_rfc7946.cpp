@@ -184,6 +184,54 @@ TEST(GeoJsonMission, EachDefaultTakenIsOneWarningNamingFileAndField) {
   EXPECT_TRUE(geo.warnings.empty()) << joined(geo.warnings);
 }
 
+// t0_utc is provenance (docs/geo.md): read by the one scenario reader into GeoContext for the
+// viewer's clock, from the mission feature or the old collection properties; a value that is
+// not a UTC time is left out with one warning, never refused.
+TEST(GeoJsonMission, TheWallClockOfTimeZeroIsReadOrLeftOutWithAWarning) {
+  json doc = full_scenario();
+  GeoContext geo;
+  parse_geojson_scenario(doc, "t.geojson", &geo);
+  EXPECT_EQ(geo.t0_utc, "");  // none given: none, and no warning
+  EXPECT_TRUE(geo.warnings.empty()) << joined(geo.warnings);
+
+  doc["features"].back()["properties"]["t0_utc"] = "2020-09-30T05:45Z";
+  parse_geojson_scenario(doc, "t.geojson", &geo);
+  EXPECT_EQ(geo.t0_utc, "2020-09-30T05:45Z");
+  EXPECT_TRUE(geo.warnings.empty()) << joined(geo.warnings);
+
+  json old = full_scenario();
+  old["features"].erase(old["features"].size() - 1);
+  old["properties"] = {{"name", "old"},
+                       {"speed", 24},
+                       {"quench_rate", 19},
+                       {"spread_rate", 0.06},
+                       {"t0_utc", "2021-01-02T03:04:05Z"}};
+  parse_geojson_scenario(old, "old.geojson", &geo);
+  EXPECT_EQ(geo.t0_utc, "2021-01-02T03:04:05Z");
+
+  // As GDAL hands a datetime field back (GeoPackage, KML), normalised to what garst writes.
+  for (const char* gis : {"2020-09-30T05:45:00", "2020/09/30 05:45:00", "2020-09-30 05:45+00"}) {
+    doc["features"].back()["properties"]["t0_utc"] = gis;
+    parse_geojson_scenario(doc, "t.geojson", &geo);
+    EXPECT_EQ(geo.t0_utc, "2020-09-30T05:45Z") << gis;
+    EXPECT_TRUE(geo.warnings.empty()) << joined(geo.warnings);
+  }
+  doc["features"].back()["properties"]["t0_utc"] = "2020/09/30 05:45:07";
+  parse_geojson_scenario(doc, "t.geojson", &geo);
+  EXPECT_EQ(geo.t0_utc, "2020-09-30T05:45:07Z");
+
+  for (const json& bad :
+       {json("2020-09-30 05:45+02"), json(1601444700), json("05:45Z"), json("2020/09-30T05:45Z")}) {
+    doc["features"].back()["properties"]["t0_utc"] = bad;
+    parse_geojson_scenario(doc, "t.geojson", &geo);
+    EXPECT_EQ(geo.t0_utc, "") << bad;
+    ASSERT_EQ(geo.warnings.size(), 1u) << joined(geo.warnings);
+    EXPECT_EQ(geo.warnings[0], "t.geojson: features[6].properties.t0_utc " + bad.dump() +
+                                   " is not a UTC time YYYY-MM-DDThh:mmZ; it is left out (the "
+                                   "viewer shows mission time only)");
+  }
+}
+
 TEST(GeoJsonMission, SolvePrintsTheWarningOnStderr) {
   TempDir dir;
   json doc = full_scenario();
@@ -285,6 +333,7 @@ void expect_round_trips_keep_everything(const TempDir& dir, const std::string& o
   GeoContext geo;
   const ScenarioSpec spec = parse_geojson_scenario(read_json_file(original), "o", &geo);
   ASSERT_TRUE(geo.warnings.empty()) << joined(geo.warnings);
+  const std::string t0_utc = geo.t0_utc;  // a FIRMS import's wall clock of t = 0
   Routes routes;
   const Evaluation plan = greedy_plan(spec, routes);
   const std::vector<std::pair<std::string, std::string>> trips = {{"GPKG", "gpkg"}, {"KML", "kml"}};
@@ -296,6 +345,7 @@ void expect_round_trips_keep_everything(const TempDir& dir, const std::string& o
     ASSERT_EQ(in.status, 0) << in.err;
     const ScenarioSpec tripped = parse_geojson_scenario(read_json_file(back), back, &geo);
     EXPECT_TRUE(geo.warnings.empty()) << driver << "\n" << joined(geo.warnings);
+    EXPECT_EQ(geo.t0_utc, t0_utc) << driver;
     expect_same_scenario(spec, tripped, driver);
     Routes tripped_routes;
     const Evaluation tripped_plan = greedy_plan(tripped, tripped_routes);
@@ -321,6 +371,7 @@ TEST(OgrRoundTrip, AFirmsImportAtItsOwnSpreadRateKeepsItsPlan) {
   json doc = read_json_file(import_norcal(dir));
   json& mission = doc["features"].back()["properties"];
   ASSERT_EQ(mission["role"], "mission");
+  ASSERT_TRUE(mission.contains("t0_utc"));  // the trips must keep the viewer's wall clock too
   mission["spread_rate"] = 0.05;
   expect_round_trips_keep_everything(dir, dir.write("norcal-005.geojson", doc.dump()));
 }

@@ -33,6 +33,9 @@ struct GeoContext {
   // ("f.geojson: spread_rate is not given (no mission feature): using the default 0.07 m/s").
   // read_geojson_scenario also prints them on stderr.
   std::vector<std::string> warnings;
+  // The wall-clock time of t = 0 ("2020-09-30T05:45Z") the mission records (a FIRMS import's
+  // `t0_utc`, docs/geo.md), "" when it gives none or none that reads as one (then a warning).
+  std::string t0_utc;
 };
 
 ScenarioSpec parse_geojson_scenario(const nlohmann::json& doc, const std::string& file,
