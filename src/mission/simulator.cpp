@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <ctime>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "garst/mission/insertion.hpp"
@@ -218,6 +219,7 @@ class Simulation {
     if (options_.progress)
       options_.progress("t = " + seconds(state_.t_s) + ": " + trigger + "; " +
                         std::to_string(r.problem.scenario.num_fires()) + " fires planned");
+    planned_.emplace(std::move(r.problem));
   }
 
   void close_flight(int uav, const Point& to, double t, bool diverted, bool lost) {
@@ -233,7 +235,10 @@ class Simulation {
   // Runs the plan from the state's time to `te`: the evaluator's schedule of the re-plan
   // problem, which is the mission's future while nothing happens, cut at `te`.
   void execute_until(double te) {
-    const ReplanProblem p = make_replan_problem(online_, state_);
+    // Right after a re-plan the state is the one it planned from, so its problem (n² distances)
+    // is the one to execute rather than built again; any later state gets its own.
+    const ReplanProblem p = planned_ ? std::move(*planned_) : make_replan_problem(online_, state_);
+    planned_.reset();
     const Evaluation e = evaluate(p.scenario, p.from_mission(plan_),
                                   {InfeasiblePolicy::skip, options_.evaluation.kappa});
     Routes remaining(world_.num_uavs());
@@ -344,6 +349,7 @@ class Simulation {
   const SimulateOptions& options_;
   MissionState state_;
   Routes plan_;  // mission indices: per UAV, the fires it has not started on, in order
+  std::optional<ReplanProblem> planned_;  // the last re-plan's problem, while state_ is its state
   std::vector<std::optional<Flight>> open_flight_;  // per UAV: the leg under way
   std::vector<int> open_task_;  // per UAV: its quench under way (index in result_.tasks), or -1
   MissionResult result_;
