@@ -4,6 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 
 #include "garst/study/study_run.hpp"
 #include "garst/util/error.hpp"
@@ -12,28 +17,99 @@
 namespace garst {
 namespace {
 
-struct Instance {
-  std::string name;
-  Scenario scenario;
-};
+// The instances of a study, built when a run first needs one and dropped when no run in this
+// process needs it any more (docs/limits.md#studies-and-solvers-at-their-maxima), so that memory
+// grows with the runs in progress, not with the number of instances. Instance k is a function of
+// its seed (or its given spec) alone, so building it twice (e.g. on two MPI processes, each doing
+// one solver's run) gives the same scenario.
+class InstanceStore {
+ public:
+  InstanceStore(const CompareOptions& o, int runs_per_instance)
+      : options_(o), runs_per_instance_(runs_per_instance) {
+    Rng rng(o.seed);  // one child seed per instance, drawn in order (docs/cli.md#compare)
+    if (o.scenarios.empty())
+      for (int k = 0; k < o.instances; ++k) seeds_.push_back(rng.child_seed());
+  }
 
-std::vector<Instance> load_instances(const CompareOptions& o) {
-  std::vector<Instance> out;
-  if (!o.scenarios.empty()) {
-    for (const NamedScenario& given : o.scenarios)
-      out.push_back({given.name, Scenario(given.spec)});
-    return out;
+  int size() const {
+    return options_.scenarios.empty() ? options_.instances
+                                      : static_cast<int>(options_.scenarios.size());
   }
-  Rng rng(o.seed);
-  for (int k = 0; k < o.instances; ++k) {
-    Rng instance_rng(rng.child_seed());
-    out.push_back(
-        {"instance-" + std::to_string(k),
-         Scenario(o.dynamic ? generate_dynamic_scenario(o.generator, *o.dynamic, instance_rng)
-                            : generate_scenario(o.generator, instance_rng))});
+
+  std::string name(int k) const {
+    return options_.scenarios.empty() ? "instance-" + std::to_string(k)
+                                      : options_.scenarios[k].name;
   }
-  return out;
-}
+
+  // Instance k for a run about to start. Runs are handed out in increasing order
+  // (distribute_runs), so no run of an instance below k comes after this one: those no run holds
+  // are dropped first. Were the order ever different, a dropped instance would only be rebuilt.
+  std::shared_ptr<const Scenario> acquire(int k) {
+    const std::lock_guard lock(mutex_);
+    for (auto it = held_.begin(); it != held_.end() && it->first < k;)
+      it = it->second.running == 0 ? held_.erase(it) : std::next(it);
+    Held& h = held_[k];
+    if (!h.scenario) h.scenario = std::make_shared<const Scenario>(spec(k));
+    ++h.running;
+    peak_ = std::max(peak_, static_cast<int>(held_.size()));
+    return h.scenario;
+  }
+
+  // A run of instance k ended: drop the instance once every run of it has ended here.
+  void release(int k) {
+    const std::lock_guard lock(mutex_);
+    Held& h = held_.at(k);
+    --h.running;
+    if (++h.finished == runs_per_instance_) held_.erase(k);
+  }
+
+  // Instance k held for one run: acquired when made, released when gone (a run that throws too).
+  class Lease {
+   public:
+    Lease(InstanceStore& store, int k) : store_(store), k_(k), scenario_(store.acquire(k)) {}
+    ~Lease() { store_.release(k_); }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    const Scenario& get() const { return *scenario_; }
+
+   private:
+    InstanceStore& store_;
+    int k_ = 0;
+    std::shared_ptr<const Scenario> scenario_;
+  };
+
+  int peak() const { return peak_; }  // most instances held at once in this process
+
+  // What a Scenario of instance k would report as its number of fires, without building its
+  // distance table (only the spec is drawn).
+  int fire_count(int k) const {
+    if (!options_.scenarios.empty())
+      return static_cast<int>(options_.scenarios[k].spec.fires.size());
+    if (!options_.dynamic) return options_.generator.fires;  // a static instance has exactly these
+    return static_cast<int>(spec(k).fires.size());           // spot fires vary
+  }
+
+ private:
+  struct Held {
+    std::shared_ptr<const Scenario> scenario;
+    int running = 0, finished = 0;
+  };
+
+  ScenarioSpec spec(int k) const {
+    if (!options_.scenarios.empty()) return options_.scenarios[k].spec;
+    Rng instance_rng(seeds_[k]);
+    return options_.dynamic
+               ? generate_dynamic_scenario(options_.generator, *options_.dynamic, instance_rng)
+               : generate_scenario(options_.generator, instance_rng);
+  }
+
+  const CompareOptions& options_;
+  int runs_per_instance_ = 1;
+  std::vector<std::uint64_t> seeds_;  // of the generated instances
+  std::mutex mutex_;
+  std::map<int, Held> held_;  // by instance
+  int peak_ = 0;
+};
 
 CompareRun run_one(const Scenario& s, const std::string& solver, const OptionMap& solver_options,
                    std::uint64_t seed, const CompareOptions& o) {
@@ -105,19 +181,20 @@ CompareRow summarise(const std::string& solver, const CompareResult& r) {
   return row;
 }
 
-// The best objective of instance k's runs (in solver order), and whether it is a proven optimum:
-// a proven run's objective stands, else the lowest.
-std::pair<Objective, bool> best_known(const std::vector<CompareRun>& runs, int k,
-                                      const Scenario& s) {
-  Objective best{s.num_fires() + 1, 0};
+// The best objective of one instance's runs (in solver order), and whether it is a proven
+// optimum: a proven run's objective stands, else the lowest. With no run that ran, more
+// infeasible fires than the instance has.
+std::pair<Objective, bool> best_known(const CompareRun* first, const CompareRun* last,
+                                      const std::function<int()>& fire_count) {
+  std::optional<Objective> best;
   bool proven = false;
-  for (const CompareRun& run : runs)
-    if (run.instance == k && run.ran && !proven &&
-        (run.proven_optimal() || run.objective() < best)) {
-      best = run.objective();
-      proven = run.proven_optimal();
+  for (const CompareRun* run = first; run != last; ++run)
+    if (run->ran && !proven && (run->proven_optimal() || !best || run->objective() < *best)) {
+      best = run->objective();
+      proven = run->proven_optimal();
     }
-  return {best, proven};
+  if (!best) return {Objective{fire_count() + 1, 0}, false};
+  return {*best, proven};
 }
 
 }  // namespace
@@ -138,16 +215,18 @@ CompareResult run_comparison(const CompareOptions& o) {
     options.push_back(given == o.solver_options.end() ? OptionMap{} : given->second);
     make_solver(name, options.back());  // fail fast on an unknown name or option
   }
-  const std::vector<Instance> instances = load_instances(o);
+  const auto solvers = static_cast<int>(o.solvers.size());
+  InstanceStore instances(o, solvers);
+  const int count = instances.size();
   std::vector<std::uint64_t> seeds;  // solver seeds, one per instance, drawn in order
   Rng seed_rng(o.seed ^ 0x5eed5eedULL);
-  for (std::size_t k = 0; k < instances.size(); ++k) seeds.push_back(seed_rng.child_seed());
+  for (int k = 0; k < count; ++k) seeds.push_back(seed_rng.child_seed());
 
   // Run r is instance r / solvers, solver r % solvers: instance-major, solver order as given.
-  const auto solvers = static_cast<int>(o.solvers.size());
   const auto run = [&](int r) {
     const int k = r / solvers, v = r % solvers;
-    CompareRun one = run_one(instances[k].scenario, o.solvers[v], options[v], seeds[k], o);
+    const InstanceStore::Lease scenario(instances, k);
+    CompareRun one = run_one(scenario.get(), o.solvers[v], options[v], seeds[k], o);
     one.instance = k;
     return codec::encode(one);
   };
@@ -155,25 +234,31 @@ CompareResult run_comparison(const CompareOptions& o) {
   d.interrupt = o.solve.interrupt;
   d.describe = [&](int r) {
     const int k = r / solvers;
-    return "instance " + instances[k].name + " (seed " + std::to_string(seeds[k]) + "), solver " +
+    return "instance " + instances.name(k) + " (seed " + std::to_string(seeds[k]) + "), solver " +
            o.solvers[r % solvers];
   };
   if (o.progress)
     d.progress = [&](int done, int total) {
       o.progress("compare: " + std::to_string(done) + "/" + std::to_string(total) + " runs done");
     };
-  const DistributedRuns done =
-      distribute_runs(static_cast<int>(instances.size()) * solvers, run, d);
+  const DistributedRuns done = distribute_runs(count * solvers, run, d);
 
   CompareResult r;
   r.failure = done.failure;
-  for (const Instance& instance : instances) r.instance_names.push_back(instance.name);
+  r.instances_held_at_most = instances.peak();
+  for (int k = 0; k < count; ++k) r.instance_names.push_back(instances.name(k));
   for (const auto& bytes : done.results)
     if (bytes) r.runs.push_back(codec::decode_compare_run(*bytes));
-  for (std::size_t k = 0; k < instances.size(); ++k) {
-    const auto [best, proven] = best_known(r.runs, static_cast<int>(k), instances[k].scenario);
+  // r.runs is instance-major: each instance's runs are one stretch of it.
+  const CompareRun* next = r.runs.data();
+  const CompareRun* const end = r.runs.data() + r.runs.size();
+  for (int k = 0; k < count; ++k) {
+    const CompareRun* last = next;
+    while (last != end && last->instance == k) ++last;
+    const auto [best, proven] = best_known(next, last, [&] { return instances.fire_count(k); });
     r.best_known.push_back(best);
     r.best_proven.push_back(proven);
+    next = last;
   }
   for (const auto& solver : o.solvers) r.rows.push_back(summarise(solver, r));
   return r;

@@ -7,6 +7,7 @@
 
 #include "../solvers/brute_force.hpp"
 #include "garst/schedule/evaluator.hpp"
+#include "garst/solvers/solver.hpp"
 #include "garst/study/compare.hpp"
 
 namespace garst {
@@ -87,6 +88,84 @@ TEST(Compare, RowsAreTheMeansOfTheirRuns) {
     EXPECT_GE(row.median_cpu_s, 0.0);
   }
   EXPECT_EQ(r.rows[0].best_hits, 4);  // exact hits its own proven optimum everywhere
+}
+
+// The solver seed of instance k, drawn the documented way (one child seed per instance from
+// Rng(seed ^ 0x5eed5eed)), independently of compare's code.
+std::vector<std::uint64_t> solver_seeds(const CompareOptions& o) {
+  std::vector<std::uint64_t> seeds;
+  Rng rng(o.seed ^ 0x5eed5eedULL);
+  for (int k = 0; k < o.instances; ++k) seeds.push_back(rng.child_seed());
+  return seeds;
+}
+
+// Streaming (instances built when their first run starts, dropped after their last) changes
+// nothing a run computes: every run equals the same solver solving the same instance, drawn and
+// solved here one at a time outside compare, with any number of threads per solve.
+TEST(Compare, StreamedInstancesGiveTheRunsOfInstancesSolvedOneAtATime) {
+  CompareOptions o;
+  o.generator.fires = 9;
+  o.generator.uavs = 3;
+  o.instances = 12;
+  o.seed = 31;
+  o.solvers = {"garst", "greedy", "random"};
+  const std::vector<Scenario> scenarios = redraw_instances(o);
+  const std::vector<std::uint64_t> seeds = solver_seeds(o);
+  for (const int threads : {1, 3}) {
+    o.solve.threads = threads;
+    const CompareResult r = run_comparison(o);
+    ASSERT_EQ(r.runs.size(), scenarios.size() * o.solvers.size());
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      const CompareRun& run = r.runs[i];
+      const int k = static_cast<int>(i / o.solvers.size());
+      ASSERT_EQ(run.instance, k);
+      ASSERT_EQ(run.solver, o.solvers[i % o.solvers.size()]);
+      EXPECT_EQ(run.seed, seeds[k]);
+      Rng rng(seeds[k]);
+      SolveOptions solve;
+      solve.threads = threads;
+      const SolveResult alone = make_solver(run.solver, {})->solve(scenarios[k], rng, solve);
+      EXPECT_EQ(run.routes, alone.routes) << "instance " << k << ", " << run.solver;
+      const Metrics m = evaluate(scenarios[k], alone.routes).metrics;
+      EXPECT_EQ(run.metrics.infeasible, m.infeasible);
+      EXPECT_EQ(run.metrics.total_quench_time_s, m.total_quench_time_s);
+    }
+    // One run at a time in this process: one instance held at a time, of the 12.
+    EXPECT_EQ(r.instances_held_at_most, 1) << threads << " threads";
+  }
+}
+
+// Memory follows the runs in progress, not the instances: 200 instances (dynamic ones, and
+// given ones) are never held more than one at a time.
+TEST(Compare, HoldsOneInstanceAtATimeWhateverTheirNumber) {
+  CompareOptions o;
+  o.generator.fires = 4;
+  o.generator.uavs = 2;
+  o.instances = 200;
+  o.solvers = {"greedy", "random"};
+  o.solver_options["random"] = {{"evaluations", 5}};
+  EXPECT_EQ(run_comparison(o).instances_held_at_most, 1);
+  o.dynamic = DynamicOptions{};
+  EXPECT_EQ(run_comparison(o).instances_held_at_most, 1);
+  o.dynamic.reset();
+  for (const Scenario& s : redraw_instances(o)) o.scenarios.push_back({"given", s.spec()});
+  const CompareResult given = run_comparison(o);
+  EXPECT_EQ(given.runs.size(), 400U);
+  EXPECT_EQ(given.instances_held_at_most, 1);
+}
+
+// A solver that refuses every instance leaves no run that ran: the best known is then more
+// infeasible fires than the instance has (its fire count read without building it).
+TEST(Compare, AnInstanceNoRunSolvedHasABestKnownBeyondItsFires) {
+  CompareOptions o;
+  o.generator.fires = 30;  // beyond exact's reach: it refuses
+  o.generator.uavs = 2;
+  o.instances = 3;
+  o.solvers = {"exact"};
+  const CompareResult r = run_comparison(o);
+  ASSERT_EQ(r.best_known.size(), 3U);
+  for (const Objective& best : r.best_known) EXPECT_EQ(best.infeasible, 31);
+  for (const CompareRun& run : r.runs) EXPECT_FALSE(run.ran);
 }
 
 }  // namespace

@@ -85,6 +85,10 @@ struct CompareResult {
   std::vector<CompareRow> rows;       // one per solver
   // Set when a run threw: `runs`, `best_known` and `rows` then cover the runs that finished.
   std::optional<StudyFailure> failure;
+  // The most instances this process held built at once: instances are built when their first
+  // run starts here and dropped when none of their runs is left here (docs/limits.md), so this
+  // stays at the runs in progress (1 per process), whatever the number of instances.
+  int instances_held_at_most = 0;
 };
 
 CompareResult run_comparison(const CompareOptions& options);
