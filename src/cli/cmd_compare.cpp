@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "dynamic_options.hpp"
@@ -12,6 +13,7 @@
 #include "garst/io/solution_io.hpp"
 #include "garst/io/study_io.hpp"
 #include "garst/study/compare.hpp"
+#include "garst/study/work_estimate.hpp"
 #include "garst/util/error.hpp"
 #include "interrupt.hpp"
 #include "options.hpp"
@@ -66,19 +68,38 @@ std::vector<NamedScenario> read_scenario_folder(const std::string& folder) {
   return scenarios;
 }
 
-// run_comparison builds every generated instance before the first solve, and a Scenario holds its
-// n × n fire distances: refuse up front what would not fit rather than fail on bad_alloc after
-// minutes (docs/limits.md). The estimate counts the distance tables and the per-UAV starts only.
-void refuse_instances_beyond_memory(const CompareOptions& o) {
-  constexpr double kMaxBytes = 4.0 * (1u << 30);
+// run_comparison builds an instance when its first run starts and drops it after its last
+// (docs/limits.md#studies-and-solvers-at-their-maxima): one instance at a time per process, so
+// only one instance that cannot fit is refused, before any work, instead of failing on
+// bad_alloc. A Scenario holds 8·(n² + n·m) bytes of distances; the limit is the machine's memory.
+void refuse_instance_beyond_memory(const CompareOptions& o) {
   const double n = o.generator.fires, m = o.generator.uavs;
-  const double bytes = double(o.instances) * 8 * (n * n + n * m);
-  if (bytes > kMaxBytes)
-    throw InputError("--instances: " + std::to_string(o.instances) + " instances of " +
-                     std::to_string(o.generator.fires) + " fires would hold about " +
-                     std::to_string(static_cast<long long>(bytes / (1u << 30))) +
-                     " GiB at once (every instance is built before the first solve; the limit " +
-                     "is 4 GiB): use fewer instances or fewer fires");
+  const double bytes = 8 * (n * n + n * m);
+  const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (memory > 0 && bytes > memory)
+    throw InputError("--fires: one instance of " + std::to_string(o.generator.fires) +
+                     " fires would hold about " +
+                     std::to_string(static_cast<long long>(bytes / (1u << 20))) +
+                     " MiB, more than this machine's memory (" +
+                     std::to_string(static_cast<long long>(memory / (1u << 20))) + " MiB)");
+}
+
+// Runs one at a time per process (run_comparison), so the study's wall time is its runs' sum
+// over the processes (docs/limits.md#studies-that-cannot-finish).
+void check_compare_work(const CompareOptions& o) {
+  StudyWork work;
+  work.parallel = study_processes();
+  std::vector<std::pair<int, int>> sizes;  // fires and UAVs of each instance
+  if (o.scenarios.empty()) sizes.assign(o.instances, {o.generator.fires, o.generator.uavs});
+  for (const NamedScenario& given : o.scenarios)
+    sizes.emplace_back(static_cast<int>(given.spec.fires.size()),
+                       static_cast<int>(given.spec.uavs.size()));
+  for (const auto& [fires, uavs] : sizes)
+    for (const std::string& solver : o.solvers)
+      work.cpu_s += estimated_run_seconds(solver, fires, uavs, o.solve.time_limit_s);
+  const std::string what = "compare: " + std::to_string(sizes.size() * o.solvers.size()) + " runs";
+  const auto warning = check_study_work(work, what, "--instances");
+  if (warning && is_output_process()) std::cerr << *warning << "\n";
 }
 
 }  // namespace
@@ -137,8 +158,9 @@ void add_compare(CLI::App& app) {
     if (!args->scenarios_dir.empty())
       args->options.scenarios = read_scenario_folder(args->scenarios_dir);
     else
-      refuse_instances_beyond_memory(args->options);
+      refuse_instance_beyond_memory(args->options);
     args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
+    check_compare_work(args->options);
     args->options.solve.interrupt = catch_interrupts();
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     const CompareResult r = run_comparison(args->options);

@@ -8,6 +8,7 @@
 #include "garst/io/solution_io.hpp"
 #include "garst/io/study_io.hpp"
 #include "garst/study/montecarlo.hpp"
+#include "garst/study/work_estimate.hpp"
 #include "garst/util/error.hpp"
 #include "interrupt.hpp"
 #include "options.hpp"
@@ -56,6 +57,19 @@ std::string table(const MonteCarloResult& r) {
     }
   }
   return out.str();
+}
+
+// Runs spread over threads and processes (docs/limits.md#studies-that-cannot-finish).
+void check_montecarlo_work(const MonteCarloOptions& o) {
+  StudyWork work;
+  work.parallel = o.threads * study_processes();
+  for (const int n : o.fires)
+    work.cpu_s +=
+        double(o.runs) * estimated_run_seconds(o.solver, n, o.generator.uavs, o.solve.time_limit_s);
+  const std::string what =
+      "montecarlo: " + std::to_string(static_cast<long long>(o.runs) * o.fires.size()) + " runs";
+  const auto warning = check_study_work(work, what, "--runs");
+  if (warning && is_output_process()) std::cerr << *warning << "\n";
 }
 
 }  // namespace
@@ -111,6 +125,7 @@ void add_montecarlo(CLI::App& app) {
     }
     args->options.solver_options =
         solver_option_map(args->solver_options, {args->options.solver})[args->options.solver];
+    check_montecarlo_work(args->options);
     args->options.solve.interrupt = catch_interrupts();
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };

@@ -555,18 +555,74 @@ TEST(HostileInputs, CalibrateReportsProgressUnlessQuiet) {
   EXPECT_EQ(quiet.out, loud.out);
 }
 
-TEST(HostileInputs, CompareRefusesUpFrontWhatCannotFitInMemory) {
-  // 100 000 instances of 10 000 fires hold 8·(10^8 + 5·10^4) bytes of distances each: 74 543 GiB in
-  // all.
+// The first line of stderr of `study` run with the test hook that fails its first run (so that a
+// study that would take days ends at once, docs/cluster.md#failures), and its exit status.
+std::pair<std::string, int> first_line_of_failed_study(const std::string& study,
+                                                       const fs::path& dir) {
+  const CliRun r = test::run("GARST_STUDY_FAIL_RUN=0 " + test::garst_command(study), dir);
+  return {r.err.substr(0, r.err.find('\n') + 1), r.status};
+}
+
+// Instances are streamed (docs/limits.md#studies-and-solvers-at-their-maxima), so memory no
+// longer refuses 100 000 instances of 10 000 fires (7.5 GB then bad_alloc, before). What cannot
+// finish is refused before any work: 2·10^5 cbba and greedy runs at 10 000 fires and 1 000 UAVs.
+TEST(HostileInputs, CompareRefusesUpFrontWhatCannotFinish) {
   const TempDir dir;
-  const auto r = garst("compare --instances 100000 --fires 10000 --uavs 5 --json c.json", dir);
+  const auto r = garst(
+      "compare --instances 100000 --fires 10000 --uavs 1000 --solvers cbba,greedy --json c.json",
+      dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(
-      r.err,
-      "error: --instances: 100000 instances of 10000 fires would hold about 74543 GiB at once "
-      "(every instance is built before the first solve; the limit is 4 GiB): use fewer "
-      "instances or fewer fires\n");
+  EXPECT_EQ(r.err.rfind("error: --instances: compare: 200000 runs would take about ", 0), 0U)
+      << r.err;
+  EXPECT_NE(r.err.find(" years on 1 thread (a rough estimate from the runs' sizes, "
+                       "docs/limits.md); studies estimated beyond a year are refused"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
   EXPECT_FALSE(fs::exists(dir / "c.json"));
+}
+
+// The issue's command (garst and greedy, 5 UAVs) is weeks, not years: it starts, with a warning.
+TEST(HostileInputs, CompareOfWeeksWarnsBeforeItStarts) {
+  const TempDir dir;
+  const auto [line, status] =
+      first_line_of_failed_study("compare --instances 100000 --fires 10000 --uavs 5", dir);
+  EXPECT_EQ(line.rfind("warning: compare: 200000 runs would take about ", 0), 0U) << line;
+  EXPECT_NE(line.find(" days on 1 thread (a rough estimate"), std::string::npos) << line;
+  EXPECT_NE(status, 0);  // the hook failed its first run
+}
+
+// At its maxima montecarlo with garst is about three months (the issue saw an ETA of 88 days):
+// a warning. With cbba, whose auctions grow with the tables, it is years: refused.
+TEST(HostileInputs, MontecarloAtItsMaximaWarnsOrIsRefusedUpFront) {
+  const TempDir dir;
+  const std::string maxima = "montecarlo --fires 10000 --uavs 1000 --runs 1000000 -q";
+  const auto [line, status] = first_line_of_failed_study(maxima, dir);
+  EXPECT_EQ(line.rfind("warning: montecarlo: 1000000 runs would take about ", 0), 0U) << line;
+  EXPECT_NE(line.find(" days on 1 thread"), std::string::npos) << line;
+  const auto r = garst(maxima + " --solver cbba --json m.json", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("error: --runs: montecarlo: 1000000 runs would take about ", 0), 0U)
+      << r.err;
+  EXPECT_NE(r.err.find(" years on 1 thread"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.json"));
+}
+
+// A study estimated beyond a day (20 000 greedy runs on 10 000 fires) starts with a warning
+// line naming the estimate. The test hook fails its first run, so that it ends at once.
+TEST(HostileInputs, MontecarloBeyondADayWarnsBeforeItStarts) {
+  const TempDir dir;
+  const std::string study = "montecarlo --fires 10000 --uavs 10 --runs 20000 --solver greedy -q";
+  const auto r = test::run("GARST_STUDY_FAIL_RUN=0 " + test::garst_command(study), dir);
+  EXPECT_EQ(r.err.rfind("warning: montecarlo: 20000 runs would take about ", 0), 0U) << r.err;
+  EXPECT_NE(r.err.find(" days on 1 thread (a rough estimate from the runs' sizes, "
+                       "docs/limits.md)\n"),
+            std::string::npos)
+      << r.err;
+  // Spread over 8 threads it is a day's work or less: no warning.
+  const auto spread =
+      test::run("GARST_STUDY_FAIL_RUN=0 " + test::garst_command(study + " --threads 8"), dir);
+  EXPECT_EQ(spread.err.find("warning:"), std::string::npos) << spread.err;
 }
 
 }  // namespace
