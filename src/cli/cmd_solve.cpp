@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +17,7 @@
 #include "garst/solvers/bound.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
+#include "garst/util/stopwatch.hpp"
 #include "interrupt.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
@@ -79,6 +82,9 @@ void add_solve(CLI::App& app) {
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
+    // --time-limit bounds the command from here, reading and precomputing included: the solver
+    // gets what remains (docs/cli.md#time-limit).
+    const Stopwatch command_clock;
     const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
     // Every output is checked before any work (docs/cli.md#atomic-output).
     io::check_output_paths({output, args->svg, args->geojson, args->kml},
@@ -96,6 +102,8 @@ void add_solve(CLI::App& app) {
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     args->options.interrupt = catch_interrupts();
     Rng rng(args->seed);
+    const double setup_s = command_clock.elapsed_s(), time_limit_s = args->options.time_limit_s;
+    args->options.time_limit_s = std::max(0.0, time_limit_s - setup_s);
     const auto t0 = std::chrono::steady_clock::now();
     const SolveResult result = solver->solve(scenario, rng, args->options);
     const double runtime =
@@ -105,9 +113,11 @@ void add_solve(CLI::App& app) {
     const PlanCertificate bound =
         certify(scenario, plan_lower_bound(scenario), evaluation.objective());
 
-    const nlohmann::json doc =
+    nlohmann::json doc =
         io::solution_to_json({solver->name(), args->seed, runtime, &scenario, &result.routes,
                               &result.history, &result.report, &evaluation, &bound});
+    doc["timing"] = {{"setup_s", setup_s}, {"solve_s", runtime}};  // docs/formats.md#solution
+    if (std::isfinite(time_limit_s)) doc["timing"]["time_limit_s"] = time_limit_s;
     std::vector<io::OutputFile> files{{output, doc.dump(2) + "\n"}};
     if (!args->svg.empty())
       files.push_back({args->svg, plot::route_map_svg(scenario, evaluation,

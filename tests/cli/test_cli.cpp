@@ -87,8 +87,8 @@ TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
   ASSERT_EQ(garst(solve + " -o b.json", dir).status, 0);
 
   json a = json::parse(read_text(dir / "a.json")), b = json::parse(read_text(dir / "b.json"));
-  a.erase("runtime_s");
-  b.erase("runtime_s");
+  for (json* doc : {&a, &b})
+    for (const char* measured : {"runtime_s", "timing"}) doc->erase(measured);
   for (json* doc : {&a, &b})
     if (doc->contains("info")) (*doc)["info"].erase("runtime_s");
   EXPECT_EQ(a, b);

@@ -32,13 +32,16 @@ std::vector<std::string> temporary_files(const fs::path& dir) {
   return names;
 }
 
-// Equal to the uninterrupted run's output, but for the measured "runtime_s" of a solution.
+// Equal to the uninterrupted run's output, but for the measured "runtime_s" and "timing" of a
+// solution.
 bool same_output(const std::string& name, const std::string& got, const std::string& reference) {
   if (!name.ends_with(".json")) return got == reference;
   if (!nlohmann::json::accept(got)) return false;
   nlohmann::json a = nlohmann::json::parse(got), b = nlohmann::json::parse(reference);
-  a.erase("runtime_s");
-  b.erase("runtime_s");
+  for (const char* measured : {"runtime_s", "timing"}) {
+    a.erase(measured);
+    b.erase(measured);
+  }
   return a == b;
 }
 

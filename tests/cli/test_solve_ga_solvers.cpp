@@ -31,6 +31,7 @@ class SolveGaSolvers : public ::testing::Test {
     EXPECT_EQ(r.status, 0) << r.err;
     nlohmann::json doc = read_json(dir_ / out);
     doc.erase("runtime_s");
+    doc.erase("timing");  // measured, like runtime_s
     return doc;
   }
 
