@@ -13,7 +13,7 @@ namespace {
 // CPU seconds of a run: per unit of n·(n + m), the size of its distance tables, and per fire.
 // Measured with the solvers' default options on the shared 2-core build machine
 // (docs/limits.md#the-cost-model has the commands and numbers).
-constexpr double kBuildSecondsPerUnit = 3e-8;
+constexpr double kBuildSecondsPerUnit = 5e-8;
 struct SolveCost {
   double per_unit = 0;  // s per n·(n + m): work on the tables (greedy's, cbba's auctions)
   double per_fire = 0;  // s per fire: a fixed number of plans scored, each linear in n
