@@ -103,11 +103,8 @@ std::vector<std::uint64_t> solver_seeds(const CompareOptions& o) {
 // nothing a run computes: every run equals the same solver solving the same instance, drawn and
 // solved here one at a time outside compare, with any number of threads per solve.
 TEST(Compare, StreamedInstancesGiveTheRunsOfInstancesSolvedOneAtATime) {
-  CompareOptions o;
-  o.generator.fires = 9;
-  o.generator.uavs = 3;
+  CompareOptions o = tiny_comparison();
   o.instances = 12;
-  o.seed = 31;
   o.solvers = {"garst", "greedy", "random"};
   const std::vector<Scenario> scenarios = redraw_instances(o);
   const std::vector<std::uint64_t> seeds = solver_seeds(o);
