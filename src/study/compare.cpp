@@ -49,6 +49,8 @@ class InstanceStore {
     for (auto it = held_.begin(); it != held_.end() && it->first < k;)
       it = it->second.running == 0 ? held_.erase(it) : std::next(it);
     Held& h = held_[k];
+    // Built under the lock: compare does one run at a time per process (DistributeOptions::slots
+    // is 1), so no other run waits on it.
     if (!h.scenario) h.scenario = std::make_shared<const Scenario>(spec(k));
     ++h.running;
     peak_ = std::max(peak_, static_cast<int>(held_.size()));
