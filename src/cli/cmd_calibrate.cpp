@@ -108,11 +108,15 @@ void add_calibrate(CLI::App& app) {
     args->options.study.solve.interrupt = catch_interrupts();
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
+    const auto queue = [args](StudyOutput& out, const CalibrationResult& r) {
+      if (!args->json_out.empty())
+        out.write(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
+    };
+    args->options.checkpoint = checkpoints<CalibrationResult>(queue);
     const CalibrationResult r = calibrate_spread_rate(args->options);
     if (!is_output_process()) return;
     StudyOutput out(r.failure);
-    if (!args->json_out.empty())
-      out.write(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
+    queue(out, r);
     std::size_t runs = 0;
     for (const auto& point : r.points)
       for (const auto& row : point.rows) runs += static_cast<std::size_t>(row.runs);

@@ -141,11 +141,15 @@ void add_compare(CLI::App& app) {
     args->options.solver_options = solver_option_map(args->solver_options, args->options.solvers);
     args->options.solve.interrupt = catch_interrupts();
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+    const auto queue = [args](StudyOutput& out, const CompareResult& r) {
+      if (!args->json_out.empty()) out.write(args->json_out, io::compare_to_json(r).dump(2) + "\n");
+      if (!args->csv_out.empty()) out.write(args->csv_out, io::compare_to_csv(r));
+    };
+    args->options.checkpoint = checkpoints<CompareResult>(queue);
     const CompareResult r = run_comparison(args->options);
     if (!is_output_process()) return;
     StudyOutput out(r.failure);
-    if (!args->json_out.empty()) out.write(args->json_out, io::compare_to_json(r).dump(2) + "\n");
-    if (!args->csv_out.empty()) out.write(args->csv_out, io::compare_to_csv(r));
+    queue(out, r);
     out.finish(r.runs.size());
     report_stream({args->json_out, args->csv_out}) << table(r);
   });

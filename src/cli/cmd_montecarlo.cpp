@@ -114,13 +114,18 @@ void add_montecarlo(CLI::App& app) {
     args->options.solve.interrupt = catch_interrupts();
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
+    const auto queue = [args](StudyOutput& out, const MonteCarloResult& r) {
+      if (!args->json_out.empty())
+        out.write(args->json_out,
+                  io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) +
+                      "\n");
+      if (!args->csv_out.empty()) out.write(args->csv_out, io::montecarlo_to_csv(r));
+    };
+    args->options.checkpoint = checkpoints<MonteCarloResult>(queue);
     const MonteCarloResult r = run_montecarlo(args->options);
     if (!is_output_process()) return;
     StudyOutput out(r.failure);
-    if (!args->json_out.empty())
-      out.write(args->json_out,
-                io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) + "\n");
-    if (!args->csv_out.empty()) out.write(args->csv_out, io::montecarlo_to_csv(r));
+    queue(out, r);
     out.finish(r.runs.size());
     report_stream({args->json_out, args->csv_out}) << table(r);
   });

@@ -1,6 +1,8 @@
 #include "study_output.hpp"
 
+#include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "garst/io/solution_io.hpp"
@@ -9,15 +11,46 @@
 
 namespace garst::cli {
 
+StudyOutput StudyOutput::checkpoint() {
+  StudyOutput out;
+  out.checkpoint_ = true;
+  return out;
+}
+
 void StudyOutput::write(const std::string& path, const std::string& text) {
-  if (path.empty()) return;
-  const std::string target = failure_ && path != "-" ? path + ".partial" : path;
-  files_.push_back({target, text});
+  if (path.empty() || (checkpoint_ && io::is_stdio(path))) return;
+  const bool partial = (checkpoint_ || failure_) && !io::is_stdio(path);
+  files_.push_back({partial ? path + ".partial" : path, text});
+  written_paths_.push_back(path);
+}
+
+void StudyOutput::write_checkpoint() const {
+  try {
+    io::write_outputs(files_);
+  } catch (const std::exception& e) {  // the study matters more than its checkpoint
+    static std::atomic<bool> told{false};
+    if (!told.exchange(true))
+      std::fprintf(stderr, "\nwarning: cannot keep the partial result up to date: %s\n", e.what());
+  }
+}
+
+void StudyOutput::remove_checkpoints() const {
+  for (const std::string& path : written_paths_) {
+    std::error_code ignored;  // none there, most often
+    if (!io::is_stdio(path)) std::filesystem::remove(path + ".partial", ignored);
+  }
 }
 
 void StudyOutput::finish(std::size_t finished_runs) const {
+  if (checkpoint_) {
+    write_checkpoint();
+    return;
+  }
   io::write_outputs(files_);  // all or none
-  if (!failure_) return;
+  if (!failure_) {
+    remove_checkpoints();
+    return;
+  }
   std::fputc('\n', stderr);  // end a progress bar's line
   std::string message = (failure_->interrupted ? "interrupted: " : failure_->message + "; ") +
                         std::to_string(finished_runs) + " runs had finished";

@@ -107,6 +107,31 @@ const SweepStudy& study_of(const std::vector<SweepStudy>& studies, int r) {
   return *std::prev(it);
 }
 
+// The sweep's result over the runs in `results` (by sweep run index; null: not finished): each
+// study assembled from its runs exactly as run_montecarlo would, then pooled per spread rate.
+CalibrationResult result_of(const CalibrationOptions& o, const std::vector<SweepStudy>& studies,
+                            const FinishedRuns& results,
+                            const std::function<void(const CalibrationPoint&)>& on_point) {
+  CalibrationResult result;
+  std::vector<std::vector<std::vector<MonteCarloRow>>> rows(o.spread_rates.size());  // by point
+  for (const SweepStudy& s : studies) {
+    std::vector<MonteCarloRun> finished;
+    for (std::size_t k = 0; k < s.plan.runs.size(); ++k)
+      if (const auto& bytes = results[s.first_run + k])
+        finished.push_back(codec::decode_montecarlo_run(*bytes));
+    rows[s.point].push_back(
+        detail::assemble_montecarlo(s.options, s.plan, std::move(finished)).rows);
+  }
+  for (std::size_t p = 0; p < o.spread_rates.size(); ++p) {
+    CalibrationPoint point{o.spread_rates[p], pool_rows(rows[p]), 0};
+    point.score = table2_score(point.rows);
+    if (on_point) on_point(point);
+    result.points.push_back(point);
+    if (point.score < result.points[result.best].score) result.best = result.points.size() - 1;
+  }
+  return result;
+}
+
 }  // namespace
 
 // Every run of every (spread rate, seed) study goes into one list for distribute_runs, so that
@@ -129,6 +154,10 @@ CalibrationResult calibrate_spread_rate(
            std::to_string(s.options.seed) + ", " +
            detail::describe_montecarlo_run(s.options, s.plan.runs[r - s.first_run]);
   };
+  if (o.checkpoint)
+    d.checkpoint = [&](const FinishedRuns& so_far) {
+      o.checkpoint(result_of(o, studies, so_far, nullptr));
+    };
   const DistributedRuns done = distribute_runs(
       total,
       [&](int r) {
@@ -136,25 +165,8 @@ CalibrationResult calibrate_spread_rate(
         return codec::encode(detail::execute_montecarlo_run(s.options, s.plan, r - s.first_run));
       },
       d);
-
-  CalibrationResult result;
+  CalibrationResult result = result_of(o, studies, done.results, on_point);
   result.failure = done.failure;
-  std::vector<std::vector<std::vector<MonteCarloRow>>> rows(o.spread_rates.size());  // by point
-  for (const SweepStudy& s : studies) {
-    std::vector<MonteCarloRun> finished;
-    for (std::size_t k = 0; k < s.plan.runs.size(); ++k)
-      if (const auto& bytes = done.results[s.first_run + k])
-        finished.push_back(codec::decode_montecarlo_run(*bytes));
-    rows[s.point].push_back(
-        detail::assemble_montecarlo(s.options, s.plan, std::move(finished)).rows);
-  }
-  for (std::size_t p = 0; p < o.spread_rates.size(); ++p) {
-    CalibrationPoint point{o.spread_rates[p], pool_rows(rows[p]), 0};
-    point.score = table2_score(point.rows);
-    if (on_point) on_point(point);
-    result.points.push_back(point);
-    if (point.score < result.points[result.best].score) result.best = result.points.size() - 1;
-  }
   return result;
 }
 

@@ -120,6 +120,22 @@ std::pair<Objective, bool> best_known(const std::vector<CompareRun>& runs, int k
   return {best, proven};
 }
 
+// The comparison's result over the runs in `results` (by run index; null: not finished).
+CompareResult result_of(const CompareOptions& o, const std::vector<Instance>& instances,
+                        const FinishedRuns& results) {
+  CompareResult r;
+  for (const Instance& instance : instances) r.instance_names.push_back(instance.name);
+  for (const auto& bytes : results)
+    if (bytes) r.runs.push_back(codec::decode_compare_run(*bytes));
+  for (std::size_t k = 0; k < instances.size(); ++k) {
+    const auto [best, proven] = best_known(r.runs, static_cast<int>(k), instances[k].scenario);
+    r.best_known.push_back(best);
+    r.best_proven.push_back(proven);
+  }
+  for (const auto& solver : o.solvers) r.rows.push_back(summarise(solver, r));
+  return r;
+}
+
 }  // namespace
 
 double gap_pct(const Objective& run, const Objective& best) {
@@ -162,20 +178,14 @@ CompareResult run_comparison(const CompareOptions& o) {
     d.progress = [&](int done, int total) {
       o.progress("compare: " + std::to_string(done) + "/" + std::to_string(total) + " runs done");
     };
+  if (o.checkpoint)
+    d.checkpoint = [&](const FinishedRuns& so_far) {
+      o.checkpoint(result_of(o, instances, so_far));
+    };
   const DistributedRuns done =
       distribute_runs(static_cast<int>(instances.size()) * solvers, run, d);
-
-  CompareResult r;
+  CompareResult r = result_of(o, instances, done.results);
   r.failure = done.failure;
-  for (const Instance& instance : instances) r.instance_names.push_back(instance.name);
-  for (const auto& bytes : done.results)
-    if (bytes) r.runs.push_back(codec::decode_compare_run(*bytes));
-  for (std::size_t k = 0; k < instances.size(); ++k) {
-    const auto [best, proven] = best_known(r.runs, static_cast<int>(k), instances[k].scenario);
-    r.best_known.push_back(best);
-    r.best_proven.push_back(proven);
-  }
-  for (const auto& solver : o.solvers) r.rows.push_back(summarise(solver, r));
   return r;
 }
 

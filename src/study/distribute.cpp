@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -44,6 +45,30 @@ int hooked_failure() {
   return k;
 }
 
+// Test hook (docs/cluster.md#failures): GARST_STUDY_KILL_RANK=r:after=K makes rank r (0 without
+// MPI) kill itself with SIGKILL once rank 0 has recorded K runs that r did (rank 0: K runs of
+// the study, written to a checkpoint), so that the tests can check what a killed study leaves.
+std::optional<int> hooked_kill_after(int rank) {
+  static const std::optional<std::pair<int, int>> hook =
+      []() -> std::optional<std::pair<int, int>> {
+    const char* text = std::getenv("GARST_STUDY_KILL_RANK");
+    int r = 0, after = 0;
+    if (text && std::sscanf(text, "%d:after=%d", &r, &after) == 2) return std::pair{r, after};
+    return std::nullopt;
+  }();
+  if (hook && hook->first == rank) return hook->second;
+  return std::nullopt;
+}
+
+// Test hook: GARST_STUDY_CHECKPOINT_S=s sets the shortest time between two checkpoints (1 s).
+double checkpoint_gap_s() {
+  static const double gap = [] {
+    const char* text = std::getenv("GARST_STUDY_CHECKPOINT_S");
+    return text ? std::atof(text) : 1.0;
+  }();
+  return gap;
+}
+
 Outcome attempt(int k, const StudyRunTask& run, const DistributeOptions& o) {
   const auto failed = [&](const char* what, bool input) {
     const std::string name = o.describe ? " (" + o.describe(k) + ")" : "";
@@ -60,18 +85,19 @@ Outcome attempt(int k, const StudyRunTask& run, const DistributeOptions& o) {
 }
 
 // The output process's book: which run is next, what came back, the first failure. Shared by
-// its own threads and, under MPI, the thread that talks to the other processes.
+// its own threads, the checkpoint thread and, under MPI, the thread that talks to the other
+// processes.
 class Ledger {
  public:
   Ledger(int count, const DistributeOptions& o) : count_(count), options_(o) {
-    runs_.results.resize(count);
+    results_.resize(count);
   }
 
   // The next run to do; none once every run is handed out, a run has failed or the interrupt
   // was raised.
   std::optional<int> next() {
     const std::lock_guard lock(mutex_);
-    if (runs_.failure || next_ >= count_) return std::nullopt;
+    if (failure_ || next_ >= count_) return std::nullopt;
     if (raised()) {
       interrupted_ = true;
       return std::nullopt;
@@ -83,31 +109,97 @@ class Ledger {
     const std::lock_guard lock(mutex_);
     if (raised())  // the run may have been cut mid-solve: not a finished run of the study
       interrupted_ = true;
-    else if (outcome.ok)
-      runs_.results[outcome.index] = std::move(outcome.bytes);
-    else if (!runs_.failure)
-      runs_.failure = StudyFailure{std::move(outcome.bytes), outcome.input_error};
+    else if (outcome.ok) {
+      results_[outcome.index] = std::make_shared<const std::string>(std::move(outcome.bytes));
+      ++finished_;
+    } else if (!failure_)
+      failure_ = StudyFailure{std::move(outcome.bytes), outcome.input_error};
     ++done_;
     if (options_.progress && (done_ == count_ || since_report_.report_due(0.1)))
       options_.progress(done_, count_);
   }
 
-  DistributedRuns take() {
-    if (interrupted_ && !runs_.failure) runs_.failure = StudyFailure{"interrupted", false, true};
-    return std::move(runs_);
+  int finished() {
+    const std::lock_guard lock(mutex_);
+    return finished_;
   }
 
- private:
-  std::mutex mutex_;
+  // The runs finished so far, and how many: shared, not copied, so that the lock is held for a
+  // copy of pointers only.
+  std::pair<FinishedRuns, int> snapshot() {
+    const std::lock_guard lock(mutex_);
+    return {results_, finished_};
+  }
+
   bool raised() const {
     return options_.interrupt && options_.interrupt->load(std::memory_order_relaxed);
   }
 
-  int count_ = 0, next_ = 0, done_ = 0;
+  // Once every thread is done and the checkpoints have stopped.
+  DistributedRuns take() {
+    DistributedRuns runs;
+    runs.failure = std::move(failure_);
+    if (interrupted_ && !runs.failure) runs.failure = StudyFailure{"interrupted", false, true};
+    runs.results.assign(results_.begin(), results_.end());
+    return runs;
+  }
+
+ private:
+  std::mutex mutex_;
+  int count_ = 0, next_ = 0, done_ = 0, finished_ = 0;
   bool interrupted_ = false;
   const DistributeOptions& options_;
-  DistributedRuns runs_;
+  FinishedRuns results_;
+  std::optional<StudyFailure> failure_;
   Stopwatch since_report_;
+};
+
+// The output process's checkpoints (DistributeOptions::checkpoint, docs/cluster.md#failures), on
+// a thread of their own so that neither the runs nor the dispatcher wait for a file being
+// written. A checkpoint rewrites every finished run, so the time between two grows with the
+// time one takes (20 times it): however long the study, they cost at most about 1/20 of it.
+class Checkpoints {
+ public:
+  Checkpoints(Ledger& ledger, const DistributeOptions& o) : ledger_(ledger), options_(o) {
+    if (options_.checkpoint) thread_ = std::thread([this] { loop(); });
+  }
+  Checkpoints(const Checkpoints&) = delete;
+  Checkpoints& operator=(const Checkpoints&) = delete;
+  ~Checkpoints() {
+    {
+      const std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    stop_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void loop() {
+    Stopwatch since_last;
+    double gap_s = checkpoint_gap_s();
+    int written = 0;
+    std::unique_lock lock(mutex_);
+    while (!stop_.wait_for(lock, std::chrono::milliseconds(20), [&] { return stopping_; })) {
+      const int finished = ledger_.finished();
+      if (finished == written || (!ledger_.raised() && since_last.elapsed_s() < gap_s)) continue;
+      const Stopwatch took;
+      auto [runs, count] = ledger_.snapshot();
+      options_.checkpoint(runs);
+      written = count;
+      gap_s = std::max(checkpoint_gap_s(), 20 * took.elapsed_s());
+      since_last = Stopwatch();
+      const std::optional<int> kill_after = hooked_kill_after(0);
+      if (kill_after && written >= *kill_after) std::raise(SIGKILL);
+    }
+  }
+
+  Ledger& ledger_;
+  const DistributeOptions& options_;
+  std::mutex mutex_;
+  std::condition_variable stop_;
+  bool stopping_ = false;
+  std::thread thread_;
 };
 
 // `slots` threads, each doing the runs that `next` gives until it gives none.
@@ -122,9 +214,12 @@ void work_on_threads(int slots, const std::function<std::optional<int>()>& next,
 
 DistributedRuns run_here(int count, const StudyRunTask& run, const DistributeOptions& o) {
   Ledger ledger(count, o);
-  work_on_threads(
-      std::max(1, o.slots), [&] { return ledger.next(); },
-      [&](Outcome&& outcome) { ledger.record(std::move(outcome)); }, run, o);
+  {
+    const Checkpoints checkpoints(ledger, o);
+    work_on_threads(
+        std::max(1, o.slots), [&] { return ledger.next(); },
+        [&](Outcome&& outcome) { ledger.record(std::move(outcome)); }, run, o);
+  }
   return ledger.take();
 }
 
@@ -205,6 +300,7 @@ constexpr auto kPoll = std::chrono::microseconds(200);
 DistributedRuns dispatch(int count, const StudyRunTask& run, const DistributeOptions& o,
                          const World& w) {
   Ledger ledger(count, o);
+  std::optional<Checkpoints> checkpoints(std::in_place, ledger, o);
   const int slots = std::max(1, o.slots);
   std::thread local([&] {
     work_on_threads(
@@ -226,6 +322,7 @@ DistributedRuns dispatch(int count, const StudyRunTask& run, const DistributeOpt
     MPI_Send(&reply, 1, MPI_INT32_T, status.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
   }
   local.join();
+  checkpoints.reset();
   return ledger.take();
 }
 
@@ -268,7 +365,7 @@ class Mailbox {
 
 // Ranks 1..: ask for one run per thread, send each outcome back (which asks for the next), until
 // every thread was told there is no more.
-void serve(const StudyRunTask& run, const DistributeOptions& o) {
+void serve(int rank, const StudyRunTask& run, const DistributeOptions& o) {
   Mailbox mailbox;
   const int slots = std::max(1, o.slots);
   std::thread local([&] {
@@ -277,13 +374,17 @@ void serve(const StudyRunTask& run, const DistributeOptions& o) {
         [&](Outcome&& outcome) { mailbox.post(std::move(outcome)); }, run, o);
   });
   for (int s = 0; s < slots; ++s) send(0, kRequest, "");
-  for (int threads_left = slots; threads_left > 0;) {
+  // Rank 0 answers in the order it receives: the reply to this rank's K-th outcome is the
+  // (slots + K)-th, sent once rank 0 has recorded that outcome.
+  const std::optional<int> kill_after = hooked_kill_after(rank);
+  for (int threads_left = slots, replies = 0; threads_left > 0;) {
     for (const Outcome& outcome : mailbox.collect(kPoll))
       send(0, outcome.ok ? kResult : kFailure, pack(outcome));
     MPI_Status status;
     while (waiting(0, status)) {
       std::int32_t k = 0;
       MPI_Recv(&k, 1, MPI_INT32_T, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (kill_after && ++replies == slots + *kill_after && k >= 0) std::raise(SIGKILL);
       mailbox.assign(k);
       threads_left -= k < 0 ? 1 : 0;
     }
@@ -298,12 +399,15 @@ DistributedRuns run_in_job(int count, const StudyRunTask& run, const DistributeO
   if (w.rank == 0)
     runs = dispatch(count, run, o, w);
   else {
-    serve(run, o);
+    serve(w.rank, run, o);
     runs.results.resize(count);  // none here: rank 0 holds them
   }
   // A process is done with MPI after its study; finalising here (not at exit) means a rank that
-  // later fails to write a file cannot leave the others waiting in MPI_Finalize.
-  MPI_Finalize();
+  // later fails to write a file cannot leave the others waiting in MPI_Finalize. But not rank 0
+  // after the interrupt: when mpirun itself was signalled (Ctrl-C) it is busy killing the job and
+  // MPI_Finalize would wait for it until the SIGKILL, before rank 0 has written or said anything
+  // (docs/cluster.md#failures).
+  if (!(w.rank == 0 && runs.failure && runs.failure->interrupted)) MPI_Finalize();
   w.finalised = true;
   return runs;
 }

@@ -122,6 +122,19 @@ MonteCarloResult assemble_montecarlo(const MonteCarloOptions& o, MonteCarloPlan 
 
 }  // namespace detail
 
+namespace {
+
+// The study's result over the runs in `results` (by run index; null: not finished).
+MonteCarloResult result_of(const MonteCarloOptions& o, detail::MonteCarloPlan plan,
+                           const FinishedRuns& results) {
+  std::vector<MonteCarloRun> finished;
+  for (const auto& bytes : results)
+    if (bytes) finished.push_back(codec::decode_montecarlo_run(*bytes));
+  return detail::assemble_montecarlo(o, std::move(plan), std::move(finished));
+}
+
+}  // namespace
+
 MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
   make_solver(o.solver, o.solver_options);  // fail fast on an unknown name or option
   detail::MonteCarloPlan plan = detail::plan_montecarlo(o);
@@ -130,13 +143,12 @@ MonteCarloResult run_montecarlo(const MonteCarloOptions& o) {
   d.progress = o.progress;
   d.interrupt = o.solve.interrupt;
   d.describe = [&](int k) { return detail::describe_montecarlo_run(o, plan.runs[k]); };
+  if (o.checkpoint)
+    d.checkpoint = [&](const FinishedRuns& so_far) { o.checkpoint(result_of(o, plan, so_far)); };
   const DistributedRuns done = distribute_runs(
       static_cast<int>(plan.runs.size()),
       [&](int k) { return codec::encode(detail::execute_montecarlo_run(o, plan, k)); }, d);
-  std::vector<MonteCarloRun> finished;
-  for (const auto& bytes : done.results)
-    if (bytes) finished.push_back(codec::decode_montecarlo_run(*bytes));
-  MonteCarloResult result = detail::assemble_montecarlo(o, std::move(plan), std::move(finished));
+  MonteCarloResult result = result_of(o, std::move(plan), done.results);
   result.failure = done.failure;
   return result;
 }

@@ -3,10 +3,14 @@
 // processes.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 
@@ -20,6 +24,11 @@ namespace {
 // Run k's result: its index spelled out, so a result put at the wrong index shows.
 std::string spelled(int k) { return "run-" + std::to_string(k); }
 
+// A result as text, "(none)" for a run that did not finish.
+std::string text(const std::shared_ptr<const std::string>& bytes) {
+  return bytes ? *bytes : "(none)";
+}
+
 TEST(Distribute, EveryRunLandsAtItsIndexForAnyThreadCount) {
   for (const int slots : {1, 3}) {
     DistributeOptions o;
@@ -29,7 +38,7 @@ TEST(Distribute, EveryRunLandsAtItsIndexForAnyThreadCount) {
     const DistributedRuns runs = distribute_runs(17, spelled, o);
     EXPECT_FALSE(runs.failure);
     ASSERT_EQ(runs.results.size(), 17u);
-    for (int k = 0; k < 17; ++k) EXPECT_EQ(runs.results[k], spelled(k)) << slots;
+    for (int k = 0; k < 17; ++k) EXPECT_EQ(text(runs.results[k]), spelled(k)) << slots;
     ASSERT_FALSE(reports.empty());
     EXPECT_EQ(reports.back(), std::make_pair(17, 17));  // the last run is always reported
   }
@@ -52,7 +61,7 @@ TEST(Distribute, ARunThatThrowsStopsTheStudyNamedAndKeepsTheFinishedRuns) {
   EXPECT_FALSE(runs.failure->input_error);
   EXPECT_EQ(started, (std::set<int>{0, 1, 2, 3, 4, 5}));  // nothing handed out after the failure
   for (int k = 0; k < 10; ++k)
-    EXPECT_EQ(runs.results[k].has_value(), k < 5) << k;  // the finished ones kept
+    EXPECT_EQ(runs.results[k] != nullptr, k < 5) << k;  // the finished ones kept
 }
 
 TEST(Distribute, AnInputErrorOfARunIsFlaggedAsOne) {
@@ -75,8 +84,57 @@ TEST(Distribute, WithThreadsEveryRunBeforeTheFailureFinishes) {
       o);
   ASSERT_TRUE(runs.failure);
   // Runs are handed out in order and every handed-out run other than 20 finishes.
-  for (int k = 0; k < 20; ++k) EXPECT_EQ(runs.results[k], spelled(k)) << k;
+  for (int k = 0; k < 20; ++k) EXPECT_EQ(text(runs.results[k]), spelled(k)) << k;
   EXPECT_FALSE(runs.results[20]);
+}
+
+// docs/cluster.md#failures: a checkpoint holds runs that finished, each at its index; the one
+// written once the interrupt is raised holds exactly those finished before it (the run under way
+// is dropped); none is written after distribute_runs returns.
+TEST(Distribute, CheckpointsHoldTheFinishedRunsAndTheLastAllOfThem) {
+  std::atomic<bool> interrupt{false};
+  std::mutex mutex;
+  std::condition_variable written;
+  std::vector<FinishedRuns> checkpoints;
+  bool returned = false, written_after_return = false;
+  DistributeOptions o;  // one thread: runs 0..29 finish before run 30 raises the interrupt
+  o.interrupt = &interrupt;
+  o.checkpoint = [&](const FinishedRuns& finished) {
+    const std::lock_guard lock(mutex);
+    written_after_return = written_after_return || returned;
+    checkpoints.push_back(finished);
+    written.notify_all();
+  };
+  const DistributedRuns runs = distribute_runs(
+      100,
+      [&](int k) {
+        if (k == 30) {  // like Ctrl-C during run 30, which is then dropped
+          interrupt = true;
+          std::unique_lock lock(mutex);
+          written.wait_for(lock, std::chrono::seconds(30), [&] { return !checkpoints.empty(); });
+        }
+        return spelled(k);
+      },
+      o);
+  {
+    const std::lock_guard lock(mutex);
+    returned = true;
+  }
+  ASSERT_TRUE(runs.failure);
+  EXPECT_TRUE(runs.failure->interrupted);
+  ASSERT_FALSE(checkpoints.empty()) << "no checkpoint while run 30 waited";
+  for (const FinishedRuns& finished : checkpoints) {
+    ASSERT_EQ(finished.size(), 100u);
+    for (int k = 0; k < 100; ++k) {
+      if (finished[k]) {
+        EXPECT_EQ(*finished[k], spelled(k)) << k;
+      }
+    }
+    for (int k = 30; k < 100; ++k) EXPECT_FALSE(finished[k]) << k;
+  }
+  for (int k = 0; k < 30; ++k) EXPECT_EQ(text(checkpoints.back()[k]), spelled(k)) << k;
+  EXPECT_FALSE(written_after_return);
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(text(runs.results[k]), k < 30 ? spelled(k) : "(none)");
 }
 
 TEST(Distribute, WithoutMpirunThisProcessWritesTheOutput) {

@@ -28,11 +28,16 @@ double table2_score(const std::vector<MonteCarloRow>& rows);
 // runs: the Table II of all their runs pooled. Rows are matched by number of fires.
 std::vector<MonteCarloRow> pool_rows(const std::vector<std::vector<MonteCarloRow>>& studies);
 
+struct CalibrationResult;
+
 struct CalibrationOptions {
   MonteCarloOptions study;                            // everything but the spread rate and the seed
   std::vector<double> spread_rates;                   // φs values to try, m/s
   std::vector<std::uint64_t> seeds = {1};             // one study per seed, pooled
   std::function<void(int done, int total)> progress;  // runs done, over every study
+  // The result over the runs finished so far, now and then while the sweep goes on (output
+  // process only; DistributeOptions::checkpoint): what to keep should the process be killed.
+  std::function<void(const CalibrationResult& so_far)> checkpoint;
 };
 
 struct CalibrationPoint {

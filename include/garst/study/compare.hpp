@@ -24,6 +24,8 @@ struct NamedScenario {
   ScenarioSpec spec;
 };
 
+struct CompareResult;
+
 struct CompareOptions {
   GeneratorOptions generator;             // used when `scenarios` is empty
   std::optional<DynamicOptions> dynamic;  // generated instances are dynamic missions
@@ -39,6 +41,9 @@ struct CompareOptions {
   // for each plan; every run then reports the clairvoyant plan's metrics too.
   std::optional<mission::ReplanPolicy> online;
   std::function<void(const std::string&)> progress;  // "compare: 3/12 runs done"
+  // The result over the runs finished so far, now and then while the study goes on (output
+  // process only; DistributeOptions::checkpoint): what to keep should the process be killed.
+  std::function<void(const CompareResult& so_far)> checkpoint;
 };
 
 struct CompareRun {

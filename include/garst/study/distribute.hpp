@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct StudyFailure {
 // Does run k and returns its result, serialised (run_codec.hpp); may throw.
 using StudyRunTask = std::function<std::string(int index)>;
 
+// The runs finished so far, by run index; null for a run not finished (yet).
+using FinishedRuns = std::vector<std::shared_ptr<const std::string>>;
+
 struct DistributeOptions {
   int slots = 1;  // runs at a time in each process (threads); each run stays on one thread
   std::function<std::string(int index)> describe;     // names run k in a failure message
@@ -33,12 +37,19 @@ struct DistributeOptions {
   // it is not the run the study asked for); `failure` then says `interrupted`. The runs' own
   // SolveOptions::interrupt should be the same flag, so that running solves stop soon. Not owned.
   const std::atomic<bool>* interrupt = nullptr;
+  // The output process only: called with every run finished so far, from a thread of its own
+  // while the runs go on, so that a study whose process is killed leaves them
+  // (docs/cluster.md#failures): when a run has finished and a second has passed since the start
+  // or the last call (longer if the calls are slow: they take at most 1/20 of the time), and at
+  // once when the interrupt is raised. Never called after distribute_runs returns; must not
+  // throw.
+  std::function<void(const FinishedRuns& finished)> checkpoint;
 };
 
 struct DistributedRuns {
   // By run index (`count` entries); set for the runs that finished. Only the output process
   // holds results: elsewhere every entry is unset.
-  std::vector<std::optional<std::string>> results;
+  FinishedRuns results;
   std::optional<StudyFailure> failure;  // the first run that threw
 };
 

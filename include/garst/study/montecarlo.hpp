@@ -16,6 +16,8 @@
 
 namespace garst {
 
+struct MonteCarloResult;
+
 struct MonteCarloOptions {
   std::vector<int> fires = {15, 20, 25};
   GeneratorOptions generator;  // uavs, area, rates (fires is taken from `fires`)
@@ -36,6 +38,9 @@ struct MonteCarloOptions {
   // Runs done so far, called from the worker that ended a run (one call at a time; under MPI on
   // rank 0 only).
   std::function<void(int done, int total)> progress;
+  // The result over the runs finished so far, now and then while the study goes on (output
+  // process only; DistributeOptions::checkpoint): what to keep should the process be killed.
+  std::function<void(const MonteCarloResult& so_far)> checkpoint;
 };
 
 struct MonteCarloRun {
