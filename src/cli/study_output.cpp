@@ -24,14 +24,10 @@ void StudyOutput::write(const std::string& path, const std::string& text) {
   written_paths_.push_back(path);
 }
 
-void StudyOutput::write_checkpoint() const {
-  try {
-    io::write_outputs(files_);
-  } catch (const std::exception& e) {  // the study matters more than its checkpoint
-    static std::atomic<bool> told{false};
-    if (!told.exchange(true))
-      std::fprintf(stderr, "\nwarning: cannot keep the partial result up to date: %s\n", e.what());
-  }
+void report_checkpoint_failure(const std::exception& e) {
+  static std::atomic<bool> told{false};
+  if (!told.exchange(true))
+    std::fprintf(stderr, "\nwarning: cannot keep the partial result up to date: %s\n", e.what());
 }
 
 void StudyOutput::remove_checkpoints() const {
@@ -42,11 +38,8 @@ void StudyOutput::remove_checkpoints() const {
 }
 
 void StudyOutput::finish(std::size_t finished_runs) const {
-  if (checkpoint_) {
-    write_checkpoint();
-    return;
-  }
   io::write_outputs(files_);  // all or none
+  if (checkpoint_) return;
   if (!failure_) {
     remove_checkpoints();
     return;

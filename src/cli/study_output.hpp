@@ -6,6 +6,7 @@
 #pragma once
 
 #include <chrono>
+#include <exception>
 #include <functional>
 #include <optional>
 #include <string>
@@ -26,8 +27,8 @@ class StudyOutput {
   // Queues `text` for `path` (for `path`.partial after a failure or in a checkpoint); an empty
   // path queues nothing.
   void write(const std::string& path, const std::string& text);
-  // Writes every queued file or none (io::write_outputs). A checkpoint ends there (a file it
-  // cannot write is reported once on stderr, and the study goes on). A complete study then
+  // Writes every queued file or none (io::write_outputs). A checkpoint ends there. A complete
+  // study then
   // removes the PATH.partial its checkpoints left. After a failure, throws it (an InputError when
   // the run's was one: exit 2, else exit 1), naming the partial files and how many runs they
   // hold; after the interrupt, prints that line and throws Interrupted (exit 130).
@@ -35,7 +36,6 @@ class StudyOutput {
 
  private:
   StudyOutput() = default;
-  void write_checkpoint() const;
   void remove_checkpoints() const;
 
   bool checkpoint_ = false;
@@ -44,15 +44,22 @@ class StudyOutput {
   std::vector<std::string> written_paths_;  // as given (PATH, not PATH.partial)
 };
 
+// Says once on stderr that a checkpoint could not be written; the study goes on.
+void report_checkpoint_failure(const std::exception& e);
+
 // A study's checkpoint callback (e.g. MonteCarloOptions::checkpoint): `queue(out, result)` puts
 // the study's files in `out`, the same function the study's end uses, so that a checkpoint is
 // the file a failed study would write over the same runs.
 template <class Result, class Queue>
 std::function<void(const Result&)> checkpoints(Queue queue) {
   return [queue](const Result& so_far) {
-    StudyOutput out = StudyOutput::checkpoint();
-    queue(out, so_far);
-    out.finish(0);
+    try {
+      StudyOutput out = StudyOutput::checkpoint();
+      queue(out, so_far);
+      out.finish(0);
+    } catch (const std::exception& e) {  // the study matters more than its checkpoint
+      report_checkpoint_failure(e);
+    }
   };
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <mutex>
 #include <stdexcept>
@@ -154,10 +155,18 @@ class Ledger {
   Stopwatch since_report_;
 };
 
+// CPU time the calling thread has used, s.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // The output process's checkpoints (DistributeOptions::checkpoint, docs/cluster.md#failures), on
 // a thread of their own so that neither the runs nor the dispatcher wait for a file being
-// written. A checkpoint rewrites every finished run, so the time between two grows with the
-// time one takes (20 times it): however long the study, they cost at most about 1/20 of it.
+// written. A checkpoint rewrites every finished run, so the time between two grows with the CPU
+// time one takes (20 times it; CPU, not wall-clock time, which on a busy machine would count the
+// waits for a core): however long the study, they cost at most about 1/20 of a core.
 class Checkpoints {
  public:
   Checkpoints(Ledger& ledger, const DistributeOptions& o) : ledger_(ledger), options_(o) {
@@ -183,11 +192,11 @@ class Checkpoints {
     while (!stop_.wait_for(lock, std::chrono::milliseconds(20), [&] { return stopping_; })) {
       const int finished = ledger_.finished();
       if (finished == written || (!ledger_.raised() && since_last.elapsed_s() < gap_s)) continue;
-      const Stopwatch took;
+      const double cpu_before = thread_cpu_seconds();
       auto [runs, count] = ledger_.snapshot();
       options_.checkpoint(runs);
       written = count;
-      gap_s = std::max(checkpoint_gap_s(), 20 * took.elapsed_s());
+      gap_s = std::max(checkpoint_gap_s(), 20 * (thread_cpu_seconds() - cpu_before));
       since_last = Stopwatch();
       const std::optional<int> kill_after = hooked_kill_after(0);
       if (kill_after && written >= *kill_after) std::raise(SIGKILL);

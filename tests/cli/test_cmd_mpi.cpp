@@ -264,15 +264,21 @@ TEST(CliStudyKill, ACompleteStudyRemovesItsCheckpoint) {
   EXPECT_FALSE(std::filesystem::exists(dir / "mc.json.partial"));
 }
 
+// The long study under `mpirun -np 2` with the kill hook `hook` (docs/cluster.md#failures): the
+// killed rank ends the job, which must not look like a success.
+void run_killed_study(const std::string& hook, const TempDir& dir) {
+  const CliRun r = run(mpirun(2, "GARST_STUDY_KILL_RANK=" + hook) + kLongMonteCarlo +
+                           " --runs 100000 --json mc.json",
+                       dir);
+  EXPECT_NE(r.status, 0) << r.err;
+}
+
 TEST(CliMpi, AKilledRankLeavesTheFinishedRunsInRankZerosPartialFile) {
   REQUIRE_MPI();
   const TempDir dir;
   // Rank 1 kills itself (SIGKILL) once rank 0 has recorded 5 of its runs; mpirun then ends the
   // job (SIGTERM to rank 0 about a second later, SIGKILL a second after that).
-  const CliRun r = run(mpirun(2, "GARST_STUDY_KILL_RANK=1:after=5") + kLongMonteCarlo +
-                           " --runs 100000 " + "--json mc.json",
-                       dir);
-  EXPECT_NE(r.status, 0) << r.err;
+  run_killed_study("1:after=5", dir);
   // Missing below the last run: the one rank 1 was doing when it died.
   EXPECT_GE(expect_finished_runs_kept(dir, 1), 5u);
 }
@@ -280,10 +286,7 @@ TEST(CliMpi, AKilledRankLeavesTheFinishedRunsInRankZerosPartialFile) {
 TEST(CliMpi, AKilledRankZeroLeavesItsLastCheckpoint) {
   REQUIRE_MPI();
   const TempDir dir;
-  const CliRun r = run(mpirun(2, "GARST_STUDY_KILL_RANK=0:after=20") + kLongMonteCarlo +
-                           " --runs 100000 " + "--json mc.json",
-                       dir);
-  EXPECT_NE(r.status, 0) << r.err;
+  run_killed_study("0:after=20", dir);
   // Missing below the last run: those of the two ranks under way when the checkpoint was taken.
   EXPECT_GE(expect_finished_runs_kept(dir, 2), 20u);
 }
@@ -305,6 +308,16 @@ void wait_for_the_study(const TempDir& dir) {
   std::this_thread::sleep_for(std::chrono::seconds(1));
 }
 
+// Waits for the signalled job: exit `status`, rank 0's line, the finished runs in the partial file.
+void expect_interrupted_study(Process& job, int status, const TempDir& dir) {
+  const CliRun r = job.wait();
+  EXPECT_EQ(r.status, status) << r.err;
+  EXPECT_NE(r.err.find("interrupted: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("runs had finished, written to mc.json.partial"), std::string::npos)
+      << r.err;
+  EXPECT_GE(expect_finished_runs_kept(dir, 2), 1u);
+}
+
 // Ctrl-C in a terminal signals mpirun alone (it starts the ranks in process groups of their own).
 // Open MPI's mpirun then ends the job: SIGTERM to every rank after odls_base_sigkill_timeout
 // seconds (1 by default; 3 here, so that rank 0 has time on a loaded machine), SIGKILL as long
@@ -317,12 +330,7 @@ TEST(CliMpi, CtrlCToMpirunLeavesTheFinishedRunsAndSaysSo) {
               dir);
   wait_for_the_study(dir);
   ASSERT_EQ(::kill(job.pid(), SIGINT), 0);
-  const CliRun r = job.wait();
-  EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("interrupted: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("runs had finished, written to mc.json.partial"), std::string::npos)
-      << r.err;
-  EXPECT_GE(expect_finished_runs_kept(dir, 2), 1u);
+  expect_interrupted_study(job, 1, dir);
 }
 
 // Slurm (scancel, the time limit) and a kill of the processes signal every rank, not mpirun: the
@@ -335,12 +343,7 @@ TEST(CliMpi, SigtermToEveryRankStopsTheStudyWithExit130) {
   const std::vector<pid_t> ranks = children_of(job.pid());
   ASSERT_EQ(ranks.size(), 2u);
   for (const pid_t rank : ranks) EXPECT_EQ(::kill(rank, SIGTERM), 0);
-  const CliRun r = job.wait();
-  EXPECT_EQ(r.status, 130) << r.err;
-  EXPECT_NE(r.err.find("interrupted: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("runs had finished, written to mc.json.partial"), std::string::npos)
-      << r.err;
-  EXPECT_GE(expect_finished_runs_kept(dir, 2), 1u);
+  expect_interrupted_study(job, 130, dir);
 }
 
 }  // namespace

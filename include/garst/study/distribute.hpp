@@ -40,7 +40,7 @@ struct DistributeOptions {
   // The output process only: called with every run finished so far, from a thread of its own
   // while the runs go on, so that a study whose process is killed leaves them
   // (docs/cluster.md#failures): when a run has finished and a second has passed since the start
-  // or the last call (longer if the calls are slow: they take at most 1/20 of the time), and at
+  // or the last call (longer if the calls are slow: they take at most 1/20 of a core), and at
   // once when the interrupt is raised. Never called after distribute_runs returns; must not
   // throw.
   std::function<void(const FinishedRuns& finished)> checkpoint;
