@@ -199,6 +199,31 @@ std::pair<Objective, bool> best_known(const CompareRun* first, const CompareRun*
   return {*best, proven};
 }
 
+// The comparison's result over the runs in `results` (by run index; null: not finished), for a
+// checkpoint while the study runs as for its end. Called from the checkpoint thread too: it only
+// reads the store's names and fire counts, which build nothing.
+CompareResult result_of(const CompareOptions& o, const InstanceStore& instances,
+                        const FinishedRuns& results) {
+  const int count = instances.size();
+  CompareResult r;
+  for (int k = 0; k < count; ++k) r.instance_names.push_back(instances.name(k));
+  for (const auto& bytes : results)
+    if (bytes) r.runs.push_back(codec::decode_compare_run(*bytes));
+  // r.runs is instance-major: each instance's runs are one stretch of it.
+  const CompareRun* next = r.runs.data();
+  const CompareRun* const end = r.runs.data() + r.runs.size();
+  for (int k = 0; k < count; ++k) {
+    const CompareRun* last = next;
+    while (last != end && last->instance == k) ++last;
+    const auto [best, proven] = best_known(next, last, [&] { return instances.fire_count(k); });
+    r.best_known.push_back(best);
+    r.best_proven.push_back(proven);
+    next = last;
+  }
+  for (const auto& solver : o.solvers) r.rows.push_back(summarise(solver, r));
+  return r;
+}
+
 }  // namespace
 
 double gap_pct(const Objective& run, const Objective& best) {
@@ -243,26 +268,14 @@ CompareResult run_comparison(const CompareOptions& o) {
     d.progress = [&](int done, int total) {
       o.progress("compare: " + std::to_string(done) + "/" + std::to_string(total) + " runs done");
     };
+  if (o.checkpoint)
+    d.checkpoint = [&](const FinishedRuns& so_far) {
+      o.checkpoint(result_of(o, instances, so_far));
+    };
   const DistributedRuns done = distribute_runs(count * solvers, run, d);
-
-  CompareResult r;
+  CompareResult r = result_of(o, instances, done.results);
   r.failure = done.failure;
   r.instances_held_at_most = instances.peak();
-  for (int k = 0; k < count; ++k) r.instance_names.push_back(instances.name(k));
-  for (const auto& bytes : done.results)
-    if (bytes) r.runs.push_back(codec::decode_compare_run(*bytes));
-  // r.runs is instance-major: each instance's runs are one stretch of it.
-  const CompareRun* next = r.runs.data();
-  const CompareRun* const end = r.runs.data() + r.runs.size();
-  for (int k = 0; k < count; ++k) {
-    const CompareRun* last = next;
-    while (last != end && last->instance == k) ++last;
-    const auto [best, proven] = best_known(next, last, [&] { return instances.fire_count(k); });
-    r.best_known.push_back(best);
-    r.best_proven.push_back(proven);
-    next = last;
-  }
-  for (const auto& solver : o.solvers) r.rows.push_back(summarise(solver, r));
   return r;
 }
 
