@@ -10,6 +10,7 @@
 #include "garst/search/local_search.hpp"
 #include "garst/search/neighbours.hpp"
 #include "garst/solvers/greedy.hpp"
+#include "garst/solvers/memetic_chain.hpp"
 #include "garst/solvers/warm_start.hpp"
 #include "garst/util/worker_pool.hpp"
 
@@ -331,6 +332,15 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
   }
   worker.run(job.routes, rng, INFINITY, &clock_);
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
+  if (job.objective.infeasible > 0 && params_.chain_depth > 0 && !clock_.expired()) {
+    const EjectionChainParams chain{params_.chain_depth, params_.chain_branching,
+                                    params_.chain_insertions};
+    if (serve_more_by_chains(s_, neighbours_, job.routes, options_.evaluation.policy, rng, chain) >
+        0) {
+      worker.run(job.routes, rng, INFINITY, &clock_);
+      job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
+    }
+  }
 }
 
 // Local search on every job, spread over the pool: a free worker takes the next job. Each job
@@ -525,7 +535,13 @@ const OptionTable<MemeticParams>& MemeticSolver::option_table() {
           .add("restart_after", &P::restart_after, 1, 1e12,
                "children without a new best before a restart")
           .add("target_feasible", &P::target_feasible, 0, 1,
-               "target share of children as feasible as the best so far");
+               "target share of children as feasible as the best so far")
+          .add("chain_depth", &P::chain_depth, 0, 100,
+               "ejection chains: fires placed by one chain (0 = no chains)")
+          .add("chain_branching", &P::chain_branching, 1, 100,
+               "ejection chains: links followed from each fire")
+          .add("chain_insertions", &P::chain_insertions, 1, 1e12,
+               "ejection chains: insertions tried per child, over all its chains");
   return table;
 }
 

@@ -19,19 +19,22 @@ struct BatchTiming {
 };
 
 struct MemeticParams {
-  int population = 25;                  // μ: survivors after each selection
-  int generation = 40;                  // λ: children added before a selection
-  int initial = 25;                     // random plans built (and improved) at each (re)start
-  int elite = 4;                        // individuals protected by cost in the biased fitness
-  int closest = 5;                      // neighbours averaged in the diversity contribution
-  int granular_k = 10;                  // nearest compatible fires per fire
-  int granular_uavs = 5;                // nearest UAV starts per fire (front-of-route moves)
-  int batch = 4;                        // children made and improved together (parallel unit)
-  int parallel_from_fires = 100;        // fewer fires: SolveOptions::threads is not used
-  std::int64_t max_iterations = 20000;  // children in all
-  std::int64_t stop_after = 300;        // children without a new best before stopping
-  std::int64_t restart_after = 150;     // children without a new best before a restart
-  double target_feasible = 0.5;         // target share of children as feasible as the best so far
+  int population = 25;                    // μ: survivors after each selection
+  int generation = 40;                    // λ: children added before a selection
+  int initial = 25;                       // random plans built (and improved) at each (re)start
+  int elite = 4;                          // individuals protected by cost in the biased fitness
+  int closest = 5;                        // neighbours averaged in the diversity contribution
+  int granular_k = 10;                    // nearest compatible fires per fire
+  int granular_uavs = 5;                  // nearest UAV starts per fire (front-of-route moves)
+  int batch = 4;                          // children made and improved together (parallel unit)
+  int parallel_from_fires = 100;          // fewer fires: SolveOptions::threads is not used
+  std::int64_t max_iterations = 20000;    // children in all
+  std::int64_t stop_after = 300;          // children without a new best before stopping
+  std::int64_t restart_after = 150;       // children without a new best before a restart
+  double target_feasible = 0.5;           // target share of children as feasible as the best so far
+  int chain_depth = 6;                    // ejection chains: fires placed by one chain (0 = none)
+  int chain_branching = 3;                // ejection chains: links followed from each fire
+  std::int64_t chain_insertions = 20000;  // ejection chains: insertions tried per child
   double progress_every_s = 2.0;
   std::vector<BatchTiming>* timings = nullptr;  // if set, every batch's job times are appended
 };
