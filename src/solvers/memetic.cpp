@@ -332,6 +332,9 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
   }
   worker.run(job.routes, rng, INFINITY, &clock_);
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
+  // Serving one more fire on tight deadlines takes steps that serve no more and add much
+  // quench time, which neither search takes: ejection chains (docs/memetic.md#ejection-chains-
+  // for-the-count) aim at the count alone, and the lexicographic search then repairs the rest.
   if (job.objective.infeasible > 0 && params_.chain_depth > 0 && !clock_.expired()) {
     const EjectionChainParams chain{params_.chain_depth, params_.chain_branching,
                                     params_.chain_insertions};
@@ -541,7 +544,7 @@ const OptionTable<MemeticParams>& MemeticSolver::option_table() {
           .add("chain_branching", &P::chain_branching, 1, 100,
                "ejection chains: links followed from each fire")
           .add("chain_insertions", &P::chain_insertions, 1, 1e12,
-               "ejection chains: insertions tried per child, over all its chains");
+               "ejection chains: insertions tried per searched plan, over all its chains");
   return table;
 }
 

@@ -34,7 +34,7 @@ struct MemeticParams {
   double target_feasible = 0.5;           // target share of children as feasible as the best so far
   int chain_depth = 6;                    // ejection chains: fires placed by one chain (0 = none)
   int chain_branching = 3;                // ejection chains: links followed from each fire
-  std::int64_t chain_insertions = 20000;  // ejection chains: insertions tried per child
+  std::int64_t chain_insertions = 20000;  // ejection chains: insertions tried per plan
   double progress_every_s = 2.0;
   std::vector<BatchTiming>* timings = nullptr;  // if set, every batch's job times are appended
 };
