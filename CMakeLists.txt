@@ -61,6 +61,19 @@ add_custom_command(
   VERBATIM)
 target_sources(garst_lib PRIVATE ${GARST_VIEWER_HEADER})
 target_include_directories(garst_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
+# COIN-OR CBC/CLP (coinor-libcbc-dev, coinor-libclp-dev): solver exact combines its per-UAV sets
+# with an integer program (docs/exact.md#method). Built in when found; without it exact combines
+# with its dense tables (slower past 20 fires).
+pkg_check_modules(CBC QUIET IMPORTED_TARGET cbc clp)
+option(GARST_CBC "Solve exact's combination step with COIN-OR CBC (needs cbc.pc, clp.pc)" ${CBC_FOUND})
+if(GARST_CBC)
+  if(NOT CBC_FOUND)
+    message(FATAL_ERROR "GARST_CBC=ON but no cbc/clp found: install coinor-libcbc-dev coinor-libclp-dev or set -DGARST_CBC=OFF")
+  endif()
+  target_link_libraries(garst_lib PRIVATE PkgConfig::CBC)
+  target_compile_definitions(garst_lib PRIVATE GARST_HAVE_CBC)
+endif()
+message(STATUS "garst: exact with CBC ${GARST_CBC}")
 # MPI (libopenmpi-dev): studies spread their runs over the processes of an mpirun/srun job
 # (docs/cluster.md). Built in when found; without it every study runs in one process.
 find_package(MPI COMPONENTS CXX QUIET)

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "exact_packing.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/warm_start.hpp"
 #include "garst/util/error.hpp"
@@ -53,6 +54,12 @@ class Budget {
 
   const ExactLimits& limits() const { return limits_; }
   std::int64_t work() const { return work_; }
+
+  // Throws if the clock has run out (charge() checks it only every 2^22 steps).
+  void check_clock() const {
+    if (clock_.expired())
+      throw OutOfReach{clock_.interrupted() ? "interrupted" : "time limit reached", true};
+  }
 
   // Counts `steps` elementary steps; checks the clock about every 2^22 steps.
   void charge(std::int64_t steps) {
@@ -367,6 +374,63 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
   return plan;
 }
 
+// The greedy plan as a packing: each UAV's served fires (those its route reaches in time; the
+// late ones cost nothing under the skip policy) with f_i of that set, which is ≤ greedy's cost.
+exact_detail::PackingPlan greedy_packing(const Scenario& s, const Routes& greedy,
+                                         const std::vector<UavSets>& all) {
+  exact_detail::PackingPlan p;
+  for (int i = 0; i < s.num_uavs(); ++i) {
+    RouteState state = route_start(s, i);
+    Mask served = 0;
+    for (const int fire : greedy[i])
+      if (advance(s, i, state, fire, InfeasiblePolicy::skip).feasible) served |= Mask{1} << fire;
+    p.sets.push_back(served);
+    if (served == 0) continue;
+    const auto it = std::lower_bound(all[i].masks.begin(), all[i].masks.end(), served);
+    p.served += std::popcount(served);
+    p.cost += all[i].cost[it - all[i].masks.begin()];
+  }
+  return p;
+}
+
+bool use_program(const ExactLimits& limits) {
+  switch (limits.combination) {
+    case 1: return false;
+    case 2:
+      if (!exact_detail::packing_available())
+        throw InputError("exact: combination=2 needs a build with COIN-OR CBC (docs/exact.md)");
+      return true;
+    default: return exact_detail::packing_available();
+  }
+}
+
+// Steps 2–3 by the dense group tables: the plan strictly better than `incumbent`, or
+// Plan::served = -1 when there is none.
+Plan combine_by_tables(const std::vector<UavSets>& all, int n, const Objective& incumbent,
+                       Budget& budget) {
+  const int m = static_cast<int>(all.size());
+  // UAVs 0..m−2 are split into two groups of (nearly) equal size; the last UAV is kept sparse.
+  const int split = m / 2;
+  const GroupTable ga = group_table(all, 0, split, n, budget);
+  const GroupTable gb = group_table(all, split, m - 1, n, budget);
+  return best_plan(all, ga, gb, n, incumbent, budget);
+}
+
+// Step 3 as an integer program over the per-UAV sets (docs/exact.md): always returns a plan,
+// the incumbent's sets when nothing beats it.
+Plan combine_by_program(const Scenario& s, const std::vector<UavSets>& all, const Routes& greedy,
+                        nlohmann::json& extra) {
+  std::vector<exact_detail::PackingColumns> columns;
+  for (const UavSets& u : all) columns.push_back({&u.masks, &u.cost});
+  exact_detail::PackingStats stats;
+  const exact_detail::PackingPlan p =
+      exact_detail::solve_packing(columns, s.num_fires(), greedy_packing(s, greedy, all), stats);
+  extra["lp_rounds"] = stats.lp_rounds;
+  extra["mip_runs"] = stats.mip_runs;
+  extra["mip_columns"] = stats.mip_columns;
+  return Plan{p.served, p.cost, p.sets};
+}
+
 SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& budget) {
   const int n = s.num_fires(), m = s.num_uavs();
   if (n > limits.max_fires)
@@ -377,21 +441,20 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
   std::int64_t labels = 0, feasible_sets = 0;
   double cost = 0;
   int served = 0;
+  nlohmann::json program_stats = nlohmann::json::object();
   if (m > 0) {
     std::vector<UavSets> all;
     for (int i = 0; i < m; ++i) {
       all.push_back(single_uav_sets(s, i, budget, labels));
       feasible_sets += static_cast<std::int64_t>(all.back().masks.size());
     }
-    // UAVs 0..m−2 are split into two groups of (nearly) equal size; the last UAV is kept sparse.
-    const int split = m / 2;
-    const GroupTable ga = group_table(all, 0, split, n, budget);
-    const GroupTable gb = group_table(all, split, m - 1, n, budget);
+    budget.check_clock();  // the integer program charges no steps: the clock is checked here
     // The greedy plan as the incumbent: the search only looks for strictly better plans, so
     // the count bound of step 3 prunes from the first option on (docs/exact.md).
     const Routes greedy = greedy_routes(s);
     const Objective incumbent = evaluate_objective(s, greedy);
-    const Plan plan = best_plan(all, ga, gb, n, incumbent, budget);
+    const Plan plan = use_program(limits) ? combine_by_program(s, all, greedy, program_stats)
+                                          : combine_by_tables(all, n, incumbent, budget);
     if (plan.served < 0) {
       result.routes = greedy;
       served = n - incumbent.infeasible;
@@ -408,6 +471,7 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
                          {"work", budget.work()},
                          {"infeasible", n - served},
                          {"total_quench_s", cost}};
+  result.report.extra.update(program_stats);
   return result;
 }
 
@@ -437,8 +501,9 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
           .add("max_labels", &P::max_labels, 0, 1e12,
                "Pareto labels kept over all UAVs (~32 B each)")
           .add("max_candidates", &P::max_candidates, 0, 1e12, "labels generated for one DP layer")
-          .add("max_work", &P::max_work, 0, 1e15,
-               "elementary steps (table updates, subset probes)");
+          .add("max_work", &P::max_work, 0, 1e15, "elementary steps (table updates, subset probes)")
+          .add("combination", &P::combination, 0, 2,
+               "steps 2-3: 0 integer program if built with CBC, else tables; 1 tables; 2 program");
   return table;
 }
 

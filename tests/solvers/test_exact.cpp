@@ -159,6 +159,71 @@ TEST(Exact, MatchesACombinationOfItsOwnPerUavSets) {
   }
 }
 
+// The integer program (combination 2, docs/exact.md#method) against the dense tables
+// (combination 1) and against the plain combination above, on reduced cases: spread rates from
+// the paper's 0.07 to 0.2 m/s so that on many of them not every fire can be served (the count
+// stage decides), and with identical UAVs (many tied optima). Skipped in a build without CBC.
+Objective solved_with(const Scenario& s, int combination) {
+  ExactLimits limits;
+  limits.combination = combination;
+  Rng rng(1);
+  const SolveResult r = ExactSolver(limits).solve(s, rng, {});
+  EXPECT_FALSE(validate_routes(s, r.routes).has_value());
+  EXPECT_TRUE(r.report.proven_optimal.value());
+  const Objective o = evaluate_objective(s, r.routes);
+  // What it claims is what its routes evaluate to.
+  EXPECT_EQ(r.report.extra.at("infeasible").get<int>(), o.infeasible);
+  EXPECT_NEAR(r.report.extra.at("total_quench_s").get<double>(), o.total_quench,
+              1e-9 * std::max(1.0, o.total_quench));
+  return o;
+}
+
+bool program_built() {
+  ExactLimits limits;
+  limits.combination = 2;
+  Rng rng(1);
+  try {
+    ExactSolver(limits).solve(testing::generated(2, 1, 0.07, 1), rng, {});
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+Scenario with_identical_uavs(Scenario s) {
+  ScenarioSpec spec = s.spec();
+  for (auto& u : spec.uavs) u = spec.uavs.front();
+  return Scenario(std::move(spec));
+}
+
+void expect_program_matches(const Scenario& s, const std::string& what, int& not_all_served) {
+  const Objective program = solved_with(s, 2);
+  const Objective tables = solved_with(s, 1);
+  const Objective plain = combine_uav_sets(s);
+  EXPECT_EQ(program.infeasible, tables.infeasible) << what;
+  EXPECT_EQ(program.infeasible, plain.infeasible) << what;
+  EXPECT_NEAR(program.total_quench, tables.total_quench, 1e-9 * std::max(1.0, tables.total_quench))
+      << what;
+  EXPECT_NEAR(program.total_quench, plain.total_quench, 1e-9 * std::max(1.0, plain.total_quench))
+      << what;
+  if (plain.infeasible > 0) ++not_all_served;
+}
+
+TEST(Exact, IntegerProgramMatchesTheTablesAndAPlainCombination) {
+  if (!program_built()) GTEST_SKIP() << "built without CBC";
+  int not_all_served = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const double spread = seed % 3 == 0 ? 0.07 : seed % 3 == 1 ? 0.12 : 0.2;
+    const Scenario s = testing::generated(9 + static_cast<int>(seed % 4),
+                                          2 + static_cast<int>(seed % 4), spread, seed);
+    expect_program_matches(s, "seed " + std::to_string(seed), not_all_served);
+    expect_program_matches(with_identical_uavs(s), "identical UAVs, seed " + std::to_string(seed),
+                           not_all_served);
+  }
+  // The count stage was exercised: on many cases the optimum leaves fires unserved.
+  EXPECT_GE(not_all_served, 10);
+}
+
 TEST(Exact, RefusesInstancesOutOfReach) {
   const Scenario s = testing::generated(8, 2, 0.07, 3);
   Rng rng(1);

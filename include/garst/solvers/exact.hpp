@@ -28,6 +28,9 @@ struct ExactLimits {
   std::int64_t max_labels = 20'000'000;      // Pareto labels kept over all UAVs (~32 B each)
   std::int64_t max_candidates = 60'000'000;  // labels generated for one DP layer
   std::int64_t max_work = 20'000'000'000;    // elementary steps (table updates, subset probes)
+  // How the per-UAV sets are combined (docs/exact.md#method): 0 = the integer program when built
+  // with COIN-OR CBC, else the dense tables; 1 = the dense tables; 2 = the integer program.
+  int combination = 0;
 };
 
 // Step 1 alone, for tests and tools: every non-empty set (bit mask of fires) UAV `uav` can serve
