@@ -4,11 +4,12 @@
 //
 //  1. Per UAV, a label DP over (served set S, last fire j) keeping Pareto labels
 //     (cost, completion) gives f_i(S), the least quench time of UAV i serving exactly S.
-//  2. The UAVs but the last are split into two groups; for each group a dense table over all 2^n
-//     sets gives the least cost of the group serving exactly that set, then a subset transform
-//     turns it into "best served subset of S" (most fires, then least cost).
-//  3. For every feasible set T of the last UAV, the best split of the remaining fires between
-//     the two groups is found by enumerating the subsets of the remainder.
+//  2. With COIN-OR CBC (the default when built with it): the sets are the columns of a
+//     set-packing integer program (a row per fire and per UAV; most fires, then least cost),
+//     solved by CLP column generation, reduced-cost fixing and CBC (src/solvers/exact_packing.*).
+//  3. Without it (or ExactLimits::combination = 1): the UAVs but the last are split into two
+//     groups, each with a dense table over all 2^n sets, and every feasible set of the last UAV
+//     is tried against the best split of the remaining fires between the two groups.
 //
 // Out of reach (more than ExactLimits allow) it throws InputError, unless a finite time limit
 // was given: then it returns greedy's plan (the DP's partial tables hold no complete plan) with
