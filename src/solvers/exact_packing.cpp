@@ -54,15 +54,19 @@ struct Column {
 };
 
 // One stage of the program. `by_count`: the count stage (objective −|S|), else the cost stage
-// with the count row Σ |S| x ≥ min_count.
+// with the count row Σ |S| x ≥ min_count and costs in units of `cost_unit` seconds (the
+// incumbent's cost), so that the LP's numbers are about 1 whatever the scenario's magnitudes and
+// every tolerance below is relative.
 class Stage {
  public:
-  Stage(const std::vector<PackingColumns>& uavs, int fires, bool by_count, int min_count)
+  Stage(const std::vector<PackingColumns>& uavs, int fires, bool by_count, int min_count,
+        double cost_unit = 1)
       : uavs_(uavs),
         fires_(fires),
         m_(static_cast<int>(uavs.size())),
         by_count_(by_count),
-        min_count_(min_count) {}
+        min_count_(min_count),
+        unit_(cost_unit > 0 && std::isfinite(cost_unit) ? cost_unit : 1.0) {}
 
   // The least objective among plans that reach `target` (objective ≤ target), or the incumbent
   // `best` unchanged when none does.
@@ -100,14 +104,17 @@ class Stage {
   int rows() const { return fires_ + m_ + (by_count_ ? 0 : 1); }
   Mask mask(const Column& c) const { return (*uavs_[c.uav].masks)[c.index]; }
   double objective(const Column& c) const {
-    return by_count_ ? -std::popcount(mask(c)) : (*uavs_[c.uav].costs)[c.index];
+    return by_count_ ? -std::popcount(mask(c)) : (*uavs_[c.uav].costs)[c.index] / unit_;
   }
-  double value(const PackingPlan& p) const { return by_count_ ? -p.served : p.cost; }
+  double value(const PackingPlan& p) const { return by_count_ ? -p.served : p.cost / unit_; }
+  // Slack for rounding in the bounds: below the cost tolerance, so the cutoff stays below the
+  // incumbent.
+  double margin() const { return by_count_ ? 1e-6 : 0.1 * kCostTolerance; }
 
   // The objective a better plan must reach. Counts are integers; a cost must be lower by more
   // than the tolerance of docs/exact.md#what-proven-means.
   double target(const PackingPlan& p) const {
-    return by_count_ ? -(p.served + 1) : p.cost - kCostTolerance * std::max(1.0, p.cost);
+    return by_count_ ? -(p.served + 1) : value(p) - kCostTolerance * std::max(1.0, value(p));
   }
 
   std::vector<Column> columns_of(const PackingPlan& p) const {
@@ -249,17 +256,17 @@ class Stage {
   // bound with that column forced in, bound − least_rc(uav) + rc, is ≤ target (docs/exact.md).
   std::vector<Column> fixed_columns(const Duals& d, double goal) const {
     std::vector<Column> kept;
-    if (d.bound > goal + kBoundMargin) return kept;  // the incumbent is optimal for this stage
+    if (d.bound > goal + margin()) return kept;  // the incumbent is optimal for this stage
     for (int i = 0; i < m_; ++i)
       for (std::size_t k = 0; k < uavs_[i].masks->size(); ++k)
-        if (d.bound - d.least_rc[i] + reduced_cost({i, k}, d) <= goal + kBoundMargin)
+        if (d.bound - d.least_rc[i] + reduced_cost({i, k}, d) <= goal + margin())
           kept.push_back({i, k});
     return kept;
   }
 
-  double cutoff(const PackingPlan& best) const { return target(best) + kBoundMargin; }
+  double cutoff(const PackingPlan& best) const { return target(best) + margin(); }
   double increment(const PackingPlan& best) const {
-    return by_count_ ? 0.5 : kCostTolerance * std::max(1.0, best.cost);
+    return by_count_ ? 0.5 : kCostTolerance * std::max(1.0, value(best));
   }
 
   // CBC over `cols`, looking for a plan with objective below `cut`; its gaps are 0.
@@ -296,6 +303,7 @@ class Stage {
     model.setAllowablePercentageGap(0);
     model.setDblParam(CbcModel::CbcCutoffIncrement, step);
     model.setCutoff(cut);
+    model.initialSolve();
     model.branchAndBound();
     if (!model.isProvenOptimal() && !model.isProvenInfeasible())
       throw std::logic_error("exact: CBC stopped without a proof");
@@ -336,7 +344,6 @@ class Stage {
 
   static constexpr double kArtificialCost = 1e9;     // per unit of the count row left uncovered
   static constexpr double kCostTolerance = 1e-9;     // relative, on the total quench time
-  static constexpr double kBoundMargin = 1e-6;       // absolute slack for rounding in the bounds
   static constexpr double kPricingTolerance = 1e-9;  // a column enters when its rc is below −this
   static constexpr std::size_t kColumnsPerRound = 64;  // entering columns per UAV and round
 
@@ -344,6 +351,7 @@ class Stage {
   int fires_, m_;
   bool by_count_;
   int min_count_;
+  double unit_;
 };
 
 }  // namespace
@@ -356,10 +364,10 @@ PackingPlan solve_packing(const std::vector<PackingColumns>& uavs, int fires,
     return best;  // no UAV can serve any fire
   if (best.served < fires) {
     // Serving every fire needs no proof of the count: try that first, cheaply.
-    if (auto all = Stage(uavs, fires, false, fires).price_and_branch(stats)) best = *all;
+    if (auto all = Stage(uavs, fires, false, fires, best.cost).price_and_branch(stats)) best = *all;
   }
   if (best.served < fires) best = Stage(uavs, fires, true, 0).improve(best, stats);
-  return Stage(uavs, fires, false, best.served).improve(best, stats);
+  return Stage(uavs, fires, false, best.served, best.cost).improve(best, stats);
 }
 
 #endif
