@@ -56,31 +56,11 @@ std::string result_repr(const Result& r) {
 SolveOptions solve_options(std::optional<double> time_limit, int threads,
                            std::int64_t evaluation_limit, const EvaluationOptions& evaluation) {
   SolveOptions o;
-  if (time_limit) {
-    if (!(std::isfinite(*time_limit) && *time_limit >= 0 && *time_limit <= 1e9))
-      throw InputError("time_limit must be a finite number in [0, 1e9] (got " +
-                       show_json(*time_limit) + ")");
-    o.time_limit_s = *time_limit;
-  }
-  if (threads < 1 || threads > 256)
-    throw InputError("threads must be in [1, 256] (got " + std::to_string(threads) + ")");
-  if (evaluation_limit < 0 || evaluation_limit > 1'000'000'000'000)
-    throw InputError("evaluation_limit must be in [0, 1000000000000] (got " +
-                     std::to_string(evaluation_limit) + ")");
-  o.threads = threads;
-  o.evaluation_limit = evaluation_limit;
+  if (time_limit) o.time_limit_s = checked_number("time_limit", *time_limit, 0, 1e9);
+  o.threads = static_cast<int>(checked_integer("threads", threads, 1, 256));
+  o.evaluation_limit = checked_integer("evaluation_limit", evaluation_limit, 0, 1'000'000'000'000);
   o.evaluation = evaluation;
   return o;
-}
-
-OptionMap option_map(py::handle options) {
-  OptionMap out;
-  if (options.is_none()) return out;
-  if (!py::isinstance<py::dict>(options))
-    throw py::type_error("options must be a dict of option names to values");
-  for (const auto& [name, value] : options.cast<py::dict>())
-    out[py::str(name).cast<std::string>()] = to_json(value);
-  return out;
 }
 
 Result solve(const py::object& scenario_object, const std::string& solver_name, std::uint64_t seed,
@@ -193,6 +173,16 @@ void bind_catalogue(py::module_& m) {
 }
 
 }  // namespace
+
+OptionMap option_map(py::handle options) {
+  OptionMap out;
+  if (options.is_none()) return out;
+  if (!py::isinstance<py::dict>(options))
+    throw py::type_error("options must be a dict of option names to values");
+  for (const auto& [name, value] : options.cast<py::dict>())
+    out[py::str(name).cast<std::string>()] = to_json(value);
+  return out;
+}
 
 void bind_solve(py::module_& m) {
   bind_report(m);

@@ -3,12 +3,14 @@
 // objects and garst's own types and readers.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
 
 #include "garst/schedule/evaluator.hpp"
+#include "garst/solvers/options.hpp"
 
 namespace garst::python {
 
@@ -22,13 +24,26 @@ py::object from_json(const nlohmann::json& value);
 // A number in a __repr__: 6 significant digits.
 std::string short_number(double v);
 
+// The ranges the command line's options are checked against (finite_range in
+// src/cli/options.hpp), for the Python argument `name`: InputError "NAME must be a finite number
+// in [LO, HI] (got V)" / "NAME must be in [LO, HI] (got V)".
+double checked_number(const char* name, double value, double lo, double hi);
+std::int64_t checked_integer(const char* name, std::int64_t value, std::int64_t lo,
+                             std::int64_t hi);
+
 // "skip" or "visit", as --policy takes them.
 InfeasiblePolicy policy_from_name(const std::string& name);
 EvaluationOptions evaluation_options(const std::string& policy, double kappa);
+
+// A solver's own options from a dict (None: none), as `--option NAME=VALUE` gives them.
+OptionMap option_map(py::handle options);
 
 void bind_scenario(py::module_& m);
 void bind_evaluation(py::module_& m);
 void bind_solve(py::module_& m);
 void bind_plot(py::module_& m);
+void bind_mission(py::module_& m);
+void bind_firms(py::module_& m);
+void bind_study(py::module_& m);
 
 }  // namespace garst::python

@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "garst/util/error.hpp"
+#include "garst/util/json_text.hpp"
 
 namespace garst::python {
 
@@ -68,6 +69,21 @@ std::string short_number(double v) {
   return text;
 }
 
+double checked_number(const char* name, double value, double lo, double hi) {
+  if (!(std::isfinite(value) && value >= lo && value <= hi))
+    throw InputError(std::string(name) + " must be a finite number in [" + short_number(lo) + ", " +
+                     short_number(hi) + "] (got " + show_json(value) + ")");
+  return value;
+}
+
+std::int64_t checked_integer(const char* name, std::int64_t value, std::int64_t lo,
+                             std::int64_t hi) {
+  if (value < lo || value > hi)
+    throw InputError(std::string(name) + " must be in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "] (got " + std::to_string(value) + ")");
+  return value;
+}
+
 InfeasiblePolicy policy_from_name(const std::string& name) {
   if (name == "skip") return InfeasiblePolicy::skip;
   if (name == "visit") return InfeasiblePolicy::visit;
@@ -76,10 +92,7 @@ InfeasiblePolicy policy_from_name(const std::string& name) {
 
 EvaluationOptions evaluation_options(const std::string& policy, double kappa) {
   // The range of --kappa (src/cli/options.hpp): it keeps J = Q + κ·infeasible finite.
-  if (!std::isfinite(kappa) || kappa < 0 || kappa > 1e12)
-    throw InputError("kappa must be a finite number in [0, 1e12] (got " + std::to_string(kappa) +
-                     ")");
-  return {policy_from_name(policy), kappa};
+  return {policy_from_name(policy), checked_number("kappa", kappa, 0, 1e12)};
 }
 
 }  // namespace garst::python

@@ -16,4 +16,7 @@ PYBIND11_MODULE(_garst, m) {
   garst::python::bind_evaluation(m);
   garst::python::bind_solve(m);
   garst::python::bind_plot(m);
+  garst::python::bind_mission(m);
+  garst::python::bind_firms(m);
+  garst::python::bind_study(m);
 }

@@ -7,8 +7,6 @@ add_executable(garst_tests ${GARST_TEST_SOURCES})
 target_compile_options(garst_tests PRIVATE ${GARST_WARNINGS})
 target_link_libraries(garst_tests PRIVATE garst_lib GTest::gtest GTest::gtest_main rapidcheck)
 target_include_directories(garst_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The CLI's option parsers are unit-tested directly; the rest of the CLI through the binary.
-target_sources(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/firms_options.cpp)
 target_include_directories(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_include_directories(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/study)  # run_codec.hpp
 if(GARST_MPI)  # tests/cli/test_cmd_mpi.cpp starts the studies under mpirun; without MPI it skips

@@ -12,21 +12,34 @@ in Python beside the built-in ones. See docs/python.md.
 
 from __future__ import annotations
 
+import datetime as _datetime
+import os as _os
 import time as _time
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Union
 
 from ._garst import (  # noqa: F401  (re-exported)
+    ClairvoyantRow,
     Evaluation,
+    ExecutedTask,
     Fire,
+    Flight,
     GenerationRecord,
     InputError,
     Metrics,
+    Mission,
+    MissionState,
+    MonteCarlo,
+    MonteCarloRow,
+    MonteCarloRun,
     OptionInfo,
+    Plan,
+    ReplanRecord,
     Result,
     Scenario,
     Schedule,
     SolveReport,
     SolverInfo,
+    TableOneRow,
     Task,
     Uav,
     __version__,
@@ -34,16 +47,20 @@ from ._garst import (  # noqa: F401  (re-exported)
     generate,
     load,
     load_routes,
+    replan,
+    simulate,
     solve,
     solvers,
 )
 from . import _garst
 
 __all__ = [
-    "Evaluation", "Fire", "GenerationRecord", "InputError", "Metrics", "OptionInfo", "Result",
-    "Scenario", "Schedule", "SolveReport", "SolverInfo", "Svg", "Task", "Uav", "Comparison",
-    "compare", "evaluate", "generate", "load", "load_routes", "save", "solve", "solvers",
-    "route_map", "gantt", "areas", "convergence",
+    "ClairvoyantRow", "Evaluation", "ExecutedTask", "Fire", "Flight", "GenerationRecord",
+    "InputError", "Metrics", "Mission", "MissionState", "MonteCarlo", "MonteCarloRow",
+    "MonteCarloRun", "OptionInfo", "Plan", "ReplanRecord", "Result", "Scenario", "Schedule",
+    "SolveReport", "SolverInfo", "Svg", "TableOneRow", "Task", "Uav", "Comparison", "compare",
+    "evaluate", "generate", "import_firms", "load", "load_routes", "montecarlo", "replan",
+    "save", "simulate", "solve", "solvers", "route_map", "gantt", "areas", "convergence",
 ]
 
 
@@ -146,3 +163,77 @@ def compare(scenario: Scenario, solvers: Mapping[str, Union[str, PythonSolver]] 
                 e = evaluate(scenario, routes, policy=policy, kappa=kappa)
                 out.append(Comparison(label, seed, e.metrics, runtime, routes))
     return out
+
+
+def _numbers_text(value) -> str:
+    """A sequence of numbers as the command line's comma-separated text; a str as given."""
+    if isinstance(value, str):
+        return value
+    return ",".join(repr(float(v)) for v in value)
+
+
+def _time_text(value) -> Optional[str]:
+    """A datetime (naive = UTC) as YYYY-MM-DDThh:mm; a str as given; None as None."""
+    if value is None or isinstance(value, str):
+        return value
+    if isinstance(value, _datetime.datetime):
+        if value.tzinfo is not None:
+            value = value.astimezone(_datetime.timezone.utc)
+        return value.strftime("%Y-%m-%dT%H:%M")
+    if isinstance(value, _datetime.date):
+        return value.strftime("%Y-%m-%d")
+    raise TypeError("a time must be a str YYYY-MM-DD[Thh:mm], a datetime or a date")
+
+
+def import_firms(path, *, uavs, bbox=None, since=None, radius_from: Union[str, float] = "frp",
+                 cluster_distance: float = 0.0, static: bool = False, t0=None,
+                 output: Optional[str] = None) -> Scenario:
+    """NASA FIRMS active-fire detections (CSV, MODIS or VIIRS) as a scenario, as
+    `garst import-firms` makes it (docs/geo.md), with the same options:
+
+    uavs: UAV bases, (lon, lat) pairs or "LON,LAT" texts (--uav, at least one);
+    bbox: (W, S, E, N) or "W,S,E,N" (--bbox); since, t0: "YYYY-MM-DD[Thh:mm]" UTC, or a
+    datetime (naive = UTC) or date (--since, --t0); radius_from: "frp", "fixed:R", or a number
+    R for fixed:R (--radius-from); cluster_distance: m (--cluster-distance); static: every fire
+    at t = 0 (--static). output: also write the .geojson file `import-firms -o` writes.
+    """
+    if not isinstance(radius_from, str):
+        radius_from = f"fixed:{float(radius_from)!r}"
+    return _garst._import_firms(
+        _os.fspath(path), bbox=None if bbox is None else _numbers_text(bbox),
+        since=_time_text(since), uavs=[_numbers_text(u) for u in uavs], radius_from=radius_from,
+        cluster_distance=cluster_distance, static=static, t0=_time_text(t0),
+        output=None if output is None else _os.fspath(output))
+
+
+def montecarlo(*, fires: Sequence[int] = (15, 20, 25), uavs: int = 5, runs: int = 100,
+               solver: Union[str, PythonSolver] = "garst", name: Optional[str] = None,
+               seed: int = 1, threads: int = 1, spread_rate: float = 0.07,
+               time_limit: Optional[float] = None, evaluation_limit: int = 0,
+               width: float = 1000.0, height: float = 1000.0, policy: str = "skip",
+               kappa: float = 1e6, options: Optional[Mapping[str, Any]] = None,
+               dynamic: bool = False, late_fires: Optional[int] = None,
+               appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
+               uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
+               online: Optional[str] = None, progress: bool = False) -> MonteCarlo:
+    """The paper's Monte-Carlo study, as `garst montecarlo` runs it (the same study code, seeds
+    and parallel loop): the same arguments give the rows and runs of `garst montecarlo` with the
+    same flags (--fires, --uavs, --runs, --solver, --seed, --threads, --spread-rate,
+    --time-limit, --evaluation-limit, --width, --height, --policy, --kappa, --option, --dynamic
+    and its options, --online). MonteCarlo.to_csv() / to_dict() are its --csv / --json.
+
+    `solver` may be a Python solver, a callable f(scenario, seed) -> routes, reported under
+    `name` (default: its __name__): it runs in the study beside the built-in ones, its routes
+    checked like a solution file's and scored by the same evaluator. Its `seed` is drawn from
+    the run's solver seed. Python solvers run one at a time (each call takes the GIL), whatever
+    `threads`; built-in ones run in parallel with the GIL released. Ctrl-C raises
+    KeyboardInterrupt.
+    """
+    d = _garst._Dynamic()
+    d.flag, d.late_fires, d.uav_losses = dynamic, late_fires, uav_losses
+    d.appear_window, d.spot_distance, d.loss_window = appear_window, spot_distance, loss_window
+    return _garst._montecarlo(
+        fires=list(fires), uavs=uavs, runs=runs, solver=solver, name=name, seed=seed,
+        threads=threads, spread_rate=spread_rate, time_limit=time_limit,
+        evaluation_limit=evaluation_limit, width=width, height=height, policy=policy,
+        kappa=kappa, options=options, dynamic=d, online=online, progress=progress)

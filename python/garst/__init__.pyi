@@ -1,4 +1,6 @@
 # Type stubs of the garst package (the compiled _garst re-exported, and the pure-Python helpers).
+import datetime
+import os
 from typing import Any, Callable, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
@@ -166,10 +168,10 @@ class Svg(str):
     def _repr_svg_(self) -> str: ...
     def save(self, path: str) -> None: ...
 
-Plan = Union[Result, Evaluation, Routes]
-def route_map(scenario: Scenario, plan: Plan, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
-def gantt(scenario: Scenario, plan: Plan, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
-def areas(scenario: Scenario, plan: Plan, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
+PlanLike = Union[Result, Evaluation, Routes]
+def route_map(scenario: Scenario, plan: PlanLike, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
+def gantt(scenario: Scenario, plan: PlanLike, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
+def areas(scenario: Scenario, plan: PlanLike, *, policy: str = "skip", kappa: float = 1e6) -> Svg: ...
 def convergence(result_or_history: Union[Result, Sequence[GenerationRecord]], title: str = "") -> Svg: ...
 
 PythonSolver = Callable[[Scenario, int], Routes]
@@ -185,3 +187,165 @@ def compare(scenario: Scenario, solvers: Union[Mapping[str, Union[str, PythonSol
             seeds: Iterable[int] = (1,), time_limit: Optional[float] = None,
             options: Optional[Mapping[str, Mapping[str, Any]]] = None, policy: str = "skip",
             kappa: float = 1e6) -> List[Comparison]: ...
+
+# Missions that change while they run (docs/dynamic.md).
+class ExecutedTask:
+    uav: int
+    fire: int
+    start_s: float
+    start_area_m2: float
+    quench_s: float
+    end_s: float
+    completed: bool
+
+class Flight:
+    uav: int
+    fire: int
+    depart_s: float
+    arrive_s: float
+    origin: Tuple[float, float]
+    """Where the leg began (the file's "from")."""
+    to: Tuple[float, float]
+    diverted: bool
+    lost: bool
+
+class ReplanRecord:
+    t_s: float
+    trigger: str
+    known_fires: int
+    planned_fires: int
+    cpu_s: float
+    budget_cut: bool
+
+class MissionState:
+    def __init__(self, doc: Mapping[str, Any]) -> None: ...
+    @property
+    def t_s(self) -> float: ...
+    @property
+    def scenario(self) -> Scenario: ...
+    @property
+    def uavs(self) -> List[Dict[str, Any]]: ...
+    @property
+    def fires(self) -> List[Dict[str, Any]]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def save(self, path: str) -> None: ...
+
+class Mission:
+    solver: str
+    replan: str
+    seed: int
+    scenario: Scenario
+    @property
+    def tasks(self) -> List[ExecutedTask]: ...
+    @property
+    def flights(self) -> List[Flight]: ...
+    @property
+    def replans(self) -> List[ReplanRecord]: ...
+    @property
+    def routes(self) -> List[List[int]]: ...
+    @property
+    def fire_status(self) -> List[str]: ...
+    @property
+    def metrics(self) -> Metrics: ...
+    @property
+    def clairvoyant(self) -> Optional[Metrics]: ...
+    @property
+    def state(self) -> Optional[MissionState]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def save(self, path: str) -> None: ...
+
+class Plan:
+    solver: str
+    seed: int
+    @property
+    def routes(self) -> List[List[int]]: ...
+    @property
+    def metrics(self) -> Metrics: ...
+    @property
+    def schedule(self) -> Schedule: ...
+    @property
+    def budget_cut(self) -> bool: ...
+    @property
+    def evaluations(self) -> int: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def save(self, path: str) -> None: ...
+
+def simulate(scenario: Scenario, *, replan: str = "reoptimise", solver: str = "memetic",
+             seed: int = 1, replan_time_limit: Optional[float] = None,
+             replan_evaluations: Optional[int] = None, threads: int = 1, kappa: float = 1e6,
+             options: Optional[Mapping[str, Union[int, float, bool]]] = None,
+             clairvoyant: bool = True, state_at: Optional[float] = None,
+             progress: bool = False) -> Mission: ...
+def replan(state: Union[MissionState, str, "os.PathLike[str]", Mapping[str, Any]], *,
+           solver: str = "memetic", seed: int = 1, replan_time_limit: Optional[float] = None,
+           replan_evaluations: Optional[int] = None, threads: int = 1, kappa: float = 1e6,
+           options: Optional[Mapping[str, Union[int, float, bool]]] = None,
+           progress: bool = False) -> Plan: ...
+
+# NASA FIRMS detections (docs/geo.md).
+LonLat = Union[Tuple[float, float], Sequence[float], str]
+def import_firms(path: Union[str, "os.PathLike[str]"], *, uavs: Sequence[LonLat],
+                 bbox: Optional[Union[Sequence[float], str]] = None,
+                 since: Optional[Union[str, "datetime.date"]] = None,
+                 radius_from: Union[str, float] = "frp", cluster_distance: float = 0.0,
+                 static: bool = False, t0: Optional[Union[str, "datetime.date"]] = None,
+                 output: Optional[str] = None) -> Scenario: ...
+
+# The Monte-Carlo study of `garst montecarlo`.
+class TableOneRow:
+    J0_best_min: float
+    J0_mean_min: float
+    JN_best_min: float
+    JN_mean_min: float
+    initial_feasible: int
+    final_feasible: int
+
+class ClairvoyantRow:
+    success_rate: float
+    mean_quench_min: float
+    mean_infeasible: float
+
+class MonteCarloRow:
+    fires: int
+    uavs: int
+    runs: int
+    success_rate: float
+    mean_completion_min: float
+    mean_quench_min: float
+    mean_fer: float
+    mean_infeasible: float
+    table1: Optional[TableOneRow]
+    clairvoyant: Optional[ClairvoyantRow]
+
+class MonteCarloRun:
+    fires: int
+    run: int
+    layout_seed: int
+    scenario_seed: int
+    solver_seed: int
+    metrics: Metrics
+    report: SolveReport
+    clairvoyant: Optional[Metrics]
+
+class MonteCarlo:
+    solver: str
+    seed: int
+    @property
+    def rows(self) -> List[MonteCarloRow]: ...
+    @property
+    def runs(self) -> List[MonteCarloRun]: ...
+    @property
+    def layouts(self) -> List[Scenario]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_csv(self) -> str: ...
+
+def montecarlo(*, fires: Sequence[int] = (15, 20, 25), uavs: int = 5, runs: int = 100,
+               solver: Union[str, PythonSolver] = "garst", name: Optional[str] = None,
+               seed: int = 1, threads: int = 1, spread_rate: float = 0.07,
+               time_limit: Optional[float] = None, evaluation_limit: int = 0,
+               width: float = 1000.0, height: float = 1000.0, policy: str = "skip",
+               kappa: float = 1e6, options: Optional[Mapping[str, Any]] = None,
+               dynamic: bool = False, late_fires: Optional[int] = None,
+               appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
+               uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
+               online: Optional[str] = None, progress: bool = False) -> MonteCarlo: ...

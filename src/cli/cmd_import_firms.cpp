@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "firms_options.hpp"
 #include "garst/io/firms.hpp"
+#include "garst/io/firms_options.hpp"
 #include "garst/io/geojson.hpp"
 #include "garst/io/solution_io.hpp"
 #include "garst/util/error.hpp"
@@ -56,13 +56,13 @@ void add_import_firms(CLI::App& app) {
   cmd->callback([args] {
     io::check_output_paths({args->output}, {args->csv});
     io::FirmsImport options;
-    if (!args->bbox.empty()) options.bbox = parse_bbox(args->bbox, "--bbox");
-    if (!args->since.empty()) options.since = parse_firms_time(args->since, "--since");
-    options.radius = parse_radius_rule(args->radius, "--radius-from");
+    if (!args->bbox.empty()) options.bbox = io::parse_bbox(args->bbox, "--bbox");
+    if (!args->since.empty()) options.since = io::parse_firms_time(args->since, "--since");
+    options.radius = io::parse_radius_rule(args->radius, "--radius-from");
     options.cluster_distance = args->cluster_distance;
     options.keep_times = !args->static_fires;
-    if (!args->t0.empty()) options.time_origin = parse_firms_time(args->t0, "--t0");
-    for (const auto& u : args->uavs) options.uavs.push_back(parse_lonlat(u, "--uav"));
+    if (!args->t0.empty()) options.time_origin = io::parse_firms_time(args->t0, "--t0");
+    for (const auto& u : args->uavs) options.uavs.push_back(io::parse_lonlat(u, "--uav"));
     if (options.uavs.empty())
       throw InputError(
           "import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");

@@ -88,14 +88,10 @@ void add_simulate(CLI::App& app) {
     const mission::MissionResult result = mission::simulate(scenario, rng, args->options);
     const nlohmann::json doc = io::mission_to_json(
         {args->solver, mission::policy_name(args->options.replan), args->seed, &scenario, &result});
-    std::optional<std::string> state_text;
-    if (result.snapshot) {
-      ScenarioSpec known = scenario.spec();  // what the planner knows: no loss to come
-      for (UavSpec& u : known.uavs) u.lost_s.reset();
-      state_text = io::state_to_json(known, *result.snapshot).dump(2) + "\n";
-    }
     std::vector<io::OutputFile> files{{args->output, doc.dump(2) + "\n"}};
-    if (state_text) files.push_back({args->state_output, *state_text});
+    if (const auto state = io::snapshot_state(scenario, result))
+      files.push_back(
+          {args->state_output, io::state_to_json(state->scenario, state->state).dump(2) + "\n"});
     io::write_outputs(files);  // all or none
     const Metrics& m = result.metrics;
     std::ostream& report = report_stream({args->output, args->state_output});

@@ -1,6 +1,7 @@
 #include "garst/io/mission_io.hpp"
 
 #include <map>
+#include <utility>
 
 #include "garst/io/json_fields.hpp"
 #include "garst/io/output.hpp"
@@ -201,6 +202,13 @@ json state_to_json(const ScenarioSpec& scenario, const MissionState& state) {
           {"t_s", state.t_s},
           {"uavs", uavs},
           {"fires", fires}};
+}
+
+std::optional<StateFile> snapshot_state(const Scenario& mission, const MissionResult& result) {
+  if (!result.snapshot) return std::nullopt;
+  ScenarioSpec known = mission.spec();
+  for (UavSpec& u : known.uavs) u.lost_s.reset();
+  return StateFile{std::move(known), *result.snapshot};
 }
 
 json replan_to_json(const ScenarioSpec& scenario, const ReplanResult& plan,

@@ -56,6 +56,7 @@ SolveOptions plan_options(const SimulateOptions& o, double budget_factor) {
           : 0;
   so.threads = o.threads;
   so.evaluation = {InfeasiblePolicy::skip, o.evaluation.kappa};
+  so.interrupt = o.interrupt;
   return so;
 }
 

@@ -1,4 +1,6 @@
 #include <functional>
+#include <map>
+#include <mutex>
 #include <utility>
 
 #include "garst/solvers/cbba.hpp"
@@ -7,6 +9,7 @@
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/memetic.hpp"
 #include "garst/solvers/random_search.hpp"
+#include "garst/solvers/runtime_solvers.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 
@@ -68,8 +71,57 @@ std::vector<std::string> solver_names() {
   return names;
 }
 
+namespace {
+
+// The solvers add_runtime_solver added, by name.
+struct RuntimeSolvers {
+  std::mutex mutex;
+  std::map<std::string, SolverFactory, std::less<>> factories;
+};
+RuntimeSolvers& runtime_solvers() {
+  static RuntimeSolvers added;
+  return added;
+}
+
+bool is_built_in(std::string_view name) {
+  for (const Entry& e : registry())
+    if (e.info.name == name) return true;
+  return false;
+}
+
+}  // namespace
+
 std::unique_ptr<Solver> make_solver(std::string_view name, const OptionMap& options) {
+  if (!is_built_in(name)) {
+    RuntimeSolvers& added = runtime_solvers();
+    SolverFactory make;
+    {
+      const std::lock_guard lock(added.mutex);
+      const auto it = added.factories.find(name);
+      if (it != added.factories.end()) make = it->second;
+    }
+    if (make) {
+      if (!options.empty())
+        throw InputError("solver \"" + std::string(name) + "\" takes no options (got " +
+                         options.begin()->first + ")");
+      return make();
+    }
+  }
   return find(name).make(options);
+}
+
+void add_runtime_solver(const std::string& name, SolverFactory make) {
+  RuntimeSolvers& added = runtime_solvers();
+  const std::lock_guard lock(added.mutex);
+  if (is_built_in(name) || added.factories.count(name) > 0)
+    throw InputError("solver name \"" + name + "\" is taken: give your solver another name");
+  added.factories.emplace(name, std::move(make));
+}
+
+void remove_runtime_solver(const std::string& name) {
+  RuntimeSolvers& added = runtime_solvers();
+  const std::lock_guard lock(added.mutex);
+  added.factories.erase(name);
 }
 
 }  // namespace garst

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "firms_options.hpp"  // the command line's parsers of --bbox, --uav, --since, --radius-from
 #include "garst/io/firms.hpp"
+#include "garst/io/firms_options.hpp"
 #include "garst/io/geojson.hpp"
 #include "garst/model/scenario.hpp"
 #include "garst/util/error.hpp"
@@ -21,7 +21,6 @@
 namespace garst::io {
 namespace {
 
-using cli::parse_bbox, cli::parse_firms_time, cli::parse_lonlat, cli::parse_radius_rule;
 using nlohmann::json;
 using test::TempDir;
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +36,10 @@ struct StateFile {
 StateFile parse_state(const nlohmann::json& doc, const std::string& file);
 StateFile read_state_file(const std::string& path);
 nlohmann::json state_to_json(const ScenarioSpec& scenario, const mission::MissionState& state);
+// The state file of a mission's snapshot (SimulateOptions::snapshot_at_s), nullopt without one:
+// its scenario is what the planner knows then, the mission without the losses to come.
+std::optional<StateFile> snapshot_state(const Scenario& mission,
+                                        const mission::MissionResult& result);
 
 // The plan made from a state: routes in the mission's indices and ids, and its schedule.
 nlohmann::json replan_to_json(const ScenarioSpec& scenario, const mission::ReplanResult& plan,

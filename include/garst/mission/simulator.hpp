@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -41,6 +42,10 @@ struct SimulateOptions {
   // then in force: a state file for `garst replan`, or a re-plan to measure.
   std::optional<double> snapshot_at_s;
   std::function<void(const std::string&)> progress;
+  // When set and raised (by another thread), every plan still to make stops as at its budget
+  // (SolveOptions::interrupt), so the mission ends soon; the caller drops that mission (its plans
+  // were cut short). The Python module's Ctrl-C (docs/python.md#ctrl-c). Not owned.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 using Point = std::array<double, 2>;

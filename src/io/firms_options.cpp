@@ -1,4 +1,4 @@
-#include "firms_options.hpp"
+#include "garst/io/firms_options.hpp"
 
 #include <optional>
 #include <vector>
@@ -6,7 +6,7 @@
 #include "garst/util/error.hpp"
 #include "garst/util/text.hpp"
 
-namespace garst::cli {
+namespace garst::io {
 
 namespace {
 
@@ -48,9 +48,9 @@ void check_lonlat(double lon, double lat, const std::string& option, const std::
 
 }  // namespace
 
-io::BBox parse_bbox(const std::string& text, const std::string& option) {
+BBox parse_bbox(const std::string& text, const std::string& option) {
   const auto v = numbers_list(text, option, 4, "W,S,E,N in degrees");
-  io::BBox b{v[0], v[1], v[2], v[3]};
+  BBox b{v[0], v[1], v[2], v[3]};
   check_lonlat(b.west, b.south, option, text);
   check_lonlat(b.east, b.north, option, text);
   // A box across the antimeridian (W > E) is not supported: give two imports instead.
@@ -59,16 +59,16 @@ io::BBox parse_bbox(const std::string& text, const std::string& option) {
   return b;
 }
 
-io::LonLat parse_lonlat(const std::string& text, const std::string& option) {
+LonLat parse_lonlat(const std::string& text, const std::string& option) {
   const auto v = numbers_list(text, option, 2, "LON,LAT in degrees");
   check_lonlat(v[0], v[1], option, text);
   return {v[0], v[1]};
 }
 
-io::FirmsTime parse_firms_time(const std::string& text, const std::string& option) {
+FirmsTime parse_firms_time(const std::string& text, const std::string& option) {
   std::string_view t = text;
   if (!t.empty() && (t.back() == 'Z' || t.back() == 'z')) t.remove_suffix(1);
-  const auto date = io::parse_firms_date(t.substr(0, std::min<std::size_t>(t.size(), 10)));
+  const auto date = parse_firms_date(t.substr(0, std::min<std::size_t>(t.size(), 10)));
   std::optional<int> hhmm = 0;
   if (t.size() != 10) {
     hhmm.reset();
@@ -83,7 +83,7 @@ io::FirmsTime parse_firms_time(const std::string& text, const std::string& optio
   return *date * 10000 + *hhmm;
 }
 
-io::RadiusRule parse_radius_rule(const std::string& text, const std::string& option) {
+RadiusRule parse_radius_rule(const std::string& text, const std::string& option) {
   if (text == "frp") return {};
   if (text.rfind("fixed:", 0) == 0) {
     const auto r = finite_number(std::string_view(text).substr(6));
@@ -93,4 +93,4 @@ io::RadiusRule parse_radius_rule(const std::string& text, const std::string& opt
                    in_quotes(text) + ")");
 }
 
-}  // namespace garst::cli
+}  // namespace garst::io

@@ -1,0 +1,294 @@
+// The studies from Python: `montecarlo` is the study code of `garst montecarlo` (src/study), with
+// its seeds, its parallel loop and its JSON and CSV; a solver written in Python runs inside it
+// beside the built-in ones through a runtime solver of the registry
+// (solvers/runtime_solvers.hpp), scored by the same evaluator (docs/python.md).
+#include <atomic>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "garst/io/scenario_io.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/io/study_io.hpp"
+#include "garst/solvers/runtime_solvers.hpp"
+#include "garst/study/montecarlo.hpp"
+#include "garst/util/error.hpp"
+#include "garst/util/json_text.hpp"
+#include "interrupt.hpp"
+#include "schedule.hpp"
+
+namespace garst::python {
+
+namespace {
+
+// A Python callable, released with the GIL held whichever thread drops the last reference.
+using SharedCallable = std::shared_ptr<py::object>;
+SharedCallable share(py::object f) {
+  return {new py::object(std::move(f)), [](py::object* p) {
+            const py::gil_scoped_acquire gil;
+            delete p;
+          }};
+}
+
+// A solver written in Python, f(scenario, seed) -> routes, as a Solver. Its routes are checked
+// like a solution file's (io::parse_routes) and scored by the study's evaluator. Each call takes
+// the GIL, so Python solvers run one at a time even when a study spreads runs over threads.
+// `seed` is the first child seed of the run's generator: the same on every machine and thread
+// count.
+class PythonSolver final : public Solver {
+ public:
+  PythonSolver(std::string name, SharedCallable function)
+      : name_(std::move(name)), function_(std::move(function)) {}
+  std::string name() const override { return name_; }
+
+  SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions&) const override {
+    const std::uint64_t seed = rng.child_seed();
+    const py::gil_scoped_acquire gil;
+    SolveResult out;
+    try {
+      const py::object routes = (*function_)(scenario, seed);
+      out.routes = routes_from_python(routes, scenario, "solver " + name_);
+    } catch (py::error_already_set& e) {
+      // Python's error as text, so that it crosses the study's threads without the GIL.
+      throw std::runtime_error("solver " + name_ + " raised " + e.what());
+    }
+    return out;
+  }
+
+ private:
+  std::string name_;
+  SharedCallable function_;
+};
+
+// A Python solver registered under its name for the time of one study.
+class RuntimeSolver {
+ public:
+  RuntimeSolver(const std::string& name, const py::object& function) : name_(name) {
+    SharedCallable shared = share(function);
+    add_runtime_solver(name,
+                       [name, shared] { return std::make_unique<PythonSolver>(name, shared); });
+  }
+  RuntimeSolver(const RuntimeSolver&) = delete;
+  RuntimeSolver& operator=(const RuntimeSolver&) = delete;
+  ~RuntimeSolver() { remove_runtime_solver(name_); }
+
+ private:
+  std::string name_;
+};
+
+// A registry name, or a Python callable registered under `name` (default: its __name__).
+struct SolverChoice {
+  std::string name;
+  std::optional<RuntimeSolver> python;
+};
+
+void choose_solver(SolverChoice& choice, const py::object& solver, const py::object& name) {
+  if (py::isinstance<py::str>(solver)) {
+    choice.name = solver.cast<std::string>();
+    return;
+  }
+  if (!PyCallable_Check(solver.ptr()))
+    throw py::type_error("solver must be a registry name or a callable f(scenario, seed)");
+  choice.name =
+      !name.is_none()
+          ? name.cast<std::string>()
+          : py::str(py::getattr(solver, "__name__", py::str("python"))).cast<std::string>();
+  choice.python.emplace(choice.name, solver);
+}
+
+// A failed study as Python's exception: InputError when a run's input was bad.
+[[noreturn]] void raise_failure(const StudyFailure& f) {
+  if (f.input_error) throw InputError(f.message);
+  throw std::runtime_error(f.message);
+}
+
+struct MonteCarlo {
+  std::string solver;
+  std::uint64_t seed = 0;
+  MonteCarloResult result;
+};
+
+struct Dynamic {
+  bool flag = false;
+  std::optional<int> late_fires, uav_losses;
+  std::optional<double> appear_window, spot_distance, loss_window;
+  // As --dynamic and the dynamic flags: any of them given makes the scenarios dynamic.
+  std::optional<DynamicOptions> chosen(const GeneratorOptions& g) const {
+    if (!(flag || late_fires || uav_losses || appear_window || spot_distance || loss_window))
+      return std::nullopt;
+    DynamicOptions d;
+    d.late_fires = late_fires.value_or(d.late_fires);
+    d.uav_losses = uav_losses.value_or(d.uav_losses);
+    d.appear_window = appear_window.value_or(d.appear_window);
+    d.spot_distance = spot_distance.value_or(d.spot_distance);
+    d.loss_window = loss_window.value_or(d.loss_window);
+    check_dynamic_options(d, g, static_cast<int>(io::kMaxFires),
+                          [](const std::string& field) { return field; });
+    return d;
+  }
+};
+
+// The ranges of `garst montecarlo`'s flags (src/cli/cmd_montecarlo.cpp).
+void check_montecarlo(const MonteCarloOptions& o) {
+  for (const int n : o.fires) checked_integer("fires", n, 1, 10000);
+  if (o.fires.empty()) throw InputError("fires must name at least one number of fires");
+  checked_integer("uavs", o.generator.uavs, 1, 1000);
+  checked_integer("runs", o.runs, 1, 1000000);
+  checked_integer("threads", o.threads, 1, 256);
+  checked_number("spread_rate", o.generator.spread_rate, 1e-6, 1e3);
+  checked_number("width", o.generator.width, 1, 1e7);
+  checked_number("height", o.generator.height, 1, 1e7);
+  checked_integer("evaluation_limit", o.solve.evaluation_limit, 0, 1'000'000'000'000);
+}
+
+mission::ReplanPolicy online_policy(const std::string& name) {
+  using P = mission::ReplanPolicy;
+  for (const P p : {P::reoptimise, P::insert, P::none})
+    if (name == mission::policy_name(p)) return p;
+  throw InputError("online must be reoptimise, insert or none (got \"" + one_line(name) + "\")");
+}
+
+MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const py::object& solver,
+                      const py::object& name, std::uint64_t seed, int threads, double spread_rate,
+                      std::optional<double> time_limit, std::int64_t evaluation_limit, double width,
+                      double height, const std::string& policy, double kappa,
+                      const py::object& options, const Dynamic& dynamic,
+                      const std::optional<std::string>& online, bool progress) {
+  MonteCarloOptions o;
+  o.fires = fires;
+  o.generator.uavs = uavs;
+  o.generator.spread_rate = spread_rate;
+  o.generator.width = width;
+  o.generator.height = height;
+  o.runs = runs;
+  o.seed = seed;
+  o.threads = threads;
+  o.solve.evaluation = evaluation_options(policy, kappa);
+  o.solve.evaluation_limit = evaluation_limit;
+  if (time_limit) o.solve.time_limit_s = checked_number("time_limit", *time_limit, 0, 1e9);
+  check_montecarlo(o);
+  GeneratorOptions g = o.generator;
+  for (const int n : o.fires) {  // the dynamic options' limits hold for every n
+    g.fires = n;
+    o.dynamic = dynamic.chosen(g);
+  }
+  if (online) o.online = online_policy(*online);
+  SolverChoice choice;
+  choose_solver(choice, solver, name);
+  o.solver = choice.name;
+  o.solver_options = option_map(options);
+  if (progress)
+    o.progress = [](int done, int total) {
+      std::cerr << "montecarlo: " << done << "/" << total << " runs done\n";
+    };
+  std::atomic<bool> stop{false};
+  o.solve.interrupt = &stop;
+  MonteCarlo out{o.solver, seed, {}};
+  run_interruptible([&] { out.result = run_montecarlo(o); }, stop);
+  if (out.result.failure) raise_failure(*out.result.failure);
+  return out;
+}
+
+void bind_montecarlo_records(py::module_& m) {
+  py::class_<TableOneRow>(m, "TableOneRow", "The paper's Table I for one n (J in minutes)")
+      .def_readonly("J0_best_min", &TableOneRow::J0_best_min)
+      .def_readonly("J0_mean_min", &TableOneRow::J0_mean_min)
+      .def_readonly("JN_best_min", &TableOneRow::JN_best_min)
+      .def_readonly("JN_mean_min", &TableOneRow::JN_mean_min)
+      .def_readonly("initial_feasible", &TableOneRow::initial_feasible)
+      .def_readonly("final_feasible", &TableOneRow::final_feasible);
+  py::class_<MonteCarloRow::Clairvoyant>(m, "ClairvoyantRow",
+                                         "An online study's means for the clairvoyant plans")
+      .def_readonly("success_rate", &MonteCarloRow::Clairvoyant::success_rate)
+      .def_readonly("mean_quench_min", &MonteCarloRow::Clairvoyant::mean_quench_min)
+      .def_readonly("mean_infeasible", &MonteCarloRow::Clairvoyant::mean_infeasible);
+  py::class_<MonteCarloRow>(m, "MonteCarloRow", "One n of the paper's Table II: means over runs")
+      .def_readonly("fires", &MonteCarloRow::fires)
+      .def_readonly("uavs", &MonteCarloRow::uavs)
+      .def_readonly("runs", &MonteCarloRow::runs)
+      .def_readonly("success_rate", &MonteCarloRow::success_rate, "%")
+      .def_readonly("mean_completion_min", &MonteCarloRow::mean_completion_min)
+      .def_readonly("mean_quench_min", &MonteCarloRow::mean_quench_min)
+      .def_readonly("mean_fer", &MonteCarloRow::mean_fer)
+      .def_readonly("mean_infeasible", &MonteCarloRow::mean_infeasible)
+      .def_readonly("table1", &MonteCarloRow::table1, "run 0's populations, when reported")
+      .def_readonly("clairvoyant", &MonteCarloRow::clairvoyant, "online studies")
+      .def("__repr__", [](const MonteCarloRow& r) {
+        return "MonteCarloRow(fires=" + std::to_string(r.fires) +
+               ", runs=" + std::to_string(r.runs) +
+               ", success_rate=" + short_number(r.success_rate) +
+               ", mean_quench_min=" + short_number(r.mean_quench_min) + ")";
+      });
+  py::class_<MonteCarloRun>(m, "MonteCarloRun", "One run of the study, with its seeds")
+      .def_readonly("fires", &MonteCarloRun::fires)
+      .def_readonly("run", &MonteCarloRun::run)
+      .def_readonly("layout_seed", &MonteCarloRun::layout_seed)
+      .def_readonly("scenario_seed", &MonteCarloRun::scenario_seed)
+      .def_readonly("solver_seed", &MonteCarloRun::solver_seed)
+      .def_readonly("metrics", &MonteCarloRun::metrics)
+      .def_readonly("report", &MonteCarloRun::report)
+      .def_readonly("clairvoyant", &MonteCarloRun::clairvoyant)
+      .def("__repr__", [](const MonteCarloRun& r) {
+        return "MonteCarloRun(fires=" + std::to_string(r.fires) + ", run=" + std::to_string(r.run) +
+               ", J=" + short_number(r.metrics.J) + ")";
+      });
+}
+
+void bind_montecarlo_class(py::module_& m) {
+  py::class_<MonteCarlo>(m, "MonteCarlo", "A Monte-Carlo study: Table II rows and every run")
+      .def_readonly("solver", &MonteCarlo::solver)
+      .def_readonly("seed", &MonteCarlo::seed)
+      .def_property_readonly("rows", [](const MonteCarlo& x) { return x.result.rows; })
+      .def_property_readonly("runs", [](const MonteCarlo& x) { return x.result.runs; })
+      .def_property_readonly(
+          "layouts",
+          [](const MonteCarlo& x) {
+            std::vector<Scenario> out;
+            for (const ScenarioSpec& s : x.result.layouts) out.emplace_back(s);
+            return out;
+          },
+          "The fixed fire locations per n")
+      .def(
+          "to_dict",
+          [](const MonteCarlo& x) {
+            return from_json(io::montecarlo_to_json(x.result, x.solver, x.seed));
+          },
+          "What `garst montecarlo --json` writes")
+      .def(
+          "to_csv", [](const MonteCarlo& x) { return io::montecarlo_to_csv(x.result); },
+          "What `garst montecarlo --csv` writes")
+      .def("__repr__", [](const MonteCarlo& x) {
+        return "MonteCarlo(solver=" + show_json(x.solver) + ", seed=" + std::to_string(x.seed) +
+               ", runs=" + std::to_string(x.result.runs.size()) + ")";
+      });
+}
+
+}  // namespace
+
+void bind_study(py::module_& m) {
+  bind_montecarlo_records(m);
+  bind_montecarlo_class(m);
+  py::class_<Dynamic>(m, "_Dynamic")
+      .def(py::init<>())
+      .def_readwrite("flag", &Dynamic::flag)
+      .def_readwrite("late_fires", &Dynamic::late_fires)
+      .def_readwrite("uav_losses", &Dynamic::uav_losses)
+      .def_readwrite("appear_window", &Dynamic::appear_window)
+      .def_readwrite("spot_distance", &Dynamic::spot_distance)
+      .def_readwrite("loss_window", &Dynamic::loss_window);
+  m.def("_montecarlo", &montecarlo, py::kw_only(), py::arg("fires"), py::arg("uavs"),
+        py::arg("runs"), py::arg("solver"), py::arg("name"), py::arg("seed"), py::arg("threads"),
+        py::arg("spread_rate"), py::arg("time_limit"), py::arg("evaluation_limit"),
+        py::arg("width"), py::arg("height"), py::arg("policy"), py::arg("kappa"),
+        py::arg("options"), py::arg("dynamic"), py::arg("online"), py::arg("progress"),
+        "run_montecarlo (see garst.montecarlo)");
+}
+
+}  // namespace garst::python
