@@ -54,13 +54,6 @@ struct Plan {
   json to_json() const { return io::replan_to_json(mission, result, solver, seed); }
 };
 
-mission::ReplanPolicy policy_named(const std::string& name) {
-  using P = mission::ReplanPolicy;
-  for (const P p : {P::reoptimise, P::insert, P::none})
-    if (name == mission::policy_name(p)) return p;
-  throw InputError("replan must be reoptimise, insert or none (got " + show_json(name) + ")");
-}
-
 // The options simulate and replan share, with the ranges of `garst simulate`'s flags
 // (src/cli/cmd_simulate.cpp); the solver and its options refused now, as the CLI does.
 mission::SimulateOptions plan_options(const std::string& solver, const py::object& options,
@@ -91,7 +84,7 @@ Mission simulate(const py::object& scenario_object, const std::string& replan,
   const Scenario& scenario = scenario_object.cast<const Scenario&>();
   mission::SimulateOptions o = plan_options(solver, options, replan_time_limit, replan_evaluations,
                                             threads, kappa, progress);
-  o.replan = policy_named(replan);
+  o.replan = replan_policy(replan, "replan");
   o.clairvoyant = clairvoyant;
   if (state_at) o.snapshot_at_s = checked_number("state_at", *state_at, 0, 1e9);
   std::atomic<bool> stop{false};

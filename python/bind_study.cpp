@@ -148,13 +148,6 @@ void check_montecarlo(const MonteCarloOptions& o) {
   checked_integer("evaluation_limit", o.solve.evaluation_limit, 0, 1'000'000'000'000);
 }
 
-mission::ReplanPolicy online_policy(const std::string& name) {
-  using P = mission::ReplanPolicy;
-  for (const P p : {P::reoptimise, P::insert, P::none})
-    if (name == mission::policy_name(p)) return p;
-  throw InputError("online must be reoptimise, insert or none (got \"" + one_line(name) + "\")");
-}
-
 MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const py::object& solver,
                       const py::object& name, std::uint64_t seed, int threads, double spread_rate,
                       std::optional<double> time_limit, std::int64_t evaluation_limit, double width,
@@ -179,7 +172,7 @@ MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const p
     g.fires = n;
     o.dynamic = dynamic.chosen(g);
   }
-  if (online) o.online = online_policy(*online);
+  if (online) o.online = replan_policy(*online, "online");
   SolverChoice choice;
   choose_solver(choice, solver, name);
   o.solver = choice.name;

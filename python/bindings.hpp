@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
 
+#include "garst/mission/simulator.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/solvers/options.hpp"
 
@@ -34,6 +35,9 @@ std::int64_t checked_integer(const char* name, std::int64_t value, std::int64_t 
 // "skip" or "visit", as --policy takes them.
 InfeasiblePolicy policy_from_name(const std::string& name);
 EvaluationOptions evaluation_options(const std::string& policy, double kappa);
+
+// reoptimise, insert or none (--replan, --online), for the Python argument `name`.
+mission::ReplanPolicy replan_policy(const std::string& policy, const char* name);
 
 // A solver's own options from a dict (None: none), as `--option NAME=VALUE` gives them.
 OptionMap option_map(py::handle options);

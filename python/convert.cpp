@@ -84,6 +84,14 @@ std::int64_t checked_integer(const char* name, std::int64_t value, std::int64_t 
   return value;
 }
 
+mission::ReplanPolicy replan_policy(const std::string& policy, const char* name) {
+  using P = mission::ReplanPolicy;
+  for (const P p : {P::reoptimise, P::insert, P::none})
+    if (policy == mission::policy_name(p)) return p;
+  throw InputError(std::string(name) + " must be reoptimise, insert or none (got " +
+                   show_json(policy) + ")");
+}
+
 InfeasiblePolicy policy_from_name(const std::string& name) {
   if (name == "skip") return InfeasiblePolicy::skip;
   if (name == "visit") return InfeasiblePolicy::visit;

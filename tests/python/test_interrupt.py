@@ -33,3 +33,46 @@ def test_sigint_stops_a_long_memetic_solve():
     assert stopped - sent["at"] < 5.0
     # Still usable afterwards.
     assert garst.solve(s, solver="greedy").metrics.J > 0
+
+
+def interrupt_soon(sent):
+    def interrupt():
+        sent["at"] = time.monotonic()
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(0.5, interrupt)
+    timer.start()
+    return timer
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT"), reason="needs SIGINT")
+def test_sigint_stops_a_long_simulation():
+    # Each of the mission's plans would run for its whole 120 s budget.
+    s = garst.generate(fires=40, uavs=5, seed=2, late_fires=3)
+    sent = {}
+    timer = interrupt_soon(sent)
+    with pytest.raises(KeyboardInterrupt):
+        garst.simulate(s, seed=1, replan_time_limit=120,
+                       options={"max_iterations": 10**12, "stop_after": 10**12})
+    stopped = time.monotonic()
+    timer.join()
+    assert stopped - sent["at"] < 5.0
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT"), reason="needs SIGINT")
+def test_sigint_stops_a_study_with_a_python_solver():
+    calls = []
+
+    def slow(scenario, seed):
+        calls.append(seed)
+        time.sleep(0.05)
+        return garst.solve(scenario, solver="greedy").routes
+
+    sent = {}
+    timer = interrupt_soon(sent)
+    with pytest.raises(KeyboardInterrupt):
+        garst.montecarlo(fires=[6], uavs=2, runs=100000, solver=slow, threads=2)
+    stopped = time.monotonic()
+    timer.join()
+    assert stopped - sent["at"] < 5.0
+    assert 0 < len(calls) < 100000

@@ -104,3 +104,16 @@ def test_python_solver_error_raises():
 def test_name_taken_by_a_built_in():
     with pytest.raises(garst.InputError, match='solver name "greedy" is taken'):
         garst.montecarlo(solver=greedy_in_python, name="greedy", **STUDY)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"online": "later"}, 'online must be reoptimise, insert or none (got "later")'),
+    ({"runs": 0}, "runs must be in [1, 1000000] (got 0)"),
+    ({"fires": [0]}, "fires must be in [1, 10000] (got 0)"),
+    ({"solver": "greedy", "options": {"bogus": 1}}, 'solver "greedy" has no option "bogus"'),
+    ({"late_fires": 10**6}, "late_fires"),
+])
+def test_bad_options(kwargs, message):
+    with pytest.raises(garst.InputError) as caught:
+        garst.montecarlo(**{**STUDY, **kwargs})
+    assert str(caught.value).startswith(message)
