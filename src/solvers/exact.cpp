@@ -507,10 +507,10 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
   return table;
 }
 
-// Past this many fires a proof may take minutes and gigabytes
+// Past this many fires a proof by the dense tables may take minutes and gigabytes
 // (docs/exact.md#reach-refusals-time-limit; n = 20 takes seconds, n = 25 more than 5 minutes):
 // without a time limit the user is told so at once, with the two ways out, rather than left
-// waiting.
+// waiting. The integer program proves n = 25 in seconds and says nothing.
 constexpr int kQuickProofFires = 20;
 
 // options.evaluation_limit does not apply: the DP scores no plans (docs/exact.md). A warm start
@@ -518,7 +518,7 @@ constexpr int kQuickProofFires = 20;
 SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   checked_initial_routes(scenario, options);
   if (scenario.num_fires() > kQuickProofFires && !(options.time_limit_s < kInf) &&
-      scenario.num_fires() <= limits_.max_fires && options.progress)
+      scenario.num_fires() <= limits_.max_fires && options.progress && !use_program(limits_))
     options.progress("exact: " + std::to_string(scenario.num_fires()) +
                      " fires: a proof may take many minutes and gigabytes (docs/exact.md); pass "
                      "--time-limit S for the best plan found within S seconds, or press Ctrl-C "
