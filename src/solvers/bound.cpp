@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 
@@ -24,6 +25,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // margin so that rounding can never lift it above a plan it certifies.
 constexpr double kRoundingMargin = 1e-12;
 constexpr std::size_t kMaxPerUavSlots = 160;  // more slots than this: merge them per position
+// Thrown when the slot costs would take more tasks than plan_lower_bound allows.
+struct SlotWorkExceeded {};
 
 // The task (uav, fire) if the UAV arrives at `arrive`: asked of the evaluator's next_task(), the
 // one home of the rule, from a start state that makes the flight end at `arrive`.
@@ -47,7 +50,8 @@ std::vector<double> nearest_inbound_distance(const Scenario& s) {
 // cost[k][j] = c_i,j(k+1) for one UAV (inf where infeasible), k = 0 .. slots − 1.
 using SlotCosts = std::vector<std::vector<double>>;
 
-SlotCosts uav_slot_costs(const Scenario& s, int uav, const std::vector<double>& nearest) {
+SlotCosts uav_slot_costs(const Scenario& s, int uav, const std::vector<double>& nearest,
+                         std::int64_t& tasks_left) {
   const int n = s.num_fires();
   const double inv_speed = 1.0 / s.speed(uav);
   const RouteState begin = route_start(s, uav);
@@ -78,11 +82,19 @@ SlotCosts uav_slot_costs(const Scenario& s, int uav, const std::vector<double>& 
   double grown = kInf;
   for (const int j : feasible) grown = std::min(grown, first[j].start + first[j].quench);
 
-  for (std::size_t k = 1; k < feasible.size(); ++k) {  // slot k + 1: k tasks before it
+  // Later positions only arrive later (busy and grown never decrease with k), and a task
+  // infeasible at one arrival is infeasible at any later one: a fire neither of whose two tasks
+  // is feasible at position k is dropped from the positions after it.
+  std::vector<int> alive = feasible;
+  const std::size_t positions = feasible.size();
+  for (std::size_t k = 1; k < positions && !alive.empty(); ++k) {  // slot k + 1: k tasks before it
+    tasks_left -= 2 * static_cast<std::int64_t>(alive.size());
+    if (tasks_left < 0) throw SlotWorkExceeded{};
     std::vector<double> row(n, kInf);
     bool any = false;
     double next_grown = kInf;
-    for (const int j : feasible) {
+    std::size_t kept = 0;
+    for (const int j : alive) {
       // rank of j among the durations decides whether the k shortest include it
       const double dj = duration[j];
       const auto rank = std::lower_bound(w.begin(), w.end(), dj) - w.begin();
@@ -98,7 +110,9 @@ SlotCosts uav_slot_costs(const Scenario& s, int uav, const std::vector<double>& 
       const TaskStep g =
           task_arriving_at(s, uav, j, std::max(first[j].start, previous_end + in[j]));
       if (g.feasible) next_grown = std::min(next_grown, g.start + g.quench);
+      if (t.feasible || g.feasible) alive[kept++] = j;
     }
+    alive.resize(kept);
     if (!any) break;
     cost.push_back(std::move(row));
     grown = next_grown;
@@ -112,12 +126,13 @@ struct SlotGroups {
   std::vector<std::vector<double>> cost;  // cost[g][j]
 };
 
-SlotGroups slot_groups(const Scenario& s, std::string& method) {
+SlotGroups slot_groups(const Scenario& s, std::string& method, std::int64_t max_slot_tasks) {
   const std::vector<double> nearest = nearest_inbound_distance(s);
   std::vector<SlotCosts> per_uav;
   std::size_t slots = 0, levels = 0;
+  std::int64_t tasks_left = max_slot_tasks;
   for (int i = 0; i < s.num_uavs(); ++i) {
-    per_uav.push_back(uav_slot_costs(s, i, nearest));
+    per_uav.push_back(uav_slot_costs(s, i, nearest, tasks_left));
     slots += per_uav.back().size();
     levels = std::max(levels, per_uav.back().size());
   }
@@ -240,14 +255,20 @@ double PlanBound::quench_for(int served) const {
   return quench_at_least[served];
 }
 
-PlanBound plan_lower_bound(const Scenario& scenario, BoundMethod method) {
+PlanBound plan_lower_bound(const Scenario& scenario, BoundMethod method,
+                           std::int64_t max_slot_tasks) {
   PlanBound b;
   if (method == BoundMethod::trivial) {
     b = trivial_bound(scenario);
   } else {
-    const SlotGroups groups = slot_groups(scenario, b.method);
-    b.quench_at_least = least_assignment_costs(groups, scenario.num_fires());
-    b.unserved_at_least = scenario.num_fires() + 1 - static_cast<int>(b.quench_at_least.size());
+    try {
+      const SlotGroups groups = slot_groups(scenario, b.method, max_slot_tasks);
+      b.quench_at_least = least_assignment_costs(groups, scenario.num_fires());
+      b.unserved_at_least = scenario.num_fires() + 1 - static_cast<int>(b.quench_at_least.size());
+    } catch (const SlotWorkExceeded&) {
+      b = trivial_bound(scenario);
+      b.method = "trivial (past the slot bound's work limit)";
+    }
   }
   for (double& q : b.quench_at_least) q *= 1 - kRoundingMargin;
   return b;

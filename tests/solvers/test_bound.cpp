@@ -171,16 +171,36 @@ TEST(Bound, EqualsAHandComputationOnOneAndTwoFires) {
   EXPECT_EQ(b.quench_for(3), kInf);
 }
 
-// Many fires, few UAVs: the relaxation sees that each UAV takes its fires one after another.
-TEST(Bound, IsFarAboveTheTrivialBoundWhenFiresOutnumberUavs) {
+Scenario twenty_fires_two_uavs() {
   Rng rng(7);
   GeneratorOptions o;
   o.fires = 20;
   o.uavs = 2;
-  const Scenario s(generate_scenario(o, rng));
+  return Scenario(generate_scenario(o, rng));
+}
+
+// Many fires, few UAVs: the relaxation sees that each UAV takes its fires one after another.
+TEST(Bound, IsFarAboveTheTrivialBoundWhenFiresOutnumberUavs) {
+  const Scenario s = twenty_fires_two_uavs();
   const PlanBound b = plan_lower_bound(s), t = plan_lower_bound(s, BoundMethod::trivial);
   const int q = s.num_fires() - b.unserved_at_least;
   EXPECT_GT(b.quench_for(q), 1.5 * t.quench_for(q));
+}
+
+// Past its work limit the relaxation gives exactly the trivial bound, named so; within it, the
+// limit changes nothing (a count of tasks, so the same on every machine).
+TEST(Bound, PastItsWorkLimitItIsTheTrivialBound) {
+  const Scenario s = twenty_fires_two_uavs();
+  const PlanBound full = plan_lower_bound(s), t = plan_lower_bound(s, BoundMethod::trivial);
+  const PlanBound cut = plan_lower_bound(s, BoundMethod::relaxation, 10);
+  EXPECT_EQ(cut.method, "trivial (past the slot bound's work limit)");
+  EXPECT_EQ(cut.unserved_at_least, t.unserved_at_least);
+  EXPECT_EQ(cut.quench_at_least, t.quench_at_least);
+  // 2 UAVs × at most 20 positions × 20 fires × 2 tasks: the limit is never reached.
+  const PlanBound roomy = plan_lower_bound(s, BoundMethod::relaxation, 2 * 20 * 20 * 2);
+  EXPECT_EQ(roomy.method, full.method);
+  EXPECT_EQ(roomy.quench_at_least, full.quench_at_least);
+  EXPECT_NE(full.method.rfind("trivial", 0), 0u);
 }
 
 // solve writes the certificate into the solution file and the summary: below exact's optimal

@@ -4,6 +4,7 @@
 // it can at most be. Used by `solve` (summary and solution file) and by `exact` (pruning).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ struct PlanBound {
   // quench_at_least[q]: a lower bound on the total quench time of any plan serving exactly q
   // fires, for q = 0 .. n − unserved_at_least (no plan serves more).
   std::vector<double> quench_at_least;
-  std::string method;  // "slots-per-uav", "slots-per-level" or "trivial"
+  std::string method;  // "slots-per-uav", "slots-per-level", "trivial" (see plan_lower_bound)
 
   // The bound for plans serving `served` fires; +inf when no plan can serve that many.
   double quench_for(int served) const;
@@ -29,7 +30,15 @@ enum class BoundMethod {
   trivial,     // each fire at its earliest possible start by any UAV (for comparison)
 };
 
-PlanBound plan_lower_bound(const Scenario& scenario, BoundMethod method = BoundMethod::relaxation);
+// The slot costs of the relaxation take two evaluator tasks per (UAV, position, fire still
+// feasible there). Past `max_slot_tasks` of them it falls back to the trivial bound (m·n tasks),
+// method "trivial (past the slot bound's work limit)", so that the certificate costs a few
+// seconds at most beside a plan (docs/bound.md#work-limit). A count, not a clock: a scenario gets
+// the same bound on every machine.
+constexpr std::int64_t kMaxBoundSlotTasks = 40'000'000;
+
+PlanBound plan_lower_bound(const Scenario& scenario, BoundMethod method = BoundMethod::relaxation,
+                           std::int64_t max_slot_tasks = kMaxBoundSlotTasks);
 
 // A plan's objective beside the bound for its own number of served fires.
 PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const Objective& plan);
