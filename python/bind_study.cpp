@@ -1,8 +1,9 @@
 // The studies from Python: `montecarlo` is the study code of `garst montecarlo` (src/study), with
 // its seeds, its parallel loop and its JSON and CSV; a solver written in Python runs inside it
 // beside the built-in ones through a runtime solver of the registry
-// (solvers/runtime_solvers.hpp), scored by the same evaluator (docs/python.md).
-#include <atomic>
+// (solvers/runtime_solvers.hpp), scored by the same evaluator (docs/python.md). The pieces every
+// bound study shares (study.hpp: Python solvers, argument checks, the interruptible run) are
+// defined here too; compare and calibrate are bound in bind_compare.cpp.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,8 +22,8 @@
 #include "garst/study/montecarlo.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/json_text.hpp"
-#include "interrupt.hpp"
 #include "schedule.hpp"
+#include "study.hpp"
 
 namespace garst::python {
 
@@ -67,27 +68,14 @@ class PythonSolver final : public Solver {
   SharedCallable function_;
 };
 
-// A Python solver registered under its name for the time of one study.
-class RuntimeSolver {
- public:
-  RuntimeSolver(const std::string& name, const py::object& function) : name_(name) {
-    SharedCallable shared = share(function);
-    add_runtime_solver(name,
-                       [name, shared] { return std::make_unique<PythonSolver>(name, shared); });
-  }
-  RuntimeSolver(const RuntimeSolver&) = delete;
-  RuntimeSolver& operator=(const RuntimeSolver&) = delete;
-  ~RuntimeSolver() { remove_runtime_solver(name_); }
+}  // namespace
 
- private:
-  std::string name_;
-};
+RuntimeSolver::RuntimeSolver(const std::string& name, const py::object& function) : name_(name) {
+  SharedCallable shared = share(function);
+  add_runtime_solver(name, [name, shared] { return std::make_unique<PythonSolver>(name, shared); });
+}
 
-// A registry name, or a Python callable registered under `name` (default: its __name__).
-struct SolverChoice {
-  std::string name;
-  std::optional<RuntimeSolver> python;
-};
+RuntimeSolver::~RuntimeSolver() { remove_runtime_solver(name_); }
 
 void choose_solver(SolverChoice& choice, const py::object& solver, const py::object& name) {
   if (py::isinstance<py::str>(solver)) {
@@ -103,11 +91,42 @@ void choose_solver(SolverChoice& choice, const py::object& solver, const py::obj
   choice.python.emplace(choice.name, solver);
 }
 
-// A failed study as Python's exception: InputError when a run's input was bad.
-[[noreturn]] void raise_failure(const StudyFailure& f) {
+void raise_failure(const StudyFailure& f) {
   if (f.input_error) throw InputError(f.message);
   throw std::runtime_error(f.message);
 }
+
+void check_generator(const GeneratorOptions& g) {
+  checked_integer("uavs", g.uavs, 1, 1000);
+  checked_number("spread_rate", g.spread_rate, 1e-6, 1e3);
+  checked_number("width", g.width, 1, 1e7);
+  checked_number("height", g.height, 1, 1e7);
+}
+
+SolveOptions study_solve_options(std::optional<double> time_limit, std::int64_t evaluation_limit,
+                                 const std::string& policy, double kappa) {
+  SolveOptions o;
+  o.evaluation = evaluation_options(policy, kappa);
+  o.evaluation_limit = checked_integer("evaluation_limit", evaluation_limit, 0, 1'000'000'000'000);
+  if (time_limit) o.time_limit_s = checked_number("time_limit", *time_limit, 0, 1e9);
+  return o;
+}
+
+std::optional<DynamicOptions> Dynamic::chosen(const GeneratorOptions& g) const {
+  if (!(flag || late_fires || uav_losses || appear_window || spot_distance || loss_window))
+    return std::nullopt;
+  DynamicOptions d;
+  d.late_fires = late_fires.value_or(d.late_fires);
+  d.uav_losses = uav_losses.value_or(d.uav_losses);
+  d.appear_window = appear_window.value_or(d.appear_window);
+  d.spot_distance = spot_distance.value_or(d.spot_distance);
+  d.loss_window = loss_window.value_or(d.loss_window);
+  check_dynamic_options(d, g, static_cast<int>(io::kMaxFires),
+                        [](const std::string& field) { return field; });
+  return d;
+}
+
+namespace {
 
 struct MonteCarlo {
   std::string solver;
@@ -115,37 +134,13 @@ struct MonteCarlo {
   MonteCarloResult result;
 };
 
-struct Dynamic {
-  bool flag = false;
-  std::optional<int> late_fires, uav_losses;
-  std::optional<double> appear_window, spot_distance, loss_window;
-  // As --dynamic and the dynamic flags: any of them given makes the scenarios dynamic.
-  std::optional<DynamicOptions> chosen(const GeneratorOptions& g) const {
-    if (!(flag || late_fires || uav_losses || appear_window || spot_distance || loss_window))
-      return std::nullopt;
-    DynamicOptions d;
-    d.late_fires = late_fires.value_or(d.late_fires);
-    d.uav_losses = uav_losses.value_or(d.uav_losses);
-    d.appear_window = appear_window.value_or(d.appear_window);
-    d.spot_distance = spot_distance.value_or(d.spot_distance);
-    d.loss_window = loss_window.value_or(d.loss_window);
-    check_dynamic_options(d, g, static_cast<int>(io::kMaxFires),
-                          [](const std::string& field) { return field; });
-    return d;
-  }
-};
-
 // The ranges of `garst montecarlo`'s flags (src/cli/cmd_montecarlo.cpp).
 void check_montecarlo(const MonteCarloOptions& o) {
   for (const int n : o.fires) checked_integer("fires", n, 1, 10000);
   if (o.fires.empty()) throw InputError("fires must name at least one number of fires");
-  checked_integer("uavs", o.generator.uavs, 1, 1000);
+  check_generator(o.generator);
   checked_integer("runs", o.runs, 1, 1000000);
   checked_integer("threads", o.threads, 1, 256);
-  checked_number("spread_rate", o.generator.spread_rate, 1e-6, 1e3);
-  checked_number("width", o.generator.width, 1, 1e7);
-  checked_number("height", o.generator.height, 1, 1e7);
-  checked_integer("evaluation_limit", o.solve.evaluation_limit, 0, 1'000'000'000'000);
 }
 
 MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const py::object& solver,
@@ -163,9 +158,7 @@ MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const p
   o.runs = runs;
   o.seed = seed;
   o.threads = threads;
-  o.solve.evaluation = evaluation_options(policy, kappa);
-  o.solve.evaluation_limit = evaluation_limit;
-  if (time_limit) o.solve.time_limit_s = checked_number("time_limit", *time_limit, 0, 1e9);
+  o.solve = study_solve_options(time_limit, evaluation_limit, policy, kappa);
   check_montecarlo(o);
   GeneratorOptions g = o.generator;
   for (const int n : o.fires) {  // the dynamic options' limits hold for every n
@@ -181,12 +174,7 @@ MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const p
     o.progress = [](int done, int total) {
       std::cerr << "montecarlo: " << done << "/" << total << " runs done\n";
     };
-  std::atomic<bool> stop{false};
-  o.solve.interrupt = &stop;
-  MonteCarlo out{o.solver, seed, {}};
-  run_interruptible([&] { out.result = run_montecarlo(o); }, stop);
-  if (out.result.failure) raise_failure(*out.result.failure);
-  return out;
+  return {o.solver, seed, run_study(o.solve.interrupt, [&] { return run_montecarlo(o); })};
 }
 
 void bind_montecarlo_records(py::module_& m) {

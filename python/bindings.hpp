@@ -49,5 +49,6 @@ void bind_plot(py::module_& m);
 void bind_mission(py::module_& m);
 void bind_firms(py::module_& m);
 void bind_study(py::module_& m);
+void bind_compare(py::module_& m);
 
 }  // namespace garst::python

@@ -19,4 +19,5 @@ PYBIND11_MODULE(_garst, m) {
   garst::python::bind_mission(m);
   garst::python::bind_firms(m);
   garst::python::bind_study(m);
+  garst::python::bind_compare(m);
 }

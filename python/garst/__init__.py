@@ -1,8 +1,9 @@
 """garst: routes and schedules for firefighting UAVs, from Python.
 
 The compiled library (``_garst``) does the work; this package re-exports it and adds a few
-pure-Python helpers: SVG views that show inline in Jupyter, and ``compare`` for solvers written
-in Python beside the built-in ones. See docs/python.md.
+pure-Python helpers: SVG views that show inline in Jupyter, and ``compare``, a quick loop over
+solvers (built-in or written in Python) on one scenario. The studies of the command line
+(``montecarlo``, ``compare_study``, ``calibrate``) are its C++ study code. See docs/python.md.
 
     import garst
     s = garst.generate(fires=20, uavs=5, seed=3)
@@ -18,7 +19,13 @@ import time as _time
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Union
 
 from ._garst import (  # noqa: F401  (re-exported)
+    Calibration,
+    CalibrationPoint,
     ClairvoyantRow,
+    CompareClairvoyantRow,
+    CompareRow,
+    CompareRun,
+    CompareStudy,
     Evaluation,
     ExecutedTask,
     Fire,
@@ -55,7 +62,8 @@ from ._garst import (  # noqa: F401  (re-exported)
 from . import _garst
 
 __all__ = [
-    "ClairvoyantRow", "Evaluation", "ExecutedTask", "Fire", "Flight", "GenerationRecord",
+    "Calibration", "CalibrationPoint", "ClairvoyantRow", "CompareClairvoyantRow", "CompareRow",
+    "CompareRun", "CompareStudy", "calibrate", "compare_study", "Evaluation", "ExecutedTask", "Fire", "Flight", "GenerationRecord",
     "InputError", "Metrics", "Mission", "MissionState", "MonteCarlo", "MonteCarloRow",
     "MonteCarloRun", "OptionInfo", "Plan", "ReplanRecord", "Result", "Scenario", "Schedule",
     "SolveReport", "SolverInfo", "Svg", "TableOneRow", "Task", "Uav", "Comparison", "compare",
@@ -142,9 +150,10 @@ def compare(scenario: Scenario, solvers: Mapping[str, Union[str, PythonSolver]] 
 
     `solvers` is a list of registry names, or a dict of label -> registry name or Python
     solver (a callable f(scenario, seed) -> routes). `options` maps a registry name to its
-    options. Built in Python on top of solve() and evaluate() (the study code of
-    `garst compare` takes no Python solver); a Python solver's routes are checked and scored by
-    evaluate(), exactly as `garst evaluate` scores a solution file.
+    options. Built in Python on top of solve() and evaluate(): a Python solver's routes are
+    checked and scored by evaluate(), exactly as `garst evaluate` scores a solution file. For
+    the study of `garst compare` (generated instances, gaps to the best known, its CSV and
+    JSON), see compare_study().
     """
     if not isinstance(solvers, Mapping):
         solvers = {name: name for name in solvers}
@@ -229,11 +238,93 @@ def montecarlo(*, fires: Sequence[int] = (15, 20, 25), uavs: int = 5, runs: int 
     `threads`; built-in ones run in parallel with the GIL released. Ctrl-C raises
     KeyboardInterrupt.
     """
-    d = _garst._Dynamic()
-    d.flag, d.late_fires, d.uav_losses = dynamic, late_fires, uav_losses
-    d.appear_window, d.spot_distance, d.loss_window = appear_window, spot_distance, loss_window
+    d = _dynamic(dynamic, late_fires, appear_window, spot_distance, uav_losses, loss_window)
     return _garst._montecarlo(
         fires=list(fires), uavs=uavs, runs=runs, solver=solver, name=name, seed=seed,
         threads=threads, spread_rate=spread_rate, time_limit=time_limit,
         evaluation_limit=evaluation_limit, width=width, height=height, policy=policy,
         kappa=kappa, options=options, dynamic=d, online=online, progress=progress)
+
+
+def _dynamic(dynamic, late_fires, appear_window, spot_distance, uav_losses, loss_window):
+    """The dynamic flags (--dynamic, --late-fires, ...) for the compiled studies."""
+    d = _garst._Dynamic()
+    d.flag, d.late_fires, d.uav_losses = dynamic, late_fires, uav_losses
+    d.appear_window, d.spot_distance, d.loss_window = appear_window, spot_distance, loss_window
+    return d
+
+
+def _solver_list(solvers) -> List[tuple]:
+    """(solver, name) pairs: a str is a registry name, a callable is named by its __name__;
+    a Mapping names its callables (a built-in solver keeps its registry name, its key)."""
+    if isinstance(solvers, str):
+        solvers = [s for s in solvers.split(",") if s]  # as --solvers reads its list
+    if not isinstance(solvers, Mapping):
+        return [(s, None) for s in solvers]
+    for name, s in solvers.items():
+        if isinstance(s, str) and s != name:
+            raise ValueError(f"solvers: built-in solver {s!r} is reported under its own name, "
+                             f"not {name!r}")
+    return [(s, None if isinstance(s, str) else name) for name, s in solvers.items()]
+
+
+def _named_scenarios(scenarios) -> List[tuple]:
+    """(name, Scenario) pairs: a Mapping as given, a sequence named scenario-K."""
+    if scenarios is None:
+        return []
+    if isinstance(scenarios, Mapping):
+        return [(str(name), s) for name, s in scenarios.items()]
+    return [(f"scenario-{k}", s) for k, s in enumerate(scenarios)]
+
+
+def compare_study(*, solvers=("garst", "greedy"), scenarios=None, instances: int = 30,
+                  fires: int = 15, uavs: int = 5, seed: int = 1, spread_rate: float = 0.07,
+                  width: float = 1000.0, height: float = 1000.0,
+                  time_limit: Optional[float] = None, evaluation_limit: int = 0,
+                  threads: int = 1, policy: str = "skip", kappa: float = 1e6,
+                  options: Optional[Mapping[str, Mapping[str, Any]]] = None,
+                  dynamic: bool = False, late_fires: Optional[int] = None,
+                  appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
+                  uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
+                  online: Optional[str] = None, progress: bool = False) -> CompareStudy:
+    """The study of `garst compare` (the same study code, seeds and gaps to the best known):
+    the same arguments give the rows and runs of `garst compare` with the same flags
+    (--solvers, --instances, --fires, --uavs, --seed, --spread-rate, --width, --height,
+    --time-limit, --evaluation-limit, --threads, --policy, --kappa, --option, --dynamic and its
+    options, --online). CompareStudy.to_csv() / to_dict() are its --csv / --json.
+
+    solvers: registry names ("greedy,memetic" or a list), Python solvers (callables
+    f(scenario, seed) -> routes, named by their __name__) among them, or a dict name -> solver
+    to name the Python ones. They run in the study beside the built-in ones, their routes
+    checked like a solution file's and scored by the same evaluator; one at a time (each call
+    takes the GIL), while built-in ones run with the GIL released. Ctrl-C raises
+    KeyboardInterrupt.
+    scenarios: the instances instead of generated ones, a dict name -> Scenario (reported under
+    its names, as --scenarios reports file names) or a list of Scenario (scenario-0, ...).
+    options: {solver: {option: value}}, as --option SOLVER.NAME=VALUE.
+    """
+    return _garst._compare_study(
+        solvers=_solver_list(solvers), scenarios=_named_scenarios(scenarios),
+        instances=instances, fires=fires, uavs=uavs, seed=seed, spread_rate=spread_rate,
+        width=width, height=height, time_limit=time_limit, evaluation_limit=evaluation_limit,
+        threads=threads, policy=policy, kappa=kappa, options=options,
+        dynamic=_dynamic(dynamic, late_fires, appear_window, spot_distance, uav_losses,
+                         loss_window),
+        online=online, progress=progress)
+
+
+def calibrate(*, from_: float = 0.03, to: float = 0.15, step: float = 0.01,
+              seeds: Sequence[int] = (1,), fires: Sequence[int] = (15, 20, 25), uavs: int = 5,
+              runs: int = 100, solver: Union[str, PythonSolver] = "garst",
+              name: Optional[str] = None, threads: int = 1, policy: str = "skip",
+              kappa: float = 1e6, progress: bool = False) -> Calibration:
+    """The spread-rate sweep of `garst calibrate` (the same study code): the Monte-Carlo study
+    for every φs of from_, from_ + step, ..., to, pooled over `seeds`, scored against the
+    paper's Table II, with the same arguments as its flags (--from, --to, --step, --seeds,
+    --fires, --uavs, --runs, --solver, --threads, --policy, --kappa). Calibration.to_dict() is
+    its --json. `solver` may be a Python solver, as in montecarlo().
+    """
+    return _garst._calibrate(
+        from_=from_, to=to, step=step, seeds=list(seeds), fires=list(fires), uavs=uavs,
+        runs=runs, solver=solver, name=name, threads=threads, policy=policy, kappa=kappa,
+        progress=progress)

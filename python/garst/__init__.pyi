@@ -349,3 +349,79 @@ def montecarlo(*, fires: Sequence[int] = (15, 20, 25), uavs: int = 5, runs: int 
                appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
                uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
                online: Optional[str] = None, progress: bool = False) -> MonteCarlo: ...
+
+class CompareClairvoyantRow:
+    successes: int
+    mean_infeasible: float
+    mean_quench_s: float
+
+class CompareRow:
+    solver: str
+    ran: int
+    successes: int
+    mean_infeasible: float
+    mean_quench_s: float
+    gap_defined: int
+    mean_gap_pct: float
+    best_hits: int
+    median_runtime_s: float
+    median_cpu_s: float
+    clairvoyant: Optional[CompareClairvoyantRow]
+
+class CompareRun:
+    instance: int
+    solver: str
+    seed: int
+    ran: bool
+    refusal: str
+    metrics: Metrics
+    clairvoyant: Optional[Metrics]
+    runtime_s: float
+    cpu_s: float
+    routes: List[List[int]]
+    report: SolveReport
+
+class CompareStudy:
+    @property
+    def instance_names(self) -> List[str]: ...
+    @property
+    def best_known(self) -> List[Tuple[int, float]]: ...
+    @property
+    def best_proven(self) -> List[bool]: ...
+    @property
+    def rows(self) -> List[CompareRow]: ...
+    @property
+    def runs(self) -> List[CompareRun]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_csv(self) -> str: ...
+
+def compare_study(*, solvers: Union[str, Sequence[Union[str, PythonSolver]],
+                                    Mapping[str, Union[str, PythonSolver]]] = ("garst", "greedy"),
+                  scenarios: Union[None, Mapping[str, Scenario], Sequence[Scenario]] = None,
+                  instances: int = 30, fires: int = 15, uavs: int = 5, seed: int = 1,
+                  spread_rate: float = 0.07, width: float = 1000.0, height: float = 1000.0,
+                  time_limit: Optional[float] = None, evaluation_limit: int = 0,
+                  threads: int = 1, policy: str = "skip", kappa: float = 1e6,
+                  options: Optional[Mapping[str, Mapping[str, Any]]] = None,
+                  dynamic: bool = False, late_fires: Optional[int] = None,
+                  appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
+                  uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
+                  online: Optional[str] = None, progress: bool = False) -> CompareStudy: ...
+
+class CalibrationPoint:
+    spread_rate: float
+    rows: List[MonteCarloRow]
+    score: float
+
+class Calibration:
+    @property
+    def points(self) -> List[CalibrationPoint]: ...
+    @property
+    def best(self) -> CalibrationPoint: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+def calibrate(*, from_: float = 0.03, to: float = 0.15, step: float = 0.01,
+              seeds: Sequence[int] = (1,), fires: Sequence[int] = (15, 20, 25), uavs: int = 5,
+              runs: int = 100, solver: Union[str, PythonSolver] = "garst",
+              name: Optional[str] = None, threads: int = 1, policy: str = "skip",
+              kappa: float = 1e6, progress: bool = False) -> Calibration: ...

@@ -38,20 +38,6 @@ void print_point(const CalibrationPoint& point) {
   std::fflush(stdout);
 }
 
-// The score compares with the paper's Table II only: a number of fires it has no row for would
-// score 0 at every spread rate and make the first one "best" (docs/limits.md).
-void refuse_fires_without_paper_row(const std::vector<int>& fires) {
-  std::string rows;
-  for (const auto& p : paper_table2()) rows += (rows.empty() ? "" : ", ") + std::to_string(p.fires);
-  for (const int n : fires) {
-    bool found = false;
-    for (const auto& p : paper_table2()) found = found || p.fires == n;
-    if (!found)
-      throw InputError("--fires: the paper's Table II has no row for " + std::to_string(n) +
-                       " fires, so it cannot be scored (it has " + rows + ")");
-  }
-}
-
 }  // namespace
 
 void add_calibrate(CLI::App& app) {
@@ -100,7 +86,7 @@ void add_calibrate(CLI::App& app) {
   add_evaluation_options(*cmd, args->options.study.solve.evaluation);
   cmd->callback([args] {
     io::check_output_paths({args->json_out});
-    refuse_fires_without_paper_row(args->options.study.fires);
+    check_paper_rows(args->options.study.fires, "--fires");
     // Its table is printed on stdout as the points are scored, so stdout cannot carry the JSON.
     if (io::is_stdio(args->json_out))
       throw InputError("calibrate prints its table on stdout: give --json a file, not -");

@@ -170,6 +170,18 @@ CalibrationResult calibrate_spread_rate(
   return result;
 }
 
+void check_paper_rows(const std::vector<int>& fires, const std::string& flag) {
+  std::string rows;
+  for (const auto& p : paper_table2()) rows += (rows.empty() ? "" : ", ") + std::to_string(p.fires);
+  for (const int n : fires) {
+    bool found = false;
+    for (const auto& p : paper_table2()) found = found || p.fires == n;
+    if (!found)
+      throw InputError(flag + ": the paper's Table II has no row for " + std::to_string(n) +
+                       " fires, so it cannot be scored (it has " + rows + ")");
+  }
+}
+
 std::vector<double> spread_rate_grid(double from, double to, double step) {
   if (!(from > 0) || !(step > 0) || !(to >= from))
     throw InputError("calibrate: the grid needs 0 < from <= to and step > 0");

@@ -76,3 +76,28 @@ def test_sigint_stops_a_study_with_a_python_solver():
     timer.join()
     assert stopped - sent["at"] < 5.0
     assert 0 < len(calls) < 100000
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT"), reason="needs SIGINT")
+def test_sigint_stops_a_comparison_of_built_in_solvers():
+    # Each memetic run would last its whole 120 s time limit; the GIL is released meanwhile.
+    sent = {}
+    timer = interrupt_soon(sent)
+    with pytest.raises(KeyboardInterrupt):
+        garst.compare_study(solvers=["greedy", "memetic"], instances=50, fires=40, uavs=5,
+                            time_limit=120,
+                            options={"memetic": {"max_iterations": 10**12, "stop_after": 10**12}})
+    stopped = time.monotonic()
+    timer.join()
+    assert stopped - sent["at"] < 5.0
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT"), reason="needs SIGINT")
+def test_sigint_stops_a_calibration():
+    sent = {}
+    timer = interrupt_soon(sent)
+    with pytest.raises(KeyboardInterrupt):
+        garst.calibrate(from_=0.05, to=0.05, runs=1000, solver="memetic", fires=[25])
+    stopped = time.monotonic()
+    timer.join()
+    assert stopped - sent["at"] < 5.0

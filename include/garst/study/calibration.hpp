@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "garst/study/montecarlo.hpp"
@@ -27,6 +28,11 @@ double table2_score(const std::vector<MonteCarloRow>& rows);
 // Means over several studies (e.g. several study seeds, i.e. several fire layouts), weighted by
 // runs: the Table II of all their runs pooled. Rows are matched by number of fires.
 std::vector<MonteCarloRow> pool_rows(const std::vector<std::vector<MonteCarloRow>>& studies);
+
+// Refuses (InputError "FLAG: the paper's Table II has no row for N fires, ...") a number of fires
+// the paper's Table II has no row for: it would score 0 at every spread rate and make the first
+// one "best" (docs/limits.md). `flag` names the argument (--fires, fires).
+void check_paper_rows(const std::vector<int>& fires, const std::string& flag);
 
 struct CalibrationResult;
 
