@@ -94,9 +94,11 @@ void add_calibrate(CLI::App& app) {
     args->options.study.solve.interrupt = catch_interrupts();
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
-    const auto queue = [args](StudyOutput& out, const CalibrationResult& r) {
-      if (!args->json_out.empty())
-        out.write(args->json_out, io::calibration_to_json(r).dump(2) + "\n");
+    // `args` owns the checkpoint that holds this queue: a raw pointer here, for a shared_ptr would
+    // make a cycle that is never freed (LeakSanitizer reports it).
+    const auto queue = [study = args.get()](StudyOutput& out, const CalibrationResult& r) {
+      if (!study->json_out.empty())
+        out.write(study->json_out, io::calibration_to_json(r).dump(2) + "\n");
     };
     args->options.checkpoint = checkpoints<CalibrationResult>(queue);
     const CalibrationResult r = calibrate_spread_rate(args->options);

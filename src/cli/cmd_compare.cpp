@@ -163,9 +163,12 @@ void add_compare(CLI::App& app) {
     check_compare_work(args->options);
     args->options.solve.interrupt = catch_interrupts();
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-    const auto queue = [args](StudyOutput& out, const CompareResult& r) {
-      if (!args->json_out.empty()) out.write(args->json_out, io::compare_to_json(r).dump(2) + "\n");
-      if (!args->csv_out.empty()) out.write(args->csv_out, io::compare_to_csv(r));
+    // `args` owns the checkpoint that holds this queue: a raw pointer here, for a shared_ptr would
+    // make a cycle that is never freed (LeakSanitizer reports it).
+    const auto queue = [study = args.get()](StudyOutput& out, const CompareResult& r) {
+      if (!study->json_out.empty())
+        out.write(study->json_out, io::compare_to_json(r).dump(2) + "\n");
+      if (!study->csv_out.empty()) out.write(study->csv_out, io::compare_to_csv(r));
     };
     args->options.checkpoint = checkpoints<CompareResult>(queue);
     const CompareResult r = run_comparison(args->options);

@@ -129,12 +129,14 @@ void add_montecarlo(CLI::App& app) {
     args->options.solve.interrupt = catch_interrupts();
     auto bar = std::make_shared<ProgressBar>();
     if (!args->quiet) args->options.progress = [bar](int done, int total) { (*bar)(done, total); };
-    const auto queue = [args](StudyOutput& out, const MonteCarloResult& r) {
-      if (!args->json_out.empty())
-        out.write(args->json_out,
-                  io::montecarlo_to_json(r, args->options.solver, args->options.seed).dump(2) +
+    // `args` owns the checkpoint that holds this queue: a raw pointer here, for a shared_ptr would
+    // make a cycle that is never freed (LeakSanitizer reports it).
+    const auto queue = [study = args.get()](StudyOutput& out, const MonteCarloResult& r) {
+      if (!study->json_out.empty())
+        out.write(study->json_out,
+                  io::montecarlo_to_json(r, study->options.solver, study->options.seed).dump(2) +
                       "\n");
-      if (!args->csv_out.empty()) out.write(args->csv_out, io::montecarlo_to_csv(r));
+      if (!study->csv_out.empty()) out.write(study->csv_out, io::montecarlo_to_csv(r));
     };
     args->options.checkpoint = checkpoints<MonteCarloResult>(queue);
     const MonteCarloResult r = run_montecarlo(args->options);
