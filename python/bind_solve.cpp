@@ -13,6 +13,7 @@
 
 #include "bindings.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/solvers/budget.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/json_text.hpp"
@@ -69,8 +70,13 @@ Result solve(const py::object& scenario_object, const std::string& solver_name, 
              const std::string& policy, double kappa, bool progress) {
   const Scenario& scenario = scenario_object.cast<const Scenario&>();
   const std::unique_ptr<Solver> solver = make_solver(solver_name, option_map(options));
-  SolveOptions o =
-      solve_options(time_limit, threads, evaluation_limit, evaluation_options(policy, kappa));
+  // None: `garst solve`'s default budget (docs/solvers.md#default-budget); math.inf: no limit.
+  const bool unlimited = time_limit && std::isinf(*time_limit) && *time_limit > 0;
+  SolveOptions o = solve_options(unlimited ? std::nullopt : time_limit, threads, evaluation_limit,
+                                 evaluation_options(policy, kappa));
+  if (!time_limit)
+    if (const std::optional<double> budget = default_budget_s(*solver, scenario, o))
+      o.time_limit_s = *budget;
   if (!initial_routes.is_none())
     o.initial_routes = routes_from_python(initial_routes, scenario, "initial_routes");
   if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -195,7 +201,9 @@ void bind_solve(py::module_& m) {
         py::arg("kappa") = EvaluationOptions{}.kappa, py::arg("progress") = false,
         "Plan routes with a solver of the registry, as `garst solve` does: the same scenario, "
         "solver, seed and options give the same routes. `options` are the solver's own "
-        "(`garst solvers`), e.g. {\"generations\": 50}. The GIL is released while it runs; "
+        "(`garst solvers`), e.g. {\"generations\": 50}. time_limit: seconds; None = the "
+        "default budget of `garst solve` (60 s, n/20 s past 1200 fires; none for exact or "
+        "with an evaluation_limit); math.inf = no limit. The GIL is released while it runs; "
         "Ctrl-C raises KeyboardInterrupt within a fraction of a second.");
 }
 

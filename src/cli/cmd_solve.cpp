@@ -15,6 +15,7 @@
 #include "garst/io/solution_io.hpp"
 #include "garst/plot/views.hpp"
 #include "garst/solvers/bound.hpp"
+#include "garst/solvers/budget.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/stopwatch.hpp"
@@ -38,6 +39,16 @@ std::string where(const std::string& path) {
   return io::is_stdio(path) ? std::string("stdout") : path;
 }
 
+// Without --time-limit (and without --no-time-limit) the solver gets the default budget, when it
+// takes one (docs/solvers.md#default-budget). True when it was set.
+bool set_default_time_limit(SolveOptions& options, bool no_time_limit, const Solver& solver,
+                            const Scenario& scenario) {
+  if (no_time_limit || std::isfinite(options.time_limit_s)) return false;
+  const std::optional<double> budget = default_budget_s(solver, scenario, options);
+  if (budget) options.time_limit_s = *budget;
+  return budget.has_value();
+}
+
 }  // namespace
 
 void add_solve(CLI::App& app) {
@@ -45,7 +56,7 @@ void add_solve(CLI::App& app) {
     std::string scenario, output, svg, geojson, kml, initial, solver = "memetic";
     std::uint64_t seed = 1;
     SolveOptions options;
-    bool quiet = false;
+    bool quiet = false, no_time_limit = false;
     std::optional<double> comm_radius;  // shorthand for --option comm_radius=R
     SolverOptionArgs solver_options;
   };
@@ -58,8 +69,14 @@ void add_solve(CLI::App& app) {
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--solver", args->solver, "Solver: " + names)->capture_default_str();
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str()->check(seed_value());
-  cmd->add_option("--time-limit", args->options.time_limit_s, "Wall-clock limit, s")
-      ->check(finite_range(0.0, 1e9));
+  auto* time_limit =
+      cmd->add_option("--time-limit", args->options.time_limit_s,
+                      "Wall-clock limit, s, reading included (default: 60 s, n/20 s past 1200 "
+                      "fires; none with --evaluation-limit or for exact)")
+          ->check(finite_range(0.0, 1e9));
+  cmd->add_flag("--no-time-limit", args->no_time_limit,
+                "No default time limit: run until the solver stops on its own")
+      ->excludes(time_limit);
   add_evaluation_limit_option(*cmd, args->options.evaluation_limit);
   cmd->add_option("--initial", args->initial,
                   "Warm start: a solution file whose routes the solver starts from and never "
@@ -99,6 +116,11 @@ void add_solve(CLI::App& app) {
     OptionMap options = solver_option_map(args->solver_options, {args->solver})[args->solver];
     if (args->comm_radius) options["comm_radius"] = *args->comm_radius;
     const std::unique_ptr<Solver> solver = make_solver(args->solver, options);
+    const bool default_limit =
+        set_default_time_limit(args->options, args->no_time_limit, *solver, scenario);
+    // Computed before the solve so that its progress lines give the gap the summary will.
+    const PlanBound bound = plan_lower_bound(scenario);
+    args->options.bound = &bound;
     args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     args->options.interrupt = catch_interrupts();
     Rng rng(args->seed);
@@ -110,14 +132,14 @@ void add_solve(CLI::App& app) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
     // The certificate of docs/bound.md: valid under either policy (a late task only delays).
-    const PlanCertificate bound =
-        certify(scenario, plan_lower_bound(scenario), evaluation.objective());
+    const PlanCertificate certificate = certify(scenario, bound, evaluation.objective());
 
     nlohmann::json doc =
         io::solution_to_json({solver->name(), args->seed, runtime, &scenario, &result.routes,
-                              &result.history, &result.report, &evaluation, &bound});
+                              &result.history, &result.report, &evaluation, &certificate});
     doc["timing"] = {{"setup_s", setup_s}, {"solve_s", runtime}};  // docs/formats.md#solution
     if (std::isfinite(time_limit_s)) doc["timing"]["time_limit_s"] = time_limit_s;
+    if (default_limit) doc["timing"]["time_limit_default"] = true;
     std::vector<io::OutputFile> files{{output, doc.dump(2) + "\n"}};
     if (!args->svg.empty())
       files.push_back({args->svg, plot::route_map_svg(scenario, evaluation,
@@ -134,7 +156,12 @@ void add_solve(CLI::App& app) {
       if (!plan_file.empty()) std::cerr << "plan written to " << where(plan_file) << "\n";
     if (!args->quiet)
       print_summary(report_stream({output, args->svg, args->geojson, args->kml}), scenario,
-                    evaluation, solver->name(), runtime, &bound);
+                    evaluation, solver->name(), runtime, &certificate);
+    if (default_limit && result.report.stopped_by_time_limit)
+      std::cerr << "stopped by the default time limit of " << time_limit_s << " s for "
+                << scenario.num_fires()
+                << " fires (docs/solvers.md#default-budget); --time-limit S or --no-time-limit "
+                   "to change it\n";
     if (result.report.interrupted) {
       std::cerr << "interrupted: the best plan so far is written to " << where(output) << "\n";
       throw Interrupted{};

@@ -4,6 +4,7 @@
 #include <functional>
 #include <unordered_set>
 
+#include "garst/solvers/budget.hpp"
 #include "garst/solvers/ga_operators.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/warm_start.hpp"
@@ -181,7 +182,7 @@ long nominal_evaluations(const GarstParams& params) {
 
 SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
                                const SolveOptions& options) const {
-  const Stopwatch clock = solve_clock(options);
+  Stopwatch clock = solve_clock(options);
   auto out_of_time = [&] { return clock.expired(); };
   const Routes* warm_start = checked_initial_routes(scenario, options);
   GarstRun run(scenario, params_, options, rng);
@@ -207,6 +208,14 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
     population = run.next_generation(population);
     sort_by_fitness(population);
     result.history.push_back(record(++generation, population));
+    if (options.progress && !population.empty() && clock.report_due(params_.progress_every_s)) {
+      const Chromosome& best = population.front().chromosome;
+      const Objective o =
+          evaluate_objective(scenario, best.order, best.counts, options.evaluation.policy);
+      options.progress(progress_line("garst", clock.elapsed_s(), scenario, o, options,
+                                     "generation " + std::to_string(generation) + "/" +
+                                         std::to_string(params_.generations)));
+    }
   }
 
   if (population.empty()) {  // population 0: nothing was evaluated

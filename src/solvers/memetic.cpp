@@ -9,6 +9,7 @@
 
 #include "garst/search/local_search.hpp"
 #include "garst/search/neighbours.hpp"
+#include "garst/solvers/budget.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/memetic_chain.hpp"
 #include "garst/solvers/warm_start.hpp"
@@ -417,11 +418,11 @@ void Memetic::adapt_penalty() {
 void Memetic::report_progress() {
   if (!options_.progress) return;
   if (!clock_.report_due(params_.progress_every_s)) return;
-  std::ostringstream line;
-  line << "memetic: iteration " << iterations_ << ", best (" << best_.objective.infeasible
-       << " infeasible, " << best_.objective.total_quench << " s quench), feasible share "
-       << last_share_ << ", penalty " << penalty_;
-  options_.progress(line.str());
+  std::ostringstream detail;
+  detail << "iteration " << iterations_ << ", feasible share " << last_share_ << ", penalty "
+         << penalty_;
+  options_.progress(
+      progress_line("memetic", clock_.elapsed_s(), s_, best_.objective, options_, detail.str()));
 }
 
 // All the start plans form one batch: more jobs to spread over the workers than a batch of

@@ -53,6 +53,9 @@ class ExactSolver final : public Solver {
   // report: proven_optimal; extra: labels, feasible_sets, work, infeasible, total_quench_s
   // (the objective the DP claims; the evaluator reproduces it).
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
+  // A proof has no useful midpoint under a default clock: exact refuses what is out of its reach
+  // at once and runs to the proof otherwise (docs/exact.md#reach-refusals-time-limit).
+  bool takes_default_budget() const override { return false; }
 
  private:
   ExactLimits limits_;

@@ -17,6 +17,7 @@ struct GarstParams {
   int max_initial_infeasible = 4;  // a random initial chromosome is kept with at most this many
   int initial_tries = 200;         // random draws per initial slot before taking the best seen
   bool greedy_seed = true;         // seed the initial population with the greedy heuristic
+  double progress_every_s = 2.0;   // between progress lines of a long run (not an option)
 };
 
 // The paper's GA evaluates, per generation, at most 2·C(P, 2) offspring (every pair of P parents

@@ -24,6 +24,8 @@
 
 namespace garst {
 
+struct PlanBound;  // garst/solvers/bound.hpp
+
 struct SolveOptions {
   double time_limit_s = INFINITY;  // wall-clock budget; solvers return their best so far
   int threads = 1;                 // results must not depend on it
@@ -40,6 +42,9 @@ struct SolveOptions {
   // When set and raised (by another thread), every solver stops as at the time limit and returns
   // its best plan so far, marked `interrupted` (docs/cli.md#interrupts). Not owned.
   const std::atomic<bool>* interrupt = nullptr;
+  // When set, progress lines give the best plan's gap to this bound (docs/bound.md), as the
+  // certificate of the finished plan will. Not owned.
+  const PlanBound* bound = nullptr;
 };
 
 // The clock of one solve: its time limit and its interrupt.
@@ -65,6 +70,9 @@ class Solver {
   // `rng` is the run's one random generator: a solver draws every random number from it.
   virtual SolveResult solve(const Scenario& scenario, Rng& rng,
                             const SolveOptions& options) const = 0;
+  // Whether `solve` gives it the default budget when the user sets none
+  // (garst/solvers/budget.hpp): searching solvers do; `exact` proves or refuses by its own rules.
+  virtual bool takes_default_budget() const { return true; }
 };
 
 // The registry: the solvers `garst solve --solver` knows, each with the options it takes.
