@@ -10,6 +10,11 @@ namespace garst::test {
 namespace {
 
 TEST(CompareMemory, PeakMemoryIsAboutOneInstanceNotAll) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed blocks in its quarantine (256 MB by default), so the peak is
+  // not the program's: the normal build measures it.
+  GTEST_SKIP() << "peak memory is not the program's under AddressSanitizer";
+#endif
   // 20 instances of 1 200 fires and 2 UAVs: each holds 8·(1200² + 1200·2) bytes of distances,
   // 11.5 MB; built all at once they would hold 230 MB.
   constexpr double kOneInstanceMb = 8.0 * (1200.0 * 1200 + 1200 * 2) / 1e6;
