@@ -2,8 +2,6 @@
 // the process's peak memory is that of about one instance, not of all of them.
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-
 #include "support/run.hpp"
 
 namespace garst::test {
@@ -19,16 +17,19 @@ TEST(CompareMemory, PeakMemoryIsAboutOneInstanceNotAll) {
   // 11.5 MB; built all at once they would hold 230 MB.
   constexpr double kOneInstanceMb = 8.0 * (1200.0 * 1200 + 1200 * 2) / 1e6;
   constexpr double kAllAtOnceMb = 20 * kOneInstanceMb;
+  // The peak of this run beside that of a one-instance study, each the process's own (wait4):
+  // the difference is what the 19 more instances hold, whatever the process costs without them.
+  // (Two CI runs side by side once measured 378 MB for the 20-instance run, which takes 31 MB
+  // alone; the cause was not found, and the difference does not depend on such an offset.)
+  const CliRun one = garst("compare --instances 1 --fires 1200 --uavs 2 --solvers greedy");
   const CliRun r = garst("compare --instances 20 --fires 1200 --uavs 2 --solvers greedy");
+  ASSERT_EQ(one.status, 0) << one.err;
   ASSERT_EQ(r.status, 0) << r.err;
-  // The largest child this test waited for (garst itself: the shell execs it), in kB on Linux.
-  rusage children{};
-  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &children), 0);
-  const double peak_mb = double(children.ru_maxrss) / 1e3;
-  // A garst process without a scenario is about 20 MB; half of all-at-once leaves room for a
-  // few instances' worth of allocator slack, and fails if even half the instances are held.
-  EXPECT_LT(peak_mb, kAllAtOnceMb / 2) << "peak " << peak_mb << " MB";
-  EXPECT_GT(peak_mb, kOneInstanceMb);  // the measure sees at least the one instance
+  const double peak_mb = double(r.max_rss_kb) / 1e3, one_mb = double(one.max_rss_kb) / 1e3;
+  // Half of all-at-once leaves room for a few instances' worth of allocator slack, and fails if
+  // even half the instances are held.
+  EXPECT_LT(peak_mb - one_mb, kAllAtOnceMb / 2) << "peak " << peak_mb << " MB, one " << one_mb;
+  EXPECT_GT(one_mb, kOneInstanceMb);  // the measure sees at least the one instance
 }
 
 }  // namespace

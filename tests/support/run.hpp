@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <stdexcept>
 #include <string>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +26,7 @@ namespace garst::test {
 struct CliRun {
   int status = -1;  // the exit status; 128 + the signal's number when a signal ended the run
   std::string out, err;
+  long max_rss_kb = 0;  // the process's peak resident memory (wait4's ru_maxrss)
 };
 
 // `text` as one shell word: single-quoted, so that nothing in it is expanded.
@@ -64,7 +66,9 @@ class Process {
   // Waits for the end of the run and returns its status and what it printed.
   CliRun wait() {
     CliRun r;
-    const int raw = reap();
+    rusage usage{};
+    const int raw = reap(&usage);
+    r.max_rss_kb = usage.ru_maxrss;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
     r.out = read_text(capture_ / "stdout");
     r.err = read_text(capture_ / "stderr");
@@ -72,11 +76,11 @@ class Process {
   }
 
  private:
-  int reap() {
+  int reap(rusage* usage = nullptr) {
     int raw = 0;
     // Once only: waitpid(-1) would take any child.
     if (pid_ <= 0) throw std::logic_error("a Process is waited for once");
-    while (::waitpid(pid_, &raw, 0) < 0 && errno == EINTR) {
+    while (::wait4(pid_, &raw, 0, usage) < 0 && errno == EINTR) {
     }
     pid_ = -1;
     return raw;
