@@ -24,7 +24,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <limits>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -33,345 +33,29 @@
 #include "garst/solvers/warm_start.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/stopwatch.hpp"
+#include "set_dp.hpp"
 
 namespace garst {
 namespace {
 
-using Mask = std::uint32_t;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using set_dp::Budget;
+using set_dp::combine_by_tables;
+using set_dp::kInf;
+using set_dp::Mask;
+using set_dp::OutOfReach;
+using set_dp::Plan;
+using set_dp::route_of;
+using set_dp::UavSets;
 
-// Thrown inside the solver when a limit is reached; solve() turns it into InputError or, with a
-// finite time limit, into a best-so-far answer.
-struct OutOfReach {
-  std::string reason;
-  bool by_clock = false;  // the time limit, not a size limit, stopped the DP
-};
-
-class Budget {
- public:
-  Budget(const ExactLimits& limits, Stopwatch clock) : limits_(limits), clock_(clock) {}
-  const Stopwatch& clock() const { return clock_; }
-
-  const ExactLimits& limits() const { return limits_; }
-  std::int64_t work() const { return work_; }
-
-  // Throws if the clock has run out (charge() checks it only every 2^22 steps).
-  void check_clock() const {
-    if (clock_.expired())
-      throw OutOfReach{clock_.interrupted() ? "interrupted" : "time limit reached", true};
-  }
-
-  // Counts `steps` elementary steps; checks the clock about every 2^22 steps.
-  void charge(std::int64_t steps) {
-    work_ += steps;
-    if (work_ > limits_.max_work)
-      throw OutOfReach{"needs more than " + std::to_string(limits_.max_work) + " steps"};
-    if ((work_ >> 22) != last_check_) {
-      last_check_ = work_ >> 22;
-      if (clock_.expired())
-        throw OutOfReach{clock_.interrupted() ? "interrupted" : "time limit reached", true};
-    }
-  }
-
- private:
-  ExactLimits limits_;
-  Stopwatch clock_;
-  std::int64_t work_ = 0, last_check_ = 0;
-};
-
-// ---- Step 1: one UAV ------------------------------------------------------------------------
-
-struct Label {
-  Mask mask;
-  int fire;             // last fire served
-  double cost;          // total quench time so far (summed in route order, as the evaluator does)
-  double done;          // completion time of the last task
-  std::int32_t parent;  // index of the label this one extends, -1 for the first task
-};
-
-struct UavSets {
-  std::vector<Label> labels;        // every kept label, layer after layer
-  std::vector<Mask> masks;          // the non-empty sets this UAV can serve, sorted
-  std::vector<double> cost;         // f_i(mask)
-  std::vector<std::int32_t> label;  // a label realising f_i(mask)
-};
-
-// Sorted by (mask, fire, done, cost), the Pareto labels of each (mask, fire) group are those with
-// a cost strictly below every earlier one in the group (earlier ones finish no later).
-std::vector<Label> pareto_filter(std::vector<Label>& candidates) {
-  std::sort(candidates.begin(), candidates.end(), [](const Label& a, const Label& b) {
-    if (a.mask != b.mask) return a.mask < b.mask;
-    if (a.fire != b.fire) return a.fire < b.fire;
-    if (a.done != b.done) return a.done < b.done;
-    return a.cost < b.cost;
-  });
-  std::vector<Label> kept;
-  for (std::size_t k = 0; k < candidates.size();) {
-    double best = kInf;
-    std::size_t e = k;
-    for (; e < candidates.size() && candidates[e].mask == candidates[k].mask &&
-           candidates[e].fire == candidates[k].fire;
-         ++e) {
-      if (candidates[e].cost < best) {
-        best = candidates[e].cost;
-        kept.push_back(candidates[e]);
-      }
-    }
-    k = e;
-  }
-  return kept;
-}
-
-// Every way to extend `layer` (labels stored from index `offset` in UavSets::labels) by one
-// fire the evaluator's next_task() finds feasible (reached strictly before its deadline).
-std::vector<Label> extend(const Scenario& s, int uav, const std::vector<Label>& layer,
-                          std::size_t offset, Budget& budget) {
-  const int n = s.num_fires();
-  std::vector<Label> next;
-  for (std::size_t k = 0; k < layer.size(); ++k) {
-    const Label& l = layer[k];
-    for (int j = 0; j < n; ++j) {
-      if (l.mask >> j & 1u) continue;
-      const TaskStep task = next_task(s, uav, RouteState{l.fire, l.done}, j);
-      if (!task.feasible) continue;
-      next.push_back({l.mask | Mask{1} << j, j, l.cost + task.quench, task.start + task.quench,
-                      static_cast<std::int32_t>(offset + k)});
-    }
-    if (static_cast<std::int64_t>(next.size()) > budget.limits().max_candidates)
-      throw OutOfReach{"one UAV has more than " + std::to_string(budget.limits().max_candidates) +
-                       " partial routes of one length"};
-  }
-  budget.charge(static_cast<std::int64_t>(layer.size()) * n);
-  return next;
+// Step 1 (set_dp.hpp) over every fire of the scenario: bit j of a set is fire j.
+std::vector<int> all_fires(const Scenario& s) {
+  std::vector<int> fires(s.num_fires());
+  std::iota(fires.begin(), fires.end(), 0);
+  return fires;
 }
 
 UavSets single_uav_sets(const Scenario& s, int uav, Budget& budget, std::int64_t& labels_total) {
-  UavSets out;
-  std::vector<Label> layer;
-  for (int j = 0; j < s.num_fires(); ++j) {
-    const TaskStep task = next_task(s, uav, route_start(s, uav), j);
-    if (task.feasible)
-      layer.push_back({Mask{1} << j, j, task.quench, task.start + task.quench, -1});
-  }
-  std::vector<std::pair<Mask, std::int32_t>> best;  // (mask, label) per set, filled per layer
-  while (!layer.empty()) {
-    layer = pareto_filter(layer);
-    const std::size_t offset = out.labels.size();
-    labels_total += static_cast<std::int64_t>(layer.size());
-    if (labels_total > budget.limits().max_labels)
-      throw OutOfReach{"more than " + std::to_string(budget.limits().max_labels) +
-                       " Pareto labels"};
-    out.labels.insert(out.labels.end(), layer.begin(), layer.end());
-    for (std::size_t k = 0; k < layer.size(); ++k) {
-      const auto index = static_cast<std::int32_t>(offset + k);
-      if (best.empty() || best.back().first != layer[k].mask)
-        best.emplace_back(layer[k].mask, index);
-      else if (layer[k].cost < out.labels[best.back().second].cost)
-        best.back().second = index;
-    }
-    layer = extend(s, uav, layer, offset, budget);
-  }
-  std::sort(best.begin(), best.end());
-  for (const auto& [mask, index] : best) {
-    out.masks.push_back(mask);
-    out.cost.push_back(out.labels[index].cost);
-    out.label.push_back(index);
-  }
-  return out;
-}
-
-Route route_of(const UavSets& sets, Mask mask) {
-  if (mask == 0) return {};
-  const auto it = std::lower_bound(sets.masks.begin(), sets.masks.end(), mask);
-  Route route;
-  for (std::int32_t l = sets.label[it - sets.masks.begin()]; l >= 0; l = sets.labels[l].parent)
-    route.push_back(sets.labels[l].fire);
-  std::reverse(route.begin(), route.end());
-  return route;
-}
-
-// ---- Step 2: groups of UAVs -----------------------------------------------------------------
-
-// Exact-set table of a group: cost[S] = least cost of the group's UAVs serving exactly S
-// (inf if impossible), with, per member, the set it takes (to rebuild the routes).
-struct GroupTable {
-  std::vector<int> uavs;
-  std::vector<double> cost;
-  std::vector<std::vector<Mask>> choice;  // choice[k][S]: member k's set in the best way to get S
-};
-
-// Adds UAV `uav` to the group: new[S ∪ T] = min(old[S] + f(T)) over disjoint S, T (T may be
-// empty). For each S it either scans the list of T or probes the 2^(n−|S|) subsets of the
-// complement in a dense copy of f, whichever is shorter.
-void add_member(GroupTable& g, int uav, const UavSets& sets, int n, Budget& budget) {
-  const Mask full = n == 32 ? ~Mask{0} : (Mask{1} << n) - 1;
-  std::vector<double> dense_f(std::size_t{1} << n, kInf);
-  for (std::size_t k = 0; k < sets.masks.size(); ++k) dense_f[sets.masks[k]] = sets.cost[k];
-
-  std::vector<Mask> support;
-  for (Mask S = 0; S <= full; ++S) {
-    if (g.cost[S] < kInf) support.push_back(S);
-    if (S == full) break;
-  }
-  std::vector<double> next = g.cost;  // the new UAV serving nothing
-  std::vector<Mask> choice(std::size_t{1} << n, 0);
-  auto relax = [&](Mask S, Mask T, double c) {
-    if (c < next[S | T]) {
-      next[S | T] = c;
-      choice[S | T] = T;
-    }
-  };
-  const auto list_size = static_cast<std::int64_t>(sets.masks.size());
-  for (const Mask S : support) {
-    const double base = g.cost[S];
-    const Mask rest = full & ~S;
-    const std::int64_t subsets = std::int64_t{1} << std::popcount(rest);
-    if (subsets < list_size) {
-      for (Mask T = rest; T != 0; T = (T - 1) & rest)
-        if (dense_f[T] < kInf) relax(S, T, base + dense_f[T]);
-      budget.charge(subsets);
-    } else {
-      for (std::size_t k = 0; k < sets.masks.size(); ++k)
-        if ((sets.masks[k] & S) == 0) relax(S, sets.masks[k], base + sets.cost[k]);
-      budget.charge(list_size);
-    }
-  }
-  g.uavs.push_back(uav);
-  g.cost = std::move(next);
-  g.choice.push_back(std::move(choice));
-}
-
-GroupTable group_table(const std::vector<UavSets>& all, int first, int last, int n,
-                       Budget& budget) {
-  GroupTable g;
-  g.cost.assign(std::size_t{1} << n, kInf);
-  g.cost[0] = 0;
-  for (int i = first; i < last; ++i) add_member(g, i, all[i], n, budget);
-  return g;
-}
-
-// The group's sets, member by member, that make up exactly `S`.
-std::vector<Mask> split_group(const GroupTable& g, Mask S) {
-  std::vector<Mask> parts(g.uavs.size(), 0);
-  for (std::size_t k = g.uavs.size(); k-- > 0;) {
-    parts[k] = g.choice[k][S];
-    S &= ~parts[k];
-  }
-  return parts;
-}
-
-// "Best subset" table: for every S, the subset B ⊆ S the group can serve exactly with the most
-// fires, then the least cost. The empty set (0 fires, cost 0) always qualifies.
-struct BestSubset {
-  std::vector<std::int8_t> count;
-  std::vector<double> cost;
-  std::vector<Mask> subset;
-};
-
-bool better(int count_a, double cost_a, int count_b, double cost_b) {
-  return count_a != count_b ? count_a > count_b : cost_a < cost_b;
-}
-
-BestSubset best_subset(const GroupTable& g, int n, Budget& budget) {
-  const std::size_t size = std::size_t{1} << n;
-  BestSubset b{std::vector<std::int8_t>(size, 0), std::vector<double>(size, 0.0),
-               std::vector<Mask>(size, 0)};
-  for (std::size_t S = 0; S < size; ++S) {
-    if (g.cost[S] == kInf) continue;
-    b.count[S] = static_cast<std::int8_t>(std::popcount(static_cast<Mask>(S)));
-    b.cost[S] = g.cost[S];
-    b.subset[S] = static_cast<Mask>(S);
-  }
-  // Subset-min transform, one fire at a time: after fire k, entry S holds the best over the
-  // subsets of S that differ from S only in fires 0..k.
-  for (int k = 0; k < n; ++k) {
-    const std::size_t bit = std::size_t{1} << k;
-    for (std::size_t S = 0; S < size; ++S) {
-      if (!(S & bit)) continue;
-      const std::size_t from = S ^ bit;
-      if (better(b.count[from], b.cost[from], b.count[S], b.cost[S])) {
-        b.count[S] = b.count[from];
-        b.cost[S] = b.cost[from];
-        b.subset[S] = b.subset[from];
-      }
-    }
-    budget.charge(static_cast<std::int64_t>(size));
-  }
-  return b;
-}
-
-// ---- Step 3: the last UAV against the two groups --------------------------------------------
-
-struct Plan {
-  int served = -1;  // -1: none yet
-  double cost = kInf;
-  std::vector<Mask> sets;  // one per UAV
-};
-
-// `incumbent`: a plan already known (served, cost); only strictly better plans are searched for,
-// which lets the count bound below skip options from the start. Plan::served stays -1 when
-// nothing beats it.
-Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const GroupTable& gb, int n,
-               const Objective& incumbent, Budget& budget) {
-  const int m = static_cast<int>(all.size());
-  const Mask full = (Mask{1} << n) - 1;
-  const BestSubset a = best_subset(ga, n, budget), b = best_subset(gb, n, budget);
-
-  // The last UAV's options, the empty set included; most fires first, so a good plan is found
-  // early and the count bound below prunes the rest.
-  struct Option {
-    Mask mask;
-    double cost;
-  };
-  std::vector<Option> options{{0, 0.0}};
-  const UavSets& last = all[m - 1];
-  for (std::size_t k = 0; k < last.masks.size(); ++k)
-    options.push_back({last.masks[k], last.cost[k]});
-  std::stable_sort(options.begin(), options.end(), [](const Option& x, const Option& y) {
-    const int cx = std::popcount(x.mask), cy = std::popcount(y.mask);
-    return cx != cy ? cx > cy : x.cost < y.cost;
-  });
-
-  int best_served = n - incumbent.infeasible;
-  double best_cost = incumbent.total_quench;
-  bool found = false;
-  Mask best_t = 0, best_x = 0, best_rest = 0;
-  for (const Option& o : options) {
-    const Mask rest = full & ~o.mask;
-    const int t_count = std::popcount(o.mask);
-    // Upper bound on fires served: each group alone serves at most its best count within rest.
-    const int bound = t_count + a.count[rest] + b.count[rest];
-    if (bound < best_served || (bound == best_served && o.cost >= best_cost)) continue;
-    // The hot loop: counts first (1-byte tables that stay in cache), costs only for candidates.
-    for (Mask X = rest;; X = (X - 1) & rest) {
-      const Mask Y = rest ^ X;
-      const int served = t_count + a.count[X] + b.count[Y];
-      if (served >= best_served) {
-        const double cost = o.cost + a.cost[X] + b.cost[Y];
-        if (served > best_served || cost < best_cost) {
-          best_served = served;
-          best_cost = cost;
-          found = true;
-          best_t = o.mask;
-          best_x = X;
-          best_rest = rest;
-        }
-      }
-      if (X == 0) break;
-    }
-    budget.charge(std::int64_t{1} << std::popcount(rest));
-  }
-
-  Plan plan;
-  if (!found) return plan;
-  plan.served = best_served;
-  plan.cost = best_cost;
-  const std::vector<Mask> parts_a = split_group(ga, a.subset[best_x]);
-  const std::vector<Mask> parts_b = split_group(gb, b.subset[best_rest & ~best_x]);
-  plan.sets.insert(plan.sets.end(), parts_a.begin(), parts_a.end());
-  plan.sets.insert(plan.sets.end(), parts_b.begin(), parts_b.end());
-  plan.sets.push_back(best_t);
-  return plan;
+  return set_dp::single_uav_sets(s, uav, all_fires(s), budget, labels_total);
 }
 
 // The greedy plan as a packing: each UAV's served fires (those its route reaches in time; the
@@ -402,18 +86,6 @@ bool use_program(const ExactLimits& limits) {
       return true;
     default: return exact_detail::packing_available();
   }
-}
-
-// Steps 2–3 by the dense group tables: the plan strictly better than `incumbent`, or
-// Plan::served = -1 when there is none.
-Plan combine_by_tables(const std::vector<UavSets>& all, int n, const Objective& incumbent,
-                       Budget& budget) {
-  const int m = static_cast<int>(all.size());
-  // UAVs 0..m−2 are split into two groups of (nearly) equal size; the last UAV is kept sparse.
-  const int split = m / 2;
-  const GroupTable ga = group_table(all, 0, split, n, budget);
-  const GroupTable gb = group_table(all, split, m - 1, n, budget);
-  return best_plan(all, ga, gb, n, incumbent, budget);
 }
 
 // Step 3 as an integer program over the per-UAV sets (docs/exact.md): always returns a plan,

@@ -1,0 +1,298 @@
+// The set DP of set_dp.hpp. Proofs (feasible fires only, Pareto dominance): exact.cpp.
+#include "set_dp.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <utility>
+
+namespace garst::set_dp {
+
+void Budget::check_clock() const {
+  if (clock_.expired())
+    throw OutOfReach{clock_.interrupted() ? "interrupted" : "time limit reached", true};
+}
+
+void Budget::charge(std::int64_t steps) {
+  work_ += steps;
+  if (work_ > limits_.max_work)
+    throw OutOfReach{"needs more than " + std::to_string(limits_.max_work) + " steps"};
+  if ((work_ >> 22) != last_check_) {
+    last_check_ = work_ >> 22;
+    check_clock();
+  }
+}
+
+namespace {
+
+// Sorted by (mask, fire, done, cost), the Pareto labels of each (mask, fire) group are those with
+// a cost strictly below every earlier one in the group (earlier ones finish no later).
+std::vector<Label> pareto_filter(std::vector<Label>& candidates) {
+  std::sort(candidates.begin(), candidates.end(), [](const Label& a, const Label& b) {
+    if (a.mask != b.mask) return a.mask < b.mask;
+    if (a.fire != b.fire) return a.fire < b.fire;
+    if (a.done != b.done) return a.done < b.done;
+    return a.cost < b.cost;
+  });
+  std::vector<Label> kept;
+  for (std::size_t k = 0; k < candidates.size();) {
+    double best = kInf;
+    std::size_t e = k;
+    for (; e < candidates.size() && candidates[e].mask == candidates[k].mask &&
+           candidates[e].fire == candidates[k].fire;
+         ++e) {
+      if (candidates[e].cost < best) {
+        best = candidates[e].cost;
+        kept.push_back(candidates[e]);
+      }
+    }
+    k = e;
+  }
+  return kept;
+}
+
+// Every way to extend `layer` (labels stored from index `offset` in UavSets::labels) by one
+// candidate fire the evaluator's next_task() finds feasible (reached strictly before its
+// deadline).
+std::vector<Label> extend(const Scenario& s, int uav, std::span<const int> fires,
+                          const std::vector<Label>& layer, std::size_t offset, Budget& budget) {
+  const auto bits = static_cast<int>(fires.size());
+  std::vector<Label> next;
+  for (std::size_t k = 0; k < layer.size(); ++k) {
+    const Label& l = layer[k];
+    for (int b = 0; b < bits; ++b) {
+      if (l.mask >> b & 1u) continue;
+      const int j = fires[b];
+      const TaskStep task = next_task(s, uav, RouteState{l.fire, l.done}, j);
+      if (!task.feasible) continue;
+      next.push_back({l.mask | Mask{1} << b, j, l.cost + task.quench, task.start + task.quench,
+                      static_cast<std::int32_t>(offset + k)});
+    }
+    if (static_cast<std::int64_t>(next.size()) > budget.limits().max_candidates)
+      throw OutOfReach{"one UAV has more than " + std::to_string(budget.limits().max_candidates) +
+                       " partial routes of one length"};
+  }
+  budget.charge(static_cast<std::int64_t>(layer.size()) * bits);
+  return next;
+}
+
+}  // namespace
+
+UavSets single_uav_sets(const Scenario& s, int uav, std::span<const int> fires, Budget& budget,
+                        std::int64_t& labels_total) {
+  UavSets out;
+  std::vector<Label> layer;
+  for (std::size_t b = 0; b < fires.size(); ++b) {
+    const TaskStep task = next_task(s, uav, route_start(s, uav), fires[b]);
+    if (task.feasible)
+      layer.push_back({Mask{1} << b, fires[b], task.quench, task.start + task.quench, -1});
+  }
+  std::vector<std::pair<Mask, std::int32_t>> best;  // (mask, label) per set, filled per layer
+  while (!layer.empty()) {
+    layer = pareto_filter(layer);
+    const std::size_t offset = out.labels.size();
+    labels_total += static_cast<std::int64_t>(layer.size());
+    if (labels_total > budget.limits().max_labels)
+      throw OutOfReach{"more than " + std::to_string(budget.limits().max_labels) +
+                       " Pareto labels"};
+    out.labels.insert(out.labels.end(), layer.begin(), layer.end());
+    for (std::size_t k = 0; k < layer.size(); ++k) {
+      const auto index = static_cast<std::int32_t>(offset + k);
+      if (best.empty() || best.back().first != layer[k].mask)
+        best.emplace_back(layer[k].mask, index);
+      else if (layer[k].cost < out.labels[best.back().second].cost)
+        best.back().second = index;
+    }
+    layer = extend(s, uav, fires, layer, offset, budget);
+  }
+  std::sort(best.begin(), best.end());
+  for (const auto& [mask, index] : best) {
+    out.masks.push_back(mask);
+    out.cost.push_back(out.labels[index].cost);
+    out.label.push_back(index);
+  }
+  return out;
+}
+
+Route route_of(const UavSets& sets, Mask mask) {
+  if (mask == 0) return {};
+  const auto it = std::lower_bound(sets.masks.begin(), sets.masks.end(), mask);
+  Route route;
+  for (std::int32_t l = sets.label[it - sets.masks.begin()]; l >= 0; l = sets.labels[l].parent)
+    route.push_back(sets.labels[l].fire);
+  std::reverse(route.begin(), route.end());
+  return route;
+}
+
+// For each S it either scans the list of T or probes the 2^(bits−|S|) subsets of the complement
+// in a dense copy of f, whichever is shorter.
+void add_member(GroupTable& g, int uav, const UavSets& sets, int bits, Budget& budget) {
+  const Mask full = bits == 32 ? ~Mask{0} : (Mask{1} << bits) - 1;
+  std::vector<double> dense_f(std::size_t{1} << bits, kInf);
+  for (std::size_t k = 0; k < sets.masks.size(); ++k) dense_f[sets.masks[k]] = sets.cost[k];
+
+  std::vector<Mask> support;
+  for (Mask S = 0; S <= full; ++S) {
+    if (g.cost[S] < kInf) support.push_back(S);
+    if (S == full) break;
+  }
+  std::vector<double> next = g.cost;  // the new UAV serving nothing
+  std::vector<Mask> choice(std::size_t{1} << bits, 0);
+  auto relax = [&](Mask S, Mask T, double c) {
+    if (c < next[S | T]) {
+      next[S | T] = c;
+      choice[S | T] = T;
+    }
+  };
+  const auto list_size = static_cast<std::int64_t>(sets.masks.size());
+  for (const Mask S : support) {
+    const double base = g.cost[S];
+    const Mask rest = full & ~S;
+    const std::int64_t subsets = std::int64_t{1} << std::popcount(rest);
+    if (subsets < list_size) {
+      for (Mask T = rest; T != 0; T = (T - 1) & rest)
+        if (dense_f[T] < kInf) relax(S, T, base + dense_f[T]);
+      budget.charge(subsets);
+    } else {
+      for (std::size_t k = 0; k < sets.masks.size(); ++k)
+        if ((sets.masks[k] & S) == 0) relax(S, sets.masks[k], base + sets.cost[k]);
+      budget.charge(list_size);
+    }
+  }
+  g.uavs.push_back(uav);
+  g.cost = std::move(next);
+  g.choice.push_back(std::move(choice));
+}
+
+GroupTable group_table(const std::vector<UavSets>& all, int first, int last, int bits,
+                       Budget& budget) {
+  GroupTable g;
+  g.cost.assign(std::size_t{1} << bits, kInf);
+  g.cost[0] = 0;
+  for (int i = first; i < last; ++i) add_member(g, i, all[i], bits, budget);
+  return g;
+}
+
+std::vector<Mask> split_group(const GroupTable& g, Mask S) {
+  std::vector<Mask> parts(g.uavs.size(), 0);
+  for (std::size_t k = g.uavs.size(); k-- > 0;) {
+    parts[k] = g.choice[k][S];
+    S &= ~parts[k];
+  }
+  return parts;
+}
+
+bool better(int count_a, double cost_a, int count_b, double cost_b) {
+  return count_a != count_b ? count_a > count_b : cost_a < cost_b;
+}
+
+BestSubset best_subset(const GroupTable& g, int bits, Budget& budget) {
+  const std::size_t size = std::size_t{1} << bits;
+  BestSubset b{std::vector<std::int8_t>(size, 0), std::vector<double>(size, 0.0),
+               std::vector<Mask>(size, 0)};
+  for (std::size_t S = 0; S < size; ++S) {
+    if (g.cost[S] == kInf) continue;
+    b.count[S] = static_cast<std::int8_t>(std::popcount(static_cast<Mask>(S)));
+    b.cost[S] = g.cost[S];
+    b.subset[S] = static_cast<Mask>(S);
+  }
+  // Subset-min transform, one fire at a time: after fire k, entry S holds the best over the
+  // subsets of S that differ from S only in fires 0..k.
+  for (int k = 0; k < bits; ++k) {
+    const std::size_t bit = std::size_t{1} << k;
+    for (std::size_t S = 0; S < size; ++S) {
+      if (!(S & bit)) continue;
+      const std::size_t from = S ^ bit;
+      if (better(b.count[from], b.cost[from], b.count[S], b.cost[S])) {
+        b.count[S] = b.count[from];
+        b.cost[S] = b.cost[from];
+        b.subset[S] = b.subset[from];
+      }
+    }
+    budget.charge(static_cast<std::int64_t>(size));
+  }
+  return b;
+}
+
+namespace {
+
+// `incumbent`: a plan already known (served, cost); only strictly better plans are searched for,
+// which lets the count bound below skip options from the start. Plan::served stays -1 when
+// nothing beats it.
+Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const GroupTable& gb, int n,
+               const Objective& incumbent, Budget& budget) {
+  const int m = static_cast<int>(all.size());
+  const Mask full = (Mask{1} << n) - 1;
+  const BestSubset a = best_subset(ga, n, budget), b = best_subset(gb, n, budget);
+
+  // The last UAV's options, the empty set included; most fires first, so a good plan is found
+  // early and the count bound below prunes the rest.
+  struct Option {
+    Mask mask;
+    double cost;
+  };
+  std::vector<Option> options{{0, 0.0}};
+  const UavSets& last = all[m - 1];
+  for (std::size_t k = 0; k < last.masks.size(); ++k)
+    options.push_back({last.masks[k], last.cost[k]});
+  std::stable_sort(options.begin(), options.end(), [](const Option& x, const Option& y) {
+    const int cx = std::popcount(x.mask), cy = std::popcount(y.mask);
+    return cx != cy ? cx > cy : x.cost < y.cost;
+  });
+
+  int best_served = n - incumbent.infeasible;
+  double best_cost = incumbent.total_quench;
+  bool found = false;
+  Mask best_t = 0, best_x = 0, best_rest = 0;
+  for (const Option& o : options) {
+    const Mask rest = full & ~o.mask;
+    const int t_count = std::popcount(o.mask);
+    // Upper bound on fires served: each group alone serves at most its best count within rest.
+    const int bound = t_count + a.count[rest] + b.count[rest];
+    if (bound < best_served || (bound == best_served && o.cost >= best_cost)) continue;
+    // The hot loop: counts first (1-byte tables that stay in cache), costs only for candidates.
+    for (Mask X = rest;; X = (X - 1) & rest) {
+      const Mask Y = rest ^ X;
+      const int served = t_count + a.count[X] + b.count[Y];
+      if (served >= best_served) {
+        const double cost = o.cost + a.cost[X] + b.cost[Y];
+        if (served > best_served || cost < best_cost) {
+          best_served = served;
+          best_cost = cost;
+          found = true;
+          best_t = o.mask;
+          best_x = X;
+          best_rest = rest;
+        }
+      }
+      if (X == 0) break;
+    }
+    budget.charge(std::int64_t{1} << std::popcount(rest));
+  }
+
+  Plan plan;
+  if (!found) return plan;
+  plan.served = best_served;
+  plan.cost = best_cost;
+  const std::vector<Mask> parts_a = split_group(ga, a.subset[best_x]);
+  const std::vector<Mask> parts_b = split_group(gb, b.subset[best_rest & ~best_x]);
+  plan.sets.insert(plan.sets.end(), parts_a.begin(), parts_a.end());
+  plan.sets.insert(plan.sets.end(), parts_b.begin(), parts_b.end());
+  plan.sets.push_back(best_t);
+  return plan;
+}
+
+}  // namespace
+
+// Steps 2–3 by the dense group tables: the plan strictly better than `incumbent`, or
+// Plan::served = -1 when there is none.
+Plan combine_by_tables(const std::vector<UavSets>& all, int n, const Objective& incumbent,
+                       Budget& budget) {
+  const int m = static_cast<int>(all.size());
+  // UAVs 0..m−2 are split into two groups of (nearly) equal size; the last UAV is kept sparse.
+  const int split = m / 2;
+  const GroupTable ga = group_table(all, 0, split, n, budget);
+  const GroupTable gb = group_table(all, split, m - 1, n, budget);
+  return best_plan(all, ga, gb, n, incumbent, budget);
+}
+
+}  // namespace garst::set_dp

@@ -1,0 +1,124 @@
+// The set dynamic programme shared by solver `exact` (over all fires, docs/exact.md#method) and
+// memetic's route-group re-optimisation (over the fires of a few routes and the unserved fires
+// near them, docs/memetic.md#route-group-re-optimisation). Internal to src/solvers.
+//
+// Step 1, one UAV: over a list of candidate fires, a label DP over (served set S, last fire j)
+// keeping the Pareto labels (cost, completion) gives f_i(S), the least quench time of UAV i
+// serving exactly S with every task feasible (why Pareto dominance is safe: exact.cpp).
+// Step 2, a group of UAVs: the dense exact-set table cost[S] = least cost of the group serving
+// exactly S, with each member's share to rebuild the routes.
+//
+// Bit k of a set (Mask) is the k-th candidate fire; a label's `fire` is the scenario's index.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "garst/model/scenario.hpp"
+#include "garst/schedule/evaluator.hpp"
+#include "garst/solvers/exact.hpp"
+#include "garst/util/stopwatch.hpp"
+
+namespace garst::set_dp {
+
+using Mask = std::uint32_t;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Thrown when a limit is reached: exact turns it into InputError or a best-so-far answer,
+// memetic skips the group.
+struct OutOfReach {
+  std::string reason;
+  bool by_clock = false;  // the time limit, not a size limit, stopped the DP
+};
+
+// The work limits of ExactLimits and a clock, checked as the DP goes.
+class Budget {
+ public:
+  Budget(const ExactLimits& limits, Stopwatch clock) : limits_(limits), clock_(clock) {}
+  const Stopwatch& clock() const { return clock_; }
+  const ExactLimits& limits() const { return limits_; }
+  std::int64_t work() const { return work_; }
+
+  // Throws if the clock has run out (charge() checks it only every 2^22 steps).
+  void check_clock() const;
+  // Counts `steps` elementary steps; checks the clock about every 2^22 steps.
+  void charge(std::int64_t steps);
+
+ private:
+  ExactLimits limits_;
+  Stopwatch clock_;
+  std::int64_t work_ = 0, last_check_ = 0;
+};
+
+struct Label {
+  Mask mask;
+  int fire;             // last fire served (scenario index)
+  double cost;          // total quench time so far (summed in route order, as the evaluator does)
+  double done;          // completion time of the last task
+  std::int32_t parent;  // index of the label this one extends, -1 for the first task
+};
+
+struct UavSets {
+  std::vector<Label> labels;        // every kept label, layer after layer
+  std::vector<Mask> masks;          // the non-empty sets this UAV can serve, sorted
+  std::vector<double> cost;         // f_i(mask)
+  std::vector<std::int32_t> label;  // a label realising f_i(mask)
+};
+
+// Step 1 for UAV `uav` over `fires` (at most 32; bit k = fires[k]), starting where the UAV's
+// route starts. `labels_total` accumulates the labels kept (ExactLimits::max_labels bounds it).
+UavSets single_uav_sets(const Scenario& s, int uav, std::span<const int> fires, Budget& budget,
+                        std::int64_t& labels_total);
+
+// The route (scenario fire indices, in service order) that realises f(mask); empty for mask 0.
+Route route_of(const UavSets& sets, Mask mask);
+
+// Exact-set table of a group over `bits` candidate fires: cost[S] = least cost of the group's
+// UAVs serving exactly S (inf if impossible), with, per member, the set it takes.
+struct GroupTable {
+  std::vector<int> uavs;
+  std::vector<double> cost;
+  std::vector<std::vector<Mask>> choice;  // choice[k][S]: member k's set in the best way to get S
+};
+
+// Adds UAV `uav` (its sets `sets`) to the group: new[S ∪ T] = min(old[S] + f(T)) over disjoint
+// S, T (T may be empty).
+void add_member(GroupTable& g, int uav, const UavSets& sets, int bits, Budget& budget);
+
+// The table of UAVs first..last−1 (their sets all[first..last−1]).
+GroupTable group_table(const std::vector<UavSets>& all, int first, int last, int bits,
+                       Budget& budget);
+
+// The group's sets, member by member, that make up exactly `S`.
+std::vector<Mask> split_group(const GroupTable& g, Mask S);
+
+// "Best subset" table of a group: for every S, the subset B ⊆ S the group can serve exactly with
+// the most fires, then the least cost. The empty set (0 fires, cost 0) always qualifies.
+struct BestSubset {
+  std::vector<std::int8_t> count;
+  std::vector<double> cost;
+  std::vector<Mask> subset;
+};
+BestSubset best_subset(const GroupTable& g, int bits, Budget& budget);
+
+// (count_a, cost_a) is better than (count_b, cost_b): more fires, then less cost.
+bool better(int count_a, double cost_a, int count_b, double cost_b);
+
+// A choice of one set per UAV of `all` (0 = serves nothing), with its served count and cost.
+struct Plan {
+  int served = -1;  // -1: none yet
+  double cost = kInf;
+  std::vector<Mask> sets;  // one per UAV
+};
+
+// Steps 2–3 of exact by the dense tables, for the UAVs whose sets are `all` over `bits` fires:
+// the plan that serves more fires than `incumbent` (infeasible = bits − served) or as many at
+// less cost, found by splitting all but the last UAV into two groups and trying every set of the
+// last one against the best split of the rest; Plan::served = −1 when nothing beats it.
+Plan combine_by_tables(const std::vector<UavSets>& all, int bits, const Objective& incumbent,
+                       Budget& budget);
+
+}  // namespace garst::set_dp
