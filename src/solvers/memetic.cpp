@@ -5,6 +5,7 @@
 #include <ctime>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "garst/search/local_search.hpp"
@@ -12,6 +13,7 @@
 #include "garst/solvers/budget.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/memetic_chain.hpp"
+#include "garst/solvers/memetic_regroup.hpp"
 #include "garst/solvers/warm_start.hpp"
 #include "garst/util/worker_pool.hpp"
 
@@ -160,6 +162,7 @@ class Memetic {
         population_(s.num_fires()),
         neighbours_(search::granular_neighbours(s, std::min(params.granular_k, s.num_fires() - 1),
                                                 std::min(params.granular_uavs, s.num_uavs()))),
+        groups_(s, neighbours_, {params.regroup_uavs, params.regroup_fires, params.regroup_labels}),
         pool_(worker_count(s, options, params)),
         clock_(solve_clock(options)) {
     for (int t = 0; t < pool_.size(); ++t)
@@ -199,6 +202,7 @@ class Memetic {
   void improve(std::vector<Job>& jobs, bool check_time = false);
   void improve_one(search::LocalSearch& worker, Job& job) const;
   void admit(Job& job, bool count_as_child);
+  void regroup_best();
   void select_survivors();
   void adapt_penalty();
   void report_progress();
@@ -209,6 +213,7 @@ class Memetic {
   const MemeticParams& params_;
   Population population_;
   search::Neighbours neighbours_;
+  RouteGroups groups_;
   // One LocalSearch per pool worker (workers_[w] for worker w), each on its own cache lines:
   // side by side in one vector, one worker's move counter shared a line with the next
   // worker's read-mostly fields (false sharing).
@@ -221,6 +226,7 @@ class Memetic {
   Stopwatch clock_;
 
   Individual best_;
+  std::optional<Objective> regrouped_;  // the best's objective when regroup_best() last ran
   double penalty_ = 1;
   int best_infeasible_at_batch_ = 0;  // the best's infeasible count when the batch began
   std::int64_t iterations_ = 0, since_best_ = 0, since_restart_ = 0;
@@ -382,6 +388,30 @@ void Memetic::admit(Job& job, bool count_as_child) {
   population_.add({std::move(job.routes), job.objective, pair_keys(job.routes, s_.num_fires())});
 }
 
+// The best plan, re-optimised a group of routes at a time by the set DP of `exact`
+// (docs/memetic.md#route-group-re-optimisation) and then by the lexicographic local search,
+// joins the population when that made it better. Once per new best (the DP costs milliseconds
+// per group, too much for every child), on the calling thread, so the plan does not depend on
+// the thread count. The re-optimised plan counts as a plan searched.
+void Memetic::regroup_best() {
+  if (params_.regroup_uavs <= 0 || out_of_time() || jobs_within_budget(1) < 1) return;
+  // Aimed at the count: with every fire served, the local search alone finds the optima
+  // (docs/solvers.md), and the DP over loose deadlines is the costliest (many feasible sets).
+  if (best_.objective.infeasible == 0) return;
+  if (regrouped_ && !(best_.objective < *regrouped_)) return;
+  regrouped_ = best_.objective;
+  Job job = make_job(best_.routes, rng_.child_seed(), false);
+  job.done = true;
+  job.original = job.routes;
+  job.before = best_.objective;
+  if (groups_.improve(job.routes, options_.evaluation.policy, clock_) == 0) return;
+  Rng rng(job.seed);
+  workers_[0]->search.run(job.routes, rng, INFINITY, &clock_);
+  job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
+  admit(job, false);
+  regrouped_ = best_.objective;
+}
+
 void Memetic::select_survivors() {
   while (population_.size() > params_.population) {
     int worst = population_.find_clone();
@@ -447,6 +477,7 @@ void Memetic::start_population(const Routes* warm_start) {
   improve(jobs, true);
   for (auto& job : jobs)
     if (job.done) admit(job, false);
+  regroup_best();
   report_progress();
 }
 
@@ -488,6 +519,7 @@ SolveResult Memetic::run() {
     improve(jobs, true);
     for (auto& job : jobs)
       if (job.done) admit(job, true);
+    regroup_best();
     if (population_.size() >= params_.population + params_.generation) select_survivors();
     adapt_penalty();
     report_progress();
@@ -545,7 +577,13 @@ const OptionTable<MemeticParams>& MemeticSolver::option_table() {
           .add("chain_branching", &P::chain_branching, 1, 100,
                "ejection chains: links followed from each fire")
           .add("chain_insertions", &P::chain_insertions, 1, 1e12,
-               "ejection chains: insertions tried per searched plan, over all its chains");
+               "ejection chains: insertions tried per searched plan, over all its chains")
+          .add("regroup_uavs", &P::regroup_uavs, 0, 100,
+               "route groups re-optimised exactly on each new best: UAVs per group (0 = none)")
+          .add("regroup_fires", &P::regroup_fires, 1, RouteGroups::kMaxFires,
+               "route groups: candidate fires per group (its routes' and the nearest unserved)")
+          .add("regroup_labels", &P::regroup_labels, 1, 1e12,
+               "route groups: Pareto labels per group, past which the group is skipped");
   return table;
 }
 

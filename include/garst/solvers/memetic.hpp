@@ -35,6 +35,9 @@ struct MemeticParams {
   int chain_depth = 6;                    // ejection chains: fires placed by one chain (0 = none)
   int chain_branching = 3;                // ejection chains: links followed from each fire
   std::int64_t chain_insertions = 20000;  // ejection chains: insertions tried per plan
+  int regroup_uavs = 5;                   // route groups re-optimised exactly (0 = none)
+  int regroup_fires = 18;                 // route groups: candidate fires per group
+  std::int64_t regroup_labels = 100000;   // route groups: Pareto labels per group
   double progress_every_s = 2.0;
   std::vector<BatchTiming>* timings = nullptr;  // if set, every batch's job times are appended
 };
