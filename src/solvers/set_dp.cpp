@@ -123,8 +123,19 @@ Route route_of(const UavSets& sets, Mask mask) {
   return route;
 }
 
-// For each S it either scans the list of T or probes the 2^(bits−|S|) subsets of the complement
-// in a dense copy of f, whichever is shorter.
+namespace {
+
+// Exact-set table of a group over `bits` candidate fires: cost[S] = least cost of the group's
+// UAVs serving exactly S (inf if impossible), with, per member, the set it takes.
+struct GroupTable {
+  std::vector<int> uavs;
+  std::vector<double> cost;
+  std::vector<std::vector<Mask>> choice;  // choice[k][S]: member k's set in the best way to get S
+};
+
+// Adds UAV `uav` (its sets `sets`) to the group: new[S ∪ T] = min(old[S] + f(T)) over disjoint
+// S, T (T may be empty). For each S it either scans the list of T or probes the 2^(bits−|S|)
+// subsets of the complement in a dense copy of f, whichever is shorter.
 void add_member(GroupTable& g, int uav, const UavSets& sets, int bits, Budget& budget) {
   const Mask full = bits == 32 ? ~Mask{0} : (Mask{1} << bits) - 1;
   std::vector<double> dense_f(std::size_t{1} << bits, kInf);
@@ -163,6 +174,7 @@ void add_member(GroupTable& g, int uav, const UavSets& sets, int bits, Budget& b
   g.choice.push_back(std::move(choice));
 }
 
+// The table of UAVs first..last−1 (their sets all[first..last−1]).
 GroupTable group_table(const std::vector<UavSets>& all, int first, int last, int bits,
                        Budget& budget) {
   GroupTable g;
@@ -172,6 +184,7 @@ GroupTable group_table(const std::vector<UavSets>& all, int first, int last, int
   return g;
 }
 
+// The group's sets, member by member, that make up exactly `S`.
 std::vector<Mask> split_group(const GroupTable& g, Mask S) {
   std::vector<Mask> parts(g.uavs.size(), 0);
   for (std::size_t k = g.uavs.size(); k-- > 0;) {
@@ -181,10 +194,19 @@ std::vector<Mask> split_group(const GroupTable& g, Mask S) {
   return parts;
 }
 
+// "Best subset" table of a group: for every S, the subset B ⊆ S the group can serve exactly with
+// the most fires, then the least cost. The empty set (0 fires, cost 0) always qualifies.
+struct BestSubset {
+  std::vector<std::int8_t> count;
+  std::vector<double> cost;
+  std::vector<Mask> subset;
+};
+// (count_a, cost_a) is better than (count_b, cost_b): more fires, then less cost.
 bool better(int count_a, double cost_a, int count_b, double cost_b) {
   return count_a != count_b ? count_a > count_b : cost_a < cost_b;
 }
 
+// The best-subset table of the group over `bits` fires.
 BestSubset best_subset(const GroupTable& g, int bits, Budget& budget) {
   const std::size_t size = std::size_t{1} << bits;
   BestSubset b{std::vector<std::int8_t>(size, 0), std::vector<double>(size, 0.0),
@@ -212,8 +234,6 @@ BestSubset best_subset(const GroupTable& g, int bits, Budget& budget) {
   }
   return b;
 }
-
-namespace {
 
 // `incumbent`: a plan already known (served, cost); only strictly better plans are searched for,
 // which lets the count bound below skip options from the start. Plan::served stays -1 when

@@ -5,8 +5,9 @@
 // Step 1, one UAV: over a list of candidate fires, a label DP over (served set S, last fire j)
 // keeping the Pareto labels (cost, completion) gives f_i(S), the least quench time of UAV i
 // serving exactly S with every task feasible (why Pareto dominance is safe: exact.cpp).
-// Step 2, a group of UAVs: the dense exact-set table cost[S] = least cost of the group serving
-// exactly S, with each member's share to rebuild the routes.
+// Steps 2-3, the UAVs together: exact's combination by dense tables (set_dp.cpp): the UAVs but
+// the last in two groups, each with its exact-set table over all 2^bits sets, and every set of
+// the last UAV against the best split of the rest.
 //
 // Bit k of a set (Mask) is the k-th candidate fire; a label's `fire` is the scenario's index.
 #pragma once
@@ -75,37 +76,6 @@ UavSets single_uav_sets(const Scenario& s, int uav, std::span<const int> fires, 
 
 // The route (scenario fire indices, in service order) that realises f(mask); empty for mask 0.
 Route route_of(const UavSets& sets, Mask mask);
-
-// Exact-set table of a group over `bits` candidate fires: cost[S] = least cost of the group's
-// UAVs serving exactly S (inf if impossible), with, per member, the set it takes.
-struct GroupTable {
-  std::vector<int> uavs;
-  std::vector<double> cost;
-  std::vector<std::vector<Mask>> choice;  // choice[k][S]: member k's set in the best way to get S
-};
-
-// Adds UAV `uav` (its sets `sets`) to the group: new[S ∪ T] = min(old[S] + f(T)) over disjoint
-// S, T (T may be empty).
-void add_member(GroupTable& g, int uav, const UavSets& sets, int bits, Budget& budget);
-
-// The table of UAVs first..last−1 (their sets all[first..last−1]).
-GroupTable group_table(const std::vector<UavSets>& all, int first, int last, int bits,
-                       Budget& budget);
-
-// The group's sets, member by member, that make up exactly `S`.
-std::vector<Mask> split_group(const GroupTable& g, Mask S);
-
-// "Best subset" table of a group: for every S, the subset B ⊆ S the group can serve exactly with
-// the most fires, then the least cost. The empty set (0 fires, cost 0) always qualifies.
-struct BestSubset {
-  std::vector<std::int8_t> count;
-  std::vector<double> cost;
-  std::vector<Mask> subset;
-};
-BestSubset best_subset(const GroupTable& g, int bits, Budget& budget);
-
-// (count_a, cost_a) is better than (count_b, cost_b): more fires, then less cost.
-bool better(int count_a, double cost_a, int count_b, double cost_b);
 
 // A choice of one set per UAV of `all` (0 = serves nothing), with its served count and cost.
 struct Plan {
