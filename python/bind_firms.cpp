@@ -13,6 +13,7 @@
 #include "garst/io/firms_options.hpp"
 #include "garst/io/geojson.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/model/scenario.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst::python {
@@ -24,13 +25,16 @@ io::FirmsImport firms_options(const std::optional<std::string>& bbox,
                               const std::optional<std::string>& since,
                               const std::vector<std::string>& uavs, const std::string& radius_from,
                               double cluster_distance, bool static_fires,
-                              const std::optional<std::string>& t0) {
+                              const std::optional<std::string>& t0,
+                              std::optional<double> wind_speed, std::optional<double> wind_from) {
   io::FirmsImport o;
   if (bbox) o.bbox = io::parse_bbox(*bbox, "bbox");
   if (since) o.since = io::parse_firms_time(*since, "since");
   o.radius = io::parse_radius_rule(radius_from, "radius_from");
   o.cluster_distance = checked_number("cluster_distance", cluster_distance, 0, 1e5);
   o.keep_times = !static_fires;
+  if (wind_speed) o.wind_speed = checked_number("wind_speed", *wind_speed, 0, kMaxWindSpeed);
+  if (wind_from) o.wind_from_deg = checked_number("wind_from", *wind_from, 0, 360);
   if (t0) {
     if (static_fires) throw InputError("t0 cannot be given with static=True (no appears_s)");
     o.time_origin = io::parse_firms_time(*t0, "t0");
@@ -45,10 +49,10 @@ io::FirmsImport firms_options(const std::optional<std::string>& bbox,
 Scenario import_firms(const std::string& path, const std::optional<std::string>& bbox,
                       const std::optional<std::string>& since, const std::vector<std::string>& uavs,
                       const std::string& radius_from, double cluster_distance, bool static_fires,
-                      const std::optional<std::string>& t0,
-                      const std::optional<std::string>& output) {
-  const io::FirmsImport o =
-      firms_options(bbox, since, uavs, radius_from, cluster_distance, static_fires, t0);
+                      const std::optional<std::string>& t0, std::optional<double> wind_speed,
+                      std::optional<double> wind_from, const std::optional<std::string>& output) {
+  const io::FirmsImport o = firms_options(bbox, since, uavs, radius_from, cluster_distance,
+                                          static_fires, t0, wind_speed, wind_from);
   const nlohmann::json doc = io::firms_to_geojson(io::read_firms_csv(path), o);
   Scenario scenario(io::parse_geojson_scenario(doc, output.value_or("import_firms")));
   if (output) io::write_file_atomic(*output, doc.dump(1) + "\n");  // as import-firms -o writes it
@@ -60,7 +64,8 @@ Scenario import_firms(const std::string& path, const std::optional<std::string>&
 void bind_firms(py::module_& m) {
   m.def("_import_firms", &import_firms, py::arg("path"), py::kw_only(), py::arg("bbox"),
         py::arg("since"), py::arg("uavs"), py::arg("radius_from"), py::arg("cluster_distance"),
-        py::arg("static"), py::arg("t0"), py::arg("output"),
+        py::arg("static"), py::arg("t0"), py::arg("wind_speed"), py::arg("wind_from"),
+        py::arg("output"),
         "import-firms with its options as the flags' texts (see garst.import_firms)");
 }
 

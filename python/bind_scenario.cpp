@@ -126,7 +126,11 @@ void bind_specs(py::module_& m) {
       .def_readonly("y", &FireSpec::y)
       .def_readonly("initial_area", &FireSpec::initial_area, "m², A_j0")
       .def_readonly("radius", &FireSpec::radius, "m, as given (None when an area was)")
-      .def_readonly("spread_rate", &FireSpec::spread_rate, "m/s; None = the mission's")
+      .def_readonly("spread_rate", &FireSpec::spread_rate,
+                    "m/s (with wind: the head's); None = the mission's")
+      .def_readonly("wind_speed", &FireSpec::wind_speed, "mid-flame wind, m/s; None = 0")
+      .def_readonly("wind_from_deg", &FireSpec::wind_from_deg,
+                    "where the wind blows from, degrees clockwise from north; None = 0")
       .def_readonly("id", &FireSpec::id)
       .def_readonly("appears_s", &FireSpec::appears_s)
       .def("__repr__", [](const FireSpec& f) {
@@ -212,6 +216,31 @@ void bind_scenario_class(py::module_& m) {
             return s.area_at(fire, t);
           },
           py::arg("fire"), py::arg("t"), "A free fire's area at time t, m²")
+      .def(
+          "fire_outline",
+          [](const Scenario& s, int fire, double area) {
+            check_index(fire, s.num_fires(), "fire");
+            if (!(std::isfinite(area) && area >= 0))
+              throw InputError("area must be a finite number >= 0 (got " + show_json(area) + ")");
+            const FireEllipse e = s.fire_model(fire).ellipse(area);
+            const FireSpec& f = s.spec().fires[fire];
+            return py::dict(
+                py::arg("centre") = py::make_tuple(f.x + e.centre_dx, f.y + e.centre_dy),
+                py::arg("semi_major") = e.semi_major, py::arg("semi_minor") = e.semi_minor,
+                py::arg("heading") = py::make_tuple(e.heading_x, e.heading_y));
+          },
+          py::arg("fire"), py::arg("area"),
+          "The fire's ellipse when its area is `area` m² (docs/model.md#wind-driven-fires): "
+          "centre (x, y) m, semi_major and semi_minor m, heading: the unit vector the head runs "
+          "along. Without wind a circle centred on the fire.")
+      .def(
+          "equivalent_spread_rate",
+          [](const Scenario& s, int fire) {
+            check_index(fire, s.num_fires(), "fire");
+            return s.fire_model(fire).equivalent_spread_rate();
+          },
+          py::arg("fire"),
+          "φe, m/s: the spread rate of the circle whose area grows as this fire's does")
       .def("__repr__", &scenario_repr);
 }
 

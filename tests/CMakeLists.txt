@@ -28,6 +28,9 @@ add_test(NAME viewer_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/viewer_browser_test.py
           $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
 set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The layers of docs/contributing.md: every include of include/ and src/ goes up its table.
+add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                             ${PROJECT_SOURCE_DIR})
 # Per-test timeouts, set once discovery has made the tests (after the include file above).
 # The sanitizer build (scripts/sanitize.sh) runs several times slower, so its limits are 4× as long;
 # a quadratic reader still overruns them (it took minutes in an optimised build).

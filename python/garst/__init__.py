@@ -196,6 +196,7 @@ def _time_text(value) -> Optional[str]:
 
 def import_firms(path, *, uavs, bbox=None, since=None, radius_from: Union[str, float] = "frp",
                  cluster_distance: float = 0.0, static: bool = False, t0=None,
+                 wind_speed: Optional[float] = None, wind_from: Optional[float] = None,
                  output: Optional[str] = None) -> Scenario:
     """NASA FIRMS active-fire detections (CSV, MODIS or VIIRS) as a scenario, as
     `garst import-firms` makes it (docs/geo.md), with the same options:
@@ -204,7 +205,10 @@ def import_firms(path, *, uavs, bbox=None, since=None, radius_from: Union[str, f
     bbox: (W, S, E, N) or "W,S,E,N" (--bbox); since, t0: "YYYY-MM-DD[Thh:mm]" UTC, or a
     datetime (naive = UTC) or date (--since, --t0); radius_from: "frp", "fixed:R", or a number
     R for fixed:R (--radius-from); cluster_distance: m (--cluster-distance); static: every fire
-    at t = 0 (--static). output: also write the .geojson file `import-firms -o` writes.
+    at t = 0 (--static); wind_speed: the day's mid-flame wind in m/s, given to every fire, and
+    wind_from: the bearing it blows from, degrees clockwise from north (--wind-speed,
+    --wind-from; docs/model.md#wind-driven-fires). output: also write the .geojson file
+    `import-firms -o` writes.
     """
     if not isinstance(radius_from, str):
         radius_from = f"fixed:{float(radius_from)!r}"
@@ -212,6 +216,7 @@ def import_firms(path, *, uavs, bbox=None, since=None, radius_from: Union[str, f
         _os.fspath(path), bbox=None if bbox is None else _numbers_text(bbox),
         since=_time_text(since), uavs=[_numbers_text(u) for u in uavs], radius_from=radius_from,
         cluster_distance=cluster_distance, static=static, t0=_time_text(t0),
+        wind_speed=wind_speed, wind_from=wind_from,
         output=None if output is None else _os.fspath(output))
 
 

@@ -25,6 +25,8 @@ class Fire:
     initial_area: float
     radius: Optional[float]
     spread_rate: Optional[float]
+    wind_speed: Optional[float]
+    wind_from_deg: Optional[float]
     id: str
     appears_s: float
 
@@ -64,6 +66,8 @@ class Scenario:
     def flight_time_from_start(self, uav: int, fire: int) -> float: ...
     def distance(self, from_fire: int, to_fire: int) -> float: ...
     def area_at(self, fire: int, t: float) -> float: ...
+    def fire_outline(self, fire: int, area: float) -> Dict[str, Any]: ...
+    def equivalent_spread_rate(self, fire: int) -> float: ...
 
 class Metrics:
     success: bool
@@ -289,6 +293,7 @@ def import_firms(path: Union[str, "os.PathLike[str]"], *, uavs: Sequence[LonLat]
                  since: Optional[Union[str, "datetime.date"]] = None,
                  radius_from: Union[str, float] = "frp", cluster_distance: float = 0.0,
                  static: bool = False, t0: Optional[Union[str, "datetime.date"]] = None,
+                 wind_speed: Optional[float] = None, wind_from: Optional[float] = None,
                  output: Optional[str] = None) -> Scenario: ...
 
 # The Monte-Carlo study of `garst montecarlo`.

@@ -2,12 +2,14 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "garst/io/firms.hpp"
 #include "garst/io/firms_options.hpp"
 #include "garst/io/geojson.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/model/scenario.hpp"
 #include "garst/util/error.hpp"
 #include "options.hpp"
 
@@ -29,6 +31,7 @@ void add_import_firms(CLI::App& app) {
     std::string csv, output, bbox, since, t0, radius = "frp";
     std::vector<std::string> uavs;
     double cluster_distance = 0;
+    std::optional<double> wind_speed, wind_from;
     bool static_fires = false;
   };
   auto args = std::make_shared<Args>();
@@ -46,6 +49,12 @@ void add_import_firms(CLI::App& app) {
                   "Merge detections closer than this (m) into one fire; 0 = one fire per detection")
       ->capture_default_str()
       ->check(finite_range(0.0, 1e5));
+  cmd->add_option("--wind-speed", args->wind_speed,
+                  "The day's mid-flame wind, m/s, given to every fire (docs/model.md)")
+      ->check(finite_range(0.0, kMaxWindSpeed));
+  cmd->add_option("--wind-from", args->wind_from,
+                  "Where that wind blows from, degrees clockwise from north (default 0)")
+      ->check(finite_range(0.0, 360.0));
   cmd->add_flag("--static", args->static_fires,
                 "Every fire at t = 0 (no appears_s): drop the acquisition times");
   cmd->add_option("--t0", args->t0,
@@ -61,6 +70,8 @@ void add_import_firms(CLI::App& app) {
     options.radius = io::parse_radius_rule(args->radius, "--radius-from");
     options.cluster_distance = args->cluster_distance;
     options.keep_times = !args->static_fires;
+    options.wind_speed = args->wind_speed;
+    options.wind_from_deg = args->wind_from;
     if (!args->t0.empty()) options.time_origin = io::parse_firms_time(args->t0, "--t0");
     for (const auto& u : args->uavs) options.uavs.push_back(io::parse_lonlat(u, "--uav"));
     if (options.uavs.empty())

@@ -349,7 +349,7 @@ struct Cluster {
 // A fire appears when its first detection was acquired (a merged fire: its earliest member),
 // counted in seconds from t0; nullopt = a static scenario (no appears_s written).
 json fire_feature(const Cluster& c, const LocalProjection& projection, std::size_t number,
-                  std::optional<FirmsTime> t0) {
+                  std::optional<FirmsTime> t0, const FirmsImport& options) {
   const LonLat at = projection.inverse({c.wx / c.weight, c.wy / c.weight});
   FirmsTime first = c.members.front()->acquired, last = first;
   for (const auto* m : c.members)
@@ -364,6 +364,8 @@ json fire_feature(const Cluster& c, const LocalProjection& projection, std::size
             {"first_seen", firms_time_text(first)},
             {"last_seen", firms_time_text(last)}};
   if (c.all_frp) p["frp_mw"] = c.frp;
+  if (options.wind_speed) p["wind_speed"] = *options.wind_speed;
+  if (options.wind_from_deg) p["wind_from_deg"] = *options.wind_from_deg;
   if (t0)
     p["appears_s"] = static_cast<double>(firms_epoch_seconds(first) - firms_epoch_seconds(*t0));
   if (c.members.size() == 1 && !head.confidence.empty()) p["confidence"] = head.confidence;
@@ -513,7 +515,7 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
   json features = json::array();
   double last_appears = 0;
   for (std::size_t k = 0; k < clusters.size(); ++k) {
-    features.push_back(fire_feature(clusters[k], projection, k + 1, t0));
+    features.push_back(fire_feature(clusters[k], projection, k + 1, t0, options));
     last_appears = std::max(last_appears, features.back()["properties"].value("appears_s", 0.0));
   }
   for (std::size_t k = 0; k < options.uavs.size(); ++k)

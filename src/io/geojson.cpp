@@ -443,6 +443,8 @@ json fire_feature(const Scenario& s, const LocalProjection& projection, const Ta
   p["quench_s"] = served ? json(task->quench_s) : json(nullptr);
   p["end_s"] = served ? json(task->end_s) : json(nullptr);
   p["arrival_area_m2"] = served ? json(task->start_area_m2) : json(nullptr);
+  if (f.wind_speed) p["wind_speed"] = *f.wind_speed;  // as the scenario gave them
+  if (f.wind_from_deg) p["wind_from_deg"] = *f.wind_from_deg;
   return feature(point_geometry(position(projection, f.x, f.y)), std::move(p));
 }
 

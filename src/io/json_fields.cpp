@@ -15,6 +15,17 @@
 
 namespace garst::io {
 
+namespace {
+
+// A limit as people write it: 0, 100, 360, 0.5 (not nlohmann's 100.0).
+std::string short_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+}  // namespace
+
 using nlohmann::json;
 
 namespace {
@@ -253,6 +264,16 @@ double Fields::positive(std::string_view key) const {
 std::optional<double> Fields::optional_positive(std::string_view key) const {
   if (!has(key)) return std::nullopt;
   return positive(key);
+}
+
+std::optional<double> Fields::optional_in_range(std::string_view key, double lo, double hi,
+                                                std::string_view unit) const {
+  if (!has(key)) return std::nullopt;
+  const double d = number(key);
+  if (!(d >= lo && d <= hi))
+    fail(key, "must be in [" + short_number(lo) + ", " + short_number(hi) + "] " +
+                  std::string(unit) + " (got " + show(object_.at(key)) + ")");
+  return d;
 }
 
 double Fields::coordinate(std::string_view key) const {

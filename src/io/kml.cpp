@@ -2,12 +2,11 @@
 
 #include <map>
 
-#include "garst/plot/svg.hpp"
+#include "garst/util/xml.hpp"
 
 namespace garst::io {
 
 using nlohmann::json;
-using plot::xml_escape;
 
 namespace {
 

@@ -33,7 +33,8 @@ UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
 
 FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("fires", k));
-  f.allow_only({"x", "y", "radius", "area", "spread_rate", "id", "appears_s"});
+  f.allow_only({"x", "y", "radius", "area", "spread_rate", "wind_speed", "wind_from_deg", "id",
+                "appears_s"});
   FireSpec fire = parse_fire_size(f);
   fire.x = f.coordinate("x");
   fire.y = f.coordinate("y");
@@ -91,6 +92,9 @@ FireSpec parse_fire_size(const Fields& f) {
     fire.initial_area = f.positive("area");
   }
   fire.spread_rate = f.optional_positive("spread_rate");
+  // docs/model.md#wind-driven-fires; the ranges are docs/limits.md's.
+  fire.wind_speed = f.optional_in_range("wind_speed", 0, kMaxWindSpeed, "m/s");
+  fire.wind_from_deg = f.optional_in_range("wind_from_deg", 0, 360, "degrees");
   return fire;
 }
 
@@ -150,6 +154,8 @@ json scenario_to_json(const ScenarioSpec& spec) {
     else
       j["area"] = f.initial_area;
     if (f.spread_rate) j["spread_rate"] = *f.spread_rate;
+    if (f.wind_speed) j["wind_speed"] = *f.wind_speed;
+    if (f.wind_from_deg) j["wind_from_deg"] = *f.wind_from_deg;
     if (!f.id.empty() && f.id != default_fire_id(doc["fires"].size())) j["id"] = f.id;
     if (f.appears_s != 0) j["appears_s"] = f.appears_s;
     doc["fires"].push_back(j);

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "garst/mission/insertion.hpp"
-#include "garst/model/physics.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/solver.hpp"
 
@@ -190,8 +189,8 @@ class Simulation {
       task.quench_s = t - task.start_s;
       task.end_s = t;
       task.completed = false;
-      const double area = physics::area_under_mitigation(
-          task.start_area_m2, world_.quench_rate(i), world_.spread_rate(task.fire), task.quench_s);
+      const double area = world_.fire_model(task.fire).area_under_mitigation(
+          task.start_area_m2, world_.quench_rate(i), task.quench_s);
       state_.fires[task.fire] = {FireStatus::burning, area};
     } else if (open_flight_[i]) {
       close_flight(i, {u.x, u.y}, t, false, true);
@@ -255,7 +254,7 @@ class Simulation {
       for (int j = 0; j < world_.num_fires(); ++j) {
         FireState& f = state_.fires[j];
         if (f.status == FireStatus::burning)
-          f.area_m2 = physics::area_at(f.area_m2, world_.spread_rate(j), te - state_.t_s);
+          f.area_m2 = world_.fire_model(j).area_after(f.area_m2, te - state_.t_s);
       }
       state_.t_s = te;
     }

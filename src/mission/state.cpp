@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "garst/model/physics.hpp"
-
 namespace garst::mission {
 
 const char* activity_name(UavActivity a) {

@@ -25,8 +25,8 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
   }
   for (const auto& f : spec_.fires) {
     const double s = f.spread_rate.value_or(spec_.spread_rate);
-    homogeneous_ = homogeneous_ && s == spec_.spread_rate;
-    spread_rate_.push_back(s);
+    fire_model_.emplace_back(s, f.wind_speed.value_or(0), f.wind_from_deg.value_or(0));
+    homogeneous_ = homogeneous_ && s == spec_.spread_rate && fire_model_.back().windless();
     appears_.push_back(f.appears_s);
   }
 
@@ -44,14 +44,15 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
     for (int j = 0; j < n_; ++j) {
       const auto& u = spec_.uavs[i];
       const auto& f = spec_.fires[j];
-      const double q = quench_rate_[i], s = spread_rate_[j];
+      // The circle's closed forms at the fire's equivalent spread rate (model/fire_model.hpp).
+      const double q = quench_rate_[i], s = fire_model_[j].equivalent_spread_rate();
       const double c = physics::kK * s;  // perimeter growth coefficient
       const int p = pair(i, j);
       start_flight_[p] = std::hypot(u.x - f.x, u.y - f.y) * inv_speed_[i];
-      critical_area_[p] = physics::critical_area(q, s);
+      critical_area_[p] = fire_model_[j].critical_area(q);
       // A fire reported at t_a with area A0 grows from then on: its deadline is t_a later, and
       // the load, linear in time, is A0's at t_a (so load0, its value at t = 0, is lower).
-      deadline_[p] = f.appears_s + physics::deadline(f.initial_area, critical_area_[p], s);
+      deadline_[p] = f.appears_s + fire_model_[j].growth_time(f.initial_area, critical_area_[p]);
       load_rate_[p] = c * physics::kSqrtPi * s / q;
       load0_[p] = c * std::sqrt(f.initial_area) / q - load_rate_[p] * f.appears_s;
       quench_scale_[p] = 2.0 * q / (c * c);
@@ -60,7 +61,7 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
 }
 
 double Scenario::area_at(int fire, double t) const {
-  return physics::area_at(initial_area(fire), spread_rate(fire), std::max(0.0, t - appears(fire)));
+  return fire_model_[fire].area_after(initial_area(fire), std::max(0.0, t - appears(fire)));
 }
 
 }  // namespace garst

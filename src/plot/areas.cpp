@@ -2,13 +2,12 @@
 // mitigation curve down to 0; unserved fires grow freely to the end of the axis. A_c is drawn.
 //
 // The mitigation curve inverts the physics instead of integrating the ODE: from area a the
-// remaining time to 0 is Q(a) (physics::quench_time), so area a is reached at
+// remaining time to 0 is Q(a) (FireModel::quench_time), so area a is reached at
 // t = T_s + Q(A(T_s)) − Q(a). Sampling a_k evenly from A(T_s) to 0 gives the curve exactly.
 #include <algorithm>
 #include <cmath>
 
 #include "chart.hpp"
-#include "garst/model/physics.hpp"
 #include "garst/plot/views.hpp"
 #include "mission_views.hpp"
 #include "plan.hpp"
@@ -40,21 +39,23 @@ Curve served_curve(const Scenario& s, const Task& t) {
     const double time = t.start_s * k / kSamples;
     c.points.emplace_back(time, s.area_at(t.fire, time));
   }
-  const double q_rate = s.quench_rate(t.uav), spread = s.spread_rate(t.fire);
-  const double q_start = physics::quench_time(t.start_area_m2, q_rate, spread);
+  const FireModel& fire = s.fire_model(t.fire);
+  const double q_rate = s.quench_rate(t.uav);
+  const double q_start = fire.quench_time(t.start_area_m2, q_rate);
   for (int k = 1; k <= kSamples; ++k) {
     const double a = t.start_area_m2 * (1.0 - double(k) / kSamples);
-    c.points.emplace_back(t.start_s + q_start - physics::quench_time(a, q_rate, spread), a);
+    c.points.emplace_back(t.start_s + q_start - fire.quench_time(a, q_rate), a);
   }
   return c;
 }
 
 // Free growth of `fire` from area a0 at t0 to t1, drawn for `uav` (-1: nobody).
 Curve growth_curve(const Scenario& s, int fire, int uav, double t0, double a0, double t1) {
-  Curve c{fire, uav, {}, t1, physics::area_at(a0, s.spread_rate(fire), t1 - t0), t0, a0};
+  const FireModel& model = s.fire_model(fire);
+  Curve c{fire, uav, {}, t1, model.area_after(a0, t1 - t0), t0, a0};
   for (int k = 0; k <= kSamples; ++k) {
     const double time = t0 + (t1 - t0) * k / kSamples;
-    c.points.emplace_back(time, physics::area_at(a0, s.spread_rate(fire), time - t0));
+    c.points.emplace_back(time, model.area_after(a0, time - t0));
   }
   return c;
 }
@@ -137,7 +138,7 @@ std::string area_chart_svg(const Scenario& s, const std::vector<Curve>& curves, 
       for (int u = 0; u < s.num_uavs(); ++u) ac = std::min(ac, s.critical_area(u, c.fire));
       const double a = std::min(ac, y_hi);
       const double t =
-          c.growth_t0 + std::max(physics::deadline(c.growth_a0, a, s.spread_rate(c.fire)), 0.0);
+          c.growth_t0 + std::max(s.fire_model(c.fire).growth_time(c.growth_a0, a), 0.0);
       const std::string name = detail::fire_name(c.fire) + " unserved";
       svg.text(labels.place({x(minutes(t)), y(a)}, name, 10, 4), name,
                {{"font-size", "10"}, {"fill", kUnservedColour}});
@@ -189,12 +190,12 @@ std::string mission_areas_svg(const Scenario& s, const mission::MissionResult& m
       if (t.fire != f) continue;
       Curve c = growth_curve(s, f, t.uav, t0, a0, t.start_s);
       c.peak_t = t.start_s, c.peak_a = t.start_area_m2;
-      const double q_rate = s.quench_rate(t.uav), spread = s.spread_rate(f);
+      const double q_rate = s.quench_rate(t.uav);
       const double span = t.end_s - t.start_s;
       for (int k = 0; k <= kSamples; ++k) {
         const double tau = span * k / kSamples;
         c.points.emplace_back(t.start_s + tau,
-                              physics::area_under_mitigation(t.start_area_m2, q_rate, spread, tau));
+                              s.fire_model(f).area_under_mitigation(t.start_area_m2, q_rate, tau));
       }
       if (t.completed) c.points.back().second = 0;  // the record says it went out
       t0 = t.end_s, a0 = c.points.back().second;

@@ -1,12 +1,11 @@
 // The data the HTML viewer embeds (docs/plots.md#the-html-viewer). Everything the page shows over
 // time comes from here: the evaluator's schedule (or the executed mission), the flight legs with
-// their departure and arrival times, and each fire's radius sampled from the physics functions
-// (model/physics.hpp). The page interpolates linearly between these values: exactly along a
+// their departure and arrival times, and each fire's radius sampled from its fire model
+// (model/fire_model.hpp). The page interpolates linearly between these values: exactly along a
 // leg, and exactly for a free fire too, whose radius grows linearly in time (docs/model.md).
 #include <algorithm>
 #include <cmath>
 
-#include "garst/model/physics.hpp"
 #include "garst/plot/html.hpp"
 #include "map.hpp"
 #include "mission_views.hpp"
@@ -42,8 +41,7 @@ using Samples = std::vector<std::pair<double, double>>;  // (t s, radius m)
 // Free growth from area a0 at t0 to t1: two samples, exact, as the radius grows linearly.
 void add_growth(Samples& out, const Scenario& s, int fire, double t0, double a0, double t1) {
   out.emplace_back(t0, detail::radius_of(a0));
-  if (t1 > t0)
-    out.emplace_back(t1, detail::radius_of(physics::area_at(a0, s.spread_rate(fire), t1 - t0)));
+  if (t1 > t0) out.emplace_back(t1, detail::radius_of(s.fire_model(fire).area_after(a0, t1 - t0)));
 }
 
 // A quench by `uav` from area a0 at t0 for `span` s; `completed`: the fire is then out. Returns
@@ -53,7 +51,7 @@ double add_quench(Samples& out, const Scenario& s, int uav, int fire, double t0,
   double area = a0;
   for (int k = 0; k <= kQuenchSamples; ++k) {
     const double tau = span * k / kQuenchSamples;
-    area = physics::area_under_mitigation(a0, s.quench_rate(uav), s.spread_rate(fire), tau);
+    area = s.fire_model(fire).area_under_mitigation(a0, s.quench_rate(uav), tau);
     if (completed && k == kQuenchSamples) area = 0;
     out.emplace_back(t0 + tau, detail::radius_of(area));
   }
@@ -84,6 +82,22 @@ Json fire_base_json(const Scenario& s, const ViewerOptions& o, int f) {
           {"at", map_point(o, spec.x, spec.y)},
           {"appears_s", s.appears(f)},
           {"initial_area_m2", spec.initial_area}};
+}
+
+// A wind-driven fire's shape (docs/model.md#wind-driven-fires), for the page to draw the ellipse
+// of each sampled radius r (the radius of the disc of the same area): semi-axes r·sqrt(LW) and
+// r/sqrt(LW), the centre e·a downwind of the fire's point, the head along `heading` (east,
+// north). Windless fires carry none: the page draws their disc, and their data is as before.
+void add_shape(Json& fire, const Scenario& s, int f) {
+  const FireModel& m = s.fire_model(f);
+  if (m.windless()) return;
+  const FireEllipse unit = m.ellipse(1);
+  const FireSpec& spec = s.spec().fires[f];
+  fire["shape"] = {{"wind_speed_mps", spec.wind_speed.value_or(0)},
+                   {"wind_from_deg", spec.wind_from_deg.value_or(0)},
+                   {"length_to_width", m.length_to_width()},
+                   {"eccentricity", m.eccentricity()},
+                   {"heading", Json::array({unit.heading_x, unit.heading_y})}};
 }
 
 // The deadline shown for a fire: that of the UAV it went to, else the latest over the UAVs (the
@@ -208,6 +222,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
   for (int f = 0; f < s.num_fires(); ++f) {
     const Task* t = task_of[f];
     Json fire = fire_base_json(s, o, f);
+    add_shape(fire, s, f);
     Samples samples;
     const char* status = "in no route";
     if (t && t->feasible) {
@@ -323,6 +338,7 @@ Json mission_view_data(const Scenario& s, const mission::MissionResult& m, const
     const bool out = status == mission::FireStatus::out && latest;
     put_out += out;
     Json fire = fire_base_json(s, o, f);
+    add_shape(fire, s, f);
     fire["status"] = mission::status_name(status);
     fire["uav"] = latest ? Json(latest->uav) : Json(nullptr);
     fire["arrive_s"] = latest ? Json(latest->start_s) : Json(nullptr);

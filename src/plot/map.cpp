@@ -72,34 +72,56 @@ std::string end_map_svg(SvgWriter& svg, const MapGeometry& g,
 
 double radius_of(double area_m2) { return std::sqrt(std::max(area_m2, 0.0) / std::numbers::pi); }
 
-double draw_reached_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& fire,
-                         double reached_area_m2, const std::string& css_class) {
-  const Point c = g.to_px(fire.x, fire.y);
-  const double r0 = std::max(radius_of(fire.initial_area) * g.pixels_per_metre, 1.5);
-  const double r = std::max(radius_of(reached_area_m2) * g.pixels_per_metre, kMinFireRadius);
-  svg.circle(c, r,
-             {{"class", css_class},
-              {"fill", kFireFill},
-              {"fill-opacity", "0.55"},
-              {"stroke", kFireStroke}});
-  svg.circle(c, std::min(r0, r),
-             {{"class", "fire-initial"}, {"fill", kFireStroke}, {"fill-opacity", "0.3"}});
-  return r;
+double draw_fire_outline(SvgWriter& svg, const MapGeometry& g, const Scenario& s, int fire,
+                         double area_m2, double min_px, double max_px,
+                         const Attributes& attributes) {
+  const FireSpec& spec = s.spec().fires[fire];
+  const Point c = g.to_px(spec.x, spec.y);
+  const FireModel& model = s.fire_model(fire);
+  const double size_m = model.ellipse(std::max(area_m2, 0.0)).semi_major;  // the radius if windless
+  const double a = std::min(std::max(size_m * g.pixels_per_metre, min_px), max_px);
+  if (model.windless()) {  // a circle, drawn as before wind was modelled
+    svg.circle(c, a, attributes);
+    return a;
+  }
+  // The ignition point is the rear focus, e·a behind the centre (docs/model.md#wind-driven-fires).
+  const FireEllipse unit = model.ellipse(std::numbers::pi / model.length_to_width());  // a = 1
+  const double offset = model.eccentricity() * a;
+  const Point centre{c.x + offset * unit.heading_x, c.y - offset * unit.heading_y};  // y is down
+  const double angle = std::atan2(-unit.heading_y, unit.heading_x) * 180 / std::numbers::pi;
+  svg.ellipse(centre, a, a / model.length_to_width(), angle, attributes);
+  return offset + a;
 }
 
-double draw_unserved_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& fire) {
-  const Point c = g.to_px(fire.x, fire.y);
-  const double r0 = std::max(radius_of(fire.initial_area) * g.pixels_per_metre, 1.5);
-  const double r = std::max(r0, kMinUnservedRadius);
-  svg.circle(c, r,
-             {{"class", "fire unserved"},
-              {"fill", kUnservedColour},
-              {"fill-opacity", "0.12"},
-              {"stroke", kUnservedColour},
-              {"stroke-width", "1.5"},
-              {"stroke-dasharray", "4 2"}});
-  draw_cross(svg, c, r * 0.75, kUnservedColour, "unserved-mark");
-  return r;
+double draw_reached_fire(SvgWriter& svg, const MapGeometry& g, const Scenario& s, int fire,
+                         double reached_area_m2, const std::string& css_class) {
+  const double reach = draw_fire_outline(svg, g, s, fire, reached_area_m2, kMinFireRadius, INFINITY,
+                                         {{"class", css_class},
+                                          {"fill", kFireFill},
+                                          {"fill-opacity", "0.55"},
+                                          {"stroke", kFireStroke}});
+  // The size when first reported, inside (never larger than the outline above).
+  const double a_outer = std::max(
+      s.fire_model(fire).ellipse(std::max(reached_area_m2, 0.0)).semi_major * g.pixels_per_metre,
+      kMinFireRadius);
+  draw_fire_outline(svg, g, s, fire, s.initial_area(fire), 1.5, a_outer,
+                    {{"class", "fire-initial"}, {"fill", kFireStroke}, {"fill-opacity", "0.3"}});
+  return reach;
+}
+
+double draw_unserved_fire(SvgWriter& svg, const MapGeometry& g, const Scenario& s, int fire) {
+  const double reach =
+      draw_fire_outline(svg, g, s, fire, s.initial_area(fire), kMinUnservedRadius, INFINITY,
+                        {{"class", "fire unserved"},
+                         {"fill", kUnservedColour},
+                         {"fill-opacity", "0.12"},
+                         {"stroke", kUnservedColour},
+                         {"stroke-width", "1.5"},
+                         {"stroke-dasharray", "4 2"}});
+  const FireSpec& spec = s.spec().fires[fire];
+  const double cross = s.fire_model(fire).windless() ? reach : kMinUnservedRadius;
+  draw_cross(svg, g.to_px(spec.x, spec.y), cross * 0.75, kUnservedColour, "unserved-mark");
+  return reach;
 }
 
 void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g, LabelPlacer& labels) {
@@ -151,9 +173,15 @@ void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& 
                        "  and " + std::to_string(unserved.size() - listed) + " more"});
 }
 
-void add_scale_entries(std::vector<LegendEntry>& entries) {
+void add_scale_entries(std::vector<LegendEntry>& entries, const Scenario& s) {
   entries.push_back({Swatch::text, kInkColour, "circles to scale"});
   entries.push_back({Swatch::text, kInkColour, "(at least " + svg_number(kMinFireRadius) + " px)"});
+  for (int f = 0; f < s.num_fires(); ++f) {
+    if (s.fire_model(f).windless()) continue;
+    entries.push_back({Swatch::text, kInkColour, "ellipses: wind-driven,"});
+    entries.push_back({Swatch::text, kInkColour, "head downwind"});
+    return;
+  }
 }
 
 }  // namespace garst::plot::detail

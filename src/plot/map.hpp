@@ -36,12 +36,18 @@ std::string end_map_svg(SvgWriter& svg, const MapGeometry& g,
 
 double radius_of(double area_m2);  // m, of a disc of that area
 
+// Fire `fire`'s outline when its area is `area_m2` (Scenario::fire_model: a circle without wind,
+// the wind's ellipse with its head downwind otherwise), its radius or semi-major axis kept in
+// [min_px, max_px]. Returns how far the outline reaches from the fire's point (px).
+double draw_fire_outline(SvgWriter& svg, const MapGeometry& g, const Scenario& s, int fire,
+                         double area_m2, double min_px, double max_px,
+                         const Attributes& attributes);
 // A fire drawn at the area it had when reached; its size at first report (faint) inside.
-// Returns the drawn radius (px).
-double draw_reached_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& fire,
+// Returns how far it reaches from the fire's point (px).
+double draw_reached_fire(SvgWriter& svg, const MapGeometry& g, const Scenario& s, int fire,
                          double reached_area_m2, const std::string& css_class);
-// A fire nobody put out: a red dashed circle with a cross. Returns the drawn radius (px).
-double draw_unserved_fire(SvgWriter& svg, const MapGeometry& g, const FireSpec& fire);
+// A fire nobody put out: a red dashed outline with a cross. Returns its reach (px).
+double draw_unserved_fire(SvgWriter& svg, const MapGeometry& g, const Scenario& s, int fire);
 
 // UAV starts as triangles with their names.
 void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g, LabelPlacer& labels);
@@ -53,7 +59,7 @@ void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
 // Legend lines: "<what>: N", then the fires by name, 5 per line, at most 8 lines.
 void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
                           const std::vector<int>& unserved);
-// Legend lines saying that circles are to scale.
-void add_scale_entries(std::vector<LegendEntry>& entries);
+// Legend lines saying that circles (and ellipses: wind-driven fires) are to scale.
+void add_scale_entries(std::vector<LegendEntry>& entries, const Scenario& s);
 
 }  // namespace garst::plot::detail

@@ -36,8 +36,8 @@ std::vector<double> draw_fires(SvgWriter& svg, const Scenario& s, const MapGeome
     svg.title(detail::fire_tooltip(s, f));
     const bool is_out = !std::binary_search(not_out.begin(), not_out.end(), f);
     clearance[f] = is_out && reached_area[f] >= 0
-                       ? detail::draw_reached_fire(svg, g, spec, reached_area[f], "fire")
-                       : detail::draw_unserved_fire(svg, g, spec);
+                       ? detail::draw_reached_fire(svg, g, s, f, reached_area[f], "fire")
+                       : detail::draw_unserved_fire(svg, g, s, f);
     if (later) {
       clearance[f] += 3;
       svg.circle(g.to_px(spec.x, spec.y), clearance[f],
@@ -121,7 +121,7 @@ std::vector<detail::LegendEntry> mission_legend(const Scenario& s, const Mission
   entries.push_back({Swatch::ring, kFireFill, "fire reported after t = 0"});
   entries.push_back({Swatch::faint_circle, kFireStroke, "fire when reported"});
   detail::add_unserved_entries(entries, "never put out", not_out);
-  detail::add_scale_entries(entries);
+  detail::add_scale_entries(entries, s);
   return entries;
 }
 

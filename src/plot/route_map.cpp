@@ -62,10 +62,9 @@ std::vector<double> draw_fires(SvgWriter& svg, const Scenario& s, const MapGeome
   std::vector<double> clearance(s.num_fires(), 0);
   svg.open("g", {{"class", "fires"}});
   for (int f = 0; f < s.num_fires(); ++f) {
-    const auto& spec = s.spec().fires[f];
     clearance[f] = reached_area[f] >= 0
-                       ? detail::draw_reached_fire(svg, g, spec, reached_area[f], "fire")
-                       : detail::draw_unserved_fire(svg, g, spec);
+                       ? detail::draw_reached_fire(svg, g, s, f, reached_area[f], "fire")
+                       : detail::draw_unserved_fire(svg, g, s, f);
   }
   svg.close();
   return clearance;
@@ -87,7 +86,7 @@ std::vector<detail::LegendEntry> map_legend(const Scenario& s,
   entries.push_back({Swatch::circle, kFireFill, "fire when reached"});
   entries.push_back({Swatch::faint_circle, kFireStroke, "fire at t = 0"});
   detail::add_unserved_entries(entries, "unserved", unserved);
-  detail::add_scale_entries(entries);
+  detail::add_scale_entries(entries, s);
   return entries;
 }
 

@@ -9,24 +9,6 @@
 
 namespace garst::plot {
 
-std::string xml_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  // XML 1.0 allows no control characters (a JSON string may hold them) nor ill-formed UTF-8:
-  // the one escaping rule of garst (util/error.hpp) first, then XML's markup.
-  for (const char c : one_line(text)) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 namespace {
 
 // printf into a std::string, then strip trailing zeros after a decimal point.
@@ -136,6 +118,18 @@ void SvgWriter::circle(Point centre, double radius, const Attributes& attributes
       {"cx", svg_number(centre.x)}, {"cy", svg_number(centre.y)}, {"r", svg_number(radius)}};
   all.insert(all.end(), attributes.begin(), attributes.end());
   element("circle", all);
+}
+
+void SvgWriter::ellipse(Point centre, double rx, double ry, double rotate_deg,
+                        const Attributes& attributes) {
+  Attributes all = {{"cx", svg_number(centre.x)},
+                    {"cy", svg_number(centre.y)},
+                    {"rx", svg_number(rx)},
+                    {"ry", svg_number(ry)},
+                    {"transform", "rotate(" + svg_number(rotate_deg) + " " + svg_number(centre.x) +
+                                      " " + svg_number(centre.y) + ")"}};
+  all.insert(all.end(), attributes.begin(), attributes.end());
+  element("ellipse", all);
 }
 
 void SvgWriter::polyline(const std::vector<Point>& points, const Attributes& attributes) {

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "garst/model/physics.hpp"
-
 namespace garst {
 namespace {
 

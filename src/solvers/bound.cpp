@@ -2,13 +2,13 @@
 //
 // The relaxation in one paragraph. In any plan, the fire a UAV serves k-th starts no earlier
 // than L_i,j(k), a lower bound built from the UAV's start and the least possible durations of
-// k − 1 other tasks, and the quench time is non-decreasing in the start (docs/model.md), so that
-// fire costs at least c_i,j(k) = Q_i,j(L_i,j(k)); and it is only possible at all if the task is
-// feasible at L_i,j(k). Every plan thus maps its served fires one to one onto "slots" (i, k) at
-// a total cost ≥ Σ c. The least such assignment of exactly q fires, a min-cost flow, bounds
-// every plan serving q fires; the largest assignable q bounds the number served. When there are
-// too many slots, the slots of one position k are merged across UAVs (cost min over i, capacity
-// the number of UAVs): a further relaxation, still valid.
+// k − 1 other tasks, and the quench time is non-decreasing in the start (the monotonicity rule,
+// model/fire_model.hpp), so that fire costs at least c_i,j(k) = Q_i,j(L_i,j(k)); and it is only
+// possible at all if the task is feasible at L_i,j(k). Every plan thus maps its served fires one
+// to one onto "slots" (i, k) at a total cost ≥ Σ c. The least such assignment of exactly q
+// fires, a min-cost flow, bounds every plan serving q fires; the largest assignable q bounds the
+// number served. When there are too many slots, the slots of one position k are merged across
+// UAVs (cost min over i, capacity the number of UAVs): a further relaxation, still valid.
 #include "garst/solvers/bound.hpp"
 
 #include <algorithm>

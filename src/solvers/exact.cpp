@@ -13,11 +13,11 @@
 // routes over S ending at j with (cost c, completion t) and (c', t'), c' ≤ c, t' ≤ t. Take any
 // continuation x_1..x_r that is feasible after the first one. By induction on k, the second one
 // starts x_k no later: the start of x_1 is t + flight(j, x_1) ≥ t' + flight(j, x_1); and if
-// start_k ≥ start'_k then, as the quench time Q(τ) = scale·F(load0 + rate·τ) is non-decreasing
-// in the start τ (F is increasing on [0, 1), rate ≥ 0), the completions satisfy
-// start_k + Q(start_k) ≥ start'_k + Q(start'_k), hence start_{k+1} ≥ start'_{k+1}. Earlier starts
-// keep every deadline (feasible iff start < T_d) and give no larger quench times, so the second
-// route's continuation is feasible with total cost ≤ c' + Σ Q(start'_k) ≤ c + Σ Q(start_k).
+// start_k ≥ start'_k then, by the monotonicity rule of every fire model (a later start never
+// ends a task earlier: model/fire_model.hpp), Q(start_k) ≥ Q(start'_k) and the completions
+// satisfy start_k + Q(start_k) ≥ start'_k + Q(start'_k), hence start_{k+1} ≥ start'_{k+1}. Earlier
+// starts keep every deadline (feasible iff start < T_d) and give no larger quench times, so the
+// second route's continuation is feasible with total cost ≤ c' + Σ Q(start'_k) ≤ c + Σ Q(start_k).
 // Hence keeping only the Pareto labels per (S, j) loses no optimum.
 #include "garst/solvers/exact.hpp"
 

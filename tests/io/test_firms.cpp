@@ -230,6 +230,34 @@ TEST(Firms, FixedRadiusAndNoClusteringGiveOneFirePerDetection) {
   EXPECT_EQ(doc["features"][2]["properties"]["id"], "firms-line-6");
 }
 
+// --wind-speed/--wind-from give every fire the day's wind (docs/model.md#wind-driven-fires);
+// without them no fire carries one, and the scenario reads back with the wind's ellipse.
+TEST(Firms, TheDaysWindGoesToEveryFire) {
+  FirmsImport options;
+  options.bbox = BBox{-123, 38, -122, 39};
+  options.radius = {false, 25};
+  options.uavs = {{-122.5, 38.4}};
+  const FirmsTable table = parse_firms_csv(six_rows(), "f.csv");
+  const json calm = firms_to_geojson(table, options);
+  for (const json& f : calm["features"]) EXPECT_FALSE(f["properties"].contains("wind_speed"));
+  options.wind_speed = 5;
+  options.wind_from_deg = 225;
+  const json windy = firms_to_geojson(table, options);
+  int fires = 0;
+  for (const json& f : windy["features"]) {
+    if (f["properties"]["role"] != "fire") continue;
+    ++fires;
+    EXPECT_EQ(f["properties"]["wind_speed"], 5.0);
+    EXPECT_EQ(f["properties"]["wind_from_deg"], 225.0);
+  }
+  EXPECT_EQ(fires, 4);
+  const Scenario s(parse_geojson_scenario(windy, "w.geojson"));
+  for (int j = 0; j < s.num_fires(); ++j) {
+    EXPECT_EQ(s.spec().fires[j].wind_speed, 5.0);
+    EXPECT_FALSE(s.fire_model(j).windless());
+  }
+}
+
 TEST(Firms, ImportErrorsForUsersNotCrashes) {
   const FirmsTable t = parse_firms_csv(six_rows(), "f.csv");
   FirmsImport options;
@@ -281,6 +309,21 @@ TEST(Firms, CommandLineImportsThenSolves) {
   EXPECT_EQ(test::garst("solve " + dir.file("tiny.geojson") + " -q -o " + dir.file("tiny.sol.json"))
                 .status,
             0);
+
+  // The day's wind, on the command line; out of range is exit 2 with the flag named.
+  r = test::garst("import-firms " + csv +
+                  " --uav=-122.5,38.45 --wind-speed 4.5 --wind-from 300 -o " +
+                  dir.file("wind.geojson"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Scenario windy(read_geojson_scenario(dir.file("wind.geojson")));
+  ASSERT_GT(windy.num_fires(), 0);
+  EXPECT_EQ(windy.spec().fires[0].wind_speed, 4.5);
+  EXPECT_EQ(windy.spec().fires[0].wind_from_deg, 300);
+  r = test::garst("import-firms " + csv + " --uav=-122.5,38.45 --wind-speed 150 -o " +
+                  dir.file("gale.geojson"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--wind-speed"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("gale.geojson")));
 
   r = test::garst("import-firms " + csv + " -o " + dir.file("none.geojson"));
   EXPECT_EQ(r.status, 2);

@@ -83,6 +83,35 @@ TEST(GeoJsonScenario, ReadsFiresUavsMissionAndIds) {
   EXPECT_LT(geo.projection->centre().lat, 38.6);
 }
 
+// A fire's wind (docs/model.md#wind-driven-fires) is read as in the JSON format, and the plan
+// GeoJSON carries it back for the fires that have one.
+TEST(GeoJsonScenario, ReadsAFiresWindAndThePlanCarriesIt) {
+  json doc = norcal();
+  doc["features"][3]["properties"]["wind_speed"] = 7;
+  doc["features"][3]["properties"]["wind_from_deg"] = 90;
+  GeoContext geo;
+  const Scenario s(parse_geojson_scenario(doc, "f.geojson", &geo));
+  EXPECT_EQ(s.spec().fires[1].wind_speed, 7);
+  EXPECT_EQ(s.spec().fires[1].wind_from_deg, 90);
+  EXPECT_FALSE(s.spec().fires[0].wind_speed.has_value());
+  const json plan = plan_to_geojson(s, geo, evaluate(s, {{0}, {1, 2}}), {});
+  int windy = 0;
+  for (const json& f : plan["features"]) {
+    if (f["properties"]["role"] != "fire") continue;
+    if (f["properties"].contains("wind_speed")) {
+      ++windy;
+      EXPECT_EQ(f["properties"]["fire_index"], 1);
+      EXPECT_EQ(f["properties"]["wind_speed"], 7.0);
+      EXPECT_EQ(f["properties"]["wind_from_deg"], 90.0);
+    }
+  }
+  EXPECT_EQ(windy, 1);
+  doc["features"][3]["properties"]["wind_from_deg"] = -10;
+  EXPECT_EQ(
+      error_of(doc),
+      "f.geojson: features[3].properties.wind_from_deg must be in [0, 360] degrees (got -10)");
+}
+
 TEST(GeoJsonScenario, MissionDefaultsWithoutCollectionProperties) {
   json doc = norcal();
   doc.erase("properties");

@@ -62,6 +62,23 @@ TEST(ScenarioIo, RoundTripKeepsReleaseTimes) {
   EXPECT_EQ(scenario_to_json(s), doc);
 }
 
+// A wind (docs/model.md#wind-driven-fires) read and written back; absent stays absent, so a
+// file without wind is written as before.
+TEST(ScenarioIo, RoundTripKeepsWind) {
+  json doc = valid();
+  doc["fires"][1].update({{"wind_speed", 6.5}, {"wind_from_deg", 270}});
+  doc["fires"][0]["wind_speed"] = 0;  // given as 0: kept as given
+  const ScenarioSpec s = parse_scenario(doc, "s.json");
+  EXPECT_EQ(s.fires[1].wind_speed, 6.5);
+  EXPECT_EQ(s.fires[1].wind_from_deg, 270);
+  EXPECT_EQ(s.fires[0].wind_speed, 0);
+  EXPECT_FALSE(s.fires[0].wind_from_deg.has_value());
+  EXPECT_EQ(scenario_to_json(s), doc);
+  const ScenarioSpec plain = parse_scenario(valid(), "s.json");
+  EXPECT_FALSE(plain.fires[1].wind_speed.has_value());
+  EXPECT_EQ(scenario_to_json(plain), valid());
+}
+
 // A loss (docs/model.md#losses) read and written back; it must come after the release time.
 TEST(ScenarioIo, RoundTripKeepsLosses) {
   json doc = valid();
@@ -176,7 +193,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UavLostNegative", "/uavs/0/lost_s", -5,
                 "s.json: uavs[0].lost_s must be a time in [0, 1e9] s (got -5)"},
         BadCase{"UavLostAtTheStart", "/uavs/1/lost_s", 0,
-                "s.json: uavs[1].lost_s must be after available_s = 0 (got 0)"}),
+                "s.json: uavs[1].lost_s must be after available_s = 0 (got 0)"},
+        BadCase{"FireWindTooStrong", "/fires/0/wind_speed", 120,
+                "s.json: fires[0].wind_speed must be in [0, 100] m/s (got 120)"},
+        BadCase{"FireWindNegative", "/fires/1/wind_speed", -1,
+                "s.json: fires[1].wind_speed must be in [0, 100] m/s (got -1)"},
+        BadCase{"FireWindFromPastAFullTurn", "/fires/0/wind_from_deg", 361.5,
+                "s.json: fires[0].wind_from_deg must be in [0, 360] degrees (got 361.5)"},
+        BadCase{"FireWindIsAString", "/fires/0/wind_speed", "5",
+                "s.json: fires[0].wind_speed must be a number (got \"5\")"}),
     [](const ::testing::TestParamInfo<BadCase>& c) { return std::string(c.param.name); });
 
 TEST(ScenarioIo, RejectsNonFiniteNumbers) {

@@ -3,6 +3,7 @@
 // computed by hand, text escaped; and `garst plot` refusing bad solutions with exit status 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -160,6 +161,40 @@ TEST(RouteMap, AreaCornersLandOnFrameCorners) {
   EXPECT_EQ(centres[2], (std::pair<double, double>{140, 130}));
   EXPECT_NE(svg.find("<rect x=\"80\" y=\"70\" width=\"600\" height=\"300\" fill=\"none\""),
             std::string::npos);
+}
+
+TEST(RouteMap, DrawsAWindDrivenFireAsTheWindsEllipse) {
+  ScenarioSpec spec = small_spec();
+  // Fire 0 at (100, 400) m... on the frame of AreaCornersLandOnFrameCorners: 0.6 px/m, (100, 400)
+  // → (140, 130). A 10 mph wind (4.4704 m/s) from the north: LW = 3.5, e = 0.9583148, the head
+  // runs south (down the page, +y in SVG).
+  spec.fires[0].x = 100, spec.fires[0].y = 400;
+  spec.fires[0].wind_speed = 4.4704;
+  spec.fires[0].wind_from_deg = 0;
+  spec.fires[1].x = 0, spec.fires[1].y = 0;
+  const Scenario s(spec);
+  const Evaluation e = evaluate(s, {{0, 1}, {2}});
+  const std::string svg = route_map_svg(s, e);
+  EXPECT_TRUE(xml_problem(svg).empty()) << xml_problem(svg);
+  // Fire 0 is reached at area A: a = sqrt(A·3.5/π) m, b = a/3.5, the centre e·a south of it.
+  const double area = e.schedule[0].start_area_m2;
+  const double a = std::sqrt(area * 3.5 / std::numbers::pi) * 0.6;
+  const std::regex ellipse(
+      "<ellipse cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\" rx=\"([-0-9.]+)\" ry=\"([-0-9.]+)\" "
+      "transform=\"rotate\\(([-0-9.]+) [-0-9.]+ [-0-9.]+\\)\" class=\"fire\"");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(svg, m, ellipse)) << svg.substr(0, 3000);
+  EXPECT_NEAR(std::stod(m[1]), 140, 0.006);
+  EXPECT_NEAR(std::stod(m[2]), 130 + 0.9583148 * a, 0.006);
+  EXPECT_NEAR(std::stod(m[3]), a, 0.006);
+  EXPECT_NEAR(std::stod(m[4]), a / 3.5, 0.006);
+  EXPECT_NEAR(std::stod(m[5]), 90, 1e-6);  // the major axis points down the page
+  // The other two fires, windless, are circles as before.
+  EXPECT_EQ(circle_centres(svg, "fire").size(), 2u);
+  EXPECT_EQ(count(svg, "<ellipse"), 2);  // the reached outline and the size when reported
+  EXPECT_NE(svg.find("ellipses: wind-driven"), std::string::npos);  // the legend says so
+  const Scenario calm(small_spec());
+  EXPECT_EQ(route_map_svg(calm, evaluate(calm, {{0, 1}, {2}})).find("ellipse"), std::string::npos);
 }
 
 TEST(Views, EscapesTheScenarioName) {

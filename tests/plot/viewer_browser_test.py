@@ -357,6 +357,57 @@ def firms_mission(garst, source, work, browser, shots):
         screenshot(browser, shots, "viewer-firms-mission.png", tasks[len(tasks) // 2]["start_s"], 0.02)
 
 
+def windy_plan(garst, source, work, browser, shots):
+    """Two fires of the paper's scenario given a wind: each is drawn as the wind's ellipse, checked
+    here against the BehavePlus rates (docs/model.md#wind-driven-fires) from the scenario alone:
+    every vertex of its outline on the ellipse of the fire's area at t, centred e·a downwind of
+    the fire's point; the other fires are still discs."""
+    scenario = json.load(open(os.path.join(source, "data", "paper-n15.json")))
+    winds = {0: (5.0, 270.0), 1: (9.0, 45.0)}  # m/s, from (degrees clockwise from north)
+    for f, (speed, origin) in winds.items():
+        scenario["fires"][f]["wind_speed"], scenario["fires"][f]["wind_from_deg"] = speed, origin
+    scenario_path = os.path.join(work, "windy.json")
+    json.dump(scenario, open(scenario_path, "w"))
+    solution, page = solve_and_plot(garst, scenario_path, work, "windy")
+    load(browser, page, "windy plan")
+    for f, (speed, origin) in winds.items():
+        spec = scenario["fires"][f]
+        head = spec.get("spread_rate", scenario["spread_rate"])
+        lw = 1 + 0.25 * speed / 0.44704
+        e = math.sqrt(lw * lw - 1) / lw
+        back = head * (1 - e) / (1 + e)
+        a0 = spec["area"] if "area" in spec else math.pi * spec["radius"] ** 2
+        task = next((x for x in solution["schedule"] if x["fire"] == f), None)
+        t = 0.5 * task["start_s"] if task else 60.0  # growing freely
+        # The semi-major axis grows at (R + R_b)/2 from that of the initial ellipse, A = π a²/LW.
+        a = math.sqrt(a0 * lw / math.pi) + (head + back) / 2 * t
+        b = a / lw
+        bearing = math.radians(origin + 180)
+        hx, hy = math.sin(bearing), math.cos(bearing)
+        cx, cy = spec["x"] + e * a * hx, spec["y"] + e * a * hy
+        move_slider(browser, t)
+        shown = browser.js("return garstViewer.fireDiscs[arguments[0]].getLatLngs()[0].map(p => [p.lat, p.lng]);", f)
+        if len(shown) < 24:
+            fail("windy plan: fire %d is drawn with %d points, not as an ellipse" % (f, len(shown)))
+        for lat, lng in shown:  # [y, x] in metres on the plain map
+            dx, dy = lng - cx, lat - cy
+            u, v = dx * hx + dy * hy, -dx * hy + dy * hx
+            if abs((u / a) ** 2 + (v / b) ** 2 - 1) > 1e-6:
+                fail("windy plan: fire %d at t = %g s: point (%g, %g) is off the ellipse a = %g, b = %g"
+                     % (f, t, lng, lat, a, b))
+    calm = browser.js("return garstViewer.fireDiscs[2].getRadius();")
+    if not calm > 0:
+        fail("windy plan: a windless fire is no longer a disc (radius %s)" % calm)
+    browser.click('[data-fire="0"]')
+    popup = browser.js("const p = document.querySelector('.popup-wind'); return p ? p.textContent : null;")
+    if not popup or "5.0 m/s from 270" not in popup:
+        fail("windy plan: fire 0's popup says no wind (%r)" % popup)
+    check_clean(browser, "windy plan")
+    print("windy plan: two wind-driven fires drawn on their ellipses, a windless one as a disc")
+    if shots:
+        screenshot(browser, shots, "viewer-windy.png", 120.0, 0.05)
+
+
 def main():
     if len(sys.argv) < 4:
         print(__doc__, file=sys.stderr)
@@ -379,6 +430,7 @@ def main():
         firms_plan(garst, source, work, browser, shots)
         mission(garst, source, work, browser, shots)
         firms_mission(garst, source, work, browser, shots)
+        windy_plan(garst, source, work, browser, shots)
     finally:
         browser.quit()
     print("viewer: all checks passed")

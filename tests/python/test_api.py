@@ -47,6 +47,33 @@ def test_physics_by_hand():
     assert s.critical_area(0, 0) == pytest.approx((20 / (2 * math.sqrt(math.pi) * 0.07)) ** 2)
 
 
+def test_wind_driven_fire_by_hand():
+    # A 10 mph (4.4704 m/s) wind from the west on fire 0: LW = 3.5, the head runs east, and the
+    # fire grows as a circle spreading at φe = (R + R_b)/(2·sqrt(LW)) (docs/model.md).
+    doc = {"speed": 20, "quench_rate": 20, "spread_rate": 0.1, "uavs": [{"x": 0, "y": 0}],
+           "fires": [{"x": 200, "y": 0, "radius": 5, "wind_speed": 4.4704, "wind_from_deg": 270},
+                     {"x": 0, "y": 300, "radius": 5}]}
+    s = garst.Scenario(doc)
+    assert s.fires[0].wind_speed == 4.4704 and s.fires[0].wind_from_deg == 270
+    assert s.fires[1].wind_speed is None
+    lw = 3.5
+    e = math.sqrt(lw * lw - 1) / lw
+    back = 0.1 * (1 - e) / (1 + e)
+    phi_e = (0.1 + back) / (2 * math.sqrt(lw))
+    assert s.equivalent_spread_rate(0) == pytest.approx(phi_e, rel=1e-12)
+    assert s.equivalent_spread_rate(1) == 0.1
+    assert s.area_at(0, 100.0) == pytest.approx(math.pi * (5 + phi_e * 100) ** 2, rel=1e-12)
+    outline = s.fire_outline(0, 1000.0)
+    a = math.sqrt(1000 * lw / math.pi)
+    assert outline["semi_major"] == pytest.approx(a) and outline["semi_minor"] == pytest.approx(a / lw)
+    assert outline["heading"] == pytest.approx((1, 0), abs=1e-12)
+    assert outline["centre"] == pytest.approx((200 + e * a, 0), abs=1e-9)
+    assert s.to_dict()["fires"][0]["wind_speed"] == 4.4704
+    assert "wind_speed" not in s.to_dict()["fires"][1]
+    with pytest.raises(garst.InputError, match=r"fires\[0\]\.wind_speed must be in \[0, 100\]"):
+        garst.Scenario(dict(doc, fires=[dict(doc["fires"][0], wind_speed=101)]))
+
+
 def test_save_load_round_trip(tmp_path):
     s = garst.generate(fires=5, uavs=2, seed=1)
     path = tmp_path / "s.json"

@@ -82,3 +82,15 @@ def test_a_bad_file_names_line_and_column(tmp_path):
     bad.write_text("latitude,longitude,acq_date,acq_time\n38.5,-122.4,2020-13-01,0405\n")
     with pytest.raises(garst.InputError, match=r"bad\.csv:2:"):
         garst.import_firms(bad, uavs=[(-122.4, 38.5)])
+
+
+def test_the_days_wind_as_the_cli_gives_it(cli, tmp_path, csv):
+    out = cli_import(cli, tmp_path, csv, "--bbox=-123,38,-122,39", "--static",
+                     "--wind-speed", "6", "--wind-from", "315")
+    mine = tmp_path / "py.geojson"
+    s = garst.import_firms(csv, uavs=BASES, bbox=(-123, 38, -122, 39), static=True,
+                           wind_speed=6, wind_from=315, output=str(mine))
+    assert mine.read_bytes() == out.read_bytes()
+    assert all(f.wind_speed == 6 and f.wind_from_deg == 315 for f in s.fires)
+    with pytest.raises(garst.InputError, match="wind_speed"):
+        garst.import_firms(csv, uavs=BASES, wind_speed=-1)

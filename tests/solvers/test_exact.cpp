@@ -99,6 +99,26 @@ TEST(Exact, MatchesBruteForceWithReleaseTimes) {
   EXPECT_GT(waits, 10);  // the family really has UAVs waiting for a report
 }
 
+// Wind-driven fires (docs/model.md#wind-driven-fires) keep the monotonicity rule the DP relies on,
+// so exact must still match the enumeration; the winds are strong enough to change the plans.
+TEST(Exact, MatchesBruteForceWithWindDrivenFires) {
+  int changed = 0;
+  for (std::uint64_t seed = 4000; seed < 4100; ++seed) {
+    const Scenario calm = tiny_instance(seed, seed % 2 == 0, true);
+    ScenarioSpec spec = calm.spec();
+    Rng rng(seed);
+    for (auto& f : spec.fires) {
+      if (!rng.bernoulli(0.7)) continue;
+      f.wind_speed = rng.uniform(0, 15);
+      f.wind_from_deg = rng.uniform(0, 360);
+    }
+    const Scenario s(std::move(spec));
+    expect_matches_brute_force(s, "wind seed " + std::to_string(seed));
+    changed += !(brute_force_optimum(s).total_quench == brute_force_optimum(calm).total_quench);
+  }
+  EXPECT_GT(changed, 50);  // the wind really changes the optimum
+}
+
 // Hand-checkable case: one UAV, two fires; serving both in the better order is optimal.
 // Fire 0 at (100, 0) and fire 1 at (200, 0), UAV at the origin, slow spread: going 0 then 1 flies
 // 200 m in total while 1 then 0 flies 300 m and starts the second fire later; both orders are

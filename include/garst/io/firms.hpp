@@ -76,6 +76,9 @@ struct FirmsImport {
   // `time_origin`, by default the earliest detection kept. false: every fire at 0 (a static plan).
   bool keep_times = true;
   std::optional<FirmsTime> time_origin;  // at or before the earliest detection kept
+  // The day's mid-flame wind, given to every fire (docs/model.md#wind-driven-fires): m/s and the
+  // bearing it blows from. Absent: the fires carry no wind (circles).
+  std::optional<double> wind_speed, wind_from_deg;
 };
 
 struct FirmsImportReport {

@@ -30,6 +30,9 @@ class Fields {
   int index(std::string_view key, std::size_t count, std::string_view what) const;
   bool boolean(std::string_view key) const;  // true or false
   std::optional<double> optional_positive(std::string_view key) const;
+  // Absent: nullopt; else a number in [lo, hi] ("must be in [0, 100] m/s (got 120)").
+  std::optional<double> optional_in_range(std::string_view key, double lo, double hi,
+                                          std::string_view unit) const;
   double coordinate(std::string_view key) const;    // finite, |value| ≤ kMaxCoordinate
   double time_or_zero(std::string_view key) const;  // absent: 0; else in [0, kMaxTime] s
   // A time in [0, kMaxTime] s strictly after the time `after_key` gives (time_or_zero).

@@ -19,8 +19,9 @@ class Fields;
 
 ScenarioSpec parse_scenario(const nlohmann::json& doc, const std::string& file);
 
-// A fire's size and spread rate from its fields, shared by the JSON and GeoJSON readers:
-// exactly one of radius (m) or area (m²), both > 0, and an optional spread_rate > 0.
+// A fire's size, spread rate and wind from its fields, shared by the JSON and GeoJSON readers:
+// exactly one of radius (m) or area (m²), both > 0, an optional spread_rate > 0, and an optional
+// wind (wind_speed in [0, kMaxWindSpeed] m/s, wind_from_deg in [0, 360]).
 FireSpec parse_fire_size(const Fields& fields);
 
 // One UAV or fire in an id check: where it is in the file (for messages) and its id as given

@@ -3,9 +3,13 @@
 // (UAV, fire) pair so that the evaluator's inner loop is a few multiplications and one log.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "garst/model/fire_model.hpp"
+#include "garst/model/physics.hpp"
 
 namespace garst {
 
@@ -22,9 +26,13 @@ struct FireSpec {
   double x = 0, y = 0;
   double initial_area = 0;            // m², A_j0 (= pi·radius² when a radius was given)
   std::optional<double> radius;       // m, as the file gave it (kept for exact round trips)
-  std::optional<double> spread_rate;  // overrides ScenarioSpec::spread_rate
-  std::string id{};                   // a label for people (model/ids.hpp); "" = fire-<k>
-  double appears_s = 0;               // when it is reported; initial_area is its size then
+  std::optional<double> spread_rate;  // overrides ScenarioSpec::spread_rate (the head's rate)
+  // Mid-flame wind (docs/model.md#wind-driven-fires): m/s, and the bearing it blows from, in
+  // degrees clockwise from north. Absent = 0: a circular fire, as before wind was modelled.
+  std::optional<double> wind_speed{};
+  std::optional<double> wind_from_deg{};
+  std::string id{};      // a label for people (model/ids.hpp); "" = fire-<k>
+  double appears_s = 0;  // when it is reported; initial_area is its size then
 };
 
 struct AreaSpec {
@@ -37,6 +45,9 @@ struct AreaSpec {
 inline constexpr double kDefaultSpeed = 20;         // v, m/s
 inline constexpr double kDefaultQuenchRate = 20;    // φq, m²/s
 inline constexpr double kDefaultSpreadRate = 0.07;  // φs, m/s
+// The strongest mid-flame wind a scenario may give (docs/limits.md): 100 m/s, past any fire
+// weather (LW = 57 there).
+inline constexpr double kMaxWindSpeed = 100;  // m/s
 
 struct ScenarioSpec {
   std::string name;
@@ -60,7 +71,7 @@ class Scenario {
 
   double speed(int uav) const { return 1.0 / inv_speed_[uav]; }
   double quench_rate(int uav) const { return quench_rate_[uav]; }
-  double spread_rate(int fire) const { return spread_rate_[fire]; }
+  double spread_rate(int fire) const { return fire_model_[fire].spread_rate(); }
   double initial_area(int fire) const { return spec_.fires[fire].initial_area; }
   double appears(int fire) const { return appears_[fire]; }  // dense: read in the inner loop
   double available(int uav) const { return available_[uav]; }
@@ -74,14 +85,25 @@ class Scenario {
     return fire_distance_[from_fire * n_ + to_fire] * inv_speed_[uav];
   }
 
-  // Per (UAV, fire): A_c, T_d (absolute: from t = 0, not from the fire's appearance), and the
-  // quench constants (see physics.hpp): load x(t) = load0 + load_rate·t for t ≥ appears(fire),
-  // Q = quench_scale·F(x).
+  // How fire `fire` grows and how a quench of it goes (model/fire_model.hpp): every question
+  // about a fire's area, outline or quench at a given rate is asked here.
+  const FireModel& fire_model(int fire) const { return fire_model_[fire]; }
+
+  // Per (UAV, fire): A_c and T_d (absolute: from t = 0, not from the fire's appearance).
   double critical_area(int uav, int fire) const { return critical_area_[pair(uav, fire)]; }
   double deadline(int uav, int fire) const { return deadline_[pair(uav, fire)]; }
-  double load0(int uav, int fire) const { return load0_[pair(uav, fire)]; }
-  double load_rate(int uav, int fire) const { return load_rate_[pair(uav, fire)]; }
-  double quench_scale(int uav, int fire) const { return quench_scale_[pair(uav, fire)]; }
+
+  // The quench time of a task of UAV `uav` on `fire` started at `start` (≥ the fire's report):
+  // +inf when the fire is then at or past the UAV's critical area. It obeys the monotonicity rule
+  // (model/fire_model.hpp). Precomputed per pair so that the evaluator's inner loop is a
+  // multiply-add and one log: the load x(t) = sqrt(A(t)/A_c) is linear in time, and
+  // Q = scale·F(x) (physics.hpp).
+  double quench_time_from(int uav, int fire, double start) const {
+    const int p = pair(uav, fire);
+    const double x = load0_[p] + load_rate_[p] * start;
+    if (!(x < 1.0)) return INFINITY;
+    return quench_scale_[p] * physics::quench_shape(x);
+  }
 
   // The area of a free fire at time t (before it appears: its size when it appears). (Whether and
   // how fast a UAV can quench it then is the schedule's rule: next_task() in
@@ -94,7 +116,8 @@ class Scenario {
   ScenarioSpec spec_;
   int m_ = 0, n_ = 0;
   bool homogeneous_ = true;
-  std::vector<double> inv_speed_, quench_rate_, available_, lost_, spread_rate_, appears_;
+  std::vector<double> inv_speed_, quench_rate_, available_, lost_, appears_;
+  std::vector<FireModel> fire_model_;
   std::vector<double> fire_distance_;  // n × n
   std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_,
       quench_scale_;  // m × n

@@ -8,11 +8,11 @@
 #include <utility>
 #include <vector>
 
+#include "garst/util/xml.hpp"
+
 namespace garst::plot {
 
-// XML escaping of text and attribute values: control bytes and ill-formed UTF-8 become \xNN
-// (garst::one_line, the one rule for text from the input), then & < > " ' become entities.
-std::string xml_escape(std::string_view text);
+using garst::xml_escape;  // util/xml.hpp
 
 // A number for an SVG attribute: at most 2 decimals, no trailing zeros ("12.5", "3", "-0.25").
 std::string svg_number(double value);
@@ -48,6 +48,10 @@ class SvgWriter {
   void line(Point a, Point b, const Attributes& attributes = {});
   void rect(double x, double y, double w, double h, const Attributes& attributes = {});
   void circle(Point centre, double radius, const Attributes& attributes = {});
+  // An ellipse with semi-axes rx (along its major axis) and ry, turned `rotate_deg` clockwise on
+  // the page (SVG's y is down) about its centre.
+  void ellipse(Point centre, double rx, double ry, double rotate_deg,
+               const Attributes& attributes = {});
   void polyline(const std::vector<Point>& points, const Attributes& attributes = {});
   // A comment, e.g. to name a section; "--" is replaced so the comment stays well-formed.
   void comment(std::string_view text);

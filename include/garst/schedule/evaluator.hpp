@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "garst/model/physics.hpp"
 #include "garst/model/scenario.hpp"
 
 namespace garst {
@@ -124,11 +123,10 @@ inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, i
                                                    : s.flight_time(uav, state.at, fire));
   // A UAV that arrives before the fire is reported waits there (docs/model.md#release-times).
   const double start = std::max(arrive, s.appears(fire));
-  // Feasible iff T_s < T_d. The load x reaches 1 exactly at T_d; testing x < 1 as well keeps
-  // a start a rounding error before T_d from producing an infinite quench time.
-  const double x = s.load0(uav, fire) + s.load_rate(uav, fire) * start;
-  if (start < s.deadline(uav, fire) && x < 1.0) {
-    const double quench = s.quench_scale(uav, fire) * physics::quench_shape(x);
+  // Feasible iff T_s < T_d. The quench time is +inf from T_d on; testing it as well keeps a start
+  // a rounding error before T_d from producing an infinite quench time.
+  const double quench = s.quench_time_from(uav, fire, start);
+  if (start < s.deadline(uav, fire) && quench < INFINITY) {
     // A UAV known to be lost before the quench would end cannot serve the fire: a plan counts
     // only the quenches it finishes (docs/model.md#losses).
     if (start + quench <= s.lost(uav)) return {start, quench, true};

@@ -19,8 +19,8 @@ class InputError : public std::runtime_error {
 // file name put into a scenario): control bytes (a newline in a file name, an escape sequence in
 // a solver name) and bytes that are not part of well-formed UTF-8 (a stray 0xff from a binary
 // file) become \xNN; everything else, UTF-8 letters included, stays. The result is one line of
-// valid UTF-8, safe for a terminal and for a JSON string. (plot's xml_escape is a different job:
-// XML markup, applied on top.)
+// valid UTF-8, safe for a terminal and for a JSON string. (util/xml.hpp's xml_escape is a
+// different job: XML markup, applied on top.)
 inline std::string one_line(std::string_view text) {
   auto continuation = [&](std::size_t at) {
     return at < text.size() && (static_cast<unsigned char>(text[at]) & 0xc0) == 0x80;

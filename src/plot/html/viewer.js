@@ -74,12 +74,37 @@
     color: u.colour, weight: 2.5, opacity: 0.85, dashArray: leg.diverted || leg.lost ? '6 5' : null,
     interactive: false }).addTo(map)));
 
-  // Fires: the true size as a shaded disc (metres), a symbol of constant size, a label.
+  // A wind-driven fire's outline when the disc of its area has radius r (garst's f.shape: the
+  // ellipse's proportions and heading): a polygon of 48 points, offsets in metres east and north
+  // turned into the map's units (degrees as Leaflet's own circles do, on a sphere of 6371 km).
+  const METRES_PER_DEGREE = 6371000 * Math.PI / 180;
+  function ellipsePoints(f, r) {
+    const lw = f.shape.length_to_width, e = f.shape.eccentricity, [hx, hy] = f.shape.heading;
+    const a = r * Math.sqrt(lw), b = r / Math.sqrt(lw), off = e * a;
+    const toMap = (dx, dy) => geo
+      ? [f.at[0] + dy / METRES_PER_DEGREE, f.at[1] + dx / (METRES_PER_DEGREE * Math.cos(f.at[0] * Math.PI / 180))]
+      : [f.at[0] + dy, f.at[1] + dx];
+    const points = [];
+    for (let k = 0; k < 48; ++k) {
+      const th = 2 * Math.PI * k / 48, u = off + a * Math.cos(th), v = b * Math.sin(th);
+      points.push(toMap(u * hx - v * hy, u * hy + v * hx));
+    }
+    return points;
+  }
+  function setFireSize(k, r) {
+    const f = data.fires[k];
+    if (f.shape) fireDiscs[k].setLatLngs(r === null ? [] : ellipsePoints(f, r));
+    else fireDiscs[k].setRadius(r === null ? 0 : r);
+  }
+
+  // Fires: the true size as a shaded disc (metres; an ellipse for a wind-driven fire), a symbol
+  // of constant size, a label.
   const fireDiscs = [], fireMarkers = [], fireLabels = [];
   data.fires.forEach(f => {
     const bad = !served(f);
-    fireDiscs.push(L.circle(f.at, { radius: 0, stroke: false, fillColor: bad ? UNSERVED : FIRE,
-      fillOpacity: 0.25, interactive: false }).addTo(map));
+    const style = { stroke: false, fillColor: bad ? UNSERVED : FIRE, fillOpacity: 0.25, interactive: false };
+    fireDiscs.push((f.shape ? L.polygon([], Object.assign({ className: 'garst-fire-ellipse' }, style))
+      : L.circle(f.at, Object.assign({ radius: 0 }, style))).addTo(map));
     const marker = L.circleMarker(f.at, { radius: 5, weight: 1.5, color: bad ? UNSERVED : FIRE_EDGE,
       fillColor: bad ? UNSERVED : FIRE, fillOpacity: 0.9, className: 'garst-fire' }).addTo(map);
     marker.bindPopup(() => firePopup(f), { maxWidth: 340 });
@@ -100,6 +125,8 @@
     return '<b class="popup-id">' + esc(f.id) + '</b> <span class="popup-status">' + esc(f.status) + '</span>' +
       '<table>' + row('now', esc(fireState(f, now)) + (r !== null ? ', area ' + (Math.PI * r * r).toFixed(0) + ' m\u00b2' : '')) +
       row('reported', minutes(f.appears_s)) + row('UAV', esc(uavName(f.uav))) +
+      (f.shape ? row('wind', '<span class="popup-wind">' + f.shape.wind_speed_mps.toFixed(1) + ' m/s from ' +
+        f.shape.wind_from_deg.toFixed(0) + '\u00b0, length/width ' + f.shape.length_to_width.toFixed(2) + '</span>') : '') +
       row('arrival', '<span class="popup-arrival">' + minutes(f.arrive_s) + '</span>') +
       row('deadline', '<span class="popup-deadline">' + minutes(f.deadline_s) + '</span>') +
       row('quench', minutes(f.quench_s)) + row('out at', minutes(f.out_s)) + '</table>' +
@@ -167,7 +194,7 @@
     });
     data.fires.forEach((f, k) => {
       const r = fireRadius(f, now), state = fireState(f, now);
-      fireDiscs[k].setRadius(r === null ? 0 : r);
+      setFireSize(k, r);
       const quenching = state.startsWith('being');
       const task = quenching ? data.tasks.find(t => t.fire === f.index && now >= t.start_s && now < t.end_s) : null;
       const bad = !served(f);
@@ -324,5 +351,5 @@
   const hash = /[#&]t=([0-9.]+)/.exec(location.hash);
   setTime(hash ? Number(hash[1]) : 0);
   // For scripts and tests: the map, the markers and the clock.
-  window.garstViewer = { data, map, uavMarkers, fireMarkers, setTime, time: () => now, uavPosition, fireRadius };
+  window.garstViewer = { data, map, uavMarkers, fireMarkers, fireDiscs, setTime, time: () => now, uavPosition, fireRadius };
 })();
