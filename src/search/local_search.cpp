@@ -17,9 +17,9 @@ LocalSearch::LocalSearch(const Scenario& s, const Neighbours& neighbours, Infeas
       if (op->handles(static_cast<Relation>(r))) by_relation_[r].push_back(op.get());
 }
 
-void LocalSearch::run(Routes& routes, Rng& rng, double penalty, const Stopwatch* clock,
+void LocalSearch::run(Routes& routes, Rng& rng, const CostEvaluator& cost, const Stopwatch* clock,
                       int max_passes) {
-  plan_.load(routes, penalty);
+  plan_.load(routes, cost);
   last_tested_.assign(s_->num_fires(), -1);
   std::vector<int> order(s_->num_fires());
   std::iota(order.begin(), order.end(), 0);

@@ -1,15 +1,6 @@
 #include "garst/search/route_cache.hpp"
 
-#include <cmath>
-
 namespace garst::search {
-
-bool CostLimit::reached_by(const RouteResult& partial) const {
-  if (std::isinf(penalty))
-    return partial.infeasible > infeasible ||
-           (partial.infeasible == infeasible && partial.total_quench >= quench);
-  return partial.total_quench + penalty * partial.infeasible >= quench + penalty * infeasible;
-}
 
 void RouteCache::rebuild(const Scenario& s, int uav, std::span<const int> route,
                          InfeasiblePolicy policy) {

@@ -5,8 +5,8 @@
 
 namespace garst::search {
 
-void SearchPlan::load(const Routes& routes, double penalty) {
-  penalty_ = penalty;
+void SearchPlan::load(const Routes& routes, const CostEvaluator& cost) {
+  cost_ = cost;
   routes_ = routes;
   caches_.resize(routes_.size());
   where_.assign(s_->num_fires(), Place{});
@@ -69,18 +69,18 @@ std::optional<Move> SearchPlan::score(int r1, int r2, int pool_change) {
   const RouteResult prefix2 = r2 >= 0 ? caches_[r2].result_before(k2) : RouteResult{};
   // Improvement must beat L by the margin; the limits below are L minus that margin.
   const double margin = 1e-9 * std::max(1.0, old1.total_quench + old2.total_quench);
-  const int limit_infeasible = old1.infeasible + old2.infeasible - pool_change;
-  const double limit_quench = old1.total_quench + old2.total_quench - margin;
+  const CostTerms limit{old1.infeasible + old2.infeasible - pool_change,
+                        old1.total_quench + old2.total_quench - margin};
 
-  const CostLimit limit1{limit_infeasible - prefix2.infeasible, limit_quench - prefix2.total_quench,
-                         penalty_};
+  const CostLimit limit1{
+      {limit.infeasible - prefix2.infeasible, limit.quench - prefix2.total_quench}, cost_};
   const auto tail1 = std::span<const int>(cand_[0]).subspan(k1);
   const auto new1 = caches_[r1].with_tail(*s_, k1, tail1, limit1);
   if (!new1) return std::nullopt;
   RouteResult new2;
   if (r2 >= 0) {
-    const CostLimit limit2{limit_infeasible - new1->infeasible, limit_quench - new1->total_quench,
-                           penalty_};
+    const CostLimit limit2{{limit.infeasible - new1->infeasible, limit.quench - new1->total_quench},
+                           cost_};
     const auto tail2 = std::span<const int>(cand_[1]).subspan(k2);
     const auto result2 = caches_[r2].with_tail(*s_, k2, tail2, limit2);
     if (!result2) return std::nullopt;

@@ -44,6 +44,8 @@ struct Individual {
   std::vector<int> keys;
 };
 
+constexpr search::CostEvaluator kObjective = search::CostEvaluator::lexicographic();
+
 bool strictly_better(const Objective& a, const Objective& b) {
   if (a.infeasible != b.infeasible) return a.infeasible < b.infeasible;
   return a.total_quench < b.total_quench - 1e-9 * std::max(1.0, std::abs(b.total_quench));
@@ -227,7 +229,9 @@ class Memetic {
 
   Individual best_;
   std::optional<Objective> regrouped_;  // the best's objective when regroup_best() last ran
-  double penalty_ = 1;
+  // The exploring search's cost: its infeasibility penalty adapts (adapt_penalty()). Every
+  // other search runs with the lexicographic objective, kObjective.
+  search::CostEvaluator explore_cost_{1.0};
   int best_infeasible_at_batch_ = 0;  // the best's infeasible count when the batch began
   std::int64_t iterations_ = 0, since_best_ = 0, since_restart_ = 0;
   std::int64_t evaluations_ = 0;  // plans searched and admitted: the evaluation budget's unit
@@ -333,11 +337,11 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
   job.original = job.routes;
   job.before = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   if (job.explore) {
-    worker.run(job.routes, rng, penalty_, &clock_);
+    worker.run(job.routes, rng, explore_cost_, &clock_);
     job.explored_infeasible =
         evaluate_objective(s_, job.routes, options_.evaluation.policy).infeasible;
   }
-  worker.run(job.routes, rng, INFINITY, &clock_);
+  worker.run(job.routes, rng, kObjective, &clock_);
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   // Serving one more fire on tight deadlines takes steps that serve no more and add much
   // quench time, which neither search takes: ejection chains (docs/memetic.md#ejection-chains-
@@ -347,7 +351,7 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
                                     params_.chain_insertions};
     if (serve_more_by_chains(s_, neighbours_, job.routes, options_.evaluation.policy, rng, chain) >
         0) {
-      worker.run(job.routes, rng, INFINITY, &clock_);
+      worker.run(job.routes, rng, kObjective, &clock_);
       job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
     }
   }
@@ -406,7 +410,7 @@ void Memetic::regroup_best() {
   job.before = best_.objective;
   if (groups_.improve(job.routes, options_.evaluation.policy, clock_) == 0) return;
   Rng rng(job.seed);
-  workers_[0]->search.run(job.routes, rng, INFINITY, &clock_);
+  workers_[0]->search.run(job.routes, rng, kObjective, &clock_);
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   admit(job, false);
   regrouped_ = best_.objective;
@@ -438,9 +442,10 @@ void Memetic::select_survivors() {
 void Memetic::adapt_penalty() {
   if (window_children_ < 100) return;
   const double share = static_cast<double>(window_feasible_) / window_children_;
-  if (share < params_.target_feasible - 0.05) penalty_ *= 1.2;
-  if (share > params_.target_feasible + 0.05) penalty_ *= 0.85;
-  penalty_ = std::clamp(penalty_, 0.1, 1e7);
+  double penalty = explore_cost_.infeasible_penalty();
+  if (share < params_.target_feasible - 0.05) penalty *= 1.2;
+  if (share > params_.target_feasible + 0.05) penalty *= 0.85;
+  explore_cost_ = search::CostEvaluator(std::clamp(penalty, 0.1, 1e7));
   last_share_ = share;
   window_children_ = window_feasible_ = 0;
 }
@@ -450,7 +455,7 @@ void Memetic::report_progress() {
   if (!clock_.report_due(params_.progress_every_s)) return;
   std::ostringstream detail;
   detail << "iteration " << iterations_ << ", feasible share " << last_share_ << ", penalty "
-         << penalty_;
+         << explore_cost_.infeasible_penalty();
   options_.progress(
       progress_line("memetic", clock_.elapsed_s(), s_, best_.objective, options_, detail.str()));
 }
@@ -492,7 +497,8 @@ SolveResult Memetic::run() {
     if (warm < best_.objective) best_ = {*warm_start, warm, {}};
   }
   double served = std::max(1, s_.num_fires() - best_.objective.infeasible);
-  penalty_ = best_.objective.total_quench > 0 ? 2.0 * best_.objective.total_quench / served : 100.0;
+  explore_cost_ = search::CostEvaluator(
+      best_.objective.total_quench > 0 ? 2.0 * best_.objective.total_quench / served : 100.0);
   std::vector<Job> first{seed};
   best_infeasible_at_batch_ = best_.objective.infeasible;
   improve(first);
@@ -533,8 +539,9 @@ SolveResult Memetic::run() {
   result.report.evaluations = evaluations_;
   record_cut(result.report, stopped_by_time_limit, clock_);
   result.report.stopped_by_evaluation_limit = budget_spent();
-  result.report.extra = {
-      {"restarts", restarts_}, {"local_search_moves", moves}, {"penalty", penalty_}};
+  result.report.extra = {{"restarts", restarts_},
+                         {"local_search_moves", moves},
+                         {"penalty", explore_cost_.infeasible_penalty()}};
   return result;
 }
 

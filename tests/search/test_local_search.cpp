@@ -31,7 +31,7 @@ TEST(LocalSearch, NeverWorsensAndKeepsPlansValid) {
     for (const double penalty : {double{INFINITY}, 50.0}) {
       Routes plan = rng.bernoulli(0.3) ? greedy_routes(s) : random_plan(rng, n, m);
       const Objective before = evaluate_objective(s, plan);
-      ls.run(plan, rng, penalty);
+      ls.run(plan, rng, CostEvaluator(penalty));
       ASSERT_FALSE(validate_routes(s, plan).has_value()) << *validate_routes(s, plan);
       const Objective after = evaluate_objective(s, plan);
       if (std::isinf(penalty)) {
@@ -63,9 +63,9 @@ TEST(LocalSearch, StopsOnAnExpiredClockWithAValidPlanNoWorse) {
   LocalSearch full(s, nb, InfeasiblePolicy::skip), cut(s, nb, InfeasiblePolicy::skip);
   Routes full_plan = start, cut_plan = start;
   Rng a(9), b(9);
-  full.run(full_plan, a, INFINITY);
+  full.run(full_plan, a, CostEvaluator::lexicographic());
   const Stopwatch expired(0.0);
-  cut.run(cut_plan, b, INFINITY, &expired);
+  cut.run(cut_plan, b, CostEvaluator::lexicographic(), &expired);
 
   ASSERT_FALSE(validate_routes(s, cut_plan).has_value());
   EXPECT_FALSE(before < evaluate_objective(s, cut_plan));
@@ -89,15 +89,15 @@ TEST(LocalSearch, SkippingUnchangedRoutesMissesNoImprovingMove) {
         Routes a = random_plan(rng, s.num_fires(), s.num_uavs()), b = a;
         const std::uint64_t seed = rng.below(1000000);
         Rng ra(seed), rb(seed);
-        skipping.run(a, ra, penalty);
-        full.run(b, rb, penalty);
+        skipping.run(a, ra, CostEvaluator(penalty));
+        full.run(b, rb, CostEvaluator(penalty));
         EXPECT_EQ(a, b) << "instance " << instance;
         moves_skipping += skipping.moves_evaluated();
         moves_full += full.moves_evaluated();
 
         LocalSearch check(s, nb, policy, {.skip_unchanged = false});
         Routes again = a;
-        check.run(again, rng, penalty, nullptr, 1);
+        check.run(again, rng, CostEvaluator(penalty), nullptr, 1);
         EXPECT_EQ(again, a) << "a full pass improved the skipping search's result, instance "
                             << instance;
       }

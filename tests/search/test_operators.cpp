@@ -42,7 +42,7 @@ void expect_places_match(const SearchPlan& plan, int fires) {
 void check_move(const Scenario& s, SearchPlan& plan, const Move& m, InfeasiblePolicy policy) {
   const Routes before = plan.routes();
   const Objective ob = evaluate_objective(s, before, policy);
-  EXPECT_TRUE(improves(m, plan.penalty()));
+  EXPECT_TRUE(improves(m, plan.cost().infeasible_penalty()));
   plan.apply(m);
   const Routes& after = plan.routes();
   ASSERT_FALSE(validate_routes(s, after).has_value()) << *validate_routes(s, after);
@@ -71,7 +71,7 @@ TEST(Operators, EveryMoveChangesTheObjectiveByItsDeltaAsTheEvaluatorRecomputes) 
         const Routes start = testing::random_plan(rng, n, m, 0.85);
         for (const auto& op : ops) {
           SearchPlan plan(s, policy);
-          plan.load(start, penalty);
+          plan.load(start, CostEvaluator(penalty));
           const bool to_uav = op->handles(Relation::uav);
           const int targets = to_uav ? m : n;
           for (int u = 0; u < n; ++u) {

@@ -49,11 +49,11 @@ void expect_same(const RouteResult& a, const RouteResult& b) {
 }
 
 bool at_or_above(const RouteResult& r, const CostLimit& limit) {
-  if (std::isinf(limit.penalty))
-    return r.infeasible > limit.infeasible ||
-           (r.infeasible == limit.infeasible && r.total_quench >= limit.quench);
-  return r.total_quench + limit.penalty * r.infeasible >=
-         limit.quench + limit.penalty * limit.infeasible;
+  const double penalty = limit.cost.infeasible_penalty();
+  if (std::isinf(penalty))
+    return r.infeasible > limit.at.infeasible ||
+           (r.infeasible == limit.at.infeasible && r.total_quench >= limit.at.quench);
+  return r.total_quench + penalty * r.infeasible >= limit.at.quench + penalty * limit.at.infeasible;
 }
 
 TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {
@@ -87,9 +87,9 @@ TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {
 
         // Pruned evaluation: a limit around the true cost, lexicographic or penalised.
         CostLimit limit;
-        limit.penalty = rng.bernoulli(0.5) ? INFINITY : rng.uniform(0.1, 1000);
-        limit.infeasible = full.infeasible + rng.uniform_int(-1, 1);
-        limit.quench = full.total_quench * rng.uniform(0.5, 1.5);
+        limit.cost = CostEvaluator(rng.bernoulli(0.5) ? INFINITY : rng.uniform(0.1, 1000));
+        limit.at.infeasible = full.infeasible + rng.uniform_int(-1, 1);
+        limit.at.quench = full.total_quench * rng.uniform(0.5, 1.5);
         const auto bounded = cache.with_tail(s, k, tail, limit);
         if (bounded) {
           expect_same(*bounded, full);

@@ -3,9 +3,10 @@
 // search/operator.hpp are tried in their registered order; each move is scored incrementally
 // (search/search_plan.hpp, re-simulating only from the first changed task).
 //
-// Cost during the search: total quench + penalty · (infeasible fires), with an adaptive
-// penalty set by the memetic solver (a finite penalty lets the search pass through plans with
-// more unserved fires; an infinite one is the lexicographic objective of evaluator.hpp).
+// Cost during the search: the CostEvaluator's (search/cost_evaluator.hpp), total quench +
+// penalty · (infeasible fires), with an adaptive penalty set by the memetic solver (a finite
+// penalty lets the search pass through plans with more unserved fires; an infinite one is the
+// lexicographic objective of evaluator.hpp).
 // Fires that are unserved (in no route, or skipped under the skip policy) live in a pool and
 // are offered for insertion next to their neighbours.
 #pragma once
@@ -15,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "garst/search/cost_evaluator.hpp"
 #include "garst/search/neighbours.hpp"
 #include "garst/search/operator.hpp"
 #include "garst/search/search_plan.hpp"
@@ -38,7 +40,7 @@ class LocalSearch {
   // Improves `routes` in place until no move improves, `max_passes` passes are done or `clock`
   // (if given) expires; each applied move improves, so stopping anywhere leaves a plan no worse.
   // Under the skip policy the result has no skipped fire in any route (they are in the pool).
-  void run(Routes& routes, Rng& rng, double penalty, const Stopwatch* clock = nullptr,
+  void run(Routes& routes, Rng& rng, const CostEvaluator& cost, const Stopwatch* clock = nullptr,
            int max_passes = 1000);
 
   std::uint64_t moves_evaluated() const { return plan_.moves_evaluated(); }

@@ -10,18 +10,20 @@
 #include <vector>
 
 #include "garst/schedule/evaluator.hpp"
+#include "garst/search/cost_evaluator.hpp"
 
 namespace garst::search {
 
-// An upper limit on a route's cost for pruning: cost = quench + penalty · infeasible, or the
-// lexicographic pair when penalty is infinite. Costs only grow along a route (quench times are
+// An upper limit on a route's cost for pruning: the totals `at`, in the order of `cost`
+// (search/cost_evaluator.hpp). Costs only grow along a route (quench times are
 // ≥ 0, infeasible counts only rise), so a partial cost at or above the limit proves the final
 // one is too.
 struct CostLimit {
-  int infeasible = 0;
-  double quench = 0;
-  double penalty = 0;
-  bool reached_by(const RouteResult& partial) const;
+  CostTerms at;
+  CostEvaluator cost = CostEvaluator::lexicographic();
+  bool reached_by(const RouteResult& partial) const {
+    return cost.at_least(cost_terms(partial), at);
+  }
 };
 
 class RouteCache {

@@ -3,15 +3,15 @@
 // the routes it produces (at most two change); operators build them in the candidate buffers
 // and score() re-simulates them incrementally with RouteCache.
 //
-// Cost: total quench + penalty · (infeasible fires), pool included; with an infinite penalty
-// the lexicographic objective of evaluator.hpp. Fires in no route (or skipped under the skip
-// policy, after strip_skipped()) are in the pool.
+// Cost: the CostEvaluator's (search/cost_evaluator.hpp) over the plan's totals, pool included:
+// total quench + penalty · (infeasible fires), or the lexicographic objective of evaluator.hpp.
+// Fires in no route (or skipped under the skip policy, after strip_skipped()) are in the pool.
 //
 // Change stamps: every applied move (and every route strip_skipped() changes) raises version()
 // and stamps the routes it changed, and the pool when a fire entered or left it. A move's
 // score depends only on the routes it changes, the pool membership of the fires it moves and
-// the penalty, so a (fire, neighbour) pair whose containers were not stamped since it was last
-// tried without success would be rejected again (LocalSearch skips it).
+// the cost evaluator, so a (fire, neighbour) pair whose containers were not stamped since it was
+// last tried without success would be rejected again (LocalSearch skips it).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "garst/schedule/evaluator.hpp"
+#include "garst/search/cost_evaluator.hpp"
 #include "garst/search/route_cache.hpp"
 
 namespace garst::search {
@@ -40,7 +41,7 @@ class SearchPlan {
  public:
   SearchPlan(const Scenario& s, InfeasiblePolicy policy) : s_(&s), policy_(policy) {}
 
-  void load(const Routes& routes, double penalty);
+  void load(const Routes& routes, const CostEvaluator& cost);
   // Under the skip policy, moves skipped fires to the pool (no change of cost: a skipped task
   // changes nothing after it). Does nothing under the visit policy.
   void strip_skipped();
@@ -50,7 +51,7 @@ class SearchPlan {
   const std::vector<int>& route(int r) const { return routes_[r]; }
   int num_routes() const { return static_cast<int>(routes_.size()); }
   Place where(int fire) const { return where_[fire]; }
-  double penalty() const { return penalty_; }
+  const CostEvaluator& cost() const { return cost_; }
 
   // The routes of the move being built: candidate(0) for r1, candidate(1) for r2.
   std::vector<int>& candidate(int i) { return cand_[i]; }
@@ -78,7 +79,7 @@ class SearchPlan {
 
   const Scenario* s_;
   InfeasiblePolicy policy_;
-  double penalty_ = 0;
+  CostEvaluator cost_ = CostEvaluator::lexicographic();
   Routes routes_;
   std::vector<RouteCache> caches_;
   std::vector<Place> where_;
