@@ -2,10 +2,22 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include "garst/solvers/bound.hpp"
 
 namespace garst {
+
+std::int64_t SolveBudget::evaluations_left(std::int64_t pending) const {
+  if (limit_ <= 0) return std::numeric_limits<std::int64_t>::max();
+  return std::max<std::int64_t>(0, limit_ - (evaluations_ + pending));
+}
+
+void SolveBudget::record(SolveReport& report) const {
+  report.interrupted = cut_by_clock_ && clock_.interrupted();
+  report.stopped_by_time_limit = cut_by_clock_ && !report.interrupted;
+  report.stopped_by_evaluation_limit = cut_by_evaluations_;
+}
 
 double default_time_limit_s(const Scenario& scenario) {
   return std::max(60.0, scenario.num_fires() / 20.0);

@@ -67,8 +67,8 @@ Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& pat
 // so the bid made is w = min(c, last bid in the bundle). The agent can bid on fires where w
 // beats the winning bid it knows and, among them, takes the one with the highest c (equivalent
 // to the highest (w, c) pair); ties go to the lower fire index.
-// Returns false when `clock` expired before the bundle was complete.
-bool build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a, const Stopwatch& clock) {
+// Returns false when the clock expired before the bundle was complete.
+bool build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a, SolveBudget& budget) {
   const int n = s.num_fires();
   std::vector<char> in_path(n, 0);
   for (const int f : a.path) in_path[f] = 1;
@@ -80,7 +80,7 @@ bool build_bundle(const Scenario& s, int id, double reward, CbbaAgent& a, const 
     int best_pos = -1;
     for (int f = 0; f < n; ++f) {
       if (in_path[f]) continue;
-      if (f % 64 == 0 && clock.expired()) return false;
+      if (f % 64 == 0 && budget.out_of_time()) return false;
       const Insertion ins = best_insertion(s, id, a.path, path_quench, f);
       if (ins.position < 0) continue;
       const double c = reward - ins.extra_quench;
@@ -243,7 +243,7 @@ std::vector<std::vector<int>> communication_graph(const Scenario& s, double radi
   return g;
 }
 
-CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock,
+CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, SolveBudget& budget,
                  const ProgressSink& progress) {
   const int m = s.num_uavs(), n = s.num_fires();
   CbbaRun run;
@@ -262,33 +262,24 @@ CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock,
   const int cap = params.max_rounds > 0 ? params.max_rounds : 2 * n * quiet_needed + 10;
   int quiet = 0;
   while (run.rounds < cap) {
-    if (params.max_bundle_builds > 0 && run.bundle_builds + m > params.max_bundle_builds) {
-      run.budget_spent = true;
-      break;
-    }
+    if (budget.out_of_evaluations(m)) break;  // the round would pass the evaluation limit
     const int round = ++run.rounds;
-    run.bundle_builds += m;
+    budget.count(m);
     const std::vector<CbbaAgent> before = run.agents;
     for (int i = 0; i < m; ++i) {
       // Out of time mid-round: the bundles stand as they are, unreconciled; cbba_routes settles
       // the conflicts that leaves.
-      if (!build_bundle(s, i, params.reward_value(), run.agents[i], clock)) {
-        run.timed_out = true;
-        return run;
-      }
-      if (progress && clock.report_due(params.progress_every_s))
+      if (!build_bundle(s, i, params.reward_value(), run.agents[i], budget)) return run;
+      if (progress && budget.clock().report_due(params.progress_every_s))
         progress("cbba: round " + std::to_string(round) + ", agent " + std::to_string(i + 1) + "/" +
                  std::to_string(m) + ", " + std::to_string(run.messages) + " messages, " +
-                 std::to_string(static_cast<int>(clock.elapsed_s())) + " s");
+                 std::to_string(static_cast<int>(budget.clock().elapsed_s())) + " s");
     }
     const std::vector<CbbaAgent> sent = run.agents;  // every agent sends, then all receive
     run.messages += directed_edges;
     for (int i = 0; i < m; ++i) {
       // A large complete graph makes this m²·n work; stop on time here too.
-      if (clock.expired()) {
-        run.timed_out = true;
-        return run;
-      }
+      if (budget.out_of_time()) return run;
       receive(i, round, run.neighbours[i], sent, run.agents[i]);
       release_after_outbid(i, run.agents[i]);
     }
@@ -301,12 +292,14 @@ CbbaRun run_cbba(const Scenario& s, const CbbaParams& params, Stopwatch clock,
       run.converged = true;
       break;
     }
-    if (clock.expired()) {
-      run.timed_out = true;
-      break;
-    }
+    if (budget.out_of_time()) break;
   }
   return run;
+}
+
+CbbaRun run_cbba(const Scenario& s, const CbbaParams& params) {
+  SolveBudget unlimited{SolveOptions{}};
+  return run_cbba(s, params, unlimited);
 }
 
 namespace {
@@ -316,8 +309,7 @@ namespace {
 // insertion over all routes costs least (extra quench < R, the bid threshold). Returns the
 // number of fires inserted. With one converged component there is nothing to insert: any such
 // fire would have drawn a positive bid.
-int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stopwatch& clock,
-                    bool& cut) {
+int insert_unserved(const Scenario& s, double reward, Routes& routes, SolveBudget& budget) {
   const int m = s.num_uavs(), n = s.num_fires();
   std::vector<char> served(n, 0);
   for (const Route& r : routes)
@@ -327,10 +319,7 @@ int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stop
     int best_uav = kNone, best_fire = kNone;
     Insertion best;
     for (int i = 0; i < m; ++i) {
-      if (clock.expired()) {
-        cut = true;
-        return inserted;
-      }
+      if (budget.out_of_time()) return inserted;
       const double base = evaluate_route(s, i, routes[i]).total_quench;
       for (int f = 0; f < n; ++f) {
         if (served[f]) continue;
@@ -353,7 +342,7 @@ int insert_unserved(const Scenario& s, double reward, Routes& routes, const Stop
 }  // namespace
 
 Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaResolution* report,
-                   const Stopwatch& clock) {
+                   SolveBudget& budget) {
   const int m = s.num_uavs(), n = s.num_fires();
   Routes routes(m);
   std::vector<std::vector<int>> claimants(n);
@@ -397,27 +386,30 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaRes
   for (const Task& t : e.schedule)
     if (!t.feasible) std::erase(routes[t.uav], t.fire);
   if (done.conflicts > 0 || !run.converged)
-    done.inserted = insert_unserved(s, reward, routes, clock, done.insertion_cut);
+    done.inserted = insert_unserved(s, reward, routes, budget);
   if (report) *report = done;
   return routes;
 }
 
+Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaResolution* report) {
+  SolveBudget unlimited{SolveOptions{}};
+  return cbba_routes(s, run, reward, report, unlimited);
+}
+
 SolveResult CbbaSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
-  const Stopwatch clock = solve_clock(options);
+  SolveBudget budget(options);
   CbbaParams params = params_;
   params.reward = params_.reward_value(options.evaluation.kappa);
-  params.max_bundle_builds = options.evaluation_limit;
-  const CbbaRun run = run_cbba(scenario, params, clock, options.progress);
+  const CbbaRun run = run_cbba(scenario, params, budget, options.progress);
   SolveResult result;
   CbbaResolution resolution;
-  result.routes = cbba_routes(scenario, run, *params.reward, &resolution, clock);
+  result.routes = cbba_routes(scenario, run, *params.reward, &resolution, budget);
   // CBBA builds its bundles from scratch and has no place for a plan: the warm start is only
   // the floor of the result (docs/cbba.md#warm-start-and-budget).
   keep_initial_if_better(scenario, options, result);
   result.report.iterations = run.rounds;
-  result.report.evaluations = run.bundle_builds;
-  record_cut(result.report, run.timed_out || resolution.insertion_cut, clock);
-  result.report.stopped_by_evaluation_limit = run.budget_spent;
+  result.report.evaluations = budget.evaluations();
+  budget.record(result.report);
   result.report.extra = {{"last_change_round", run.last_change_round},
                          {"messages", run.messages},
                          {"converged", run.converged},

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "exact_packing.hpp"
+#include "garst/solvers/budget.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/warm_start.hpp"
 #include "garst/util/error.hpp"
@@ -195,7 +196,10 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
                      " fires: a proof may take many minutes and gigabytes (docs/exact.md); pass "
                      "--time-limit S for the best plan found within S seconds, or press Ctrl-C "
                      "for the greedy plan");
-  Budget budget(limits_, solve_clock(options));
+  // The DP reads the stop object's clock itself (set_dp::Budget, with its work limits) and
+  // throws when it expires; the evaluation limit does not apply.
+  SolveBudget stop(options);
+  Budget budget(limits_, stop.clock());
   try {
     SolveResult result = solve_exact(scenario, limits_, budget);
     keep_initial_if_better(scenario, options, result);
@@ -211,7 +215,8 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
     keep_initial_if_better(scenario, options, result);
     const Objective o = evaluate_objective(scenario, result.routes);
     result.report.proven_optimal = false;
-    record_cut(result.report, e.by_clock, budget.clock());
+    if (e.by_clock) stop.mark_out_of_time();
+    stop.record(result.report);
     result.report.extra = {
         {"reason", e.reason}, {"infeasible", o.infeasible}, {"total_quench_s", o.total_quench}};
     if (options.progress) options.progress(why + "; returning the greedy plan");

@@ -49,11 +49,12 @@ void sort_by_fitness(Chromosomes& p) {
 // One run of the GA: the state shared by its steps.
 class GarstRun {
  public:
-  GarstRun(const Scenario& s, const GarstParams& params, const SolveOptions& options, Rng& rng)
-      : s_(s), params_(params), eval_(options.evaluation), rng_(rng) {}
+  GarstRun(const Scenario& s, const GarstParams& params, const SolveOptions& options, Rng& rng,
+           SolveBudget& budget)
+      : s_(s), params_(params), eval_(options.evaluation), rng_(rng), budget_(budget) {}
 
   ScoredChromosome score(Chromosome c) {
-    ++evaluations_;
+    budget_.count();
     const Objective o = evaluate_objective(s_, c.order, c.counts, eval_.policy);
     ScoredChromosome x{std::move(c), o, o.J(eval_.kappa)};
     // The answer is the best chromosome ever evaluated by the lexicographic objective, not by
@@ -128,7 +129,6 @@ class GarstRun {
     return next;
   }
 
-  long evaluations() const { return evaluations_; }
   const ScoredChromosome& best() const { return best_; }
 
  private:
@@ -136,7 +136,7 @@ class GarstRun {
   const GarstParams& params_;
   EvaluationOptions eval_;
   Rng& rng_;
-  long evaluations_ = 0;
+  SolveBudget& budget_;  // counts every chromosome scored
   ScoredChromosome best_;
   bool have_best_ = false;
 };
@@ -182,10 +182,9 @@ long nominal_evaluations(const GarstParams& params) {
 
 SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
                                const SolveOptions& options) const {
-  Stopwatch clock = solve_clock(options);
-  auto out_of_time = [&] { return clock.expired(); };
+  SolveBudget budget(options);
   const Routes* warm_start = checked_initial_routes(scenario, options);
-  GarstRun run(scenario, params_, options, rng);
+  GarstRun run(scenario, params_, options, rng, budget);
   SolveResult result;
   Chromosomes population = run.initial_population(warm_start);
   sort_by_fitness(population);
@@ -193,26 +192,20 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
   const auto initial = result.history.front();
 
   int generation = 0;
-  bool stopped_early = false, budget_spent = false;
   while (generation < params_.generations) {
-    if (out_of_time()) {  // checked between generations only
-      stopped_early = true;
-      break;
-    }
+    if (budget.out_of_time()) break;  // checked between generations only
     // The evaluation budget too: a generation once begun is finished, so a run may pass the
     // limit by one generation's evaluations (docs/garst-ga.md#warm-start-and-budget).
-    if (evaluation_budget_spent(options, run.evaluations())) {
-      budget_spent = true;
-      break;
-    }
+    if (budget.out_of_evaluations()) break;
     population = run.next_generation(population);
     sort_by_fitness(population);
     result.history.push_back(record(++generation, population));
-    if (options.progress && !population.empty() && clock.report_due(params_.progress_every_s)) {
+    if (options.progress && !population.empty() &&
+        budget.clock().report_due(params_.progress_every_s)) {
       const Chromosome& best = population.front().chromosome;
       const Objective o =
           evaluate_objective(scenario, best.order, best.counts, options.evaluation.policy);
-      options.progress(progress_line("garst", clock.elapsed_s(), scenario, o, options,
+      options.progress(progress_line("garst", budget.clock().elapsed_s(), scenario, o, options,
                                      "generation " + std::to_string(generation) + "/" +
                                          std::to_string(params_.generations)));
     }
@@ -227,9 +220,8 @@ SolveResult GarstSolver::solve(const Scenario& scenario, Rng& rng,
   // the floor, not only its chromosome.
   keep_initial_if_better(scenario, options, result);
   result.report.iterations = generation;
-  result.report.evaluations = run.evaluations();
-  record_cut(result.report, stopped_early, clock);
-  result.report.stopped_by_evaluation_limit = budget_spent;
+  result.report.evaluations = budget.evaluations();
+  budget.record(result.report);
   result.report.initial_population = initial;
   result.report.final_population = result.history.back();
   return result;

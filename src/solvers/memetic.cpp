@@ -166,7 +166,7 @@ class Memetic {
                                                 std::min(params.granular_uavs, s.num_uavs()))),
         groups_(s, neighbours_, {params.regroup_uavs, params.regroup_fires, params.regroup_labels}),
         pool_(worker_count(s, options, params)),
-        clock_(solve_clock(options)) {
+        budget_(options) {
     for (int t = 0; t < pool_.size(); ++t)
       workers_.push_back(std::make_unique<Scratch>(s, neighbours_, options.evaluation.policy));
   }
@@ -181,19 +181,19 @@ class Memetic {
                           const MemeticParams& params) {
     return s.num_fires() >= params.parallel_from_fires ? std::max(1, options.threads) : 1;
   }
-  bool out_of_time() const { return clock_.expired(); }
+  // The clock, read without stopping the run: on worker threads, and before optional work (the
+  // loop's check, should_stop(), is the one that stops it and records why).
+  bool clock_expired() const { return budget_.clock().expired(); }
   // The evaluation budget counts searched plans (admit), checked between batches only: the
   // jobs of a batch all run to the end, so where the run stops never depends on thread timing.
-  bool budget_spent() const { return evaluation_budget_spent(options_, evaluations_); }
-  bool should_stop() const {
-    return out_of_time() || budget_spent() || iterations_ >= params_.max_iterations ||
-           since_best_ >= params_.stop_after;
+  bool should_stop() {
+    return budget_.out_of_time() || budget_.out_of_evaluations() ||
+           iterations_ >= params_.max_iterations || since_best_ >= params_.stop_after;
   }
   // At most `wanted` more jobs beside `pending` ones, fewer when the budget has less left.
   int jobs_within_budget(int wanted, std::size_t pending = 0) const {
     const auto pending_jobs = static_cast<std::int64_t>(pending);
-    return static_cast<int>(
-        std::min<std::int64_t>(wanted, evaluations_left(options_, evaluations_ + pending_jobs)));
+    return static_cast<int>(std::min<std::int64_t>(wanted, budget_.evaluations_left(pending_jobs)));
   }
 
   void start_population(const Routes* warm_start = nullptr);
@@ -225,7 +225,8 @@ class Memetic {
   };
   std::vector<std::unique_ptr<Scratch>> workers_;
   WorkerPool pool_;
-  Stopwatch clock_;
+  // The clock, the interrupt and the evaluation budget; it counts the plans searched and admitted.
+  SolveBudget budget_;
 
   Individual best_;
   std::optional<Objective> regrouped_;  // the best's objective when regroup_best() last ran
@@ -234,7 +235,6 @@ class Memetic {
   search::CostEvaluator explore_cost_{1.0};
   int best_infeasible_at_batch_ = 0;  // the best's infeasible count when the batch began
   std::int64_t iterations_ = 0, since_best_ = 0, since_restart_ = 0;
-  std::int64_t evaluations_ = 0;  // plans searched and admitted: the evaluation budget's unit
   int restarts_ = 0, generations_ = 0;
   int window_children_ = 0, window_feasible_ = 0;
   double last_share_ = 0;
@@ -337,21 +337,21 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
   job.original = job.routes;
   job.before = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   if (job.explore) {
-    worker.run(job.routes, rng, explore_cost_, &clock_);
+    worker.run(job.routes, rng, explore_cost_, &budget_.clock());
     job.explored_infeasible =
         evaluate_objective(s_, job.routes, options_.evaluation.policy).infeasible;
   }
-  worker.run(job.routes, rng, kObjective, &clock_);
+  worker.run(job.routes, rng, kObjective, &budget_.clock());
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   // Serving one more fire on tight deadlines takes steps that serve no more and add much
   // quench time, which neither search takes: ejection chains (docs/memetic.md#ejection-chains-
   // for-the-count) aim at the count alone, and the lexicographic search then repairs the rest.
-  if (job.objective.infeasible > 0 && params_.chain_depth > 0 && !clock_.expired()) {
+  if (job.objective.infeasible > 0 && params_.chain_depth > 0 && !clock_expired()) {
     const EjectionChainParams chain{params_.chain_depth, params_.chain_branching,
                                     params_.chain_insertions};
     if (serve_more_by_chains(s_, neighbours_, job.routes, options_.evaluation.policy, rng, chain) >
         0) {
-      worker.run(job.routes, rng, kObjective, &clock_);
+      worker.run(job.routes, rng, kObjective, &budget_.clock());
       job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
     }
   }
@@ -364,7 +364,7 @@ void Memetic::improve_one(search::LocalSearch& worker, Job& job) const {
 void Memetic::improve(std::vector<Job>& jobs, bool check_time) {
   std::vector<double> cpu_s(params_.timings ? jobs.size() : 0);
   pool_.run(static_cast<int>(jobs.size()), [&](int worker, int j) {
-    if (check_time && out_of_time()) return;
+    if (check_time && clock_expired()) return;
     const double begin = params_.timings ? thread_cpu_seconds() : 0;
     improve_one(workers_[worker]->search, jobs[j]);
     if (params_.timings) cpu_s[j] = thread_cpu_seconds() - begin;
@@ -373,7 +373,7 @@ void Memetic::improve(std::vector<Job>& jobs, bool check_time) {
 }
 
 void Memetic::admit(Job& job, bool count_as_child) {
-  ++evaluations_;
+  budget_.count();
   if (count_as_child) {
     ++iterations_;
     ++since_best_;
@@ -398,7 +398,7 @@ void Memetic::admit(Job& job, bool count_as_child) {
 // per group, too much for every child), on the calling thread, so the plan does not depend on
 // the thread count. The re-optimised plan counts as a plan searched.
 void Memetic::regroup_best() {
-  if (params_.regroup_uavs <= 0 || out_of_time() || jobs_within_budget(1) < 1) return;
+  if (params_.regroup_uavs <= 0 || clock_expired() || jobs_within_budget(1) < 1) return;
   // Aimed at the count: with every fire served, the local search alone finds the optima
   // (docs/solvers.md), and the DP over loose deadlines is the costliest (many feasible sets).
   if (best_.objective.infeasible == 0) return;
@@ -408,9 +408,9 @@ void Memetic::regroup_best() {
   job.done = true;
   job.original = job.routes;
   job.before = best_.objective;
-  if (groups_.improve(job.routes, options_.evaluation.policy, clock_) == 0) return;
+  if (groups_.improve(job.routes, options_.evaluation.policy, budget_.clock()) == 0) return;
   Rng rng(job.seed);
-  workers_[0]->search.run(job.routes, rng, kObjective, &clock_);
+  workers_[0]->search.run(job.routes, rng, kObjective, &budget_.clock());
   job.objective = evaluate_objective(s_, job.routes, options_.evaluation.policy);
   admit(job, false);
   regrouped_ = best_.objective;
@@ -452,12 +452,12 @@ void Memetic::adapt_penalty() {
 
 void Memetic::report_progress() {
   if (!options_.progress) return;
-  if (!clock_.report_due(params_.progress_every_s)) return;
+  if (!budget_.clock().report_due(params_.progress_every_s)) return;
   std::ostringstream detail;
   detail << "iteration " << iterations_ << ", feasible share " << last_share_ << ", penalty "
          << explore_cost_.infeasible_penalty();
-  options_.progress(
-      progress_line("memetic", clock_.elapsed_s(), s_, best_.objective, options_, detail.str()));
+  options_.progress(progress_line("memetic", budget_.clock().elapsed_s(), s_, best_.objective,
+                                  options_, detail.str()));
 }
 
 // All the start plans form one batch: more jobs to spread over the workers than a batch of
@@ -531,14 +531,16 @@ SolveResult Memetic::run() {
     report_progress();
   }
 
-  const bool stopped_by_time_limit = out_of_time();  // the loop has just ended: on the clock?
+  // The loop has just ended: on the clock, on the evaluation limit? Both are asked, for the
+  // report (should_stop() asks the second only when the first says no).
+  budget_.out_of_time();
+  budget_.out_of_evaluations();
   std::uint64_t moves = 0;
   for (const auto& w : workers_) moves += w->search.moves_evaluated();
   SolveResult result{best_.routes, history_, {}};
   result.report.iterations = iterations_;
-  result.report.evaluations = evaluations_;
-  record_cut(result.report, stopped_by_time_limit, clock_);
-  result.report.stopped_by_evaluation_limit = budget_spent();
+  result.report.evaluations = budget_.evaluations();
+  budget_.record(result.report);
   result.report.extra = {{"restarts", restarts_},
                          {"local_search_moves", moves},
                          {"penalty", explore_cost_.infeasible_penalty()}};

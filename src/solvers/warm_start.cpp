@@ -1,7 +1,5 @@
 #include "garst/solvers/warm_start.hpp"
 
-#include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 namespace garst {
@@ -21,11 +19,6 @@ void keep_initial_if_better(const Scenario& scenario, const SolveOptions& option
   if (evaluate_objective(scenario, *initial, policy) <
       evaluate_objective(scenario, result.routes, policy))
     result.routes = *initial;
-}
-
-std::int64_t evaluations_left(const SolveOptions& options, std::int64_t evaluations) {
-  if (options.evaluation_limit <= 0) return std::numeric_limits<std::int64_t>::max();
-  return std::max<std::int64_t>(0, options.evaluation_limit - evaluations);
 }
 
 }  // namespace garst

@@ -1,9 +1,12 @@
-// The default budget of `solve` and the progress line (docs/solvers.md#default-budget): the
+// The stop object of every solve (SolveBudget: each check and the report flag it sets), the
+// default budget of `solve` and the progress line (docs/solvers.md#default-budget): the
 // budget's values by hand, the solvers it does not apply to, and progress lines whose gap is
 // recomputed here from the bound, not taken from certify().
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,95 @@
 
 namespace garst {
 namespace {
+
+SolveReport recorded(const SolveBudget& budget) {
+  SolveReport report;
+  budget.record(report);
+  return report;
+}
+
+TEST(SolveBudget, WithoutLimitsNothingStopsTheRun) {
+  SolveBudget budget{SolveOptions{}};
+  budget.count(1'000'000);
+  EXPECT_FALSE(budget.out_of_time());
+  EXPECT_FALSE(budget.out_of_evaluations());
+  EXPECT_FALSE(budget.out_of_evaluations(std::numeric_limits<std::int32_t>::max()));
+  EXPECT_EQ(budget.evaluations(), 1'000'000);
+  EXPECT_EQ(budget.evaluations_left(), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(recorded(budget), SolveReport{});
+}
+
+TEST(SolveBudget, TheTimeLimitSetsStoppedByTimeLimitOnceACheckSaysSo) {
+  SolveOptions options;
+  options.time_limit_s = 0;
+  SolveBudget budget(options);
+  EXPECT_TRUE(budget.clock().expired());
+  // Reading the clock is not a check point: no flag until a check says stop.
+  EXPECT_EQ(recorded(budget), SolveReport{});
+  EXPECT_TRUE(budget.out_of_time());
+  const SolveReport report = recorded(budget);
+  EXPECT_TRUE(report.stopped_by_time_limit);
+  EXPECT_FALSE(report.interrupted);
+  EXPECT_FALSE(report.stopped_by_evaluation_limit);
+}
+
+TEST(SolveBudget, TheInterruptSetsInterruptedAndNotTheTimeLimit) {
+  const std::atomic<bool> raised{true};
+  SolveOptions options;
+  options.interrupt = &raised;
+  SolveBudget budget(options);
+  EXPECT_TRUE(budget.out_of_time());
+  const SolveReport report = recorded(budget);
+  EXPECT_TRUE(report.interrupted);
+  EXPECT_FALSE(report.stopped_by_time_limit);
+  EXPECT_FALSE(report.stopped_by_evaluation_limit);
+  // A lowered flag and no limit: the clock never expires.
+  const std::atomic<bool> lowered{false};
+  options.interrupt = &lowered;
+  SolveBudget calm(options);
+  EXPECT_FALSE(calm.out_of_time());
+  EXPECT_EQ(recorded(calm), SolveReport{});
+}
+
+TEST(SolveBudget, AClockCutSeenByAnotherPartIsRecordedAsOne) {
+  SolveBudget budget{SolveOptions{}};
+  budget.mark_out_of_time();  // e.g. the set DP threw on budget.clock()
+  EXPECT_TRUE(recorded(budget).stopped_by_time_limit);
+}
+
+TEST(SolveBudget, TheEvaluationLimitStopsWhenTheNextEvaluationsWouldPassIt) {
+  SolveOptions options;
+  options.evaluation_limit = 10;
+  SolveBudget budget(options);
+  budget.count(7);
+  EXPECT_EQ(budget.evaluations_left(), 3);
+  EXPECT_EQ(budget.evaluations_left(2), 1);
+  EXPECT_EQ(budget.evaluations_left(5), 0);    // never below zero
+  EXPECT_FALSE(budget.out_of_evaluations(3));  // 7 + 3 = 10: at the limit, not past it
+  EXPECT_EQ(recorded(budget), SolveReport{});
+  budget.count(2);
+  EXPECT_FALSE(budget.out_of_evaluations());  // 9 + 1
+  budget.count();
+  EXPECT_EQ(budget.evaluations_left(), 0);
+  EXPECT_TRUE(budget.out_of_evaluations());  // 10 + 1
+  const SolveReport report = recorded(budget);
+  EXPECT_TRUE(report.stopped_by_evaluation_limit);
+  EXPECT_FALSE(report.stopped_by_time_limit);
+  EXPECT_FALSE(report.interrupted);
+  EXPECT_FALSE(report.evaluations.has_value());  // the count is the solver's to report
+}
+
+TEST(SolveBudget, ARoundThatWouldPassTheLimitIsRefusedBeforeItsStart) {
+  SolveOptions options;
+  options.evaluation_limit = 12;
+  SolveBudget budget(options);  // cbba: 5 bundle builds a round
+  EXPECT_FALSE(budget.out_of_evaluations(5));
+  budget.count(5);
+  EXPECT_FALSE(budget.out_of_evaluations(5));
+  budget.count(5);
+  EXPECT_TRUE(budget.out_of_evaluations(5));  // 10 + 5 > 12
+  EXPECT_TRUE(recorded(budget).stopped_by_evaluation_limit);
+}
 
 TEST(DefaultBudget, IsSixtySecondsOrATwentiethOfASecondPerFire) {
   EXPECT_EQ(default_time_limit_s(testing::generated(25, 5, 0.07, 1)), 60.0);

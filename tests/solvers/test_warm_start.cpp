@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -130,6 +131,43 @@ INSTANTIATE_TEST_SUITE_P(Searching, EvaluationLimit,
                          [](const ::testing::TestParamInfo<BudgetCase>& c) {
                            return c.param.solver;
                          });
+
+// Every registered solver, the list read from the registry: one that scores plans stops on an
+// evaluation limit well below what its run takes, says so in its report and counts no more than
+// the limit allows (garst: its initial population, made whole, spends this one, so it begins no
+// generation); only a construction (greedy) and the proof (exact, which scores no plans:
+// docs/exact.md) take none, and say nothing. A new solver fails here until it asks its
+// SolveBudget (solvers/budget.hpp) or is named below with the reason.
+TEST(EvaluationLimit, EveryRegisteredSolverStopsOnItWithTheFlagSet) {
+  const std::set<std::string> takes_none{"exact", "greedy"};
+  const Scenario s = generated(20, 4, 0.07, 9);
+  int stopped = 0;
+  for (const std::string& name : solver_names()) {
+    SCOPED_TRACE(name);
+    SolveOptions options;
+    options.evaluation_limit = 8;
+    const SolveResult r = solve_with(name, s, 2, options);
+    ASSERT_FALSE(validate_routes(s, r.routes).has_value());
+    EXPECT_FALSE(r.report.stopped_by_time_limit);
+    EXPECT_FALSE(r.report.interrupted);
+    if (takes_none.count(name)) {
+      EXPECT_FALSE(r.report.stopped_by_evaluation_limit);
+      continue;
+    }
+    ++stopped;
+    EXPECT_TRUE(r.report.stopped_by_evaluation_limit);
+    ASSERT_TRUE(r.report.evaluations.has_value());
+    if (name == "garst")
+      EXPECT_EQ(r.report.iterations, 0);
+    else
+      EXPECT_LE(*r.report.evaluations, 8);
+    // The limit cut the run short: without it the same solver scores more.
+    const SolveResult free_run = solve_with(name, s, 2, {});
+    EXPECT_FALSE(free_run.report.stopped_by_evaluation_limit);
+    EXPECT_GT(free_run.report.evaluations.value_or(0), *r.report.evaluations);
+  }
+  EXPECT_EQ(stopped, static_cast<int>(solver_names().size() - takes_none.size()));
+}
 
 // memetic searches its children in parallel from 100 fires: with a budget instead of a clock,
 // the plan must not depend on the thread count.

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "garst/solvers/budget.hpp"
 #include "garst/solvers/solver.hpp"
-#include "garst/util/stopwatch.hpp"
 
 namespace garst {
 
@@ -33,9 +33,6 @@ struct CbbaParams {
   // the rounds of CBBA by n·D).
   int max_rounds = 0;
   double progress_every_s = 2.0;  // seconds between progress lines on stderr
-  // Bundle builds allowed (one agent building its bundle in one round; 0 = no limit). Checked
-  // before each round: a round that would pass it is not begun (SolveOptions::evaluation_limit).
-  std::int64_t max_bundle_builds = 0;
 };
 
 // One agent's local knowledge (Choi et al.'s b_i, p_i, y_i, z_i, s_i).
@@ -57,37 +54,36 @@ struct CbbaRun {
   int last_change_round = 0;  // last round in which some agent's (bundle, y, z) changed
   std::int64_t messages = 0;  // one per directed edge per round
   bool converged = false;     // stopped because no state changed for max(D, 1) rounds
-  bool timed_out = false;     // stopped by the clock (possibly mid-round)
-  // One per agent per round begun; budget_spent: stopped because the next round would pass
-  // CbbaParams::max_bundle_builds.
-  std::int64_t bundle_builds = 0;
-  bool budget_spent = false;
 };
 
 // Neighbour lists: i and k are neighbours iff their starts are at most `radius` metres apart.
 std::vector<std::vector<int>> communication_graph(const Scenario& scenario, double radius);
 
 // The bare algorithm: rounds of bundle building and consensus until quiet or the round cap, or
-// until `clock` expires (checked between candidate fires, so a large instance stops on time
-// mid-round). Progress lines go to `progress`, if set, every few seconds. Deterministic; uses no
-// random numbers.
+// until `budget` says stop: its clock is asked between candidate fires (so a large instance
+// stops on time mid-round), its evaluation limit before each round, in bundle builds (one agent
+// building its bundle in one round: a round that would pass the limit is not begun), and it
+// counts them. Progress lines go to `progress`, if set, every few seconds. Deterministic; uses
+// no random numbers. Without a budget: no limit.
 using ProgressSink = std::function<void(const std::string&)>;
-CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, Stopwatch clock = Stopwatch(),
+CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params, SolveBudget& budget,
                  const ProgressSink& progress = {});
+CbbaRun run_cbba(const Scenario& scenario, const CbbaParams& params = {});
 
 // Routes from the agents' paths. A fire claimed by several agents (possible only between
 // disconnected components, or without convergence) goes to the claimant whose keeping it gives
 // the best team objective; the others drop it. Then, if there were conflicts or no convergence,
 // fires left unserved are inserted greedily where they cost least (extra quench < reward).
-// The greedy insertion stops when `clock` expires. Optionally reports what it did.
+// The greedy insertion stops when `budget`'s clock expires (none without a budget). Optionally
+// reports what it did.
 struct CbbaResolution {
-  int conflicts = 0;           // fires claimed by more than one agent
-  int inserted = 0;            // unserved fires inserted afterwards
-  bool insertion_cut = false;  // the clock stopped the insertion
+  int conflicts = 0;  // fires claimed by more than one agent
+  int inserted = 0;   // unserved fires inserted afterwards
 };
+Routes cbba_routes(const Scenario& scenario, const CbbaRun& run, double reward,
+                   CbbaResolution* report, SolveBudget& budget);
 Routes cbba_routes(const Scenario& scenario, const CbbaRun& run,
-                   double reward = CbbaParams{}.reward_value(), CbbaResolution* report = nullptr,
-                   const Stopwatch& clock = Stopwatch());
+                   double reward = CbbaParams{}.reward_value(), CbbaResolution* report = nullptr);
 
 // One rule of the consensus: what a receiver does with one fire on one message (Choi et al.
 // 2009, Table I). update: copy the sender's (winner, bid); reset: no winner, bid 0; leave.

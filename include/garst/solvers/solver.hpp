@@ -47,16 +47,6 @@ struct SolveOptions {
   const PlanBound* bound = nullptr;
 };
 
-// The clock of one solve: its time limit and its interrupt.
-inline Stopwatch solve_clock(const SolveOptions& options) {
-  return Stopwatch(options.time_limit_s, options.interrupt);
-}
-// Records why a run was cut short (`cut`): the interrupt if it was raised, else the clock.
-inline void record_cut(SolveReport& report, bool cut, const Stopwatch& clock) {
-  report.interrupted = cut && clock.interrupted();
-  report.stopped_by_time_limit = cut && !report.interrupted;
-}
-
 struct SolveResult {
   Routes routes;
   std::vector<GenerationRecord> history;  // population solvers: one record per generation

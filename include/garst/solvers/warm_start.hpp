@@ -1,9 +1,7 @@
-// What every solver shares about a warm start (SolveOptions::initial_routes) and the evaluation
-// budget (SolveOptions::evaluation_limit): where the initial plan enters, checked; where it
-// leaves, as the floor of the result; and when the budget is spent. One place, not six copies.
+// What every solver shares about a warm start (SolveOptions::initial_routes): where the initial
+// plan enters, checked; and where it leaves, as the floor of the result. One place, not six
+// copies. (The evaluation budget is SolveBudget's, solvers/budget.hpp.)
 #pragma once
-
-#include <cstdint>
 
 #include "garst/solvers/solver.hpp"
 
@@ -19,13 +17,5 @@ const Routes* checked_initial_routes(const Scenario& scenario, const SolveOption
 // nothing on a cold start. Checks the initial plan as checked_initial_routes does.
 void keep_initial_if_better(const Scenario& scenario, const SolveOptions& options,
                             SolveResult& result);
-
-// True once `evaluations` plans have spent the budget; never without a limit (0).
-inline bool evaluation_budget_spent(const SolveOptions& options, std::int64_t evaluations) {
-  return options.evaluation_limit > 0 && evaluations >= options.evaluation_limit;
-}
-
-// How many more plans the budget allows (a very large number without a limit).
-std::int64_t evaluations_left(const SolveOptions& options, std::int64_t evaluations);
 
 }  // namespace garst
