@@ -1,6 +1,6 @@
 // The data the HTML viewer embeds (docs/plots.md#the-html-viewer). Everything the page shows over
-// time comes from here: the evaluator's schedule (or the executed mission), the flight legs with
-// their departure and arrival times, and each fire's radius sampled from its fire model
+// time comes from here: the evaluator's schedule and flight legs with their departure and arrival
+// times (or the executed mission's), and each fire's radius sampled from its fire model
 // (model/fire_model.hpp). The page interpolates linearly between these values: exactly along a
 // leg, and exactly for a free fire too, whose radius grows linearly in time (docs/model.md).
 #include <algorithm>
@@ -142,32 +142,6 @@ double padded_end(double last, const Scenario& s) {
 
 // ---- a plan ----------------------------------------------------------------------------------
 
-// Per UAV, the legs it flies under the plan: from its start when it becomes available, then from
-// each fire it went to when its work there ended (docs/model.md#schedules); the arrival is the
-// departure plus the scenario's flight time, the task's start the later of that and the report.
-struct PlanLeg {
-  const Task* task = nullptr;
-  double depart_s = 0, arrive_s = 0;
-  int from_fire = -1;  // -1: the UAV's start
-};
-
-std::vector<std::vector<PlanLeg>> plan_legs(const Scenario& s, const Evaluation& e,
-                                            InfeasiblePolicy policy) {
-  std::vector<std::vector<PlanLeg>> legs(s.num_uavs());
-  std::vector<RouteState> state(s.num_uavs());
-  for (int u = 0; u < s.num_uavs(); ++u) state[u] = route_start(s, u);
-  for (const Task& t : e.schedule) {  // each UAV's tasks in visit order
-    if (t.uav < 0 || t.uav >= s.num_uavs()) continue;
-    if (!t.feasible && policy == InfeasiblePolicy::skip) continue;  // it does not go there
-    RouteState& at = state[t.uav];
-    const double flight =
-        at.at < 0 ? s.flight_time_from_start(t.uav, t.fire) : s.flight_time(t.uav, at.at, t.fire);
-    legs[t.uav].push_back({&t, at.free, at.free + flight, at.at});
-    at = {t.fire, t.end_s};
-  }
-  return legs;
-}
-
 std::string plan_why(const Scenario& s, const Task* t) {
   if (!t) return "in no route: no UAV was sent to it";
   const std::string& uav = s.spec().uavs[t->uav].id;
@@ -186,13 +160,11 @@ std::string plan_why(const Scenario& s, const Task* t) {
 }  // namespace
 
 Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions& o) {
-  const auto legs = plan_legs(s, e, o.plot.policy);
   std::vector<const Task*> task_of(s.num_fires(), nullptr);
   for (const Task& t : e.schedule) task_of[t.fire] = &t;
 
   double last = e.metrics.completion_time_s;
-  for (const auto& row : legs)
-    for (const auto& leg : row) last = std::max({last, leg.arrive_s, leg.task->end_s});
+  for (const Leg& leg : e.legs) last = std::max({last, leg.arrive_s, e.schedule[leg.task].end_s});
   const double t_end = padded_end(last, s);
 
   Json doc = header_json(s, o, "plan", t_end);
@@ -201,19 +173,18 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
   for (int u = 0; u < s.num_uavs(); ++u) {
     Json uav = uav_json(s, o, u);
     Json row = Json::array();
-    for (const PlanLeg& leg : legs[u]) {
-      const Task& t = *leg.task;
-      const UavSpec& start = s.spec().uavs[u];
-      const FireSpec* from = leg.from_fire >= 0 ? &s.spec().fires[leg.from_fire] : nullptr;
-      const FireSpec& to = s.spec().fires[t.fire];
-      row.push_back(
-          {{"fire", t.fire},
-           {"depart_s", leg.depart_s},
-           {"arrive_s", leg.arrive_s},
-           {"from", from ? map_point(o, from->x, from->y) : map_point(o, start.x, start.y)},
-           {"to", map_point(o, to.x, to.y)},
-           {"diverted", false},
-           {"lost", false}});
+    // The evaluator's legs: from the UAV's start when it becomes available, then from each fire
+    // it went to when its work there ended (docs/model.md#schedules).
+    for (const Leg& leg : e.legs_of(u)) {
+      const auto [from_x, from_y] = place_position(s, u, leg.from);
+      const auto [to_x, to_y] = place_position(s, u, leg.to);
+      row.push_back({{"fire", e.schedule[leg.task].fire},
+                     {"depart_s", leg.depart_s},
+                     {"arrive_s", leg.arrive_s},
+                     {"from", map_point(o, from_x, from_y)},
+                     {"to", map_point(o, to_x, to_y)},
+                     {"diverted", false},
+                     {"lost", false}});
     }
     legs_json.push_back(std::move(row));
     uavs.push_back(std::move(uav));
@@ -244,15 +215,14 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     fire["radius"] = samples_json(samples);
     fires.push_back(std::move(fire));
   }
-  for (const auto& row : legs)
-    for (const PlanLeg& leg : row) {
-      const Task& t = *leg.task;
-      Json task =
-          task_json(t.uav, t.fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, t.feasible);
-      task["depart_s"] = leg.depart_s;
-      task["arrive_s"] = leg.arrive_s;
-      tasks.push_back(std::move(task));
-    }
+  for (const Leg& leg : e.legs) {  // the tasks flown to, with their flights
+    const Task& t = e.schedule[leg.task];
+    Json task =
+        task_json(t.uav, t.fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, t.feasible);
+    task["depart_s"] = leg.depart_s;
+    task["arrive_s"] = leg.arrive_s;
+    tasks.push_back(std::move(task));
+  }
   const Metrics& m = e.metrics;
   doc["totals"] = {{"fires", s.num_fires()},
                    {"uavs", s.num_uavs()},

@@ -7,22 +7,23 @@ namespace garst {
 namespace {
 
 // The one simulation of a route, step by step with advance() from route_start(). For each task
-// it calls on_task(fire, step).
+// it calls on_task(fire, step, before), `before` being the UAV's state before the task.
 template <class OnTask>
 RouteResult simulate(const Scenario& s, int uav, std::span<const int> route,
                      InfeasiblePolicy policy, OnTask&& on_task) {
   RouteResult r;
   RouteState state = route_start(s, uav);
   for (const int fire : route) {
+    const RouteState before = state;
     const TaskStep step = advance(s, uav, state, fire, policy);
-    on_task(fire, step);
+    on_task(fire, step, before);
     r.add(step, state);
   }
   return r;
 }
 
 struct NoTask {
-  void operator()(int, const TaskStep&) const {}
+  void operator()(int, const TaskStep&, const RouteState&) const {}
 };
 
 }  // namespace
@@ -74,15 +75,20 @@ Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOpt
   int served = 0;
   for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
     const RouteResult r =
-        simulate(s, i, routes[i], options.policy, [&](int fire, const TaskStep& step) {
-          const double area = s.area_at(fire, step.start);
-          e.schedule.push_back(
-              {i, fire, step.start, area, step.quench, step.start + step.quench, step.feasible});
-          if (step.feasible) {
-            fer_sum += (area - s.initial_area(fire)) / s.initial_area(fire);
-            ++served;
-          }
-        });
+        simulate(s, i, routes[i], options.policy,
+                 [&](int fire, const TaskStep& step, const RouteState& before) {
+                   // The flight, if the UAV makes it: from where it was, when it was free there.
+                   if (flies_to(step, options.policy))
+                     e.legs.push_back({i, before.at, Place::at_fire(fire), before.free, step.arrive,
+                                       static_cast<int>(e.schedule.size())});
+                   const double area = s.area_at(fire, step.start);
+                   e.schedule.push_back({i, fire, step.start, area, step.quench,
+                                         step.start + step.quench, step.feasible});
+                   if (step.feasible) {
+                     fer_sum += (area - s.initial_area(fire)) / s.initial_area(fire);
+                     ++served;
+                   }
+                 });
     total.add(r, routes[i].size());
     m.completion_time_s = std::max(m.completion_time_s, r.completion);
   }
@@ -93,6 +99,15 @@ Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOpt
   m.mean_fer = served > 0 ? fer_sum / served : 0.0;
   m.J = e.objective().J(options.kappa);
   return e;
+}
+
+std::span<const Leg> Evaluation::legs_of(int uav) const {
+  // The legs are in UAV order.
+  const auto first = std::partition_point(legs.begin(), legs.end(),
+                                          [uav](const Leg& leg) { return leg.uav < uav; });
+  const auto last =
+      std::partition_point(first, legs.end(), [uav](const Leg& leg) { return leg.uav == uav; });
+  return {first, last};
 }
 
 std::optional<std::string> validate_routes(const Scenario& s, const Routes& routes) {

@@ -28,12 +28,6 @@ constexpr std::size_t kMaxPerUavSlots = 160;  // more slots than this: merge the
 // Thrown when the slot costs would take more tasks than plan_lower_bound allows.
 struct SlotWorkExceeded {};
 
-// The task (uav, fire) if the UAV arrives at `arrive`: asked of the evaluator's next_task(), the
-// one home of the rule, from a start state that makes the flight end at `arrive`.
-TaskStep task_arriving_at(const Scenario& s, int uav, int fire, double arrive) {
-  return next_task(s, uav, RouteState{-1, arrive - s.flight_time_from_start(uav, fire)}, fire);
-}
-
 // The least flight time into each fire from another fire, for a UAV of speed 1 (scaled later).
 std::vector<double> nearest_inbound_distance(const Scenario& s) {
   const int n = s.num_fires();
@@ -101,14 +95,13 @@ SlotCosts uav_slot_costs(const Scenario& s, int uav, const std::vector<double>& 
       const double others = static_cast<std::size_t>(rank) < k ? prefix[k + 1] - dj : prefix[k];
       const double busy = std::max(begin.free + others, grown);
       const double arrive = std::max(first[j].start, busy + in[j]);
-      const TaskStep t = task_arriving_at(s, uav, j, arrive);
+      const TaskStep t = task_on_arrival(s, uav, j, arrive);
       if (t.feasible) {
         row[j] = t.quench;
         any = true;
       }
       const double previous_end = std::max(grown, begin.free + prefix[k]);  // k-th task's end
-      const TaskStep g =
-          task_arriving_at(s, uav, j, std::max(first[j].start, previous_end + in[j]));
+      const TaskStep g = task_on_arrival(s, uav, j, std::max(first[j].start, previous_end + in[j]));
       if (g.feasible) next_grown = std::min(next_grown, g.start + g.quench);
       if (t.feasible || g.feasible) alive[kept++] = j;
     }

@@ -24,13 +24,13 @@ void Budget::charge(std::int64_t steps) {
 
 namespace {
 
-// Sorted by (mask, fire, done, cost), the Pareto labels of each (mask, fire) group are those with
+// Sorted by (mask, fire, free, cost), the Pareto labels of each (mask, fire) group are those with
 // a cost strictly below every earlier one in the group (earlier ones finish no later).
 std::vector<Label> pareto_filter(std::vector<Label>& candidates) {
   std::sort(candidates.begin(), candidates.end(), [](const Label& a, const Label& b) {
     if (a.mask != b.mask) return a.mask < b.mask;
-    if (a.fire != b.fire) return a.fire < b.fire;
-    if (a.done != b.done) return a.done < b.done;
+    if (a.fire() != b.fire()) return a.fire() < b.fire();
+    if (a.state.free != b.state.free) return a.state.free < b.state.free;
     return a.cost < b.cost;
   });
   std::vector<Label> kept;
@@ -38,7 +38,7 @@ std::vector<Label> pareto_filter(std::vector<Label>& candidates) {
     double best = kInf;
     std::size_t e = k;
     for (; e < candidates.size() && candidates[e].mask == candidates[k].mask &&
-           candidates[e].fire == candidates[k].fire;
+           candidates[e].fire() == candidates[k].fire();
          ++e) {
       if (candidates[e].cost < best) {
         best = candidates[e].cost;
@@ -62,9 +62,10 @@ std::vector<Label> extend(const Scenario& s, int uav, std::span<const int> fires
     for (int b = 0; b < bits; ++b) {
       if (l.mask >> b & 1u) continue;
       const int j = fires[b];
-      const TaskStep task = next_task(s, uav, RouteState{l.fire, l.done}, j);
+      RouteState state = l.state;
+      const TaskStep task = advance(s, uav, state, j, InfeasiblePolicy::skip);
       if (!task.feasible) continue;
-      next.push_back({l.mask | Mask{1} << b, j, l.cost + task.quench, task.start + task.quench,
+      next.push_back({state, l.cost + task.quench, l.mask | Mask{1} << b,
                       static_cast<std::int32_t>(offset + k)});
     }
     if (static_cast<std::int64_t>(next.size()) > budget.limits().max_candidates)
@@ -82,9 +83,9 @@ UavSets single_uav_sets(const Scenario& s, int uav, std::span<const int> fires, 
   UavSets out;
   std::vector<Label> layer;
   for (std::size_t b = 0; b < fires.size(); ++b) {
-    const TaskStep task = next_task(s, uav, route_start(s, uav), fires[b]);
-    if (task.feasible)
-      layer.push_back({Mask{1} << b, fires[b], task.quench, task.start + task.quench, -1});
+    RouteState state = route_start(s, uav);
+    const TaskStep task = advance(s, uav, state, fires[b], InfeasiblePolicy::skip);
+    if (task.feasible) layer.push_back({state, task.quench, Mask{1} << b, -1});
   }
   std::vector<std::pair<Mask, std::int32_t>> best;  // (mask, label) per set, filled per layer
   while (!layer.empty()) {
@@ -118,7 +119,7 @@ Route route_of(const UavSets& sets, Mask mask) {
   const auto it = std::lower_bound(sets.masks.begin(), sets.masks.end(), mask);
   Route route;
   for (std::int32_t l = sets.label[it - sets.masks.begin()]; l >= 0; l = sets.labels[l].parent)
-    route.push_back(sets.labels[l].fire);
+    route.push_back(sets.labels[l].fire());
   std::reverse(route.begin(), route.end());
   return route;
 }

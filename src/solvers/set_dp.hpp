@@ -55,11 +55,12 @@ class Budget {
 };
 
 struct Label {
+  RouteState state;  // the UAV after its last task: at that fire, free when the task ended
+  double cost;       // total quench time so far (summed in route order, as the evaluator does)
   Mask mask;
-  int fire;             // last fire served (scenario index)
-  double cost;          // total quench time so far (summed in route order, as the evaluator does)
-  double done;          // completion time of the last task
   std::int32_t parent;  // index of the label this one extends, -1 for the first task
+
+  int fire() const { return state.at.index; }  // the last fire served (scenario index)
 };
 
 struct UavSets {

@@ -113,6 +113,28 @@ TEST(ViewerData, UnderVisitTheUavFliesToTheFireItReachesTooLate) {
   EXPECT_EQ(leg["to"], json::array({0.0, 300.0}));
 }
 
+// Release times: the UAV, available at 100 s, leaves its start then (500 m at 20 m/s: there at
+// 125 s) and waits for fire 0's report at 200 s. The legs and the tasks carry the evaluator's
+// legs, which the data reads rather than recomputing: a leg moved in the evaluation moves there.
+TEST(ViewerData, LegsAreTheEvaluatorsWithReleaseTimes) {
+  ScenarioSpec g = spec();
+  g.uavs[0].available_s = 100;
+  g.fires[0].appears_s = 200;
+  const Scenario s(g);
+  Evaluation e = evaluate(s, {{0}});
+  json d = plan_view_data(s, e, {});
+  ASSERT_EQ(d["legs"][0].size(), 1u);
+  EXPECT_DOUBLE_EQ(d["legs"][0][0]["depart_s"].get<double>(), 100.0);
+  EXPECT_NEAR(d["legs"][0][0]["arrive_s"].get<double>(), 125.0, 1e-12);
+  EXPECT_DOUBLE_EQ(d["tasks"][0]["depart_s"].get<double>(), 100.0);
+  EXPECT_NEAR(d["tasks"][0]["arrive_s"].get<double>(), 125.0, 1e-12);
+  EXPECT_DOUBLE_EQ(d["tasks"][0]["start_s"].get<double>(), 200.0);
+  e.legs[0].depart_s = 110;
+  d = plan_view_data(s, e, {});
+  EXPECT_DOUBLE_EQ(d["legs"][0][0]["depart_s"].get<double>(), 110.0);
+  EXPECT_DOUBLE_EQ(d["tasks"][0]["depart_s"].get<double>(), 110.0);
+}
+
 TEST(ViewerData, GeographicPositionsAreLatitudeLongitude) {
   const io::LocalProjection projection({-122.5, 38.4});
   ScenarioSpec g = spec();

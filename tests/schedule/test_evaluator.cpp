@@ -2,8 +2,11 @@
 // docs/model.md formulas written out again (not through the library's physics), step by step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <vector>
 
 #include "garst/schedule/evaluator.hpp"
 
@@ -176,13 +179,19 @@ ScenarioSpec one_uav(double available_s) {
   return spec;
 }
 
-TEST(Evaluator, ReleaseTimesByHand) {
+// The UAV available at 30 s; fire 0 at (100, 0), r = 10 m, at once; fire 1 at (100, 100),
+// r = 5 m, reported at 200 s.
+Scenario released_and_reported() {
   ScenarioSpec spec = one_uav(30);
   spec.fires.push_back({100, 0, kPi * 100, 10.0, {}});
   FireSpec late{100, 100, kPi * 25, 5.0, {}};
   late.appears_s = 200;
   spec.fires.push_back(late);
-  const Scenario s(spec);
+  return Scenario(spec);
+}
+
+TEST(Evaluator, ReleaseTimesByHand) {
+  const Scenario s = released_and_reported();
 
   const Evaluation e = evaluate(s, {{0, 1}});
   ASSERT_EQ(e.schedule.size(), 2u);
@@ -234,6 +243,114 @@ TEST(Evaluator, AUavServesOnlyTheQuenchesItFinishesBeforeItIsLost) {
   EXPECT_EQ(evaluate(Scenario(spec), {{0, 1}}).metrics.infeasible, 2);
   spec.uavs[0].lost_s.reset();
   EXPECT_EQ(evaluate(Scenario(spec), {{0, 1}}).metrics.infeasible, 0);
+}
+
+// The flight legs (docs/model.md#schedules), by hand. Under skip, three_fires' UAV flies to fire
+// 0 (100 m, 10 s) and then from fire 0 to fire 2 (100 m, 10 s) when its quench there ends: fire
+// 1, reached too late, is not flown to.
+TEST(EvaluatorLegs, UnderSkipTheLateFireIsNotFlownTo) {
+  const Scenario s = three_fires();
+  const Evaluation e = evaluate(s, {{0, 1, 2}});
+  const double q0 = hand_quench(hand_area(10, 10));
+  ASSERT_EQ(e.legs.size(), 2u);
+  const Leg& first = e.legs[0];
+  EXPECT_EQ(first.uav, 0);
+  EXPECT_TRUE(first.from.is_start());
+  EXPECT_EQ(first.to, Place::at_fire(0));
+  EXPECT_EQ(first.depart_s, 0.0);
+  EXPECT_NEAR(first.arrive_s, 10, 1e-12);
+  EXPECT_EQ(first.task, 0);
+  const Leg& second = e.legs[1];
+  EXPECT_EQ(second.from, Place::at_fire(0));
+  EXPECT_EQ(second.to, Place::at_fire(2));
+  EXPECT_NEAR(second.depart_s, 10 + q0, 1e-9);
+  EXPECT_NEAR(second.arrive_s, 10 + q0 + 10, 1e-9);
+  EXPECT_EQ(second.task, 2);
+  EXPECT_EQ(e.legs_of(0).size(), 2u);
+}
+
+// Under visit the UAV flies to fire 1 (50 m, 5 s), does nothing there and leaves for fire 2
+// (50 m, 5 s) on arrival.
+TEST(EvaluatorLegs, UnderVisitTheLateFireIsFlownTo) {
+  const Scenario s = three_fires();
+  const Evaluation e = evaluate(s, {{0, 1, 2}}, {InfeasiblePolicy::visit, 1e6});
+  const double q0 = hand_quench(hand_area(10, 10));
+  ASSERT_EQ(e.legs.size(), 3u);
+  EXPECT_EQ(e.legs[1].from, Place::at_fire(0));
+  EXPECT_EQ(e.legs[1].to, Place::at_fire(1));
+  EXPECT_NEAR(e.legs[1].depart_s, 10 + q0, 1e-9);
+  EXPECT_NEAR(e.legs[1].arrive_s, 10 + q0 + 5, 1e-9);
+  EXPECT_EQ(e.legs[1].task, 1);
+  EXPECT_EQ(e.legs[2].from, Place::at_fire(1));
+  EXPECT_NEAR(e.legs[2].depart_s, 10 + q0 + 5, 1e-9);
+  EXPECT_NEAR(e.legs[2].arrive_s, 10 + q0 + 10, 1e-9);
+  EXPECT_EQ(e.legs[2].task, 2);
+}
+
+// Release times: the UAV leaves its start when it becomes available (30 s), not at t = 0, and
+// a fire reported (200 s) after the UAV arrives there makes it wait: the leg ends at the
+// arrival, the task starts at the report.
+TEST(EvaluatorLegs, StartAtTheReleaseAndEndOnArrivalBeforeAReport) {
+  const Evaluation e = evaluate(released_and_reported(), {{0, 1}});
+  ASSERT_EQ(e.legs.size(), 2u);
+  EXPECT_EQ(e.legs[0].depart_s, 30.0);
+  EXPECT_NEAR(e.legs[0].arrive_s, 40, 1e-12);
+  const double end0 = 40 + hand_quench(hand_area(10, 40));
+  EXPECT_NEAR(e.legs[1].depart_s, end0, 1e-9);
+  EXPECT_NEAR(e.legs[1].arrive_s, end0 + 10, 1e-9);  // 100 m at 10 m/s
+  ASSERT_LT(e.legs[1].arrive_s, 200.0);
+  EXPECT_EQ(e.schedule[e.legs[1].task].start_s, 200.0);
+}
+
+// Two UAVs, release times for both and for some fires, both policies: every leg agrees with the
+// schedule, checked with distances computed here. A UAV's first leg leaves its start at its
+// release, each later one the fire of the previous leg when that task ended; it arrives after
+// dist/speed and its task starts then or at the report; the legs are the tasks flown to.
+TEST(EvaluatorLegs, AgreeWithTheTasksAndTheDistances) {
+  ScenarioSpec spec = one_uav(0);
+  UavSpec second{600, 0, {}, {}};
+  second.available_s = 45;
+  second.speed = 7;
+  spec.uavs.push_back(second);
+  const std::vector<std::tuple<double, double, double, double>> fires = {
+      {100, 0, 10, 0}, {100, 50, 50, 0}, {300, 80, 8, 120}, {500, 20, 12, 0}, {420, 300, 6, 400}};
+  for (const auto& [x, y, r, appears] : fires) {
+    FireSpec f{x, y, kPi * r * r, r, {}};
+    f.appears_s = appears;
+    spec.fires.push_back(f);
+  }
+  const Scenario s(spec);
+  const Routes routes = {{0, 1, 2}, {3, 4}};
+  for (const InfeasiblePolicy policy : {InfeasiblePolicy::skip, InfeasiblePolicy::visit}) {
+    const Evaluation e = evaluate(s, routes, {policy, 1e6});
+    std::size_t next = 0;
+    for (int u = 0; u < 2; ++u) {
+      double free = spec.uavs[u].available_s;
+      double x = spec.uavs[u].x, y = spec.uavs[u].y;
+      Place at = Place::start();
+      const double speed = spec.uavs[u].speed.value_or(kSpeed);
+      std::size_t flown = 0;
+      for (; next < e.schedule.size() && e.schedule[next].uav == u; ++next) {
+        const Task& t = e.schedule[next];
+        if (!t.feasible && policy == InfeasiblePolicy::skip) continue;
+        ASSERT_LT(flown, e.legs_of(u).size());
+        const Leg& leg = e.legs_of(u)[flown++];
+        const FireSpec& f = spec.fires[t.fire];
+        EXPECT_EQ(leg.task, static_cast<int>(next));
+        EXPECT_EQ(leg.uav, u);
+        EXPECT_EQ(leg.from, at);
+        EXPECT_EQ(leg.to, Place::at_fire(t.fire));
+        EXPECT_NEAR(leg.depart_s, free, 1e-9);
+        EXPECT_NEAR(leg.arrive_s, free + std::hypot(f.x - x, f.y - y) / speed, 1e-9);
+        EXPECT_NEAR(t.start_s, std::max(leg.arrive_s, f.appears_s), 1e-9);
+        free = t.end_s, x = f.x, y = f.y, at = Place::at_fire(t.fire);
+      }
+      EXPECT_EQ(flown, e.legs_of(u).size());
+    }
+    // Both policies see the too-late fire 1 in this plan, so the check covers both branches.
+    EXPECT_FALSE(e.schedule[1].feasible);
+    EXPECT_EQ(e.legs.size(), policy == InfeasiblePolicy::skip ? 4u : 5u);
+  }
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ TEST(RouteCache, AdvanceMatchesTheDefinitionOnAHandCase) {
   EXPECT_NEAR(b.start, start2, 1e-9);
   EXPECT_NEAR(b.quench, q2, 1e-9 * q2);
   EXPECT_NEAR(state.free, start2 + q2, 1e-9);
-  EXPECT_EQ(state.at, 1);
+  EXPECT_EQ(state.at, Place::at_fire(1));
 }
 
 // Skip vs visit: a task past its deadline leaves the state alone under skip, and moves the UAV
@@ -145,12 +145,12 @@ TEST(RouteCache, InfeasibleStepFollowsThePolicy) {
   ASSERT_LT(s.deadline(0, 0), 5000.0);
   RouteState skip_state = route_start(s, 0), visit_state = skip_state;
   EXPECT_FALSE(advance(s, 0, skip_state, 0, InfeasiblePolicy::skip).feasible);
-  EXPECT_EQ(skip_state.at, -1);
+  EXPECT_EQ(skip_state.at, Place::start());
   EXPECT_EQ(skip_state.free, 0.0);
   const TaskStep v = advance(s, 0, visit_state, 0, InfeasiblePolicy::visit);
   EXPECT_FALSE(v.feasible);
   EXPECT_EQ(v.quench, 0.0);
-  EXPECT_EQ(visit_state.at, 0);
+  EXPECT_EQ(visit_state.at, Place::at_fire(0));
   EXPECT_NEAR(visit_state.free, 5000.0, 1e-9);
 }
 

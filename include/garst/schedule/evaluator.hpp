@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -55,26 +56,65 @@ struct Metrics {
   double J = 0;
 };
 
-struct Evaluation {
-  std::vector<Task> schedule;
-  Metrics metrics;
-  Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
+// A place a UAV can be at: its own start position, or a fire. Every flight goes from one place
+// to another; a new kind of place (a refill stop) is a new Kind here, its position in
+// place_position() and its flight time in arrival().
+struct Place {
+  enum class Kind : int { start, fire };
+  Kind kind = Kind::start;
+  int index = -1;  // the fire (scenario index) for Kind::fire; -1 for the start
+
+  static constexpr Place start() { return {}; }
+  static constexpr Place at_fire(int fire) { return {Kind::fire, fire}; }
+  bool is_start() const { return kind == Kind::start; }
+  friend bool operator==(const Place&, const Place&) = default;
 };
 
-// Where a UAV is between tasks: the last fire it went to (-1 = its start position) and when it
-// is free there. A route begins in route_start(), never in a state built by hand.
+// Where `place` is for UAV `uav`, in the scenario's plane (m): its start, or the fire's centre.
+inline std::array<double, 2> place_position(const Scenario& s, int uav, const Place& place) {
+  if (place.is_start()) return {s.spec().uavs[uav].x, s.spec().uavs[uav].y};
+  const FireSpec& f = s.spec().fires[place.index];
+  return {f.x, f.y};
+}
+
+// One flight of a UAV: from a place to a fire, leaving when the UAV is free where it was and
+// arriving after the scenario's flight time (docs/model.md#schedules). The task it flies to
+// starts at arrive_s, or later if the fire is reported later (the UAV waits there).
+struct Leg {
+  int uav = 0;
+  Place from, to;
+  double depart_s = 0, arrive_s = 0;
+  int task = -1;  // the index in Evaluation::schedule of the task at `to`
+};
+
+struct Evaluation {
+  std::vector<Task> schedule;  // per UAV in UAV order, its tasks in visit order
+  // Every flight the UAVs make, in the same order: one per task the UAV flies to, which under
+  // `skip` leaves out the tasks it reaches too late and under `visit` keeps them.
+  std::vector<Leg> legs;
+  Metrics metrics;
+  Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
+  // The legs of UAV `uav`, in visit order.
+  std::span<const Leg> legs_of(int uav) const;
+};
+
+// Where a UAV is between tasks: the last place it went to and when it is free there. A route
+// begins in route_start() and moves only in advance(), never in a state built by hand.
 struct RouteState {
-  int at = -1;
+  Place at;
   double free = 0;
 };
 
 // The state a route of UAV `uav` begins in: the one place that says where and when a route
 // starts (docs/model.md#schedules): at the UAV's start position, when it becomes available.
-inline RouteState route_start(const Scenario& s, int uav) { return {-1, s.available(uav)}; }
+inline RouteState route_start(const Scenario& s, int uav) {
+  return {Place::start(), s.available(uav)};
+}
 
-// One task of a route simulated: its start, its quench time (0 when infeasible), feasibility.
+// One task of a route simulated: the UAV's arrival, the task's start (the arrival, or the fire's
+// report if later), its quench time (0 when infeasible), feasibility.
 struct TaskStep {
-  double start = 0, quench = 0;
+  double arrive = 0, start = 0, quench = 0;
   bool feasible = false;
 };
 
@@ -113,14 +153,16 @@ class PlanTotal {
   Objective sum_;
 };
 
-// The rule of the schedule (docs/model.md#schedules), in one place: what happens if UAV `uav`,
-// in `state`, takes `fire` next. Every solver that asks "can this UAV still serve that fire,
-// and at what cost" asks here. Inline because it is the inner loop of every solver.
-inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, int fire) {
-  // The first flight leaves the UAV's start position; a later one leaves the last place the
-  // UAV went to, when its work there ended.
-  const double arrive = state.free + (state.at < 0 ? s.flight_time_from_start(uav, fire)
-                                                   : s.flight_time(uav, state.at, fire));
+// When UAV `uav`, in `state`, arrives at `fire` if it flies there next: the first flight leaves
+// the UAV's start position, a later one the last place the UAV went to, when its work there
+// ended.
+inline double arrival(const Scenario& s, int uav, const RouteState& state, int fire) {
+  return state.free + (state.at.is_start() ? s.flight_time_from_start(uav, fire)
+                                           : s.flight_time(uav, state.at.index, fire));
+}
+
+// The task (uav, fire) if the UAV arrives at the fire at `arrive`, wherever it came from.
+inline TaskStep task_on_arrival(const Scenario& s, int uav, int fire, double arrive) {
   // A UAV that arrives before the fire is reported waits there (docs/model.md#release-times).
   const double start = std::max(arrive, s.appears(fire));
   // Feasible iff T_s < T_d. The quench time is +inf from T_d on; testing it as well keeps a start
@@ -129,9 +171,23 @@ inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, i
   if (start < s.deadline(uav, fire) && quench < INFINITY) {
     // A UAV known to be lost before the quench would end cannot serve the fire: a plan counts
     // only the quenches it finishes (docs/model.md#losses).
-    if (start + quench <= s.lost(uav)) return {start, quench, true};
+    if (start + quench <= s.lost(uav)) return {arrive, start, quench, true};
   }
-  return {start, 0.0, false};
+  return {arrive, start, 0.0, false};
+}
+
+// The rule of the schedule (docs/model.md#schedules), in one place: what happens if UAV `uav`,
+// in `state`, takes `fire` next: the flight, then the task on arrival. Every solver that asks
+// "can this UAV still serve that fire, and at what cost" asks here. Inline because it is the
+// inner loop of every solver.
+inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, int fire) {
+  return task_on_arrival(s, uav, fire, arrival(s, uav, state, fire));
+}
+
+// Whether the UAV flies to a task it takes: always to a feasible one; to an infeasible one only
+// under `visit` (docs/model.md#infeasible-policy).
+inline bool flies_to(const TaskStep& step, InfeasiblePolicy policy) {
+  return step.feasible || policy == InfeasiblePolicy::visit;
 }
 
 // The task taken: `state` becomes the state after it. A served task leaves the UAV at the fire
@@ -140,7 +196,7 @@ inline TaskStep next_task(const Scenario& s, int uav, const RouteState& state, i
 inline TaskStep advance(const Scenario& s, int uav, RouteState& state, int fire,
                         InfeasiblePolicy policy) {
   const TaskStep step = next_task(s, uav, state, fire);
-  if (step.feasible || policy == InfeasiblePolicy::visit) state = {fire, step.start + step.quench};
+  if (flies_to(step, policy)) state = {Place::at_fire(fire), step.start + step.quench};
   return step;
 }
 
@@ -159,7 +215,7 @@ Objective evaluate_objective(const Scenario& s, std::span<const int> order,
                              std::span<const int> counts,
                              InfeasiblePolicy policy = InfeasiblePolicy::skip);
 
-// The full schedule and metrics.
+// The full schedule, its flight legs and the metrics.
 Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOptions& options = {});
 
 // Why `routes` is not a valid plan for `s` (wrong number of routes, unknown fire, a fire
