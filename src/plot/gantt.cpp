@@ -31,15 +31,16 @@ double time_axis_end_min(const Scenario& s, const Evaluation& e) {
 }
 
 void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double row_top, int uav,
-              const std::vector<detail::Leg>& legs, const Evaluation& e,
-              detail::LabelPlacer& labels) {
+              const Evaluation& e, detail::LabelPlacer& labels) {
   const double mid = row_top + kGanttRowHeight / 2;
   svg.open("g", {{"class", "gantt-row"}, {"data-uav", std::to_string(uav)}});
-  for (const auto& leg : legs) {
-    const Task& t = *leg.task;
-    const double x0 = x(minutes(leg.depart_s)), x1 = x(minutes(t.start_s));
-    detail::draw_flight_bar(svg, x0, x1, mid);
-    if (t.feasible) detail::draw_quench_bar(svg, x1, x(minutes(t.end_s)), mid, uav, t.fire);
+  // The evaluator's legs: under `skip` no flight to a fire reached too late. A UAV that arrives
+  // before a fire's report waits between its flight and its quench.
+  for (const Leg& leg : e.legs_of(uav)) {
+    const Task& t = e.schedule[leg.task];
+    detail::draw_flight_bar(svg, x(minutes(leg.depart_s)), x(minutes(leg.arrive_s)), mid);
+    if (t.feasible)
+      detail::draw_quench_bar(svg, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire);
   }
   // Deadlines of the fires this UAV serves, and the tasks it reaches too late.
   for (const Task& t : e.schedule) {
@@ -91,11 +92,10 @@ std::string gantt_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
                      detail::plan_subtitle(s, e, options.kappa));
   const LinearScale x(0, time_axis_end_min(s, e), frame.left, frame.right());
   detail::draw_x_axis(svg, frame, x, nice_ticks(x.data_lo(), x.data_hi(), 8), "time (min)");
-  const auto legs = detail::flown_legs(s, e, options.policy);
   detail::LabelPlacer labels;
   detail::draw_gantt_rows(svg, s, frame);
   for (int u = 0; u < s.num_uavs(); ++u)
-    draw_row(svg, s, x, frame.top + kGanttRowHeight * u, u, legs[u], e, labels);
+    draw_row(svg, s, x, frame.top + kGanttRowHeight * u, u, e, labels);
   detail::draw_frame_border(svg, frame);
   detail::draw_legend_rows(svg, frame.left, legend_top, frame.width, legend);
   return svg.str();

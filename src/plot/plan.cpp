@@ -18,20 +18,6 @@ std::vector<int> unserved_fires(const Scenario& scenario, const Evaluation& eval
 
 namespace garst::plot::detail {
 
-std::vector<std::vector<Leg>> flown_legs(const Scenario& scenario, const Evaluation& evaluation,
-                                         InfeasiblePolicy policy) {
-  std::vector<std::vector<Leg>> legs(scenario.num_uavs());
-  std::vector<double> free_at(scenario.num_uavs(), 0.0);
-  // The evaluator lists each UAV's tasks in visit order.
-  for (const Task& t : evaluation.schedule) {
-    if (t.uav < 0 || t.uav >= scenario.num_uavs()) continue;
-    if (!t.feasible && policy == InfeasiblePolicy::skip) continue;
-    legs[t.uav].push_back({&t, free_at[t.uav]});
-    free_at[t.uav] = t.end_s;
-  }
-  return legs;
-}
-
 std::string view_title(const Scenario& scenario, const std::string& view) {
   const std::string& name = scenario.spec().name;
   return (name.empty() ? std::string("garst") : name) + ": " + view;

@@ -1,6 +1,7 @@
 // The route map: the mission area to scale (equal metres per pixel on both axes, y up), fires as
 // circles of the area they have when a UAV reaches them, UAV starts and paths with visit order.
 #include <algorithm>
+#include <span>
 
 #include "garst/plot/views.hpp"
 #include "map.hpp"
@@ -12,14 +13,19 @@ namespace {
 
 using detail::MapGeometry;
 
-void draw_paths(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
-                const std::vector<std::vector<detail::Leg>>& legs) {
+Point place_px(const Scenario& s, const MapGeometry& g, int uav, const Place& place) {
+  const auto [x, y] = place_position(s, uav, place);
+  return g.to_px(x, y);
+}
+
+// Each UAV's legs (the evaluator's: under `skip` none to a fire reached too late) as one path.
+void draw_paths(SvgWriter& svg, const Scenario& s, const MapGeometry& g, const Evaluation& e) {
   svg.open("g", {{"class", "paths"}});
   for (int u = 0; u < s.num_uavs(); ++u) {
-    if (legs[u].empty()) continue;
-    std::vector<Point> points = {g.to_px(s.spec().uavs[u].x, s.spec().uavs[u].y)};
-    for (const auto& leg : legs[u])
-      points.push_back(g.to_px(s.spec().fires[leg.task->fire].x, s.spec().fires[leg.task->fire].y));
+    const std::span<const Leg> legs = e.legs_of(u);
+    if (legs.empty()) continue;
+    std::vector<Point> points = {place_px(s, g, u, legs.front().from)};
+    for (const Leg& leg : legs) points.push_back(place_px(s, g, u, leg.to));
     svg.polyline(points, {{"class", "uav-path"},
                           {"fill", "none"},
                           {"stroke", palette(u)},
@@ -33,13 +39,12 @@ void draw_paths(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
 // A numbered badge on each leg, at 55 % of the way so that two opposite legs between the same
 // fires do not hide each other's numbers.
 void draw_visit_order(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
-                      const std::vector<std::vector<detail::Leg>>& legs) {
+                      const Evaluation& e) {
   svg.open("g", {{"class", "visit-order"}});
   for (int u = 0; u < s.num_uavs(); ++u) {
-    Point from = g.to_px(s.spec().uavs[u].x, s.spec().uavs[u].y);
-    for (std::size_t k = 0; k < legs[u].size(); ++k) {
-      const auto& f = s.spec().fires[legs[u][k].task->fire];
-      const Point to = g.to_px(f.x, f.y);
+    const std::span<const Leg> legs = e.legs_of(u);
+    for (std::size_t k = 0; k < legs.size(); ++k) {
+      const Point from = place_px(s, g, u, legs[k].from), to = place_px(s, g, u, legs[k].to);
       const Point at{from.x + 0.55 * (to.x - from.x), from.y + 0.55 * (to.y - from.y)};
       svg.circle(at, 7.5, {{"fill", "white"}, {"stroke", palette(u)}, {"stroke-width", "1.5"}});
       svg.text({at.x, at.y + 3.5}, std::to_string(k + 1),
@@ -47,7 +52,6 @@ void draw_visit_order(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
                 {"font-size", "10"},
                 {"font-weight", "bold"},
                 {"fill", palette(u)}});
-      from = to;
     }
   }
   svg.close();
@@ -70,13 +74,12 @@ std::vector<double> draw_fires(SvgWriter& svg, const Scenario& s, const MapGeome
   return clearance;
 }
 
-std::vector<detail::LegendEntry> map_legend(const Scenario& s,
-                                            const std::vector<std::vector<detail::Leg>>& legs,
+std::vector<detail::LegendEntry> map_legend(const Scenario& s, const Evaluation& e,
                                             const std::vector<int>& unserved) {
   using detail::Swatch;
   std::vector<detail::LegendEntry> entries;
   for (int u = 0; u < s.num_uavs(); ++u) {
-    const std::size_t k = legs[u].size();
+    const std::size_t k = e.legs_of(u).size();
     entries.push_back(
         {Swatch::line, palette(u),
          "UAV " + std::to_string(u) + ": " + std::to_string(k) + (k == 1 ? " fire" : " fires")});
@@ -94,15 +97,14 @@ std::vector<detail::LegendEntry> map_legend(const Scenario& s,
 
 std::string route_map_svg(const Scenario& s, const Evaluation& e, const PlotOptions& options) {
   const MapGeometry g = detail::map_geometry(s);
-  const auto legs = detail::flown_legs(s, e, options.policy);
   const auto unserved = unserved_fires(s, e);
-  const auto legend = map_legend(s, legs, unserved);
+  const auto legend = map_legend(s, e, unserved);
   SvgWriter svg = detail::begin_map_svg(g, legend, detail::view_title(s, "route map"),
                                         detail::plan_subtitle(s, e, options.kappa));
   detail::LabelPlacer labels;
   const auto clearance = draw_fires(svg, s, g, e);
-  draw_paths(svg, s, g, legs);
-  draw_visit_order(svg, s, g, legs);
+  draw_paths(svg, s, g, e);
+  draw_visit_order(svg, s, g, e);
   detail::draw_uav_starts(svg, s, g, labels);
   detail::draw_fire_labels(svg, s, g, unserved, clearance, labels);
   return detail::end_map_svg(svg, g, legend);

@@ -126,6 +126,46 @@ TEST(RouteMap, LabelsEveryFireAndDrawsOnePathPerFlyingUav) {
   EXPECT_EQ(count(route_map_svg(s, both), "unserved-mark"), 0);
 }
 
+// A UAV available at 100 s (docs/model.md#release-times): its first flight bar starts at 100 s,
+// not at t = 0. The time axis starts at the frame's left edge (80 px) and is linear, so the bar's
+// ends are 80 + c·t for one scale c: (x0 − 80)/(x1 − 80) = 100/arrival, the arrival being
+// 100 s + √(100² + 100²) m at the scenario's speed.
+TEST(Gantt, AFirstFlightStartsWhenTheUavIsAvailable) {
+  ScenarioSpec spec = small_spec();
+  spec.uavs[0].available_s = 100;
+  const Scenario s(spec);
+  const Evaluation e = evaluate(s, {{0}, {}});
+  const std::regex bar(
+      "<rect x=\"([-0-9.]+)\" y=\"[-0-9.]+\" width=\"([-0-9.]+)\" height=\"6\" "
+      "class=\"flight\"");
+  const auto flight_bar = [&](const Evaluation& evaluation) {
+    const std::string svg = gantt_svg(s, evaluation);
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(svg, m, bar)) << svg.substr(0, 400);
+    EXPECT_EQ(count(svg, "class=\"flight\""), 1);
+    return std::pair{std::stod(m[1]) - 80, std::stod(m[1]) + std::stod(m[2]) - 80};
+  };
+  const double arrive = 100 + std::hypot(100.0, 100.0) / spec.speed;
+  const auto [x0, x1] = flight_bar(e);
+  EXPECT_GT(x0, 1.0);
+  EXPECT_NEAR(x0 / x1, 100 / arrive, 0.01);
+  // The bar is the evaluation's leg, not a schedule of the chart's own: move the leg's
+  // departure to 50 s and the bar follows.
+  Evaluation moved = e;
+  moved.legs[0].depart_s = 50;
+  const auto [y0, y1] = flight_bar(moved);
+  EXPECT_NEAR(y0 / y1, 50 / arrive, 0.01);
+}
+
+// The paths are the evaluation's legs: without them the map draws none.
+TEST(RouteMap, DrawsTheEvaluationsLegs) {
+  const Scenario s(small_spec());
+  Evaluation e = evaluate(s, {{0, 1}, {2}});
+  EXPECT_EQ(count(route_map_svg(s, e), "class=\"uav-path\""), 2);
+  e.legs.erase(e.legs.begin(), e.legs.begin() + 2);  // UAV 0's two legs
+  EXPECT_EQ(count(route_map_svg(s, e), "class=\"uav-path\""), 1);
+}
+
 TEST(RouteMap, MarksUnservedFires) {
   ScenarioSpec spec = small_spec();
   // Fire 3 starts above A_c (≈ 6496 m² at the defaults): infeasible for everyone.

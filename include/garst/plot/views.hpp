@@ -20,8 +20,9 @@
 namespace garst::plot {
 
 struct PlotOptions {
-  // The policy the evaluation was made with: under `skip` a UAV does not fly to a fire it
-  // reaches too late, so its path and its flights leave that fire out; under `visit` they go there.
+  // The policy the evaluation was made with, which the viewer names. The paths and flights drawn
+  // are the evaluation's legs (Evaluation::legs), which follow that policy already: under `skip`
+  // a UAV does not fly to a fire it reaches too late; under `visit` it does.
   InfeasiblePolicy policy = InfeasiblePolicy::skip;
   double kappa = 1e6;  // s, only for the subtitle's J
 };
