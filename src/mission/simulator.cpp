@@ -4,6 +4,7 @@
 #include <ctime>
 #include <memory>
 #include <optional>
+#include <span>
 #include <sstream>
 
 #include "garst/mission/insertion.hpp"
@@ -244,10 +245,9 @@ class Simulation {
     Routes remaining(world_.num_uavs());
     std::size_t next = 0;
     for (int k = 0; k < p.scenario.num_uavs(); ++k) {
-      std::vector<const Task*> tasks;
-      for (; next < e.schedule.size() && e.schedule[next].uav == k; ++next)
-        tasks.push_back(&e.schedule[next]);
-      execute_uav(p, k, tasks, te, remaining[p.mission_uav[k]]);
+      const std::size_t begin = next;
+      while (next < e.schedule.size() && e.schedule[next].uav == k) ++next;
+      execute_uav(p, k, e, begin, next, te, remaining[p.mission_uav[k]]);
     }
     plan_ = std::move(remaining);
     if (std::isfinite(te)) {
@@ -260,52 +260,63 @@ class Simulation {
     }
   }
 
-  void execute_uav(const ReplanProblem& p, int k, const std::vector<const Task*>& tasks, double te,
-                   Route& remaining) {
+  // Executes problem UAV k's part of `e` (its tasks e.schedule[begin, end)) up to `te`, flight by
+  // flight along the evaluator's legs; the tasks it has not started on go to `remaining`.
+  void execute_uav(const ReplanProblem& p, int k, const Evaluation& e, std::size_t begin,
+                   std::size_t end, double te, Route& remaining) {
     const int u = p.mission_uav[k];
     UavState& us = state_.uavs[u];
     if (us.activity == UavActivity::quenching) {
       if (!(us.until_s <= te)) {  // still at it: nothing of its route starts before te
-        for (const Task* t : tasks) remaining.push_back(p.mission_fire[t->fire]);
+        for (std::size_t i = begin; i < end; ++i)
+          remaining.push_back(p.mission_fire[e.schedule[i].fire]);
         return;
       }
       state_.fires[us.fire].status = FireStatus::out;
       open_task_[u] = -1;
     }
-    Point pos = {p.scenario.spec().uavs[k].x, p.scenario.spec().uavs[k].y};
-    double free = p.scenario.available(k);
-    us = {UavActivity::idle, pos[0], pos[1], -1, 0};
-    std::size_t i = 0;
-    for (; i < tasks.size(); ++i) {
-      const Task& t = *tasks[i];
-      if (!t.feasible) continue;  // skip: the UAV does not fly there; the fire stays in the pool
+    const Point start = place_position(p.scenario, k, Place::start());
+    us = {UavActivity::idle, start[0], start[1], -1, 0};
+    // Under `skip` the legs are the feasible tasks: one the UAV reaches too late is not flown
+    // to, and its fire stays in the pool for the next re-plan.
+    const std::span<const Leg> legs = e.legs_of(k);
+    std::size_t rest = end;  // the first task not started on
+    for (const Leg& leg : legs) {
+      const Task& t = e.schedule[leg.task];
       const int fire = p.mission_fire[t.fire];
-      const Point at = {world_.spec().fires[fire].x, world_.spec().fires[fire].y};
+      const Point from = place_position(p.scenario, k, leg.from),
+                  at = place_position(p.scenario, k, leg.to);
       if (open_flight_[u] && open_flight_[u]->fire != fire)
-        close_flight(u, pos, free, true, false);  // turned away where the re-plan found it
-      if (!(free < te)) break;                    // not left yet
-      if (!open_flight_[u]) open_flight_[u] = Flight{u, fire, free, 0, pos, {}, false, false};
-      if (!(t.start_s < te)) {  // under way at te
-        const Point now = lerp(pos, at, (te - free) / (t.start_s - free));
-        us = {UavActivity::flying, now[0], now[1], fire, 0};
+        close_flight(u, from, leg.depart_s, true, false);  // turned away where the re-plan found it
+      if (!(leg.depart_s < te)) {                          // not left yet
+        rest = leg.task;
         break;
       }
-      close_flight(u, at, t.start_s, false, false);
+      if (!open_flight_[u])
+        open_flight_[u] = Flight{u, fire, leg.depart_s, 0, from, {}, false, false};
+      if (!(leg.arrive_s < te)) {  // under way at te
+        const Point now = lerp(from, at, (te - leg.depart_s) / (leg.arrive_s - leg.depart_s));
+        us = {UavActivity::flying, now[0], now[1], fire, 0};
+        rest = leg.task;
+        break;
+      }
+      close_flight(u, at, leg.arrive_s, false, false);
       result_.tasks.push_back({u, fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, true});
-      pos = at;
-      free = t.end_s;
       if (!(t.end_s <= te)) {
         us = {UavActivity::quenching, at[0], at[1], fire, t.end_s};
         state_.fires[fire].status = FireStatus::quenching;
         open_task_[u] = static_cast<int>(result_.tasks.size()) - 1;
-        ++i;
+        rest = leg.task + 1;
         break;
       }
       state_.fires[fire].status = FireStatus::out;
       us = {UavActivity::idle, at[0], at[1], -1, 0};
     }
-    if (i == tasks.size() && open_flight_[u]) close_flight(u, pos, free, true, false);
-    for (; i < tasks.size(); ++i) remaining.push_back(p.mission_fire[tasks[i]->fire]);
+    // A flight under way to a fire the re-plan gave this UAV no leg for ends where it was found.
+    if (legs.empty() && open_flight_[u])
+      close_flight(u, start, p.scenario.available(k), true, false);
+    for (std::size_t i = rest; i < end; ++i)
+      remaining.push_back(p.mission_fire[e.schedule[i].fire]);
   }
 
   void finish() {
