@@ -87,11 +87,17 @@ if(GARST_MPI)
 endif()
 message(STATUS "garst: MPI studies ${GARST_MPI}")
 
-# The thin command-line executable.
+# The thin command-line executable: main.cpp and the front end, compiled once as an object
+# library that fuzz_cli (fuzz/CMakeLists.txt) links too.
 file(GLOB GARST_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(garst ${GARST_CLI_SOURCES})
+list(FILTER GARST_CLI_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
+add_library(garst_cli OBJECT ${GARST_CLI_SOURCES})
+target_compile_options(garst_cli PRIVATE ${GARST_WARNINGS})
+target_include_directories(garst_cli PUBLIC src/cli)
+target_link_libraries(garst_cli PUBLIC garst_lib CLI11::CLI11)
+add_executable(garst src/cli/main.cpp)
 target_compile_options(garst PRIVATE ${GARST_WARNINGS})
-target_link_libraries(garst PRIVATE garst_lib CLI11::CLI11)
+target_link_libraries(garst PRIVATE garst_cli)
 
 if(GARST_TESTS)
   enable_testing()

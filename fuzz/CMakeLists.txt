@@ -13,9 +13,6 @@ foreach(source ${GARST_FUZZ_SOURCES})
 endforeach()
 add_custom_target(fuzz_all DEPENDS ${GARST_FUZZ_TARGETS})
 
-# fuzz_cli parses command lines with the front end itself: the CLI sources but main.cpp.
-file(GLOB GARST_FUZZ_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-list(FILTER GARST_FUZZ_CLI_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
-target_sources(fuzz_cli PRIVATE ${GARST_FUZZ_CLI_SOURCES})
-target_include_directories(fuzz_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(fuzz_cli PRIVATE CLI11::CLI11)
+# fuzz_cli parses command lines with the front end itself: the CLI's object library (all of
+# src/cli/ but main.cpp, CMakeLists.txt), the same objects as garst's.
+target_link_libraries(fuzz_cli PRIVATE garst_cli)
