@@ -34,5 +34,5 @@ if(GARST_TESTS)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python_tests PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GARST_CLI=$<TARGET_FILE:garst>;GARST_DATA=${PROJECT_SOURCE_DIR}/data"
-    TIMEOUT 600)
+    TIMEOUT 600 COST 29)  # started among the first (COST: tests/slow.cmake)
 endif()

@@ -27,7 +27,7 @@ gtest_discover_tests(garst_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 add_test(NAME viewer_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/viewer_browser_test.py
           $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
-set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 COST 33)  # COST: tests/slow.cmake
 # Per-test timeouts, set once discovery has made the tests (after the include file above).
 # The sanitizer build (scripts/sanitize.sh) runs several times slower, so its limits are 4× as long;
 # a quadratic reader still overruns them (it took minutes in an optimised build).
@@ -38,3 +38,6 @@ else()
 endif()
 configure_file(timeouts.cmake ${CMAKE_CURRENT_BINARY_DIR}/timeouts.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/timeouts.cmake)
+# The search-quality tests carry the label `slow` (tests/slow.cmake): the sanitizer build leaves
+# them out.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/slow.cmake)
