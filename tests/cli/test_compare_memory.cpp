@@ -7,8 +7,18 @@
 namespace garst::test {
 namespace {
 
-TEST(CompareMemory, PeakMemoryIsAboutOneInstanceNotAll) {
+// GCC says __SANITIZE_ADDRESS__; clang 14 only answers __has_feature(address_sanitizer).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GARST_TEST_ASAN 1
+#endif
+#endif
 #if defined(__SANITIZE_ADDRESS__)
+#define GARST_TEST_ASAN 1
+#endif
+
+TEST(CompareMemory, PeakMemoryIsAboutOneInstanceNotAll) {
+#if defined(GARST_TEST_ASAN)
   // AddressSanitizer keeps freed blocks in its quarantine (256 MB by default), so the peak is
   // not the program's: the normal build measures it.
   GTEST_SKIP() << "peak memory is not the program's under AddressSanitizer";
