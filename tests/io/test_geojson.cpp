@@ -262,7 +262,7 @@ TEST(GeoJsonScenario, RejectsBadInputWithOneLineMessages) {
          d["features"].erase(0);
        },
        "f.geojson: features has no UAV (a Point feature with properties.role \"uav\")"},
-      {"no fires", [](json& d) { d["features"] = {d["features"][0]}; },
+      {"no fires", [](json& d) { d["features"] = json::array({d["features"][0]}); },
        "f.geojson: features has no fire (a Point feature with properties.role \"fire\")"},
       {"not a collection", [](json& d) { d["type"] = "Feature"; },
        "f.geojson: type must be \"FeatureCollection\" (got \"Feature\")"},
