@@ -3,13 +3,24 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+# In CI (CI=true) each stage says its load on entry and its time (docs/contributing.md#ci-stages).
+stage() {
+  if [ "${CI:-}" = "true" ]; then
+    echo "== $1 (load average $(cut -d' ' -f1-3 /proc/loadavg))" >&2
+    shift
+    time "$@"
+  else
+    shift
+    "$@"
+  fi
+}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGARST_WERROR=ON >/dev/null
-cmake --build build -j "$(nproc)"
-ctest --test-dir build --output-on-failure -j "$(nproc)"
-# CI (CI=true) also runs the style and static checks (docs/contributing.md), the sanitizer build
-# and every fuzz target for 60 s (docs/fuzzing.md).
+stage "Release build" cmake --build build -j "$(nproc)"
+stage "Release tests" ctest --test-dir build --output-on-failure -j "$(nproc)"
+# CI also runs the style and static checks (docs/contributing.md), the sanitizer build and its
+# tests, and every fuzz target for 60 s from that same build (docs/fuzzing.md).
 if [ "${CI:-}" = "true" ]; then
-  time bash scripts/lint.sh build
-  time bash scripts/sanitize.sh
-  time bash scripts/fuzz.sh 60
+  stage lint bash scripts/lint.sh build
+  stage "sanitizer build and tests" bash scripts/sanitize.sh
+  stage fuzz bash scripts/fuzz.sh 60
 fi
