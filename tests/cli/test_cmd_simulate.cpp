@@ -74,20 +74,6 @@ std::string without_cpu_times(const std::string& text) {
   return out;
 }
 
-// Whether memetic stops at SolveOptions::evaluation_limit: with a limit of one plan it must stop
-// sooner than on its own stopping rule.
-bool memetic_honours_evaluation_limit() {
-  GeneratorOptions g;
-  Rng draw(1);
-  const Scenario s(generate_scenario(g, draw));
-  const auto memetic = make_solver("memetic");
-  Rng a(1), b(1);
-  SolveOptions bounded;
-  bounded.evaluation_limit = 1;
-  return memetic->solve(s, a, bounded).report.iterations !=
-         memetic->solve(s, b, {}).report.iterations;
-}
-
 TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
   const TempDir dir;
   DynamicOptions o;
@@ -98,11 +84,12 @@ TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
   o.appear_until = 600;
   o.loss_probability = 1;
   const std::string s = scenario_file(dir, dynamic_scenario(o, 5), "s.json");
-  std::string common = "simulate " + s + " --seed 3 --replan-evaluations 200 ";
-  // Until memetic stops at the evaluation budget (branch warm), its own stopping rule makes the
-  // two runs take about 20 s: a bound on its children keeps them shorter meanwhile.
-  if (!memetic_honours_evaluation_limit())
-    common += "--option max_iterations=100 --option initial=4 ";
+  // A bound on memetic's children keeps the two runs to seconds (200 plan evaluations per re-plan
+  // alone made them 100 s, and 24 min under the sanitizers): what is checked is that the thread
+  // count changes nothing, which the children's parallel search shows at any budget.
+  const std::string common = "simulate " + s +
+                             " --seed 3 --replan-evaluations 200 --option max_iterations=100"
+                             " --option initial=4 ";
   const CliRun one = garst(common + "--threads 1 -o one.json", dir);
   ASSERT_EQ(one.status, 0) << one.err;
   const CliRun two = garst(common + "--threads 2 -o two.json", dir);
