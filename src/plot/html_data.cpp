@@ -91,13 +91,12 @@ Json fire_base_json(const Scenario& s, const ViewerOptions& o, int f) {
 void add_shape(Json& fire, const Scenario& s, int f) {
   const FireModel& m = s.fire_model(f);
   if (m.windless()) return;
-  const FireEllipse unit = m.ellipse(1);
   const FireSpec& spec = s.spec().fires[f];
   fire["shape"] = {{"wind_speed_mps", spec.wind_speed.value_or(0)},
                    {"wind_from_deg", spec.wind_from_deg.value_or(0)},
                    {"length_to_width", m.length_to_width()},
                    {"eccentricity", m.eccentricity()},
-                   {"heading", Json::array({unit.heading_x, unit.heading_y})}};
+                   {"heading", Json::array({m.heading_x(), m.heading_y()})}};
 }
 
 // The deadline shown for a fire: that of the UAV it went to, else the latest over the UAVs (the

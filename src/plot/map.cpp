@@ -72,23 +72,34 @@ std::string end_map_svg(SvgWriter& svg, const MapGeometry& g,
 
 double radius_of(double area_m2) { return std::sqrt(std::max(area_m2, 0.0) / std::numbers::pi); }
 
+namespace {
+
+// The drawn radius (windless) or semi-major axis of a fire's outline at `area_m2`, px, in
+// [min_px, max_px].
+double outline_px(const MapGeometry& g, const FireModel& model, double area_m2, double min_px,
+                  double max_px) {
+  const double size_m = model.ellipse(std::max(area_m2, 0.0)).semi_major;  // the radius if windless
+  return std::min(std::max(size_m * g.pixels_per_metre, min_px), max_px);
+}
+
+}  // namespace
+
 double draw_fire_outline(SvgWriter& svg, const MapGeometry& g, const Scenario& s, int fire,
                          double area_m2, double min_px, double max_px,
                          const Attributes& attributes) {
   const FireSpec& spec = s.spec().fires[fire];
   const Point c = g.to_px(spec.x, spec.y);
   const FireModel& model = s.fire_model(fire);
-  const double size_m = model.ellipse(std::max(area_m2, 0.0)).semi_major;  // the radius if windless
-  const double a = std::min(std::max(size_m * g.pixels_per_metre, min_px), max_px);
+  const double a = outline_px(g, model, area_m2, min_px, max_px);
   if (model.windless()) {  // a circle, drawn as before wind was modelled
     svg.circle(c, a, attributes);
     return a;
   }
   // The ignition point is the rear focus, e·a behind the centre (docs/model.md#wind-driven-fires).
-  const FireEllipse unit = model.ellipse(std::numbers::pi / model.length_to_width());  // a = 1
   const double offset = model.eccentricity() * a;
-  const Point centre{c.x + offset * unit.heading_x, c.y - offset * unit.heading_y};  // y is down
-  const double angle = std::atan2(-unit.heading_y, unit.heading_x) * 180 / std::numbers::pi;
+  const double hx = model.heading_x(), hy = model.heading_y();
+  const Point centre{c.x + offset * hx, c.y - offset * hy};  // the page's y is down
+  const double angle = std::atan2(-hy, hx) * 180 / std::numbers::pi;
   svg.ellipse(centre, a, a / model.length_to_width(), angle, attributes);
   return offset + a;
 }
@@ -101,9 +112,8 @@ double draw_reached_fire(SvgWriter& svg, const MapGeometry& g, const Scenario& s
                                           {"fill-opacity", "0.55"},
                                           {"stroke", kFireStroke}});
   // The size when first reported, inside (never larger than the outline above).
-  const double a_outer = std::max(
-      s.fire_model(fire).ellipse(std::max(reached_area_m2, 0.0)).semi_major * g.pixels_per_metre,
-      kMinFireRadius);
+  const double a_outer =
+      outline_px(g, s.fire_model(fire), reached_area_m2, kMinFireRadius, INFINITY);
   draw_fire_outline(svg, g, s, fire, s.initial_area(fire), 1.5, a_outer,
                     {{"class", "fire-initial"}, {"fill", kFireStroke}, {"fill-opacity", "0.3"}});
   return reach;

@@ -46,6 +46,9 @@ class FireModel {
   // φe: the spread rate of the circle whose area grows as this fire's does.
   double equivalent_spread_rate() const { return equivalent_rate_; }
   bool windless() const { return length_to_width_ == 1; }
+  // The unit vector the head runs along, in the scenario's frame (x east, y north).
+  double heading_x() const { return heading_x_; }
+  double heading_y() const { return heading_y_; }
 
   // Free growth: the area `elapsed` s after the fire had `area` m².
   double area_after(double area, double elapsed) const;
