@@ -4,6 +4,14 @@ find_package(rapidcheck REQUIRED)
 # One test binary mirroring the sources: tests/<area>/test_*.cpp.
 file(GLOB_RECURSE GARST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(garst_tests ${GARST_TEST_SOURCES})
+# Compiled eight files at a time (a unity build): each file alone spends most of its time on the
+# same gtest and nlohmann templates, so batches take about a third less CPU, in both CI builds
+# (docs/contributing.md#ci-stages). -DGARST_UNITY_TESTS=OFF compiles file by file, for quicker
+# rebuilds while one test file changes.
+option(GARST_UNITY_TESTS "Compile the tests in batches (a unity build)" ON)
+if(GARST_UNITY_TESTS)
+  set_target_properties(garst_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 target_compile_options(garst_tests PRIVATE ${GARST_WARNINGS})
 target_link_libraries(garst_tests PRIVATE garst_lib GTest::gtest GTest::gtest_main rapidcheck)
 target_include_directories(garst_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -77,25 +77,31 @@ std::string without_cpu_times(const std::string& text) {
 TEST(CliSimulate, SameSeedSameMissionForAnyThreadCount) {
   const TempDir dir;
   DynamicOptions o;
-  o.base.fires = 130;  // memetic runs on several threads from 100 fires
+  o.base.fires = 150;  // memetic runs on several threads from 100 fires ...
   o.base.uavs = 12;
   o.base.width = o.base.height = 4000;
-  o.late_share = 0.05;
-  o.appear_until = 600;
+  o.late_share = 0.03;
+  o.appear_until = 80;  // ... so every event comes early, while at least 100 fires burn
   o.loss_probability = 1;
+  o.loss_until = 80;
   const std::string s = scenario_file(dir, dynamic_scenario(o, 5), "s.json");
   // A bound on memetic's children keeps the two runs to seconds (200 plan evaluations per re-plan
-  // alone made them 100 s, and 24 min under the sanitizers): what is checked is that the thread
-  // count changes nothing, which the children's parallel search shows at any budget.
+  // over a longer mission made them 100 s, and 24 min under the sanitizers): what is checked is
+  // that the thread count changes nothing, which the children's parallel search shows at any
+  // budget.
   const std::string common = "simulate " + s +
-                             " --seed 3 --replan-evaluations 200 --option max_iterations=100"
+                             " --seed 3 --replan-evaluations 100 --option max_iterations=50"
                              " --option initial=4 ";
   const CliRun one = garst(common + "--threads 1 -o one.json", dir);
   ASSERT_EQ(one.status, 0) << one.err;
   const CliRun two = garst(common + "--threads 2 -o two.json", dir);
   ASSERT_EQ(two.status, 0) << two.err;
   const std::string a = read_text(dir / "one.json"), b = read_text(dir / "two.json");
-  ASSERT_GT(json::parse(a)["replans"].size(), 3u);
+  int threaded_replans = 0;
+  const json mission = json::parse(a);
+  for (const json& replan : mission["replans"])
+    threaded_replans += replan["planned_fires"].get<int>() >= 100;
+  ASSERT_GE(threaded_replans, 4);      // the start and at least three events ran on two threads
   EXPECT_NE(without_cpu_times(a), a);  // the lines left out are there
   EXPECT_EQ(without_cpu_times(a), without_cpu_times(b));
 }

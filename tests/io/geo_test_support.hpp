@@ -4,10 +4,20 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "support/run.hpp"
 
 namespace garst::test {
+
+// A GeoJSON Point feature at (lon, lat) with these properties.
+inline nlohmann::json point_feature(double lon, double lat, nlohmann::json properties) {
+  return {{"type", "Feature"},
+          {"geometry", {{"type", "Point"}, {"coordinates", {lon, lat}}}},
+          {"properties", std::move(properties)}};
+}
 
 // Geodesic distance in metres between two (lon, lat) points in degrees on WGS84, by Vincenty's
 // inverse formula (T. Vincenty, Survey Review 23(176), 1975), iterated to 1e-13 rad; good to

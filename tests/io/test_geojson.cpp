@@ -18,22 +18,18 @@ namespace {
 using nlohmann::json;
 using test::TempDir;
 
-json point(double lon, double lat, json properties) {
-  return {{"type", "Feature"},
-          {"geometry", {{"type", "Point"}, {"coordinates", {lon, lat}}}},
-          {"properties", std::move(properties)}};
-}
-
 // Two UAV bases and three fires near Santa Rosa, California, tens of kilometres apart.
 json norcal() {
-  return {{"type", "FeatureCollection"},
-          {"properties", {{"name", "norcal"}, {"speed", 25}, {"spread_rate", 0.05}}},
-          {"features",
-           {point(-122.70, 38.44, {{"role", "uav"}, {"id", "santa-rosa"}}),
-            point(-122.29, 38.30, {{"role", "uav"}, {"speed", 30}, {"quench_rate", 15}}),
-            point(-122.50, 38.60, {{"role", "fire"}, {"radius", 10}, {"id", "glass"}}),
-            point(-122.10, 38.55, {{"role", "fire"}, {"area", 500}, {"spread_rate", 0.08}}),
-            point(-122.90, 38.20, {{"role", "fire"}, {"radius", 5}, {"id", 7}})}}};
+  return {
+      {"type", "FeatureCollection"},
+      {"properties", {{"name", "norcal"}, {"speed", 25}, {"spread_rate", 0.05}}},
+      {"features",
+       {test::point_feature(-122.70, 38.44, {{"role", "uav"}, {"id", "santa-rosa"}}),
+        test::point_feature(-122.29, 38.30, {{"role", "uav"}, {"speed", 30}, {"quench_rate", 15}}),
+        test::point_feature(-122.50, 38.60, {{"role", "fire"}, {"radius", 10}, {"id", "glass"}}),
+        test::point_feature(-122.10, 38.55,
+                            {{"role", "fire"}, {"area", 500}, {"spread_rate", 0.08}}),
+        test::point_feature(-122.90, 38.20, {{"role", "fire"}, {"radius", 5}, {"id", 7}})}}};
 }
 
 std::string error_of(const json& doc) {
@@ -159,10 +155,10 @@ TEST(GeoJsonScenario, PlanarDistancesMatchGeodesicsToATenthOfAPercent) {
 TEST(GeoJsonScenario, DistancesStayWithinATenthOfAPercentAt300Km) {
   json doc = {{"type", "FeatureCollection"},
               {"features",
-               {point(-124.0, 40.0, {{"role", "uav"}}),
-                point(-118.0, 40.0, {{"role", "fire"}, {"radius", 1}}),
-                point(-121.0, 42.5, {{"role", "fire"}, {"radius", 1}}),
-                point(-121.0, 37.5, {{"role", "fire"}, {"radius", 1}})}}};
+               {test::point_feature(-124.0, 40.0, {{"role", "uav"}}),
+                test::point_feature(-118.0, 40.0, {{"role", "fire"}, {"radius", 1}}),
+                test::point_feature(-121.0, 42.5, {{"role", "fire"}, {"radius", 1}}),
+                test::point_feature(-121.0, 37.5, {{"role", "fire"}, {"radius", 1}})}}};
   const ScenarioSpec spec = parse_geojson_scenario(doc, "f.geojson");
   const double planar =
       std::hypot(spec.fires[1].x - spec.fires[2].x, spec.fires[1].y - spec.fires[2].y);
@@ -203,9 +199,9 @@ TEST(GeoJsonScenario, CentreOfPointsAcrossTheAntimeridianIsBetweenThem) {
 json across_the_antimeridian() {
   return {{"type", "FeatureCollection"},
           {"features",
-           {point(179.9, -17.0, {{"role", "fire"}, {"radius", 10}}),
-            point(-179.9, -17.0, {{"role", "fire"}, {"radius", 10}}),
-            point(179.99, -17.02, {{"role", "uav"}}),
+           {test::point_feature(179.9, -17.0, {{"role", "fire"}, {"radius", 10}}),
+            test::point_feature(-179.9, -17.0, {{"role", "fire"}, {"radius", 10}}),
+            test::point_feature(179.99, -17.02, {{"role", "uav"}}),
             {{"type", "Feature"},
              {"geometry", nullptr},
              {"properties",
@@ -331,12 +327,13 @@ TEST(GeoJsonScenario, DispatchesOnTheExtension) {
 // One UAV, one fire 5 km away: the plan's arrival is the geodesic distance over the speed (the
 // evaluator flies straight lines in the plane, which match geodesics to 1e-4 here).
 json one_fire_scenario() {
-  return {{"type", "FeatureCollection"},
-          {"properties", {{"speed", 20}, {"quench_rate", 20}, {"spread_rate", 0.07}}},
-          {"features",
-           {point(-122.50, 38.50, {{"role", "uav"}, {"id", "base"}}),
-            point(-122.45, 38.53, {{"role", "fire"}, {"radius", 5}, {"id", "near"}}),
-            point(-121.50, 38.50, {{"role", "fire"}, {"radius", 5}, {"id", "far"}})}}};
+  return {
+      {"type", "FeatureCollection"},
+      {"properties", {{"speed", 20}, {"quench_rate", 20}, {"spread_rate", 0.07}}},
+      {"features",
+       {test::point_feature(-122.50, 38.50, {{"role", "uav"}, {"id", "base"}}),
+        test::point_feature(-122.45, 38.53, {{"role", "fire"}, {"radius", 5}, {"id", "near"}}),
+        test::point_feature(-121.50, 38.50, {{"role", "fire"}, {"radius", 5}, {"id", "far"}})}}};
 }
 
 TEST(GeoJsonPlan, SchedulesAndRoutesOnTheMap) {

@@ -17,6 +17,7 @@
 #include "garst/io/scenario_io.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/random.hpp"
+#include "io/geo_test_support.hpp"
 #include "support/run.hpp"
 
 namespace garst::io {
@@ -105,30 +106,26 @@ TEST(Rfc7946Validator, RejectsWhatTheRfcForbids) {  // the validator itself can 
   EXPECT_EQ(rfc7946_problems(bad).size(), 3u) << joined(rfc7946_problems(bad));
 }
 
-json point(double lon, double lat, json properties) {
-  return {{"type", "Feature"},
-          {"geometry", {{"type", "Point"}, {"coordinates", {lon, lat}}}},
-          {"properties", std::move(properties)}};
-}
-
 // A mission with every kind of value a scenario holds, none at its default, in the layout garst
 // writes: per-UAV speed and quench rate, release and loss times, a fire given by area, one with
 // its own spread rate and a report time, ids of both kinds.
 json full_scenario() {
   return feature_collection(
-      {point(-122.70, 38.44, {{"role", "uav"}, {"id", "santa-rosa"}}),
-       point(-122.55, 38.50,
-             {{"role", "uav"},
-              {"id", 12},
-              {"speed", 31.5},
-              {"quench_rate", 17.25},
-              {"available_s", 40},
-              {"lost_s", 900}}),
-       point(-122.60, 38.47, {{"role", "fire"}, {"radius", 9.123456789}, {"id", "glass"}}),
-       point(-122.58, 38.52,
-             {{"role", "fire"}, {"area", 412.5}, {"spread_rate", 0.0812345}, {"appears_s", 120}}),
-       point(-122.66, 38.49, {{"role", "fire"}, {"radius", 6}, {"id", 7}}),
-       point(-122.64, 38.45, {{"role", "fire"}, {"radius", 11.5}, {"id", "f-4"}}),
+      {test::point_feature(-122.70, 38.44, {{"role", "uav"}, {"id", "santa-rosa"}}),
+       test::point_feature(-122.55, 38.50,
+                           {{"role", "uav"},
+                            {"id", 12},
+                            {"speed", 31.5},
+                            {"quench_rate", 17.25},
+                            {"available_s", 40},
+                            {"lost_s", 900}}),
+       test::point_feature(-122.60, 38.47,
+                           {{"role", "fire"}, {"radius", 9.123456789}, {"id", "glass"}}),
+       test::point_feature(
+           -122.58, 38.52,
+           {{"role", "fire"}, {"area", 412.5}, {"spread_rate", 0.0812345}, {"appears_s", 120}}),
+       test::point_feature(-122.66, 38.49, {{"role", "fire"}, {"radius", 6}, {"id", 7}}),
+       test::point_feature(-122.64, 38.45, {{"role", "fire"}, {"radius", 11.5}, {"id", "f-4"}}),
        mission_feature(
            {{"name", "full"}, {"speed", 23.5}, {"quench_rate", 21.75}, {"spread_rate", 0.0531}})});
 }

@@ -608,13 +608,15 @@ TEST(HostileInputs, MontecarloAtItsMaximaWarnsOrIsRefusedUpFront) {
   EXPECT_FALSE(fs::exists(dir / "m.json"));
 }
 
-// A study estimated beyond a day (20 000 greedy runs on 10 000 fires) starts with a warning
-// line naming the estimate. The test hook fails its first run, so that it ends at once.
+// A study estimated beyond a day (10^6 greedy runs on 1000 fires) starts with a warning line
+// naming the estimate. The test hook fails its first run, so that it ends at once.
 TEST(HostileInputs, MontecarloBeyondADayWarnsBeforeItStarts) {
   const TempDir dir;
-  const std::string study = "montecarlo --fires 10000 --uavs 10 --runs 20000 --solver greedy -q";
+  // Many small runs rather than few large ones: the 8-thread run below starts seven runs beside
+  // the failing one, and at 10 000 fires each took 15 s (40 s under the sanitizers).
+  const std::string study = "montecarlo --fires 1000 --uavs 10 --runs 1000000 --solver greedy -q";
   const auto r = test::run("GARST_STUDY_FAIL_RUN=0 " + test::garst_command(study), dir);
-  EXPECT_EQ(r.err.rfind("warning: montecarlo: 20000 runs would take about ", 0), 0U) << r.err;
+  EXPECT_EQ(r.err.rfind("warning: montecarlo: 1000000 runs would take about ", 0), 0U) << r.err;
   EXPECT_NE(r.err.find(" days on 1 thread (a rough estimate from the runs' sizes, "
                        "docs/limits.md)\n"),
             std::string::npos)

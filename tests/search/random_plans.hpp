@@ -1,10 +1,13 @@
-// Random instances and plans for the local-search tests.
+// Random instances and plans for the local-search tests, and their comparison of route results.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <span>
 
 #include "garst/model/generator.hpp"
 #include "garst/model/scenario.hpp"
+#include "garst/schedule/evaluator.hpp"
 
 namespace garst::search::testing {
 
@@ -27,6 +30,13 @@ inline Routes random_plan(Rng& rng, int n, int m, double routed = 0.9) {
     if (rng.bernoulli(routed)) routes[rng.below(m)].push_back(f);
   for (auto& r : routes) rng.shuffle(std::span<int>(r));
   return routes;
+}
+
+// The same result, bit for bit: the same steps in the same order.
+inline void expect_same(const RouteResult& a, const RouteResult& b) {
+  EXPECT_EQ(a.infeasible, b.infeasible);
+  EXPECT_EQ(a.total_quench, b.total_quench);
+  EXPECT_EQ(a.completion, b.completion);
 }
 
 }  // namespace garst::search::testing

@@ -15,12 +15,6 @@
 namespace garst::search {
 namespace {
 
-void expect_same(const RouteResult& a, const RouteResult& b) {
-  EXPECT_EQ(a.infeasible, b.infeasible);
-  EXPECT_EQ(a.total_quench, b.total_quench);
-  EXPECT_EQ(a.completion, b.completion);
-}
-
 bool improves(const Move& m, double penalty) {
   if (std::isinf(penalty))
     return m.delta_infeasible < 0 || (m.delta_infeasible == 0 && m.delta_quench < 0);
@@ -50,8 +44,8 @@ void check_move(const Scenario& s, SearchPlan& plan, const Move& m, InfeasiblePo
     if (r == m.r1 || r == m.r2) continue;
     EXPECT_EQ(after[r], before[r]) << "route " << r << " changed";
   }
-  expect_same(evaluate_route(s, m.r1, after[m.r1], policy), m.after1);
-  if (m.r2 >= 0) expect_same(evaluate_route(s, m.r2, after[m.r2], policy), m.after2);
+  testing::expect_same(evaluate_route(s, m.r1, after[m.r1], policy), m.after1);
+  if (m.r2 >= 0) testing::expect_same(evaluate_route(s, m.r2, after[m.r2], policy), m.after2);
   const Objective oa = evaluate_objective(s, after, policy);
   EXPECT_EQ(oa.infeasible - ob.infeasible, m.delta_infeasible);
   EXPECT_NEAR(oa.total_quench - ob.total_quench, m.delta_quench,

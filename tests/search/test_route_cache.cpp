@@ -11,6 +11,7 @@
 #include "garst/model/physics.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/search/route_cache.hpp"
+#include "search/random_plans.hpp"
 
 namespace garst::search {
 namespace {
@@ -42,12 +43,6 @@ std::vector<int> random_route(Rng& rng, int fires, int max_length) {
   return all;
 }
 
-void expect_same(const RouteResult& a, const RouteResult& b) {
-  EXPECT_EQ(a.infeasible, b.infeasible);
-  EXPECT_EQ(a.total_quench, b.total_quench);  // bit-identical: same steps, same order
-  EXPECT_EQ(a.completion, b.completion);
-}
-
 bool at_or_above(const RouteResult& r, const CostLimit& limit) {
   const double penalty = limit.cost.infeasible_penalty();
   if (std::isinf(penalty))
@@ -69,13 +64,13 @@ TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {
         RouteCache cache;
         cache.rebuild(s, uav, route, policy);
         ASSERT_EQ(cache.size(), static_cast<int>(route.size()));
-        expect_same(cache.total(), evaluate_route(s, uav, route, policy));
+        testing::expect_same(cache.total(), evaluate_route(s, uav, route, policy));
         infeasible_seen += cache.total().infeasible > 0;
 
         // Every prefix total is the evaluation of the prefix.
         const int k = rng.uniform_int(0, cache.size());
-        expect_same(cache.result_before(k),
-                    evaluate_route(s, uav, std::span<const int>(route).first(k), policy));
+        testing::expect_same(cache.result_before(k),
+                             evaluate_route(s, uav, std::span<const int>(route).first(k), policy));
 
         // Replace positions [k, end) by a random tail (fires may repeat the prefix's: the
         // simulation does not care, and that makes more varied cases).
@@ -83,7 +78,7 @@ TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {
         std::vector<int> changed(route.begin(), route.begin() + k);
         changed.insert(changed.end(), tail.begin(), tail.end());
         const RouteResult full = evaluate_route(s, uav, changed, policy);
-        expect_same(cache.with_tail(s, k, tail), full);
+        testing::expect_same(cache.with_tail(s, k, tail), full);
 
         // Pruned evaluation: a limit around the true cost, lexicographic or penalised.
         CostLimit limit;
@@ -92,7 +87,7 @@ TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {
         limit.at.quench = full.total_quench * rng.uniform(0.5, 1.5);
         const auto bounded = cache.with_tail(s, k, tail, limit);
         if (bounded) {
-          expect_same(*bounded, full);
+          testing::expect_same(*bounded, full);
           EXPECT_FALSE(at_or_above(full, limit));
         } else {
           ++pruned;
@@ -131,7 +126,7 @@ TEST(RouteCache, AdvanceMatchesTheDefinitionOnAHandCase) {
   EXPECT_NEAR(b.start, start2, 1e-9);
   EXPECT_NEAR(b.quench, q2, 1e-9 * q2);
   EXPECT_NEAR(state.free, start2 + q2, 1e-9);
-  EXPECT_EQ(state.at, Place::at_fire(1));
+  EXPECT_EQ(state.at, garst::Place::at_fire(1));
 }
 
 // Skip vs visit: a task past its deadline leaves the state alone under skip, and moves the UAV
@@ -145,12 +140,12 @@ TEST(RouteCache, InfeasibleStepFollowsThePolicy) {
   ASSERT_LT(s.deadline(0, 0), 5000.0);
   RouteState skip_state = route_start(s, 0), visit_state = skip_state;
   EXPECT_FALSE(advance(s, 0, skip_state, 0, InfeasiblePolicy::skip).feasible);
-  EXPECT_EQ(skip_state.at, Place::start());
+  EXPECT_EQ(skip_state.at, garst::Place::start());
   EXPECT_EQ(skip_state.free, 0.0);
   const TaskStep v = advance(s, 0, visit_state, 0, InfeasiblePolicy::visit);
   EXPECT_FALSE(v.feasible);
   EXPECT_EQ(v.quench, 0.0);
-  EXPECT_EQ(visit_state.at, Place::at_fire(0));
+  EXPECT_EQ(visit_state.at, garst::Place::at_fire(0));
   EXPECT_NEAR(visit_state.free, 5000.0, 1e-9);
 }
 
