@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     double first = NAN, first_time = NAN;
     Objective at_tenth;
     for (const double f : fractions) {
-      o.plan_evaluations =
+      o.plan.evaluation_limit =
           std::max<std::int64_t>(1, std::llround(f * static_cast<double>(cold.evaluations)));
       Rng warm_rng(2);
       t0 = now_s();

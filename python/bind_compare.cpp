@@ -75,10 +75,10 @@ struct CompareStudy {
 
 // The ranges of `garst compare`'s flags (src/cli/cmd_compare.cpp).
 void check_compare(const CompareOptions& o) {
-  checked_integer("fires", o.generator.fires, 1, 10000);
+  checked_integer("fires", o.generator.fires, options::kFires);
   check_generator(o.generator);
-  checked_integer("instances", o.instances, 1, 100000);
-  checked_integer("threads", o.solve.threads, 1, 256);
+  checked_integer("instances", o.instances, options::kInstances);
+  checked_integer("threads", o.solve.threads, options::kThreads);
 }
 
 CompareStudy compare_study(const SolverList& solvers,
@@ -101,7 +101,7 @@ CompareStudy compare_study(const SolverList& solvers,
   o.solve.threads = threads;
   check_compare(o);
   o.dynamic = dynamic.chosen(o.generator);
-  if (online) o.online = replan_policy(*online, "online");
+  if (online) o.online = named_choice(mission::kReplanPolicies, *online, "online");
   o.scenarios = named_scenarios(scenarios);
   std::list<SolverChoice> choices;
   o.solvers = choose_solvers(choices, solvers);
@@ -116,11 +116,11 @@ struct Calibration {
 
 // The ranges of `garst calibrate`'s flags (src/cli/cmd_calibrate.cpp).
 void check_calibration(const CalibrationOptions& o) {
-  for (const int n : o.study.fires) checked_integer("fires", n, 1, 10000);
+  for (const int n : o.study.fires) checked_integer("fires", n, options::kFires);
   check_paper_rows(o.study.fires, "fires");
-  checked_integer("uavs", o.study.generator.uavs, 1, 1000);
-  checked_integer("runs", o.study.runs, 1, 1000000);
-  checked_integer("threads", o.study.threads, 1, 256);
+  checked_integer("uavs", o.study.generator.uavs, options::kUavs);
+  checked_integer("runs", o.study.runs, options::kRuns);
+  checked_integer("threads", o.study.threads, options::kThreads);
 }
 
 Calibration calibrate(double from, double to, double step, const std::vector<std::uint64_t>& seeds,
@@ -135,9 +135,9 @@ Calibration calibrate(double from, double to, double step, const std::vector<std
   o.study.threads = threads;
   o.study.solve.evaluation = evaluation_options(policy, kappa);
   check_calibration(o);
-  o.spread_rates = spread_rate_grid(checked_number("from_", from, 1e-6, 1e3),
-                                    checked_number("to", to, 1e-6, 1e3),
-                                    checked_number("step", step, 1e-6, 1e3));
+  o.spread_rates = spread_rate_grid(checked_number("from_", from, options::kSpreadRate),
+                                    checked_number("to", to, options::kSpreadRate),
+                                    checked_number("step", step, options::kSpreadRate));
   SolverChoice choice;
   choose_solver(choice, solver, name);
   o.study.solver = choice.name;

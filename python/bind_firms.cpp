@@ -31,10 +31,11 @@ io::FirmsImport firms_options(const std::optional<std::string>& bbox,
   if (bbox) o.bbox = io::parse_bbox(*bbox, "bbox");
   if (since) o.since = io::parse_firms_time(*since, "since");
   o.radius = io::parse_radius_rule(radius_from, "radius_from");
-  o.cluster_distance = checked_number("cluster_distance", cluster_distance, 0, 1e5);
+  o.cluster_distance =
+      checked_number("cluster_distance", cluster_distance, options::kClusterDistance);
   o.keep_times = !static_fires;
-  if (wind_speed) o.wind_speed = checked_number("wind_speed", *wind_speed, 0, kMaxWindSpeed);
-  if (wind_from) o.wind_from_deg = checked_number("wind_from", *wind_from, 0, 360);
+  if (wind_speed) o.wind_speed = checked_number("wind_speed", *wind_speed, options::kWindSpeed);
+  if (wind_from) o.wind_from_deg = checked_number("wind_from", *wind_from, options::kWindFrom);
   if (t0) {
     if (static_fires) throw InputError("t0 cannot be given with static=True (no appears_s)");
     o.time_origin = io::parse_firms_time(*t0, "t0");

@@ -65,12 +65,13 @@ mission::SimulateOptions plan_options(const std::string& solver, const py::objec
   o.solver_options = option_map(options);
   make_solver(o.solver, o.solver_options);
   if (replan_time_limit)
-    o.plan_time_limit_s = checked_number("replan_time_limit", *replan_time_limit, 0, 1e9);
+    o.plan.time_limit_s =
+        checked_number("replan_time_limit", *replan_time_limit, options::kTimeLimit);
   if (replan_evaluations)
-    o.plan_evaluations =
-        checked_integer("replan_evaluations", *replan_evaluations, 1, std::int64_t{1} << 50);
-  o.threads = static_cast<int>(checked_integer("threads", threads, 1, 256));
-  o.evaluation.kappa = checked_number("kappa", kappa, 0, 1e12);
+    o.plan.evaluation_limit =
+        checked_integer("replan_evaluations", *replan_evaluations, options::kReplanEvaluations);
+  o.plan.threads = checked_integer("threads", threads, options::kThreads);
+  o.plan.evaluation.kappa = checked_number("kappa", kappa, options::kKappa);
   if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   return o;
 }
@@ -84,11 +85,11 @@ Mission simulate(const py::object& scenario_object, const std::string& replan,
   const Scenario& scenario = scenario_object.cast<const Scenario&>();
   mission::SimulateOptions o = plan_options(solver, options, replan_time_limit, replan_evaluations,
                                             threads, kappa, progress);
-  o.replan = replan_policy(replan, "replan");
+  o.replan = named_choice(mission::kReplanPolicies, replan, "replan");
   o.clairvoyant = clairvoyant;
-  if (state_at) o.snapshot_at_s = checked_number("state_at", *state_at, 0, 1e9);
+  if (state_at) o.snapshot_at_s = checked_number("state_at", *state_at, options::kStateAt);
   std::atomic<bool> stop{false};
-  o.interrupt = &stop;
+  o.plan.interrupt = &stop;
   Mission m{o.solver, mission::policy_name(o.replan), seed, {}, scenario_object};
   run_interruptible(
       [&] {
@@ -114,7 +115,7 @@ Plan replan(const py::handle& state_or_path, const std::string& solver, std::uin
   mission::SimulateOptions o = plan_options(solver, options, replan_time_limit, replan_evaluations,
                                             threads, kappa, progress);
   std::atomic<bool> stop{false};
-  o.interrupt = &stop;
+  o.plan.interrupt = &stop;
   std::optional<mission::ReplanResult> planned;  // no plan before the solver's
   run_interruptible(
       [&] {

@@ -79,20 +79,20 @@ void check_generator(const GeneratorOptions& g) {
       throw InputError(std::string(what) + " must be a count in [1, " + std::to_string(hi) +
                        "] (got " + std::to_string(v) + ")");
   };
-  count(g.fires, static_cast<int>(io::kMaxFires), "fires");
-  count(g.uavs, static_cast<int>(io::kMaxUavs), "uavs");
-  auto within = [](double v, double lo, double hi, const char* what) {
-    if (!(std::isfinite(v) && v >= lo && v <= hi))
-      throw InputError(std::string(what) + " must be a finite number in [" + show_json(lo) + ", " +
-                       show_json(hi) + "] (got " + show_json(v) + ")");
+  count(g.fires, options::kFires.hi, "fires");
+  count(g.uavs, options::kUavs.hi, "uavs");
+  auto within = [](double v, const options::Range<double>& r, const char* what) {
+    if (!(std::isfinite(v) && v >= r.lo && v <= r.hi))
+      throw InputError(std::string(what) + " must be a finite number in [" + show_json(r.lo) +
+                       ", " + show_json(r.hi) + "] (got " + show_json(v) + ")");
   };
-  within(g.width, 1, 1e7, "width");
-  within(g.height, 1, 1e7, "height");
-  within(g.spread_rate, 1e-6, 1e3, "spread_rate");
-  within(g.speed, 1e-6, 1e6, "speed");
-  within(g.quench_rate, 1e-6, 1e6, "quench_rate");
-  within(g.radius_min, 1e-3, 1e6, "radius_min");
-  within(g.radius_max, g.radius_min, 1e6, "radius_max");
+  within(g.width, options::kAreaSide, "width");
+  within(g.height, options::kAreaSide, "height");
+  within(g.spread_rate, options::kSpreadRate, "spread_rate");
+  within(g.speed, options::kSpeed, "speed");
+  within(g.quench_rate, options::kQuenchRate, "quench_rate");
+  within(g.radius_min, options::kRadius, "radius_min");
+  within(g.radius_max, {g.radius_min, options::kRadius.hi}, "radius_max");
 }
 
 void check_index(int k, int count, const char* what) {

@@ -57,9 +57,10 @@ std::string result_repr(const Result& r) {
 SolveOptions solve_options(std::optional<double> time_limit, int threads,
                            std::int64_t evaluation_limit, const EvaluationOptions& evaluation) {
   SolveOptions o;
-  if (time_limit) o.time_limit_s = checked_number("time_limit", *time_limit, 0, 1e9);
-  o.threads = static_cast<int>(checked_integer("threads", threads, 1, 256));
-  o.evaluation_limit = checked_integer("evaluation_limit", evaluation_limit, 0, 1'000'000'000'000);
+  if (time_limit) o.time_limit_s = checked_number("time_limit", *time_limit, options::kTimeLimit);
+  o.threads = checked_integer("threads", threads, options::kThreads);
+  o.evaluation_limit =
+      checked_integer("evaluation_limit", evaluation_limit, options::kEvaluationLimit);
   o.evaluation = evaluation;
   return o;
 }

@@ -91,24 +91,22 @@ void choose_solver(SolverChoice& choice, const py::object& solver, const py::obj
   choice.python.emplace(choice.name, solver);
 }
 
-void raise_failure(const StudyFailure& f) {
-  if (f.input_error) throw InputError(f.message);
-  throw std::runtime_error(f.message);
-}
+void raise_failure(const StudyFailure& f) { throw_error(f.kind, f.message); }
 
 void check_generator(const GeneratorOptions& g) {
-  checked_integer("uavs", g.uavs, 1, 1000);
-  checked_number("spread_rate", g.spread_rate, 1e-6, 1e3);
-  checked_number("width", g.width, 1, 1e7);
-  checked_number("height", g.height, 1, 1e7);
+  checked_integer("uavs", g.uavs, options::kUavs);
+  checked_number("spread_rate", g.spread_rate, options::kSpreadRate);
+  checked_number("width", g.width, options::kAreaSide);
+  checked_number("height", g.height, options::kAreaSide);
 }
 
 SolveOptions study_solve_options(std::optional<double> time_limit, std::int64_t evaluation_limit,
                                  const std::string& policy, double kappa) {
   SolveOptions o;
   o.evaluation = evaluation_options(policy, kappa);
-  o.evaluation_limit = checked_integer("evaluation_limit", evaluation_limit, 0, 1'000'000'000'000);
-  if (time_limit) o.time_limit_s = checked_number("time_limit", *time_limit, 0, 1e9);
+  o.evaluation_limit =
+      checked_integer("evaluation_limit", evaluation_limit, options::kEvaluationLimit);
+  if (time_limit) o.time_limit_s = checked_number("time_limit", *time_limit, options::kTimeLimit);
   return o;
 }
 
@@ -136,11 +134,11 @@ struct MonteCarlo {
 
 // The ranges of `garst montecarlo`'s flags (src/cli/cmd_montecarlo.cpp).
 void check_montecarlo(const MonteCarloOptions& o) {
-  for (const int n : o.fires) checked_integer("fires", n, 1, 10000);
+  for (const int n : o.fires) checked_integer("fires", n, options::kFires);
   if (o.fires.empty()) throw InputError("fires must name at least one number of fires");
   check_generator(o.generator);
-  checked_integer("runs", o.runs, 1, 1000000);
-  checked_integer("threads", o.threads, 1, 256);
+  checked_integer("runs", o.runs, options::kRuns);
+  checked_integer("threads", o.threads, options::kThreads);
 }
 
 MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const py::object& solver,
@@ -165,7 +163,7 @@ MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const p
     g.fires = n;
     o.dynamic = dynamic.chosen(g);
   }
-  if (online) o.online = replan_policy(*online, "online");
+  if (online) o.online = named_choice(mission::kReplanPolicies, *online, "online");
   SolverChoice choice;
   choose_solver(choice, solver, name);
   o.solver = choice.name;

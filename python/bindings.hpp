@@ -3,6 +3,7 @@
 // objects and garst's own types and readers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -10,8 +11,12 @@
 #include <pybind11/pybind11.h>
 
 #include "garst/mission/simulator.hpp"
+#include "garst/options/table.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/solvers/options.hpp"
+#include "garst/util/choices.hpp"
+#include "garst/util/error.hpp"
+#include "garst/util/json_text.hpp"
 
 namespace garst::python {
 
@@ -25,19 +30,30 @@ py::object from_json(const nlohmann::json& value);
 // A number in a __repr__: 6 significant digits.
 std::string short_number(double v);
 
-// The ranges the command line's options are checked against (finite_range in
-// src/cli/options.hpp), for the Python argument `name`: InputError "NAME must be a finite number
-// in [LO, HI] (got V)" / "NAME must be in [LO, HI] (got V)".
+// The ranges of the options table (garst/options/table.hpp), which the command line checks too,
+// for the Python argument `name`: InputError "NAME must be a finite number in [LO, HI] (got V)"
+// / "NAME must be in [LO, HI] (got V)".
 double checked_number(const char* name, double value, double lo, double hi);
 std::int64_t checked_integer(const char* name, std::int64_t value, std::int64_t lo,
                              std::int64_t hi);
+inline double checked_number(const char* name, double value, const options::Range<double>& r) {
+  return checked_number(name, value, r.lo, r.hi);
+}
+template <class T>
+T checked_integer(const char* name, std::int64_t value, const options::Range<T>& r) {
+  return static_cast<T>(checked_integer(name, value, r.lo, r.hi));
+}
 
-// "skip" or "visit", as --policy takes them.
-InfeasiblePolicy policy_from_name(const std::string& name);
+// The value named `text` among `choices` (the names --policy, --replan and --online take), for
+// the Python argument `name`: InputError "NAME must be skip or visit (got \"x\")".
+template <class E, std::size_t N>
+E named_choice(const Choices<E, N>& choices, const std::string& text, const char* name) {
+  if (const auto value = value_named(choices, text)) return *value;
+  throw InputError(std::string(name) + " must be " + names_text(choices) + " (got " +
+                   show_json(text) + ")");
+}
+
 EvaluationOptions evaluation_options(const std::string& policy, double kappa);
-
-// reoptimise, insert or none (--replan, --online), for the Python argument `name`.
-mission::ReplanPolicy replan_policy(const std::string& policy, const char* name);
 
 // A solver's own options from a dict (None: none), as `--option NAME=VALUE` gives them.
 OptionMap option_map(py::handle options);

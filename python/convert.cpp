@@ -84,23 +84,9 @@ std::int64_t checked_integer(const char* name, std::int64_t value, std::int64_t 
   return value;
 }
 
-mission::ReplanPolicy replan_policy(const std::string& policy, const char* name) {
-  using P = mission::ReplanPolicy;
-  for (const P p : {P::reoptimise, P::insert, P::none})
-    if (policy == mission::policy_name(p)) return p;
-  throw InputError(std::string(name) + " must be reoptimise, insert or none (got " +
-                   show_json(policy) + ")");
-}
-
-InfeasiblePolicy policy_from_name(const std::string& name) {
-  if (name == "skip") return InfeasiblePolicy::skip;
-  if (name == "visit") return InfeasiblePolicy::visit;
-  throw InputError("policy must be skip or visit (got \"" + one_line(name) + "\")");
-}
-
 EvaluationOptions evaluation_options(const std::string& policy, double kappa) {
-  // The range of --kappa (src/cli/options.hpp): it keeps J = Q + κ·infeasible finite.
-  return {policy_from_name(policy), checked_number("kappa", kappa, 0, 1e12)};
+  return {named_choice(kInfeasiblePolicies, policy, "policy"),
+          checked_number("kappa", kappa, options::kKappa)};
 }
 
 }  // namespace garst::python

@@ -10,6 +10,9 @@ __version__: str
 class InputError(ValueError):
     """Bad input: the one-line message `garst` prints after "error: "."""
 
+class RefusedError(InputError):
+    """A valid instance that a solver or a study refuses (exact's reach, a study beyond a year)."""
+
 class Uav:
     x: float
     y: float

@@ -54,13 +54,13 @@ void add_calibrate(CLI::App& app) {
                                  "(sum of squared log-ratios)");
   cmd->add_option("--from", args->from, "First spread rate, m/s")
       ->capture_default_str()
-      ->check(finite_range(1e-6, 1e3));
+      ->check(finite_range(options::kSpreadRate));
   cmd->add_option("--to", args->to, "Last spread rate, m/s")
       ->capture_default_str()
-      ->check(finite_range(1e-6, 1e3));
+      ->check(finite_range(options::kSpreadRate));
   cmd->add_option("--step", args->step, "Step, m/s")
       ->capture_default_str()
-      ->check(finite_range(1e-6, 1e3));
+      ->check(finite_range(options::kSpreadRate));
   cmd->add_option("--seeds", args->options.seeds,
                   "Study seeds (fire layouts), comma-separated; results pooled")
       ->delimiter(',')
@@ -69,17 +69,17 @@ void add_calibrate(CLI::App& app) {
   cmd->add_option("--fires", args->options.study.fires, "Numbers of fires, comma-separated")
       ->delimiter(',')
       ->capture_default_str()
-      ->check(finite_range(1, 10000));
+      ->check(finite_range(options::kFires));
   cmd->add_option("--uavs", args->options.study.generator.uavs, "UAVs")
       ->capture_default_str()
-      ->check(finite_range(1, 1000));
+      ->check(finite_range(options::kUavs));
   cmd->add_option("--runs", args->options.study.runs, "Runs per number of fires and seed")
       ->capture_default_str()
-      ->check(finite_range(1, 1000000));
+      ->check(finite_range(options::kRuns));
   cmd->add_option("--solver", args->options.study.solver, "Solver")->capture_default_str();
   cmd->add_option("--threads", args->options.study.threads, "Threads (same result for any)")
       ->capture_default_str()
-      ->check(finite_range(1, 256));
+      ->check(finite_range(options::kThreads));
   cmd->add_option("--json", args->json_out,
                   "Write every point (spread rate, score, pooled rows) as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");

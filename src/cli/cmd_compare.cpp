@@ -77,11 +77,11 @@ void refuse_instance_beyond_memory(const CompareOptions& o) {
   const double bytes = 8 * (n * n + n * m);
   const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   if (memory > 0 && bytes > memory)
-    throw InputError("--fires: one instance of " + std::to_string(o.generator.fires) +
-                     " fires would hold about " +
-                     std::to_string(static_cast<long long>(bytes / (1u << 20))) +
-                     " MiB, more than this machine's memory (" +
-                     std::to_string(static_cast<long long>(memory / (1u << 20))) + " MiB)");
+    throw RefusedError("--fires: one instance of " + std::to_string(o.generator.fires) +
+                       " fires would hold about " +
+                       std::to_string(static_cast<long long>(bytes / (1u << 20))) +
+                       " MiB, more than this machine's memory (" +
+                       std::to_string(static_cast<long long>(memory / (1u << 20))) + " MiB)");
 }
 
 // Runs one at a time per process (run_comparison), so the study's wall time is its runs' sum
@@ -116,20 +116,20 @@ void add_compare(CLI::App& app) {
       app.add_subcommand("compare", "Run several solvers on the same instances and tabulate them");
   cmd->add_option("--fires", args->options.generator.fires, "Fires per generated instance")
       ->capture_default_str()
-      ->check(finite_range(1, 10000));
+      ->check(finite_range(options::kFires));
   cmd->add_option("--uavs", args->options.generator.uavs, "UAVs per generated instance")
       ->capture_default_str()
-      ->check(finite_range(1, 1000));
+      ->check(finite_range(options::kUavs));
   cmd->add_option("--instances", args->options.instances, "Generated instances")
       ->capture_default_str()
-      ->check(finite_range(1, 100000));
+      ->check(finite_range(options::kInstances));
   cmd->add_option("--seed", args->options.seed, "Seed of the instances and of the solvers")
       ->capture_default_str()
       ->check(seed_value());
   cmd->add_option("--spread-rate", args->options.generator.spread_rate,
                   "Spread rate of generated instances, m/s")
       ->capture_default_str()
-      ->check(finite_range(1e-6, 1e3));
+      ->check(finite_range(options::kSpreadRate));
   add_area_options(*cmd, args->options.generator.width, args->options.generator.height);
   cmd->add_option("--solvers", args->solvers, "Comma-separated solver names")
       ->capture_default_str();
@@ -137,10 +137,10 @@ void add_compare(CLI::App& app) {
                   "Read the instances from this folder's *.json instead");
   add_evaluation_limit_option(*cmd, args->options.solve.evaluation_limit);
   cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-solve wall-clock limit, s")
-      ->check(finite_range(0.0, 1e9));
+      ->check(finite_range(options::kTimeLimit));
   cmd->add_option("--threads", args->options.solve.threads, "Threads per solve")
       ->capture_default_str()
-      ->check(finite_range(1, 256));
+      ->check(finite_range(options::kThreads));
   cmd->add_option("--json", args->json_out, "Write every run and the table as JSON");
   cmd->add_option("--csv", args->csv_out, "Write every run as CSV");
   add_evaluation_options(*cmd, args->options.solve.evaluation);

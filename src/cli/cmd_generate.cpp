@@ -26,14 +26,14 @@ void add_generate(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Generate a random scenario like the paper's (JSON)");
   cmd->add_option("--fires", args->gen.fires, "Number of fires")
       ->required()
-      ->check(finite_range(1, 10000));
+      ->check(finite_range(options::kFires));
   cmd->add_option("--uavs", args->gen.uavs, "Number of UAVs")
       ->required()
-      ->check(finite_range(1, 1000));
+      ->check(finite_range(options::kUavs));
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str()->check(seed_value());
   cmd->add_option("--spread-rate", args->gen.spread_rate, "Radial spread rate, m/s")
       ->capture_default_str()
-      ->check(finite_range(1e-6, 1e3));
+      ->check(finite_range(options::kSpreadRate));
   add_area_options(*cmd, args->gen.width, args->gen.height);
   add_dynamic_options(*cmd, args->dynamic);
   cmd->add_option("-o,--output", args->output, "Output file (default and - : stdout)");

@@ -48,13 +48,13 @@ void add_import_firms(CLI::App& app) {
   cmd->add_option("--cluster-distance", args->cluster_distance,
                   "Merge detections closer than this (m) into one fire; 0 = one fire per detection")
       ->capture_default_str()
-      ->check(finite_range(0.0, 1e5));
+      ->check(finite_range(options::kClusterDistance));
   cmd->add_option("--wind-speed", args->wind_speed,
                   "The day's mid-flame wind, m/s, given to every fire (docs/model.md)")
-      ->check(finite_range(0.0, kMaxWindSpeed));
+      ->check(finite_range(options::kWindSpeed));
   cmd->add_option("--wind-from", args->wind_from,
                   "Where that wind blows from, degrees clockwise from north (default 0)")
-      ->check(finite_range(0.0, 360.0));
+      ->check(finite_range(options::kWindFrom));
   cmd->add_flag("--static", args->static_fires,
                 "Every fire at t = 0 (no appears_s): drop the acquisition times");
   cmd->add_option("--t0", args->t0,

@@ -87,13 +87,13 @@ void add_montecarlo(CLI::App& app) {
   cmd->add_option("--fires", args->options.fires, "Numbers of fires, comma-separated")
       ->delimiter(',')
       ->capture_default_str()
-      ->check(finite_range(1, 10000));
+      ->check(finite_range(options::kFires));
   cmd->add_option("--uavs", args->options.generator.uavs, "UAVs")
       ->capture_default_str()
-      ->check(finite_range(1, 1000));
+      ->check(finite_range(options::kUavs));
   cmd->add_option("--runs", args->options.runs, "Runs per number of fires")
       ->capture_default_str()
-      ->check(finite_range(1, 1000000));
+      ->check(finite_range(options::kRuns));
   cmd->add_option("--solver", args->options.solver, "Solver")->capture_default_str();
   cmd->add_option("--seed", args->options.seed, "Seed of the whole study")
       ->capture_default_str()
@@ -101,12 +101,12 @@ void add_montecarlo(CLI::App& app) {
   cmd->add_option("--threads", args->options.threads,
                   "Threads (runs are spread over them; same result for any)")
       ->capture_default_str()
-      ->check(finite_range(1, 256));
+      ->check(finite_range(options::kThreads));
   cmd->add_option("--spread-rate", args->options.generator.spread_rate, "Spread rate, m/s")
       ->capture_default_str()
-      ->check(finite_range(1e-6, 1e3));
+      ->check(finite_range(options::kSpreadRate));
   cmd->add_option("--time-limit", args->options.solve.time_limit_s, "Per-run wall-clock limit, s")
-      ->check(finite_range(0.0, 1e9));
+      ->check(finite_range(options::kTimeLimit));
   add_evaluation_limit_option(*cmd, args->options.solve.evaluation_limit);
   add_area_options(*cmd, args->options.generator.width, args->options.generator.height);
   cmd->add_option("--json", args->json_out, "Write the rows and every run (with seeds) as JSON");

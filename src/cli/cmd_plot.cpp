@@ -1,6 +1,5 @@
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 
 #include "commands.hpp"
@@ -115,11 +114,11 @@ void add_plot(CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", args->output, "SVG (or, with --view html, HTML) file to write")
       ->required();
-  const std::map<std::string, View> views = {{"map", View::map},
-                                             {"gantt", View::gantt},
-                                             {"convergence", View::convergence},
-                                             {"areas", View::areas},
-                                             {"html", View::html}};
+  static constexpr Choices<View, 5> views{{{"map", View::map},
+                                           {"gantt", View::gantt},
+                                           {"convergence", View::convergence},
+                                           {"areas", View::areas},
+                                           {"html", View::html}}};
   cmd->add_option("--view", args->view,
                   "map (default), gantt, convergence, areas (SVG) or html (an interactive "
                   "viewer: one offline HTML file with map, time slider, schedule and table)")

@@ -1,6 +1,5 @@
 // `garst simulate` and `garst replan`: missions that change while they run (docs/dynamic.md).
 #include <iostream>
-#include <map>
 #include <memory>
 
 #include "commands.hpp"
@@ -30,18 +29,18 @@ void add_plan_options(CLI::App& cmd, PlanArgs& a) {
   for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   cmd.add_option("--solver", a.solver, "Solver of every plan: " + names)->capture_default_str();
   cmd.add_option("--seed", a.seed, "Random seed")->capture_default_str()->check(seed_value());
-  cmd.add_option("--replan-time-limit", a.options.plan_time_limit_s,
+  cmd.add_option("--replan-time-limit", a.options.plan.time_limit_s,
                  "Wall-clock budget of each plan, s (default: the solver's own stopping rule)")
-      ->check(finite_range(0.0, 1e9));
-  cmd.add_option("--replan-evaluations", a.options.plan_evaluations,
+      ->check(finite_range(options::kTimeLimit));
+  cmd.add_option("--replan-evaluations", a.options.plan.evaluation_limit,
                  "Budget of each plan in plan evaluations: the same mission on every machine")
-      ->check(finite_range(std::int64_t{1}, std::int64_t{1} << 50));
-  cmd.add_option("--threads", a.options.threads, "Threads (the result does not depend on it)")
+      ->check(finite_range(options::kReplanEvaluations));
+  cmd.add_option("--threads", a.options.plan.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()
-      ->check(finite_range(1, 256));
-  cmd.add_option("--kappa", a.options.evaluation.kappa, "Penalty per infeasible task in J, s")
+      ->check(finite_range(options::kThreads));
+  cmd.add_option("--kappa", a.options.plan.evaluation.kappa, "Penalty per infeasible task in J, s")
       ->capture_default_str()
-      ->check(finite_range(0.0, 1e12));
+      ->check(finite_range(options::kKappa));
   add_solver_options(cmd, a.solver_options, false);
 }
 
@@ -67,12 +66,12 @@ void add_simulate(CLI::App& app) {
       ->required();
   cmd->add_option("--replan", args->options.replan,
                   "At an event: reoptimise (default), insert (cheapest insertion only) or none")
-      ->transform(one_of(replan_policies()));
+      ->transform(one_of(mission::kReplanPolicies));
   cmd->add_flag("--no-clairvoyant", args->no_clairvoyant,
                 "Do not solve the mission knowing every event in advance");
   auto* state_at = cmd->add_option("--state-at", args->options.snapshot_at_s,
                                    "Also write the mission state at this time, s (--state)")
-                       ->check(finite_range(0.0, 1e9));
+                       ->check(finite_range(options::kStateAt));
   cmd->add_option("--state", args->state_output,
                   "State file to write (for garst replan; needs --state-at)")
       ->needs(state_at);

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "garst/io/geojson.hpp"
@@ -27,6 +28,15 @@
 namespace garst::cli {
 
 namespace {
+
+// --comm-radius is cbba's option comm_radius: the range is that option's, from cbba's table.
+CLI::Validator cbba_comm_radius_range() {
+  for (const SolverInfo& solver : solver_catalogue())
+    for (const OptionInfo& option : solver.options)
+      if (solver.name == "cbba" && option.name == "comm_radius")
+        return finite_range(option.min, option.max);
+  throw std::logic_error("cbba has no option comm_radius");
+}
 
 // Without -o the solution goes into the working directory as <scenario stem>.solution.json
 // (stdin.solution.json for a scenario read from stdin).
@@ -73,7 +83,7 @@ void add_solve(CLI::App& app) {
       cmd->add_option("--time-limit", args->options.time_limit_s,
                       "Wall-clock limit, s, reading included (default: 60 s, n/20 s past 1200 "
                       "fires; none with --evaluation-limit or for exact)")
-          ->check(finite_range(0.0, 1e9));
+          ->check(finite_range(options::kTimeLimit));
   cmd->add_flag("--no-time-limit", args->no_time_limit,
                 "No default time limit: run until the solver stops on its own")
       ->excludes(time_limit);
@@ -83,14 +93,14 @@ void add_solve(CLI::App& app) {
                   "returns worse than");
   cmd->add_option("--threads", args->options.threads, "Threads (the result does not depend on it)")
       ->capture_default_str()
-      ->check(finite_range(1, 256));
+      ->check(finite_range(options::kThreads));
   cmd->add_option("-o,--output", args->output,
                   "Solution file (default: <scenario stem>.solution.json; - : stdout)");
   cmd->add_option("--svg", args->svg, "Also draw the route map to this SVG file");
   cmd->add_option(
          "--comm-radius", args->comm_radius,
          "cbba: UAVs whose starts are at most this far apart (m) talk (= --option comm_radius=R)")
-      ->check(finite_range(0.0, 1e9));
+      ->check(cbba_comm_radius_range());
   add_solver_options(*cmd, args->solver_options, false);
   cmd->add_option("--geojson", args->geojson,
                   "Also write the plan as GeoJSON (needs a .geojson scenario)");

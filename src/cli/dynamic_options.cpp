@@ -53,19 +53,11 @@ void add_dynamic_options(CLI::App& cmd, DynamicArgs& args) {
   for (CLI::Option* o : args.given) o->capture_default_str()->group(group);
 }
 
-const std::map<std::string, mission::ReplanPolicy>& replan_policies() {
-  static const std::map<std::string, mission::ReplanPolicy> policies = {
-      {"reoptimise", mission::ReplanPolicy::reoptimise},
-      {"insert", mission::ReplanPolicy::insert},
-      {"none", mission::ReplanPolicy::none}};
-  return policies;
-}
-
 void add_online_option(CLI::App& cmd, std::optional<mission::ReplanPolicy>& online) {
   cmd.add_option("--online", online,
                  "Run every scenario as a mission (docs/dynamic.md) re-planning with POLICY: "
                  "reoptimise, insert or none; --time-limit is then each plan's budget")
-      ->transform(one_of(replan_policies()));
+      ->transform(one_of(mission::kReplanPolicies));
 }
 
 }  // namespace garst::cli

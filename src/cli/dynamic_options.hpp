@@ -2,7 +2,6 @@
 // montecarlo and simulate: the dynamic scenario generator's options and the re-plan policy.
 #pragma once
 
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,8 +24,6 @@ struct DynamicArgs {
 
 // Adds --dynamic, --late-fires, --appear-window, --spot-distance, --uav-losses, --loss-window.
 void add_dynamic_options(CLI::App& cmd, DynamicArgs& args);
-
-const std::map<std::string, mission::ReplanPolicy>& replan_policies();
 
 // Adds --online POLICY: run every scenario as a mission with that re-plan policy.
 void add_online_option(CLI::App& cmd, std::optional<mission::ReplanPolicy>& online);

@@ -13,7 +13,7 @@ namespace garst::cli {
 // raise, for SolveOptions::interrupt.
 const std::atomic<bool>* catch_interrupts();
 
-// Thrown once the outputs of an interrupted run are written: main exits 130 (128 + SIGINT).
-struct Interrupted {};
+// Once the outputs of an interrupted run are written, the command throws garst::Interrupted
+// (garst/util/error.hpp): main exits 130 (128 + SIGINT).
 
 }  // namespace garst::cli

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <charconv>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "garst/options/table.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/util/text.hpp"
 
@@ -69,6 +71,12 @@ CLI::Validator finite_range(T lo, T hi) {
   return CLI::Validator(check, "in " + range);
 }
 
+// The check of an option whose range is in the table (garst/options/table.hpp).
+template <class T>
+CLI::Validator finite_range(const options::Range<T>& range) {
+  return finite_range(range.lo, range.hi);
+}
+
 // A whole number of type T, its range checked elsewhere: "1.5" is refused as no whole number.
 template <class T>
 CLI::Validator whole_number() {
@@ -86,13 +94,17 @@ inline CLI::Validator seed_value() {
 }
 
 // A choice among the names of `choices` (case ignored), turned into its value. Unlike a bare
-// CLI::CheckedTransformer, the help and the error list only the names, not CLI11's map of
-// names to enum numbers ({skip->0,visit->1}).
-template <class Map>
-CLI::Validator one_of(const Map& choices) {
+// CLI::CheckedTransformer, the help and the error list only the names, in the table's order,
+// not CLI11's map of names to enum numbers ({skip->0,visit->1}).
+template <class E, std::size_t N>
+CLI::Validator one_of(const Choices<E, N>& choices) {
+  std::map<std::string, E> by_name;
   std::string names;
-  for (const auto& [name, value] : choices) names += (names.empty() ? "" : ", ") + name;
-  const CLI::Validator lookup = CLI::CheckedTransformer(choices, CLI::ignore_case);
+  for (const auto& [name, value] : choices) {
+    by_name.emplace(name, value);
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  const CLI::Validator lookup = CLI::CheckedTransformer(by_name, CLI::ignore_case);
   auto pick = [lookup, names](std::string& input) -> std::string {
     std::string value = input;
     if (!lookup(value).empty()) return in_quotes(input) + " is not one of " + names;
@@ -103,24 +115,22 @@ CLI::Validator one_of(const Map& choices) {
 }
 
 inline void add_evaluation_options(CLI::App& cmd, EvaluationOptions& e) {
-  const std::map<std::string, InfeasiblePolicy> policies = {{"skip", InfeasiblePolicy::skip},
-                                                            {"visit", InfeasiblePolicy::visit}};
   cmd.add_option("--policy", e.policy,
                  "What a UAV does with a task it reaches too late: skip (default) or visit")
-      ->transform(one_of(policies));
+      ->transform(one_of(kInfeasiblePolicies));
   cmd.add_option("--kappa", e.kappa, "Penalty per infeasible task in J, s")
       ->capture_default_str()
-      ->check(finite_range(0.0, 1e12));  // keeps J = Q + κ·(infeasible) finite
+      ->check(finite_range(options::kKappa));
 }
 
 // --width and --height of generated scenarios.
 inline void add_area_options(CLI::App& cmd, double& width, double& height) {
   cmd.add_option("--width", width, "Area width, m")
       ->capture_default_str()
-      ->check(finite_range(1.0, 1e7));
+      ->check(finite_range(options::kAreaSide));
   cmd.add_option("--height", height, "Area height, m")
       ->capture_default_str()
-      ->check(finite_range(1.0, 1e7));
+      ->check(finite_range(options::kAreaSide));
 }
 
 // --evaluation-limit N: a solver's budget in plans scored (SolveOptions::evaluation_limit).
@@ -128,7 +138,7 @@ inline void add_evaluation_limit_option(CLI::App& cmd, std::int64_t& limit) {
   cmd.add_option("--evaluation-limit", limit,
                  "Stop after about this many plans scored (0 = none); unlike the clock, the "
                  "same on every machine")
-      ->check(finite_range(std::int64_t{0}, std::int64_t{1'000'000'000'000}));
+      ->check(finite_range(options::kEvaluationLimit));
 }
 
 }  // namespace garst::cli

@@ -45,16 +45,13 @@ void StudyOutput::finish(std::size_t finished_runs) const {
     return;
   }
   std::fputc('\n', stderr);  // end a progress bar's line
-  std::string message = (failure_->interrupted ? "interrupted: " : failure_->message + "; ") +
+  std::string message = (failure_->interrupted() ? "interrupted: " : failure_->message + "; ") +
                         std::to_string(finished_runs) + " runs had finished";
   for (std::size_t k = 0; k < files_.size(); ++k)
     message += (k == 0 ? ", written to " : ", ") + files_[k].path;
-  if (failure_->interrupted) {  // docs/cli.md#interrupts: exit 130, not an error
+  if (failure_->interrupted())  // docs/cli.md#interrupts: exit 130, not an error
     std::fprintf(stderr, "%s\n", message.c_str());
-    throw Interrupted{};
-  }
-  if (failure_->input_error) throw InputError(message);
-  throw std::runtime_error(message);
+  throw_error(failure_->kind, message);
 }
 
 void ProgressBar::operator()(int done, int total) {

@@ -13,15 +13,6 @@
 
 namespace garst::mission {
 
-const char* policy_name(ReplanPolicy p) {
-  switch (p) {
-    case ReplanPolicy::reoptimise: return "reoptimise";
-    case ReplanPolicy::insert: return "insert";
-    case ReplanPolicy::none: return "none";
-  }
-  return "?";
-}
-
 namespace {
 
 double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
@@ -48,16 +39,21 @@ Routes warm_start(const ReplanProblem& p, const Routes& previous, ReplanPolicy p
   return routes;
 }
 
+// A mission's plans are scored as its execution runs: a UAV skips a task it reaches too late.
+EvaluationOptions mission_evaluation(const SimulateOptions& o) {
+  return {InfeasiblePolicy::skip, o.plan.evaluation.kappa};
+}
+
+// The options of one plan: the mission's, with its budgets times `budget_factor`.
 SolveOptions plan_options(const SimulateOptions& o, double budget_factor) {
-  SolveOptions so;
-  so.time_limit_s = o.plan_time_limit_s * budget_factor;
+  SolveOptions so = o.plan;
+  so.time_limit_s *= budget_factor;
   so.evaluation_limit =
-      o.plan_evaluations > 0
-          ? static_cast<std::int64_t>(static_cast<double>(o.plan_evaluations) * budget_factor)
-          : 0;
-  so.threads = o.threads;
-  so.evaluation = {InfeasiblePolicy::skip, o.evaluation.kappa};
-  so.interrupt = o.interrupt;
+      static_cast<std::int64_t>(static_cast<double>(so.evaluation_limit) * budget_factor);
+  so.evaluation = mission_evaluation(o);
+  so.progress = nullptr;
+  so.initial_routes.reset();
+  so.bound = nullptr;
   return so;
 }
 
@@ -83,7 +79,7 @@ ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng&
     out.budget_cut = r.report.stopped_by_time_limit;
     out.evaluations = r.report.evaluations.value_or(0);
   }
-  out.evaluation = evaluate(p.scenario, routes, {InfeasiblePolicy::skip, options.evaluation.kappa});
+  out.evaluation = evaluate(p.scenario, routes, mission_evaluation(options));
   out.routes = p.to_mission(routes, static_cast<int>(mission.uavs.size()));
   return out;
 }
@@ -240,8 +236,7 @@ class Simulation {
     // is the one to execute rather than built again; any later state gets its own.
     const ReplanProblem p = planned_ ? std::move(*planned_) : make_replan_problem(online_, state_);
     planned_.reset();
-    const Evaluation e = evaluate(p.scenario, p.from_mission(plan_),
-                                  {InfeasiblePolicy::skip, options_.evaluation.kappa});
+    const Evaluation e = evaluate(p.scenario, p.from_mission(plan_), mission_evaluation(options_));
     Routes remaining(world_.num_uavs());
     std::size_t next = 0;
     for (int k = 0; k < p.scenario.num_uavs(); ++k) {
@@ -337,7 +332,7 @@ class Simulation {
     }
     m.success = m.infeasible == 0;
     m.mean_fer = completed > 0 ? fer_sum / completed : 0.0;
-    m.J = m.total_quench_time_s + options_.evaluation.kappa * m.infeasible;
+    m.J = m.total_quench_time_s + options_.plan.evaluation.kappa * m.infeasible;
     if (options_.clairvoyant) solve_clairvoyant();
   }
 
@@ -350,8 +345,7 @@ class Simulation {
     so.initial_routes = result_.executed_routes(world_.num_uavs());
     const SolveResult r =
         make_solver(options_.solver, options_.solver_options)->solve(world_, rng_, so);
-    result_.clairvoyant =
-        evaluate(world_, r.routes, {InfeasiblePolicy::skip, options_.evaluation.kappa}).metrics;
+    result_.clairvoyant = evaluate(world_, r.routes, mission_evaluation(options_)).metrics;
   }
 
   const Scenario& world_;

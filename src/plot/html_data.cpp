@@ -231,7 +231,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
                    {"total_quench_s", m.total_quench_time_s},
                    {"completion_s", m.completion_time_s},
                    {"mean_fer", m.mean_fer},
-                   {"policy", o.plot.policy == InfeasiblePolicy::skip ? "skip" : "visit"},
+                   {"policy", name_of(kInfeasiblePolicies, o.plot.policy)},
                    {"kappa_s", o.plot.kappa},
                    {"J_s", e.objective().J(o.plot.kappa)}};
   doc["uavs"] = std::move(uavs);

@@ -161,7 +161,7 @@ std::vector<UavSetCost> exact_uav_sets(const Scenario& scenario, int uav,
       out.push_back({sets.masks[k], sets.cost[k]});
     return out;
   } catch (const OutOfReach& e) {
-    throw InputError("exact: instance out of reach (" + e.reason + ")");
+    throw RefusedError("exact: instance out of reach (" + e.reason + ")");
   }
 }
 
@@ -207,8 +207,8 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
   } catch (const OutOfReach& e) {
     const std::string why = "exact: instance out of reach (" + e.reason + ")";
     if (!(options.time_limit_s < kInf) && !e.by_clock)  // by_clock without a limit: an interrupt
-      throw InputError(why +
-                       "; use a smaller instance, or set a time limit for a best-effort answer");
+      throw RefusedError(why +
+                         "; use a smaller instance, or set a time limit for a best-effort answer");
     // Best effort: the optimum was not proved, return the greedy plan (or the warm start).
     SolveResult result;
     result.routes = greedy_routes(scenario);

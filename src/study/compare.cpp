@@ -130,7 +130,7 @@ CompareRun run_one(const Scenario& s, const std::string& solver, const OptionMap
     run.metrics = result.metrics;
     run.clairvoyant = result.clairvoyant;
     run.ran = true;
-  } catch (const InputError& e) {
+  } catch (const RefusedError& e) {  // any other error stops the study (garst/util/error.hpp)
     run.refusal = e.what();
   }
   return run;

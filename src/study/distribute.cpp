@@ -32,8 +32,8 @@ namespace {
 struct Outcome {
   int index = 0;
   bool ok = false;
-  std::string bytes;  // the result when ok, else the failure message
-  bool input_error = false;
+  std::string bytes;                     // the result when ok, else the failure message
+  ErrorKind kind = ErrorKind::internal;  // of the failure
 };
 
 // Test hook (docs/cluster.md#failures): GARST_STUDY_FAIL_RUN=k makes run k throw, so that the
@@ -71,17 +71,16 @@ double checkpoint_gap_s() {
 }
 
 Outcome attempt(int k, const StudyRunTask& run, const DistributeOptions& o) {
-  const auto failed = [&](const char* what, bool input) {
+  const auto failed = [&](const std::exception& e) {
     const std::string name = o.describe ? " (" + o.describe(k) + ")" : "";
-    return Outcome{k, false, "run " + std::to_string(k) + name + " failed: " + what, input};
+    return Outcome{k, false, "run " + std::to_string(k) + name + " failed: " + e.what(),
+                   error_kind(e)};
   };
   try {
     if (k == hooked_failure()) throw std::runtime_error("GARST_STUDY_FAIL_RUN test hook");
-    return {k, true, run(k), false};
-  } catch (const InputError& e) {
-    return failed(e.what(), true);
+    return {k, true, run(k), ErrorKind::internal};
   } catch (const std::exception& e) {
-    return failed(e.what(), false);
+    return failed(e);
   }
 }
 
@@ -114,7 +113,7 @@ class Ledger {
       results_[outcome.index] = std::make_shared<const std::string>(std::move(outcome.bytes));
       ++finished_;
     } else if (!failure_)
-      failure_ = StudyFailure{std::move(outcome.bytes), outcome.input_error};
+      failure_ = StudyFailure{std::move(outcome.bytes), outcome.kind};
     ++done_;
     if (options_.progress && (done_ == count_ || since_report_.report_due(0.1)))
       options_.progress(done_, count_);
@@ -140,7 +139,8 @@ class Ledger {
   DistributedRuns take() {
     DistributedRuns runs;
     runs.failure = std::move(failure_);
-    if (interrupted_ && !runs.failure) runs.failure = StudyFailure{"interrupted", false, true};
+    if (interrupted_ && !runs.failure)
+      runs.failure = StudyFailure{"interrupted", ErrorKind::interrupted};
     runs.results.assign(results_.begin(), results_.end());
     return runs;
   }
@@ -267,19 +267,20 @@ World& world() {
 // From rank 0: the index of the next run, or -1: no more for that thread.
 enum Tag : int { kRequest = 1, kResult = 2, kFailure = 3, kAssign = 4 };
 
-// Outcome on the wire: int32 index, one byte "input error", then the result or the message.
+// Outcome on the wire: int32 index, one byte the failure's ErrorKind, then the result or the
+// message.
 std::string pack(const Outcome& outcome) {
   std::string bytes(5, '\0');
   const auto index = static_cast<std::int32_t>(outcome.index);
   std::memcpy(bytes.data(), &index, 4);
-  bytes[4] = outcome.input_error ? 1 : 0;
+  bytes[4] = static_cast<char>(outcome.kind);
   return bytes + outcome.bytes;
 }
 
 Outcome unpack(const std::string& bytes, bool ok) {
   std::int32_t index = 0;
   std::memcpy(&index, bytes.data(), 4);
-  return {index, ok, bytes.substr(5), bytes[4] != 0};
+  return {index, ok, bytes.substr(5), static_cast<ErrorKind>(bytes[4])};
 }
 
 void send(int to, Tag tag, const std::string& bytes) {
@@ -416,7 +417,7 @@ DistributedRuns run_in_job(int count, const StudyRunTask& run, const DistributeO
   // after the interrupt: when mpirun itself was signalled (Ctrl-C) it is busy killing the job and
   // MPI_Finalize would wait for it until the SIGKILL, before rank 0 has written or said anything
   // (docs/cluster.md#failures).
-  if (!(w.rank == 0 && runs.failure && runs.failure->interrupted)) MPI_Finalize();
+  if (!(w.rank == 0 && runs.failure && runs.failure->interrupted())) MPI_Finalize();
   w.finalised = true;
   return runs;
 }

@@ -18,10 +18,7 @@ StudyRunResult run_study_solver(const Scenario& s, const std::string& solver,
   m.solver = solver;
   m.solver_options = solver_options;
   m.replan = *online;
-  m.plan_time_limit_s = options.time_limit_s;
-  m.plan_evaluations = options.evaluation_limit;
-  m.threads = options.threads;
-  m.evaluation = options.evaluation;
+  m.plan = options;
   const mission::MissionResult r = mission::simulate(s, rng, m);
   out.routes = r.executed_routes(s.num_uavs());
   out.metrics = r.metrics;

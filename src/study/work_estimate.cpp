@@ -64,9 +64,9 @@ std::optional<std::string> check_study_work(const StudyWork& work, const std::st
                                (work.parallel == 1 ? " thread" : " threads") +
                                " (a rough estimate from the runs' sizes, docs/limits.md)";
   if (work.wall_s() > kRefuseStudySeconds)
-    throw InputError(option + ": " + estimate +
-                     "; studies estimated beyond a year are refused: use fewer runs, fewer fires "
-                     "or more processes, or a --time-limit");
+    throw RefusedError(option + ": " + estimate +
+                       "; studies estimated beyond a year are refused: use fewer runs, fewer fires "
+                       "or more processes, or a --time-limit");
   if (work.wall_s() > kWarnStudySeconds) return "warning: " + estimate;
   return std::nullopt;
 }

@@ -107,7 +107,7 @@ std::vector<RefusedOption> refused_options() {
       {"SolvePolicyUnknown", kSolve + "--policy sometimes",
        "--policy: \"sometimes\" is not one of skip, visit"},
       {"SimulateReplanUnknown", kSimulate + "--replan never",
-       "--replan: \"never\" is not one of insert, none, reoptimise"},
+       "--replan: \"never\" is not one of reoptimise, insert, none"},
       // An unknown command is named.
       {"UnknownCommand", "bogus", "\"bogus\" is not a garst command"},
   };

@@ -571,7 +571,7 @@ TEST(HostileInputs, CompareRefusesUpFrontWhatCannotFinish) {
   const auto r = garst(
       "compare --instances 100000 --fires 10000 --uavs 1000 --solvers cbba,greedy --json c.json",
       dir);
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 3);  // a refusal (docs/cli.md#exit-status)
   EXPECT_EQ(r.err.rfind("error: --instances: compare: 200000 runs would take about ", 0), 0U)
       << r.err;
   EXPECT_NE(r.err.find(" years on 1 thread (a rough estimate from the runs' sizes, "
@@ -601,7 +601,7 @@ TEST(HostileInputs, MontecarloAtItsMaximaWarnsOrIsRefusedUpFront) {
   EXPECT_EQ(line.rfind("warning: montecarlo: 1000000 runs would take about ", 0), 0U) << line;
   EXPECT_NE(line.find(" days on 1 thread"), std::string::npos) << line;
   const auto r = garst(maxima + " --solver cbba --json m.json", dir);
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 3);
   EXPECT_EQ(r.err.rfind("error: --runs: montecarlo: 1000000 runs would take about ", 0), 0U)
       << r.err;
   EXPECT_NE(r.err.find(" years on 1 thread"), std::string::npos) << r.err;

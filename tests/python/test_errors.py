@@ -25,6 +25,27 @@ def test_input_error_is_value_error():
     assert issubclass(garst.InputError, ValueError)
 
 
+def test_a_refused_instance_is_a_refusal_and_an_input_error(cli, tmp_path):
+    """The kinds of error (docs/python.md#errors): exact refuses 30 fires as the CLI does, whose
+    exit status for a refusal is 3, not bad input's 2."""
+    assert issubclass(garst.RefusedError, garst.InputError)
+    big = garst.generate(fires=30, uavs=2, seed=4)
+    with pytest.raises(garst.RefusedError) as caught:
+        garst.solve(big, solver="exact")
+    assert str(caught.value).startswith("exact: instance out of reach (30 fires (at most 26))")
+    big.save(str(tmp_path / "big.json"))
+    done = cli("solve", tmp_path / "big.json", "--solver", "exact", "-q", "-o",
+               tmp_path / "out.json", check=False)
+    assert done.returncode == 3, done
+    assert done.stderr.strip() == "error: " + str(caught.value)
+
+
+def test_bad_input_is_not_a_refusal():
+    with pytest.raises(garst.InputError) as caught:
+        garst.solve(garst.generate(fires=3, uavs=1), threads=0)
+    assert not isinstance(caught.value, garst.RefusedError)
+
+
 @pytest.mark.parametrize("radius", [math.nan, math.inf, np.float64("nan")])
 def test_non_finite_radius(radius):
     with pytest.raises(garst.InputError) as caught:

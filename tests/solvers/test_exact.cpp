@@ -285,11 +285,16 @@ TEST(Exact, TimeLimitStopsTheSearch) {
   EXPECT_EQ(r.report.extra.at("reason").get<std::string>(), "time limit reached");
 }
 
-TEST(Exact, IsRegisteredAndTheCliExitsWith2WhenOutOfReach) {
+// A valid instance that exact refuses: exit 3 (a refusal, docs/cli.md#exit-status), not 2 (bad
+// input), with one line that says why.
+TEST(Exact, IsRegisteredAndTheCliExitsWith3WhenOutOfReach) {
   EXPECT_EQ(make_solver("exact")->name(), "exact");
   const test::TempDir dir;
   ASSERT_EQ(test::garst("generate --fires 30 --uavs 2 -o big.json", dir).status, 0);
-  EXPECT_EQ(test::garst("solve big.json --solver exact -q -o out.json", dir).status, 2);
+  const test::CliRun r = test::garst("solve big.json --solver exact -q -o out.json", dir);
+  EXPECT_EQ(r.status, 3);
+  EXPECT_EQ(r.err.rfind("error: exact: instance out of reach (30 fires (at most 26", 0), 0U)
+      << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
 }
 

@@ -58,18 +58,23 @@ TEST(Distribute, ARunThatThrowsStopsTheStudyNamedAndKeepsTheFinishedRuns) {
       o);
   ASSERT_TRUE(runs.failure);
   EXPECT_EQ(runs.failure->message, "run 5 (scenario seed 105, solver x) failed: boom");
-  EXPECT_FALSE(runs.failure->input_error);
+  EXPECT_EQ(runs.failure->kind, ErrorKind::internal);
   EXPECT_EQ(started, (std::set<int>{0, 1, 2, 3, 4, 5}));  // nothing handed out after the failure
   for (int k = 0; k < 10; ++k)
     EXPECT_EQ(runs.results[k] != nullptr, k < 5) << k;  // the finished ones kept
 }
 
-TEST(Distribute, AnInputErrorOfARunIsFlaggedAsOne) {
-  const DistributedRuns runs =
-      distribute_runs(3, [](int) -> std::string { throw InputError("exact: too large"); }, {});
-  ASSERT_TRUE(runs.failure);
-  EXPECT_TRUE(runs.failure->input_error);
-  EXPECT_EQ(runs.failure->message, "run 0 failed: exact: too large");
+TEST(Distribute, AFailedRunKeepsTheKindOfItsError) {
+  const DistributedRuns bad = distribute_runs(
+      3, [](int) -> std::string { throw InputError("routes[0][0]: no fire 9"); }, {});
+  ASSERT_TRUE(bad.failure);
+  EXPECT_EQ(bad.failure->kind, ErrorKind::bad_input);
+  EXPECT_EQ(bad.failure->message, "run 0 failed: routes[0][0]: no fire 9");
+  const DistributedRuns refused =
+      distribute_runs(3, [](int) -> std::string { throw RefusedError("exact: too large"); }, {});
+  ASSERT_TRUE(refused.failure);
+  EXPECT_EQ(refused.failure->kind, ErrorKind::refused);
+  EXPECT_FALSE(refused.failure->interrupted());
 }
 
 TEST(Distribute, WithThreadsEveryRunBeforeTheFailureFinishes) {
@@ -121,7 +126,7 @@ TEST(Distribute, CheckpointsHoldTheFinishedRunsAndTheLastAllOfThem) {
     returned = true;
   }
   ASSERT_TRUE(runs.failure);
-  EXPECT_TRUE(runs.failure->interrupted);
+  EXPECT_TRUE(runs.failure->interrupted());
   ASSERT_FALSE(checkpoints.empty()) << "no checkpoint while run 30 waited";
   for (const FinishedRuns& finished : checkpoints) {
     ASSERT_EQ(finished.size(), 100u);

@@ -17,6 +17,8 @@
 #include "garst/mission/state.hpp"
 #include "garst/schedule/evaluator.hpp"
 #include "garst/solvers/options.hpp"
+#include "garst/solvers/solver.hpp"
+#include "garst/util/choices.hpp"
 #include "garst/util/random.hpp"
 
 namespace garst::mission {
@@ -27,25 +29,27 @@ namespace garst::mission {
 //  none: the plan's remainder is never changed; a new fire waits until a UAV has finished its
 //        route and is then handed out by greedy's rule.
 enum class ReplanPolicy { reoptimise, insert, none };
-const char* policy_name(ReplanPolicy p);
+inline constexpr Choices<ReplanPolicy, 3> kReplanPolicies{{{"reoptimise", ReplanPolicy::reoptimise},
+                                                           {"insert", ReplanPolicy::insert},
+                                                           {"none", ReplanPolicy::none}}};
+inline std::string policy_name(ReplanPolicy p) { return std::string(name_of(kReplanPolicies, p)); }
 
 struct SimulateOptions {
   std::string solver = "memetic";
   OptionMap solver_options;
   ReplanPolicy replan = ReplanPolicy::reoptimise;
-  double plan_time_limit_s = INFINITY;  // wall-clock budget of each plan (the first one too)
-  std::int64_t plan_evaluations = 0;    // or a machine-independent one (0 = the solver's own)
-  int threads = 1;
-  EvaluationOptions evaluation;  // κ of the plans' objective; the policy is always skip
-  bool clairvoyant = true;       // also solve the mission knowing every event in advance
+  // The options of every plan, the first one too, as `garst solve` takes them: time_limit_s and
+  // evaluation_limit are each plan's budget (0 evaluations = the solver's own), threads, κ of
+  // the objective (evaluation.policy is always skip in a mission), and interrupt: when set and
+  // raised (by another thread), every plan still to make stops as at its budget, so the mission
+  // ends soon and the caller drops it (the Python module's Ctrl-C, docs/python.md#ctrl-c).
+  // progress, initial_routes and bound are the simulator's to set for each plan.
+  SolveOptions plan;
+  bool clairvoyant = true;  // also solve the mission knowing every event in advance
   // Keep the state at this time (after the events at it, before their re-plan), with the plan
   // then in force: a state file for `garst replan`, or a re-plan to measure.
   std::optional<double> snapshot_at_s;
-  std::function<void(const std::string&)> progress;
-  // When set and raised (by another thread), every plan still to make stops as at its budget
-  // (SolveOptions::interrupt), so the mission ends soon; the caller drops that mission (its plans
-  // were cut short). The Python module's Ctrl-C (docs/python.md#ctrl-c). Not owned.
-  const std::atomic<bool>* interrupt = nullptr;
+  std::function<void(const std::string&)> progress;  // the mission's lines: its events and plans
 };
 
 using Point = std::array<double, 2>;

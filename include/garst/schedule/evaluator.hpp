@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "garst/model/scenario.hpp"
+#include "garst/util/choices.hpp"
 
 namespace garst {
 
@@ -20,6 +21,8 @@ using Routes = std::vector<Route>;  // one route per UAV, fire indices in visit 
 //  skip  (default): it does not fly there and spends no time on it.
 //  visit: it still flies there (arriving too late) and continues from there.
 enum class InfeasiblePolicy { skip, visit };
+inline constexpr Choices<InfeasiblePolicy, 2> kInfeasiblePolicies{
+    {{"skip", InfeasiblePolicy::skip}, {"visit", InfeasiblePolicy::visit}}};
 
 struct EvaluationOptions {
   InfeasiblePolicy policy = InfeasiblePolicy::skip;

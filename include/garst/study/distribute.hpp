@@ -12,14 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "garst/util/error.hpp"
+
 namespace garst {
 
 // A run that threw, or the interrupt (docs/cli.md#interrupts): the study stops handing out runs,
 // keeps those that finished and reports this.
 struct StudyFailure {
   std::string message;  // "run 7 (fires 10, run 3, scenario seed 42, solver garst) failed: ..."
-  bool input_error = false;  // the run threw an InputError (e.g. a solver refused the instance)
-  bool interrupted = false;  // no run failed: the interrupt was raised before the last run ended
+  // What the run threw (garst/util/error.hpp), or `interrupted`: no run failed, the interrupt
+  // was raised before the last run ended.
+  ErrorKind kind = ErrorKind::internal;
+  bool interrupted() const { return kind == ErrorKind::interrupted; }
 };
 
 // Does run k and returns its result, serialised (run_codec.hpp); may throw.

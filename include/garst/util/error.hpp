@@ -7,13 +7,67 @@
 
 namespace garst {
 
-// Bad usage or bad input: the CLI prints "error: <what>" and exits with status 2.
-// The message names the file, the field and the value, e.g.
-// "s.json: fires[3].radius must be > 0 (got -2)".
+// The kinds of error, each with one exit status of the command line (docs/cli.md#exit-status),
+// one Python exception (docs/python.md#errors) and one behaviour in the studies, where a
+// refused instance is that run's refusal and any other error stops the study:
+//   bad_input    InputError: a file, field, option or value is wrong. Exit 2; garst.InputError,
+//                a ValueError.
+//   refused      RefusedError: the input is valid, but the solver or the study will not take it
+//                (exact's reach, a study estimated beyond a year, an instance too large for the
+//                memory). Exit 3; garst.RefusedError, a garst.InputError.
+//   interrupted  Interrupted: Ctrl-C or SIGTERM; the outputs so far are written. Exit 130;
+//                KeyboardInterrupt.
+//   internal     anything else: a bug, or the system (a full disk). Exit 1; RuntimeError.
+enum class ErrorKind { bad_input, refused, interrupted, internal };
+
+// Bad usage or bad input. The message names the file, the field and the value, e.g.
+// "s.json: fires[3].radius must be > 0 (got -2)"; the CLI prints "error: <what>".
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A valid instance that a solver or a study refuses, e.g. "exact: instance out of reach (30
+// fires (at most 26))". An InputError too, so that code catching bad input catches it.
+class RefusedError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// The work was interrupted (Ctrl-C, SIGTERM) and its outputs so far are written.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+inline ErrorKind error_kind(const std::exception& e) {
+  if (dynamic_cast<const RefusedError*>(&e)) return ErrorKind::refused;
+  if (dynamic_cast<const InputError*>(&e)) return ErrorKind::bad_input;
+  if (dynamic_cast<const Interrupted*>(&e)) return ErrorKind::interrupted;
+  return ErrorKind::internal;
+}
+
+inline int exit_status(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::bad_input: return 2;
+    case ErrorKind::refused: return 3;
+    case ErrorKind::interrupted: return 130;  // 128 + SIGINT
+    case ErrorKind::internal: return 1;
+  }
+  return 1;
+}
+
+// Throws the error of `kind` with `message` (an error carried across threads or processes as
+// its kind and text, e.g. a study's failed run).
+[[noreturn]] inline void throw_error(ErrorKind kind, const std::string& message) {
+  switch (kind) {
+    case ErrorKind::bad_input: throw InputError(message);
+    case ErrorKind::refused: throw RefusedError(message);
+    case ErrorKind::interrupted: throw Interrupted();
+    case ErrorKind::internal: break;
+  }
+  throw std::runtime_error(message);
+}
 
 // The one escaping rule for text that garst shows or copies from its input (error messages, a
 // file name put into a scenario): control bytes (a newline in a file name, an escape sequence in
