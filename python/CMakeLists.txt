@@ -35,4 +35,9 @@ if(GARST_TESTS)
   set_tests_properties(python_tests PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GARST_CLI=$<TARGET_FILE:garst>;GARST_DATA=${PROJECT_SOURCE_DIR}/data"
     TIMEOUT 600 COST 29)  # started among the first (COST: tests/slow.cmake)
+  # pip install . (a venv, a wheel, a user install) reusing this build: docs/python.md#install.
+  add_test(NAME python_install
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/python/install_test.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+  set_tests_properties(python_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 COST 26)
 endif()

@@ -213,6 +213,8 @@ void bind_scenario_class(py::module_& m) {
           "area_at",
           [](const Scenario& s, int fire, double t) {
             check_index(fire, s.num_fires(), "fire");
+            if (!std::isfinite(t))
+              throw InputError("t must be a finite number (got " + show_json(t) + ")");
             return s.area_at(fire, t);
           },
           py::arg("fire"), py::arg("t"), "A free fire's area at time t, m²")
@@ -241,6 +243,23 @@ void bind_scenario_class(py::module_& m) {
           },
           py::arg("fire"),
           "φe, m/s: the spread rate of the circle whose area grows as this fire's does")
+      // Pickling (and so copy.deepcopy, multiprocessing, joblib) through the scenario file's
+      // document, which reads back to the same scenario, bit for bit; == compares documents.
+      .def(py::pickle([](const Scenario& s) { return io::scenario_to_json(s.spec()).dump(); },
+                      [](const std::string& text) {
+                        return Scenario(io::parse_scenario(json::parse(text), "pickle"));
+                      }))
+      .def("__eq__",
+           [](const Scenario& a, const py::object& b) -> py::object {
+             if (!py::isinstance<Scenario>(b))
+               return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+             return py::bool_(io::scenario_to_json(a.spec()) ==
+                              io::scenario_to_json(b.cast<const Scenario&>().spec()));
+           })
+      .def("__hash__",
+           [](const Scenario& s) {
+             return py::hash(py::str(io::scenario_to_json(s.spec()).dump()));
+           })
       .def("__repr__", &scenario_repr);
 }
 

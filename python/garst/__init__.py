@@ -18,6 +18,14 @@ import os as _os
 import time as _time
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Union
 
+try:  # the compiled module needs numpy at import; say so rather than "initialization failed"
+    import numpy as _numpy  # noqa: F401
+except ImportError as _missing:
+    raise ImportError(
+        "garst needs numpy: on Debian `apt-get install python3-numpy`, and in a venv make it "
+        "with --system-site-packages to use that one (docs/python.md#install), or "
+        "`pip install numpy`") from _missing
+
 from ._garst import (  # noqa: F401  (re-exported)
     Calibration,
     CalibrationPoint,

@@ -83,6 +83,30 @@ def test_save_load_round_trip(tmp_path):
         s.save(str(tmp_path / "s.geojson"))
 
 
+def test_scenarios_pickle_copy_and_compare():
+    """pickle (so multiprocessing and joblib), copy.deepcopy and == (docs/python.md)."""
+    import copy
+    import pickle
+
+    s = garst.generate(fires=7, uavs=3, seed=5)
+    for twin in (pickle.loads(pickle.dumps(s)), copy.deepcopy(s), copy.copy(s)):
+        assert twin == s and twin is not s and hash(twin) == hash(s)
+        assert twin.to_dict() == s.to_dict()
+        assert [s.deadline(u, f) for u in range(3) for f in range(7)] == \
+            [twin.deadline(u, f) for u in range(3) for f in range(7)]
+        assert garst.solve(twin, solver="exact").routes == garst.solve(s, solver="exact").routes
+    assert s != garst.generate(fires=7, uavs=3, seed=6)
+    assert s != "a scenario"
+    assert len({s, pickle.loads(pickle.dumps(s))}) == 1
+
+
+@pytest.mark.parametrize("t", [math.nan, math.inf, -math.inf])
+def test_area_at_refuses_a_time_that_is_not_finite(t):
+    s = garst.generate(fires=2, uavs=1, seed=1)
+    with pytest.raises(garst.InputError, match=r"^t must be a finite number \(got "):
+        s.area_at(0, t)
+
+
 def test_catalogue_is_garst_solvers(cli):
     listed = json.loads(cli("solvers", "--json").stdout)
     mine = [{"name": s.name, "summary": s.summary,

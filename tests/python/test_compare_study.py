@@ -143,6 +143,16 @@ def test_python_solver_error_raises():
         garst.compare_study(solvers=[broken], **STUDY)
 
 
+def test_python_solvers_invalid_routes_raise():
+    """As in montecarlo and compare (docs/python.md): bad routes stop the study with InputError,
+    they are not recorded as the solver refusing an instance."""
+    def twice(scenario, seed):
+        return [[0, 0]] + [[] for _ in range(scenario.num_uavs - 1)]
+
+    with pytest.raises(garst.InputError, match=r"solver twice: routes\[0\]\[1\] names fire 0 twice"):
+        garst.compare_study(solvers=["greedy", twice], **STUDY)
+
+
 def cli_error(cli, *flags):
     done = cli("compare", *FLAGS, *flags, check=False)
     assert done.returncode == 2, done.stderr
