@@ -280,6 +280,14 @@ Scenario generate(int fires, int uavs, std::uint64_t seed, double width, double 
 
 }  // namespace
 
+py::object as_scenario(const py::handle& value) {
+  if (py::isinstance<Scenario>(value)) return py::reinterpret_borrow<py::object>(value);
+  if (py::isinstance<py::dict>(value)) return py::type::of<Scenario>()(value);
+  // os.fspath raises TypeError for anything that is not a path, naming its type.
+  const py::object path = py::module_::import("os").attr("fspath")(value);
+  return py::cast(Scenario(io::read_any_scenario(path.cast<std::string>())));
+}
+
 void bind_scenario(py::module_& m) {
   bind_specs(m);
   bind_scenario_class(m);

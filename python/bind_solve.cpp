@@ -1,5 +1,6 @@
 // Solvers from Python: every solver of the registry by name with its own options (the names and
 // meanings of `--option NAME=VALUE`), run with the GIL released, scored by the one evaluator.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,8 @@
 
 #include "bindings.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/schedule/certificate.hpp"
+#include "garst/solvers/bound.hpp"
 #include "garst/solvers/budget.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
@@ -33,13 +36,22 @@ struct Result {
   Evaluation evaluation;
   std::vector<GenerationRecord> history;
   SolveReport report;
+  PlanCertificate certificate;         // the plan's lower bound and gap (docs/bound.md)
+  double setup_s = 0;                  // before the solver started: the bound
+  std::optional<double> time_limit_s;  // as given, or the default one
+  bool time_limit_default = false;
   py::object scenario;  // the Scenario solved, kept for to_dict() and save()
 };
 
+// The file `garst solve -o` writes (src/cli/cmd_solve.cpp), its timing section included.
 nlohmann::json solution_json(const Result& r) {
   const Scenario& s = r.scenario.cast<const Scenario&>();
-  return io::solution_to_json(
-      {r.solver, r.seed, r.runtime_s, &s, &r.routes, &r.history, &r.report, &r.evaluation});
+  nlohmann::json doc = io::solution_to_json({r.solver, r.seed, r.runtime_s, &s, &r.routes,
+                                             &r.history, &r.report, &r.evaluation, &r.certificate});
+  doc["timing"] = {{"setup_s", r.setup_s}, {"solve_s", r.runtime_s}};  // docs/formats.md#solution
+  if (r.time_limit_s) doc["timing"]["time_limit_s"] = *r.time_limit_s;
+  if (r.time_limit_default) doc["timing"]["time_limit_default"] = true;
+  return doc;
 }
 
 std::string result_repr(const Result& r) {
@@ -65,26 +77,77 @@ SolveOptions solve_options(std::optional<double> time_limit, int threads,
   return o;
 }
 
-Result solve(const py::object& scenario_object, const std::string& solver_name, std::uint64_t seed,
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A solver written in Python, f(scenario, seed) -> routes, as the studies take it: called on
+// this thread, with the GIL, so that what it raises comes back as itself. It is given the seed a
+// study's run would give it (the first child seed of Rng(seed)); its routes are checked like a
+// solution file's and scored, bound and all, as a registry solver's are.
+Result solve_in_python(const py::object& scenario_object, const py::object& function,
+                       std::uint64_t seed, const py::object& options,
+                       const py::object& initial_routes, const EvaluationOptions& evaluation,
+                       std::chrono::steady_clock::time_point start) {
+  if (!PyCallable_Check(function.ptr()))
+    throw py::type_error("solver must be a registry name or a callable f(scenario, seed)");
+  const std::string name = py::str(py::getattr(function, "__name__", py::str("python")));
+  if (!options.is_none() || !initial_routes.is_none())
+    throw InputError("solver " + name +
+                     ": options and initial_routes are for the registry's solvers");
+  const Scenario& scenario = scenario_object.cast<const Scenario&>();
+  Result r;
+  r.solver = name;
+  r.seed = seed;
+  const PlanBound bound = plan_lower_bound(scenario);
+  r.setup_s = seconds_since(start);
+  const auto t0 = std::chrono::steady_clock::now();
+  const py::object routes = function(scenario_object, Rng(seed).child_seed());
+  r.runtime_s = seconds_since(t0);
+  r.routes = routes_from_python(routes, scenario, "solver " + name);
+  r.evaluation = evaluate(scenario, r.routes, evaluation);
+  r.certificate = certify(scenario, bound, r.evaluation.objective());
+  r.scenario = scenario_object;
+  return r;
+}
+
+Result solve(const py::object& scenario_given, const py::object& solver_given, std::uint64_t seed,
              std::optional<double> time_limit, int threads, const py::object& options,
              const py::object& initial_routes, std::int64_t evaluation_limit,
              const std::string& policy, double kappa, bool progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const py::object scenario_object = as_scenario(scenario_given);
+  if (!py::isinstance<py::str>(solver_given)) {
+    (void)solve_options(time_limit, threads, evaluation_limit, {});  // their ranges, checked
+    return solve_in_python(scenario_object, solver_given, seed, options, initial_routes,
+                           evaluation_options(policy, kappa), start);
+  }
   const Scenario& scenario = scenario_object.cast<const Scenario&>();
-  const std::unique_ptr<Solver> solver = make_solver(solver_name, option_map(options));
+  const std::unique_ptr<Solver> solver =
+      make_solver(solver_given.cast<std::string>(), option_map(options));
   // None: `garst solve`'s default budget (docs/solvers.md#default-budget); math.inf: no limit.
   const bool unlimited = time_limit && std::isinf(*time_limit) && *time_limit > 0;
   SolveOptions o = solve_options(unlimited ? std::nullopt : time_limit, threads, evaluation_limit,
                                  evaluation_options(policy, kappa));
+  Result r;
   if (!time_limit)
-    if (const std::optional<double> budget = default_budget_s(*solver, scenario, o))
+    if (const std::optional<double> budget = default_budget_s(*solver, scenario, o)) {
       o.time_limit_s = *budget;
+      r.time_limit_default = true;
+    }
   if (!initial_routes.is_none())
     o.initial_routes = routes_from_python(initial_routes, scenario, "initial_routes");
   if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   std::atomic<bool> stop{false};
   o.interrupt = &stop;
+  // As `garst solve` does: the bound first, so that progress lines give the plan's gap, and the
+  // time limit covers the whole call.
+  const PlanBound bound = plan_lower_bound(scenario);
+  o.bound = &bound;
+  if (std::isfinite(o.time_limit_s)) r.time_limit_s = o.time_limit_s;
+  r.setup_s = seconds_since(start);
+  o.time_limit_s = std::max(0.0, o.time_limit_s - r.setup_s);
 
-  Result r;
   r.solver = solver->name();
   r.seed = seed;
   SolveResult solved;
@@ -93,13 +156,14 @@ Result solve(const py::object& scenario_object, const std::string& solver_name, 
         Rng rng(seed);
         const auto t0 = std::chrono::steady_clock::now();
         solved = solver->solve(scenario, rng, o);
-        r.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        r.runtime_s = seconds_since(t0);
       },
       stop);
   r.routes = std::move(solved.routes);
   r.history = std::move(solved.history);
   r.report = std::move(solved.report);
   r.evaluation = evaluate(scenario, r.routes, o.evaluation);
+  r.certificate = certify(scenario, bound, r.evaluation.objective());
   r.scenario = scenario_object;
   return r;
 }
@@ -131,6 +195,20 @@ void bind_report(py::module_& m) {
       });
 }
 
+void bind_certificate(py::module_& m) {
+  py::class_<PlanCertificate>(m, "PlanCertificate",
+                              "A plan's lower bounds and its gap to them (docs/bound.md)")
+      .def_readonly("unserved_at_least", &PlanCertificate::unserved_at_least)
+      .def_readonly("quench_time_s_at_least", &PlanCertificate::quench_time_s_at_least)
+      .def_readonly("gap", &PlanCertificate::gap)
+      .def_readonly("method", &PlanCertificate::method)
+      .def("__repr__", [](const PlanCertificate& c) {
+        return "PlanCertificate(unserved_at_least=" + std::to_string(c.unserved_at_least) +
+               ", quench_time_s_at_least=" + short_number(c.quench_time_s_at_least) +
+               ", gap=" + short_number(c.gap) + ", method=" + show_json(c.method) + ")";
+      });
+}
+
 void bind_result(py::module_& m) {
   py::class_<Result>(m, "Result", "A solve: the routes, their evaluation and the solver's report")
       .def_readonly("solver", &Result::solver)
@@ -144,6 +222,17 @@ void bind_result(py::module_& m) {
       .def_readonly("history", &Result::history, "population solvers: one record per generation")
       .def_readonly("report", &Result::report)
       .def_readonly("scenario", &Result::scenario)
+      .def_readonly("certificate", &Result::certificate,
+                    "lower bounds no plan beats, and this plan's gap to them (docs/bound.md)")
+      .def_property_readonly(
+          "bound", [](const Result& r) { return r.certificate.quench_time_s_at_least; },
+          "no plan serving as many fires quenches in less, s (certificate.quench_time_s_at_least)")
+      .def_property_readonly(
+          "gap", [](const Result& r) { return r.certificate.gap; },
+          "(plan quench − bound) / plan quench: 0 is proven optimal (certificate.gap)")
+      .def_property_readonly(
+          "timing", [](const Result& r) { return from_json(solution_json(r)["timing"]); },
+          "setup_s, solve_s, time_limit_s as the solution file has them")
       .def(
           "to_dict", [](const Result& r) { return from_json(solution_json(r)); },
           "The solution file's document (docs/formats.md#solution)")
@@ -193,6 +282,7 @@ OptionMap option_map(py::handle options) {
 
 void bind_solve(py::module_& m) {
   bind_report(m);
+  bind_certificate(m);
   bind_result(m);
   bind_catalogue(m);
   m.def("solve", &solve, py::arg("scenario"), py::kw_only(), py::arg("solver") = "memetic",
@@ -201,7 +291,10 @@ void bind_solve(py::module_& m) {
         py::arg("evaluation_limit") = 0, py::arg("policy") = "skip",
         py::arg("kappa") = EvaluationOptions{}.kappa, py::arg("progress") = false,
         "Plan routes with a solver of the registry, as `garst solve` does: the same scenario, "
-        "solver, seed and options give the same routes. `options` are the solver's own "
+        "solver, seed and options give the same routes; or with a Python solver "
+        "f(scenario, seed) -> routes, called once, whose exceptions come back as themselves. "
+        "scenario: a Scenario, a dict in the file's format, or a path (str or os.PathLike). "
+        "`options` are the solver's own "
         "(`garst solvers`), e.g. {\"generations\": 50}. time_limit: seconds; None = the "
         "default budget of `garst solve` (60 s, n/20 s past 1200 fires; none for exact or "
         "with an evaluation_limit); math.inf = no limit. The GIL is released while it runs; "

@@ -55,6 +55,10 @@ E named_choice(const Choices<E, N>& choices, const std::string& text, const char
 
 EvaluationOptions evaluation_options(const std::string& policy, double kappa);
 
+// The scenario a function is given: a Scenario, a dict in the scenario file's format, or a path
+// (str or os.PathLike) to a scenario file (JSON or GeoJSON, as garst.load reads it).
+py::object as_scenario(const py::handle& value);
+
 // A solver's own options from a dict (None: none), as `--option NAME=VALUE` gives them.
 OptionMap option_map(py::handle options);
 

@@ -124,6 +124,13 @@ class SolveReport:
     def extra(self) -> Dict[str, Any]: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
+class PlanCertificate:
+    """A plan's lower bounds and its gap to them (docs/bound.md)."""
+    unserved_at_least: int
+    quench_time_s_at_least: float
+    gap: float
+    method: str
+
 class Result:
     solver: str
     seed: int
@@ -133,6 +140,13 @@ class Result:
     history: List[GenerationRecord]
     report: SolveReport
     scenario: Scenario
+    certificate: PlanCertificate
+    @property
+    def bound(self) -> float: ...
+    @property
+    def gap(self) -> float: ...
+    @property
+    def timing(self) -> Dict[str, Any]: ...
     @property
     def metrics(self) -> Metrics: ...
     @property
@@ -164,7 +178,8 @@ def load(path: str) -> Scenario: ...
 def load_routes(path: str, scenario: Scenario) -> List[List[int]]: ...
 def save(scenario: Scenario, path: str) -> None: ...
 def evaluate(scenario: Scenario, routes: Routes, *, policy: str = "skip", kappa: float = 1e6) -> Evaluation: ...
-def solve(scenario: Scenario, *, solver: str = "memetic", seed: int = 1,
+def solve(scenario: Union[Scenario, Dict[str, Any], str, "os.PathLike[str]"], *,
+          solver: Union[str, Callable[[Scenario, int], Routes]] = "memetic", seed: int = 1,
           time_limit: Optional[float] = None, threads: int = 1,
           options: Optional[Mapping[str, Union[int, float, bool]]] = None,
           initial_routes: Optional[Routes] = None, evaluation_limit: int = 0,

@@ -150,3 +150,53 @@ def test_svg_views(data):
     for view in (garst.route_map(s, r), garst.gantt(s, r.routes), garst.areas(s, r.evaluation),
                  garst.convergence(r)):
         assert isinstance(view, str) and "<svg" in view and view._repr_svg_() == view
+
+
+def test_solve_takes_a_path_a_pathlib_path_and_a_dict(tmp_path):
+    s = garst.generate(fires=6, uavs=2, seed=8)
+    s.save(str(tmp_path / "s.json"))
+    expected = garst.solve(s, solver="exact").routes
+    for given in (str(tmp_path / "s.json"), tmp_path / "s.json", s.to_dict()):
+        r = garst.solve(given, solver="exact")
+        assert r.routes == expected and r.scenario == s, type(given)
+    with pytest.raises(TypeError):
+        garst.solve(42, solver="greedy")
+    with pytest.raises(garst.InputError, match="no-such.json"):
+        garst.solve(tmp_path / "no-such.json", solver="greedy")
+
+
+def test_solve_takes_a_python_solver():
+    """f(scenario, seed) -> routes, scored as a registry solver's routes are (the evaluator,
+    the bound); its seed follows `seed`, and what it raises comes back as itself."""
+    s = garst.generate(fires=6, uavs=2, seed=8)
+    seen = []
+
+    def all_to_first(scenario, seed):
+        seen.append((scenario, seed))
+        return [list(range(scenario.num_fires))] + [[] for _ in range(scenario.num_uavs - 1)]
+
+    r = garst.solve(s, solver=all_to_first, seed=5)
+    assert r.solver == "all_to_first" and r.routes == [[0, 1, 2, 3, 4, 5], []]
+    assert r.metrics.to_dict() == garst.evaluate(s, r.routes).metrics.to_dict()
+    assert seen[0][0] is s
+    garst.solve(s, solver=all_to_first, seed=5)
+    garst.solve(s, solver=all_to_first, seed=6)
+    assert seen[1][1] == seen[0][1] != seen[2][1]  # the seed follows `seed`, and only it
+    assert 0 <= r.gap <= 1 and r.bound <= r.metrics.total_quench_time_s + 1e-9
+
+    class Mine(Exception):
+        pass
+
+    def broken(scenario, seed):
+        raise Mine("no plan")
+
+    with pytest.raises(Mine, match="no plan"):
+        garst.solve(s, solver=broken)
+    with pytest.raises(garst.InputError, match=r"^solver twice: routes\[0\]\[1\] names fire 0 twice"):
+        garst.solve(s, solver=twice)
+    with pytest.raises(garst.InputError, match="options and initial_routes are for the registry"):
+        garst.solve(s, solver=all_to_first, options={"population": 4})
+
+
+def twice(scenario, seed):
+    return [[0, 0]] + [[] for _ in range(scenario.num_uavs - 1)]

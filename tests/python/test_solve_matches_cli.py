@@ -45,6 +45,14 @@ def cli_routes(cli, tmp_path, scenario, solver, seed, options):
     return json.loads(out.read_text())
 
 
+def without_clock(doc):
+    """A solution document without the clock's readings (its runtime and timing's seconds)."""
+    doc = dict(doc)
+    doc.pop("runtime_s")
+    doc["timing"] = {k: v for k, v in doc["timing"].items() if k not in ("setup_s", "solve_s")}
+    return doc
+
+
 @pytest.mark.parametrize("solver", [s.name for s in garst.solvers()])
 @pytest.mark.parametrize("seed", [1, 7])
 def test_same_routes_as_cli(cli, tmp_path, scenarios, solver, seed):
@@ -55,6 +63,13 @@ def test_same_routes_as_cli(cli, tmp_path, scenarios, solver, seed):
         doc = cli_routes(cli, tmp_path, path, solver, seed, options)
         assert r.routes == doc["routes"], (path.name, solver, seed)
         assert r.metrics.to_dict() == doc["metrics"]
+        # save() writes the file `garst solve -o` writes, bound and timing included; only the
+        # clock's readings differ.
+        saved = tmp_path / "py.solution.json"
+        r.save(str(saved))
+        assert without_clock(json.loads(saved.read_text())) == without_clock(doc), path.name
+        assert r.bound == doc["bound"]["quench_time_s_at_least"]
+        assert r.gap == doc["bound"]["gap"] and r.certificate.method == doc["bound"]["method"]
 
 
 def test_paper_scenario_with_options(cli, tmp_path, data):
