@@ -25,7 +25,7 @@ target_link_libraries(_garst PRIVATE garst_lib)
 # build/python/garst is the importable package: the compiled module beside the Python files.
 set(GARST_PY_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/garst)
 set_target_properties(_garst PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GARST_PY_PACKAGE})
-foreach(file __init__.py __init__.pyi py.typed)
+foreach(file __init__.py __init__.pyi py.typed plotting.py)
   configure_file(garst/${file} ${GARST_PY_PACKAGE}/${file} COPYONLY)
 endforeach()
 

@@ -2,6 +2,7 @@
 // solution file (the same route checks, io::parse_routes, and the one evaluator).
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include <pybind11/numpy.h>
@@ -85,8 +86,32 @@ void bind_records(py::module_& m) {
         return "Schedule(" + std::to_string(s.tasks.size()) + " tasks)";
       });
 
+  py::class_<Leg>(m, "Leg", "One flight of a UAV, as the evaluator schedules it (docs/model.md)")
+      .def_readonly("uav", &Leg::uav)
+      .def_property_readonly(
+          "from_fire",
+          [](const Leg& l) -> std::optional<int> {
+            if (l.from.is_start()) return std::nullopt;
+            return l.from.index;
+          },
+          "the fire it leaves, None for the UAV's start")
+      .def_property_readonly(
+          "to_fire", [](const Leg& l) { return l.to.index; }, "the fire it flies to")
+      .def_readonly("depart_s", &Leg::depart_s)
+      .def_readonly("arrive_s", &Leg::arrive_s)
+      .def_readonly("task", &Leg::task, "the index in the schedule of the task at to_fire")
+      .def("__repr__", [](const Leg& l) {
+        return "Leg(uav=" + std::to_string(l.uav) + ", from_fire=" +
+               (l.from.is_start() ? std::string("None") : std::to_string(l.from.index)) +
+               ", to_fire=" + std::to_string(l.to.index) +
+               ", depart_s=" + short_number(l.depart_s) + ", arrive_s=" + short_number(l.arrive_s) +
+               ")";
+      });
+
   py::class_<Evaluation>(m, "Evaluation", "Routes scored by the evaluator: schedule and metrics")
       .def_readonly("metrics", &Evaluation::metrics)
+      .def_readonly("legs", &Evaluation::legs,
+                    "every flight, per UAV in visit order: what the pictures draw")
       .def_property_readonly("schedule", [](const Evaluation& e) { return Schedule{e.schedule}; })
       .def_property_readonly(
           "objective",

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
@@ -176,6 +177,42 @@ void bind_scenario_class(py::module_& m) {
             io::write_file_atomic(path, io::scenario_to_json(s.spec()).dump(2) + "\n");
           },
           py::arg("path"), "Write the scenario file (JSON), whole or not at all")
+      // numpy views for a notebook: copies, so that the scenario stays immutable.
+      .def_property_readonly(
+          "fire_positions",
+          [](const Scenario& s) {
+            py::array_t<double> out({static_cast<py::ssize_t>(s.num_fires()), py::ssize_t{2}});
+            auto v = out.mutable_unchecked<2>();
+            for (int j = 0; j < s.num_fires(); ++j) {
+              v(j, 0) = s.spec().fires[j].x;
+              v(j, 1) = s.spec().fires[j].y;
+            }
+            return out;
+          },
+          "(n, 2) array of the fires' x, y, m")
+      .def_property_readonly(
+          "uav_positions",
+          [](const Scenario& s) {
+            py::array_t<double> out({static_cast<py::ssize_t>(s.num_uavs()), py::ssize_t{2}});
+            auto v = out.mutable_unchecked<2>();
+            for (int k = 0; k < s.num_uavs(); ++k) {
+              v(k, 0) = s.spec().uavs[k].x;
+              v(k, 1) = s.spec().uavs[k].y;
+            }
+            return out;
+          },
+          "(m, 2) array of the UAVs' start x, y, m")
+      .def_property_readonly(
+          "distance_matrix",
+          [](const Scenario& s) {
+            const auto n = static_cast<py::ssize_t>(s.num_fires());
+            py::array_t<double> out({n, n});
+            auto v = out.mutable_unchecked<2>();
+            for (int a = 0; a < s.num_fires(); ++a)
+              for (int b = 0; b < s.num_fires(); ++b) v(a, b) = s.distance(a, b);
+            return out;
+          },
+          "(n, n) array of the distances between fires, m (the scenario's own table)")
       // The physics of each (UAV, fire) pair (docs/model.md), indices checked.
       .def(
           "deadline",

@@ -40,6 +40,7 @@ from ._garst import (  # noqa: F401  (re-exported)
     Flight,
     GenerationRecord,
     InputError,
+    Leg,
     Metrics,
     Mission,
     MissionState,
@@ -74,7 +75,7 @@ from . import _garst
 __all__ = [
     "Calibration", "CalibrationPoint", "ClairvoyantRow", "CompareClairvoyantRow", "CompareRow",
     "CompareRun", "CompareStudy", "calibrate", "compare_study", "Evaluation", "ExecutedTask", "Fire", "Flight", "GenerationRecord",
-    "InputError", "Metrics", "Mission", "MissionState", "MonteCarlo", "MonteCarloRow",
+    "InputError", "Leg", "Metrics", "Mission", "MissionState", "MonteCarlo", "MonteCarloRow",
     "MonteCarloRun", "OptionInfo", "Plan", "PlanCertificate", "RefusedError", "ReplanRecord", "Result", "Scenario", "Schedule",
     "SolveReport", "SolverInfo", "Svg", "TableOneRow", "Task", "Uav", "Comparison", "compare",
     "evaluate", "generate", "import_firms", "load", "load_routes", "montecarlo", "replan",

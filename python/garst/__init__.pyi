@@ -69,6 +69,12 @@ class Scenario:
     def flight_time_from_start(self, uav: int, fire: int) -> float: ...
     def distance(self, from_fire: int, to_fire: int) -> float: ...
     def area_at(self, fire: int, t: float) -> float: ...
+    @property
+    def fire_positions(self) -> np.ndarray: ...
+    @property
+    def uav_positions(self) -> np.ndarray: ...
+    @property
+    def distance_matrix(self) -> np.ndarray: ...
     def fire_outline(self, fire: int, area: float) -> Dict[str, Any]: ...
     def equivalent_spread_rate(self, fire: int) -> float: ...
 
@@ -97,8 +103,18 @@ class Schedule:
     def to_numpy(self) -> np.ndarray:
         """Structured array: uav, fire, start_s, start_area_m2, quench_s, end_s, feasible."""
 
+class Leg:
+    """One flight: from a fire (None: the UAV's start) to a fire, as the evaluator scheduled it."""
+    uav: int
+    from_fire: Optional[int]
+    to_fire: int
+    depart_s: float
+    arrive_s: float
+    task: int
+
 class Evaluation:
     metrics: Metrics
+    legs: List[Leg]
     @property
     def schedule(self) -> Schedule: ...
     @property
