@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -140,6 +141,20 @@ void bind_specs(py::module_& m) {
       });
 }
 
+// The x, y of fires or UAVs as an (n, 2) numpy array: a copy, so that the scenario stays
+// immutable.
+template <class Spec>
+py::array_t<double> positions(const std::vector<Spec>& items) {
+  py::array_t<double> out({static_cast<py::ssize_t>(items.size()), py::ssize_t{2}});
+  auto v = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const auto row = static_cast<py::ssize_t>(k);
+    v(row, 0) = items[k].x;
+    v(row, 1) = items[k].y;
+  }
+  return out;
+}
+
 void bind_scenario_class(py::module_& m) {
   py::class_<Scenario>(m, "Scenario", "An immutable problem: UAVs, fires and the mission's rates")
       .def(py::init(&from_python), py::arg("doc") = py::none(), py::kw_only(),
@@ -177,30 +192,12 @@ void bind_scenario_class(py::module_& m) {
             io::write_file_atomic(path, io::scenario_to_json(s.spec()).dump(2) + "\n");
           },
           py::arg("path"), "Write the scenario file (JSON), whole or not at all")
-      // numpy views for a notebook: copies, so that the scenario stays immutable.
+      // numpy views for a notebook.
       .def_property_readonly(
-          "fire_positions",
-          [](const Scenario& s) {
-            py::array_t<double> out({static_cast<py::ssize_t>(s.num_fires()), py::ssize_t{2}});
-            auto v = out.mutable_unchecked<2>();
-            for (int j = 0; j < s.num_fires(); ++j) {
-              v(j, 0) = s.spec().fires[j].x;
-              v(j, 1) = s.spec().fires[j].y;
-            }
-            return out;
-          },
+          "fire_positions", [](const Scenario& s) { return positions(s.spec().fires); },
           "(n, 2) array of the fires' x, y, m")
       .def_property_readonly(
-          "uav_positions",
-          [](const Scenario& s) {
-            py::array_t<double> out({static_cast<py::ssize_t>(s.num_uavs()), py::ssize_t{2}});
-            auto v = out.mutable_unchecked<2>();
-            for (int k = 0; k < s.num_uavs(); ++k) {
-              v(k, 0) = s.spec().uavs[k].x;
-              v(k, 1) = s.spec().uavs[k].y;
-            }
-            return out;
-          },
+          "uav_positions", [](const Scenario& s) { return positions(s.spec().uavs); },
           "(m, 2) array of the UAVs' start x, y, m")
       .def_property_readonly(
           "distance_matrix",
