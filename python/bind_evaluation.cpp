@@ -33,31 +33,50 @@ std::string task_repr(const Task& t) {
 }
 
 void bind_records(py::module_& m) {
-  py::class_<Metrics>(m, "Metrics", "A plan's metrics, as `garst evaluate` prints them")
-      .def_readonly("success", &Metrics::success, "every fire served before its deadline")
-      .def_readonly("infeasible", &Metrics::infeasible, "fires not served in time")
-      .def_readonly("total_quench_time_s", &Metrics::total_quench_time_s,
-                    "sum of the feasible quench times, s")
-      .def_readonly("completion_time_s", &Metrics::completion_time_s,
-                    "end of the last served task, s")
-      .def_readonly("mean_fer", &Metrics::mean_fer, "mean fire extinguish ratio")
-      .def_readonly("J", &Metrics::J, "total quench time + kappa · infeasible, s")
-      .def("to_dict", [](const Metrics& x) { return from_json(io::metrics_to_json(x)); })
-      .def("__eq__",
-           [](const Metrics& a, const Metrics& b) {
-             return io::metrics_to_json(a) == io::metrics_to_json(b);
-           })
-      .def("__repr__", &metrics_repr);
+  auto metrics =
+      py::class_<Metrics>(m, "Metrics", "A plan's metrics, as `garst evaluate` prints them")
+          .def_readonly("success", &Metrics::success, "every fire served before its deadline")
+          .def_readonly("infeasible", &Metrics::infeasible, "fires not served in time")
+          .def_readonly("total_quench_time_s", &Metrics::total_quench_time_s,
+                        "sum of the feasible quench times, s")
+          .def_readonly("completion_time_s", &Metrics::completion_time_s,
+                        "end of the last served task, s")
+          .def_readonly("mean_fer", &Metrics::mean_fer, "mean fire extinguish ratio")
+          .def_readonly("J", &Metrics::J, "total quench time + kappa · infeasible, s")
+          .def("to_dict", [](const Metrics& x) { return from_json(io::metrics_to_json(x)); })
+          .def("__repr__", &metrics_repr);
+  add_value_semantics<Metrics>(
+      metrics,
+      [](const Metrics& x) {
+        return py::make_tuple(x.success, x.infeasible, x.total_quench_time_s, x.completion_time_s,
+                              x.mean_fer, x.J);
+      },
+      [](const py::tuple& t) {
+        return Metrics{t[0].cast<bool>(),   t[1].cast<int>(),    t[2].cast<double>(),
+                       t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>()};
+      });
 
-  py::class_<Task>(m, "Task", "One task of the schedule: a UAV quenching a fire")
-      .def_readonly("uav", &Task::uav)
-      .def_readonly("fire", &Task::fire)
-      .def_readonly("start_s", &Task::start_s, "T_s: arrival, or the fire's report if later")
-      .def_readonly("start_area_m2", &Task::start_area_m2, "A(T_s)")
-      .def_readonly("quench_s", &Task::quench_s, "Q (0 when infeasible)")
-      .def_readonly("end_s", &Task::end_s, "T_s + Q")
-      .def_readonly("feasible", &Task::feasible)
-      .def("__repr__", &task_repr);
+  auto task =
+      py::class_<Task>(m, "Task", "One task of the schedule: a UAV quenching a fire")
+          .def_readonly("uav", &Task::uav)
+          .def_readonly("fire", &Task::fire)
+          .def_readonly("start_s", &Task::start_s, "T_s: arrival, or the fire's report if later")
+          .def_readonly("start_area_m2", &Task::start_area_m2, "A(T_s)")
+          .def_readonly("quench_s", &Task::quench_s, "Q (0 when infeasible)")
+          .def_readonly("end_s", &Task::end_s, "T_s + Q")
+          .def_readonly("feasible", &Task::feasible)
+          .def("__repr__", &task_repr);
+  add_value_semantics<Task>(
+      task,
+      [](const Task& x) {
+        return py::make_tuple(x.uav, x.fire, x.start_s, x.start_area_m2, x.quench_s, x.end_s,
+                              x.feasible);
+      },
+      [](const py::tuple& t) {
+        return Task{t[0].cast<int>(),    t[1].cast<int>(),    t[2].cast<double>(),
+                    t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>(),
+                    t[6].cast<bool>()};
+      });
 
   PYBIND11_NUMPY_DTYPE(Task, uav, fire, start_s, start_area_m2, quench_s, end_s, feasible);
   py::class_<Schedule>(m, "Schedule", "The schedule: a sequence of Task, in the evaluator's order")
@@ -86,42 +105,71 @@ void bind_records(py::module_& m) {
         return "Schedule(" + std::to_string(s.tasks.size()) + " tasks)";
       });
 
-  py::class_<Leg>(m, "Leg", "One flight of a UAV, as the evaluator schedules it (docs/model.md)")
-      .def_readonly("uav", &Leg::uav)
-      .def_property_readonly(
-          "from_fire",
-          [](const Leg& l) -> std::optional<int> {
-            if (l.from.is_start()) return std::nullopt;
-            return l.from.index;
-          },
-          "the fire it leaves, None for the UAV's start")
-      .def_property_readonly(
-          "to_fire", [](const Leg& l) { return l.to.index; }, "the fire it flies to")
-      .def_readonly("depart_s", &Leg::depart_s)
-      .def_readonly("arrive_s", &Leg::arrive_s)
-      .def_readonly("task", &Leg::task, "the index in the schedule of the task at to_fire")
-      .def("__repr__", [](const Leg& l) {
-        return "Leg(uav=" + std::to_string(l.uav) + ", from_fire=" +
-               (l.from.is_start() ? std::string("None") : std::to_string(l.from.index)) +
-               ", to_fire=" + std::to_string(l.to.index) +
-               ", depart_s=" + short_number(l.depart_s) + ", arrive_s=" + short_number(l.arrive_s) +
-               ")";
+  auto leg =
+      py::class_<Leg>(m, "Leg",
+                      "One flight of a UAV, as the evaluator schedules it (docs/model.md)")
+          .def_readonly("uav", &Leg::uav)
+          .def_property_readonly(
+              "from_fire",
+              [](const Leg& l) -> std::optional<int> {
+                if (l.from.is_start()) return std::nullopt;
+                return l.from.index;
+              },
+              "the fire it leaves, None for the UAV's start")
+          .def_property_readonly(
+              "to_fire", [](const Leg& l) { return l.to.index; }, "the fire it flies to")
+          .def_readonly("depart_s", &Leg::depart_s)
+          .def_readonly("arrive_s", &Leg::arrive_s)
+          .def_readonly("task", &Leg::task, "the index in the schedule of the task at to_fire")
+          .def("__repr__", [](const Leg& l) {
+            return "Leg(uav=" + std::to_string(l.uav) + ", from_fire=" +
+                   (l.from.is_start() ? std::string("None") : std::to_string(l.from.index)) +
+                   ", to_fire=" + std::to_string(l.to.index) +
+                   ", depart_s=" + short_number(l.depart_s) +
+                   ", arrive_s=" + short_number(l.arrive_s) + ")";
+          });
+
+  // A place in a pickled leg: -1 for the UAV's start, else the fire.
+  auto place_state = [](const Place& p) { return p.is_start() ? -1 : p.index; };
+  auto place_from_state = [](int k) { return k < 0 ? Place::start() : Place::at_fire(k); };
+  add_value_semantics<Leg>(
+      leg,
+      [place_state](const Leg& x) {
+        return py::make_tuple(x.uav, place_state(x.from), place_state(x.to), x.depart_s, x.arrive_s,
+                              x.task);
+      },
+      [place_from_state](const py::tuple& t) {
+        return Leg{t[0].cast<int>(),
+                   place_from_state(t[1].cast<int>()),
+                   place_from_state(t[2].cast<int>()),
+                   t[3].cast<double>(),
+                   t[4].cast<double>(),
+                   t[5].cast<int>()};
       });
 
-  py::class_<Evaluation>(m, "Evaluation", "Routes scored by the evaluator: schedule and metrics")
-      .def_readonly("metrics", &Evaluation::metrics)
-      .def_readonly("legs", &Evaluation::legs,
-                    "every flight, per UAV in visit order: what the pictures draw")
-      .def_property_readonly("schedule", [](const Evaluation& e) { return Schedule{e.schedule}; })
-      .def_property_readonly(
-          "objective",
-          [](const Evaluation& e) {
-            const Objective o = e.objective();
-            return std::pair{o.infeasible, o.total_quench};
-          },
-          "(infeasible, total quench time): compared lexicographically")
-      .def("__repr__",
-           [](const Evaluation& e) { return "Evaluation(" + metrics_repr(e.metrics) + ")"; });
+  auto evaluation =
+      py::class_<Evaluation>(m, "Evaluation",
+                             "Routes scored by the evaluator: schedule and metrics")
+          .def_readonly("metrics", &Evaluation::metrics)
+          .def_readonly("legs", &Evaluation::legs,
+                        "every flight, per UAV in visit order: what the pictures draw")
+          .def_property_readonly("schedule",
+                                 [](const Evaluation& e) { return Schedule{e.schedule}; })
+          .def_property_readonly(
+              "objective",
+              [](const Evaluation& e) {
+                const Objective o = e.objective();
+                return std::pair{o.infeasible, o.total_quench};
+              },
+              "(infeasible, total quench time): compared lexicographically")
+          .def("__repr__",
+               [](const Evaluation& e) { return "Evaluation(" + metrics_repr(e.metrics) + ")"; });
+  add_value_semantics<Evaluation>(
+      evaluation, [](const Evaluation& e) { return py::make_tuple(e.schedule, e.legs, e.metrics); },
+      [](const py::tuple& t) {
+        return Evaluation{t[0].cast<std::vector<Task>>(), t[1].cast<std::vector<Leg>>(),
+                          t[2].cast<Metrics>()};
+      });
 }
 
 }  // namespace

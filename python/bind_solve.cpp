@@ -169,80 +169,150 @@ Result solve(const py::object& scenario_given, const py::object& solver_given, s
 }
 
 void bind_report(py::module_& m) {
-  py::class_<GenerationRecord>(m, "GenerationRecord", "One generation of a population solver")
-      .def_readonly("generation", &GenerationRecord::generation)
-      .def_readonly("best_J", &GenerationRecord::best_J)
-      .def_readonly("mean_J", &GenerationRecord::mean_J)
-      .def_readonly("feasible", &GenerationRecord::feasible)
-      .def_readonly("population", &GenerationRecord::population)
-      .def("__repr__", [](const GenerationRecord& g) {
-        return "GenerationRecord(generation=" + std::to_string(g.generation) +
-               ", best_J=" + short_number(g.best_J) + ", mean_J=" + short_number(g.mean_J) + ")";
+  auto record =
+      py::class_<GenerationRecord>(m, "GenerationRecord", "One generation of a population solver")
+          .def_readonly("generation", &GenerationRecord::generation)
+          .def_readonly("best_J", &GenerationRecord::best_J)
+          .def_readonly("mean_J", &GenerationRecord::mean_J)
+          .def_readonly("feasible", &GenerationRecord::feasible)
+          .def_readonly("population", &GenerationRecord::population)
+          .def("__repr__", [](const GenerationRecord& g) {
+            return "GenerationRecord(generation=" + std::to_string(g.generation) +
+                   ", best_J=" + short_number(g.best_J) + ", mean_J=" + short_number(g.mean_J) +
+                   ")";
+          });
+  add_value_semantics<GenerationRecord>(
+      record,
+      [](const GenerationRecord& g) {
+        return py::make_tuple(g.generation, g.best_J, g.mean_J, g.feasible, g.population);
+      },
+      [](const py::tuple& t) {
+        return GenerationRecord{t[0].cast<int>(), t[1].cast<double>(), t[2].cast<double>(),
+                                t[3].cast<int>(), t[4].cast<int>()};
       });
-  py::class_<SolveReport>(m, "SolveReport", "What the solver reports beside the plan")
-      .def_readonly("stopped_by_time_limit", &SolveReport::stopped_by_time_limit)
-      .def_readonly("stopped_by_evaluation_limit", &SolveReport::stopped_by_evaluation_limit)
-      .def_readonly("interrupted", &SolveReport::interrupted, "Ctrl-C cut the run (best so far)")
-      .def_readonly("proven_optimal", &SolveReport::proven_optimal)
-      .def_readonly("iterations", &SolveReport::iterations)
-      .def_readonly("evaluations", &SolveReport::evaluations)
-      .def_readonly("initial_population", &SolveReport::initial_population)
-      .def_readonly("final_population", &SolveReport::final_population)
-      .def_property_readonly("extra", [](const SolveReport& r) { return from_json(r.extra); })
-      .def("to_dict", [](const SolveReport& r) { return from_json(io::report_to_json(r)); })
-      .def("__repr__", [](const SolveReport& r) {
-        return "SolveReport(" + io::report_to_json(r).dump() + ")";
+  auto report =
+      py::class_<SolveReport>(m, "SolveReport", "What the solver reports beside the plan")
+          .def_readonly("stopped_by_time_limit", &SolveReport::stopped_by_time_limit)
+          .def_readonly("stopped_by_evaluation_limit", &SolveReport::stopped_by_evaluation_limit)
+          .def_readonly("interrupted", &SolveReport::interrupted,
+                        "Ctrl-C cut the run (best so far)")
+          .def_readonly("proven_optimal", &SolveReport::proven_optimal)
+          .def_readonly("iterations", &SolveReport::iterations)
+          .def_readonly("evaluations", &SolveReport::evaluations)
+          .def_readonly("initial_population", &SolveReport::initial_population)
+          .def_readonly("final_population", &SolveReport::final_population)
+          .def_property_readonly("extra", [](const SolveReport& r) { return from_json(r.extra); })
+          .def("to_dict", [](const SolveReport& r) { return from_json(io::report_to_json(r)); })
+          .def("__repr__", [](const SolveReport& r) {
+            return "SolveReport(" + io::report_to_json(r).dump() + ")";
+          });
+  add_value_semantics<SolveReport>(
+      report,
+      [](const SolveReport& r) {
+        return py::make_tuple(r.stopped_by_time_limit, r.proven_optimal, r.iterations,
+                              r.evaluations, r.initial_population, r.final_population,
+                              r.extra.dump(), r.stopped_by_evaluation_limit, r.interrupted);
+      },
+      [](const py::tuple& t) {
+        SolveReport r;
+        r.stopped_by_time_limit = t[0].cast<bool>();
+        r.proven_optimal = t[1].cast<std::optional<bool>>();
+        r.iterations = t[2].cast<std::optional<std::int64_t>>();
+        r.evaluations = t[3].cast<std::optional<std::int64_t>>();
+        r.initial_population = t[4].cast<std::optional<GenerationRecord>>();
+        r.final_population = t[5].cast<std::optional<GenerationRecord>>();
+        r.extra = nlohmann::json::parse(t[6].cast<std::string>());
+        r.stopped_by_evaluation_limit = t[7].cast<bool>();
+        r.interrupted = t[8].cast<bool>();
+        return r;
       });
 }
 
 void bind_certificate(py::module_& m) {
-  py::class_<PlanCertificate>(m, "PlanCertificate",
-                              "A plan's lower bounds and its gap to them (docs/bound.md)")
-      .def_readonly("unserved_at_least", &PlanCertificate::unserved_at_least)
-      .def_readonly("quench_time_s_at_least", &PlanCertificate::quench_time_s_at_least)
-      .def_readonly("gap", &PlanCertificate::gap)
-      .def_readonly("method", &PlanCertificate::method)
-      .def("__repr__", [](const PlanCertificate& c) {
-        return "PlanCertificate(unserved_at_least=" + std::to_string(c.unserved_at_least) +
-               ", quench_time_s_at_least=" + short_number(c.quench_time_s_at_least) +
-               ", gap=" + short_number(c.gap) + ", method=" + show_json(c.method) + ")";
+  auto certificate =
+      py::class_<PlanCertificate>(m, "PlanCertificate",
+                                  "A plan's lower bounds and its gap to them (docs/bound.md)")
+          .def_readonly("unserved_at_least", &PlanCertificate::unserved_at_least)
+          .def_readonly("quench_time_s_at_least", &PlanCertificate::quench_time_s_at_least)
+          .def_readonly("gap", &PlanCertificate::gap)
+          .def_readonly("method", &PlanCertificate::method)
+          .def("__repr__", [](const PlanCertificate& c) {
+            return "PlanCertificate(unserved_at_least=" + std::to_string(c.unserved_at_least) +
+                   ", quench_time_s_at_least=" + short_number(c.quench_time_s_at_least) +
+                   ", gap=" + short_number(c.gap) + ", method=" + show_json(c.method) + ")";
+          });
+  add_value_semantics<PlanCertificate>(
+      certificate,
+      [](const PlanCertificate& c) {
+        return py::make_tuple(c.unserved_at_least, c.quench_time_s_at_least, c.gap, c.method);
+      },
+      [](const py::tuple& t) {
+        return PlanCertificate{t[0].cast<int>(), t[1].cast<double>(), t[2].cast<double>(),
+                               t[3].cast<std::string>()};
       });
 }
 
 void bind_result(py::module_& m) {
-  py::class_<Result>(m, "Result", "A solve: the routes, their evaluation and the solver's report")
-      .def_readonly("solver", &Result::solver)
-      .def_readonly("seed", &Result::seed)
-      .def_readonly("runtime_s", &Result::runtime_s, "the solver's wall-clock time, s")
-      .def_readonly("routes", &Result::routes, "one list of fire indices per UAV")
-      .def_readonly("evaluation", &Result::evaluation)
-      .def_property_readonly("metrics", [](const Result& r) { return r.evaluation.metrics; })
-      .def_property_readonly("schedule",
-                             [](const Result& r) { return Schedule{r.evaluation.schedule}; })
-      .def_readonly("history", &Result::history, "population solvers: one record per generation")
-      .def_readonly("report", &Result::report)
-      .def_readonly("scenario", &Result::scenario)
-      .def_readonly("certificate", &Result::certificate,
-                    "lower bounds no plan beats, and this plan's gap to them (docs/bound.md)")
-      .def_property_readonly(
-          "bound", [](const Result& r) { return r.certificate.quench_time_s_at_least; },
-          "no plan serving as many fires quenches in less, s (certificate.quench_time_s_at_least)")
-      .def_property_readonly(
-          "gap", [](const Result& r) { return r.certificate.gap; },
-          "(plan quench − bound) / plan quench: 0 is proven optimal (certificate.gap)")
-      .def_property_readonly(
-          "timing", [](const Result& r) { return from_json(solution_json(r)["timing"]); },
-          "setup_s, solve_s, time_limit_s as the solution file has them")
-      .def(
-          "to_dict", [](const Result& r) { return from_json(solution_json(r)); },
-          "The solution file's document (docs/formats.md#solution)")
-      .def(
-          "save",
-          [](const Result& r, const std::string& path) {
-            io::write_file_atomic(path, solution_json(r).dump(2) + "\n");
-          },
-          py::arg("path"), "Write the solution file `garst solve -o` writes")
-      .def("__repr__", &result_repr);
+  auto result =
+      py::class_<Result>(m, "Result",
+                         "A solve: the routes, their evaluation and the solver's report")
+          .def_readonly("solver", &Result::solver)
+          .def_readonly("seed", &Result::seed)
+          .def_readonly("runtime_s", &Result::runtime_s, "the solver's wall-clock time, s")
+          .def_readonly("routes", &Result::routes, "one list of fire indices per UAV")
+          .def_readonly("evaluation", &Result::evaluation)
+          .def_property_readonly("metrics", [](const Result& r) { return r.evaluation.metrics; })
+          .def_property_readonly("schedule",
+                                 [](const Result& r) { return Schedule{r.evaluation.schedule}; })
+          .def_readonly("history", &Result::history,
+                        "population solvers: one record per generation")
+          .def_readonly("report", &Result::report)
+          .def_readonly("scenario", &Result::scenario)
+          .def_readonly("certificate", &Result::certificate,
+                        "lower bounds no plan beats, and this plan's gap to them (docs/bound.md)")
+          .def_property_readonly(
+              "bound", [](const Result& r) { return r.certificate.quench_time_s_at_least; },
+              "no plan serving as many fires quenches in less, s "
+              "(certificate.quench_time_s_at_least)")
+          .def_property_readonly(
+              "gap", [](const Result& r) { return r.certificate.gap; },
+              "(plan quench − bound) / plan quench: 0 is proven optimal (certificate.gap)")
+          .def_property_readonly(
+              "timing", [](const Result& r) { return from_json(solution_json(r)["timing"]); },
+              "setup_s, solve_s, time_limit_s as the solution file has them")
+          .def(
+              "to_dict", [](const Result& r) { return from_json(solution_json(r)); },
+              "The solution file's document (docs/formats.md#solution)")
+          .def(
+              "save",
+              [](const Result& r, const std::string& path) {
+                io::write_file_atomic(path, solution_json(r).dump(2) + "\n");
+              },
+              py::arg("path"), "Write the solution file `garst solve -o` writes")
+          .def("__repr__", &result_repr);
+  add_value_semantics<Result>(
+      result,
+      [](const Result& r) {
+        return py::make_tuple(r.solver, r.seed, r.runtime_s, r.routes, r.evaluation, r.history,
+                              r.report, r.certificate, r.setup_s, r.time_limit_s,
+                              r.time_limit_default, r.scenario);
+      },
+      [](const py::tuple& t) {
+        Result r;
+        r.solver = t[0].cast<std::string>();
+        r.seed = t[1].cast<std::uint64_t>();
+        r.runtime_s = t[2].cast<double>();
+        r.routes = t[3].cast<Routes>();
+        r.evaluation = t[4].cast<Evaluation>();
+        r.history = t[5].cast<std::vector<GenerationRecord>>();
+        r.report = t[6].cast<SolveReport>();
+        r.certificate = t[7].cast<PlanCertificate>();
+        r.setup_s = t[8].cast<double>();
+        r.time_limit_s = t[9].cast<std::optional<double>>();
+        r.time_limit_default = t[10].cast<bool>();
+        r.scenario = t[11];
+        return r;
+      });
 }
 
 void bind_catalogue(py::module_& m) {

@@ -59,6 +59,21 @@ EvaluationOptions evaluation_options(const std::string& policy, double kappa);
 // (str or os.PathLike) to a scenario file (JSON or GeoJSON, as garst.load reads it).
 py::object as_scenario(const py::handle& value);
 
+// pickle (so copy.deepcopy, multiprocessing, joblib) and == for the bound value type T of `cls`,
+// through its state: a tuple of Python values (other such types among them) from which
+// `from_state` builds an equal T. Two values are equal when their states are; like a list, such
+// a value is not hashable.
+template <class T, class Class, class State, class FromState>
+void add_value_semantics(Class& cls, State state, FromState from_state) {
+  cls.def(py::pickle([state](const T& v) { return state(v); },
+                     [from_state](const py::tuple& t) { return from_state(t); }));
+  cls.def("__eq__", [state](const T& a, const py::object& b) -> py::object {
+    if (!py::isinstance<T>(b)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+    return py::bool_(state(a).equal(state(b.template cast<const T&>())));
+  });
+  cls.attr("__hash__") = py::none();
+}
+
 // A solver's own options from a dict (None: none), as `--option NAME=VALUE` gives them.
 OptionMap option_map(py::handle options);
 

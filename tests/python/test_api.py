@@ -200,3 +200,35 @@ def test_solve_takes_a_python_solver():
 
 def twice(scenario, seed):
     return [[0, 0]] + [[] for _ in range(scenario.num_uavs - 1)]
+
+
+def _solve_in_a_worker(scenario):
+    return garst.solve(scenario, solver="memetic", seed=2, evaluation_limit=300)
+
+
+def test_results_pickle_copy_and_compare():
+    """Result, Evaluation, Metrics, SolveReport and the certificate pickle and deepcopy to equal
+    values, so that multiprocessing hands results back; == tells different plans apart."""
+    import copy
+    import multiprocessing
+    import pickle
+
+    s = garst.generate(fires=9, uavs=3, seed=4)
+    r = _solve_in_a_worker(s)
+    for twin in (pickle.loads(pickle.dumps(r)), copy.deepcopy(r)):
+        assert twin == r and twin is not r
+        assert twin.to_dict() == r.to_dict()  # the solution file, bit for bit
+        assert twin.evaluation == r.evaluation and twin.metrics == r.metrics
+        assert twin.report == r.report and twin.certificate == r.certificate
+        assert [leg.depart_s for leg in twin.evaluation.legs] == \
+            [leg.depart_s for leg in r.evaluation.legs]
+    other = garst.solve(s, solver="greedy")
+    assert other != r and other.evaluation != r.evaluation
+    assert garst.evaluate(s, r.routes) == r.evaluation  # the same routes score the same
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        back = pool.map(_solve_in_a_worker, [s, s])
+    # The same plan from the workers; only the clock's readings (runtime_s) differ.
+    assert [b.routes for b in back] == [r.routes, r.routes]
+    assert all(b.evaluation == r.evaluation and b.report == r.report for b in back)
+    with pytest.raises(TypeError):
+        hash(r.metrics)
