@@ -26,7 +26,48 @@ except ImportError as _missing:
         "with --system-site-packages to use that one (docs/python.md#install), or "
         "`pip install numpy`") from _missing
 
-from ._garst import (  # noqa: F401  (re-exported)
+from . import _garst
+
+
+def _one_line_type_error(message: str) -> Optional[str]:
+    """pybind11's answer to arguments of the wrong type lists every signature on many lines; the
+    same on one line, as garst's other errors are (docs/python.md#errors). None for any other
+    TypeError."""
+    lines = message.splitlines()
+    if not lines or not lines[0].endswith("(): incompatible function arguments. The following "
+                                          "argument types are supported:"):
+        return None
+    name = lines[0].split("(")[0]
+    signatures = [line.split(". ", 1)[1].rsplit(" -> ", 1)[0] for line in lines[1:]
+                  if line.startswith("    ") and ". (" in line]
+    invoked = next((line[len("Invoked with: "):] for line in lines
+                    if line.startswith("Invoked with: ")), "?")
+    return (f"{name}(): incompatible function arguments: invoked with {invoked}; it takes "
+            + " or ".join(f"{name}{signature}" for signature in signatures))
+
+
+def _with_one_line_type_errors(function):
+    import functools
+
+    @functools.wraps(function)
+    def call(*args, **kwargs):
+        try:
+            return function(*args, **kwargs)
+        except TypeError as error:
+            line = _one_line_type_error(str(error))
+            if line is None:
+                raise
+            raise TypeError(line) from None
+
+    return call
+
+
+# Every function of the compiled module, before the names below are bound to them.
+for _name in dir(_garst):
+    if type(getattr(_garst, _name)).__name__ == "builtin_function_or_method":
+        setattr(_garst, _name, _with_one_line_type_errors(getattr(_garst, _name)))
+
+from ._garst import (  # noqa: F401,E402  (re-exported)
     Calibration,
     CalibrationPoint,
     ClairvoyantRow,

@@ -26,10 +26,12 @@ Routes parse_routes(const json& doc, const std::string& file, const Scenario& sc
     Route route;
     for (std::size_t k = 0; k < r.size(); ++k) {
       const json& f = r[k];
+      // A number with a fraction or an exponent (1.0, 1e0) is not an index, even when whole.
+      const std::string not_integer = f.is_number() && !f.is_number_integer() ? "an integer, " : "";
       if (!f.is_number_integer() || f.get<double>() < 0 || f.get<double>() >= scenario.num_fires())
-        throw InputError(file + ": " + where + "[" + std::to_string(k) +
-                         "] must be a fire index in [0, " + std::to_string(scenario.num_fires()) +
-                         ") (got " + show(f) + ")");
+        throw InputError(file + ": " + where + "[" + std::to_string(k) + "] must be " +
+                         not_integer + "a fire index in [0, " +
+                         std::to_string(scenario.num_fires()) + ") (got " + show(f) + ")");
       route.push_back(f.get<int>());
     }
     routes.push_back(std::move(route));

@@ -153,7 +153,7 @@ TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
       {"unknown.json", R"({"routes": [[0, 7], []]})",
        "error: unknown.json: routes[0][1] must be a fire index in [0, 3) (got 7)"},
       {"frac.json", R"({"routes": [[0.5], []]})",
-       "error: frac.json: routes[0][0] must be a fire index in [0, 3) (got 0.5)"},
+       "error: frac.json: routes[0][0] must be an integer, a fire index in [0, 3) (got 0.5)"},
       {"count.json", R"({"routes": [[0]]})",
        "error: count.json: routes must have one list per UAV (2), got 1"},
       {"missing.json", R"({"rutes": []})", "error: missing.json: routes is missing"},

@@ -133,7 +133,7 @@ TEST(HostileInputs, AbsurdSizes) {
   EXPECT_EQ(scenario_error(scenario_with(R"("radius": 5)", R"("radius": 1e13)")),
             "s.json: fires[2].radius must be at most 1e12 (got 10000000000000.0)");
   EXPECT_EQ(routes_error(R"({"routes": [[1e300], [], []]})"),
-            "s.json: routes[0][0] must be a fire index in [0, 3) (got 1e+300)");
+            "s.json: routes[0][0] must be an integer, a fire index in [0, 3) (got 1e+300)");
   EXPECT_EQ(routes_error(R"({"routes": [[18446744073709551615], [], []]})"),
             "s.json: routes[0][0] must be a fire index in [0, 3) (got 18446744073709551615)");
   EXPECT_EQ(history_error(R"({"history": [{"generation": 4294967296, "best_J": 1, "mean_J": 1}]})"),

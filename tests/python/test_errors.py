@@ -93,8 +93,11 @@ def test_bad_routes_shapes(data):
         garst.evaluate(s, [[0]])
     with pytest.raises(garst.InputError, match=r"routes\[0\]\[0\] must be a fire index in \[0, 15\)"):
         garst.evaluate(s, [[99]] + [[] for _ in range(s.num_uavs - 1)])
-    with pytest.raises(garst.InputError, match=r"routes\[0\]\[0\] must be a fire index"):
-        garst.evaluate(s, [[1.5]] + [[] for _ in range(s.num_uavs - 1)])
+    for entry in (1.5, 1.0, np.float64(2.0)):  # a float is no index, even a whole one
+        with pytest.raises(garst.InputError,
+                           match=r"^evaluate: routes\[0\]\[0\] must be an integer, a fire index"):
+            garst.evaluate(s, [[entry]] + [[] for _ in range(s.num_uavs - 1)])
+    assert garst.evaluate(s, [[np.int64(2)]] + [[] for _ in range(s.num_uavs - 1)]).metrics
 
 
 def test_unknown_solver_option(cli, tmp_path, data):
@@ -131,3 +134,23 @@ def test_other_bad_arguments(data):
         s.deadline(99, 0)
     with pytest.raises(TypeError):
         garst.Scenario(fires=[(1, 2, object())], uavs=GOOD_UAVS)
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda s: garst.solve(s, seed="x"), "solve"),
+    (lambda s: garst.evaluate(3, [[0]]), "evaluate"),
+    (lambda s: garst.simulate(s, threads="two"), "simulate"),
+])
+def test_arguments_of_the_wrong_type_are_one_line(call, name):
+    """pybind11's TypeError lists every signature on many lines; garst's is one line that says
+    what was given and what the function takes."""
+    s = garst.generate(fires=3, uavs=1)
+    with pytest.raises(TypeError) as caught:
+        call(s)
+    text = str(caught.value)
+    assert "\n" not in text
+    assert text.startswith(f"{name}(): incompatible function arguments: invoked with "), text
+    assert f"; it takes {name}(" in text
+    # Other TypeErrors are left as they are.
+    with pytest.raises(TypeError, match="^solver must be a registry name or a callable"):
+        garst.solve(s, solver=3)
