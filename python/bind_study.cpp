@@ -29,6 +29,15 @@ namespace garst::python {
 
 namespace {
 
+// What the Python solvers of the study now running raised, by the text it became in the study's
+// failure ("solver NAME raised KeyError: 'x'"), so that raise_failure can chain the study's
+// error to it (__cause__). Read and written with the GIL held; never destroyed, as a Python
+// object may not be released at exit without the GIL.
+std::vector<std::pair<std::string, py::object>>& raised_in_python() {
+  static auto* raised = new std::vector<std::pair<std::string, py::object>>;
+  return *raised;
+}
+
 // A Python callable, released with the GIL held whichever thread drops the last reference.
 using SharedCallable = std::shared_ptr<py::object>;
 SharedCallable share(py::object f) {
@@ -57,8 +66,16 @@ class PythonSolver final : public Solver {
       const py::object routes = (*function_)(scenario, seed);
       out.routes = routes_from_python(routes, scenario, "solver " + name_);
     } catch (py::error_already_set& e) {
-      // Python's error as text, so that it crosses the study's threads without the GIL.
-      throw std::runtime_error("solver " + name_ + " raised " + e.what());
+      // Python's error as text, so that it crosses the study's threads without the GIL; the
+      // exception itself is kept for raise_failure, which chains to it (its traceback there).
+      const std::string what = e.what();
+      const std::string text = "solver " + name_ + " raised " + what.substr(0, what.find('\n'));
+      if (raised_in_python().size() < 64) {
+        const py::object& error = e.value();
+        if (e.trace()) PyException_SetTraceback(error.ptr(), e.trace().ptr());
+        raised_in_python().emplace_back(text, error);
+      }
+      throw std::runtime_error(text);
     }
     return out;
   }
@@ -91,7 +108,20 @@ void choose_solver(SolverChoice& choice, const py::object& solver, const py::obj
   choice.python.emplace(choice.name, solver);
 }
 
-void raise_failure(const StudyFailure& f) { throw_error(f.kind, f.message); }
+void forget_python_errors() { raised_in_python().clear(); }
+
+void raise_failure(const StudyFailure& f) {
+  py::object cause;
+  for (const auto& [text, error] : raised_in_python())
+    if (f.message.find(text) != std::string::npos) cause = error;
+  forget_python_errors();
+  if (!cause || f.kind != ErrorKind::internal) throw_error(f.kind, f.message);
+  // RuntimeError(message) from the Python solver's own exception, as `raise ... from e` does.
+  const py::object error = py::module_::import("builtins").attr("RuntimeError")(f.message);
+  PyException_SetCause(error.ptr(), cause.release().ptr());  // steals the reference
+  PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
+  throw py::error_already_set();
+}
 
 void check_generator(const GeneratorOptions& g) {
   checked_integer("uavs", g.uavs, options::kUavs);

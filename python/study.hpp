@@ -44,8 +44,10 @@ void check_generator(const GeneratorOptions& g);
 SolveOptions study_solve_options(std::optional<double> time_limit, std::int64_t evaluation_limit,
                                  const std::string& policy, double kappa);
 
-// A failed study as Python's exception: InputError when a run's input was bad.
+// A failed study as Python's exception, of the failure's kind (garst/util/error.hpp); a Python
+// solver's exception is the RuntimeError's __cause__. forget_python_errors() drops those kept.
 [[noreturn]] void raise_failure(const StudyFailure& f);
+void forget_python_errors();
 
 // The study `run()` with the GIL released, stopped by Ctrl-C through `interrupt` (the study's
 // SolveOptions::interrupt), which raises KeyboardInterrupt; a failed run raises (raise_failure).
@@ -53,10 +55,12 @@ template <class Study>
 auto run_study(const std::atomic<bool>*& interrupt, const Study& run) {
   std::atomic<bool> stop{false};
   interrupt = &stop;
+  forget_python_errors();
   decltype(run()) result;
   run_interruptible([&] { result = run(); }, stop);
   interrupt = nullptr;
   if (result.failure) raise_failure(*result.failure);
+  forget_python_errors();
   return result;
 }
 

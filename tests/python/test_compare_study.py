@@ -139,8 +139,13 @@ def test_python_solver_error_raises():
     def broken(scenario, seed):
         raise ZeroDivisionError("no plan")
 
-    with pytest.raises(RuntimeError, match="solver broken raised ZeroDivisionError: no plan"):
+    with pytest.raises(RuntimeError, match="solver broken raised ZeroDivisionError: no plan") as caught:
         garst.compare_study(solvers=[broken], **STUDY)
+    # The solver's own exception is the cause, with its traceback (raise ... from e).
+    cause = caught.value.__cause__
+    assert isinstance(cause, ZeroDivisionError) and str(cause) == "no plan"
+    assert cause.__traceback__ is not None
+    assert "\n" not in str(caught.value)
 
 
 def test_python_solvers_invalid_routes_raise():

@@ -97,8 +97,13 @@ def test_python_solver_error_raises():
     def broken(scenario, seed):
         raise ZeroDivisionError("no plan")
 
-    with pytest.raises(RuntimeError, match="solver broken raised ZeroDivisionError: no plan"):
+    with pytest.raises(RuntimeError, match="solver broken raised ZeroDivisionError: no plan") as caught:
         garst.montecarlo(solver=broken, **STUDY)
+    assert isinstance(caught.value.__cause__, ZeroDivisionError)  # raise ... from e
+    # The next study's failure chains to its own cause, nothing left over from this one.
+    with pytest.raises(RuntimeError) as again:
+        garst.montecarlo(solver=lambda s, seed: garst.solve(s, solver="x"), **STUDY)
+    assert isinstance(again.value.__cause__, garst.InputError)
 
 
 def test_name_taken_by_a_built_in():
