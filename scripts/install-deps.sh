@@ -15,7 +15,7 @@ packages=(
   libopenmpi-dev openmpi-bin  # docs/cluster.md: studies over MPI processes (optional at build)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
   clang-format-14 clang-tidy-14  # scripts/lint.sh: version 14, as .clang-format is tuned for it
-  pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib  # the Python module and its tests (docs/python.md)
+  pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib python3-pandas  # the Python module and its tests (docs/python.md)
   python3-setuptools python3-wheel python3-pip python3-venv python3-build  # pip install . (docs/python.md#install)
 )
 

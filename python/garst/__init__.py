@@ -124,6 +124,19 @@ __all__ = [
 ]
 
 
+def _schedule_to_dataframe(schedule: Schedule):
+    """The schedule as a pandas DataFrame, one row per task (the columns of to_numpy())."""
+    try:
+        import pandas
+    except ImportError as missing:
+        raise ImportError("Schedule.to_dataframe needs pandas: on Debian `apt-get install "
+                          "python3-pandas`, or `pip install pandas`") from missing
+    return pandas.DataFrame(schedule.to_numpy())
+
+
+Schedule.to_dataframe = _schedule_to_dataframe
+
+
 def save(scenario: Scenario, path: str) -> None:
     """Write `scenario` as a scenario JSON file (whole or not at all)."""
     scenario.save(path)

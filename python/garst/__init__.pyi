@@ -102,6 +102,8 @@ class Schedule:
     def __iter__(self) -> Iterator[Task]: ...
     def to_numpy(self) -> np.ndarray:
         """Structured array: uav, fire, start_s, start_area_m2, quench_s, end_s, feasible."""
+    def to_dataframe(self) -> Any:
+        """A pandas DataFrame with the columns of to_numpy() (needs pandas)."""
 
 class Leg:
     """One flight: from a fire (None: the UAV's start) to a fire, as the evaluator scheduled it."""

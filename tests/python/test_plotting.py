@@ -81,3 +81,14 @@ def test_gantt_draws_a_bar_per_served_task_and_a_line_per_flight(solved):
     with pytest.raises(TypeError, match="scenario"):
         plotting.gantt(r.routes)
     plt.close("all")
+
+
+def test_schedule_as_a_dataframe(solved, monkeypatch):
+    pandas = pytest.importorskip("pandas")
+    s, r = solved
+    table = r.schedule.to_dataframe()
+    assert isinstance(table, pandas.DataFrame) and len(table) == len(r.schedule)
+    assert table["start_s"].tolist() == [t.start_s for t in r.schedule]
+    monkeypatch.setitem(__import__("sys").modules, "pandas", None)  # as if it were missing
+    with pytest.raises(ImportError, match="to_dataframe needs pandas"):
+        r.schedule.to_dataframe()
