@@ -88,7 +88,7 @@ CompareStudy compare_study(const SolverList& solvers,
                            std::optional<double> time_limit, std::int64_t evaluation_limit,
                            int threads, const std::string& policy, double kappa,
                            const py::object& options, const Dynamic& dynamic,
-                           const std::optional<std::string>& online, bool progress) {
+                           const std::optional<std::string>& online, const py::object& progress) {
   CompareOptions o;
   o.generator.fires = fires;
   o.generator.uavs = uavs;
@@ -106,7 +106,7 @@ CompareStudy compare_study(const SolverList& solvers,
   std::list<SolverChoice> choices;
   o.solvers = choose_solvers(choices, solvers);
   o.solver_options = options_by_solver(options, o.solvers);
-  if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  o.progress = progress_lines(progress);
   return {run_study(o.solve.interrupt, [&] { return run_comparison(o); })};
 }
 
@@ -126,7 +126,7 @@ void check_calibration(const CalibrationOptions& o) {
 Calibration calibrate(double from, double to, double step, const std::vector<std::uint64_t>& seeds,
                       const std::vector<int>& fires, int uavs, int runs, const py::object& solver,
                       const py::object& name, int threads, const std::string& policy, double kappa,
-                      bool progress) {
+                      const py::object& progress) {
   CalibrationOptions o;
   o.seeds = seeds;
   o.study.fires = fires;
@@ -141,9 +141,9 @@ Calibration calibrate(double from, double to, double step, const std::vector<std
   SolverChoice choice;
   choose_solver(choice, solver, name);
   o.study.solver = choice.name;
-  if (progress)
-    o.progress = [](int done, int total) {
-      std::cerr << "calibrate: " << done << "/" << total << " runs done\n";
+  if (auto line = progress_lines(progress))
+    o.progress = [line](int done, int total) {
+      line("calibrate: " + std::to_string(done) + "/" + std::to_string(total) + " runs done");
     };
   return {run_study(o.study.solve.interrupt, [&] { return calibrate_spread_rate(o); })};
 }

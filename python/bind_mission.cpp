@@ -59,7 +59,7 @@ struct Plan {
 mission::SimulateOptions plan_options(const std::string& solver, const py::object& options,
                                       std::optional<double> replan_time_limit,
                                       std::optional<std::int64_t> replan_evaluations, int threads,
-                                      double kappa, bool progress) {
+                                      double kappa, const py::object& progress) {
   mission::SimulateOptions o;
   o.solver = solver;
   o.solver_options = option_map(options);
@@ -72,7 +72,7 @@ mission::SimulateOptions plan_options(const std::string& solver, const py::objec
         checked_integer("replan_evaluations", *replan_evaluations, options::kReplanEvaluations);
   o.plan.threads = checked_integer("threads", threads, options::kThreads);
   o.plan.evaluation.kappa = checked_number("kappa", kappa, options::kKappa);
-  if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  o.progress = progress_lines(progress);
   return o;
 }
 
@@ -81,7 +81,7 @@ Mission simulate(const py::object& scenario_object, const std::string& replan,
                  std::optional<double> replan_time_limit,
                  std::optional<std::int64_t> replan_evaluations, int threads, double kappa,
                  const py::object& options, bool clairvoyant, std::optional<double> state_at,
-                 bool progress) {
+                 const py::object& progress) {
   const Scenario& scenario = scenario_object.cast<const Scenario&>();
   mission::SimulateOptions o = plan_options(solver, options, replan_time_limit, replan_evaluations,
                                             threads, kappa, progress);
@@ -110,7 +110,7 @@ State state_from_python(const py::handle& state) {
 
 Plan replan(const py::handle& state_or_path, const std::string& solver, std::uint64_t seed,
             std::optional<double> replan_time_limit, std::optional<std::int64_t> replan_evaluations,
-            int threads, double kappa, const py::object& options, bool progress) {
+            int threads, double kappa, const py::object& options, const py::object& progress) {
   const State state = state_from_python(state_or_path);
   mission::SimulateOptions o = plan_options(solver, options, replan_time_limit, replan_evaluations,
                                             threads, kappa, progress);

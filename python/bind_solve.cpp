@@ -114,7 +114,7 @@ Result solve_in_python(const py::object& scenario_object, const py::object& func
 Result solve(const py::object& scenario_given, const py::object& solver_given, std::uint64_t seed,
              std::optional<double> time_limit, int threads, const py::object& options,
              const py::object& initial_routes, std::int64_t evaluation_limit,
-             const std::string& policy, double kappa, bool progress) {
+             const std::string& policy, double kappa, const py::object& progress) {
   const auto start = std::chrono::steady_clock::now();
   const py::object scenario_object = as_scenario(scenario_given);
   if (!py::isinstance<py::str>(solver_given)) {
@@ -137,7 +137,7 @@ Result solve(const py::object& scenario_given, const py::object& solver_given, s
     }
   if (!initial_routes.is_none())
     o.initial_routes = routes_from_python(initial_routes, scenario, "initial_routes");
-  if (progress) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  o.progress = progress_lines(progress);
   std::atomic<bool> stop{false};
   o.interrupt = &stop;
   // As `garst solve` does: the bound first, so that progress lines give the plan's gap, and the

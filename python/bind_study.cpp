@@ -176,7 +176,7 @@ MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const p
                       std::optional<double> time_limit, std::int64_t evaluation_limit, double width,
                       double height, const std::string& policy, double kappa,
                       const py::object& options, const Dynamic& dynamic,
-                      const std::optional<std::string>& online, bool progress) {
+                      const std::optional<std::string>& online, const py::object& progress) {
   MonteCarloOptions o;
   o.fires = fires;
   o.generator.uavs = uavs;
@@ -198,9 +198,9 @@ MonteCarlo montecarlo(const std::vector<int>& fires, int uavs, int runs, const p
   choose_solver(choice, solver, name);
   o.solver = choice.name;
   o.solver_options = option_map(options);
-  if (progress)
-    o.progress = [](int done, int total) {
-      std::cerr << "montecarlo: " << done << "/" << total << " runs done\n";
+  if (auto line = progress_lines(progress))
+    o.progress = [line](int done, int total) {
+      line("montecarlo: " + std::to_string(done) + "/" + std::to_string(total) + " runs done");
     };
   return {o.solver, seed, run_study(o.solve.interrupt, [&] { return run_montecarlo(o); })};
 }

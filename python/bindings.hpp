@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -73,6 +74,13 @@ void add_value_semantics(Class& cls, State state, FromState from_state) {
   });
   cls.attr("__hash__") = py::none();
 }
+
+// The progress lines of a solve, a mission or a study (docs/python.md#progress), as the argument
+// `progress` asks: False or None, none; True, each line written to Python's own sys.stderr (so it
+// shows in Jupyter, which does not show the process's stderr); a callable, called with each line.
+// Called from the worker thread: it takes the GIL for each line. An exception of the callable
+// is reported as unraisable and the work goes on.
+std::function<void(const std::string&)> progress_lines(const py::object& progress);
 
 // A solver's own options from a dict (None: none), as `--option NAME=VALUE` gives them.
 OptionMap option_map(py::handle options);

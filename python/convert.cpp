@@ -84,6 +84,29 @@ std::int64_t checked_integer(const char* name, std::int64_t value, std::int64_t 
   return value;
 }
 
+std::function<void(const std::string&)> progress_lines(const py::object& progress) {
+  if (progress.is_none() || (py::isinstance<py::bool_>(progress) && !progress.cast<bool>()))
+    return nullptr;
+  if (!py::isinstance<py::bool_>(progress) && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("progress must be True, False or a callable taking one line");
+  // Held by the callback, which a worker thread may drop last: released with the GIL.
+  std::shared_ptr<py::object> target(new py::object(progress), [](py::object* p) {
+    const py::gil_scoped_acquire gil;
+    delete p;
+  });
+  return [target](const std::string& line) {
+    const py::gil_scoped_acquire gil;
+    try {
+      if (py::isinstance<py::bool_>(*target))
+        py::module_::import("sys").attr("stderr").attr("write")(line + "\n");
+      else
+        (*target)(line);
+    } catch (py::error_already_set& e) {
+      e.discard_as_unraisable("garst progress");
+    }
+  };
+}
+
 EvaluationOptions evaluation_options(const std::string& policy, double kappa) {
   return {named_choice(kInfeasiblePolicies, policy, "policy"),
           checked_number("kappa", kappa, options::kKappa)};

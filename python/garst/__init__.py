@@ -294,7 +294,7 @@ def montecarlo(*, fires: Sequence[int] = (15, 20, 25), uavs: int = 5, runs: int 
                dynamic: bool = False, late_fires: Optional[int] = None,
                appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
                uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
-               online: Optional[str] = None, progress: bool = False) -> MonteCarlo:
+               online: Optional[str] = None, progress: Union[bool, Callable[[str], Any]] = False) -> MonteCarlo:
     """The paper's Monte-Carlo study, as `garst montecarlo` runs it (the same study code, seeds
     and parallel loop): the same arguments give the rows and runs of `garst montecarlo` with the
     same flags (--fires, --uavs, --runs, --solver, --seed, --threads, --spread-rate,
@@ -356,7 +356,7 @@ def compare_study(*, solvers=("garst", "greedy"), scenarios=None, instances: int
                   dynamic: bool = False, late_fires: Optional[int] = None,
                   appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
                   uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
-                  online: Optional[str] = None, progress: bool = False) -> CompareStudy:
+                  online: Optional[str] = None, progress: Union[bool, Callable[[str], Any]] = False) -> CompareStudy:
     """The study of `garst compare` (the same study code, seeds and gaps to the best known):
     the same arguments give the rows and runs of `garst compare` with the same flags
     (--solvers, --instances, --fires, --uavs, --seed, --spread-rate, --width, --height,
@@ -387,7 +387,7 @@ def calibrate(*, from_: float = 0.03, to: float = 0.15, step: float = 0.01,
               seeds: Sequence[int] = (1,), fires: Sequence[int] = (15, 20, 25), uavs: int = 5,
               runs: int = 100, solver: Union[str, PythonSolver] = "garst",
               name: Optional[str] = None, threads: int = 1, policy: str = "skip",
-              kappa: float = 1e6, progress: bool = False) -> Calibration:
+              kappa: float = 1e6, progress: Union[bool, Callable[[str], Any]] = False) -> Calibration:
     """The spread-rate sweep of `garst calibrate` (the same study code): the Monte-Carlo study
     for every φs of from_, from_ + step, ..., to, pooled over `seeds`, scored against the
     paper's Table II, with the same arguments as its flags (--from, --to, --step, --seeds,

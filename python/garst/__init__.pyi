@@ -201,7 +201,7 @@ def solve(scenario: Union[Scenario, Dict[str, Any], str, "os.PathLike[str]"], *,
           time_limit: Optional[float] = None, threads: int = 1,
           options: Optional[Mapping[str, Union[int, float, bool]]] = None,
           initial_routes: Optional[Routes] = None, evaluation_limit: int = 0,
-          policy: str = "skip", kappa: float = 1e6, progress: bool = False) -> Result: ...
+          policy: str = "skip", kappa: float = 1e6, progress: Union[bool, Callable[[str], Any]] = False) -> Result: ...
 def solvers() -> List[SolverInfo]: ...
 
 class Svg(str):
@@ -315,12 +315,12 @@ def simulate(scenario: Scenario, *, replan: str = "reoptimise", solver: str = "m
              replan_evaluations: Optional[int] = None, threads: int = 1, kappa: float = 1e6,
              options: Optional[Mapping[str, Union[int, float, bool]]] = None,
              clairvoyant: bool = True, state_at: Optional[float] = None,
-             progress: bool = False) -> Mission: ...
+             progress: Union[bool, Callable[[str], Any]] = False) -> Mission: ...
 def replan(state: Union[MissionState, str, "os.PathLike[str]", Mapping[str, Any]], *,
            solver: str = "memetic", seed: int = 1, replan_time_limit: Optional[float] = None,
            replan_evaluations: Optional[int] = None, threads: int = 1, kappa: float = 1e6,
            options: Optional[Mapping[str, Union[int, float, bool]]] = None,
-           progress: bool = False) -> Plan: ...
+           progress: Union[bool, Callable[[str], Any]] = False) -> Plan: ...
 
 # NASA FIRMS detections (docs/geo.md).
 LonLat = Union[Tuple[float, float], Sequence[float], str]
@@ -389,7 +389,7 @@ def montecarlo(*, fires: Sequence[int] = (15, 20, 25), uavs: int = 5, runs: int 
                dynamic: bool = False, late_fires: Optional[int] = None,
                appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
                uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
-               online: Optional[str] = None, progress: bool = False) -> MonteCarlo: ...
+               online: Optional[str] = None, progress: Union[bool, Callable[[str], Any]] = False) -> MonteCarlo: ...
 
 class CompareClairvoyantRow:
     successes: int
@@ -447,7 +447,7 @@ def compare_study(*, solvers: Union[str, Sequence[Union[str, PythonSolver]],
                   dynamic: bool = False, late_fires: Optional[int] = None,
                   appear_window: Optional[float] = None, spot_distance: Optional[float] = None,
                   uav_losses: Optional[int] = None, loss_window: Optional[float] = None,
-                  online: Optional[str] = None, progress: bool = False) -> CompareStudy: ...
+                  online: Optional[str] = None, progress: Union[bool, Callable[[str], Any]] = False) -> CompareStudy: ...
 
 class CalibrationPoint:
     spread_rate: float
@@ -465,4 +465,4 @@ def calibrate(*, from_: float = 0.03, to: float = 0.15, step: float = 0.01,
               seeds: Sequence[int] = (1,), fires: Sequence[int] = (15, 20, 25), uavs: int = 5,
               runs: int = 100, solver: Union[str, PythonSolver] = "garst",
               name: Optional[str] = None, threads: int = 1, policy: str = "skip",
-              kappa: float = 1e6, progress: bool = False) -> Calibration: ...
+              kappa: float = 1e6, progress: Union[bool, Callable[[str], Any]] = False) -> Calibration: ...

@@ -232,3 +232,28 @@ def test_results_pickle_copy_and_compare():
     assert all(b.evaluation == r.evaluation and b.report == r.report for b in back)
     with pytest.raises(TypeError):
         hash(r.metrics)
+
+
+def test_progress_goes_to_pythons_stderr_or_a_callable(capsys, monkeypatch):
+    """progress=True writes through Python's sys.stderr, which Jupyter shows (the process's
+    stderr it does not); a callable gets each line; one that raises does not stop the work."""
+    lines = []
+    m = garst.montecarlo(fires=[5], uavs=2, runs=3, solver="greedy", progress=lines.append)
+    assert lines and lines[-1] == "montecarlo: 3/3 runs done" and m.rows
+    d = garst.generate(fires=6, uavs=2, seed=2, late_fires=2, uav_losses=1)
+    garst.simulate(d, solver="greedy", progress=True)
+    err = capsys.readouterr().err
+    assert "t = " in err and "fire" in err, err
+
+    def broken(line):
+        raise ValueError("a bad progress bar")
+
+    import sys
+
+    unraisable = []
+    monkeypatch.setattr(sys, "unraisablehook", unraisable.append)
+    r = garst.simulate(d, solver="greedy", progress=broken)
+    assert r.metrics is not None  # the mission went on
+    assert unraisable and isinstance(unraisable[0].exc_value, ValueError)
+    with pytest.raises(TypeError, match="progress must be True, False or a callable"):
+        garst.solve(d, solver="greedy", progress="yes")
