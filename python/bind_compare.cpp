@@ -3,7 +3,6 @@
 // (io/study_io.hpp); Python solvers run in them beside the built-in ones as in montecarlo
 // (study.hpp, docs/python.md#comparisons-and-calibration).
 #include <algorithm>
-#include <iostream>
 #include <list>
 #include <map>
 #include <optional>

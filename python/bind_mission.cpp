@@ -3,7 +3,6 @@
 // those commands write written by the same writers (io::mission_to_json, state_to_json,
 // replan_to_json).
 #include <atomic>
-#include <iostream>
 #include <optional>
 #include <string>
 #include <utility>

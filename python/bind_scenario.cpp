@@ -253,6 +253,21 @@ void bind_scenario_class(py::module_& m) {
           },
           py::arg("fire"), py::arg("t"), "A free fire's area at time t, m²")
       .def(
+          "area_under_mitigation",
+          [](const Scenario& s, int uav, int fire, double area, double elapsed) {
+            check_index(uav, s.num_uavs(), "uav");
+            check_index(fire, s.num_fires(), "fire");
+            if (!(std::isfinite(area) && area >= 0))
+              throw InputError("area must be a finite number >= 0 (got " + show_json(area) + ")");
+            if (!(std::isfinite(elapsed) && elapsed >= 0))
+              throw InputError("elapsed must be a finite number >= 0 (got " + show_json(elapsed) +
+                               ")");
+            return s.fire_model(fire).area_under_mitigation(area, s.quench_rate(uav), elapsed);
+          },
+          py::arg("uav"), py::arg("fire"), py::arg("area"), py::arg("elapsed"),
+          "The fire's area `elapsed` s after UAV `uav` began to quench it at `area` m² (0 once "
+          "it is out; docs/model.md)")
+      .def(
           "fire_outline",
           [](const Scenario& s, int fire, double area) {
             check_index(fire, s.num_fires(), "fire");

@@ -4,7 +4,6 @@
 // (solvers/runtime_solvers.hpp), scored by the same evaluator (docs/python.md). The pieces every
 // bound study shares (study.hpp: Python solvers, argument checks, the interruptible run) are
 // defined here too; compare and calibrate are bound in bind_compare.cpp.
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>

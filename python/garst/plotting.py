@@ -1,7 +1,8 @@
 """Pictures of a plan on matplotlib Axes, for a notebook (docs/python.md#plotting).
 
 Each function draws what the evaluator scheduled, its flights (``Evaluation.legs``) and its tasks
-(``Evaluation.schedule``), and recomputes neither; each takes ``ax=`` (a new figure's Axes when
+(``Evaluation.schedule``), and recomputes neither (``areas`` asks the scenario's fire model for
+the curves between them); each takes ``ax=`` (a new figure's Axes when
 None) and returns the Axes. ``plan`` is a ``Result``, an ``Evaluation`` or routes (scored by
 ``garst.evaluate``). matplotlib is imported when a function is called, so ``import garst`` does
 not need it.
@@ -72,4 +73,33 @@ def gantt(plan: Any, ax=None, scenario: Optional[Scenario] = None):
                 gid=f"flight uav {leg.uav} to fire {leg.to_fire}")
     ax.set_xlabel("time, s")
     ax.set_ylabel("UAV")
+    return ax
+
+
+def areas(scenario: Scenario, plan: Any, ax=None, samples: int = 60):
+    """Each fire's area over time: free growth from its report until its task starts, then the
+    area under mitigation until it is out (Scenario.area_at, Scenario.area_under_mitigation,
+    the one fire model); a fire left unserved grows to the plan's end."""
+    import numpy as np
+
+    ax = _axes(ax)
+    evaluation = _evaluation(plan, scenario)
+    served = {task.fire: task for task in evaluation.schedule if task.feasible}
+    end = max([task.end_s for task in served.values()], default=0.0) or 1.0
+    for fire, spec in enumerate(scenario.fires):
+        appears = spec.appears_s or 0.0
+        task = served.get(fire)
+        grow_until = task.start_s if task else end
+        times = np.linspace(appears, max(appears, grow_until), samples)
+        values = [scenario.area_at(fire, t) for t in times]
+        colour = _colour(task.uav) if task else "tab:red"
+        ax.plot(times, values, color=colour, linestyle="-" if task else "--",
+                gid=f"growth fire {fire}")
+        if task:
+            quench = np.linspace(task.start_s, task.end_s, samples)
+            ax.plot(quench, [scenario.area_under_mitigation(task.uav, fire, task.start_area_m2,
+                                                            t - task.start_s) for t in quench],
+                    color=colour, linewidth=2, gid=f"quench fire {fire}")
+    ax.set_xlabel("time, s")
+    ax.set_ylabel("area, m²")
     return ax

@@ -92,3 +92,25 @@ def test_schedule_as_a_dataframe(solved, monkeypatch):
     monkeypatch.setitem(__import__("sys").modules, "pandas", None)  # as if it were missing
     with pytest.raises(ImportError, match="to_dataframe needs pandas"):
         r.schedule.to_dataframe()
+
+
+def test_areas_follow_the_fire_physics(solved):
+    """Growth until the task starts, then mitigation until the fire is out: checked against the
+    circle's equation dA/dt = 2·sqrt(pi·A)·phi_s - phi_q, by finite differences of the drawn
+    curve, and against the schedule's start area."""
+    s, r = solved
+    ax = plotting.areas(s, r)
+    lines = {line.get_gid(): line for line in ax.get_lines()}
+    phi_s = s.mission_spread_rate
+    for task in (t for t in r.schedule if t.feasible):
+        grow = lines[f"growth fire {task.fire}"]
+        assert grow.get_ydata()[-1] == pytest.approx(task.start_area_m2, rel=1e-9)
+        quench = lines[f"quench fire {task.fire}"]
+        t, a = np.asarray(quench.get_xdata()), np.asarray(quench.get_ydata())
+        assert a[0] == pytest.approx(task.start_area_m2) and a[-1] == pytest.approx(0, abs=1e-6)
+        phi_q = s.uavs[task.uav].quench_rate or s.mission_quench_rate
+        k = len(t) // 3
+        slope = (a[k + 1] - a[k - 1]) / (t[k + 1] - t[k - 1])
+        expected = 2 * math.sqrt(math.pi * a[k]) * phi_s - phi_q
+        assert slope == pytest.approx(expected, rel=2e-2, abs=1e-3)
+    plt.close("all")
