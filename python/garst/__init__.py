@@ -34,15 +34,18 @@ def _one_line_type_error(message: str) -> Optional[str]:
     same on one line, as garst's other errors are (docs/python.md#errors). None for any other
     TypeError."""
     lines = message.splitlines()
-    if not lines or not lines[0].endswith("(): incompatible function arguments. The following "
-                                          "argument types are supported:"):
+    if not lines or not lines[0].endswith(("(): incompatible function arguments. The following "
+                                           "argument types are supported:",
+                                           "(): incompatible constructor arguments. The following "
+                                           "argument types are supported:")):
         return None
     name = lines[0].split("(")[0]
     signatures = [line.split(". ", 1)[1].rsplit(" -> ", 1)[0] for line in lines[1:]
                   if line.startswith("    ") and ". (" in line]
     invoked = next((line[len("Invoked with: "):] for line in lines
                     if line.startswith("Invoked with: ")), "?")
-    return (f"{name}(): incompatible function arguments: invoked with {invoked}; it takes "
+    kind = "constructor" if "constructor arguments" in lines[0] else "function"
+    return (f"{name}(): incompatible {kind} arguments: invoked with {invoked}; it takes "
             + " or ".join(f"{name}{signature}" for signature in signatures))
 
 
@@ -62,10 +65,17 @@ def _with_one_line_type_errors(function):
     return call
 
 
-# Every function of the compiled module, before the names below are bound to them.
+# Every function of the compiled module, before the names below are bound to them, and every
+# method of its classes (Scenario.deadline("a", 0) too).
 for _name in dir(_garst):
-    if type(getattr(_garst, _name)).__name__ == "builtin_function_or_method":
-        setattr(_garst, _name, _with_one_line_type_errors(getattr(_garst, _name)))
+    _member = getattr(_garst, _name)
+    if type(_member).__name__ == "builtin_function_or_method":
+        setattr(_garst, _name, _with_one_line_type_errors(_member))
+    elif isinstance(_member, type):
+        for _method_name, _method in list(vars(_member).items()):
+            if type(_method).__name__ == "instancemethod" and (
+                    not _method_name.startswith("__") or _method_name == "__init__"):
+                setattr(_member, _method_name, _with_one_line_type_errors(_method))
 
 from ._garst import (  # noqa: F401,E402  (re-exported)
     Calibration,

@@ -140,6 +140,8 @@ def test_other_bad_arguments(data):
     (lambda s: garst.solve(s, seed="x"), "solve"),
     (lambda s: garst.evaluate(3, [[0]]), "evaluate"),
     (lambda s: garst.simulate(s, threads="two"), "simulate"),
+    (lambda s: s.deadline("a", 0), "deadline"),
+    (lambda s: s.area_at(0, "soon"), "area_at"),
 ])
 def test_arguments_of_the_wrong_type_are_one_line(call, name):
     """pybind11's TypeError lists every signature on many lines; garst's is one line that says
