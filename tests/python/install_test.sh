@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The install of docs/python.md#install, as a user does it, with nothing fetched (--no-index):
 #   1. `pip install .` into a venv made by Debian's python with --system-site-packages (numpy from
-#      python3-numpy), then `import garst` from elsewhere and a solve, the example and the API
-#      tests with that garst;
+#      python3-numpy), then `import garst` from elsewhere and a solve, the example and every
+#      Python test (the notebook's too) with that garst;
 #   2. a wheel from `python3 -m build --no-isolation`, installed into a second venv;
 #   3. a user install (`pip install --user`, into a temporary PYTHONUSERBASE);
 #   4. in a venv without numpy, `import garst` fails with the message that names numpy.
@@ -42,11 +42,11 @@ echo "== pip install . into a venv"
 "$python" -m venv --system-site-packages venv
 pip_install venv/bin/python -m pip install "$source_dir"
 check_import venv/bin/python "$work/venv/"
-echo "== the example and the API tests, with the venv's garst (no PYTHONPATH)"
+echo "== the example and every Python test, with the venv's garst (no PYTHONPATH)"
 venv/bin/python "$source_dir/examples/compare_solvers.py" --instances 2 -o "$work/compare.png" >/dev/null
 test -s "$work/compare.png"
 GARST_CLI="$GARST_BUILD_DIR/garst" GARST_DATA="$source_dir/data" venv/bin/python -m pytest -q \
-  -p no:cacheprovider "$source_dir/tests/python/test_api.py" "$source_dir/tests/python/test_errors.py"
+  -p no:cacheprovider "$source_dir/tests/python"
 
 echo "== a wheel by python3 -m build, installed into another venv"
 (cd "$source_dir" && "$python" -m build --no-isolation --wheel --outdir "$work/dist" >"$work/build.log")
