@@ -35,22 +35,16 @@ struct Result {
   Evaluation evaluation;
   std::vector<GenerationRecord> history;
   SolveReport report;
-  PlanCertificate certificate;         // the plan's lower bound and gap (docs/bound.md)
-  double setup_s = 0;                  // before the solver started: the bound
-  std::optional<double> time_limit_s;  // as given, or the default one
-  bool time_limit_default = false;
-  py::object scenario;  // the Scenario solved, kept for to_dict() and save()
+  PlanCertificate certificate;  // the plan's lower bound and gap (docs/bound.md)
+  io::SolveTiming timing;       // setup_s: before the solver started (the bound)
+  py::object scenario;          // the Scenario solved, kept for to_dict() and save()
 };
 
 // The file `garst solve -o` writes (src/cli/cmd_solve.cpp), its timing section included.
 nlohmann::json solution_json(const Result& r) {
   const Scenario& s = r.scenario.cast<const Scenario&>();
-  nlohmann::json doc = io::solution_to_json({r.solver, r.seed, r.runtime_s, &s, &r.routes,
-                                             &r.history, &r.report, &r.evaluation, &r.certificate});
-  doc["timing"] = {{"setup_s", r.setup_s}, {"solve_s", r.runtime_s}};  // docs/formats.md#solution
-  if (r.time_limit_s) doc["timing"]["time_limit_s"] = *r.time_limit_s;
-  if (r.time_limit_default) doc["timing"]["time_limit_default"] = true;
-  return doc;
+  return io::solution_to_json({r.solver, r.seed, r.runtime_s, &s, &r.routes, &r.history, &r.report,
+                               &r.evaluation, &r.certificate, &r.timing});
 }
 
 std::string result_repr(const Result& r) {
@@ -76,6 +70,15 @@ SolveOptions solve_options(std::optional<double> time_limit, int threads,
   return o;
 }
 
+// The routes' evaluation and certificate, scored as `garst solve` scores them.
+void score(Result& r, const py::object& scenario_object, const PlanBound& bound,
+           const EvaluationOptions& evaluation) {
+  const Scenario& scenario = scenario_object.cast<const Scenario&>();
+  r.evaluation = evaluate(scenario, r.routes, evaluation);
+  r.certificate = certify(scenario, bound, r.evaluation.objective());
+  r.scenario = scenario_object;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -99,14 +102,12 @@ Result solve_in_python(const py::object& scenario_object, const py::object& func
   r.solver = name;
   r.seed = seed;
   const PlanBound bound = plan_lower_bound(scenario);
-  r.setup_s = seconds_since(start);
+  r.timing.setup_s = seconds_since(start);
   const auto t0 = std::chrono::steady_clock::now();
   const py::object routes = function(scenario_object, Rng(seed).child_seed());
   r.runtime_s = seconds_since(t0);
   r.routes = routes_from_python(routes, scenario, "solver " + name);
-  r.evaluation = evaluate(scenario, r.routes, evaluation);
-  r.certificate = certify(scenario, bound, r.evaluation.objective());
-  r.scenario = scenario_object;
+  score(r, scenario_object, bound, evaluation);
   return r;
 }
 
@@ -132,7 +133,7 @@ Result solve(const py::object& scenario_given, const py::object& solver_given, s
   if (!time_limit)
     if (const std::optional<double> budget = default_budget_s(*solver, scenario, o)) {
       o.time_limit_s = *budget;
-      r.time_limit_default = true;
+      r.timing.time_limit_default = true;
     }
   if (!initial_routes.is_none())
     o.initial_routes = routes_from_python(initial_routes, scenario, "initial_routes");
@@ -143,9 +144,9 @@ Result solve(const py::object& scenario_given, const py::object& solver_given, s
   // time limit covers the whole call.
   const PlanBound bound = plan_lower_bound(scenario);
   o.bound = &bound;
-  if (std::isfinite(o.time_limit_s)) r.time_limit_s = o.time_limit_s;
-  r.setup_s = seconds_since(start);
-  o.time_limit_s = std::max(0.0, o.time_limit_s - r.setup_s);
+  if (std::isfinite(o.time_limit_s)) r.timing.time_limit_s = o.time_limit_s;
+  r.timing.setup_s = seconds_since(start);
+  o.time_limit_s = std::max(0.0, o.time_limit_s - r.timing.setup_s);
 
   r.solver = solver->name();
   r.seed = seed;
@@ -161,9 +162,7 @@ Result solve(const py::object& scenario_given, const py::object& solver_given, s
   r.routes = std::move(solved.routes);
   r.history = std::move(solved.history);
   r.report = std::move(solved.report);
-  r.evaluation = evaluate(scenario, r.routes, o.evaluation);
-  r.certificate = certify(scenario, bound, r.evaluation.objective());
-  r.scenario = scenario_object;
+  score(r, scenario_object, bound, o.evaluation);
   return r;
 }
 
@@ -277,7 +276,8 @@ void bind_result(py::module_& m) {
               "gap", [](const Result& r) { return r.certificate.gap; },
               "(plan quench − bound) / plan quench: 0 is proven optimal (certificate.gap)")
           .def_property_readonly(
-              "timing", [](const Result& r) { return from_json(solution_json(r)["timing"]); },
+              "timing",
+              [](const Result& r) { return from_json(io::timing_to_json(r.timing, r.runtime_s)); },
               "setup_s, solve_s, time_limit_s as the solution file has them")
           .def(
               "to_dict", [](const Result& r) { return from_json(solution_json(r)); },
@@ -293,8 +293,8 @@ void bind_result(py::module_& m) {
       result,
       [](const Result& r) {
         return py::make_tuple(r.solver, r.seed, r.runtime_s, r.routes, r.evaluation, r.history,
-                              r.report, r.certificate, r.setup_s, r.time_limit_s,
-                              r.time_limit_default, r.scenario);
+                              r.report, r.certificate, r.timing.setup_s, r.timing.time_limit_s,
+                              r.timing.time_limit_default, r.scenario);
       },
       [](const py::tuple& t) {
         Result r;
@@ -306,9 +306,7 @@ void bind_result(py::module_& m) {
         r.history = t[5].cast<std::vector<GenerationRecord>>();
         r.report = t[6].cast<SolveReport>();
         r.certificate = t[7].cast<PlanCertificate>();
-        r.setup_s = t[8].cast<double>();
-        r.time_limit_s = t[9].cast<std::optional<double>>();
-        r.time_limit_default = t[10].cast<bool>();
+        r.timing = {t[8].cast<double>(), t[9].cast<std::optional<double>>(), t[10].cast<bool>()};
         r.scenario = t[11];
         return r;
       });

@@ -144,12 +144,11 @@ void add_solve(CLI::App& app) {
     // The certificate of docs/bound.md: valid under either policy (a late task only delays).
     const PlanCertificate certificate = certify(scenario, bound, evaluation.objective());
 
-    nlohmann::json doc =
+    io::SolveTiming timing{setup_s, std::nullopt, default_limit};
+    if (std::isfinite(time_limit_s)) timing.time_limit_s = time_limit_s;
+    const nlohmann::json doc =
         io::solution_to_json({solver->name(), args->seed, runtime, &scenario, &result.routes,
-                              &result.history, &result.report, &evaluation, &certificate});
-    doc["timing"] = {{"setup_s", setup_s}, {"solve_s", runtime}};  // docs/formats.md#solution
-    if (std::isfinite(time_limit_s)) doc["timing"]["time_limit_s"] = time_limit_s;
-    if (default_limit) doc["timing"]["time_limit_default"] = true;
+                              &result.history, &result.report, &evaluation, &certificate, &timing});
     std::vector<io::OutputFile> files{{output, doc.dump(2) + "\n"}};
     if (!args->svg.empty())
       files.push_back({args->svg, plot::route_map_svg(scenario, evaluation,

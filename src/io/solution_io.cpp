@@ -125,6 +125,13 @@ json certificate_to_json(const PlanCertificate& c) {
           {"method", c.method}};
 }
 
+json timing_to_json(const SolveTiming& t, double solve_s) {
+  json doc = {{"setup_s", t.setup_s}, {"solve_s", solve_s}};
+  if (t.time_limit_s) doc["time_limit_s"] = *t.time_limit_s;
+  if (t.time_limit_default) doc["time_limit_default"] = true;
+  return doc;
+}
+
 json solution_to_json(const SolutionRecord& r) {
   json doc = {{"solver", r.solver}, {"seed", seed_to_json(r.seed)}, {"runtime_s", r.runtime_s}};
   doc["routes"] = *r.routes;
@@ -141,6 +148,7 @@ json solution_to_json(const SolutionRecord& r) {
   if (r.history && !r.history->empty()) doc["history"] = history_to_json(*r.history);
   if (r.report) doc["info"] = report_to_json(*r.report);
   if (r.bound) doc["bound"] = certificate_to_json(*r.bound);
+  if (r.timing) doc["timing"] = timing_to_json(*r.timing, r.runtime_s);
   return doc;
 }
 

@@ -1,6 +1,7 @@
 // Solution files (docs/formats.md#solution). (Output files: garst/io/output.hpp.)
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -39,6 +40,15 @@ nlohmann::json report_to_json(const SolveReport& report);
 // {"unserved_at_least", "quench_time_s_at_least", "gap", "method"} (docs/bound.md).
 nlohmann::json certificate_to_json(const PlanCertificate& c);
 
+// The clock of a `garst solve` (docs/formats.md#solution, "timing"): from the command's start to
+// the solver's (reading, the tables, the lower bound), and the limit that bounds both.
+struct SolveTiming {
+  double setup_s = 0;
+  std::optional<double> time_limit_s;  // under a limit only
+  bool time_limit_default = false;     // the limit was the default budget
+};
+nlohmann::json timing_to_json(const SolveTiming& timing, double solve_s);
+
 struct SolutionRecord {
   std::string solver;
   std::uint64_t seed = 0;
@@ -49,6 +59,7 @@ struct SolutionRecord {
   const SolveReport* report = nullptr;                     // the solver's report, as "info"
   const Evaluation* evaluation = nullptr;
   const PlanCertificate* bound = nullptr;  // written as "bound" when set (docs/bound.md)
+  const SolveTiming* timing = nullptr;     // written as "timing" when set, solve_s = runtime_s
 };
 // Beside "routes" (fire indices per UAV), "uav_ids" (one per route) and "route_fire_ids" (the
 // routes with fire ids), so that the plan reads without the scenario; parse_routes ignores them.
