@@ -37,15 +37,6 @@ std::vector<std::pair<std::string, py::object>>& raised_in_python() {
   return *raised;
 }
 
-// A Python callable, released with the GIL held whichever thread drops the last reference.
-using SharedCallable = std::shared_ptr<py::object>;
-SharedCallable share(py::object f) {
-  return {new py::object(std::move(f)), [](py::object* p) {
-            const py::gil_scoped_acquire gil;
-            delete p;
-          }};
-}
-
 // A solver written in Python, f(scenario, seed) -> routes, as a Solver. Its routes are checked
 // like a solution file's (io::parse_routes) and scored by the study's evaluator. Each call takes
 // the GIL, so Python solvers run one at a time even when a study spreads runs over threads.

@@ -6,7 +6,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
@@ -73,6 +75,16 @@ void add_value_semantics(Class& cls, State state, FromState from_state) {
     return py::bool_(state(a).equal(state(b.template cast<const T&>())));
   });
   cls.attr("__hash__") = py::none();
+}
+
+// A Python object that C++ threads share, released with the GIL held whichever thread drops the
+// last reference (a Python solver, a progress callable).
+using SharedCallable = std::shared_ptr<py::object>;
+inline SharedCallable share(py::object f) {
+  return {new py::object(std::move(f)), [](py::object* p) {
+            const py::gil_scoped_acquire gil;
+            delete p;
+          }};
 }
 
 // The progress lines of a solve, a mission or a study (docs/python.md#progress), as the argument

@@ -89,15 +89,11 @@ std::function<void(const std::string&)> progress_lines(const py::object& progres
     return nullptr;
   if (!py::isinstance<py::bool_>(progress) && !PyCallable_Check(progress.ptr()))
     throw py::type_error("progress must be True, False or a callable taking one line");
-  // Held by the callback, which a worker thread may drop last: released with the GIL.
-  std::shared_ptr<py::object> target(new py::object(progress), [](py::object* p) {
-    const py::gil_scoped_acquire gil;
-    delete p;
-  });
-  return [target](const std::string& line) {
+  const bool to_stderr = py::isinstance<py::bool_>(progress);
+  return [to_stderr, target = share(progress)](const std::string& line) {
     const py::gil_scoped_acquire gil;
     try {
-      if (py::isinstance<py::bool_>(*target))
+      if (to_stderr)
         py::module_::import("sys").attr("stderr").attr("write")(line + "\n");
       else
         (*target)(line);
