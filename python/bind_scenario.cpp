@@ -103,6 +103,14 @@ void check_index(int k, int count, const char* what) {
                           std::to_string(count) + ")");
 }
 
+// A physical quantity of an accessor (an area, a duration): finite and not negative.
+double check_non_negative(double value, const char* what) {
+  if (!(std::isfinite(value) && value >= 0))
+    throw InputError(std::string(what) + " must be a finite number >= 0 (got " + show_json(value) +
+                     ")");
+  return value;
+}
+
 std::string scenario_repr(const Scenario& s) {
   std::string out = "Scenario(";
   if (!s.spec().name.empty()) out += "name=" + show_json(s.spec().name) + ", ";
@@ -257,11 +265,8 @@ void bind_scenario_class(py::module_& m) {
           [](const Scenario& s, int uav, int fire, double area, double elapsed) {
             check_index(uav, s.num_uavs(), "uav");
             check_index(fire, s.num_fires(), "fire");
-            if (!(std::isfinite(area) && area >= 0))
-              throw InputError("area must be a finite number >= 0 (got " + show_json(area) + ")");
-            if (!(std::isfinite(elapsed) && elapsed >= 0))
-              throw InputError("elapsed must be a finite number >= 0 (got " + show_json(elapsed) +
-                               ")");
+            check_non_negative(area, "area");
+            check_non_negative(elapsed, "elapsed");
             return s.fire_model(fire).area_under_mitigation(area, s.quench_rate(uav), elapsed);
           },
           py::arg("uav"), py::arg("fire"), py::arg("area"), py::arg("elapsed"),
@@ -271,8 +276,7 @@ void bind_scenario_class(py::module_& m) {
           "fire_outline",
           [](const Scenario& s, int fire, double area) {
             check_index(fire, s.num_fires(), "fire");
-            if (!(std::isfinite(area) && area >= 0))
-              throw InputError("area must be a finite number >= 0 (got " + show_json(area) + ")");
+            check_non_negative(area, "area");
             const FireEllipse e = s.fire_model(fire).ellipse(area);
             const FireSpec& f = s.spec().fires[fire];
             return py::dict(
