@@ -46,6 +46,10 @@ double FireModel::area_under_mitigation(double area, double quench_rate, double 
   return physics::area_under_mitigation(area, quench_rate, equivalent_rate_, elapsed);
 }
 
+double FireModel::area_under_spray(double area, double quench_rate, double elapsed) const {
+  return physics::area_under_spray(area, quench_rate, equivalent_rate_, elapsed);
+}
+
 // Area A = π·a·b with b = a/LW, so a = sqrt(A·LW/π); the ignition point is the rear focus, e·a
 // behind the centre (docs/model.md#wind-driven-fires).
 FireEllipse FireModel::ellipse(double area) const {

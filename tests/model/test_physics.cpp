@@ -175,6 +175,32 @@ TEST(Physics, AreaUnderMitigationMatchesRk4) {
   EXPECT_EQ(area_under_mitigation(ac, kQuench, kSpread, 100.0), ac);
 }
 
+// A spray too weak to shrink the fire (a crew waiting for its next member) slows its growth:
+// against the same RK4 integration, from just past the critical area to far past it, and at
+// rates from a tenth of what the fire needs to almost all of it.
+TEST(Physics, AreaUnderWeakSprayMatchesRk4) {
+  const double ac = critical_area(kQuench, kSpread);
+  for (const double times_ac : {1.0001, 1.5, 4.0, 50.0}) {
+    const double a0 = times_ac * ac;
+    for (const double rate_share : {0.1, 0.5, 0.99}) {
+      const double rate = rate_share * kQuench;
+      if (a0 < critical_area(rate, kSpread)) continue;
+      for (const double tau : {1.0, 60.0, 1800.0}) {
+        const double numeric = rk4_area_after(a0, rate, kSpread, tau, 20000);
+        EXPECT_NEAR(area_under_weak_spray(a0, rate, kSpread, tau), numeric, 1e-7 * numeric)
+            << "A0 = " << times_ac << "·A_c, rate " << rate_share << "·φq, τ = " << tau;
+        EXPECT_NEAR(area_under_spray(a0, rate, kSpread, tau), numeric, 1e-7 * numeric);
+      }
+    }
+  }
+  // At A_c exactly the spray holds the fire; without a spray it is free growth.
+  EXPECT_DOUBLE_EQ(area_under_weak_spray(ac, kQuench, kSpread, 100.0), ac);
+  EXPECT_EQ(area_under_weak_spray(2 * ac, 0.0, kSpread, 100.0), area_at(2 * ac, kSpread, 100.0));
+  // A rate that can shrink the fire is mitigation.
+  EXPECT_EQ(area_under_spray(0.5 * ac, kQuench, kSpread, 10.0),
+            area_under_mitigation(0.5 * ac, kQuench, kSpread, 10.0));
+}
+
 // The inverse of the quench time: the area left after τ needs exactly Q(A0) − τ more.
 TEST(Physics, AreaUnderMitigationInvertsTheQuenchTime) {
   const double ac = critical_area(kQuench, kSpread);

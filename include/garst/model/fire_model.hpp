@@ -61,6 +61,9 @@ class FireModel {
   double quench_time(double area, double quench_rate) const;
   // The area `elapsed` s after a quench at `quench_rate` started on `area` (0 once it is out).
   double area_under_mitigation(double area, double quench_rate, double elapsed) const;
+  // The area `elapsed` s after a spray at `quench_rate` began on `area`, whether that rate
+  // shrinks the fire or only slows its growth (a crew waiting for its next member).
+  double area_under_spray(double area, double quench_rate, double elapsed) const;
   // The fire's outline when its area is `area`.
   FireEllipse ellipse(double area) const;
 

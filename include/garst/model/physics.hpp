@@ -92,4 +92,41 @@ inline double area_under_mitigation(double initial_area, double quench_rate, dou
   return s * s;
 }
 
+// The area of a fire τ seconds after a spray of total rate φq too weak to shrink it
+// (A0 ≥ A_c of that rate) began on area A0: the crew present is waiting for another member
+// (docs/model.md#crews). dA/dt = c·sqrt(A) − φq ≥ 0 with c = K·φs; with s = sqrt(A) the time to
+// grow from s0 to s is
+//   t(s) = (2/c)·(s − s0) + (2φq/c²)·ln((c·s − φq)/(c·s0 − φq)),
+// increasing in s, and ds/dt = (c·s − φq)/(2s) ≤ c/2 puts the root in [s0, s0 + c·τ/2]; bisection
+// narrows it to adjacent doubles. A fire exactly at A_c stays there; rate 0 is free growth.
+inline double area_under_weak_spray(double initial_area, double quench_rate, double spread_rate,
+                                    double elapsed) {
+  if (!(elapsed > 0)) return initial_area;
+  const double c = kK * spread_rate;
+  const double s0 = std::sqrt(initial_area);
+  if (!(quench_rate > 0)) return area_at(initial_area, spread_rate, elapsed);
+  const double margin0 = c * s0 - quench_rate;
+  if (!(margin0 > 0)) return initial_area;  // at A_c the spray just holds the fire
+  const auto time_to = [&](double s) {
+    return 2.0 / c * (s - s0) +
+           2.0 * quench_rate / (c * c) * std::log((c * s - quench_rate) / margin0);
+  };
+  double lo = s0, hi = s0 + c * elapsed / 2;
+  for (int i = 0; i < 200 && lo < hi; ++i) {
+    const double mid = lo + (hi - lo) / 2;
+    if (mid <= lo || mid >= hi) break;
+    (time_to(mid) < elapsed ? lo : hi) = mid;
+  }
+  return hi * hi;
+}
+
+// The area τ seconds after a spray of total rate φq (one UAV's, or a crew's summed) began on a
+// fire of area A0: under mitigation when the rate shrinks it, else under a weak spray.
+inline double area_under_spray(double initial_area, double quench_rate, double spread_rate,
+                               double elapsed) {
+  if (initial_area < critical_area(quench_rate, spread_rate))
+    return area_under_mitigation(initial_area, quench_rate, spread_rate, elapsed);
+  return area_under_weak_spray(initial_area, quench_rate, spread_rate, elapsed);
+}
+
 }  // namespace garst::physics
