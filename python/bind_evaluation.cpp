@@ -65,17 +65,59 @@ void bind_records(py::module_& m) {
           .def_readonly("quench_s", &Task::quench_s, "Q (0 when infeasible)")
           .def_readonly("end_s", &Task::end_s, "T_s + Q")
           .def_readonly("feasible", &Task::feasible)
+          .def_readonly("arrive_s", &Task::arrive_s, "when the UAV reaches the fire")
           .def("__repr__", &task_repr);
   add_value_semantics<Task>(
       task,
       [](const Task& x) {
         return py::make_tuple(x.uav, x.fire, x.start_s, x.start_area_m2, x.quench_s, x.end_s,
-                              x.feasible);
+                              x.feasible, x.arrive_s);
       },
       [](const py::tuple& t) {
         return Task{t[0].cast<int>(),    t[1].cast<int>(),    t[2].cast<double>(),
                     t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>(),
-                    t[6].cast<bool>()};
+                    t[6].cast<bool>(),   t[7].cast<double>()};
+      });
+
+  auto fire =
+      py::class_<FireOutcome>(m, "FireOutcome",
+                              "One fire under a plan: its crew and out time, or why it is unserved "
+                              "(docs/model.md#crews)")
+          .def_readonly("crew", &FireOutcome::crew,
+                        "the UAVs that sprayed it, in the order they began")
+          .def_readonly("served", &FireOutcome::served)
+          .def_readonly("first_spray_s", &FireOutcome::first_spray_s, "when served")
+          .def_readonly("out_s", &FireOutcome::out_s, "when served")
+          .def_property_readonly(
+              "reason",
+              [](const FireOutcome& f) -> std::optional<std::string> {
+                if (f.served) return std::nullopt;
+                return std::string(name_of(kUnservedReasons, f.reason));
+              },
+              "None when served, else out_of_reach, too_large or not_sent")
+          .def_readonly("smallest_team", &FireOutcome::smallest_team,
+                        "the fewest UAVs that could take it at their earliest arrivals (0: none)")
+          .def("__repr__", [](const FireOutcome& f) {
+            std::string crew;
+            for (const int u : f.crew) crew += (crew.empty() ? "" : ", ") + std::to_string(u);
+            return "FireOutcome(crew=[" + crew + "], served=" + (f.served ? "True" : "False") +
+                   (f.served ? ", out_s=" + short_number(f.out_s)
+                             : ", reason=" + std::string(name_of(kUnservedReasons, f.reason))) +
+                   ")";
+          });
+  add_value_semantics<FireOutcome>(
+      fire,
+      [](const FireOutcome& f) {
+        return py::make_tuple(f.crew, f.served, f.first_spray_s, f.out_s,
+                              static_cast<int>(f.reason), f.smallest_team);
+      },
+      [](const py::tuple& t) {
+        return FireOutcome{t[0].cast<std::vector<int>>(),
+                           t[1].cast<bool>(),
+                           t[2].cast<double>(),
+                           t[3].cast<double>(),
+                           static_cast<UnservedReason>(t[4].cast<int>()),
+                           t[5].cast<int>()};
       });
 
   PYBIND11_NUMPY_DTYPE(Task, uav, fire, start_s, start_area_m2, quench_s, end_s, feasible);
@@ -155,6 +197,9 @@ void bind_records(py::module_& m) {
                         "every flight, per UAV in visit order: what the pictures draw")
           .def_property_readonly("schedule",
                                  [](const Evaluation& e) { return Schedule{e.schedule}; })
+          .def_readonly("fires", &Evaluation::fires,
+                        "one FireOutcome per fire: crew, out time, or why it is unserved")
+          .def_readonly("crews", &Evaluation::crews, "whether some fire is in two or more routes")
           .def_property_readonly(
               "objective",
               [](const Evaluation& e) {
@@ -165,10 +210,14 @@ void bind_records(py::module_& m) {
           .def("__repr__",
                [](const Evaluation& e) { return "Evaluation(" + metrics_repr(e.metrics) + ")"; });
   add_value_semantics<Evaluation>(
-      evaluation, [](const Evaluation& e) { return py::make_tuple(e.schedule, e.legs, e.metrics); },
+      evaluation,
+      [](const Evaluation& e) {
+        return py::make_tuple(e.schedule, e.legs, e.metrics, e.fires, e.crews);
+      },
       [](const py::tuple& t) {
         return Evaluation{t[0].cast<std::vector<Task>>(), t[1].cast<std::vector<Leg>>(),
-                          t[2].cast<Metrics>()};
+                          t[2].cast<Metrics>(), t[3].cast<std::vector<FireOutcome>>(),
+                          t[4].cast<bool>()};
       });
 }
 
@@ -188,8 +237,9 @@ void bind_evaluation(py::module_& m) {
       },
       py::arg("scenario"), py::arg("routes"), py::kw_only(), py::arg("policy") = "skip",
       py::arg("kappa") = EvaluationOptions{}.kappa,
-      "Score routes (one list of fire indices per UAV) as `garst evaluate` does. InputError "
-      "for routes that are not a plan (a fire twice, an unknown fire, a missing route).");
+      "Score routes (one list of fire indices per UAV) as `garst evaluate` does; a fire in several "
+      "routes is a crew (docs/model.md#crews). InputError for routes that are not a plan (a fire "
+      "twice in one route, an unknown fire, a missing route, crews waiting on each other).");
 }
 
 }  // namespace garst::python

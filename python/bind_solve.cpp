@@ -75,7 +75,7 @@ void score(Result& r, const py::object& scenario_object, const PlanBound& bound,
            const EvaluationOptions& evaluation) {
   const Scenario& scenario = scenario_object.cast<const Scenario&>();
   r.evaluation = evaluate(scenario, r.routes, evaluation);
-  r.certificate = certify(scenario, bound, r.evaluation.objective());
+  r.certificate = certify(scenario, bound, r.evaluation.objective(), r.evaluation.crews);
   r.scenario = scenario_object;
 }
 

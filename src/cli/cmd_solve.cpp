@@ -142,7 +142,8 @@ void add_solve(CLI::App& app) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
     // The certificate of docs/bound.md: valid under either policy (a late task only delays).
-    const PlanCertificate certificate = certify(scenario, bound, evaluation.objective());
+    const PlanCertificate certificate =
+        certify(scenario, bound, evaluation.objective(), evaluation.crews);
 
     io::SolveTiming timing{setup_s, std::nullopt, default_limit};
     if (std::isfinite(time_limit_s)) timing.time_limit_s = time_limit_s;

@@ -11,11 +11,37 @@
 namespace garst::cli {
 
 namespace {
+// printf into a string of the size it needs (a long bound method once cut a line short).
 std::string format(const char* fmt, auto... values) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, fmt, values...);
-  return buffer;
+  const int size = std::snprintf(nullptr, 0, fmt, values...);
+  std::string text(static_cast<std::size_t>(std::max(size, 0)) + 1, '\0');
+  std::snprintf(text.data(), text.size(), fmt, values...);
+  text.pop_back();
+  return text;
 }
+// The crews of the plan, and why fires are unserved (docs/model.md#crews), when there are any.
+void print_fires(std::ostream& out, const Evaluation& e) {
+  std::string crews;
+  int reasons[4] = {0, 0, 0, 0};
+  for (std::size_t j = 0; j < e.fires.size(); ++j) {
+    const FireOutcome& f = e.fires[j];
+    if (!f.served) ++reasons[static_cast<int>(f.reason)];
+    if (f.crew.size() < 2) continue;
+    std::string uavs;
+    for (const int u : f.crew) uavs += (uavs.empty() ? "" : ", ") + std::to_string(u);
+    crews += (crews.empty() ? "" : "; ") + format("fire %zu by UAVs %s", j, uavs.c_str());
+  }
+  if (!crews.empty()) out << "crews: " << crews << "\n";
+  const int unserved = reasons[1] + reasons[2] + reasons[3];
+  if (unserved > 0)
+    out << format(
+        "unserved: %d out of reach, %d too large for the crew sent, %d not sent "
+        "(garst evaluate --fires lists them)\n",
+        reasons[static_cast<int>(UnservedReason::out_of_reach)],
+        reasons[static_cast<int>(UnservedReason::too_large)],
+        reasons[static_cast<int>(UnservedReason::not_sent)]);
+}
+
 }  // namespace
 
 std::ostream& report_stream(const std::vector<std::string>& outputs) {
@@ -49,6 +75,7 @@ void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
       "mean FER %.3f, J %.1f\n",
       m.success ? "yes" : "no", m.infeasible, m.total_quench_time_s, m.total_quench_time_s / 60,
       m.completion_time_s, m.completion_time_s / 60, m.mean_fer, m.J);
+  print_fires(out, e);
   if (bound)
     out << format(
         "bound (%s): at least %d unserved; serving %d fires takes at least %.1f s of quench; "

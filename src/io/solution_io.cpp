@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "garst/io/json_fields.hpp"
+#include "garst/schedule/crews.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst::io {
@@ -37,6 +38,7 @@ Routes parse_routes(const json& doc, const std::string& file, const Scenario& sc
     routes.push_back(std::move(route));
   }
   if (auto problem = validate_routes(scenario, routes)) throw InputError(file + ": " + *problem);
+  if (auto loop = crew_deadlock(scenario, routes)) throw InputError(file + ": routes: " + *loop);
   return routes;
 }
 
@@ -84,6 +86,38 @@ json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedul
                    {"end_s", t.end_s},
                    {"deadline_s", scenario.deadline(t.uav, t.fire)},
                    {"feasible", t.feasible}});
+  return out;
+}
+
+json schedule_to_json(const Scenario& scenario, const Evaluation& e) {
+  json out = schedule_to_json(scenario, e.schedule);
+  if (e.crews)
+    for (std::size_t k = 0; k < e.schedule.size(); ++k) out[k]["arrive_s"] = e.schedule[k].arrive_s;
+  return out;
+}
+
+json fires_to_json(const Scenario& scenario, const std::vector<FireOutcome>& fires) {
+  json out = json::array();
+  for (std::size_t j = 0; j < fires.size(); ++j) {
+    const FireOutcome& f = fires[j];
+    json record = {{"fire", j}, {"fire_id", scenario.spec().fires[j].id}, {"served", f.served}};
+    json crew = json::array(), crew_ids = json::array();
+    for (const int u : f.crew) {
+      crew.push_back(u);
+      crew_ids.push_back(scenario.spec().uavs[u].id);
+    }
+    record["crew"] = std::move(crew);
+    record["crew_ids"] = std::move(crew_ids);
+    if (f.served) {
+      record["first_spray_s"] = f.first_spray_s;
+      record["out_s"] = f.out_s;
+      record["quench_s"] = f.out_s - f.first_spray_s;
+    } else {
+      record["reason"] = std::string(name_of(kUnservedReasons, f.reason));
+    }
+    record["smallest_team"] = f.smallest_team;
+    out.push_back(std::move(record));
+  }
   return out;
 }
 
@@ -144,7 +178,10 @@ json solution_to_json(const SolutionRecord& r) {
     doc["route_fire_ids"].push_back(std::move(fire_ids));
   }
   doc["metrics"] = metrics_to_json(r.evaluation->metrics);
-  doc["schedule"] = schedule_to_json(*r.scenario, r.evaluation->schedule);
+  doc["schedule"] = schedule_to_json(*r.scenario, *r.evaluation);
+  // Written for plans with crews only: a plan of single-UAV tasks keeps the file it had before
+  // crews (`garst evaluate --fires` gives these records for any plan).
+  if (r.evaluation->crews) doc["fires"] = fires_to_json(*r.scenario, r.evaluation->fires);
   if (r.history && !r.history->empty()) doc["history"] = history_to_json(*r.history);
   if (r.report) doc["info"] = report_to_json(*r.report);
   if (r.bound) doc["bound"] = certificate_to_json(*r.bound);

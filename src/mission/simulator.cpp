@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "garst/mission/insertion.hpp"
+#include "garst/schedule/crews.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/solver.hpp"
+#include "garst/util/error.hpp"
 
 namespace garst::mission {
 
@@ -40,6 +42,24 @@ Routes warm_start(const ReplanProblem& p, const Routes& previous, ReplanPolicy p
 }
 
 // A mission's plans are scored as its execution runs: a UAV skips a task it reaches too late.
+// Missions carry one UAV per fire so far (docs/dynamic.md#crews): a planner asked for crews, or
+// a plan that has them, is refused rather than executed by rules made for single-UAV tasks.
+void refuse_crews(const SimulateOptions& o) {
+  const auto crews = o.solver_options.find("crews");
+  if (crews != o.solver_options.end() && crews->second == true)
+    throw RefusedError(
+        "missions do not plan crews yet: drop the solver option crews=true "
+        "(docs/dynamic.md#crews)");
+}
+
+const Routes& single_uav_plan(const Scenario& s, const Routes& routes) {
+  if (has_crews(s, routes))
+    throw RefusedError(
+        "the solver's plan has crews (a fire in several routes); missions carry "
+        "one UAV per fire so far (docs/dynamic.md#crews)");
+  return routes;
+}
+
 EvaluationOptions mission_evaluation(const SimulateOptions& o) {
   return {InfeasiblePolicy::skip, o.plan.evaluation.kappa};
 }
@@ -61,6 +81,7 @@ SolveOptions plan_options(const SimulateOptions& o, double budget_factor) {
 
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
                     const SimulateOptions& options, const Routes& warm) {
+  refuse_crews(options);
   ReplanResult out{{}, {}, make_replan_problem(mission, state), false, 0};
   const ReplanProblem& p = out.problem;
   Routes routes;
@@ -75,7 +96,7 @@ ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng&
     if (!warm.empty()) so.initial_routes = warm_start(p, warm, options.replan);
     const SolveResult r =
         make_solver(options.solver, options.solver_options)->solve(p.scenario, rng, so);
-    routes = r.routes;
+    routes = single_uav_plan(p.scenario, r.routes);
     out.budget_cut = r.report.stopped_by_time_limit;
     out.evaluations = r.report.evaluations.value_or(0);
   }
@@ -345,7 +366,8 @@ class Simulation {
     so.initial_routes = result_.executed_routes(world_.num_uavs());
     const SolveResult r =
         make_solver(options_.solver, options_.solver_options)->solve(world_, rng_, so);
-    result_.clairvoyant = evaluate(world_, r.routes, mission_evaluation(options_)).metrics;
+    result_.clairvoyant =
+        evaluate(world_, single_uav_plan(world_, r.routes), mission_evaluation(options_)).metrics;
   }
 
   const Scenario& world_;
@@ -371,6 +393,7 @@ Routes MissionResult::executed_routes(int uavs) const {
 }
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options) {
+  refuse_crews(options);
   return Simulation(mission, rng, options).run();
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "garst/schedule/crews.hpp"
+
 namespace garst {
 namespace {
 
@@ -49,6 +51,7 @@ Objective objective_of(const Scenario& s, int uavs, RouteOf route_of, Infeasible
 }  // namespace
 
 Objective evaluate_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
+  if (has_crews(s, routes)) return crew_objective(s, routes, policy);
   return objective_of(
       s, static_cast<int>(routes.size()), [&](int i) { return std::span<const int>(routes[i]); },
       policy);
@@ -68,6 +71,7 @@ Objective evaluate_objective(const Scenario& s, std::span<const int> order,
 }
 
 Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOptions& options) {
+  if (has_crews(s, routes)) return evaluate_crews(s, routes, options);
   Evaluation e;
   Metrics& m = e.metrics;
   PlanTotal total(s);
@@ -83,7 +87,7 @@ Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOpt
                                        static_cast<int>(e.schedule.size())});
                    const double area = s.area_at(fire, step.start);
                    e.schedule.push_back({i, fire, step.start, area, step.quench,
-                                         step.start + step.quench, step.feasible});
+                                         step.start + step.quench, step.feasible, step.arrive});
                    if (step.feasible) {
                      fer_sum += (area - s.initial_area(fire)) / s.initial_area(fire);
                      ++served;
@@ -98,6 +102,7 @@ Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOpt
   m.success = m.infeasible == 0;
   m.mean_fer = served > 0 ? fer_sum / served : 0.0;
   m.J = e.objective().J(options.kappa);
+  if (options.fire_outcomes) describe_fires(s, routes, e);
   return e;
 }
 
@@ -114,7 +119,7 @@ std::optional<std::string> validate_routes(const Scenario& s, const Routes& rout
   if (static_cast<int>(routes.size()) != s.num_uavs())
     return "routes must have one list per UAV (" + std::to_string(s.num_uavs()) + "), got " +
            std::to_string(routes.size());
-  std::vector<char> seen(s.num_fires(), 0);
+  std::vector<int> route_of(s.num_fires(), -1);  // the last route seen naming each fire
   for (std::size_t i = 0; i < routes.size(); ++i) {
     for (std::size_t k = 0; k < routes[i].size(); ++k) {
       const int f = routes[i][k];
@@ -122,8 +127,9 @@ std::optional<std::string> validate_routes(const Scenario& s, const Routes& rout
       if (f < 0 || f >= s.num_fires())
         return where + " must be a fire index in [0, " + std::to_string(s.num_fires()) + ") (got " +
                std::to_string(f) + ")";
-      if (seen[f]) return where + " names fire " + std::to_string(f) + " twice";
-      seen[f] = 1;
+      if (route_of[f] == static_cast<int>(i))
+        return where + " names fire " + std::to_string(f) + " twice in one route";
+      route_of[f] = static_cast<int>(i);
     }
   }
   return std::nullopt;

@@ -267,9 +267,15 @@ PlanBound plan_lower_bound(const Scenario& scenario, BoundMethod method,
   return b;
 }
 
-PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const Objective& plan) {
+PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const Objective& plan,
+                        bool crews) {
   const int served = scenario.num_fires() - plan.infeasible;
   PlanCertificate c;
+  if (crews) {  // a crew quenches faster than any one UAV: only the bounds 0 and 0 hold
+    c.method = "none (the bound covers single-UAV plans; this plan has crews)";
+    c.gap = plan.total_quench > 0 ? 1.0 : 0.0;
+    return c;
+  }
   c.method = bound.method;
   c.unserved_at_least = bound.unserved_at_least;
   c.quench_time_s_at_least = bound.quench_for(served);

@@ -110,7 +110,7 @@ std::pair<Chromosome, Chromosome> crossover(const Chromosome& a, const Chromosom
 }
 
 MutationTarget mutation_target(const Scenario& s, const Chromosome& c, InfeasiblePolicy policy) {
-  const Evaluation e = evaluate(s, to_routes(c), {policy, 0.0});
+  const Evaluation e = evaluate(s, to_routes(c), {policy, 0.0, false});
   std::vector<int> position(c.order.size());
   for (std::size_t k = 0; k < c.order.size(); ++k) position[c.order[k]] = static_cast<int>(k);
 

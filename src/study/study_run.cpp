@@ -11,7 +11,9 @@ StudyRunResult run_study_solver(const Scenario& s, const std::string& solver,
     SolveResult r = make_solver(solver, solver_options)->solve(s, rng, options);
     out.routes = std::move(r.routes);
     out.report = std::move(r.report);
-    out.metrics = evaluate(s, out.routes, options.evaluation).metrics;
+    EvaluationOptions metrics_only = options.evaluation;
+    metrics_only.fire_outcomes = false;
+    out.metrics = evaluate(s, out.routes, metrics_only).metrics;
     return out;
   }
   mission::SimulateOptions m;

@@ -148,8 +148,8 @@ TEST(Cli, BadInputsGiveOneLineErrorAndExitTwo) {
     std::string file, content, message;
   };
   const std::vector<Case> cases = {
-      {"twice.json", R"({"routes": [[0, 1], [1]]})",
-       "error: twice.json: routes[1][0] names fire 1 twice"},
+      {"twice.json", R"({"routes": [[0, 1, 0], []]})",
+       "error: twice.json: routes[0][2] names fire 0 twice in one route"},
       {"unknown.json", R"({"routes": [[0, 7], []]})",
        "error: unknown.json: routes[0][1] must be a fire index in [0, 3) (got 7)"},
       {"frac.json", R"({"routes": [[0.5], []]})",

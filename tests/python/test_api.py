@@ -192,7 +192,7 @@ def test_solve_takes_a_python_solver():
 
     with pytest.raises(Mine, match="no plan"):
         garst.solve(s, solver=broken)
-    with pytest.raises(garst.InputError, match=r"^solver twice: routes\[0\]\[1\] names fire 0 twice"):
+    with pytest.raises(garst.InputError, match=r"^solver twice: routes\[0\]\[1\] names fire 0 twice in one route"):
         garst.solve(s, solver=twice)
     with pytest.raises(garst.InputError, match="options and initial_routes are for the registry"):
         garst.solve(s, solver=all_to_first, options={"population": 4})

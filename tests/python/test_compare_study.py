@@ -154,7 +154,7 @@ def test_python_solvers_invalid_routes_raise():
     def twice(scenario, seed):
         return [[0, 0]] + [[] for _ in range(scenario.num_uavs - 1)]
 
-    with pytest.raises(garst.InputError, match=r"solver twice: routes\[0\]\[1\] names fire 0 twice"):
+    with pytest.raises(garst.InputError, match=r"solver twice: routes\[0\]\[1\] names fire 0 twice in one route"):
         garst.compare_study(solvers=["greedy", twice], **STUDY)
 
 

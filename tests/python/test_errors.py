@@ -78,13 +78,16 @@ def test_same_message_as_the_file_reader(cli, tmp_path):
 def test_fire_twice_in_routes(cli, tmp_path, data):
     path = data / "paper-n15.json"
     s = garst.load(str(path))
-    routes = [[0, 1], [2, 0]] + [[] for _ in range(s.num_uavs - 2)]
+    routes = [[0, 1], [2, 3, 2]] + [[] for _ in range(s.num_uavs - 2)]
     solution = write_json(tmp_path / "sol.json", {"routes": routes})
     from_cli = cli_error(cli, "evaluate", path, solution)
     with pytest.raises(garst.InputError) as caught:
         garst.evaluate(s, routes)
-    assert str(caught.value) == "evaluate: routes[1][1] names fire 0 twice"
-    assert from_cli == f"{solution}: routes[1][1] names fire 0 twice"
+    assert str(caught.value) == "evaluate: routes[1][2] names fire 2 twice in one route"
+    assert from_cli == f"{solution}: routes[1][2] names fire 2 twice in one route"
+    # In two routes it is a crew (docs/model.md#crews).
+    crew = [[0, 1], [2, 0]] + [[] for _ in range(s.num_uavs - 2)]
+    assert garst.evaluate(s, crew).crews
 
 
 def test_bad_routes_shapes(data):

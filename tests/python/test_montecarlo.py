@@ -89,7 +89,7 @@ def test_python_solver_bad_routes_raise():
     def twice(scenario, seed):
         return [[0, 0]] + [[] for _ in range(scenario.num_uavs - 1)]
 
-    with pytest.raises(garst.InputError, match="names fire 0 twice"):
+    with pytest.raises(garst.InputError, match="names fire 0 twice in one route"):
         garst.montecarlo(solver=twice, **STUDY)
 
 

@@ -159,7 +159,7 @@ TEST(Evaluator, ObjectiveIsLexicographic) {
 TEST(Evaluator, ValidateRoutesNamesTheProblem) {
   const Scenario s = three_fires();
   EXPECT_FALSE(validate_routes(s, {{0, 1, 2}}).has_value());
-  EXPECT_EQ(*validate_routes(s, {{0, 0}}), "routes[0][1] names fire 0 twice");
+  EXPECT_EQ(*validate_routes(s, {{0, 0}}), "routes[0][1] names fire 0 twice in one route");
   EXPECT_EQ(*validate_routes(s, {{3}}), "routes[0][0] must be a fire index in [0, 3) (got 3)");
   EXPECT_EQ(*validate_routes(s, {{0}, {1}}), "routes must have one list per UAV (1), got 2");
 }

@@ -19,7 +19,7 @@
 #include "garst/solvers/cbba.hpp"
 #include "support/run.hpp"
 
-namespace garst {
+namespace garst::cbba_test {  // named: the unity build may batch it with test_bound.cpp
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -401,4 +401,4 @@ TEST(Cbba, ReportsProgressPerAgentAndRound) {
 }
 
 }  // namespace
-}  // namespace garst
+}  // namespace garst::cbba_test

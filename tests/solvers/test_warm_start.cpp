@@ -77,12 +77,21 @@ TEST_P(WarmStart, NeverReturnsWorseThanARandomInitialPlan) {
 TEST_P(WarmStart, AnInvalidInitialPlanIsAProgrammingError) {
   const Scenario s = generated(5, 2, 0.07, 1);
   SolveOptions options;
-  options.initial_routes = Routes{{0, 1}, {1}};  // fire 1 twice
+  options.initial_routes = Routes{{0, 1, 0}, {}};  // fire 0 twice in one route
   EXPECT_THROW(solve_with(GetParam(), s, 1, options), std::invalid_argument);
   options.initial_routes = Routes{{0, 5}, {}};  // no fire 5
   EXPECT_THROW(solve_with(GetParam(), s, 1, options), std::invalid_argument);
   options.initial_routes = Routes{{0}};  // one route for two UAVs
   EXPECT_THROW(solve_with(GetParam(), s, 1, options), std::invalid_argument);
+}
+
+// A warm start with crews (a fire in two routes) is refused by the searches, which keep one UAV
+// per fire.
+TEST_P(WarmStart, AWarmStartWithCrewsIsRefused) {
+  const Scenario s = generated(5, 2, 0.07, 1);
+  SolveOptions options;
+  options.initial_routes = Routes{{0, 1}, {1}};
+  EXPECT_THROW(solve_with(GetParam(), s, 1, options), RefusedError);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, WarmStart, ::testing::ValuesIn(solver_names()),

@@ -33,6 +33,11 @@ nlohmann::json metrics_to_json(const Metrics& m);
 // One entry per task; beside the indices "uav" and "fire", their ids "uav_id" and "fire_id",
 // and the task's deadline "deadline_s" (Scenario::deadline of that UAV and fire).
 nlohmann::json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedule);
+// The schedule of `e`; a plan with crews gives each entry its arrival ("arrive_s") too.
+nlohmann::json schedule_to_json(const Scenario& scenario, const Evaluation& e);
+// One record per fire (docs/formats.md#fires): its crew and out time, or why it is unserved and
+// the smallest team that could take it.
+nlohmann::json fires_to_json(const Scenario& scenario, const std::vector<FireOutcome>& fires);
 nlohmann::json history_to_json(const std::vector<GenerationRecord>& history);
 // The solution file's "info": the typed facts under their own names (the population records as
 // "initial" and "final"), then the solver's extra facts.

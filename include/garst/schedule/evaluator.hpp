@@ -27,6 +27,9 @@ inline constexpr Choices<InfeasiblePolicy, 2> kInfeasiblePolicies{
 struct EvaluationOptions {
   InfeasiblePolicy policy = InfeasiblePolicy::skip;
   double kappa = 1e6;  // the paper's penalty per infeasible task in J, seconds
+  // Fill Evaluation::fires (crews, reasons, smallest teams); inner loops that read only the
+  // schedule or the metrics turn it off.
+  bool fire_outcomes = true;
 };
 
 // The objective, compared lexicographically: fewer infeasible fires first, then less quench time.
@@ -48,6 +51,8 @@ struct Task {
   double quench_s = 0;       // Q (0 when infeasible)
   double end_s = 0;          // T_s + Q (= T_s when infeasible)
   bool feasible = false;
+  double arrive_s =
+      0;  // when the UAV reaches the fire (≤ start_s; where it would, if it does not go)
 };
 
 struct Metrics {
@@ -90,12 +95,35 @@ struct Leg {
   int task = -1;  // the index in Evaluation::schedule of the task at `to`
 };
 
+// Why a fire is not put out (docs/model.md#unserved-fires): no team of the UAVs could take it
+// even flying straight there (out of reach), the crew the plan sent could not (too large), or the
+// plan sends no UAV.
+enum class UnservedReason { none, out_of_reach, too_large, not_sent };
+inline constexpr Choices<UnservedReason, 4> kUnservedReasons{
+    {{"none", UnservedReason::none},
+     {"out_of_reach", UnservedReason::out_of_reach},
+     {"too_large", UnservedReason::too_large},
+     {"not_sent", UnservedReason::not_sent}}};
+
+// One fire's outcome under a plan: who put it out and when, or why nobody did.
+struct FireOutcome {
+  std::vector<int> crew;  // the UAVs that sprayed it, in the order they began
+  bool served = false;
+  double first_spray_s = 0, out_s = 0;  // when served: its quench time is out_s − first_spray_s
+  UnservedReason reason = UnservedReason::none;
+  // The fewest UAVs that could still take it together at their earliest arrivals (0: no team
+  // of the whole fleet could): docs/model.md#crews.
+  int smallest_team = 0;
+};
+
 struct Evaluation {
   std::vector<Task> schedule;  // per UAV in UAV order, its tasks in visit order
   // Every flight the UAVs make, in the same order: one per task the UAV flies to, which under
   // `skip` leaves out the tasks it reaches too late and under `visit` keeps them.
   std::vector<Leg> legs;
   Metrics metrics;
+  std::vector<FireOutcome> fires;  // one per fire (empty when options.fire_outcomes is off)
+  bool crews = false;              // some fire is in two or more routes (docs/model.md#crews)
   Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
   // The legs of UAV `uav`, in visit order.
   std::span<const Leg> legs_of(int uav) const;
@@ -221,8 +249,9 @@ Objective evaluate_objective(const Scenario& s, std::span<const int> order,
 // The full schedule, its flight legs and the metrics.
 Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOptions& options = {});
 
-// Why `routes` is not a valid plan for `s` (wrong number of routes, unknown fire, a fire
-// twice), as "routes[i][k] ..." text; nullopt when valid.
+// Why `routes` is not a valid plan for `s` (wrong number of routes, unknown fire, a fire twice
+// in one route), as "routes[i][k] ..." text; nullopt when valid. A fire in several routes is a
+// crew (docs/model.md#crews): valid, unless its members wait on each other (crew_deadlock()).
 std::optional<std::string> validate_routes(const Scenario& s, const Routes& routes);
 
 }  // namespace garst

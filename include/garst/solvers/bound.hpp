@@ -41,6 +41,7 @@ PlanBound plan_lower_bound(const Scenario& scenario, BoundMethod method = BoundM
                            std::int64_t max_slot_tasks = kMaxBoundSlotTasks);
 
 // A plan's objective beside the bound for its own number of served fires.
-PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const Objective& plan);
+PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const Objective& plan,
+                        bool crews = false);
 
 }  // namespace garst

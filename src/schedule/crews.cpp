@@ -1,0 +1,475 @@
+#include "garst/schedule/crews.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "garst/util/error.hpp"
+
+namespace garst {
+namespace {
+
+constexpr double kNever = INFINITY;
+
+// A UAV's progress through its route.
+struct Member {
+  std::size_t next = 0;  // the route entry it decides next
+  RouteState state;      // where and when it is free, as advance() keeps it
+  int at = -1;           // the fire it is spraying, or -1
+  int task = -1;         // its open task (in its own list) while it sprays
+  double arrive = 0;     // when it reaches routes[uav][next] ...
+  double start = 0;      // ... and may begin there (the fire's report, if later)
+};
+
+// One fire during the simulation.
+struct FireRun {
+  int listed = 0;             // route entries naming it
+  int to_come = 0;            // those not decided yet
+  std::vector<int> present;   // the UAVs spraying it now, in the order they began
+  double rate = 0;            // their summed quench rate
+  double area = 0, time = 0;  // its area at `time`, once sprayed
+  double out_at = kNever;     // when the crew present puts it out, if it can
+  bool sprayed = false, closed = false;
+  FireOutcome outcome;
+  double first_area = 0;  // its area at the first spray
+};
+
+// The one pass over a plan with crews (docs/model.md#crews): decisions in time order, each
+// either a UAV reaching the next fire of its route or a fire changing (out, or a member lost).
+class CrewSimulation {
+ public:
+  CrewSimulation(const Scenario& s, const Routes& routes, InfeasiblePolicy policy, bool record)
+      : s_(s),
+        routes_(routes),
+        policy_(policy),
+        record_(record),
+        members_(routes.size()),
+        fires_(s.num_fires()),
+        tasks_(routes.size()),
+        legs_(routes.size()) {
+    for (const Route& route : routes)
+      for (const int fire : route) ++fires_[fire].listed;
+    for (FireRun& f : fires_) f.to_come = f.listed;
+    for (std::size_t u = 0; u < routes.size(); ++u) {
+      members_[u].state = route_start(s, static_cast<int>(u));
+      aim(static_cast<int>(u));
+    }
+  }
+
+  // False when members wait on each other for ever (a deadlock).
+  bool run() {
+    while (true) {
+      const auto [fire, fire_time] = next_fire_change();
+      const auto [uav, uav_time] = next_decision();
+      if (fire < 0 && uav < 0) break;
+      // A fire that goes out at the moment a UAV arrives is out when it arrives.
+      if (fire >= 0 && fire_time <= uav_time)
+        change(fire, fire_time);
+      else
+        decide(uav, uav_time);
+    }
+    for (const FireRun& f : fires_)
+      if (!f.present.empty()) return false;
+    return true;
+  }
+
+  Objective objective() const {
+    Objective o;
+    for (const FireRun& f : fires_) {
+      if (f.outcome.served)
+        o.total_quench += f.outcome.out_s - f.outcome.first_spray_s;
+      else
+        ++o.infeasible;
+    }
+    return o;
+  }
+
+  // The schedule, legs, metrics and crews of the run.
+  Evaluation evaluation(double kappa) const {
+    Evaluation e;
+    e.crews = true;
+    for (std::size_t u = 0; u < tasks_.size(); ++u) {
+      const int offset = static_cast<int>(e.schedule.size());
+      e.schedule.insert(e.schedule.end(), tasks_[u].begin(), tasks_[u].end());
+      for (Leg leg : legs_[u]) {
+        leg.task += offset;
+        e.legs.push_back(leg);
+      }
+    }
+    const Objective o = objective();
+    Metrics& m = e.metrics;
+    m.infeasible = o.infeasible;
+    m.total_quench_time_s = o.total_quench;
+    m.success = o.infeasible == 0;
+    double fer_sum = 0;
+    int served = 0;
+    for (int j = 0; j < s_.num_fires(); ++j) {
+      const FireRun& f = fires_[j];
+      e.fires.push_back(f.outcome);
+      if (!f.outcome.served) continue;
+      m.completion_time_s = std::max(m.completion_time_s, f.outcome.out_s);
+      fer_sum += (f.first_area - s_.initial_area(j)) / s_.initial_area(j);
+      ++served;
+    }
+    m.mean_fer = served > 0 ? fer_sum / served : 0.0;
+    m.J = o.J(kappa);
+    return e;
+  }
+
+  // The loop the run stopped in: each waiting UAV, its fire, and a UAV it waits for.
+  std::string deadlock_text() const {
+    // Every UAV still spraying waits for a member still to come, which is itself spraying
+    // somewhere (a travelling UAV would still have a decision to make): follow one such link
+    // from any of them until a UAV repeats.
+    int uav = -1;
+    for (std::size_t u = 0; u < members_.size(); ++u)
+      if (members_[u].at >= 0) uav = static_cast<int>(u);
+    std::vector<int> path;
+    std::vector<char> seen(members_.size(), 0);
+    while (uav >= 0 && !seen[uav]) {
+      seen[uav] = 1;
+      path.push_back(uav);
+      uav = awaited(members_[uav].at, uav);
+    }
+    const auto start = std::find(path.begin(), path.end(), uav);
+    std::string text;
+    for (auto it = start; it != path.end(); ++it) {
+      const int next = it + 1 == path.end() ? uav : *(it + 1);
+      text += (it == start ? uav_name(*it) : ", which") + " waits at " +
+              fire_name(members_[*it].at) + " for " + uav_name(next);
+    }
+    return "the crews wait on each other: " + text +
+           " (each fire too large for the part of its crew there)";
+  }
+
+ private:
+  // The next route entry of `uav`: when it would get there, from where it is free.
+  void aim(int uav) {
+    Member& m = members_[uav];
+    if (m.next >= routes_[uav].size()) return;
+    const int fire = routes_[uav][m.next];
+    m.arrive = arrival(s_, uav, m.state, fire);
+    m.start = std::max(m.arrive, s_.appears(fire));
+  }
+
+  // When a decision is taken: at the UAV's start there, except that a fire other routes share is
+  // never decided before a decision already taken (the pass goes forward). A UAV that does not
+  // go to a fire continues from where it was, at the same time, so its next start can lie
+  // before the last decision; for a fire of its own that changes nothing anybody has seen.
+  double decision_time(int uav) const {
+    const Member& m = members_[uav];
+    const int fire = routes_[uav][m.next];
+    return fires_[fire].listed > 1 ? std::max(m.start, now_) : m.start;
+  }
+
+  std::pair<int, double> next_decision() const {
+    int best = -1;
+    double when = kNever;
+    for (std::size_t u = 0; u < members_.size(); ++u) {
+      const Member& m = members_[u];
+      if (m.at >= 0 || m.next >= routes_[u].size()) continue;
+      const double t = decision_time(static_cast<int>(u));
+      if (t < when) best = static_cast<int>(u), when = t;
+    }
+    return {best, when};
+  }
+
+  double next_change_of(const FireRun& f) const {
+    double t = f.out_at;
+    for (const int u : f.present) t = std::min(t, s_.lost(u));
+    return t;
+  }
+
+  std::pair<int, double> next_fire_change() const {
+    int best = -1;
+    double when = kNever;
+    for (const int fire : active_) {
+      const double t = next_change_of(fires_[fire]);
+      if (t < when) best = fire, when = t;
+    }
+    return {best, when};
+  }
+
+  // The fire's area at t ≥ its last change: free growth until it is first sprayed, then under
+  // the crew present.
+  double area_at(int fire, double t) const {
+    const FireRun& f = fires_[fire];
+    if (!f.sprayed) return s_.area_at(fire, t);
+    return s_.fire_model(fire).area_under_spray(f.area, f.rate, t - f.time);
+  }
+
+  void settle(int fire, double t) {
+    FireRun& f = fires_[fire];
+    if (!f.sprayed) return;
+    f.area = area_at(fire, t);
+    f.time = t;
+  }
+
+  // Recomputes the crew's rate and when it puts the fire out (after a member joined or left).
+  void crew_changed(int fire) {
+    FireRun& f = fires_[fire];
+    f.rate = 0;
+    for (const int u : f.present) f.rate += s_.quench_rate(u);
+    const FireModel& model = s_.fire_model(fire);
+    f.out_at = !f.present.empty() && f.area < model.critical_area(f.rate)
+                   ? f.time + model.quench_time(f.area, f.rate)
+                   : kNever;
+  }
+
+  // Whether the crew present (and `joining`, if ≥ 0) puts the fire out from t, when nobody else
+  // is to come: each member leaves at its known loss, and the rest must still finish.
+  bool finishes(int fire, double t, int joining) const {
+    std::vector<int> crew = fires_[fire].present;
+    if (joining >= 0) crew.push_back(joining);
+    const FireModel& model = s_.fire_model(fire);
+    double area = area_at(fire, t), time = t;
+    while (!crew.empty()) {
+      double rate = 0, loss = kNever;
+      for (const int u : crew) rate += s_.quench_rate(u), loss = std::min(loss, s_.lost(u));
+      if (!(area < model.critical_area(rate))) return false;
+      if (time + model.quench_time(area, rate) <= loss) return true;
+      area = model.area_under_mitigation(area, rate, loss - time);
+      time = loss;
+      std::erase_if(crew, [&](int u) { return s_.lost(u) <= loss; });
+    }
+    return false;
+  }
+
+  void decide(int uav, double t) {
+    now_ = std::max(now_, t);
+    Member& m = members_[uav];
+    const int fire = routes_[uav][m.next];
+    FireRun& f = fires_[fire];
+    settle(fire, t);
+    --f.to_come;
+    const bool can_join = !f.closed && s_.lost(uav) > t;
+    bool goes = false;
+    if (can_join && !f.sprayed && f.to_come == 0 && t == m.start) {
+      // Alone on a fresh fire: the single-UAV task, to the bit (evaluator.hpp).
+      const TaskStep step = task_on_arrival(s_, uav, fire, m.arrive);
+      if (step.feasible) {
+        join(uav, fire, t);
+        f.out_at = t + step.quench;
+        goes = true;
+      }
+    } else if (can_join) {
+      goes = f.to_come > 0 || finishes(fire, t, uav);
+      if (goes) join(uav, fire, t);
+    }
+    if (goes) return;
+    stay_away(uav, fire, t);
+    if (!f.closed && f.to_come == 0 && (f.present.empty() || !finishes(fire, t, -1)))
+      abandon(fire, t);
+  }
+
+  void join(int uav, int fire, double t) {
+    Member& m = members_[uav];
+    FireRun& f = fires_[fire];
+    if (!f.sprayed) {
+      f.sprayed = true;
+      f.area = f.first_area = s_.area_at(fire, t);
+      f.time = t;
+      f.outcome.first_spray_s = t;
+    }
+    if (f.present.empty()) active_.push_back(fire);
+    f.present.push_back(uav);
+    if (std::find(f.outcome.crew.begin(), f.outcome.crew.end(), uav) == f.outcome.crew.end())
+      f.outcome.crew.push_back(uav);
+    crew_changed(fire);
+    m.at = fire;
+    if (record_) {
+      legs_[uav].push_back({uav, m.state.at, Place::at_fire(fire), m.state.free, m.arrive,
+                            static_cast<int>(tasks_[uav].size())});
+      m.task = static_cast<int>(tasks_[uav].size());
+      tasks_[uav].push_back({uav, fire, t, f.area, 0, t, false, m.arrive});
+    }
+  }
+
+  // The UAV does not go (docs/model.md#crews): under skip its route goes on from where it was,
+  // at the same time; under visit it flies there and goes on from the fire.
+  void stay_away(int uav, int fire, double t) {
+    Member& m = members_[uav];
+    if (record_) {
+      if (flies_to({}, policy_))
+        legs_[uav].push_back({uav, m.state.at, Place::at_fire(fire), m.state.free, m.arrive,
+                              static_cast<int>(tasks_[uav].size())});
+      tasks_[uav].push_back({uav, fire, t, area_at(fire, t), 0, t, false, m.arrive});
+    }
+    if (flies_to({}, policy_)) m.state = {Place::at_fire(fire), t};
+    ++m.next;
+    aim(uav);
+  }
+
+  // `uav` stops spraying `fire` at t: the fire is out (served), it is lost, or its crew gives up.
+  void leave(int uav, int fire, double t, bool served) {
+    Member& m = members_[uav];
+    if (record_) {
+      Task& task = tasks_[uav][m.task];
+      task.end_s = t;
+      task.quench_s = t - task.start_s;
+      task.feasible = served;
+    }
+    std::erase(fires_[fire].present, uav);
+    m.at = -1;
+    m.state = {Place::at_fire(fire), t};
+    ++m.next;
+    aim(uav);
+  }
+
+  void close(int fire) {
+    fires_[fire].closed = true;
+    std::erase(active_, fire);
+  }
+
+  // The members present leave at t and the fire is unserved.
+  void abandon(int fire, double t) {
+    FireRun& f = fires_[fire];
+    for (const int u : std::vector<int>(f.present)) leave(u, fire, t, false);
+    close(fire);
+  }
+
+  void change(int fire, double t) {
+    now_ = std::max(now_, t);
+    FireRun& f = fires_[fire];
+    if (f.out_at <= next_change_of(f)) {  // out (a loss at the same moment comes after)
+      f.outcome.served = true;
+      f.outcome.out_s = t;
+      for (const int u : std::vector<int>(f.present)) leave(u, fire, t, true);
+      close(fire);
+      return;
+    }
+    settle(fire, t);
+    for (const int u : std::vector<int>(f.present))
+      if (s_.lost(u) <= t) leave(u, fire, t, false);
+    crew_changed(fire);
+    if (f.to_come == 0 && (f.present.empty() || !finishes(fire, t, -1))) abandon(fire, t);
+  }
+
+  // A UAV still to come to `fire` other than `uav`, or -1.
+  int awaited(int fire, int uav) const {
+    for (std::size_t u = 0; u < members_.size(); ++u) {
+      if (static_cast<int>(u) == uav) continue;
+      const Route& route = routes_[u];
+      if (std::find(route.begin() + static_cast<std::ptrdiff_t>(members_[u].next), route.end(),
+                    fire) != route.end())
+        return static_cast<int>(u);
+    }
+    return -1;
+  }
+
+  std::string uav_name(int uav) const {
+    const std::string& id = s_.spec().uavs[uav].id;
+    return id.empty() ? "uav " + std::to_string(uav) : id;
+  }
+  std::string fire_name(int fire) const {
+    const std::string& id = s_.spec().fires[fire].id;
+    return id.empty() ? "fire " + std::to_string(fire) : id;
+  }
+
+  const Scenario& s_;
+  const Routes& routes_;
+  InfeasiblePolicy policy_;
+  bool record_;
+  double now_ = 0;
+  std::vector<Member> members_;
+  std::vector<FireRun> fires_;
+  std::vector<int> active_;  // fires with a crew present
+  std::vector<std::vector<Task>> tasks_;
+  std::vector<std::vector<Leg>> legs_;
+};
+
+}  // namespace
+
+bool has_crews(const Scenario& s, const Routes& routes) {
+  std::vector<char> seen(s.num_fires(), 0);
+  for (const Route& route : routes)
+    for (const int fire : route) {
+      if (seen[fire]) return true;
+      seen[fire] = 1;
+    }
+  return false;
+}
+
+Evaluation evaluate_crews(const Scenario& s, const Routes& routes,
+                          const EvaluationOptions& options) {
+  CrewSimulation run(s, routes, options.policy, true);
+  if (!run.run()) throw InputError("routes: " + run.deadlock_text());
+  Evaluation e = run.evaluation(options.kappa);
+  if (options.fire_outcomes)
+    describe_fires(s, routes, e);
+  else
+    e.fires.clear();
+  return e;
+}
+
+Objective crew_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
+  CrewSimulation run(s, routes, policy, false);
+  if (!run.run()) return {s.num_fires() + 1, INFINITY};
+  return run.objective();
+}
+
+std::optional<std::string> crew_deadlock(const Scenario& s, const Routes& routes,
+                                         InfeasiblePolicy policy) {
+  if (!has_crews(s, routes)) return std::nullopt;
+  CrewSimulation run(s, routes, policy, false);
+  if (run.run()) return std::nullopt;
+  return run.deadlock_text();
+}
+
+int smallest_team(const Scenario& s, int fire) {
+  // Each UAV's earliest start there; a team is assembled at its latest member's, so for each
+  // assembly time the best team is the fastest quenchers among the UAVs there by then.
+  std::vector<std::pair<double, int>> earliest;
+  for (int u = 0; u < s.num_uavs(); ++u) {
+    const double start =
+        std::max(s.available(u) + s.flight_time_from_start(u, fire), s.appears(fire));
+    if (start < s.lost(u)) earliest.push_back({start, u});
+  }
+  std::sort(earliest.begin(), earliest.end());
+  const FireModel& model = s.fire_model(fire);
+  int best = 0;
+  std::vector<double> rates;
+  for (const auto& [start, uav] : earliest) {
+    rates.insert(std::upper_bound(rates.begin(), rates.end(), s.quench_rate(uav), std::greater<>()),
+                 s.quench_rate(uav));
+    const double area = s.area_at(fire, start);
+    double rate = 0;
+    for (std::size_t k = 0; k < rates.size(); ++k) {
+      if (best > 0 && static_cast<int>(k) + 1 >= best) break;
+      rate += rates[k];
+      if (area < model.critical_area(rate)) {
+        best = static_cast<int>(k) + 1;
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+void describe_fires(const Scenario& s, const Routes& routes, Evaluation& e) {
+  if (e.fires.empty()) {
+    e.fires.resize(s.num_fires());
+    for (const Task& t : e.schedule) {
+      if (!t.feasible) continue;
+      FireOutcome& f = e.fires[t.fire];
+      f.crew = {t.uav};
+      f.served = true;
+      f.first_spray_s = t.start_s;
+      f.out_s = t.end_s;
+    }
+  }
+  std::vector<char> sent(s.num_fires(), 0);
+  for (const Route& route : routes)
+    for (const int fire : route) sent[fire] = 1;
+  for (int j = 0; j < s.num_fires(); ++j) {
+    FireOutcome& f = e.fires[j];
+    f.smallest_team = smallest_team(s, j);
+    if (f.served) continue;
+    f.reason = f.smallest_team == 0 ? UnservedReason::out_of_reach
+               : sent[j]            ? UnservedReason::too_large
+                                    : UnservedReason::not_sent;
+  }
+}
+
+}  // namespace garst

@@ -1,0 +1,254 @@
+// Crews (docs/model.md#crews), checked against derivations made here: an RK4 integration of
+// dA/dt = c·sqrt(A) − Σ φq of the members present, the closed form written out again, and the
+// per-route evaluator on plans without crews, which the crew simulation must reproduce.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "garst/model/generator.hpp"
+#include "garst/schedule/crews.hpp"
+#include "garst/schedule/evaluator.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::crews_test {  // named: the unity build puts it beside test_evaluator.cpp
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kSpeed = 10, kQuench = 20, kSpread = 0.07;
+const double kC = 2 * std::sqrt(kPi) * kSpread;  // K·φs
+
+// UAVs at the given x (y = 0) and fires of the given radius at (x, 0), the paper's rates.
+Scenario line(const std::vector<double>& uav_x,
+              const std::vector<std::pair<double, double>>& fires) {
+  ScenarioSpec s;
+  s.speed = kSpeed;
+  s.quench_rate = kQuench;
+  s.spread_rate = kSpread;
+  for (const double x : uav_x) s.uavs.push_back({x, 0, {}, {}});
+  for (const auto& [x, r] : fires) s.fires.push_back({x, 0, kPi * r * r, r, {}});
+  return Scenario(s);
+}
+
+// The out time of a fire of radius r0 at t = 0 sprayed by members arriving at `arrivals` (each
+// at rate kQuench), by RK4 on the ODE in steps of h; +inf if it is not out by `until`.
+double rk4_out_time(double r0, const std::vector<double>& arrivals, double until) {
+  const double h = 1e-3;
+  double area = kPi * r0 * r0, t = 0;
+  auto rate = [&](double a, double at) {
+    double spray = 0;
+    for (const double arrive : arrivals) spray += at >= arrive ? kQuench : 0.0;
+    return kC * std::sqrt(std::max(a, 0.0)) - spray;
+  };
+  while (t < until) {
+    const double k1 = rate(area, t), k2 = rate(area + h / 2 * k1, t + h / 2),
+                 k3 = rate(area + h / 2 * k2, t + h / 2), k4 = rate(area + h * k3, t + h);
+    const double next = area + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    if (next <= 0) return t + h * area / (area - next);  // linear within the last step
+    area = next;
+    t += h;
+  }
+  return INFINITY;
+}
+
+// The closed form of docs/model.md#quench-time at a total rate.
+double hand_quench(double area, double rate) {
+  return 2 * rate / (kC * kC) * std::log(rate / (rate - kC * std::sqrt(area))) -
+         2 * std::sqrt(area) / kC;
+}
+
+TEST(Crews, TwoUavsArrivingTogetherQuenchAtTheirSummedRate) {
+  // Radius 60 m: past one UAV's critical radius φq/(2π·φs) = 45.5 m, within two UAVs' 90.9 m.
+  const Scenario s = line({0, 0}, {{200, 60}});
+  EXPECT_TRUE(evaluate(s, {{0}, {}}).metrics.infeasible == 1);  // alone: too large
+  const Evaluation e = evaluate(s, {{0}, {0}});
+  ASSERT_TRUE(e.crews);
+  EXPECT_EQ(e.metrics.infeasible, 0);
+  const double area = kPi * std::pow(60 + kSpread * 20, 2);  // both arrive at 20 s
+  const double q = hand_quench(area, 2 * kQuench);
+  EXPECT_NEAR(e.metrics.total_quench_time_s, q, 1e-6 * q);
+  EXPECT_NEAR(e.fires[0].out_s, 20 + q, 1e-6 * q);
+  EXPECT_NEAR(rk4_out_time(60, {20, 20}, 1e5), 20 + q, 0.01);
+  EXPECT_EQ(e.fires[0].crew, (std::vector<int>{0, 1}));
+  ASSERT_EQ(e.schedule.size(), 2u);
+  for (const Task& t : e.schedule) {
+    EXPECT_TRUE(t.feasible);
+    EXPECT_DOUBLE_EQ(t.start_s, 20);
+    EXPECT_NEAR(t.end_s, 20 + q, 1e-6 * q);
+  }
+  EXPECT_EQ(e.legs.size(), 2u);
+}
+
+TEST(Crews, AFirstMemberWaitsSprayingUntilTheSecondComes) {
+  // UAV 0 arrives at 20 s and cannot shrink the fire alone; it sprays (slowing the growth)
+  // until UAV 1 arrives at 80 s; then the two put it out. The ODE integration is the oracle.
+  const Scenario s = line({0, -600}, {{200, 60}});
+  const Evaluation e = evaluate(s, {{0}, {0}});
+  EXPECT_EQ(e.metrics.infeasible, 0);
+  const double expected = rk4_out_time(60, {20, 80}, 1e5);
+  ASSERT_TRUE(std::isfinite(expected));
+  EXPECT_NEAR(e.fires[0].out_s, expected, 0.01);
+  EXPECT_NEAR(e.metrics.total_quench_time_s, expected - 20, 0.01);  // from its first spray
+  EXPECT_NEAR(e.schedule[0].start_s, 20, 1e-9);
+  EXPECT_NEAR(e.schedule[1].start_s, 80, 1e-9);
+  // UAV 1 meets the fire at the area the weak spray left: more than at 20 s, less than free.
+  EXPECT_GT(e.schedule[1].start_area_m2, e.schedule[0].start_area_m2);
+  EXPECT_LT(e.schedule[1].start_area_m2, kPi * std::pow(60 + kSpread * 80, 2));
+}
+
+TEST(Crews, ASecondMemberShortensAQuenchUnderWay) {
+  // Radius 30 m: UAV 0 alone could do it (about 210 s); UAV 1 joins at 80 s.
+  const Scenario s = line({0, -600}, {{200, 30}});
+  const Evaluation e = evaluate(s, {{0}, {0}});
+  const double expected = rk4_out_time(30, {20, 80}, 1e5);
+  EXPECT_NEAR(e.fires[0].out_s, expected, 0.01);
+  EXPECT_LT(e.fires[0].out_s, evaluate(s, {{0}, {}}).schedule[0].end_s);
+}
+
+TEST(Crews, AMemberArrivingAfterTheFireIsOutDoesNotGo) {
+  // Fire 0 (r = 10 m) is out long before UAV 1 (5 km away) would arrive; UAV 1's route goes on
+  // to fire 1 from its start, at the same time, as the skip policy does.
+  const Scenario s = line({0, -5000}, {{100, 10}, {-4900, 10}});
+  const Evaluation e = evaluate(s, {{0}, {0, 1}});
+  EXPECT_EQ(e.metrics.infeasible, 0);
+  EXPECT_EQ(e.fires[0].crew, (std::vector<int>{0}));
+  ASSERT_EQ(e.schedule.size(), 3u);
+  EXPECT_FALSE(e.schedule[1].feasible);          // UAV 1 on fire 0
+  EXPECT_NEAR(e.schedule[2].start_s, 10, 1e-9);  // 100 m from its start at 10 m/s
+  EXPECT_EQ(e.legs.size(), 2u);                  // UAV 0 to fire 0, UAV 1 to fire 1
+  // Under visit it flies there, late, and goes on from fire 0.
+  const Evaluation visit = evaluate(s, {{0}, {0, 1}}, {InfeasiblePolicy::visit});
+  EXPECT_EQ(visit.legs.size(), 3u);
+  EXPECT_NEAR(visit.schedule[2].start_s, 510 + 500, 1e-9);  // from fire 0, 5 km
+}
+
+TEST(Crews, ACrewThatCannotTakeTheFireLeavesWhenItsLastMemberDoesNotGo) {
+  // r = 80 m: too large for UAV 0 (there at 20 s), whose spray slows the growth to
+  // dr/dt = φs − φq/(2π·r) ≈ 0.03 m/s; by 500 s, when UAV 1 arrives, it is past two UAVs'
+  // 90.9 m. UAV 1 does not go, and UAV 0 leaves then. Unserved, and out of reach: no team
+  // assembled at its members' earliest arrivals (20 s and 500 s) could take it.
+  const Scenario s = line({0, -4800}, {{200, 80}});
+  const Evaluation e = evaluate(s, {{0}, {0}});
+  EXPECT_EQ(e.metrics.infeasible, 1);
+  EXPECT_EQ(e.fires[0].reason, UnservedReason::out_of_reach);
+  EXPECT_FALSE(e.schedule[0].feasible);
+  EXPECT_NEAR(e.schedule[0].end_s, 500, 1e-9);
+  EXPECT_FALSE(e.schedule[1].feasible);
+  EXPECT_EQ(e.legs.size(), 1u);
+}
+
+TEST(Crews, MembersWaitingOnEachOtherAreADeadlock) {
+  // Two fires each too large for one UAV; UAV 0 takes a then b, UAV 1 takes b then a: each waits
+  // at its first fire for the other, for ever.
+  ScenarioSpec spec;
+  spec.uavs = {{0, 0, {}, {}, "north"}, {1000, 0, {}, {}, "south"}};
+  spec.fires = {{0, 100, kPi * 2500, 50, {}, {}, {}, "a"},
+                {1000, 100, kPi * 2500, 50, {}, {}, {}, "b"}};
+  const Scenario s(spec);
+  const Routes loop{{0, 1}, {1, 0}};
+  const auto text = crew_deadlock(s, loop);
+  ASSERT_TRUE(text);
+  EXPECT_EQ(*text,
+            "the crews wait on each other: south waits at b for north, which waits at a for south "
+            "(each fire too large for the part of its crew there)");
+  EXPECT_THROW(evaluate(s, loop), InputError);
+  EXPECT_EQ(evaluate_objective(s, loop).infeasible, s.num_fires() + 1);
+  // The same crews in the same order are no loop.
+  EXPECT_FALSE(crew_deadlock(s, {{0, 1}, {0, 1}}));
+  EXPECT_EQ(evaluate(s, {{0, 1}, {0, 1}}).metrics.infeasible, 0);
+}
+
+TEST(Crews, AFireTwiceInOneRouteIsRefusedAndInTwoRoutesIsACrew) {
+  const Scenario s = line({0, 0}, {{100, 10}, {200, 10}});
+  EXPECT_EQ(*validate_routes(s, {{0, 1, 0}, {}}), "routes[0][2] names fire 0 twice in one route");
+  EXPECT_FALSE(validate_routes(s, {{0, 1}, {1, 0}}));
+  EXPECT_FALSE(has_crews(s, {{0}, {1}}));
+  EXPECT_TRUE(has_crews(s, {{0, 1}, {1}}));
+}
+
+TEST(Crews, SmallestTeamAndReasonsByHand) {
+  // Three UAVs at the origin, 200 m from the fires (arrival 20 s). Radii at 20 s: 10 m (one
+  // UAV), 61.4 m (two: critical radii 45.5, 90.9, 136.4 m), 101.4 m (three), 150 m (none).
+  const Scenario s = line({0, 0, 0}, {{200, 10}, {200, 60}, {200, 100}, {200, 148.6}});
+  EXPECT_EQ(smallest_team(s, 0), 1);
+  EXPECT_EQ(smallest_team(s, 1), 2);
+  EXPECT_EQ(smallest_team(s, 2), 3);
+  EXPECT_EQ(smallest_team(s, 3), 0);
+  const Evaluation e = evaluate(s, {{0, 1}, {}, {}});
+  EXPECT_TRUE(e.fires[0].served);
+  EXPECT_EQ(e.fires[1].reason, UnservedReason::too_large);
+  EXPECT_EQ(e.fires[2].reason, UnservedReason::not_sent);
+  EXPECT_EQ(e.fires[3].reason, UnservedReason::out_of_reach);
+  EXPECT_EQ(e.fires[2].smallest_team, 3);
+}
+
+// With every fire in one route the crew simulation is the per-route evaluation: on random
+// scenarios with late fires, losses and mixed speeds, both policies, plans that leave fires out.
+TEST(Crews, WithoutCrewsTheSimulationIsThePerRouteEvaluation) {
+  Rng rng(2026);
+  for (int trial = 0; trial < 300; ++trial) {
+    GeneratorOptions g;
+    g.fires = rng.uniform_int(1, 12);
+    g.uavs = rng.uniform_int(1, 4);
+    g.radius_max = 40;
+    DynamicOptions d;
+    d.late_fires = rng.uniform_int(0, 3);
+    d.uav_losses = rng.uniform_int(0, g.uavs);
+    ScenarioSpec spec = generate_dynamic_scenario(g, d, rng);
+    for (UavSpec& u : spec.uavs) u.speed = rng.uniform(5, 30);
+    const Scenario s(spec);
+    Routes routes(s.num_uavs());
+    for (int j = 0; j < s.num_fires(); ++j)
+      if (rng.bernoulli(0.85)) {
+        Route& r = routes[rng.uniform_int(0, s.num_uavs() - 1)];
+        r.insert(r.begin() + rng.uniform_int(0, static_cast<int>(r.size())), j);
+      }
+    for (const InfeasiblePolicy policy : {InfeasiblePolicy::skip, InfeasiblePolicy::visit}) {
+      const Evaluation fast = evaluate(s, routes, {policy});
+      const Evaluation crew = evaluate_crews(s, routes, {policy});
+      ASSERT_EQ(crew.metrics.infeasible, fast.metrics.infeasible) << "trial " << trial;
+      EXPECT_NEAR(crew.metrics.total_quench_time_s, fast.metrics.total_quench_time_s,
+                  1e-9 * (1 + fast.metrics.total_quench_time_s));
+      EXPECT_NEAR(crew.metrics.completion_time_s, fast.metrics.completion_time_s,
+                  1e-9 * (1 + fast.metrics.completion_time_s));
+      EXPECT_NEAR(crew.metrics.mean_fer, fast.metrics.mean_fer, 1e-9);
+      ASSERT_EQ(crew.schedule.size(), fast.schedule.size());
+      for (std::size_t k = 0; k < fast.schedule.size(); ++k) {
+        const Task &a = crew.schedule[k], &b = fast.schedule[k];
+        EXPECT_EQ(a.feasible, b.feasible) << "trial " << trial << " task " << k;
+        EXPECT_NEAR(a.start_s, b.start_s, 1e-9 * (1 + b.start_s));
+        EXPECT_NEAR(a.end_s, b.end_s, 1e-9 * (1 + b.end_s));
+        EXPECT_NEAR(a.arrive_s, b.arrive_s, 1e-9 * (1 + b.arrive_s));
+      }
+      ASSERT_EQ(crew.legs.size(), fast.legs.size());
+      for (std::size_t k = 0; k < fast.legs.size(); ++k) {
+        EXPECT_EQ(crew.legs[k].task, fast.legs[k].task);
+        EXPECT_NEAR(crew.legs[k].depart_s, fast.legs[k].depart_s,
+                    1e-9 * (1 + fast.legs[k].depart_s));
+      }
+      for (int j = 0; j < s.num_fires(); ++j) {
+        EXPECT_EQ(crew.fires[j].served, fast.fires[j].served);
+        EXPECT_EQ(crew.fires[j].reason, fast.fires[j].reason);
+      }
+      const Objective o = crew_objective(s, routes, policy);
+      EXPECT_EQ(o.infeasible, fast.metrics.infeasible);
+    }
+  }
+}
+
+// The objective of a plan with crews is its evaluation's, and a plan with crews scores its
+// crews: evaluate_objective dispatches on has_crews().
+TEST(Crews, TheObjectiveIsTheEvaluations) {
+  const Scenario s = line({0, -600}, {{200, 60}, {300, 10}});
+  const Routes routes{{0, 1}, {0}};
+  const Evaluation e = evaluate(s, routes);
+  const Objective o = evaluate_objective(s, routes);
+  EXPECT_EQ(o.infeasible, e.metrics.infeasible);
+  EXPECT_EQ(o.total_quench, e.metrics.total_quench_time_s);
+  EXPECT_TRUE(e.fires[0].served);
+}
+
+}  // namespace
+}  // namespace garst::crews_test
