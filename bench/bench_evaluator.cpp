@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "garst/model/generator.hpp"
+#include "garst/schedule/crews.hpp"
 #include "garst/solvers/chromosome.hpp"
 #include "garst/solvers/solver.hpp"
 
@@ -66,6 +67,43 @@ void BM_EvaluateFullSchedule(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(evaluate(s, to_routes(chromosomes[k++ & 63])));
 }
 BENCHMARK(BM_EvaluateFullSchedule);
+
+// Crews (docs/model.md#crews): the same paper-size plans scored by evaluate_objective as they
+// are (the per-route evaluation), and with 5 of their fires given a second member (the crew
+// simulation), side by side in one run:
+//   build/bench/bench_evaluator --benchmark_filter=Crew
+// The crew plans keep only those with a schedule (no crews waiting on each other).
+std::vector<Routes> paper_plans(const Scenario& s, bool crews) {
+  Rng rng(3);
+  std::vector<Routes> plans;
+  for (const Chromosome& c : random_chromosomes(25, 5, 256, rng)) {
+    Routes routes = to_routes(c);
+    if (crews) {
+      for (int added = 0; added < 5;) {
+        const int fire = rng.uniform_int(0, 24);
+        const int uav = rng.uniform_int(0, 4);
+        Route& r = routes[uav];
+        if (std::find(r.begin(), r.end(), fire) != r.end()) continue;
+        r.insert(r.begin() + rng.uniform_int(0, static_cast<int>(r.size())), fire);
+        ++added;
+      }
+      if (crew_deadlock(s, routes)) continue;
+    }
+    plans.push_back(std::move(routes));
+  }
+  return plans;
+}
+
+void BM_EvaluatePlan(benchmark::State& state, bool crews) {
+  const Scenario s = paper_scenario(25, 5, 1);
+  const std::vector<Routes> plans = paper_plans(s, crews);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate_objective(s, plans[k++ % plans.size()]));
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_EvaluatePlan, CrewsNone, false);
+BENCHMARK_CAPTURE(BM_EvaluatePlan, CrewsOfTwoOnFiveFires, true);
 
 void BM_Solve(benchmark::State& state, const char* solver_name) {
   const Scenario s = paper_scenario(static_cast<int>(state.range(0)), 5, 1);

@@ -8,6 +8,8 @@
 #include <optional>
 #include <sstream>
 
+#include "garst/schedule/crews.hpp"
+#include "garst/search/crew_moves.hpp"
 #include "garst/search/local_search.hpp"
 #include "garst/search/neighbours.hpp"
 #include "garst/solvers/budget.hpp"
@@ -549,8 +551,10 @@ SolveResult Memetic::run() {
 
 }  // namespace
 
-SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
-                          const MemeticParams& params) {
+namespace {
+
+SolveResult solve_without_crews(const Scenario& scenario, Rng& rng, const SolveOptions& options,
+                                const MemeticParams& params) {
   if (scenario.num_fires() == 0 || scenario.num_uavs() == 0) {
     SolveResult trivial{greedy_routes(scenario), {}, {}};
     keep_initial_if_better(scenario, options, trivial);
@@ -558,6 +562,48 @@ SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions
   }
   Memetic search(scenario, rng, options, params);
   return search.run();
+}
+
+// The share of a time limit the search without crews takes when crews are on; the crew moves
+// have the rest (docs/memetic.md#crews).
+constexpr double kSearchShareWithCrews = 0.8;
+
+// The best plan without crews, then crew moves on it until none helps or the clock stops them.
+SolveResult solve_with_crews(const Scenario& scenario, Rng& rng, const SolveOptions& options,
+                             const MemeticParams& params) {
+  const Stopwatch clock(options.time_limit_s, options.interrupt);
+  SolveOptions first = options;
+  if (std::isfinite(options.time_limit_s))
+    first.time_limit_s = kSearchShareWithCrews * options.time_limit_s;
+  // A warm start with crews (a re-plan of a plan with crews) cannot enter the search without
+  // them: it is the floor of the crew moves instead.
+  const bool crewed_start = options.initial_routes && has_crews(scenario, *options.initial_routes);
+  if (crewed_start) first.initial_routes.reset();
+  SolveResult result = solve_without_crews(scenario, rng, first, params);
+  if (crewed_start) {
+    const InfeasiblePolicy policy = options.evaluation.policy;
+    if (evaluate_objective(scenario, *options.initial_routes, policy) <
+        evaluate_objective(scenario, result.routes, policy))
+      result.routes = *options.initial_routes;
+  }
+  const search::CrewSearchStats stats = search::improve_with_crews(
+      scenario, result.routes, options.evaluation.policy, [&] { return clock.expired(); }, rng,
+      params.crew_kicks, params.crew_evaluations);
+  result.report.extra["crew_moves"] = stats.moves;
+  result.report.extra["crew_evaluations"] = stats.evaluations;
+  if (clock.expired()) {
+    result.report.stopped_by_time_limit = !clock.interrupted();
+    result.report.interrupted = clock.interrupted();
+  }
+  return result;
+}
+
+}  // namespace
+
+SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions& options,
+                          const MemeticParams& params) {
+  if (params.crews) return solve_with_crews(scenario, rng, options, params);
+  return solve_without_crews(scenario, rng, options, params);
 }
 
 const OptionTable<MemeticParams>& MemeticSolver::option_table() {
@@ -592,7 +638,13 @@ const OptionTable<MemeticParams>& MemeticSolver::option_table() {
           .add("regroup_fires", &P::regroup_fires, 1, RouteGroups::kMaxFires,
                "route groups: candidate fires per group (its routes' and the nearest unserved)")
           .add("regroup_labels", &P::regroup_labels, 1, 1e12,
-               "route groups: Pareto labels per group, past which the group is skipped");
+               "route groups: Pareto labels per group, past which the group is skipped")
+          .add("crews", &P::crews, 0, 1,
+               "plan crews: several UAVs on one fire (crew moves after the search)")
+          .add("crew_kicks", &P::crew_kicks, 0, 1e6,
+               "crews: random kicks of the best plan, each followed by crew moves")
+          .add("crew_evaluations", &P::crew_evaluations, 1, 1e12,
+               "crews: plans scored by the crew moves at most");
   return table;
 }
 

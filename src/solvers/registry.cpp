@@ -35,16 +35,24 @@ Entry entry(std::string name, std::string summary) {
 // them. A new solver is one line here (docs/contributing.md#adding-a-solver).
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
-      entry<GarstSolver>("garst", "the paper's genetic algorithm, faithful (docs/garst-ga.md)"),
+      entry<GarstSolver>("garst",
+                         "the paper's genetic algorithm, faithful; one UAV per fire "
+                         "(docs/garst-ga.md)"),
       entry<GreedySolver>("greedy",
-                          "the UAV free earliest takes the reachable fire adding the least quench"),
+                          "the UAV free earliest takes the reachable fire adding the least quench; "
+                          "one UAV per fire"),
       entry<ExactSolver>("exact",
-                         "proves the lexicographic optimum by dynamic programming (docs/exact.md)"),
-      entry<RandomSearchSolver>("random", "random chromosomes with the GA's evaluation budget"),
+                         "proves the lexicographic optimum over plans of one UAV per fire by "
+                         "dynamic programming (docs/exact.md)"),
+      entry<RandomSearchSolver>("random",
+                                "random chromosomes with the GA's evaluation budget; one UAV per "
+                                "fire"),
       entry<CbbaSolver>("cbba",
-                        "Consensus-Based Bundle Algorithm, decentralised auction (docs/cbba.md)"),
+                        "Consensus-Based Bundle Algorithm, decentralised auction; one UAV per fire "
+                        "(docs/cbba.md)"),
       entry<MemeticSolver>("memetic",
-                           "hybrid genetic search with granular local search (docs/memetic.md)"),
+                           "hybrid genetic search with granular local search; crews (several UAVs "
+                           "on a fire) with --option crews=true (docs/memetic.md)"),
   };
   return entries;
 }

@@ -75,4 +75,31 @@ inline Scenario generated(int fires, int uavs, double spread_rate, std::uint64_t
   return Scenario(generate_scenario(g, rng));
 }
 
+// The lexicographic optimum with crews (docs/model.md#crews): every route of every UAV (each an
+// ordered selection of distinct fires), every combination of them, each plan scored whole by the
+// one evaluator, since crews couple the routes. A plan whose crews wait on each other scores
+// below every other (evaluate_objective). Tiny instances only: n = 4, m = 2 is 65² plans.
+inline Objective brute_force_crew_optimum(const Scenario& s) {
+  const int n = s.num_fires(), m = s.num_uavs();
+  std::vector<Route> routes{{}};  // every ordered selection of distinct fires
+  for (std::size_t k = 0; k < routes.size(); ++k)
+    for (int j = 0; j < n; ++j)
+      if (std::find(routes[k].begin(), routes[k].end(), j) == routes[k].end()) {
+        Route longer = routes[k];
+        longer.push_back(j);
+        routes.push_back(longer);
+      }
+  Objective best{n + 2, 0};
+  std::vector<std::size_t> pick(m, 0);
+  Routes plan(m);
+  for (;;) {
+    for (int i = 0; i < m; ++i) plan[i] = routes[pick[i]];
+    best = std::min(best, evaluate_objective(s, plan));
+    int i = 0;
+    while (i < m && ++pick[i] == routes.size()) pick[i++] = 0;
+    if (i == m) break;
+  }
+  return best;
+}
+
 }  // namespace garst::testing

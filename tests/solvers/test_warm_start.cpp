@@ -85,13 +85,17 @@ TEST_P(WarmStart, AnInvalidInitialPlanIsAProgrammingError) {
   EXPECT_THROW(solve_with(GetParam(), s, 1, options), std::invalid_argument);
 }
 
-// A warm start with crews (a fire in two routes) is refused by the searches, which keep one UAV
-// per fire.
-TEST_P(WarmStart, AWarmStartWithCrewsIsRefused) {
+// A warm start with crews (a fire in two routes) is refused by the searches that keep one UAV per
+// fire; memetic with crews takes it as the floor of its crew moves.
+TEST_P(WarmStart, AWarmStartWithCrewsIsRefusedUnlessCrewsArePlanned) {
   const Scenario s = generated(5, 2, 0.07, 1);
   SolveOptions options;
   options.initial_routes = Routes{{0, 1}, {1}};
   EXPECT_THROW(solve_with(GetParam(), s, 1, options), RefusedError);
+  if (GetParam() != "memetic") return;
+  Rng rng(1);
+  const SolveResult r = make_solver("memetic", {{"crews", true}})->solve(s, rng, options);
+  EXPECT_FALSE(evaluate_objective(s, *options.initial_routes) < evaluate_objective(s, r.routes));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, WarmStart, ::testing::ValuesIn(solver_names()),

@@ -38,6 +38,11 @@ struct MemeticParams {
   int regroup_uavs = 5;                   // route groups re-optimised exactly (0 = none)
   int regroup_fires = 18;                 // route groups: candidate fires per group
   std::int64_t regroup_labels = 100000;   // route groups: Pareto labels per group
+  // Crews (docs/memetic.md#crews): after the search without them (in 80 % of a time limit),
+  // crew moves on the best plan in the rest. Off: one UAV per fire, the plans of before crews.
+  bool crews = false;
+  int crew_kicks = 200;                    // crews: random kicks of the best plan, then crew moves
+  std::int64_t crew_evaluations = 200000;  // crews: plans the crew moves score at most
   double progress_every_s = 2.0;
   std::vector<BatchTiming>* timings = nullptr;  // if set, every batch's job times are appended
 };
@@ -48,7 +53,7 @@ SolveResult solve_memetic(const Scenario& scenario, Rng& rng, const SolveOptions
 
 // report: iterations = children made; evaluations = plans searched (greedy, warm start, start
 // plans, children: the unit of SolveOptions::evaluation_limit); extra: restarts,
-// local_search_moves, penalty.
+// local_search_moves, penalty; with crews, crew_moves and crew_evaluations.
 class MemeticSolver final : public Solver {
  public:
   using Params = MemeticParams;

@@ -1,0 +1,103 @@
+#!/usr/bin/python3
+"""What crews buy (docs/memetic.md#crews-figures): memetic with and without crews, side by side
+in one run, on the two sets of issue 21.
+
+  1. The NorCal day (data/firms-norcal-2020-09-30.geojson, 164 fires, 3 bases) as a static plan,
+     with 1, 2 and 4 UAVs per base (3, 6 and 12 UAVs): fires put out.
+  2. The paper's protocol (`garst generate`, m = 5) at n/m = 6, 8 and 10: success rate (every
+     fire put out), mean fires unserved and mean total quench time over the instances.
+
+Every solve is `garst solve --solver memetic --seed 1 --threads 1` with the default budget, with
+`--option crews=true` or not; the instances are `garst generate --seed k`, k = 1..runs.
+
+usage: bench/crews.py [--garst build/garst] [--runs 100] [--jobs 2] [--work DIR]
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import statistics
+import subprocess
+import tempfile
+
+SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+NORCAL = os.path.join(SOURCE, "data", "firms-norcal-2020-09-30.geojson")
+
+
+def solve(garst, scenario, crews, out):
+    cmd = [garst, "solve", scenario, "--solver", "memetic", "--seed", "1", "--threads", "1",
+           "-o", out]
+    if crews:
+        cmd += ["--option", "crews=true"]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(out) as f:
+        doc = json.load(f)
+    crewed = sum(1 for f in doc.get("fires", []) if len(f["crew"]) > 1)
+    return doc["metrics"], doc["runtime_s"], crewed
+
+
+def norcal_with(uavs_per_base, path):
+    with open(NORCAL) as f:
+        doc = json.load(f)
+    features = []
+    for feature in doc["features"]:
+        if feature["properties"].get("role") != "uav":
+            features.append(feature)
+            continue
+        for k in range(uavs_per_base):
+            copy = json.loads(json.dumps(feature))
+            copy["properties"]["id"] = f"{feature['properties']['id']}-{k}"
+            features.append(copy)
+    doc["features"] = features
+    with open(path, "w") as f:
+        json.dump(doc, f)
+    return path
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--garst", default=os.path.join(SOURCE, "build", "garst"))
+    parser.add_argument("--runs", type=int, default=100)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--work", default=None)
+    args = parser.parse_args()
+    work = args.work or tempfile.mkdtemp(prefix="garst-crews-")
+    pool = concurrent.futures.ThreadPoolExecutor(args.jobs)
+
+    print("NorCal day, static plan (164 fires, 3 bases)\n")
+    print("| UAVs | fires put out, crews off | crews on | fires with a crew | runtime off / on, s |")
+    print("|---|---|---|---|---|")
+    for per_base in (1, 2, 4):
+        scenario = norcal_with(per_base, os.path.join(work, f"norcal-{per_base}.geojson"))
+        off = pool.submit(solve, args.garst, scenario, False, scenario + ".off.json")
+        on = pool.submit(solve, args.garst, scenario, True, scenario + ".on.json")
+        (m_off, t_off, _), (m_on, t_on, crewed) = off.result(), on.result()
+        print(f"| {3 * per_base} | {164 - m_off['infeasible']} | {164 - m_on['infeasible']} | "
+              f"{crewed} | {t_off:.1f} / {t_on:.1f} |", flush=True)
+
+    print(f"\nPaper protocol, m = 5, {args.runs} instances per row (garst generate --seed k)\n")
+    print("| n/m | success off | success on | unserved off | unserved on | quench off, min | "
+          "quench on, min | fires with a crew |")
+    print("|---|---|---|---|---|---|---|---|")
+    for ratio in (6, 8, 10):
+        n = 5 * ratio
+        jobs = []
+        for k in range(1, args.runs + 1):
+            scenario = os.path.join(work, f"paper-n{n}-{k}.json")
+            subprocess.run([args.garst, "generate", "--fires", str(n), "--uavs", "5", "--seed",
+                            str(k), "-o", scenario], check=True, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+            jobs.append((pool.submit(solve, args.garst, scenario, False, scenario + ".off.json"),
+                         pool.submit(solve, args.garst, scenario, True, scenario + ".on.json")))
+        rows = [(off.result(), on.result()) for off, on in jobs]
+        success = [sum(r[i][0]["success"] for r in rows) for i in (0, 1)]
+        unserved = [statistics.mean(r[i][0]["infeasible"] for r in rows) for i in (0, 1)]
+        quench = [statistics.mean(r[i][0]["total_quench_time_s"] for r in rows) / 60 for i in (0, 1)]
+        crewed = statistics.mean(r[1][2] for r in rows)
+        print(f"| {ratio} | {success[0]}/{args.runs} | {success[1]}/{args.runs} | "
+              f"{unserved[0]:.2f} | {unserved[1]:.2f} | {quench[0]:.1f} | {quench[1]:.1f} | "
+              f"{crewed:.1f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
