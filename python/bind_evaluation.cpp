@@ -32,6 +32,13 @@ std::string task_repr(const Task& t) {
          ", end_s=" + short_number(t.end_s) + ", feasible=" + (t.feasible ? "True" : "False") + ")";
 }
 
+// A fire's record of its crew as Python tuples (t_s, area_m2, rate).
+py::list spray_changes_list(const FireOutcome& f) {
+  py::list out;
+  for (const SprayChange& c : f.spray_changes) out.append(py::make_tuple(c.t_s, c.area_m2, c.rate));
+  return out;
+}
+
 void bind_records(py::module_& m) {
   auto metrics =
       py::class_<Metrics>(m, "Metrics", "A plan's metrics, as `garst evaluate` prints them")
@@ -97,6 +104,9 @@ void bind_records(py::module_& m) {
               "None when served, else out_of_reach, too_large or not_sent")
           .def_readonly("smallest_team", &FireOutcome::smallest_team,
                         "the fewest UAVs that could take it at their earliest arrivals (0: none)")
+          .def_property_readonly(
+              "spray_changes", &spray_changes_list,
+              "plans with crews: (t_s, area_m2, rate) at each change of the crew spraying it")
           .def("__repr__", [](const FireOutcome& f) {
             std::string crew;
             for (const int u : f.crew) crew += (crew.empty() ? "" : ", ") + std::to_string(u);
@@ -109,15 +119,22 @@ void bind_records(py::module_& m) {
       fire,
       [](const FireOutcome& f) {
         return py::make_tuple(f.crew, f.served, f.first_spray_s, f.out_s,
-                              static_cast<int>(f.reason), f.smallest_team);
+                              static_cast<int>(f.reason), f.smallest_team, spray_changes_list(f));
       },
       [](const py::tuple& t) {
+        std::vector<SprayChange> changes;
+        for (const auto& c : t[6].cast<py::list>()) {
+          const auto change = c.cast<py::tuple>();
+          changes.push_back(
+              {change[0].cast<double>(), change[1].cast<double>(), change[2].cast<double>()});
+        }
         return FireOutcome{t[0].cast<std::vector<int>>(),
                            t[1].cast<bool>(),
                            t[2].cast<double>(),
                            t[3].cast<double>(),
                            static_cast<UnservedReason>(t[4].cast<int>()),
-                           t[5].cast<int>()};
+                           t[5].cast<int>(),
+                           std::move(changes)};
       });
 
   PYBIND11_NUMPY_DTYPE(Task, uav, fire, start_s, start_area_m2, quench_s, end_s, feasible);

@@ -88,6 +88,7 @@ from ._garst import (  # noqa: F401,E402  (re-exported)
     Evaluation,
     ExecutedTask,
     Fire,
+    FireOutcome,
     Flight,
     GenerationRecord,
     InputError,
@@ -125,7 +126,7 @@ from . import _garst
 
 __all__ = [
     "Calibration", "CalibrationPoint", "ClairvoyantRow", "CompareClairvoyantRow", "CompareRow",
-    "CompareRun", "CompareStudy", "calibrate", "compare_study", "Evaluation", "ExecutedTask", "Fire", "Flight", "GenerationRecord",
+    "CompareRun", "CompareStudy", "calibrate", "compare_study", "Evaluation", "ExecutedTask", "Fire", "FireOutcome", "Flight", "GenerationRecord",
     "InputError", "Leg", "Metrics", "Mission", "MissionState", "MonteCarlo", "MonteCarloRow",
     "MonteCarloRun", "OptionInfo", "Plan", "PlanCertificate", "RefusedError", "ReplanRecord", "Result", "Scenario", "Schedule",
     "SolveReport", "SolverInfo", "Svg", "TableOneRow", "Task", "Uav", "Comparison", "compare",

@@ -96,6 +96,7 @@ class Task:
     quench_s: float
     end_s: float
     feasible: bool
+    arrive_s: float
 
 class Schedule:
     def __len__(self) -> int: ...
@@ -115,9 +116,21 @@ class Leg:
     arrive_s: float
     task: int
 
+class FireOutcome:
+    """One fire under a plan: its crew and out time, or why it is unserved (docs/model.md#crews)."""
+    crew: List[int]
+    served: bool
+    first_spray_s: float
+    out_s: float
+    reason: Optional[str]  # None when served; out_of_reach, too_large or not_sent
+    smallest_team: int
+    spray_changes: List[Tuple[float, float, float]]  # crews: (t_s, area_m2, rate)
+
 class Evaluation:
     metrics: Metrics
     legs: List[Leg]
+    fires: List[FireOutcome]
+    crews: bool
     @property
     def schedule(self) -> Schedule: ...
     @property

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <queue>
 
 #include "garst/model/ids.hpp"
 #include "garst/model/physics.hpp"
@@ -58,6 +60,69 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
       quench_scale_[p] = 2.0 * q / (c * c);
     }
   }
+  for (int j = 0; j < n_; ++j) smallest_team_.push_back(fewest_uavs_for(j));
+}
+
+namespace {
+
+// The fewest of `rates` whose sum lets `model` shrink a fire of `area`, largest first; 0 if all
+// of them together cannot.
+int fewest_of(std::vector<double> rates, const FireModel& model, double area) {
+  std::sort(rates.begin(), rates.end(), std::greater<>());
+  double sum = 0;
+  for (std::size_t k = 0; k < rates.size(); ++k) {
+    sum += rates[k];
+    if (area < model.critical_area(sum)) return static_cast<int>(k) + 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+// For each assembly time (each UAV's earliest start there, in order) the best team is the
+// fastest quenchers there by then. Once a team of `best` is found, a smaller one is possible
+// later only if the best − 1 fastest there then can do it: a min-heap keeps their sum, so a
+// fire costs O(m log m) unless the answer shrinks, when the count is redone.
+int Scenario::fewest_uavs_for(int fire) const {
+  std::vector<std::pair<double, int>> earliest;
+  for (int u = 0; u < m_; ++u) {
+    const double start = std::max(available_[u] + start_flight_[pair(u, fire)], appears_[fire]);
+    if (start < lost_[u]) earliest.push_back({start, u});
+  }
+  std::sort(earliest.begin(), earliest.end());
+  const FireModel& model = fire_model_[fire];
+  std::vector<double> there;
+  double total = 0;
+  int best = 0;
+  std::priority_queue<double, std::vector<double>, std::greater<>> fastest;  // the best − 1
+  double fastest_sum = 0;
+  auto recount = [&](double area) {
+    best = fewest_of(there, model, area);
+    std::vector<double> sorted = there;
+    std::sort(sorted.begin(), sorted.end(), std::greater<>());
+    fastest = {};
+    fastest_sum = 0;
+    for (int k = 0; k + 1 < best; ++k) fastest.push(sorted[k]), fastest_sum += sorted[k];
+  };
+  for (const auto& [start, uav] : earliest) {
+    const double rate = quench_rate_[uav], area = area_at(fire, start);
+    there.push_back(rate);
+    total += rate;
+    if (best == 0) {
+      if (area < model.critical_area(total)) recount(area);
+      continue;
+    }
+    if (best == 1) break;
+    if (static_cast<int>(fastest.size()) < best - 1) {
+      fastest.push(rate), fastest_sum += rate;
+    } else if (rate > fastest.top()) {
+      fastest_sum += rate - fastest.top();
+      fastest.pop();
+      fastest.push(rate);
+    }
+    if (area < model.critical_area(fastest_sum)) recount(area);
+  }
+  return best;
 }
 
 double Scenario::area_at(int fire, double t) const {

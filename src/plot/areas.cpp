@@ -164,13 +164,44 @@ std::string area_chart_svg(const Scenario& s, const std::vector<Curve>& curves, 
 
 }  // namespace
 
+namespace {
+
+// The curves of a plan with crews, read off the evaluator's record of each crew
+// (FireOutcome::spray_changes), in the colour of the crew's first member; red and dashed where
+// nobody sprays the fire, never or after its crew gave up.
+std::vector<Curve> crew_curves(const Scenario& s, const Evaluation& e, double t_end) {
+  std::vector<Curve> curves;
+  for (int f = 0; f < s.num_fires(); ++f) {
+    const FireOutcome& outcome = e.fires[f];
+    const detail::CrewFireCurve drawn = detail::crew_fire_curve(s, f, outcome, kSamples, kSamples);
+    if (drawn.points.empty()) {
+      curves.push_back(growth_curve(s, f, -1, s.appears(f), s.initial_area(f), t_end));
+      continue;
+    }
+    Curve c{f, outcome.crew.front(), drawn.points, 0, 0};
+    for (const auto& [t, a] : c.points)
+      if (a > c.peak_a) c.peak_t = t, c.peak_a = a;
+    curves.push_back(std::move(c));
+    if (drawn.given_up)
+      curves.push_back(
+          growth_curve(s, f, -1, drawn.given_up->first, drawn.given_up->second, t_end));
+  }
+  return curves;
+}
+
+}  // namespace
+
 std::string areas_svg(const Scenario& s, const Evaluation& e, const PlotOptions& options) {
   const double t_end = axis_end_s(s, e.metrics.completion_time_s);
   std::vector<Curve> curves;
-  for (const Task& t : e.schedule)
-    if (t.feasible) curves.push_back(served_curve(s, t));
-  for (const int f : unserved_fires(s, e))
-    curves.push_back(growth_curve(s, f, -1, s.appears(f), s.initial_area(f), t_end));
+  if (e.crews && e.fires.size() == static_cast<std::size_t>(s.num_fires())) {
+    curves = crew_curves(s, e, t_end);
+  } else {
+    for (const Task& t : e.schedule)
+      if (t.feasible) curves.push_back(served_curve(s, t));
+    for (const int f : unserved_fires(s, e))
+      curves.push_back(growth_curve(s, f, -1, s.appears(f), s.initial_area(f), t_end));
+  }
   return area_chart_svg(s, curves, t_end, detail::view_title(s, "fire areas"),
                         detail::plan_subtitle(s, e, options.kappa));
 }

@@ -156,6 +156,44 @@ std::string plan_why(const Scenario& s, const Task* t) {
          ", before the quench would end";
 }
 
+// A fire of a plan with crews, from the evaluator's record of its crew (docs/model.md#crews): its
+// radius over time, status, crew and why.
+void add_crew_fire(Json& fire, const Scenario& s, int f, const FireOutcome& outcome, double t_end) {
+  Samples samples;
+  const detail::CrewFireCurve drawn = detail::crew_fire_curve(s, f, outcome, 1, kQuenchSamples);
+  for (const auto& [t, a] : drawn.points) samples.emplace_back(t, detail::radius_of(a));
+  if (drawn.points.empty()) add_growth(samples, s, f, s.appears(f), s.initial_area(f), t_end);
+  if (drawn.given_up)
+    add_growth(samples, s, f, drawn.given_up->first, drawn.given_up->second, t_end);
+  std::string crew;
+  Json members = Json::array();
+  for (const int u : outcome.crew) {
+    crew += (crew.empty() ? "" : " and ") + s.spec().uavs[u].id;
+    members.push_back(u);
+  }
+  const bool sent = !outcome.crew.empty() || outcome.reason == UnservedReason::too_large;
+  fire["status"] = outcome.served ? "served" : sent ? "too late" : "in no route";
+  fire["uav"] = outcome.crew.empty() ? Json(nullptr) : Json(outcome.crew.front());
+  fire["crew"] = std::move(members);
+  fire["arrive_s"] = outcome.crew.empty() ? Json(nullptr) : Json(outcome.first_spray_s);
+  fire["deadline_s"] = shown_deadline(s, f, outcome.crew.empty() ? -1 : outcome.crew.front());
+  fire["quench_s"] = outcome.served ? Json(outcome.out_s - outcome.first_spray_s) : Json(nullptr);
+  fire["out_s"] = outcome.served ? Json(outcome.out_s) : Json(nullptr);
+  const std::string team =
+      "the smallest team that could take it: " + std::to_string(outcome.smallest_team) + " UAV(s)";
+  if (outcome.served)
+    fire["why"] = "served by " + crew + ": first spray at " + min_text(outcome.first_spray_s) +
+                  "; out at " + min_text(outcome.out_s);
+  else if (outcome.reason == UnservedReason::out_of_reach)
+    fire["why"] = "out of reach: no team of the UAVs could take it, even flying straight there";
+  else if (outcome.reason == UnservedReason::too_large)
+    fire["why"] =
+        "too large for the crew sent" + (crew.empty() ? "" : " (" + crew + ")") + "; " + team;
+  else
+    fire["why"] = "in no route: no UAV was sent to it; " + team;
+  fire["radius"] = samples_json(samples);
+}
+
 }  // namespace
 
 Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions& o) {
@@ -189,10 +227,18 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     uavs.push_back(std::move(uav));
   }
   int too_late = 0, no_route = 0;
+  const bool crews = e.crews && e.fires.size() == static_cast<std::size_t>(s.num_fires());
   for (int f = 0; f < s.num_fires(); ++f) {
     const Task* t = task_of[f];
     Json fire = fire_base_json(s, o, f);
     add_shape(fire, s, f);
+    if (crews) {
+      add_crew_fire(fire, s, f, e.fires[f], t_end);
+      too_late += fire["status"] == "too late";
+      no_route += fire["status"] == "in no route";
+      fires.push_back(std::move(fire));
+      continue;
+    }
     Samples samples;
     const char* status = "in no route";
     if (t && t->feasible) {

@@ -18,6 +18,31 @@ std::vector<int> unserved_fires(const Scenario& scenario, const Evaluation& eval
 
 namespace garst::plot::detail {
 
+CrewFireCurve crew_fire_curve(const Scenario& s, int fire, const FireOutcome& outcome,
+                              int growth_samples, int spray_samples) {
+  CrewFireCurve c;
+  const std::vector<SprayChange>& changes = outcome.spray_changes;
+  if (changes.empty()) return c;
+  const double t0 = s.appears(fire), t1 = changes.front().t_s;
+  for (int k = 0; k <= growth_samples; ++k) {
+    const double t = t0 + (t1 - t0) * k / growth_samples;
+    c.points.emplace_back(t, s.area_at(fire, t));
+  }
+  const FireModel& model = s.fire_model(fire);
+  for (std::size_t i = 0; i + 1 < changes.size(); ++i) {
+    const SprayChange& from = changes[i];
+    const double span = changes[i + 1].t_s - from.t_s;
+    for (int k = 1; k <= spray_samples; ++k) {
+      const double tau = span * k / spray_samples;
+      c.points.emplace_back(from.t_s + tau, model.area_under_spray(from.area_m2, from.rate, tau));
+    }
+    c.points.back().second = changes[i + 1].area_m2;  // the record's own value at the change
+  }
+  const SprayChange& last = changes.back();
+  if (last.area_m2 > 0) c.given_up = std::pair{last.t_s, last.area_m2};
+  return c;
+}
+
 std::string view_title(const Scenario& scenario, const std::string& view) {
   const std::string& name = scenario.spec().name;
   return (name.empty() ? std::string("garst") : name) + ": " + view;

@@ -2,7 +2,9 @@
 // src/plot).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "garst/plot/svg.hpp"
@@ -19,5 +21,17 @@ std::string plan_subtitle(const Scenario& scenario, const Evaluation& evaluation
 inline double minutes(double seconds) { return seconds / 60.0; }
 
 inline std::string fire_name(int fire) { return "F" + std::to_string(fire); }
+
+// A fire of a plan with crews, over time, from the evaluator's record of its crew
+// (FireOutcome::spray_changes): (t s, area m²) from its report, `growth_samples` + 1 points of
+// free growth to its first spray, then `spray_samples` + 1 per change of the crew, ending at 0
+// when it is put out, or at the moment its crew gives up (the growth after that is the caller's:
+// `given_up` holds that moment's time and area). Empty for a fire never sprayed.
+struct CrewFireCurve {
+  std::vector<std::pair<double, double>> points;
+  std::optional<std::pair<double, double>> given_up;
+};
+CrewFireCurve crew_fire_curve(const Scenario& scenario, int fire, const FireOutcome& outcome,
+                              int growth_samples, int spray_samples);
 
 }  // namespace garst::plot::detail

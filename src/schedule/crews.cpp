@@ -215,6 +215,15 @@ class CrewSimulation {
     f.out_at = !f.present.empty() && f.area < model.critical_area(f.rate)
                    ? f.time + model.quench_time(f.area, f.rate)
                    : kNever;
+    note_change(fire, f.time, f.area, f.rate);
+  }
+
+  // Records a change of the crew present; changes at one moment are one change.
+  void note_change(int fire, double t, double area, double rate) {
+    if (!record_) return;
+    std::vector<SprayChange>& changes = fires_[fire].outcome.spray_changes;
+    if (!changes.empty() && changes.back().t_s == t) changes.pop_back();
+    changes.push_back({t, area, rate});
   }
 
   // Whether the crew present (and `joining`, if ≥ 0) puts the fire out from t, when nobody else
@@ -326,6 +335,7 @@ class CrewSimulation {
   void abandon(int fire, double t) {
     FireRun& f = fires_[fire];
     for (const int u : std::vector<int>(f.present)) leave(u, fire, t, false);
+    if (f.sprayed) note_change(fire, t, area_at(fire, t), 0);
     close(fire);
   }
 
@@ -336,6 +346,7 @@ class CrewSimulation {
       f.outcome.served = true;
       f.outcome.out_s = t;
       for (const int u : std::vector<int>(f.present)) leave(u, fire, t, true);
+      note_change(fire, t, 0, 0);
       close(fire);
       return;
     }
@@ -417,36 +428,6 @@ std::optional<std::string> crew_deadlock(const Scenario& s, const Routes& routes
   return run.deadlock_text();
 }
 
-int smallest_team(const Scenario& s, int fire) {
-  // Each UAV's earliest start there; a team is assembled at its latest member's, so for each
-  // assembly time the best team is the fastest quenchers among the UAVs there by then.
-  std::vector<std::pair<double, int>> earliest;
-  for (int u = 0; u < s.num_uavs(); ++u) {
-    const double start =
-        std::max(s.available(u) + s.flight_time_from_start(u, fire), s.appears(fire));
-    if (start < s.lost(u)) earliest.push_back({start, u});
-  }
-  std::sort(earliest.begin(), earliest.end());
-  const FireModel& model = s.fire_model(fire);
-  int best = 0;
-  std::vector<double> rates;
-  for (const auto& [start, uav] : earliest) {
-    rates.insert(std::upper_bound(rates.begin(), rates.end(), s.quench_rate(uav), std::greater<>()),
-                 s.quench_rate(uav));
-    const double area = s.area_at(fire, start);
-    double rate = 0;
-    for (std::size_t k = 0; k < rates.size(); ++k) {
-      if (best > 0 && static_cast<int>(k) + 1 >= best) break;
-      rate += rates[k];
-      if (area < model.critical_area(rate)) {
-        best = static_cast<int>(k) + 1;
-        break;
-      }
-    }
-  }
-  return best;
-}
-
 void describe_fires(const Scenario& s, const Routes& routes, Evaluation& e) {
   if (e.fires.empty()) {
     e.fires.resize(s.num_fires());
@@ -464,7 +445,7 @@ void describe_fires(const Scenario& s, const Routes& routes, Evaluation& e) {
     for (const int fire : route) sent[fire] = 1;
   for (int j = 0; j < s.num_fires(); ++j) {
     FireOutcome& f = e.fires[j];
-    f.smallest_team = smallest_team(s, j);
+    f.smallest_team = s.smallest_team(j);
     if (f.served) continue;
     f.reason = f.smallest_team == 0 ? UnservedReason::out_of_reach
                : sent[j]            ? UnservedReason::too_large

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -172,16 +173,58 @@ TEST(Crews, SmallestTeamAndReasonsByHand) {
   // Three UAVs at the origin, 200 m from the fires (arrival 20 s). Radii at 20 s: 10 m (one
   // UAV), 61.4 m (two: critical radii 45.5, 90.9, 136.4 m), 101.4 m (three), 150 m (none).
   const Scenario s = line({0, 0, 0}, {{200, 10}, {200, 60}, {200, 100}, {200, 148.6}});
-  EXPECT_EQ(smallest_team(s, 0), 1);
-  EXPECT_EQ(smallest_team(s, 1), 2);
-  EXPECT_EQ(smallest_team(s, 2), 3);
-  EXPECT_EQ(smallest_team(s, 3), 0);
+  EXPECT_EQ(s.smallest_team(0), 1);
+  EXPECT_EQ(s.smallest_team(1), 2);
+  EXPECT_EQ(s.smallest_team(2), 3);
+  EXPECT_EQ(s.smallest_team(3), 0);
   const Evaluation e = evaluate(s, {{0, 1}, {}, {}});
   EXPECT_TRUE(e.fires[0].served);
   EXPECT_EQ(e.fires[1].reason, UnservedReason::too_large);
   EXPECT_EQ(e.fires[2].reason, UnservedReason::not_sent);
   EXPECT_EQ(e.fires[3].reason, UnservedReason::out_of_reach);
   EXPECT_EQ(e.fires[2].smallest_team, 3);
+}
+
+// The smallest team against brute force over every subset of a mixed fleet (speeds, quench
+// rates, release and loss times): a subset is assembled at the latest of its members' earliest
+// starts, each flying straight from its start, and can take the fire iff the area then is below
+// the critical area of its summed rate.
+TEST(Crews, SmallestTeamIsTheBruteForceOne) {
+  Rng rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    GeneratorOptions g;
+    g.fires = 6;
+    g.uavs = rng.uniform_int(1, 6);
+    g.radius_max = 120;
+    ScenarioSpec spec = generate_scenario(g, rng);
+    for (UavSpec& u : spec.uavs) {
+      u.speed = rng.uniform(5, 40);
+      u.quench_rate = rng.uniform(5, 60);
+      u.available_s = rng.bernoulli(0.3) ? rng.uniform(0, 100) : 0.0;
+      if (rng.bernoulli(0.2)) u.lost_s = u.available_s + rng.uniform(1, 200);
+    }
+    const Scenario s(spec);
+    for (int j = 0; j < s.num_fires(); ++j) {
+      int fewest = 0;
+      for (unsigned set = 1; set < (1u << s.num_uavs()); ++set) {
+        double start = 0, rate = 0;
+        bool there = true;
+        for (int u = 0; u < s.num_uavs(); ++u) {
+          if (!(set >> u & 1u)) continue;
+          const double earliest =
+              std::max(s.available(u) + s.flight_time_from_start(u, j), s.appears(j));
+          there = there && earliest < s.lost(u);
+          start = std::max(start, earliest);
+          rate += s.quench_rate(u);
+        }
+        const int size = std::popcount(set);
+        if (there && s.area_at(j, start) < s.fire_model(j).critical_area(rate) &&
+            (fewest == 0 || size < fewest))
+          fewest = size;
+      }
+      EXPECT_EQ(s.smallest_team(j), fewest) << "trial " << trial << " fire " << j;
+    }
+  }
 }
 
 // With every fire in one route the crew simulation is the per-route evaluation: on random

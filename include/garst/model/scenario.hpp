@@ -110,7 +110,13 @@ class Scenario {
   // schedule/evaluator.hpp.)
   double area_at(int fire, double t) const;
 
+  // The fewest UAVs that could put `fire` out together, all spraying from the latest of their
+  // earliest starts there (each flying straight from its start when it becomes available, not
+  // lost by then); 0 when the whole fleet could not (docs/model.md#crews). Precomputed.
+  int smallest_team(int fire) const { return smallest_team_[fire]; }
+
  private:
+  int fewest_uavs_for(int fire) const;
   int pair(int uav, int fire) const { return uav * n_ + fire; }
 
   ScenarioSpec spec_;
@@ -121,6 +127,7 @@ class Scenario {
   std::vector<double> fire_distance_;  // n × n
   std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_,
       quench_scale_;  // m × n
+  std::vector<int> smallest_team_;
 };
 
 }  // namespace garst

@@ -31,11 +31,6 @@ Objective crew_objective(const Scenario& s, const Routes& routes,
 std::optional<std::string> crew_deadlock(const Scenario& s, const Routes& routes,
                                          InfeasiblePolicy policy = InfeasiblePolicy::skip);
 
-// The fewest UAVs that could put out `fire` together, all spraying from the latest of their
-// earliest arrivals (each flying straight from its start when it becomes available); 0 when the
-// whole fleet could not (docs/model.md#crews).
-int smallest_team(const Scenario& s, int fire);
-
 // Completes e.fires for any plan: when it is empty (a plan of single-UAV tasks), the crew, first
 // spray and out time of each fire from its one task; then, for every unserved fire, its smallest
 // team and the reason.

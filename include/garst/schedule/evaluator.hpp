@@ -105,6 +105,14 @@ inline constexpr Choices<UnservedReason, 4> kUnservedReasons{
      {"too_large", UnservedReason::too_large},
      {"not_sent", UnservedReason::not_sent}}};
 
+// A moment the crew spraying a fire changed: the fire's area then and the crew's summed quench
+// rate from then on (0: nobody is left). From one change to the next the area follows
+// FireModel::area_under_spray(area_m2, rate, t − t_s).
+struct SprayChange {
+  double t_s = 0, area_m2 = 0, rate = 0;
+  friend bool operator==(const SprayChange&, const SprayChange&) = default;
+};
+
 // One fire's outcome under a plan: who put it out and when, or why nobody did.
 struct FireOutcome {
   std::vector<int> crew;  // the UAVs that sprayed it, in the order they began
@@ -114,6 +122,10 @@ struct FireOutcome {
   // The fewest UAVs that could still take it together at their earliest arrivals (0: no team
   // of the whole fleet could): docs/model.md#crews.
   int smallest_team = 0;
+  // Plans with crews: every change of the crew present, from the first spray to the fire out
+  // (area 0) or given up (rate 0), so that a picture draws the fire's area from the evaluator's
+  // own record. Empty for a plan without crews (its tasks say it all) and for a fire never sprayed.
+  std::vector<SprayChange> spray_changes;
 };
 
 struct Evaluation {
