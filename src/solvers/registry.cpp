@@ -40,7 +40,7 @@ const std::vector<Entry>& registry() {
                          "(docs/garst-ga.md)"),
       entry<GreedySolver>("greedy",
                           "the UAV free earliest takes the reachable fire adding the least quench; "
-                          "one UAV per fire"),
+                          "crews (joining or starting one) with --option crews=true"),
       entry<ExactSolver>("exact",
                          "proves the lexicographic optimum over plans of one UAV per fire by "
                          "dynamic programming (docs/exact.md)"),

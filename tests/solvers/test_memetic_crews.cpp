@@ -32,16 +32,17 @@ Scenario instance(int n, int m, std::uint64_t seed) {
   return Scenario(generate_scenario(g, rng));
 }
 
-Objective solve(const Scenario& s, bool crews, std::uint64_t seed) {
+Objective solve(const Scenario& s, bool crews, std::uint64_t seed,
+                const std::string& solver = "memetic") {
   Rng rng(seed);
-  const SolveResult r = make_solver("memetic", {{"crews", crews}})->solve(s, rng, {});
+  const SolveResult r = make_solver(solver, {{"crews", crews}})->solve(s, rng, {});
   EXPECT_FALSE(validate_routes(s, r.routes).has_value());
   EXPECT_FALSE(crew_deadlock(s, r.routes).has_value());
   return evaluate_objective(s, r.routes);
 }
 
 struct Tally {
-  int instances = 0, optimal = 0, crews_help = 0;
+  int instances = 0, optimal = 0, crews_help = 0, greedy_optimal = 0;
 };
 
 Tally run(int n, int m, int count) {
@@ -54,6 +55,11 @@ Tally run(int n, int m, int count) {
     const Objective with = solve(s, true, 1), without = solve(s, false, 1);
     EXPECT_FALSE(without < with) << "crews made it worse, seed " << 100 + k;
     EXPECT_FALSE(with < best) << "better than the optimum, seed " << 100 + k;
+    // greedy with crews: never worse than greedy without, never better than the optimum.
+    const Objective greedy = solve(s, true, 1, "greedy");
+    EXPECT_FALSE(solve(s, false, 1, "greedy") < greedy) << "seed " << 100 + k;
+    EXPECT_FALSE(greedy < best) << "seed " << 100 + k;
+    t.greedy_optimal += same(greedy, best);
     if (std::getenv("GARST_CREWS_DEBUG"))
       std::printf("seed %d: best %d %.1f, memetic %d %.1f, single %d %.1f\n", 100 + k,
                   best.infeasible, best.total_quench, with.infeasible, with.total_quench,
@@ -69,8 +75,9 @@ TEST(MemeticCrews, OptimalOnTinyInstancesAgainstBruteForce) {
   const Tally two = run(4, 2, 20), three = run(3, 3, 6);
   std::printf(
       "memetic with crews: optimal on %d of %d (n = 4, m = 2) and %d of %d (n = 3, m = 3); "
-      "crews beat every single-UAV plan on %d and %d\n",
-      two.optimal, two.instances, three.optimal, three.instances, two.crews_help, three.crews_help);
+      "crews beat every single-UAV plan on %d and %d; greedy with crews optimal on %d and %d\n",
+      two.optimal, two.instances, three.optimal, three.instances, two.crews_help, three.crews_help,
+      two.greedy_optimal, three.greedy_optimal);
   EXPECT_GE(two.crews_help, 5);  // the set has instances where crews matter
   EXPECT_GE(two.optimal, 18);
   EXPECT_GE(three.optimal, 6);

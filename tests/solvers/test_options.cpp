@@ -59,7 +59,7 @@ TEST(SolverOptions, CbbaRewardIsKappaUnlessGiven) {
 
 TEST(SolverOptions, AnOptionTheSolverDoesNotTakeIsRefused) {
   EXPECT_EQ(refusal("greedy", {{"comm_radius", 5}}),
-            "solver \"greedy\" has no option \"comm_radius\" (it takes none)");
+            "solver \"greedy\" has no option \"comm_radius\" (it takes crews)");
   EXPECT_EQ(refusal("random", {{"population", 5}}),
             "solver \"random\" has no option \"population\" (it takes evaluations)");
 }
@@ -127,7 +127,8 @@ TEST(SolverOptionsCli, OptionsTheSolverDoesNotTakeExitWithTwo) {
   const test::CliRun greedy =
       test::garst("solve s.json --solver greedy --comm-radius 500 -o out.json", dir);
   EXPECT_EQ(greedy.status, 2);
-  EXPECT_EQ(greedy.err, "error: solver \"greedy\" has no option \"comm_radius\" (it takes none)\n");
+  EXPECT_EQ(greedy.err,
+            "error: solver \"greedy\" has no option \"comm_radius\" (it takes crews)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
 
   test::write_text(dir / "p.json", R"({"memetc": {"population": 3}})");
