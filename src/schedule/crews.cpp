@@ -357,13 +357,16 @@ class CrewSimulation {
     if (f.to_come == 0 && (f.present.empty() || !finishes(fire, t, -1))) abandon(fire, t);
   }
 
-  // A UAV still to come to `fire` other than `uav`, or -1.
+  // A UAV still to come to `fire` other than `uav`, or -1: its undecided route entries (past the
+  // fire it is spraying, if it is) name the fire.
   int awaited(int fire, int uav) const {
     for (std::size_t u = 0; u < members_.size(); ++u) {
+      const Member& m = members_[u];
       if (static_cast<int>(u) == uav) continue;
       const Route& route = routes_[u];
-      if (std::find(route.begin() + static_cast<std::ptrdiff_t>(members_[u].next), route.end(),
-                    fire) != route.end())
+      const std::size_t undecided = m.next + (m.at >= 0 ? 1 : 0);
+      if (std::find(route.begin() + static_cast<std::ptrdiff_t>(std::min(undecided, route.size())),
+                    route.end(), fire) != route.end())
         return static_cast<int>(u);
     }
     return -1;

@@ -156,6 +156,16 @@ TEST(Crews, MembersWaitingOnEachOtherAreADeadlock) {
             "(each fire too large for the part of its crew there)");
   EXPECT_THROW(evaluate(s, loop), InputError);
   EXPECT_EQ(evaluate_objective(s, loop).infeasible, s.num_fires() + 1);
+  // Fires of r = 100 m need three UAVs: with a third spraying a beside north, the loop still
+  // names the UAV to come, not the one beside it.
+  ScenarioSpec three = spec;
+  for (FireSpec& f : three.fires) f.initial_area = kPi * 100 * 100, f.radius = 100;
+  three.uavs.push_back({0, 50, {}, {}, "third"});
+  const auto text3 = crew_deadlock(Scenario(three), {{0, 1}, {1, 0}, {0}});
+  ASSERT_TRUE(text3);
+  EXPECT_EQ(*text3,
+            "the crews wait on each other: south waits at b for north, which waits at a for south "
+            "(each fire too large for the part of its crew there)");
   // The same crews in the same order are no loop.
   EXPECT_FALSE(crew_deadlock(s, {{0, 1}, {0, 1}}));
   EXPECT_EQ(evaluate(s, {{0, 1}, {0, 1}}).metrics.infeasible, 0);
