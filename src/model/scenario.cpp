@@ -87,7 +87,7 @@ int Scenario::fewest_uavs_for(int fire) const {
   std::vector<std::pair<double, int>> earliest;
   for (int u = 0; u < m_; ++u) {
     const double start = std::max(available_[u] + start_flight_[pair(u, fire)], appears_[fire]);
-    if (start < lost_[u]) earliest.push_back({start, u});
+    if (start < lost_[u]) earliest.emplace_back(start, u);
   }
   std::sort(earliest.begin(), earliest.end());
   const FireModel& model = fire_model_[fire];

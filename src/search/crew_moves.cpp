@@ -93,7 +93,7 @@ class CrewSearch {
   bool send_team(int fire, int size) {
     std::vector<std::pair<double, int>> earliest;
     for (int u = 0; u < s_.num_uavs(); ++u)
-      earliest.push_back({s_.available(u) + s_.flight_time_from_start(u, fire), u});
+      earliest.emplace_back(s_.available(u) + s_.flight_time_from_start(u, fire), u);
     std::sort(earliest.begin(), earliest.end());
     const int pool = std::min<int>(kTeamPool, s_.num_uavs());
     for (int t = size; t <= std::min(size + 1, pool) && !stopped_; ++t) {
@@ -248,11 +248,11 @@ Routes convoy(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) 
   for (int j = 0; j < s.num_fires(); ++j) {
     const FireOutcome& f = e.fires[j];
     if (f.served) {
-      served.push_back({f.first_spray_s, j});
+      served.emplace_back(f.first_spray_s, j);
     } else if (f.smallest_team > 0) {
       double deadline = -INFINITY;
       for (int u = 0; u < s.num_uavs(); ++u) deadline = std::max(deadline, s.deadline(u, j));
-      rest.push_back({deadline, j});
+      rest.emplace_back(deadline, j);
     }
   }
   std::sort(served.begin(), served.end());
