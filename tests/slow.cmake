@@ -18,6 +18,7 @@ set_tests_properties(MemeticTight.ServesAsManyFiresAsTheOptimumOnTightDeadlines 
 set_tests_properties(SimulatorPolicies.ReoptimisingIsNotWorseThanNeverReplanningOnAverage PROPERTIES LABELS slow COST 60)
 set_tests_properties(WarmStartAtASmallBudget.BeatsAColdStart PROPERTIES LABELS slow COST 18)
 set_tests_properties(Memetic.NeverWorseThanGreedy PROPERTIES LABELS slow COST 12)
+set_tests_properties(MemeticCrews.OptimalOnTinyInstancesAgainstBruteForce PROPERTIES LABELS slow COST 2)
 # Long, but not about the quality of a search: every build runs them. (viewer_browser and
 # python_tests, added after this file is read, have their COST where they are added.)
 set_tests_properties(CliSimulate.SameSeedSameMissionForAnyThreadCount PROPERTIES COST 100)

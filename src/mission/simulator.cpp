@@ -41,7 +41,6 @@ Routes warm_start(const ReplanProblem& p, const Routes& previous, ReplanPolicy p
   return routes;
 }
 
-// A mission's plans are scored as its execution runs: a UAV skips a task it reaches too late.
 // Missions carry one UAV per fire so far (docs/dynamic.md#crews): a planner asked for crews, or
 // a plan that has them, is refused rather than executed by rules made for single-UAV tasks.
 void refuse_crews(const SimulateOptions& o) {
@@ -60,6 +59,7 @@ const Routes& single_uav_plan(const Scenario& s, const Routes& routes) {
   return routes;
 }
 
+// A mission's plans are scored as its execution runs: a UAV skips a task it reaches too late.
 EvaluationOptions mission_evaluation(const SimulateOptions& o) {
   return {InfeasiblePolicy::skip, o.plan.evaluation.kappa};
 }

@@ -571,7 +571,7 @@ constexpr double kSearchShareWithCrews = 0.8;
 // The best plan without crews, then crew moves on it until none helps or the clock stops them.
 SolveResult solve_with_crews(const Scenario& scenario, Rng& rng, const SolveOptions& options,
                              const MemeticParams& params) {
-  const Stopwatch clock(options.time_limit_s, options.interrupt);
+  SolveBudget budget(options);  // the whole solve's clock: the crew moves stop on it
   SolveOptions first = options;
   if (std::isfinite(options.time_limit_s))
     first.time_limit_s = kSearchShareWithCrews * options.time_limit_s;
@@ -587,13 +587,15 @@ SolveResult solve_with_crews(const Scenario& scenario, Rng& rng, const SolveOpti
       result.routes = *options.initial_routes;
   }
   const search::CrewSearchStats stats = search::improve_with_crews(
-      scenario, result.routes, options.evaluation.policy, [&] { return clock.expired(); }, rng,
+      scenario, result.routes, options.evaluation.policy, [&] { return budget.out_of_time(); }, rng,
       params.crew_kicks, params.crew_evaluations);
   result.report.extra["crew_moves"] = stats.moves;
   result.report.extra["crew_evaluations"] = stats.evaluations;
-  if (clock.expired()) {
-    result.report.stopped_by_time_limit = !clock.interrupted();
-    result.report.interrupted = clock.interrupted();
+  if (budget.out_of_time()) {  // the clock cut the crew moves: the budget says how
+    SolveReport cut;
+    budget.record(cut);
+    result.report.stopped_by_time_limit = cut.stopped_by_time_limit;
+    result.report.interrupted = cut.interrupted;
   }
   return result;
 }
