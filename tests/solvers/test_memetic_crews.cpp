@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "garst/model/generator.hpp"
@@ -60,10 +59,6 @@ Tally run(int n, int m, int count) {
     EXPECT_FALSE(solve(s, false, 1, "greedy") < greedy) << "seed " << 100 + k;
     EXPECT_FALSE(greedy < best) << "seed " << 100 + k;
     t.greedy_optimal += same(greedy, best);
-    if (std::getenv("GARST_CREWS_DEBUG"))
-      std::printf("seed %d: best %d %.1f, memetic %d %.1f, single %d %.1f\n", 100 + k,
-                  best.infeasible, best.total_quench, with.infeasible, with.total_quench,
-                  single.infeasible, single.total_quench);
     ++t.instances;
     t.optimal += same(with, best);
     t.crews_help += best < single;
