@@ -22,24 +22,23 @@ std::string format(const char* fmt, auto... values) {
 // The crews of the plan, and why fires are unserved (docs/model.md#crews), when there are any.
 void print_fires(std::ostream& out, const Evaluation& e) {
   std::string crews;
-  int reasons[4] = {0, 0, 0, 0};
+  int unserved = 0, out_of_reach = 0, too_large = 0;
   for (std::size_t j = 0; j < e.fires.size(); ++j) {
     const FireOutcome& f = e.fires[j];
-    if (!f.served) ++reasons[static_cast<int>(f.reason)];
+    unserved += !f.served;
+    out_of_reach += f.reason == UnservedReason::out_of_reach;
+    too_large += f.reason == UnservedReason::too_large;
     if (f.crew.size() < 2) continue;
     std::string uavs;
     for (const int u : f.crew) uavs += (uavs.empty() ? "" : ", ") + std::to_string(u);
     crews += (crews.empty() ? "" : "; ") + format("fire %zu by UAVs %s", j, uavs.c_str());
   }
   if (!crews.empty()) out << "crews: " << crews << "\n";
-  const int unserved = reasons[1] + reasons[2] + reasons[3];
   if (unserved > 0)
     out << format(
         "unserved: %d out of reach, %d too large for the crew sent, %d not sent "
         "(garst evaluate --fires lists them)\n",
-        reasons[static_cast<int>(UnservedReason::out_of_reach)],
-        reasons[static_cast<int>(UnservedReason::too_large)],
-        reasons[static_cast<int>(UnservedReason::not_sent)]);
+        out_of_reach, too_large, unserved - out_of_reach - too_large);
 }
 
 }  // namespace

@@ -372,14 +372,9 @@ class CrewSimulation {
     return -1;
   }
 
-  std::string uav_name(int uav) const {
-    const std::string& id = s_.spec().uavs[uav].id;
-    return id.empty() ? "uav " + std::to_string(uav) : id;
-  }
-  std::string fire_name(int fire) const {
-    const std::string& id = s_.spec().fires[fire].id;
-    return id.empty() ? "fire " + std::to_string(fire) : id;
-  }
+  // Ids, which the scenario fills for every UAV and fire (model/ids.hpp).
+  const std::string& uav_name(int uav) const { return s_.spec().uavs[uav].id; }
+  const std::string& fire_name(int fire) const { return s_.spec().fires[fire].id; }
 
   const Scenario& s_;
   const Routes& routes_;
