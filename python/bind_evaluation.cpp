@@ -44,23 +44,29 @@ void bind_records(py::module_& m) {
       py::class_<Metrics>(m, "Metrics", "A plan's metrics, as `garst evaluate` prints them")
           .def_readonly("success", &Metrics::success, "every fire served before its deadline")
           .def_readonly("infeasible", &Metrics::infeasible, "fires not served in time")
+          .def_property_readonly(
+              "unserved_priority",
+              [](const Metrics& x) { return weight_as_priority(x.unserved_weight); },
+              "the priorities of the fires not served, summed (= infeasible when every priority "
+              "is 1)")
           .def_readonly("total_quench_time_s", &Metrics::total_quench_time_s,
                         "sum of the feasible quench times, s")
           .def_readonly("completion_time_s", &Metrics::completion_time_s,
                         "end of the last served task, s")
           .def_readonly("mean_fer", &Metrics::mean_fer, "mean fire extinguish ratio")
-          .def_readonly("J", &Metrics::J, "total quench time + kappa · infeasible, s")
+          .def_readonly("J", &Metrics::J, "total quench time + kappa · unserved priority, s")
           .def("to_dict", [](const Metrics& x) { return from_json(io::metrics_to_json(x)); })
           .def("__repr__", &metrics_repr);
   add_value_semantics<Metrics>(
       metrics,
       [](const Metrics& x) {
-        return py::make_tuple(x.success, x.infeasible, x.total_quench_time_s, x.completion_time_s,
-                              x.mean_fer, x.J);
+        return py::make_tuple(x.success, x.infeasible, x.unserved_weight, x.total_quench_time_s,
+                              x.completion_time_s, x.mean_fer, x.J);
       },
       [](const py::tuple& t) {
-        return Metrics{t[0].cast<bool>(),   t[1].cast<int>(),    t[2].cast<double>(),
-                       t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>()};
+        return Metrics{t[0].cast<bool>(),   t[1].cast<int>(),    t[2].cast<std::int64_t>(),
+                       t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>(),
+                       t[6].cast<double>()};
       });
 
   auto task =

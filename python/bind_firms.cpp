@@ -26,8 +26,10 @@ io::FirmsImport firms_options(const std::optional<std::string>& bbox,
                               const std::vector<std::string>& uavs, const std::string& radius_from,
                               double cluster_distance, bool static_fires,
                               const std::optional<std::string>& t0,
-                              std::optional<double> wind_speed, std::optional<double> wind_from) {
+                              std::optional<double> wind_speed, std::optional<double> wind_from,
+                              const std::optional<std::string>& assets) {
   io::FirmsImport o;
+  if (assets) o.assets = io::read_assets_file(*assets);
   if (bbox) o.bbox = io::parse_bbox(*bbox, "bbox");
   if (since) o.since = io::parse_firms_time(*since, "since");
   o.radius = io::parse_radius_rule(radius_from, "radius_from");
@@ -51,9 +53,10 @@ Scenario import_firms(const std::string& path, const std::optional<std::string>&
                       const std::optional<std::string>& since, const std::vector<std::string>& uavs,
                       const std::string& radius_from, double cluster_distance, bool static_fires,
                       const std::optional<std::string>& t0, std::optional<double> wind_speed,
-                      std::optional<double> wind_from, const std::optional<std::string>& output) {
+                      std::optional<double> wind_from, const std::optional<std::string>& assets,
+                      const std::optional<std::string>& output) {
   const io::FirmsImport o = firms_options(bbox, since, uavs, radius_from, cluster_distance,
-                                          static_fires, t0, wind_speed, wind_from);
+                                          static_fires, t0, wind_speed, wind_from, assets);
   const nlohmann::json doc = io::firms_to_geojson(io::read_firms_csv(path), o);
   Scenario scenario(io::parse_geojson_scenario(doc, output.value_or("import_firms")));
   if (output) io::write_file_atomic(*output, doc.dump(1) + "\n");  // as import-firms -o writes it
@@ -66,7 +69,7 @@ void bind_firms(py::module_& m) {
   m.def("_import_firms", &import_firms, py::arg("path"), py::kw_only(), py::arg("bbox"),
         py::arg("since"), py::arg("uavs"), py::arg("radius_from"), py::arg("cluster_distance"),
         py::arg("static"), py::arg("t0"), py::arg("wind_speed"), py::arg("wind_from"),
-        py::arg("output"),
+        py::arg("assets"), py::arg("output"),
         "import-firms with its options as the flags' texts (see garst.import_firms)");
 }
 

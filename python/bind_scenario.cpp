@@ -143,6 +143,8 @@ void bind_specs(py::module_& m) {
                     "where the wind blows from, degrees clockwise from north; None = 0")
       .def_readonly("id", &FireSpec::id)
       .def_readonly("appears_s", &FireSpec::appears_s)
+      .def_readonly("priority", &FireSpec::priority,
+                    "how much the fire matters, a positive weight; None = 1")
       .def("__repr__", [](const FireSpec& f) {
         return "Fire(id=" + show_json(f.id) + ", x=" + show_json(f.x) + ", y=" + show_json(f.y) +
                ", initial_area=" + show_json(f.initial_area) + ")";

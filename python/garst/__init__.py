@@ -273,7 +273,7 @@ def _time_text(value) -> Optional[str]:
 def import_firms(path, *, uavs, bbox=None, since=None, radius_from: Union[str, float] = "frp",
                  cluster_distance: float = 0.0, static: bool = False, t0=None,
                  wind_speed: Optional[float] = None, wind_from: Optional[float] = None,
-                 output: Optional[str] = None) -> Scenario:
+                 assets: Optional[str] = None, output: Optional[str] = None) -> Scenario:
     """NASA FIRMS active-fire detections (CSV, MODIS or VIIRS) as a scenario, as
     `garst import-firms` makes it (docs/geo.md), with the same options:
 
@@ -283,8 +283,9 @@ def import_firms(path, *, uavs, bbox=None, since=None, radius_from: Union[str, f
     R for fixed:R (--radius-from); cluster_distance: m (--cluster-distance); static: every fire
     at t = 0 (--static); wind_speed: the day's mid-flame wind in m/s, given to every fire, and
     wind_from: the bearing it blows from, degrees clockwise from north (--wind-speed,
-    --wind-from; docs/model.md#wind-driven-fires). output: also write the .geojson file
-    `import-firms -o` writes.
+    --wind-from; docs/model.md#wind-driven-fires); assets: a GeoJSON file of points with a
+    weight and a radius, raising the priority of the fires near them (--assets;
+    docs/geo.md#assets). output: also write the .geojson file `import-firms -o` writes.
     """
     if not isinstance(radius_from, str):
         radius_from = f"fixed:{float(radius_from)!r}"
@@ -293,6 +294,7 @@ def import_firms(path, *, uavs, bbox=None, since=None, radius_from: Union[str, f
         since=_time_text(since), uavs=[_numbers_text(u) for u in uavs], radius_from=radius_from,
         cluster_distance=cluster_distance, static=static, t0=_time_text(t0),
         wind_speed=wind_speed, wind_from=wind_from,
+        assets=None if assets is None else _os.fspath(assets),
         output=None if output is None else _os.fspath(output))
 
 

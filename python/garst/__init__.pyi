@@ -32,6 +32,7 @@ class Fire:
     wind_from_deg: Optional[float]
     id: str
     appears_s: float
+    priority: Optional[float]
 
 Row = Union[Sequence[float], Mapping[str, Any]]
 
@@ -82,6 +83,7 @@ class Scenario:
 class Metrics:
     success: bool
     infeasible: int
+    unserved_priority: float
     total_quench_time_s: float
     completion_time_s: float
     mean_fer: float
@@ -344,6 +346,7 @@ def import_firms(path: Union[str, "os.PathLike[str]"], *, uavs: Sequence[LonLat]
                  radius_from: Union[str, float] = "frp", cluster_distance: float = 0.0,
                  static: bool = False, t0: Optional[Union[str, "datetime.date"]] = None,
                  wind_speed: Optional[float] = None, wind_from: Optional[float] = None,
+                 assets: Optional[Union[str, "os.PathLike[str]"]] = None,
                  output: Optional[str] = None) -> Scenario: ...
 
 # The Monte-Carlo study of `garst montecarlo`.

@@ -28,7 +28,7 @@ std::string appearances(const io::FirmsImportReport& report) {
 
 void add_import_firms(CLI::App& app) {
   struct Args {
-    std::string csv, output, bbox, since, t0, radius = "frp";
+    std::string csv, output, bbox, since, t0, radius = "frp", assets;
     std::vector<std::string> uavs;
     double cluster_distance = 0;
     std::optional<double> wind_speed, wind_from;
@@ -61,9 +61,12 @@ void add_import_firms(CLI::App& app) {
                   "t = 0 of appears_s, YYYY-MM-DD[Thh:mm] (UTC; default: the earliest detection "
                   "kept)")
       ->excludes("--static");
+  cmd->add_option("--assets", args->assets,
+                  "GeoJSON points with a weight and a radius (m): each fire within an asset's "
+                  "radius gets its weight added to its priority of 1 (docs/geo.md#assets)");
   cmd->add_option("-o,--output", args->output, "Scenario file (.geojson; default and - : stdout)");
   cmd->callback([args] {
-    io::check_output_paths({args->output}, {args->csv});
+    io::check_output_paths({args->output}, {args->csv, args->assets});
     io::FirmsImport options;
     if (!args->bbox.empty()) options.bbox = io::parse_bbox(args->bbox, "--bbox");
     if (!args->since.empty()) options.since = io::parse_firms_time(args->since, "--since");
@@ -74,6 +77,7 @@ void add_import_firms(CLI::App& app) {
     options.wind_from_deg = args->wind_from;
     if (!args->t0.empty()) options.time_origin = io::parse_firms_time(args->t0, "--t0");
     for (const auto& u : args->uavs) options.uavs.push_back(io::parse_lonlat(u, "--uav"));
+    if (!args->assets.empty()) options.assets = io::read_assets_file(args->assets);
     if (options.uavs.empty())
       throw InputError(
           "import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");
@@ -88,6 +92,9 @@ void add_import_firms(CLI::App& app) {
     std::cerr << args->csv << ": " << report.rows << " detections, " << report.kept
               << " kept by the filters, " << report.fires << " fires, " << options.uavs.size()
               << " UAV bases" << appearances(report)
+              << (options.assets.empty() ? ""
+                                         : ", " + std::to_string(report.prioritised) +
+                                               " fires near an asset given a priority")
               << (io::is_stdio(output) ? "" : "; written to " + output) << "\n";
   });
 }

@@ -1,6 +1,7 @@
 #include "summary.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -19,6 +20,11 @@ std::string format(const char* fmt, auto... values) {
   text.pop_back();
   return text;
 }
+// A sum of priorities, as short as it is exact (weights are whole millionths).
+std::string priority_text(std::int64_t weight) {
+  return format("%.6g", weight_as_priority(weight));
+}
+
 // The crews of the plan, and why fires are unserved (docs/model.md#crews), when there are any.
 void print_fires(std::ostream& out, const Evaluation& e) {
   std::string crews;
@@ -74,6 +80,10 @@ void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
       "mean FER %.3f, J %.1f\n",
       m.success ? "yes" : "no", m.infeasible, m.total_quench_time_s, m.total_quench_time_s / 60,
       m.completion_time_s, m.completion_time_s / 60, m.mean_fer, m.J);
+  // With priorities, what the objective weighs first (docs/model.md#priorities).
+  if (!s.unit_priorities())
+    out << format("unserved priority %s of %s\n", priority_text(m.unserved_weight).c_str(),
+                  priority_text(s.total_weight()).c_str());
   print_fires(out, e);
   if (bound)
     out << format(

@@ -346,6 +346,24 @@ struct Cluster {
   bool all_frp = true;
 };
 
+// 1 + the weights of the assets within their radius of the fire's centre, capped at
+// kMaxPriority (docs/geo.md#assets); nullopt when no asset is that near (priority 1, not
+// written, so that an import without assets is what it was).
+std::optional<double> asset_priority(const Cluster& c, const LocalProjection& projection,
+                                     const std::vector<Asset>& assets) {
+  double priority = 1;
+  bool near = false;
+  for (const Asset& a : assets) {
+    const PlanePoint at = projection.forward(a.at);
+    if (std::hypot(at.x - c.wx / c.weight, at.y - c.wy / c.weight) <= a.radius_m) {
+      priority += a.weight;
+      near = true;
+    }
+  }
+  if (!near) return std::nullopt;
+  return std::min(priority, kMaxPriority);
+}
+
 // A fire appears when its first detection was acquired (a merged fire: its earliest member),
 // counted in seconds from t0; nullopt = a static scenario (no appears_s written).
 json fire_feature(const Cluster& c, const LocalProjection& projection, std::size_t number,
@@ -368,6 +386,8 @@ json fire_feature(const Cluster& c, const LocalProjection& projection, std::size
   if (options.wind_from_deg) p["wind_from_deg"] = *options.wind_from_deg;
   if (t0)
     p["appears_s"] = static_cast<double>(firms_epoch_seconds(first) - firms_epoch_seconds(*t0));
+  if (const auto priority = asset_priority(c, projection, options.assets))
+    p["priority"] = *priority;
   if (c.members.size() == 1 && !head.confidence.empty()) p["confidence"] = head.confidence;
   if (c.members.size() == 1 && !head.satellite.empty()) p["satellite"] = head.satellite;
   auto round9 = [](double v) { return std::round(v * 1e9) / 1e9; };
@@ -520,7 +540,9 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
   }
   for (std::size_t k = 0; k < options.uavs.size(); ++k)
     features.push_back(uav_feature(options.uavs[k], k));
-  if (report) *report = {table.rows, kept.size(), clusters.size(), t0, last_appears};
+  std::size_t prioritised = 0;
+  for (const json& f : features) prioritised += f["properties"].contains("priority");
+  if (report) *report = {table.rows, kept.size(), clusters.size(), prioritised, t0, last_appears};
   features.push_back(mission_feature(mission_properties(table, options, kept.size(), t0)));
   return feature_collection(std::move(features));
 }

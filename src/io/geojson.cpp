@@ -335,6 +335,36 @@ ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo) {
   return spec;
 }
 
+std::vector<Asset> parse_assets(const json& doc, const std::string& file) {
+  const Fields top(doc, file, "");
+  const std::string type = required_string(top, "type");
+  if (type != "FeatureCollection")
+    top.fail("type", "must be \"FeatureCollection\" (got " + show(type) + ")");
+  const json& features = top.array("features", kMaxFeatures);
+  if (features.empty()) top.fail("features", "has no asset (a Point feature with a weight)");
+  std::vector<Asset> assets;
+  for (std::size_t k = 0; k < features.size(); ++k) {
+    const std::string where = feature_path(k);
+    const Fields feature(features[k], file, where);
+    const json properties_json = without_nulls(feature.object("properties"));
+    const Fields properties(properties_json, file, where + ".properties");
+    Asset a;
+    a.at = parse_point_geometry(feature, file, where);
+    a.weight = properties.positive("weight");
+    if (a.weight > kMaxAssetWeight)
+      properties.fail("weight",
+                      "must be at most 1e5 (got " + show(properties_json["weight"]) + ")");
+    a.radius_m = properties.positive("radius");
+    a.name = properties.has("name") ? properties.optional_id("name").value_or("") : "";
+    assets.push_back(std::move(a));
+  }
+  return assets;
+}
+
+std::vector<Asset> read_assets_file(const std::string& path) {
+  return parse_assets(read_json_file(path), input_label(path));
+}
+
 bool is_geojson_path(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -445,6 +475,7 @@ json fire_feature(const Scenario& s, const LocalProjection& projection, const Ta
   p["arrival_area_m2"] = served ? json(task->start_area_m2) : json(nullptr);
   if (f.wind_speed) p["wind_speed"] = *f.wind_speed;  // as the scenario gave them
   if (f.wind_from_deg) p["wind_from_deg"] = *f.wind_from_deg;
+  if (f.priority) p["priority"] = *f.priority;
   return feature(point_geometry(position(projection, f.x, f.y)), std::move(p));
 }
 

@@ -144,6 +144,10 @@ Metrics parse_metrics(const json& j, const std::string& file, const std::string&
   Metrics m;
   m.success = f.boolean("success");
   m.infeasible = fire_count(f, "infeasible", s);
+  m.unserved_weight = m.infeasible * kPriorityUnit;  // absent: the count (metrics_to_json)
+  if (const auto p =
+          f.optional_in_range("unserved_priority", 0, weight_as_priority(s.total_weight()), ""))
+    m.unserved_weight = priority_weight(*p);
   m.total_quench_time_s = required_time(f, "total_quench_time_s");
   m.completion_time_s = required_time(f, "completion_time_s");
   m.mean_fer = f.number("mean_fer");

@@ -34,7 +34,7 @@ UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
 FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
   const Fields f(j, file, item("fires", k));
   f.allow_only({"x", "y", "radius", "area", "spread_rate", "wind_speed", "wind_from_deg", "id",
-                "appears_s"});
+                "appears_s", "priority"});
   FireSpec fire = parse_fire_size(f);
   fire.x = f.coordinate("x");
   fire.y = f.coordinate("y");
@@ -95,7 +95,18 @@ FireSpec parse_fire_size(const Fields& f) {
   // docs/model.md#wind-driven-fires; the ranges are docs/limits.md's.
   fire.wind_speed = f.optional_in_range("wind_speed", 0, kMaxWindSpeed, "m/s");
   fire.wind_from_deg = f.optional_in_range("wind_from_deg", 0, 360, "degrees");
+  fire.priority = parse_priority(f);
   return fire;
+}
+
+std::optional<double> parse_priority(const Fields& f) {
+  if (!f.has("priority")) return std::nullopt;
+  // docs/model.md#priorities: a positive weight, kept in whole millionths.
+  const double p = f.number("priority");
+  if (!(p >= kMinPriority && p <= kMaxPriority))
+    f.fail("priority", std::string(p > 0 ? "must be in [1e-6, 1e6]" : "must be positive") +
+                           " (got " + show(nlohmann::json(p)) + ")");
+  return p;
 }
 
 ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
@@ -158,6 +169,7 @@ json scenario_to_json(const ScenarioSpec& spec) {
     if (f.wind_from_deg) j["wind_from_deg"] = *f.wind_from_deg;
     if (!f.id.empty() && f.id != default_fire_id(doc["fires"].size())) j["id"] = f.id;
     if (f.appears_s != 0) j["appears_s"] = f.appears_s;
+    if (f.priority) j["priority"] = *f.priority;
     doc["fires"].push_back(j);
   }
   return doc;

@@ -65,12 +65,17 @@ std::uint64_t parse_seed(const json& value, const std::string& file, const std::
 }
 
 json metrics_to_json(const Metrics& m) {
-  return {{"success", m.success},
-          {"infeasible", m.infeasible},
-          {"total_quench_time_s", m.total_quench_time_s},
-          {"completion_time_s", m.completion_time_s},
-          {"mean_fer", m.mean_fer},
-          {"J", m.J}};
+  json j = {{"success", m.success}, {"infeasible", m.infeasible}};
+  // Only where it is not the count: some unserved fire has a priority other than 1
+  // (docs/formats.md#metrics). Absent, it is `infeasible`; files without priorities are as
+  // they were.
+  if (m.unserved_weight != m.infeasible * kPriorityUnit)
+    j["unserved_priority"] = weight_as_priority(m.unserved_weight);
+  j["total_quench_time_s"] = m.total_quench_time_s;
+  j["completion_time_s"] = m.completion_time_s;
+  j["mean_fer"] = m.mean_fer;
+  j["J"] = m.J;
+  return j;
 }
 
 json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedule) {

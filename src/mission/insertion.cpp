@@ -3,8 +3,8 @@
 namespace garst::mission {
 
 bool insert_cheapest(const Scenario& s, Routes& routes, int fire) {
-  // Left out, the fire counts as one more infeasible fire: that is the change to beat.
-  Objective best_change{1, 0.0};
+  // Left out, the fire counts unserved, with its weight: that is the change to beat.
+  Objective best_change{s.weight(fire), 1, 0.0};
   int best_uav = -1;
   std::size_t best_pos = 0;
   for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
@@ -14,7 +14,8 @@ bool insert_cheapest(const Scenario& s, Routes& routes, int fire) {
       route.insert(route.begin() + static_cast<std::ptrdiff_t>(pos), fire);
       const RouteResult after = evaluate_route(s, i, route);
       route.erase(route.begin() + static_cast<std::ptrdiff_t>(pos));
-      const Objective change{after.infeasible - before.infeasible,
+      const Objective change{after.unserved_weight - before.unserved_weight,
+                             after.infeasible - before.infeasible,
                              after.total_quench - before.total_quench};
       if (change < best_change) {
         best_change = change;

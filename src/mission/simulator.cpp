@@ -340,7 +340,7 @@ class Simulation {
     for (int j = 0; j < world_.num_fires(); ++j) {
       const FireStatus s = state_.fires[j].status;
       result_.final_status.push_back(s == FireStatus::out ? s : FireStatus::escaped);
-      if (s != FireStatus::out) ++m.infeasible;
+      if (s != FireStatus::out) ++m.infeasible, m.unserved_weight += world_.weight(j);
     }
     double fer_sum = 0;
     int completed = 0;
@@ -353,7 +353,8 @@ class Simulation {
     }
     m.success = m.infeasible == 0;
     m.mean_fer = completed > 0 ? fer_sum / completed : 0.0;
-    m.J = m.total_quench_time_s + options_.plan.evaluation.kappa * m.infeasible;
+    m.J = Objective{m.unserved_weight, m.infeasible, m.total_quench_time_s}.J(
+        options_.plan.evaluation.kappa);
     if (options_.clairvoyant) solve_clairvoyant();
   }
 

@@ -30,6 +30,9 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
     fire_model_.emplace_back(s, f.wind_speed.value_or(0), f.wind_from_deg.value_or(0));
     homogeneous_ = homogeneous_ && s == spec_.spread_rate && fire_model_.back().windless();
     appears_.push_back(f.appears_s);
+    weight_.push_back(priority_weight(f.priority.value_or(1.0)));
+    total_weight_ += weight_.back();
+    unit_priorities_ = unit_priorities_ && weight_.back() == kPriorityUnit;
   }
 
   fire_distance_.resize(static_cast<std::size_t>(n_) * n_);

@@ -76,11 +76,14 @@ class CrewSimulation {
 
   Objective objective() const {
     Objective o;
-    for (const FireRun& f : fires_) {
-      if (f.outcome.served)
-        o.total_quench += f.outcome.out_s - f.outcome.first_spray_s;
-      else
+    for (int j = 0; j < s_.num_fires(); ++j) {
+      const FireOutcome& f = fires_[j].outcome;
+      if (f.served) {
+        o.total_quench += f.out_s - f.first_spray_s;
+      } else {
         ++o.infeasible;
+        o.unserved_weight += s_.weight(j);
+      }
     }
     return o;
   }
@@ -100,6 +103,7 @@ class CrewSimulation {
     const Objective o = objective();
     Metrics& m = e.metrics;
     m.infeasible = o.infeasible;
+    m.unserved_weight = o.unserved_weight;
     m.total_quench_time_s = o.total_quench;
     m.success = o.infeasible == 0;
     double fer_sum = 0;
@@ -414,7 +418,7 @@ Evaluation evaluate_crews(const Scenario& s, const Routes& routes,
 
 Objective crew_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
   CrewSimulation run(s, routes, policy, false);
-  if (!run.run()) return {s.num_fires() + 1, INFINITY};
+  if (!run.run()) return deadlocked_objective(s);
   return run.objective();
 }
 

@@ -19,7 +19,7 @@ RouteResult simulate(const Scenario& s, int uav, std::span<const int> route,
     const RouteState before = state;
     const TaskStep step = advance(s, uav, state, fire, policy);
     on_task(fire, step, before);
-    r.add(step, state);
+    r.add(step, state, s.weight(fire));
   }
   return r;
 }
@@ -43,7 +43,7 @@ Objective objective_of(const Scenario& s, int uavs, RouteOf route_of, Infeasible
   PlanTotal total(s);
   for (int i = 0; i < uavs; ++i) {
     const std::span<const int> route = route_of(i);
-    total.add(evaluate_route(s, i, route, policy), route.size());
+    total.add(evaluate_route(s, i, route, policy), route);
   }
   return total.objective();
 }
@@ -93,11 +93,12 @@ Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOpt
                      ++served;
                    }
                  });
-    total.add(r, routes[i].size());
+    total.add(r, routes[i]);
     m.completion_time_s = std::max(m.completion_time_s, r.completion);
   }
   const Objective o = total.objective();
   m.infeasible = o.infeasible;
+  m.unserved_weight = o.unserved_weight;
   m.total_quench_time_s = o.total_quench;
   m.success = m.infeasible == 0;
   m.mean_fer = served > 0 ? fer_sum / served : 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "garst/schedule/crews.hpp"
 
@@ -10,7 +11,7 @@ namespace {
 
 // Strictly better, beyond the rounding of two simulations of nearly the same plan.
 bool clearly_better(const Objective& a, const Objective& b) {
-  if (a.infeasible != b.infeasible) return a.infeasible < b.infeasible;
+  if (a.unserved_weight != b.unserved_weight) return a.unserved_weight < b.unserved_weight;
   return a.total_quench < b.total_quench - 1e-9 * (1 + std::abs(b.total_quench));
 }
 
@@ -72,7 +73,13 @@ class CrewSearch {
     if (best_.infeasible > s_.num_fires())
       return false;  // crews waiting on each other: no schedule
     const Evaluation e = evaluate(s_, routes_, EvaluationOptions{policy_});
-    for (int fire = 0; fire < s_.num_fires() && !stopped_; ++fire) {
+    // The fires that matter most first (with every priority 1: in index order).
+    std::vector<int> fires(s_.num_fires());
+    std::iota(fires.begin(), fires.end(), 0);
+    std::stable_sort(fires.begin(), fires.end(),
+                     [&](int a, int b) { return s_.weight(a) > s_.weight(b); });
+    for (const int fire : fires) {
+      if (stopped_) break;
       const FireOutcome& f = e.fires[fire];
       if (f.served || f.smallest_team == 0 || !fire_free(fire)) continue;
       if (send_team(fire, std::max(2, f.smallest_team))) improved = true;

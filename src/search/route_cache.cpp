@@ -14,7 +14,7 @@ void RouteCache::rebuild(const Scenario& s, int uav, std::span<const int> route,
   RouteResult r;
   for (const int fire : route) {
     const TaskStep step = advance(s, uav, state, fire, policy);
-    r.add(step, state);
+    r.add(step, state, s.weight(fire));
     states_.push_back(state);
     prefix_.push_back(r);
   }
@@ -25,7 +25,7 @@ RouteResult RouteCache::with_tail(const Scenario& s, int k, std::span<const int>
   RouteResult r = prefix_[k];
   for (const int fire : tail) {
     const TaskStep step = advance(s, uav_, state, fire, policy_);
-    r.add(step, state);
+    r.add(step, state, s.weight(fire));
   }
   return r;
 }
@@ -38,7 +38,7 @@ std::optional<RouteResult> RouteCache::with_tail(const Scenario& s, int k,
   if (limit.reached_by(r)) return std::nullopt;
   for (const int fire : tail) {
     const TaskStep step = advance(s, uav_, state, fire, policy_);
-    r.add(step, state);
+    r.add(step, state, s.weight(fire));
     if (limit.reached_by(r)) return std::nullopt;
   }
   return r;

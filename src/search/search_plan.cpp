@@ -55,7 +55,7 @@ int SearchPlan::first_change(int r, const std::vector<int>& candidate) const {
 // L = old(r1) + old(r2) − pool_change, route r1 is re-simulated with the limit
 // L − (unchanged prefix of r2), a lower bound of new(r2), then r2 with the limit L − new(r1):
 // most moves are rejected a few tasks after the change.
-std::optional<Move> SearchPlan::score(int r1, int r2, int pool_change) {
+std::optional<Move> SearchPlan::score(int r1, int r2, std::int64_t pool_change) {
   ++moves_evaluated_;
   const int k1 = first_change(r1, cand_[0]);
   const int k2 = r2 >= 0 ? first_change(r2, cand_[1]) : 0;
@@ -69,26 +69,26 @@ std::optional<Move> SearchPlan::score(int r1, int r2, int pool_change) {
   const RouteResult prefix2 = r2 >= 0 ? caches_[r2].result_before(k2) : RouteResult{};
   // Improvement must beat L by the margin; the limits below are L minus that margin.
   const double margin = 1e-9 * std::max(1.0, old1.total_quench + old2.total_quench);
-  const CostTerms limit{old1.infeasible + old2.infeasible - pool_change,
+  const CostTerms limit{old1.unserved_weight + old2.unserved_weight - pool_change,
                         old1.total_quench + old2.total_quench - margin};
 
   const CostLimit limit1{
-      {limit.infeasible - prefix2.infeasible, limit.quench - prefix2.total_quench}, cost_};
+      {limit.unserved - prefix2.unserved_weight, limit.quench - prefix2.total_quench}, cost_};
   const auto tail1 = std::span<const int>(cand_[0]).subspan(k1);
   const auto new1 = caches_[r1].with_tail(*s_, k1, tail1, limit1);
   if (!new1) return std::nullopt;
   RouteResult new2;
   if (r2 >= 0) {
-    const CostLimit limit2{{limit.infeasible - new1->infeasible, limit.quench - new1->total_quench},
-                           cost_};
+    const CostLimit limit2{
+        {limit.unserved - new1->unserved_weight, limit.quench - new1->total_quench}, cost_};
     const auto tail2 = std::span<const int>(cand_[1]).subspan(k2);
     const auto result2 = caches_[r2].with_tail(*s_, k2, tail2, limit2);
     if (!result2) return std::nullopt;
     new2 = *result2;
   }
   Move move{r1, r2, pool_change, *new1, new2, 0, 0};
-  move.delta_infeasible = move.after1.infeasible + move.after2.infeasible + pool_change -
-                          old1.infeasible - old2.infeasible;
+  move.delta_unserved = move.after1.unserved_weight + move.after2.unserved_weight + pool_change -
+                        old1.unserved_weight - old2.unserved_weight;
   move.delta_quench = (move.after1.total_quench + move.after2.total_quench) -
                       (old1.total_quench + old2.total_quench);
   return move;

@@ -271,8 +271,11 @@ PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const 
                         bool crews) {
   const int served = scenario.num_fires() - plan.infeasible;
   PlanCertificate c;
-  if (crews) {  // a crew quenches faster than any one UAV: only the bounds 0 and 0 hold
-    c.method = "none (the bound covers single-UAV plans; this plan has crews)";
+  // A crew quenches faster than any one UAV, and with priorities the optimum may serve fewer
+  // fires than the plan: only the bounds 0 and 0 hold then.
+  if (crews || !scenario.unit_priorities()) {
+    c.method = crews ? "none (the bound covers single-UAV plans; this plan has crews)"
+                     : "none (the bound counts fires; this scenario gives them priorities)";
     c.gap = plan.total_quench > 0 ? 1.0 : 0.0;
     return c;
   }

@@ -44,18 +44,19 @@ Insertion best_insertion(const Scenario& s, int uav, const std::vector<int>& pat
     const TaskStep inserted = advance(s, uav, state, fire, InfeasiblePolicy::skip);
     if (inserted.feasible) {
       RouteResult total = prefix_total;
-      total.add(inserted, state);
+      total.add(inserted, state, s.weight(fire));
       for (std::size_t k = pos; k < path.size() && total.infeasible == 0 &&
                                 total.total_quench - path_quench < best.extra_quench;
            ++k)
-        total.add(advance(s, uav, state, path[k], InfeasiblePolicy::skip), state);
+        total.add(advance(s, uav, state, path[k], InfeasiblePolicy::skip), state,
+                  s.weight(path[k]));
       const double extra = total.total_quench - path_quench;
       if (total.infeasible == 0 && extra < best.extra_quench) best = {extra, static_cast<int>(pos)};
     }
     if (pos == path.size()) break;
     const TaskStep kept = advance(s, uav, prefix, path[pos], InfeasiblePolicy::skip);
     if (!kept.feasible) break;  // the path itself fails here, so every insertion fails too
-    prefix_total.add(kept, prefix);
+    prefix_total.add(kept, prefix, s.weight(path[pos]));
   }
   return best;
 }
@@ -359,11 +360,12 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaRes
     // start earlier (triangle inequality, quench times ≥ 0), so every variant stays feasible.
     // Only the claimants' routes differ between the variants, so only they are scored.
     std::vector<RouteResult> with, without;
+    std::vector<Route> shorter;
     for (const int i : claim) {
-      Route shorter = routes[i];
-      std::erase(shorter, f);
+      shorter.push_back(routes[i]);
+      std::erase(shorter.back(), f);
       with.push_back(evaluate_route(s, i, routes[i]));
-      without.push_back(evaluate_route(s, i, shorter));
+      without.push_back(evaluate_route(s, i, shorter.back()));
     }
     // Every variant assigns the same fires, so the claimants' routes alone rank the variants.
     std::size_t keeper = 0;
@@ -371,7 +373,7 @@ Routes cbba_routes(const Scenario& s, const CbbaRun& run, double reward, CbbaRes
     for (std::size_t k = 0; k < claim.size(); ++k) {
       PlanTotal total(s);
       for (std::size_t i = 0; i < claim.size(); ++i)
-        total.add(i == k ? with[i] : without[i], routes[claim[i]].size() - (i == k ? 0 : 1));
+        total.add(i == k ? with[i] : without[i], i == k ? routes[claim[i]] : shorter[i]);
       const Objective o = total.objective();
       if (k == 0 || o < best_objective) {
         keeper = k;

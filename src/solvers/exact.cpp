@@ -190,6 +190,12 @@ constexpr int kQuickProofFires = 20;
 // is only the floor of the result (an optimum is never beaten; a best-effort answer may be).
 SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   checked_initial_routes(scenario, options);
+  // The DP and the program count the fires served; weighing them is the next step
+  // (docs/exact.md#priorities).
+  if (!scenario.unit_priorities())
+    throw RefusedError(
+        "exact: proves optima where every fire has priority 1, and this scenario gives other "
+        "priorities (docs/exact.md#priorities); use memetic");
   if (scenario.num_fires() > kQuickProofFires && !(options.time_limit_s < kInf) &&
       scenario.num_fires() <= limits_.max_fires && options.progress && !use_program(limits_))
     options.progress("exact: " + std::to_string(scenario.num_fires()) +

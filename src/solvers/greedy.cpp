@@ -28,16 +28,18 @@ Routes greedy_extend(const Scenario& s, Routes routes) {
       if (active[i] && (uav < 0 || state[i].free < state[uav].free)) uav = i;
     if (uav < 0) break;
 
+    // The least quench time per unit of priority (with every priority 1: the least quench
+    // time; docs/solvers.md#priorities), the earlier deadline on a tie.
     int best = -1;
     double best_q = std::numeric_limits<double>::infinity();
     for (int f = 0; f < n; ++f) {
       if (taken[f]) continue;
       const TaskStep task = next_task(s, uav, state[uav], f);
       if (!task.feasible) continue;
-      if (task.quench < best_q ||
-          (task.quench == best_q && s.deadline(uav, f) < s.deadline(uav, best))) {
+      const double q = task.quench / weight_as_priority(s.weight(f));
+      if (q < best_q || (q == best_q && s.deadline(uav, f) < s.deadline(uav, best))) {
         best = f;
-        best_q = task.quench;
+        best_q = q;
       }
     }
     if (best < 0) {
@@ -113,7 +115,7 @@ Routes next_visits(const Scenario& s, const Routes& routes, const std::vector<in
     for (std::size_t size = 1; size <= members.size(); ++size) {  // the smallest team that can
       team[members[size - 1]].push_back(f);
       const Objective o = evaluate_objective(s, team, policy);
-      if (!(o.infeasible < now.infeasible)) continue;
+      if (!(o.unserved_weight < now.unserved_weight)) continue;
       const double uav_time = (o.total_quench - now.total_quench) * static_cast<double>(size);
       if (uav_time < least_uav_time) least_uav_time = uav_time, chosen = team;
       break;

@@ -49,7 +49,7 @@ struct Individual {
 constexpr search::CostEvaluator kObjective = search::CostEvaluator::lexicographic();
 
 bool strictly_better(const Objective& a, const Objective& b) {
-  if (a.infeasible != b.infeasible) return a.infeasible < b.infeasible;
+  if (a.unserved_weight != b.unserved_weight) return a.unserved_weight < b.unserved_weight;
   return a.total_quench < b.total_quench - 1e-9 * std::max(1.0, std::abs(b.total_quench));
 }
 

@@ -126,8 +126,8 @@ bool RouteGroups::improve_group(Routes& routes, const std::vector<int>& group,
   const auto bits = static_cast<int>(fires.size());
 
   // What the group's routes serve now: the incumbent, so the DP only looks for strictly better
-  // plans and its count bound prunes from the start.
-  Objective incumbent{bits, 0.0};
+  // plans and its count bound prunes from the start (it reads the count, not the weight).
+  Objective incumbent{0, bits, 0.0};
   for (const int u : group) {
     const RouteResult r = evaluate_route(s_, u, routes[u], policy);
     incumbent.infeasible -= static_cast<int>(routes[u].size()) - r.infeasible;
@@ -153,9 +153,10 @@ bool RouteGroups::improve_group(Routes& routes, const std::vector<int>& group,
   const Objective now = evaluate_objective(s_, routes, policy);
   const Objective next = evaluate_objective(s_, candidate, policy);
   // A relative margin, as in the local search: the group's cost is summed in another order.
-  const bool better =
-      next.infeasible < now.infeasible ||
-      (next.infeasible == now.infeasible && next.total_quench < now.total_quench * (1 - 1e-9));
+  // The DP aims at the count; with priorities the weight decides (docs/memetic.md#priorities).
+  const bool better = next.unserved_weight < now.unserved_weight ||
+                      (next.unserved_weight == now.unserved_weight &&
+                       next.total_quench < now.total_quench * (1 - 1e-9));
   if (better) routes = std::move(candidate);
   return better;
 }

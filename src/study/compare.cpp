@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -195,7 +196,8 @@ std::pair<Objective, bool> best_known(const CompareRun* first, const CompareRun*
       best = run->objective();
       proven = run->proven_optimal();
     }
-  if (!best) return {Objective{fire_count() + 1, 0}, false};
+  if (!best)
+    return {Objective{std::numeric_limits<std::int64_t>::max(), fire_count() + 1, 0}, false};
   return {*best, proven};
 }
 
@@ -227,7 +229,7 @@ CompareResult result_of(const CompareOptions& o, const InstanceStore& instances,
 }  // namespace
 
 double gap_pct(const Objective& run, const Objective& best) {
-  if (run.infeasible != best.infeasible) return NAN;
+  if (run.unserved_weight != best.unserved_weight) return NAN;
   if (best.total_quench <= 0) return run.total_quench <= 0 ? 0.0 : INFINITY;
   return 100.0 * (run.total_quench - best.total_quench) / best.total_quench;
 }

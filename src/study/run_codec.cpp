@@ -10,12 +10,13 @@ namespace {
 using nlohmann::json;
 
 json to_tree(const Metrics& m) {
-  return {m.success, m.infeasible, m.total_quench_time_s, m.completion_time_s, m.mean_fer, m.J};
+  return {m.success,  m.infeasible, m.unserved_weight, m.total_quench_time_s, m.completion_time_s,
+          m.mean_fer, m.J};
 }
 
 Metrics metrics_from(const json& t) {
-  return {t[0].get<bool>(),   t[1].get<int>(),    t[2].get<double>(),
-          t[3].get<double>(), t[4].get<double>(), t[5].get<double>()};
+  return {t[0].get<bool>(),   t[1].get<int>(),    t[2].get<std::int64_t>(), t[3].get<double>(),
+          t[4].get<double>(), t[5].get<double>(), t[6].get<double>()};
 }
 
 json to_tree(const GenerationRecord& g) {

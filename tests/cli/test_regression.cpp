@@ -55,7 +55,8 @@ TEST(Regression, DefaultSolverMemeticOnNineFiresSeed1) {
   const auto sol = nlohmann::json::parse(read_text(dir / "sol.json"));
   EXPECT_EQ(sol["solver"], "memetic");
   EXPECT_EQ(sol["routes"].get<Routes>(), (Routes{{0, 6}, {5, 1}, {4, 2, 8}}));  // 3 and 7 unserved
-  const Objective memetic{sol["metrics"]["infeasible"].get<int>(),
+  const int unserved = sol["metrics"]["infeasible"].get<int>();
+  const Objective memetic{unserved * kPriorityUnit, unserved,
                           sol["metrics"]["total_quench_time_s"].get<double>()};
   EXPECT_EQ(memetic.infeasible, 2);
   EXPECT_NEAR(memetic.total_quench, 942.3460297595693, 1e-9);

@@ -258,6 +258,112 @@ TEST(Firms, TheDaysWindGoesToEveryFire) {
   }
 }
 
+// Assets (docs/geo.md#assets): each fire's priority is 1 plus the weights of the assets within
+// their radius, distances worked out by hand from the degrees (1° of latitude = 111.2 km, of
+// longitude at 38.5° N: 87.0 km):
+//   "town" (-122.50, 38.51), weight 4, radius 2 km: fire A (-122.50, 38.50) is 1.1 km away;
+//   "city" (-122.60, 38.60), weight 10, radius 0.5 km: on fire B;
+//   "area" (-122.55, 38.55), weight 1, radius 8 km: A and B are each 7.1 km away, F
+//   (-122.40, 38.70) 20.5 km, E (-123.00, 38.00) 71 km.
+// So A 1 + 4 + 1 = 6, B 1 + 10 + 1 = 12, E and F no priority field (1).
+TEST(Firms, AssetsRaiseThePriorityOfTheFiresNearThem) {
+  FirmsImport options;
+  options.bbox = BBox{-123, 38, -122, 39};
+  options.radius = {false, 25};
+  options.uavs = {{-122.5, 38.4}};
+  options.assets = {{{-122.50, 38.51}, 4, 2000, "town"},
+                    {{-122.60, 38.60}, 10, 500, "city"},
+                    {{-122.55, 38.55}, 1, 8000, "area"}};
+  FirmsImportReport report;
+  const json doc = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options, &report);
+  std::map<std::string, json> priority;
+  for (const json& f : doc["features"]) {
+    if (f["properties"]["role"] == "fire")
+      priority[f["properties"]["id"]] = f["properties"].value("priority", json(nullptr));
+  }
+  EXPECT_EQ(priority["firms-line-2"], 6.0);      // A
+  EXPECT_EQ(priority["firms-line-3"], 12.0);     // B
+  EXPECT_EQ(priority["firms-line-6"], nullptr);  // E
+  EXPECT_EQ(priority["firms-line-7"], nullptr);  // F
+  EXPECT_EQ(report.prioritised, 2u);
+  // The scenario reads them back as its fires' priorities.
+  const Scenario s(parse_geojson_scenario(doc, "p.geojson"));
+  EXPECT_EQ(s.total_weight(), priority_weight(6 + 12 + 1 + 1));
+  // Without assets no fire has the field: the import is what it was.
+  options.assets.clear();
+  for (const json& f : firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options)["features"])
+    EXPECT_FALSE(f["properties"].contains("priority"));
+  // Priorities are capped at 1e6 (docs/geo.md#assets).
+  options.assets.assign(11, Asset{{-122.50, 38.50}, kMaxAssetWeight, 1e6, ""});
+  for (const json& f :
+       firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options)["features"]) {
+    if (f["properties"]["role"] == "fire") {
+      EXPECT_EQ(f["properties"]["priority"], kMaxPriority);
+    }
+  }
+}
+
+TEST(Firms, AnAssetsFileIsReadAndItsErrorsAreOneLine) {
+  const json good = json::parse(R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "geometry": {"type": "Point", "coordinates": [-122.5, 38.5]},
+     "properties": {"name": "Calistoga", "weight": 5, "radius": 4000}}]})");
+  const std::vector<Asset> assets = parse_assets(good, "a.geojson");
+  ASSERT_EQ(assets.size(), 1u);
+  EXPECT_EQ(assets[0].name, "Calistoga");
+  EXPECT_EQ(assets[0].weight, 5);
+  EXPECT_EQ(assets[0].radius_m, 4000);
+  EXPECT_EQ(assets[0].at.lon, -122.5);
+  auto error_of = [](json doc) {
+    try {
+      parse_assets(doc, "a.geojson");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  json bad = good;
+  bad["features"][0]["properties"]["weight"] = 0;
+  EXPECT_NE(error_of(bad).find("a.geojson: features[0].properties.weight"), std::string::npos)
+      << error_of(bad);
+  bad = good;
+  bad["features"][0]["properties"]["weight"] = 2e5;
+  EXPECT_EQ(error_of(bad),
+            "a.geojson: features[0].properties.weight must be at most 1e5 (got 200000.0)");
+  bad = good;
+  bad["features"][0]["properties"].erase("radius");
+  EXPECT_NE(error_of(bad).find("features[0].properties.radius"), std::string::npos)
+      << error_of(bad);
+  bad = good;
+  bad["features"][0]["geometry"]["coordinates"] = {200, 38};
+  EXPECT_NE(error_of(bad).find("longitude"), std::string::npos) << error_of(bad);
+  bad = good;
+  bad["features"] = json::array();
+  EXPECT_NE(error_of(bad).find("features has no asset"), std::string::npos) << error_of(bad);
+}
+
+TEST(Firms, CommandLineAssetsGivePrioritiesAndABadFileIsExitTwo) {
+  TempDir dir;
+  const std::string csv = dir.write("d.csv", six_rows());
+  const std::string assets = dir.write("a.geojson", R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "geometry": {"type": "Point", "coordinates": [-122.50, 38.51]},
+     "properties": {"name": "town", "weight": 4, "radius": 2000}}]})");
+  const std::string out = dir.file("s.geojson");
+  auto r = test::garst("import-firms " + csv + " --bbox=-123,38,-122,39 --uav=-122.5,38.45 " +
+                       "--assets " + assets + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("1 fires near an asset given a priority"), std::string::npos) << r.err;
+  r = test::garst("solve " + out + " -q -o " + dir.file("sol.json"));
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::string broken = dir.write("b.geojson", R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "geometry": {"type": "Point", "coordinates": [-122.5, 38.5]},
+     "properties": {"weight": -1, "radius": 100}}]})");
+  r = test::garst("import-firms " + csv + " --uav=-122.5,38.45 --assets " + broken + " -o " +
+                  dir.file("x.geojson"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("features[0].properties.weight"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.geojson")));
+}
+
 TEST(Firms, ImportErrorsForUsersNotCrashes) {
   const FirmsTable t = parse_firms_csv(six_rows(), "f.csv");
   FirmsImport options;

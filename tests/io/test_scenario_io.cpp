@@ -79,6 +79,29 @@ TEST(ScenarioIo, RoundTripKeepsWind) {
   EXPECT_EQ(scenario_to_json(plain), valid());
 }
 
+// A priority (docs/model.md#priorities) read and written back; absent stays absent; a priority
+// that is not positive, too small to keep in millionths, too large or not a number is one line.
+TEST(ScenarioIo, RoundTripKeepsPrioritiesAndRefusesBadOnes) {
+  json doc = valid();
+  doc["fires"][1]["priority"] = 2.5;
+  const ScenarioSpec s = parse_scenario(doc, "s.json");
+  EXPECT_EQ(s.fires[1].priority, 2.5);
+  EXPECT_FALSE(s.fires[0].priority.has_value());
+  EXPECT_EQ(scenario_to_json(s), doc);
+  EXPECT_FALSE(
+      scenario_to_json(parse_scenario(valid(), "s.json"))["fires"][1].contains("priority"));
+  doc["fires"][1]["priority"] = 0;
+  EXPECT_EQ(error_of(doc), "s.json: fires[1].priority must be positive (got 0.0)");
+  doc["fires"][1]["priority"] = -3;
+  EXPECT_EQ(error_of(doc), "s.json: fires[1].priority must be positive (got -3.0)");
+  doc["fires"][1]["priority"] = 1e-7;
+  EXPECT_EQ(error_of(doc), "s.json: fires[1].priority must be in [1e-6, 1e6] (got 1e-07)");
+  doc["fires"][1]["priority"] = 2e6;
+  EXPECT_EQ(error_of(doc), "s.json: fires[1].priority must be in [1e-6, 1e6] (got 2000000.0)");
+  doc["fires"][1]["priority"] = "high";
+  EXPECT_NE(error_of(doc).find("fires[1].priority"), std::string::npos) << error_of(doc);
+}
+
 // A loss (docs/model.md#losses) read and written back; it must come after the release time.
 TEST(ScenarioIo, RoundTripKeepsLosses) {
   json doc = valid();

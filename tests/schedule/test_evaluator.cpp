@@ -151,9 +151,12 @@ TEST(Evaluator, HeterogeneousUavUsesItsOwnSpeedAndQuenchRate) {
 }
 
 TEST(Evaluator, ObjectiveIsLexicographic) {
-  EXPECT_TRUE((Objective{0, 1e9} < Objective{1, 0}));
-  EXPECT_TRUE((Objective{1, 5} < Objective{1, 6}));
-  EXPECT_FALSE((Objective{1, 6} < Objective{1, 6}));
+  constexpr std::int64_t one = kPriorityUnit;
+  EXPECT_TRUE((Objective{0, 0, 1e9} < Objective{one, 1, 0}));
+  EXPECT_TRUE((Objective{one, 1, 5} < Objective{one, 1, 6}));
+  EXPECT_FALSE((Objective{one, 1, 6} < Objective{one, 1, 6}));
+  // The weight decides, not the count: two fires of priority 1 before one of priority 3.
+  EXPECT_TRUE((Objective{2 * one, 2, 1e9} < Objective{3 * one, 1, 0}));
 }
 
 TEST(Evaluator, ValidateRoutesNamesTheProblem) {

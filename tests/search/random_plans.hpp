@@ -35,6 +35,7 @@ inline Routes random_plan(Rng& rng, int n, int m, double routed = 0.9) {
 // The same result, bit for bit: the same steps in the same order.
 inline void expect_same(const RouteResult& a, const RouteResult& b) {
   EXPECT_EQ(a.infeasible, b.infeasible);
+  EXPECT_EQ(a.unserved_weight, b.unserved_weight);
   EXPECT_EQ(a.total_quench, b.total_quench);
   EXPECT_EQ(a.completion, b.completion);
 }

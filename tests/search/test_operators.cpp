@@ -17,8 +17,8 @@ namespace {
 
 bool improves(const Move& m, double penalty) {
   if (std::isinf(penalty))
-    return m.delta_infeasible < 0 || (m.delta_infeasible == 0 && m.delta_quench < 0);
-  return m.delta_quench + penalty * m.delta_infeasible < 0;
+    return m.delta_unserved < 0 || (m.delta_unserved == 0 && m.delta_quench < 0);
+  return m.delta_quench + penalty * static_cast<double>(m.delta_unserved) / kPriorityUnit < 0;
 }
 
 void expect_places_match(const SearchPlan& plan, int fires) {
@@ -47,7 +47,7 @@ void check_move(const Scenario& s, SearchPlan& plan, const Move& m, InfeasiblePo
   testing::expect_same(evaluate_route(s, m.r1, after[m.r1], policy), m.after1);
   if (m.r2 >= 0) testing::expect_same(evaluate_route(s, m.r2, after[m.r2], policy), m.after2);
   const Objective oa = evaluate_objective(s, after, policy);
-  EXPECT_EQ(oa.infeasible - ob.infeasible, m.delta_infeasible);
+  EXPECT_EQ(oa.unserved_weight - ob.unserved_weight, m.delta_unserved);
   EXPECT_NEAR(oa.total_quench - ob.total_quench, m.delta_quench,
               1e-9 * std::max(1.0, ob.total_quench));
   expect_places_match(plan, s.num_fires());

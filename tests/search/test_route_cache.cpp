@@ -45,10 +45,13 @@ std::vector<int> random_route(Rng& rng, int fires, int max_length) {
 
 bool at_or_above(const RouteResult& r, const CostLimit& limit) {
   const double penalty = limit.cost.infeasible_penalty();
+  // Written out by hand: the unserved weight in units of one fire of priority 1.
+  const double unserved = static_cast<double>(r.unserved_weight) / kPriorityUnit;
+  const double limit_unserved = static_cast<double>(limit.at.unserved) / kPriorityUnit;
   if (std::isinf(penalty))
-    return r.infeasible > limit.at.infeasible ||
-           (r.infeasible == limit.at.infeasible && r.total_quench >= limit.at.quench);
-  return r.total_quench + penalty * r.infeasible >= limit.at.quench + penalty * limit.at.infeasible;
+    return r.unserved_weight > limit.at.unserved ||
+           (r.unserved_weight == limit.at.unserved && r.total_quench >= limit.at.quench);
+  return r.total_quench + penalty * unserved >= limit.at.quench + penalty * limit_unserved;
 }
 
 TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {
@@ -83,7 +86,7 @@ TEST(RouteCache, EveryIncrementalValueEqualsAFullReevaluation) {
         // Pruned evaluation: a limit around the true cost, lexicographic or penalised.
         CostLimit limit;
         limit.cost = CostEvaluator(rng.bernoulli(0.5) ? INFINITY : rng.uniform(0.1, 1000));
-        limit.at.infeasible = full.infeasible + rng.uniform_int(-1, 1);
+        limit.at.unserved = full.unserved_weight + kPriorityUnit * rng.uniform_int(-1, 1);
         limit.at.quench = full.total_quench * rng.uniform(0.5, 1.5);
         const auto bounded = cache.with_tail(s, k, tail, limit);
         if (bounded) {

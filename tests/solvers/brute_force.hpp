@@ -1,13 +1,15 @@
 // Test oracle shared by the solver tests: the lexicographic optimum of a tiny instance by
 // enumerating every assignment of fires to UAVs (or to no UAV) and every visit order of each
 // route, each scored by the one evaluator. For a fixed assignment the UAVs' routes do not
-// interact and (infeasible, quench) pairs add component-wise, which keeps the lexicographic
+// interact and (unserved weight, quench) pairs add component-wise, which keeps the lexicographic
 // order; so the best plan of an assignment is the sum of each UAV's best order of its set,
 // tabulated per (UAV, subset).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "garst/model/generator.hpp"
@@ -19,34 +21,36 @@ namespace garst::testing {
 // paper's chromosome can express when n >= m).
 inline Objective brute_force_optimum(const Scenario& s, bool every_uav_busy = false) {
   const int n = s.num_fires(), m = s.num_uavs();
+  const Objective worst{std::numeric_limits<std::int64_t>::max(), n + 1, 0};
   std::vector<std::vector<Objective>> best_route(m, std::vector<Objective>(1u << n));
   for (int i = 0; i < m; ++i) {
     for (unsigned set = 0; set < (1u << n); ++set) {
       std::vector<int> route;
       for (int j = 0; j < n; ++j)
         if (set >> j & 1u) route.push_back(j);
-      Objective best{n + 1, 0};
+      Objective best = worst;
       do {  // route starts sorted, so this visits every order once
         const RouteResult r = evaluate_route(s, i, route);
-        best = std::min(best, Objective{r.infeasible, r.total_quench});
+        best = std::min(best, Objective{r.unserved_weight, r.infeasible, r.total_quench});
       } while (std::next_permutation(route.begin(), route.end()));
       best_route[i][set] = best;
     }
   }
-  Objective best{n + 1, 0};
+  Objective best = worst;
   std::vector<int> owner(n, 0);  // owner[j] in 0..m: a UAV, or m for "unserved"
   for (;;) {
     std::vector<unsigned> sets(m, 0);
-    Objective total{0, 0};
+    Objective total{0, 0, 0};
     for (int j = 0; j < n; ++j) {
       if (owner[j] == m)
-        ++total.infeasible;
+        ++total.infeasible, total.unserved_weight += s.weight(j);
       else
         sets[owner[j]] |= 1u << j;
     }
     bool allowed = true;
     for (int i = 0; i < m; ++i) {
       allowed = allowed && !(every_uav_busy && sets[i] == 0);
+      total.unserved_weight += best_route[i][sets[i]].unserved_weight;
       total.infeasible += best_route[i][sets[i]].infeasible;
       total.total_quench += best_route[i][sets[i]].total_quench;
     }
@@ -58,11 +62,12 @@ inline Objective brute_force_optimum(const Scenario& s, bool every_uav_busy = fa
   return best;
 }
 
-// Equal infeasible counts and quench times equal to `relative` (sums in another order round
-// differently).
+// Equal unserved weights and counts, and quench times equal to `relative` (sums in another
+// order round differently).
 inline bool same_objective(const Objective& a, const Objective& b, double relative = 1e-9) {
-  return a.infeasible == b.infeasible && std::abs(a.total_quench - b.total_quench) <=
-                                             relative * std::max(1.0, std::abs(b.total_quench));
+  return a.unserved_weight == b.unserved_weight && a.infeasible == b.infeasible &&
+         std::abs(a.total_quench - b.total_quench) <=
+             relative * std::max(1.0, std::abs(b.total_quench));
 }
 
 // A paper-style generated scenario.
@@ -89,7 +94,7 @@ inline Objective brute_force_crew_optimum(const Scenario& s) {
         longer.push_back(j);
         routes.push_back(longer);
       }
-  Objective best{n + 2, 0};
+  Objective best{std::numeric_limits<std::int64_t>::max(), n + 2, 0};
   std::vector<std::size_t> pick(m, 0);
   Routes plan(m);
   for (;;) {

@@ -152,8 +152,10 @@ TEST(ProgressLine, GivesTheBestPlanAndItsGapToTheBound) {
   options.bound = &bound;
   const int unserved = bound.unserved_at_least;
   const double quench = 2 * bound.quench_for(s.num_fires() - unserved);  // a plan twice the bound
-  const ProgressPoint p = parse_line(
-      progress_line("memetic", 3.25, s, {unserved, quench}, options, "iteration 7"), "memetic");
+  const ProgressPoint p =
+      parse_line(progress_line("memetic", 3.25, s, {unserved * kPriorityUnit, unserved, quench},
+                               options, "iteration 7"),
+                 "memetic");
   EXPECT_NEAR(p.elapsed_s, 3.25, 0.05);
   EXPECT_EQ(p.unserved, unserved);
   EXPECT_NEAR(p.quench, quench, 0.05);

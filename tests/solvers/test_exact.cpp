@@ -159,9 +159,11 @@ Objective combine_uav_sets(const Scenario& s) {
       }
     g = std::move(next);
   }
-  Objective best{n + 1, 0};
-  for (std::uint32_t S = 0; S < size; ++S)
-    if (g[S] < inf) best = std::min(best, Objective{n - std::popcount(S), g[S]});
+  Objective best{(n + 1) * kPriorityUnit, n + 1, 0};
+  for (std::uint32_t S = 0; S < size; ++S) {
+    const int unserved = n - std::popcount(S);
+    if (g[S] < inf) best = std::min(best, Objective{unserved * kPriorityUnit, unserved, g[S]});
+  }
   return best;
 }
 

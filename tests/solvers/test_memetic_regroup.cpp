@@ -103,12 +103,13 @@ Objective sub_problem_optimum(const Scenario& s, const std::vector<int>& group,
 // fire of `fires` they do not serve.
 Objective group_value(const Scenario& s, const Routes& routes, const std::vector<int>& group,
                       int fires) {
-  Objective value{fires, 0};
+  Objective value{0, fires, 0};
   for (const int u : group) {
     const RouteResult r = evaluate_route(s, u, routes[u]);
     value.infeasible -= static_cast<int>(routes[u].size()) - r.infeasible;
     value.total_quench += r.total_quench;
   }
+  value.unserved_weight = value.infeasible * kPriorityUnit;  // these scenarios weigh fires 1
   return value;
 }
 

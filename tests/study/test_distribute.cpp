@@ -155,6 +155,7 @@ bool same_bits(double a, double b) {
 void expect_same(const Metrics& a, const Metrics& b) {
   EXPECT_EQ(a.success, b.success);
   EXPECT_EQ(a.infeasible, b.infeasible);
+  EXPECT_EQ(a.unserved_weight, b.unserved_weight);
   for (const auto& [x, y] : {std::pair{a.total_quench_time_s, b.total_quench_time_s},
                              {a.completion_time_s, b.completion_time_s},
                              {a.mean_fer, b.mean_fer},
@@ -166,6 +167,7 @@ void expect_same(const Metrics& a, const Metrics& b) {
 Metrics awkward_metrics() {
   return {true,
           3,
+          3'000'001,
           0.1 + 0.2,
           std::numeric_limits<double>::denorm_min(),
           std::numeric_limits<double>::quiet_NaN(),

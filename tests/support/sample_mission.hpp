@@ -44,8 +44,8 @@ inline mission::MissionResult sample_mission() {
                {90, "uav uav-2 lost", 2, 1, 0.002, false},
                {120, "fire <&>x appears", 3, 1, 0.003, true}};
   m.final_status = {FireStatus::out, FireStatus::escaped, FireStatus::out};
-  m.metrics = {false, 1, 427.54, 300, 0.5, 1e6 + 427.54};
-  m.clairvoyant = Metrics{true, 0, 400.5, 280, 0.25, 400.5};
+  m.metrics = {false, 1, kPriorityUnit, 427.54, 300, 0.5, 1e6 + 427.54};
+  m.clairvoyant = Metrics{true, 0, 0, 400.5, 280, 0.25, 400.5};
   return m;
 }
 

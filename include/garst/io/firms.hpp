@@ -66,6 +66,17 @@ std::string firms_time_text(FirmsTime t);
 inline constexpr double kFlameTemperature = 1000;  // K
 double frp_area(double frp_mw);
 
+// A place that raises the priority of the fires near it (docs/geo.md#assets): a town, a
+// structure, a power line's pylon. Every fire within radius_m of it (in the scenario's plane)
+// gets `weight` added to its priority of 1.
+struct Asset {
+  LonLat at;
+  double weight = 0, radius_m = 0;  // both > 0
+  std::string name;                 // for people; "" when the file gives none
+};
+// Priorities add up to at most this (kMaxPriority, model/scenario.hpp).
+inline constexpr double kMaxAssetWeight = 1e5;
+
 struct FirmsImport {
   std::optional<BBox> bbox;
   std::optional<FirmsTime> since;
@@ -79,10 +90,13 @@ struct FirmsImport {
   // The day's mid-flame wind, given to every fire (docs/model.md#wind-driven-fires): m/s and the
   // bearing it blows from. Absent: the fires carry no wind (circles).
   std::optional<double> wind_speed, wind_from_deg;
+  // Fires near these get priorities (docs/geo.md#assets); none: no fire has a priority field.
+  std::vector<Asset> assets;
 };
 
 struct FirmsImportReport {
   std::size_t rows = 0, kept = 0, fires = 0;
+  std::size_t prioritised = 0;  // fires near an asset (docs/geo.md#assets)
   std::optional<FirmsTime> t0;  // the time origin, when times are kept
   double last_appears_s = 0;    // the latest appearance
 };

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "garst/io/firms.hpp"
 #include "garst/io/projection.hpp"
 #include "garst/model/scenario.hpp"
 #include "garst/schedule/evaluator.hpp"
@@ -41,6 +42,12 @@ struct GeoContext {
 ScenarioSpec parse_geojson_scenario(const nlohmann::json& doc, const std::string& file,
                                     GeoContext* geo = nullptr);
 ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo = nullptr);
+
+// A file of assets for import-firms (docs/geo.md#assets): a FeatureCollection of Point
+// features whose properties give `weight` (> 0, at most kMaxAssetWeight), `radius` (m, > 0) and
+// an optional `name`. InputError naming the feature and field otherwise.
+std::vector<Asset> parse_assets(const nlohmann::json& doc, const std::string& file);
+std::vector<Asset> read_assets_file(const std::string& path);
 
 // By extension: ".geojson" (any case) is GeoJSON, anything else the JSON scenario format.
 // `geo`, when given, is filled for GeoJSON and left without a projection for JSON.

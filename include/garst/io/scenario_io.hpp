@@ -22,7 +22,10 @@ ScenarioSpec parse_scenario(const nlohmann::json& doc, const std::string& file);
 // A fire's size, spread rate and wind from its fields, shared by the JSON and GeoJSON readers:
 // exactly one of radius (m) or area (m²), both > 0, an optional spread_rate > 0, and an optional
 // wind (wind_speed in [0, kMaxWindSpeed] m/s, wind_from_deg in [0, 360]).
+// Its priority too (docs/model.md#priorities).
 FireSpec parse_fire_size(const Fields& fields);
+// A fire's optional `priority`: absent, or a number in [kMinPriority, kMaxPriority].
+std::optional<double> parse_priority(const Fields& fields);
 
 // One UAV or fire in an id check: where it is in the file (for messages) and its id as given
 // ("" when none: it is then set to `fallback`, the default id of its position).

@@ -7,7 +7,7 @@
 
 namespace garst::mission {
 
-// Puts `fire` (in no route yet) where the plan's objective (infeasible fires first, then total
+// Puts `fire` (in no route yet) where the plan's objective (unserved priority first, then total
 // quench time) becomes least, over every UAV and position, scored by the evaluator; ties go to
 // the lower UAV, then the earlier position. Leaves the plan as it is when no place serves the
 // fire without costing another one. Returns whether it inserted.

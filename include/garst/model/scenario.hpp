@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct FireSpec {
   std::optional<double> wind_from_deg{};
   std::string id{};      // a label for people (model/ids.hpp); "" = fire-<k>
   double appears_s = 0;  // when it is reported; initial_area is its size then
+  // How much the fire matters (docs/model.md#priorities): a positive weight; absent = 1.
+  std::optional<double> priority{};
 };
 
 struct AreaSpec {
@@ -48,6 +51,21 @@ inline constexpr double kDefaultSpreadRate = 0.07;  // φs, m/s
 // The strongest mid-flame wind a scenario may give (docs/limits.md): 100 m/s, past any fire
 // weather (LW = 57 there).
 inline constexpr double kMaxWindSpeed = 100;  // m/s
+
+// Priorities are kept in whole millionths (docs/model.md#priorities), so that the unserved
+// weight of a plan is an integer: sums of it are exact in any order, and two plans leaving the
+// same fires unserved tie exactly and are told apart by their quench time. A priority of 1 is
+// kPriorityUnit; the largest is kMaxPriority, so a plan's weight fits an int64 with room.
+inline constexpr std::int64_t kPriorityUnit = 1'000'000;
+inline constexpr double kMinPriority = 1e-6, kMaxPriority = 1e6;
+// The weight of a priority (a number in [kMinPriority, kMaxPriority]): the nearest millionths.
+inline std::int64_t priority_weight(double priority) {
+  return std::llround(priority * static_cast<double>(kPriorityUnit));
+}
+// A weight as a priority again: exact for whole-number priorities.
+inline double weight_as_priority(std::int64_t weight) {
+  return static_cast<double>(weight) / static_cast<double>(kPriorityUnit);
+}
 
 struct ScenarioSpec {
   std::string name;
@@ -115,6 +133,14 @@ class Scenario {
   // lost by then); 0 when the whole fleet could not (docs/model.md#crews). Precomputed.
   int smallest_team(int fire) const { return smallest_team_[fire]; }
 
+  // Fire `fire`'s priority as a weight (kPriorityUnit for the default priority 1), the sum over
+  // all fires, and whether every fire weighs the same 1: then the unserved weight is the number
+  // of unserved fires times kPriorityUnit, and the solvers that count fires (exact, the bound,
+  // memetic's regrouping) apply (docs/model.md#priorities).
+  std::int64_t weight(int fire) const { return weight_[fire]; }
+  std::int64_t total_weight() const { return total_weight_; }
+  bool unit_priorities() const { return unit_priorities_; }
+
  private:
   int fewest_uavs_for(int fire) const;
   int pair(int uav, int fire) const { return uav * n_ + fire; }
@@ -128,6 +154,9 @@ class Scenario {
   std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_,
       quench_scale_;  // m × n
   std::vector<int> smallest_team_;
+  std::vector<std::int64_t> weight_;
+  std::int64_t total_weight_ = 0;
+  bool unit_priorities_ = true;
 };
 
 }  // namespace garst

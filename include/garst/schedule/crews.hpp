@@ -20,8 +20,13 @@ bool has_crews(const Scenario& s, const Routes& routes);
 Evaluation evaluate_crews(const Scenario& s, const Routes& routes,
                           const EvaluationOptions& options = {});
 
-// Its objective only, for the search. A plan whose members wait on each other has no schedule:
-// it scores worse than any plan that has one (every fire unserved, infinite quench time).
+// The score of a plan whose members wait on each other: it has no schedule, and scores worse
+// than any plan that has one (more than every fire unserved, infinite quench time).
+inline Objective deadlocked_objective(const Scenario& s) {
+  return {s.total_weight() + kPriorityUnit, s.num_fires() + 1, INFINITY};
+}
+
+// Its objective only, for the search (deadlocked_objective() for a deadlock).
 Objective crew_objective(const Scenario& s, const Routes& routes,
                          InfeasiblePolicy policy = InfeasiblePolicy::skip);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,16 +33,23 @@ struct EvaluationOptions {
   bool fire_outcomes = true;
 };
 
-// The objective, compared lexicographically: fewer infeasible fires first, then less quench time.
+// The objective, compared lexicographically: less unserved priority first, then less quench
+// time (docs/model.md#objective). The unserved priority is a weight in whole millionths
+// (model/scenario.hpp): with every priority 1 it is the number of infeasible fires times
+// kPriorityUnit, and the order is the paper's (fewer infeasible fires, then less quench time).
 struct Objective {
-  int infeasible = 0;
-  double total_quench = 0;  // s, over feasible tasks only
+  std::int64_t unserved_weight = 0;  // Σ of the unserved fires' weights
+  int infeasible = 0;                // how many fires are unserved
+  double total_quench = 0;           // s, over feasible tasks only
 
   friend bool operator<(const Objective& a, const Objective& b) {
-    if (a.infeasible != b.infeasible) return a.infeasible < b.infeasible;
+    if (a.unserved_weight != b.unserved_weight) return a.unserved_weight < b.unserved_weight;
     return a.total_quench < b.total_quench;
   }
-  double J(double kappa) const { return total_quench + kappa * infeasible; }
+  // The paper's J = Q + κ·(infeasible fires), each fire weighing its priority.
+  double J(double kappa) const {
+    return total_quench + kappa * weight_as_priority(unserved_weight);
+  }
 };
 
 struct Task {
@@ -58,6 +66,7 @@ struct Task {
 struct Metrics {
   bool success = false;
   int infeasible = 0;
+  std::int64_t unserved_weight = 0;  // Σ of the unserved fires' weights (model/scenario.hpp)
   double total_quench_time_s = 0;
   double completion_time_s = 0;
   double mean_fer = 0;
@@ -136,7 +145,9 @@ struct Evaluation {
   Metrics metrics;
   std::vector<FireOutcome> fires;  // one per fire (empty when options.fire_outcomes is off)
   bool crews = false;              // some fire is in two or more routes (docs/model.md#crews)
-  Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
+  Objective objective() const {
+    return {metrics.unserved_weight, metrics.infeasible, metrics.total_quench_time_s};
+  }
   // The legs of UAV `uav`, in visit order.
   std::span<const Leg> legs_of(int uav) const;
 };
@@ -164,17 +175,20 @@ struct TaskStep {
 // One UAV's route summarised.
 struct RouteResult {
   int infeasible = 0;
+  std::int64_t unserved_weight = 0;  // the infeasible tasks' fires' weights
   double total_quench = 0;
   double completion = 0;  // end of the last served task (0 if none)
 
-  // Counts one task, `after` being the UAV's state once it is done: the one place a route's
-  // totals are summed, in route order, so every caller's sums are the same to the bit.
-  void add(const TaskStep& step, const RouteState& after) {
+  // Counts one task of a fire weighing `weight`, `after` being the UAV's state once it is done:
+  // the one place a route's totals are summed, in route order, so every caller's sums are the
+  // same to the bit.
+  void add(const TaskStep& step, const RouteState& after, std::int64_t weight) {
     if (step.feasible) {
       total_quench += step.quench;
       completion = after.free;
     } else {
       ++infeasible;
+      unserved_weight += weight;
     }
   }
 };
@@ -183,16 +197,23 @@ struct RouteResult {
 // as infeasible.
 class PlanTotal {
  public:
-  explicit PlanTotal(const Scenario& s) : fires_(s.num_fires()) {}
-  void add(const RouteResult& route, std::size_t route_length) {
+  explicit PlanTotal(const Scenario& s) : s_(&s) {}
+  void add(const RouteResult& route, std::span<const int> fires) {
+    sum_.unserved_weight += route.unserved_weight;
     sum_.infeasible += route.infeasible;
     sum_.total_quench += route.total_quench;
-    assigned_ += static_cast<int>(route_length);
+    assigned_ += static_cast<int>(fires.size());
+    for (const int fire : fires) assigned_weight_ += s_->weight(fire);
   }
-  Objective objective() const { return {sum_.infeasible + fires_ - assigned_, sum_.total_quench}; }
+  Objective objective() const {
+    return {sum_.unserved_weight + s_->total_weight() - assigned_weight_,
+            sum_.infeasible + s_->num_fires() - assigned_, sum_.total_quench};
+  }
 
  private:
-  int fires_ = 0, assigned_ = 0;
+  const Scenario* s_;
+  int assigned_ = 0;
+  std::int64_t assigned_weight_ = 0;
   Objective sum_;
 };
 

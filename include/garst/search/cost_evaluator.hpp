@@ -16,15 +16,15 @@ namespace garst::search {
 
 // The totals a cost weighs, over a route, a part of one or a plan (or a limit on them).
 struct CostTerms {
-  int infeasible = 0;  // fires not served
-  double quench = 0;   // s, the served fires' total quench time
+  std::int64_t unserved = 0;  // the weight of the fires not served (model/scenario.hpp)
+  double quench = 0;          // s, the served fires' total quench time
 };
-inline CostTerms cost_terms(const RouteResult& r) { return {r.infeasible, r.total_quench}; }
+inline CostTerms cost_terms(const RouteResult& r) { return {r.unserved_weight, r.total_quench}; }
 
 class CostEvaluator {
  public:
-  // `infeasible_penalty`: seconds of quench time one infeasible fire weighs (≥ 0); infinite, the
-  // lexicographic objective.
+  // `infeasible_penalty`: seconds of quench time one unserved fire of priority 1 weighs (≥ 0;
+  // a fire of priority p weighs p times as much); infinite, the lexicographic objective.
   constexpr explicit CostEvaluator(double infeasible_penalty)
       : infeasible_penalty_(infeasible_penalty) {}
   static constexpr CostEvaluator lexicographic() { return CostEvaluator(INFINITY); }
@@ -32,19 +32,20 @@ class CostEvaluator {
   double infeasible_penalty() const { return infeasible_penalty_; }
   bool is_lexicographic() const { return std::isinf(infeasible_penalty_); }
 
-  // The penalised cost, quench + penalty · infeasible. Lexicographic, a number only when every
-  // fire is served (+inf otherwise): order costs with at_least(), which compares the pairs.
+  // The penalised cost, quench + penalty · unserved priority. Lexicographic, a number only when
+  // every fire is served (+inf otherwise): order costs with at_least(), which compares the
+  // pairs. (With every priority 1 the unserved priority is the infeasible count, exactly.)
   double cost(const CostTerms& t) const {
-    if (is_lexicographic()) return t.infeasible == 0 ? t.quench : INFINITY;
-    return t.quench + infeasible_penalty_ * t.infeasible;
+    if (is_lexicographic()) return t.unserved == 0 ? t.quench : INFINITY;
+    return t.quench + infeasible_penalty_ * weight_as_priority(t.unserved);
   }
 
   // Whether `a` costs at least as much as `b`: the route cache's pruning test and, through it,
-  // the plan's acceptance of a move. Lexicographic: more infeasible fires, or as many and at
+  // the plan's acceptance of a move. Lexicographic: more unserved weight, or as much and at
   // least as much quench time.
   bool at_least(const CostTerms& a, const CostTerms& b) const {
     if (is_lexicographic())
-      return a.infeasible > b.infeasible || (a.infeasible == b.infeasible && a.quench >= b.quench);
+      return a.unserved > b.unserved || (a.unserved == b.unserved && a.quench >= b.quench);
     return cost(a) >= cost(b);
   }
 

@@ -4,7 +4,7 @@
 // and score() re-simulates them incrementally with RouteCache.
 //
 // Cost: the CostEvaluator's (search/cost_evaluator.hpp) over the plan's totals, pool included:
-// total quench + penalty · (infeasible fires), or the lexicographic objective of evaluator.hpp.
+// total quench + penalty · (unserved priority), or the lexicographic objective of evaluator.hpp.
 // Fires in no route (or skipped under the skip policy, after strip_skipped()) are in the pool.
 //
 // Change stamps: every applied move (and every route strip_skipped() changes) raises version()
@@ -29,12 +29,13 @@ struct Place {
 };
 
 // A scored move: route r1 becomes candidate(0) and, if r2 >= 0, route r2 becomes candidate(1);
-// the pool grows by pool_change fires.
+// the weight of the pool's fires grows by pool_change (model/scenario.hpp).
 struct Move {
-  int r1 = -1, r2 = -1, pool_change = 0;
-  RouteResult after1, after2;  // the new routes, as evaluate_route() gives them
-  int delta_infeasible = 0;    // change of the plan's infeasible count (pool included)
-  double delta_quench = 0;     // change of the plan's total quench
+  int r1 = -1, r2 = -1;
+  std::int64_t pool_change = 0;
+  RouteResult after1, after2;       // the new routes, as evaluate_route() gives them
+  std::int64_t delta_unserved = 0;  // change of the plan's unserved weight (pool included)
+  double delta_quench = 0;          // change of the plan's total quench
 };
 
 class SearchPlan {
@@ -57,10 +58,10 @@ class SearchPlan {
   std::vector<int>& candidate(int i) { return cand_[i]; }
 
   // Scores replacing route r1 by candidate(0) (and r2 by candidate(1) when r2 >= 0) with the
-  // pool growing by `pool_change`: the move if it improves the penalised cost by more than a
-  // relative margin of 1e-9 (so rounding noise cannot cycle), nullopt otherwise (the routes
-  // are re-simulated only as far as needed to prove that).
-  std::optional<Move> score(int r1, int r2, int pool_change);
+  // pool's weight growing by `pool_change` (−weight(f) when fire f leaves the pool): the move if it
+  // improves the penalised cost by more than a relative margin of 1e-9 (so rounding noise cannot
+  // cycle), nullopt otherwise (the routes are re-simulated only as far as needed to prove that).
+  std::optional<Move> score(int r1, int r2, std::int64_t pool_change);
   // Applies a move that score() just returned (the candidate buffers still hold its routes).
   void apply(const Move& move);
 

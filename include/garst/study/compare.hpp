@@ -59,12 +59,15 @@ struct CompareRun {
                        // with --threads 1; with more threads it sums them
   Routes routes;       // the plan returned
   SolveReport report;  // the solver's own report (e.g. exact's proof, memetic's moves)
-  Objective objective() const { return {metrics.infeasible, metrics.total_quench_time_s}; }
+  Objective objective() const {
+    return {metrics.unserved_weight, metrics.infeasible, metrics.total_quench_time_s};
+  }
   bool proven_optimal() const { return report.proven_optimal.value_or(false); }
 };
 
 // Gap of a run to the best known objective of its instance: the relative excess of total
-// quench time, in %, defined only when the run has as few infeasible fires as the best known.
+// quench time, in %, defined only when the run leaves as much unserved (weight: as many fires,
+// with every priority 1) as the best known.
 struct CompareRow {
   std::string solver;
   int ran = 0, successes = 0;

@@ -8,7 +8,8 @@ std::optional<Move> ExchangeWithPool::evaluate(SearchPlan& plan, int u, int v) c
   std::vector<int>& c = plan.candidate(0);
   c = plan.route(pu.route);
   c[pu.pos] = v;
-  return plan.score(pu.route, -1, 0);
+  // u goes to the pool, v leaves it.
+  return plan.score(pu.route, -1, plan.scenario().weight(u) - plan.scenario().weight(v));
 }
 
 }  // namespace garst::search

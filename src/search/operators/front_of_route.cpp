@@ -15,7 +15,7 @@ std::optional<Move> FrontOfRoute::evaluate(SearchPlan& plan, int u, int uav) con
   }
   front.assign(1, u);
   append_range(front, plan.route(uav), 0, kRouteEnd);
-  if (pu.route < 0) return plan.score(uav, -1, -1);
+  if (pu.route < 0) return plan.score(uav, -1, -plan.scenario().weight(u));
   std::vector<int>& without = plan.candidate(1);
   without.clear();
   append_range(without, plan.route(pu.route), 0, pu.pos);

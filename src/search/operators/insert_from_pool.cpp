@@ -12,7 +12,7 @@ std::optional<Move> InsertFromPool::evaluate(SearchPlan& plan, int u, int v) con
     append_range(c, route, 0, at);
     c.push_back(u);
     append_range(c, route, at, kRouteEnd);
-    if (auto move = plan.score(pv.route, -1, -1)) return move;
+    if (auto move = plan.score(pv.route, -1, -plan.scenario().weight(u))) return move;
   }
   return std::nullopt;
 }
