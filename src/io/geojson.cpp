@@ -479,6 +479,31 @@ json fire_feature(const Scenario& s, const LocalProjection& projection, const Ta
   return feature(point_geometry(position(projection, f.x, f.y)), std::move(p));
 }
 
+// A plan with crews (docs/model.md#crews): the fire as its crew saw it, from the evaluator's own
+// record of it. `uav` is the first member to spray, `crew` every member in that order; the times
+// run from the first spray to the fire out; the reason says why nobody put it out. A fire's
+// deadline is one UAV's: given for a crew of one, null for a larger crew.
+void describe_crew_fire(const Scenario& s, const FireOutcome& outcome, const Task* task, json& p) {
+  json crew = json::array();
+  for (const int u : outcome.crew) crew.push_back(s.spec().uavs[u].id);
+  const bool sent = task != nullptr;
+  p["served"] = outcome.served;
+  p["status"] = outcome.served ? "served" : sent ? "too_late" : "unassigned";
+  p["uav"] = crew.empty() ? json(nullptr) : crew[0];
+  p["crew"] = crew;
+  p["crew_size"] = crew.size();
+  p["smallest_team"] = outcome.smallest_team;
+  p["reason"] =
+      outcome.served ? json(nullptr) : json(std::string(name_of(kUnservedReasons, outcome.reason)));
+  p["deadline_s"] =
+      sent && outcome.crew.size() <= 1 ? json(s.deadline(task->uav, task->fire)) : json(nullptr);
+  const bool sprayed = outcome.served && !outcome.spray_changes.empty();
+  p["arrival_s"] = outcome.served ? json(outcome.first_spray_s) : json(nullptr);
+  p["quench_s"] = outcome.served ? json(outcome.out_s - outcome.first_spray_s) : json(nullptr);
+  p["end_s"] = outcome.served ? json(outcome.out_s) : json(nullptr);
+  p["arrival_area_m2"] = sprayed ? json(outcome.spray_changes.front().area_m2) : json(nullptr);
+}
+
 }  // namespace
 
 json mission_feature(json properties) {
@@ -497,8 +522,11 @@ json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation&
   json features = json::array();
   for (int i = 0; i < s.num_uavs(); ++i)
     features.push_back(route_feature(s, *geo.projection, evaluation.schedule, i));
-  for (int j = 0; j < s.num_fires(); ++j)
+  for (int j = 0; j < s.num_fires(); ++j) {
     features.push_back(fire_feature(s, *geo.projection, task_of[j], j));
+    if (evaluation.crews && !evaluation.fires.empty())
+      describe_crew_fire(s, evaluation.fires[j], task_of[j], features.back()["properties"]);
+  }
   // Flat properties (GIS tables have no nested fields): the mission, then the metrics.
   json mission = {{"name", s.spec().name},
                   {"speed", s.spec().speed},

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "garst/io/geojson.hpp"
+#include "garst/io/kml.hpp"
 #include "garst/util/error.hpp"
 #include "io/geo_test_support.hpp"
 
@@ -371,6 +372,52 @@ TEST(GeoJsonPlan, SchedulesAndRoutesOnTheMap) {
   EXPECT_EQ(mission["properties"]["seed"], 3);
   EXPECT_EQ(mission["properties"]["spread_rate"], 0.07);
   EXPECT_EQ(mission["properties"]["infeasible"], 1);
+}
+
+// A plan with crews (docs/model.md#crews): each fire says its crew, why it is unserved, and its
+// times from the first spray to the fire out; KML carries the same in ExtendedData. Two UAVs at
+// one base; "big" (r = 60 m) is past one UAV's critical radius (45.5 m), not two's.
+TEST(GeoJsonPlan, ACrewFireSaysItsCrewAndTimesAndAnUnservedOneWhy) {
+  const json doc = {
+      {"type", "FeatureCollection"},
+      {"properties", {{"speed", 20}, {"quench_rate", 20}, {"spread_rate", 0.07}}},
+      {"features",
+       {test::point_feature(-122.50, 38.50, {{"role", "uav"}, {"id", "u1"}}),
+        test::point_feature(-122.50, 38.50, {{"role", "uav"}, {"id", "u2"}}),
+        test::point_feature(-122.49, 38.50, {{"role", "fire"}, {"radius", 60}, {"id", "big"}}),
+        test::point_feature(-121.50, 38.50, {{"role", "fire"}, {"radius", 5}, {"id", "far"}}),
+        test::point_feature(-122.51, 38.50, {{"role", "fire"}, {"radius", 5}, {"id", "idle"}})}}};
+  GeoContext geo;
+  const Scenario s(parse_geojson_scenario(doc, "c.geojson", &geo));
+  const Evaluation e = evaluate(s, {{0, 1}, {0}});
+  ASSERT_TRUE(e.crews);
+  const json plan = plan_to_geojson(s, geo, e, {"hand", 1});
+  const json& big = plan["features"][2]["properties"];
+  EXPECT_EQ(big["served"], true);
+  EXPECT_EQ(big["status"], "served");
+  EXPECT_EQ(big["crew"], json::array({"u1", "u2"}));
+  EXPECT_EQ(big["crew_size"], 2);
+  EXPECT_EQ(big["smallest_team"], 2);
+  EXPECT_TRUE(big["deadline_s"].is_null());  // one UAV's deadline says nothing of a crew's
+  EXPECT_EQ(big["arrival_s"], e.fires[0].first_spray_s);
+  EXPECT_EQ(big["end_s"], e.fires[0].out_s);
+  EXPECT_EQ(big["quench_s"], e.fires[0].out_s - e.fires[0].first_spray_s);
+  // Both arrive together, 0.01° of longitude (870 m) at 20 m/s: the spray starts then.
+  const double d = test::vincenty_distance(-122.50, 38.50, -122.49, 38.50);
+  EXPECT_NEAR(big["arrival_s"].get<double>(), d / 20, d / 20 * 2e-4);
+  const json& far = plan["features"][3]["properties"];
+  EXPECT_EQ(far["served"], false);
+  EXPECT_EQ(far["status"], "too_late");  // sent, and out of reach
+  EXPECT_EQ(far["reason"], "out_of_reach");
+  const json& idle = plan["features"][4]["properties"];
+  EXPECT_EQ(idle["status"], "unassigned");
+  EXPECT_EQ(idle["reason"], "not_sent");
+  const std::string kml = plan_geojson_to_kml(plan);
+  EXPECT_NE(kml.find("<Data name=\"crew\"><value>u1, u2</value></Data>"), std::string::npos);
+  // Without crews a fire has none of these fields: files as before.
+  const json single = plan_to_geojson(s, geo, evaluate(s, {{2}, {}}), {"hand", 1});
+  EXPECT_FALSE(single["features"][2]["properties"].contains("crew"));
+  EXPECT_FALSE(single["features"][2]["properties"].contains("reason"));
 }
 
 TEST(GeoJsonPlan, IdleUavIsAPointAtItsBase) {
