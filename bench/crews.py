@@ -12,15 +12,14 @@ Every solve is `garst solve --solver memetic --seed 1 --threads 1` with the defa
 
 usage: bench/crews.py [--garst build/garst] [--runs 100] [--jobs 2] [--work DIR]
 """
-import argparse
-import concurrent.futures
 import json
 import os
 import statistics
 import subprocess
-import tempfile
 
-SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+import bench_args
+
+SOURCE = bench_args.SOURCE
 NORCAL = os.path.join(SOURCE, "data", "firms-norcal-2020-09-30.geojson")
 
 
@@ -55,14 +54,7 @@ def norcal_with(uavs_per_base, path):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--garst", default=os.path.join(SOURCE, "build", "garst"))
-    parser.add_argument("--runs", type=int, default=100)
-    parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--work", default=None)
-    args = parser.parse_args()
-    work = args.work or tempfile.mkdtemp(prefix="garst-crews-")
-    pool = concurrent.futures.ThreadPoolExecutor(args.jobs)
+    args, work, pool = bench_args.side_by_side("garst-crews-")
 
     print("NorCal day, static plan (164 fires, 3 bases)\n")
     print("| UAVs | fires put out, crews off | crews on | fires with a crew | runtime off / on, s |")

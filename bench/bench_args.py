@@ -1,0 +1,21 @@
+"""The command line the side-by-side benches share (bench/crews.py, bench/priorities.py): which
+garst binary, how many instances, how many solves at once, and where the files go."""
+import argparse
+import concurrent.futures
+import os
+import tempfile
+
+SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+
+
+def side_by_side(prefix):
+    """(args, work folder, thread pool of args.jobs) from --garst, --runs, --jobs, --work."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--garst", default=os.path.join(SOURCE, "build", "garst"))
+    parser.add_argument("--runs", type=int, default=100)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--work", default=None)
+    args = parser.parse_args()
+    work = args.work or tempfile.mkdtemp(prefix=prefix)
+    os.makedirs(work, exist_ok=True)
+    return args, work, concurrent.futures.ThreadPoolExecutor(args.jobs)
