@@ -233,7 +233,8 @@ class CrewSimulation {
   // Whether the crew present (and `joining`, if ≥ 0) puts the fire out from t, when nobody else
   // is to come: each member leaves at its known loss, and the rest must still finish.
   bool finishes(int fire, double t, int joining) const {
-    std::vector<int> crew = fires_[fire].present;
+    std::vector<int>& crew = crew_scratch_;  // a copy, reused across calls
+    crew.assign(fires_[fire].present.begin(), fires_[fire].present.end());
     if (joining >= 0) crew.push_back(joining);
     const FireModel& model = s_.fire_model(fire);
     double area = area_at(fire, t), time = t;
@@ -287,7 +288,9 @@ class CrewSimulation {
     }
     if (f.present.empty()) active_.push_back(fire);
     f.present.push_back(uav);
-    if (std::find(f.outcome.crew.begin(), f.outcome.crew.end(), uav) == f.outcome.crew.end())
+    // The crew is for the record; the objective reads only when the fire is out.
+    if (record_ &&
+        std::find(f.outcome.crew.begin(), f.outcome.crew.end(), uav) == f.outcome.crew.end())
       f.outcome.crew.push_back(uav);
     crew_changed(fire);
     m.at = fire;
@@ -338,8 +341,8 @@ class CrewSimulation {
   // The members present leave at t and the fire is unserved.
   void abandon(int fire, double t) {
     FireRun& f = fires_[fire];
-    for (const int u : std::vector<int>(f.present)) leave(u, fire, t, false);
-    if (f.sprayed) note_change(fire, t, area_at(fire, t), 0);
+    while (!f.present.empty()) leave(f.present.front(), fire, t, false);  // each in its order
+    if (f.sprayed && record_) note_change(fire, t, area_at(fire, t), 0);
     close(fire);
   }
 
@@ -349,13 +352,14 @@ class CrewSimulation {
     if (f.out_at <= next_change_of(f)) {  // out (a loss at the same moment comes after)
       f.outcome.served = true;
       f.outcome.out_s = t;
-      for (const int u : std::vector<int>(f.present)) leave(u, fire, t, true);
+      while (!f.present.empty()) leave(f.present.front(), fire, t, true);
       note_change(fire, t, 0, 0);
       close(fire);
       return;
     }
     settle(fire, t);
-    for (const int u : std::vector<int>(f.present))
+    scratch_.assign(f.present.begin(), f.present.end());  // leave() changes f.present
+    for (const int u : scratch_)
       if (s_.lost(u) <= t) leave(u, fire, t, false);
     crew_changed(fire);
     if (f.to_come == 0 && (f.present.empty() || !finishes(fire, t, -1))) abandon(fire, t);
@@ -387,7 +391,9 @@ class CrewSimulation {
   double now_ = 0;
   std::vector<Member> members_;
   std::vector<FireRun> fires_;
-  std::vector<int> active_;  // fires with a crew present
+  std::vector<int> active_;                // fires with a crew present
+  std::vector<int> scratch_;               // a copy of a crew, reused
+  mutable std::vector<int> crew_scratch_;  // finishes()'s, reused
   std::vector<std::vector<Task>> tasks_;
   std::vector<std::vector<Leg>> legs_;
 };
