@@ -85,6 +85,11 @@ void add_import_firms(CLI::App& app) {
     io::FirmsImportReport report;
     const nlohmann::json doc =
         io::firms_to_geojson(io::read_firms_csv(args->csv), options, &report);
+    if (report.powerless > 0)
+      std::cerr << "warning: " << args->csv << ": " << report.powerless
+                << " detection(s) with an frp below 1e-6 MW left out (the first on line "
+                << report.first_powerless_line
+                << "): no power to size a fire from; --radius-from fixed:R keeps them\n";
     io::parse_geojson_scenario(doc, args->output.empty() ? "<output>"
                                                          : args->output);  // it must read back
     const std::string output = args->output.empty() ? "-" : args->output;

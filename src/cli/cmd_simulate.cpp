@@ -22,6 +22,7 @@ struct PlanArgs {
   std::uint64_t seed = 1;
   mission::SimulateOptions options;
   SolverOptionArgs solver_options;
+  bool quiet = false;
 };
 
 void add_plan_options(CLI::App& cmd, PlanArgs& a) {
@@ -42,13 +43,14 @@ void add_plan_options(CLI::App& cmd, PlanArgs& a) {
       ->capture_default_str()
       ->check(finite_range(options::kKappa));
   add_solver_options(cmd, a.solver_options, false);
+  cmd.add_flag("-q,--quiet", a.quiet, "No progress lines and no summary");
 }
 
 void finish_plan_options(PlanArgs& a) {
   a.options.solver = a.solver;
   a.options.solver_options = solver_option_map(a.solver_options, {a.solver})[a.solver];
   make_solver(a.solver, a.options.solver_options);  // refuses a bad name or option now
-  a.options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  if (!a.quiet) a.options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
 }
 
 }  // namespace
@@ -94,10 +96,11 @@ void add_simulate(CLI::App& app) {
     io::write_outputs(files);  // all or none
     const Metrics& m = result.metrics;
     std::ostream& report = report_stream({args->output, args->state_output});
-    report << "executed: " << (m.success ? "success" : "not every fire put out") << ", "
-           << m.infeasible << " fire(s) never put out, total quench " << m.total_quench_time_s
-           << " s, " << result.replans.size() << " plan(s)\n";
-    if (result.clairvoyant)
+    if (!args->quiet)
+      report << "executed: " << (m.success ? "success" : "not every fire put out") << ", "
+             << m.infeasible << " fire(s) never put out, total quench " << m.total_quench_time_s
+             << " s, " << result.replans.size() << " plan(s)\n";
+    if (result.clairvoyant && !args->quiet)
       report << "clairvoyant: " << result.clairvoyant->infeasible
              << " fire(s) never put out, total quench " << result.clairvoyant->total_quench_time_s
              << " s\n";

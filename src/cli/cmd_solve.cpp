@@ -106,7 +106,7 @@ void add_solve(CLI::App& app) {
                   "Also write the plan as GeoJSON (needs a .geojson scenario)");
   cmd->add_option("--kml", args->kml,
                   "Also write the plan as KML for Google Earth (needs a .geojson scenario)");
-  cmd->add_flag("-q,--quiet", args->quiet, "Print no summary");
+  cmd->add_flag("-q,--quiet", args->quiet, "Print no summary and no progress lines");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
     // --time-limit bounds the command from here, reading and precomputing included: the solver
@@ -131,7 +131,8 @@ void add_solve(CLI::App& app) {
     // Computed before the solve so that its progress lines give the gap the summary will.
     const PlanBound bound = plan_lower_bound(scenario);
     args->options.bound = &bound;
-    args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+    if (!args->quiet)
+      args->options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     args->options.interrupt = catch_interrupts();
     Rng rng(args->seed);
     const double setup_s = command_clock.elapsed_s(), time_limit_s = args->options.time_limit_s;

@@ -402,29 +402,56 @@ json uav_feature(LonLat at, std::size_t k) {
           {"properties", {{"role", "uav"}, {"id", "base-" + std::to_string(k + 1)}}}};
 }
 
+// How far `p` is from the centre of `projection`, m (infinite where it cannot project).
+double distance_from_centre(const LocalProjection& projection, LonLat p) {
+  try {
+    const PlanePoint xy = projection.forward(p);
+    return std::hypot(xy.x, xy.y);
+  } catch (const std::runtime_error&) {
+    return INFINITY;
+  }
+}
+
+// The detections and bases spread past the plane garst plans in: a base far from detections
+// that fit is named, with its numbers (a --uav with latitude and longitude swapped is the usual
+// cause); otherwise the detections themselves are too spread out.
+[[noreturn]] void refuse_spread(const std::vector<FirmsDetection>& kept,
+                                const std::vector<LonLat>& uavs, double farthest) {
+  char text[240];
+  std::vector<LonLat> fires;
+  for (const auto& d : kept) fires.push_back(d.at);
+  const LocalProjection alone(centre_of(fires));
+  double fires_reach = 0;
+  for (const LonLat& p : fires) fires_reach = std::max(fires_reach, distance_from_centre(alone, p));
+  if (fires_reach <= LocalProjection::kMaxRadius) {
+    std::size_t worst = 0;
+    for (std::size_t k = 0; k < uavs.size(); ++k)
+      if (distance_from_centre(alone, uavs[k]) > distance_from_centre(alone, uavs[worst]))
+        worst = k;
+    std::snprintf(text, sizeof text,
+                  "import-firms: UAV base %zu (--uav %.6g,%.6g) is %.0f km from the detections "
+                  "kept; garst plans within %.0f km: check its longitude and latitude (LON,LAT, "
+                  "in that order)",
+                  worst + 1, uavs[worst].lon, uavs[worst].lat,
+                  distance_from_centre(alone, uavs[worst]) / 1000,
+                  LocalProjection::kMaxRadius / 1000);
+    throw InputError(text);
+  }
+  std::snprintf(text, sizeof text,
+                "import-firms: the detections kept and the UAV bases reach %.0f km from their "
+                "centre; garst plans within %.0f km of it: narrow the bounding box",
+                farthest / 1000, LocalProjection::kMaxRadius / 1000);
+  throw InputError(text);
+}
+
 LocalProjection projection_for(const std::vector<FirmsDetection>& kept,
                                const std::vector<LonLat>& uavs, std::vector<PlanePoint>& fire_xy) {
   std::vector<LonLat> all = uavs;
   for (const auto& d : kept) all.push_back(d.at);
   LocalProjection projection(centre_of(all));
   double farthest = 0;
-  for (const LonLat& p : all) {
-    double r = INFINITY;
-    try {
-      const PlanePoint xy = projection.forward(p);
-      r = std::hypot(xy.x, xy.y);
-    } catch (const std::runtime_error&) {
-    }
-    farthest = std::max(farthest, r);
-  }
-  if (!(farthest <= LocalProjection::kMaxRadius)) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "reach %.0f km from their centre; garst plans within %.0f km of it",
-                  farthest / 1000, LocalProjection::kMaxRadius / 1000);
-    throw InputError(std::string("import-firms: the detections kept and the UAV bases ") + text +
-                     ": narrow the bounding box");
-  }
+  for (const LonLat& p : all) farthest = std::max(farthest, distance_from_centre(projection, p));
+  if (!(farthest <= LocalProjection::kMaxRadius)) refuse_spread(kept, uavs, farthest);
   for (const auto& d : kept) fire_xy.push_back(projection.forward(d.at));
   return projection;
 }
@@ -433,9 +460,33 @@ LocalProjection projection_for(const std::vector<FirmsDetection>& kept,
 
 namespace {
 
-std::vector<FirmsDetection> kept_detections(const FirmsTable& table, const FirmsImport& options) {
+// Under the frp rule a detection with no measurable power (FRP below 1e-6 MW: 0 in some
+// exports) has no burning ground to size a fire from: it is left out and counted, rather than
+// ending the whole import; only when it is all there is does the import stop on it.
+void leave_out_powerless(const FirmsTable& table, const FirmsImport& options,
+                         std::vector<FirmsDetection>& kept, FirmsImportReport& report) {
+  if (!options.radius.from_frp || kept.empty() || !kept.front().frp) return;
+  std::vector<FirmsDetection> sized;
+  for (FirmsDetection& d : kept) {
+    if (d.frp && *d.frp >= 1e-6) {
+      sized.push_back(std::move(d));
+    } else {
+      if (report.powerless == 0) report.first_powerless_line = d.line;
+      ++report.powerless;
+    }
+  }
+  if (sized.empty()) {
+    detection_area(table, kept.front(), options.radius);  // throws, naming the line
+    return;
+  }
+  kept = std::move(sized);
+}
+
+std::vector<FirmsDetection> kept_detections(const FirmsTable& table, const FirmsImport& options,
+                                            FirmsImportReport& report) {
   std::vector<FirmsDetection> kept =
       filter_detections(table.detections, options.bbox, options.since);
+  leave_out_powerless(table, options, kept, report);
   if (kept.empty())
     throw InputError(table.file + ": no detection passes the filters (" +
                      std::to_string(table.rows) +
@@ -526,7 +577,8 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
   if (options.uavs.empty()) throw InputError("import-firms needs at least one UAV base");
   if (options.uavs.size() > kMaxUavs)
     throw InputError("import-firms: at most " + std::to_string(kMaxUavs) + " UAV bases");
-  const std::vector<FirmsDetection> kept = kept_detections(table, options);
+  FirmsImportReport counts;
+  const std::vector<FirmsDetection> kept = kept_detections(table, options, counts);
   std::vector<PlanePoint> xy;
   const LocalProjection projection = projection_for(kept, options.uavs, xy);
   const std::vector<Cluster> clusters = build_clusters(table, options, kept, xy);
@@ -542,7 +594,15 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
     features.push_back(uav_feature(options.uavs[k], k));
   std::size_t prioritised = 0;
   for (const json& f : features) prioritised += f["properties"].contains("priority");
-  if (report) *report = {table.rows, kept.size(), clusters.size(), prioritised, t0, last_appears};
+  if (report) {
+    counts.rows = table.rows;
+    counts.kept = kept.size();
+    counts.fires = clusters.size();
+    counts.prioritised = prioritised;
+    counts.t0 = t0;
+    counts.last_appears_s = last_appears;
+    *report = counts;
+  }
   features.push_back(mission_feature(mission_properties(table, options, kept.size(), t0)));
   return feature_collection(std::move(features));
 }

@@ -374,10 +374,9 @@ bool is_geojson_path(const std::string& path) {
 
 namespace {
 
-// stdin has no name to tell the formats apart: a FeatureCollection is GeoJSON.
-ScenarioSpec read_stdin_scenario(GeoContext* geo) {
-  const json doc = read_json_file("-");
-  const std::string label = input_label("-");
+// A FeatureCollection is GeoJSON, whatever the file is called: stdin has no name to tell the
+// formats apart, and a GeoJSON file saved as .json (GIS tools offer that name) is still one.
+ScenarioSpec scenario_from_document(const json& doc, const std::string& label, GeoContext* geo) {
   if (doc.is_object() && doc.value("type", json()) == "FeatureCollection") {
     GeoContext local;
     GeoContext& context = geo ? *geo : local;
@@ -389,13 +388,32 @@ ScenarioSpec read_stdin_scenario(GeoContext* geo) {
   return parse_scenario(doc, label);
 }
 
+// A scenario in a GIS format garst does not read (a GeoPackage, a Shapefile, KML, a CSV) is
+// refused by its name with the conversion that makes it readable, before a JSON parser calls
+// its first byte a syntax error.
+void check_json_like(const std::string& path) {
+  if (is_stdio(path)) return;
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string stem = std::filesystem::path(path).replace_extension(".geojson").string();
+  if (ext == ".gpkg" || ext == ".shp" || ext == ".kml" || ext == ".kmz" || ext == ".gml")
+    throw InputError(one_line(path) + ": garst reads scenarios as JSON or GeoJSON, not " + ext +
+                     "; convert it first: ogr2ogr -f GeoJSON " + one_line(stem) + " " +
+                     one_line(path) + " (docs/geo.md)");
+  if (ext == ".csv")
+    throw InputError(
+        one_line(path) +
+        ": a CSV is not a scenario; for NASA FIRMS detections run garst import-firms " +
+        one_line(path) + " --uav LON,LAT -o scenario.geojson (docs/geo.md)");
+}
+
 }  // namespace
 
 ScenarioSpec read_any_scenario(const std::string& path, GeoContext* geo) {
-  if (is_stdio(path)) return read_stdin_scenario(geo);
   if (is_geojson_path(path)) return read_geojson_scenario(path, geo);
-  if (geo) *geo = GeoContext{};
-  return read_scenario_file(path);
+  check_json_like(path);
+  return scenario_from_document(read_json_file(path), input_label(path), geo);
 }
 
 // ---- the plan ------------------------------------------------------------------------------

@@ -97,6 +97,8 @@ struct FirmsImport {
 struct FirmsImportReport {
   std::size_t rows = 0, kept = 0, fires = 0;
   std::size_t prioritised = 0;  // fires near an asset (docs/geo.md#assets)
+  // Detections left out under the frp rule for an FRP below 1e-6 MW, and the first one's line.
+  std::size_t powerless = 0, first_powerless_line = 0;
   std::optional<FirmsTime> t0;  // the time origin, when times are kept
   double last_appears_s = 0;    // the latest appearance
 };
