@@ -60,6 +60,23 @@ Curve growth_curve(const Scenario& s, int fire, int uav, double t0, double a0, d
   return c;
 }
 
+// `points` (px) with every stretch above `limit` (a y smaller than it) laid along `limit`, the
+// crossings kept: the clip path hides the same line, and no coordinate runs to the millions of
+// pixels a fire grown for 40 hours would reach (which some renderers refuse to draw).
+std::vector<Point> held_below(const std::vector<Point>& points, double limit) {
+  std::vector<Point> out;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Point q = points[k];
+    if (k > 0) {
+      const Point p = points[k - 1];
+      if ((p.y < limit) != (q.y < limit))  // the segment crosses the limit: keep where
+        out.push_back({p.x + (limit - p.y) * (q.x - p.x) / (q.y - p.y), limit});
+    }
+    out.push_back({q.x, std::max(q.y, limit)});
+  }
+  return out;
+}
+
 // The time axis ends a little after the last completion (or the last deadline if none is served).
 double axis_end_s(const Scenario& s, double completion_s) {
   double end = completion_s;
@@ -120,6 +137,7 @@ std::string area_chart_svg(const Scenario& s, const std::vector<Curve>& curves, 
   for (const auto& c : curves) {
     std::vector<Point> points;
     for (const auto& [t, a] : c.points) points.push_back({x(minutes(t)), y(a)});
+    points = held_below(points, frame.top - 4);  // 4 px: the stroke stays outside the frame
     Attributes style = {{"class", c.uav >= 0 ? "area-curve" : "area-curve unserved"},
                         {"fill", "none"},
                         {"stroke", c.uav >= 0 ? palette(c.uav) : kUnservedColour},

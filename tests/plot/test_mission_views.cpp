@@ -4,6 +4,8 @@
 // time computed by hand, losses and unfinished quenches marked, text from the input escaped.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -134,6 +136,36 @@ TEST_F(MissionViews, EscapeTextFromTheInput) {
   EXPECT_NE(gantt.find(">+&lt;&amp;&gt;x</text>"), std::string::npos);
   EXPECT_NE(gantt.find("fire &lt;&amp;&gt;x appears (1 fires planned, budget cut)</title>"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace garst::plot
+
+namespace garst::plot {
+namespace {
+
+// A fire left burning through a 40-hour mission grows to millions of m²: its curve is held just
+// above the frame (top at y = 70 px), which the clip path hides, instead of running to −2·10⁷ px
+// (issue 24's first-time viewer: Chromium drew nothing).
+TEST(MissionAreas, AnEscapedFireOfALongMissionStaysNearTheFrame) {
+  const Scenario scenario{test::sample_mission_spec()};
+  mission::MissionResult m = test::sample_mission();
+  m.tasks[1].end_s = 144'000;  // the axis now runs 40 hours
+  m.metrics.completion_time_s = 144'000;
+  const std::string svg = mission_areas_svg(scenario, m);
+  const std::size_t group = svg.find("class=\"area-curves\"");
+  ASSERT_NE(group, std::string::npos);
+  const std::string curves = svg.substr(group, svg.find("</g>", group) - group);
+  const std::regex pair(R"((-?[0-9.]+(?:e[-+]?[0-9]+)?),(-?[0-9.]+(?:e[-+]?[0-9]+)?))");
+  double lowest = INFINITY;
+  int points = 0;
+  for (auto it = std::sregex_iterator(curves.begin(), curves.end(), pair);
+       it != std::sregex_iterator(); ++it, ++points)
+    lowest = std::min(lowest, std::stod((*it)[2]));
+  ASSERT_GT(points, 10);
+  EXPECT_GE(lowest, 70 - 4 - 1e-9);
+  EXPECT_LE(lowest, 70 - 4 + 1e-9);  // the escaped fire does reach past the top
+  EXPECT_EQ(test::xml_problem(svg), "");
 }
 
 }  // namespace
