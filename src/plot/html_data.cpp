@@ -100,12 +100,17 @@ void add_shape(Json& fire, const Scenario& s, int f) {
 }
 
 // The deadline shown for a fire: that of the UAV it went to, else the latest over the UAVs (the
-// most any UAV has); null with no UAV.
+// most any UAV has); null with no UAV, and null for a fire already too large when reported (its
+// deadline lies before its report, a time nobody can act at: the viewer once showed it
+// negative).
 Json shown_deadline(const Scenario& s, int fire, int uav) {
-  if (uav >= 0) return time_or_null(s.deadline(uav, fire));
   double best = -INFINITY;
-  for (int u = 0; u < s.num_uavs(); ++u) best = std::max(best, s.deadline(u, fire));
-  return s.num_uavs() > 0 ? time_or_null(best) : Json(nullptr);
+  if (uav >= 0)
+    best = s.deadline(uav, fire);
+  else
+    for (int u = 0; u < s.num_uavs(); ++u) best = std::max(best, s.deadline(u, fire));
+  if (!(best >= s.appears(fire))) return Json(nullptr);
+  return time_or_null(best);
 }
 
 // A task as the Gantt chart reads it; `completed`: the fire is out when it ends.
@@ -141,13 +146,26 @@ double padded_end(double last, const Scenario& s) {
 
 // ---- a plan ----------------------------------------------------------------------------------
 
-std::string plan_why(const Scenario& s, const Task* t) {
-  if (!t) return "in no route: no UAV was sent to it";
+// What a crew could do for a fire one UAV cannot take (docs/model.md#crews).
+std::string crew_hint(const Scenario& s, int fire) {
+  const int team = s.smallest_team(fire);
+  if (team == 0) return " (not even the whole fleet together could)";
+  return " (a crew of " + std::to_string(team) + " could: docs/model.md#crews)";
+}
+
+std::string plan_why(const Scenario& s, const Task* t, int fire) {
+  if (!t) {
+    if (shown_deadline(s, fire, -1).is_null() && s.num_uavs() > 0)
+      return "in no route: too large when reported for any one UAV" + crew_hint(s, fire);
+    return "in no route: no UAV was sent to it";
+  }
   const std::string& uav = s.spec().uavs[t->uav].id;
   const double td = s.deadline(t->uav, t->fire);
   if (t->feasible)
     return "served by " + uav + ": reached at " + min_text(t->start_s) + ", before its deadline " +
            min_text(td) + "; out at " + min_text(t->end_s);
+  if (!(td >= s.appears(t->fire)))
+    return "too large when reported: already past the critical area of " + uav + crew_hint(s, fire);
   if (!(t->start_s < td))
     return "reached too late: " + uav + " could start at " + min_text(t->start_s) +
            ", after the deadline " + min_text(td) +
@@ -256,7 +274,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     fire["deadline_s"] = shown_deadline(s, f, t ? t->uav : -1);
     fire["quench_s"] = t && t->feasible ? Json(t->quench_s) : Json(nullptr);
     fire["out_s"] = t && t->feasible ? Json(t->end_s) : Json(nullptr);
-    fire["why"] = plan_why(s, t);
+    fire["why"] = plan_why(s, t, f);
     fire["radius"] = samples_json(samples);
     fires.push_back(std::move(fire));
   }

@@ -82,8 +82,11 @@ TEST(ViewerData, PlanLegsTimesAndRadiiFollowTheHandComputation) {
   // Fire 1 is reached too late, fire 2 is in no route; both grow freely to the slider's end.
   const json& f1 = d["fires"][1];
   EXPECT_EQ(f1["status"], "too late");
-  EXPECT_NE(f1["why"].get<std::string>().find("reached too late"), std::string::npos);
-  EXPECT_LT(f1["deadline_s"].get<double>(), 0.0);
+  // Past one UAV's critical area when reported: no deadline to show (it would be negative) and
+  // the reason, with what a crew could do: the one UAV is the whole fleet.
+  EXPECT_EQ(f1["why"], "too large when reported: already past the critical area of alpha (not "
+                       "even the whole fleet together could)");
+  EXPECT_TRUE(f1["deadline_s"].is_null());
   const json& f2 = d["fires"][2];
   EXPECT_EQ(f2["status"], "in no route");
   EXPECT_NE(f2["why"].get<std::string>().find("in no route"), std::string::npos);
