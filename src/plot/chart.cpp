@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plan.hpp"
+
 namespace garst::plot::detail {
 
 namespace {
@@ -223,6 +225,33 @@ Point LabelPlacer::place(Point anchor, const std::string& text, double size, dou
   }
   boxes_.push_back(chosen);
   return {chosen.x, chosen.y + h * 0.85};  // baseline
+}
+
+namespace {
+
+std::string join_fires(const std::vector<int>& fires, std::size_t from, std::size_t count) {
+  std::string out;
+  for (std::size_t i = from; i < std::min(fires.size(), from + count); ++i)
+    out += (out.empty() ? "" : ", ") + fire_name(fires[i]);
+  return out;
+}
+
+}  // namespace
+
+void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
+                          const std::vector<int>& unserved) {
+  entries.push_back(
+      {Swatch::cross, kUnservedColour, what + ": " + std::to_string(unserved.size())});
+  // The fires by name, 5 per line so that the panel keeps its width; past 8 lines the rest is
+  // counted, not listed (the map marks every one of them).
+  constexpr std::size_t kPerLine = 5, kMaxListed = 8 * kPerLine;
+  const std::size_t listed = std::min(unserved.size(), kMaxListed);
+  for (std::size_t i = 0; i < listed; i += kPerLine)
+    entries.push_back({Swatch::text, kUnservedColour,
+                       "  " + join_fires(unserved, i, std::min(kPerLine, listed - i))});
+  if (unserved.size() > listed)
+    entries.push_back({Swatch::text, kUnservedColour,
+                       "  and " + std::to_string(unserved.size() - listed) + " more"});
 }
 
 }  // namespace garst::plot::detail

@@ -87,4 +87,9 @@ class LabelPlacer {
   std::vector<Box> boxes_;
 };
 
+// Legend lines: "<what>: N", then the fires by name, 5 per line, at most 8 lines (the rest
+// counted): the route maps' panel and the Gantt's list under the chart.
+void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
+                          const std::vector<int>& unserved);
+
 }  // namespace garst::plot::detail

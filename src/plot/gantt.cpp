@@ -63,13 +63,13 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
   svg.close();
 }
 
-std::string unassigned_text(const Scenario& s, const Evaluation& e) {
+std::vector<int> unassigned_fires(const Scenario& s, const Evaluation& e) {
   std::vector<char> in_route(s.num_fires(), 0);
   for (const Task& t : e.schedule) in_route[t.fire] = 1;
-  std::string list;
+  std::vector<int> fires;
   for (int f = 0; f < s.num_fires(); ++f)
-    if (!in_route[f]) list += (list.empty() ? "" : ", ") + detail::fire_name(f);
-  return list.empty() ? "" : "in no route: " + list;
+    if (!in_route[f]) fires.push_back(f);
+  return fires;
 }
 
 }  // namespace
@@ -82,8 +82,10 @@ std::string gantt_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
       {Swatch::bar, palette(0), "quench (UAV colour)"},
       {Swatch::tick, kDeadlineColour, "deadline T_d of a served fire"},
       {Swatch::cross, kUnservedColour, "reached too late"}};
-  const std::string unassigned = unassigned_text(s, e);
-  if (!unassigned.empty()) legend.push_back({Swatch::text, kUnservedColour, unassigned});
+  // Listed 5 to a line and at most 8 lines, the rest counted: 157 names on one line ran off
+  // the page.
+  const std::vector<int> unassigned = unassigned_fires(s, e);
+  if (!unassigned.empty()) detail::add_unserved_entries(legend, "in no route", unassigned);
   const double legend_top = frame.bottom() + 50;
   const double height = legend_top + detail::legend_rows_height(frame.width, legend) + 12;
 

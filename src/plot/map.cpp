@@ -31,13 +31,6 @@ Extent map_extent(const Scenario& s) {
   return {e.x0 - margin, e.y0 - margin, e.x1 + margin, e.y1 + margin};
 }
 
-std::string join_fires(const std::vector<int>& fires, std::size_t from, std::size_t count) {
-  std::string out;
-  for (std::size_t i = from; i < std::min(fires.size(), from + count); ++i)
-    out += (out.empty() ? "" : ", ") + fire_name(fires[i]);
-  return out;
-}
-
 }  // namespace
 
 MapGeometry map_geometry(const Scenario& s) {
@@ -165,22 +158,6 @@ void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
               {"fill", is_unserved ? kUnservedColour : kInkColour}});
   }
   svg.close();
-}
-
-void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
-                          const std::vector<int>& unserved) {
-  entries.push_back(
-      {Swatch::cross, kUnservedColour, what + ": " + std::to_string(unserved.size())});
-  // The fires by name, 5 per line so that the panel keeps its width; past 8 lines the rest is
-  // counted, not listed (the map marks every one of them).
-  constexpr std::size_t kPerLine = 5, kMaxListed = 8 * kPerLine;
-  const std::size_t listed = std::min(unserved.size(), kMaxListed);
-  for (std::size_t i = 0; i < listed; i += kPerLine)
-    entries.push_back({Swatch::text, kUnservedColour,
-                       "  " + join_fires(unserved, i, std::min(kPerLine, listed - i))});
-  if (unserved.size() > listed)
-    entries.push_back({Swatch::text, kUnservedColour,
-                       "  and " + std::to_string(unserved.size() - listed) + " more"});
 }
 
 void add_scale_entries(std::vector<LegendEntry>& entries, const Scenario& s) {

@@ -56,9 +56,6 @@ void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
                       const std::vector<int>& unserved, const std::vector<double>& clearance,
                       LabelPlacer& labels);
 
-// Legend lines: "<what>: N", then the fires by name, 5 per line, at most 8 lines.
-void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
-                          const std::vector<int>& unserved);
 // Legend lines saying that circles (and ellipses: wind-driven fires) are to scale.
 void add_scale_entries(std::vector<LegendEntry>& entries, const Scenario& s);
 

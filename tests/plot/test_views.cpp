@@ -182,7 +182,27 @@ TEST(RouteMap, MarksUnservedFires) {
   EXPECT_EQ(count(svg, "class=\"fire unserved\""), 2);
   EXPECT_NE(svg.find(">  F2, F3<"), std::string::npos);  // listed in the legend
   EXPECT_NE(gantt_svg(s, e).find("F3 late"), std::string::npos);
-  EXPECT_NE(gantt_svg(s, e).find("in no route: F2"), std::string::npos);
+  EXPECT_NE(gantt_svg(s, e).find(">in no route: 1<"), std::string::npos);
+  EXPECT_NE(gantt_svg(s, e).find(">  F2<"), std::string::npos);
+}
+
+// 157 fires in no route (the NorCal day with 3 UAVs) once made one legend line of 1 000 px on a
+// 900 px page: now 5 names a line, 8 lines, the rest counted, and the page is as wide as before.
+TEST(Gantt, AListOfManyFiresInNoRouteStaysOnThePage) {
+  ScenarioSpec spec = small_spec();
+  spec.fires.resize(1);
+  for (int k = 0; k < 60; ++k) {
+    FireSpec f = spec.fires[0];
+    f.x = 10.0 * k;
+    f.id = "";
+    spec.fires.push_back(f);
+  }
+  const Scenario s(spec);
+  const std::string svg = gantt_svg(s, evaluate(s, {{0}, {}}));
+  EXPECT_NE(svg.find(">in no route: 60<"), std::string::npos);
+  EXPECT_NE(svg.find(">  F1, F2, F3, F4, F5<"), std::string::npos);
+  EXPECT_NE(svg.find(">  and 20 more<"), std::string::npos);
+  EXPECT_EQ(svg.find("F41, F42"), std::string::npos);  // past the 40 listed
 }
 
 TEST(RouteMap, AreaCornersLandOnFrameCorners) {
