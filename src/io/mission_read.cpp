@@ -2,6 +2,7 @@
 // that `garst plot` can draw it. Only the scenario the mission was run on can explain its indices,
 // so every index is checked against it and every id compared with its ids: a mission of another
 // scenario is refused with the first record that does not fit.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -100,6 +101,15 @@ Flight parse_flight(const json& j, const std::string& file, std::size_t k, const
   fl.to = point(f, j, "to");
   fl.diverted = f.boolean("diverted");
   fl.lost = f.boolean("lost");
+  // A flight that got there ends on its fire: a mission of another scenario with as many fires
+  // and the same default ids would pass every other check (issue 24: plot drew one).
+  const FireSpec& target = s.spec().fires[fl.fire];
+  const double tolerance = 1e-6 * std::max({1.0, std::abs(target.x), std::abs(target.y)});
+  if (!fl.diverted && !fl.lost &&
+      !(std::hypot(fl.to[0] - target.x, fl.to[1] - target.y) <= tolerance))
+    f.fail("to", "must be fire " + show(json(target.id)) + "'s position [" + show(json(target.x)) +
+                     ", " + show(json(target.y)) + "] in the scenario (got " + show(j.at("to")) +
+                     "): is this mission of another scenario?");
   return fl;
 }
 

@@ -93,3 +93,28 @@ TEST(FieldDefects, QuietMeansNoProgressLinesInMissionsToo) {
 
 }  // namespace
 }  // namespace garst::test::field_defects
+
+namespace garst::test::field_defects {
+namespace {
+
+// A mission drawn on another scenario with as many fires and the same ids: its flights end where
+// no fire of this scenario is, and plot says so instead of drawing it.
+TEST(FieldDefects, PlotRefusesAMissionOfAnotherScenario) {
+  const TempDir dir;
+  ASSERT_EQ(garst("generate --dynamic --fires 8 --uavs 2 --seed 3 -o d.json", dir.path()).status,
+            0);
+  ASSERT_EQ(garst("simulate d.json -q -o m.json", dir.path()).status, 0);
+  ASSERT_EQ(garst("plot d.json m.json --view map -o ok.svg", dir.path()).status, 0);
+  nlohmann::json moved = nlohmann::json::parse(read_text(dir.path() / "d.json"));
+  for (nlohmann::json& f : moved["fires"]) f["x"] = f["x"].get<double>() + 100;
+  write_text(dir.path() / "moved.json", moved.dump());
+  const CliRun r = garst("plot moved.json m.json --view map -o bad.svg", dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("m.json: flights["), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("position"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is this mission of another scenario?"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad.svg"));
+}
+
+}  // namespace
+}  // namespace garst::test::field_defects
