@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 #include <regex>
+#include <set>
 #include <tuple>
 
 #include "garst/io/json_fields.hpp"
@@ -233,7 +234,24 @@ struct ReadFeatures {
   std::vector<GeoPoint> fires, uavs;  // parallel to spec.fires / spec.uavs
   std::optional<MissionValues> mission;
   std::size_t mission_feature = 0;
+  std::set<std::string> cut_names;  // properties read under their Shapefile-cut names
 };
+
+// A Shapefile's table keeps 10 characters of a field's name, so a scenario taken through one
+// and back comes with "spread_rat" for spread_rate. Such a name, where the full one is absent,
+// is read as the full one and named in a warning (docs/geo.md): silently ignored, it turned a
+// fire's own spread rate into the mission's.
+json with_full_names(json properties, std::set<std::string>& cut_names) {
+  for (const char* full : {"spread_rate", "wind_from_deg", "quench_rate", "available_s"}) {
+    const std::string cut = std::string(full).substr(0, 10);
+    if (properties.contains(cut) && !properties.contains(full)) {
+      properties[full] = properties[cut];
+      properties.erase(cut);
+      cut_names.insert(cut + " as " + full);
+    }
+  }
+  return properties;
+}
 
 void read_mission_feature(const Fields& properties, const json& raw, const std::string& file,
                           const std::string& where, std::size_t k, ReadFeatures& out) {
@@ -249,7 +267,8 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
   const Fields feature(j, file, where);
   const std::string type = required_string(feature, "type");
   if (type != "Feature") feature.fail("type", "must be \"Feature\" (got " + show(type) + ")");
-  const json properties_json = without_nulls(feature.object("properties"));
+  const json properties_json =
+      with_full_names(without_nulls(feature.object("properties")), out.cut_names);
   const Fields properties(properties_json, file, where + ".properties");
   const std::string role = required_string(properties, "role");
   if (role == "mission")
@@ -309,7 +328,7 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
   if (type != "FeatureCollection")
     top.fail("type", "must be \"FeatureCollection\" (got " + show(type) + ")");
   ScenarioSpec spec;
-  ReadFeatures read{spec, {}, {}, parse_collection_properties(doc, top, file), 0};
+  ReadFeatures read{spec, {}, {}, parse_collection_properties(doc, top, file), 0, {}};
   const json& features = top.array("features", kMaxFeatures);
   for (std::size_t k = 0; k < features.size(); ++k) read_feature(features[k], file, k, read);
   check_counts(top, read);
@@ -317,6 +336,12 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
   const MissionValues mission = read.mission.value_or(MissionValues{});
   apply_mission(mission, file, spec, warnings);
   if (!mission.t0_utc_warning.empty()) warnings.push_back(mission.t0_utc_warning);
+  if (!read.cut_names.empty()) {
+    std::string names;
+    for (const std::string& n : read.cut_names) names += (names.empty() ? "" : ", ") + n;
+    warnings.push_back(file + ": read " + names +
+                       " (names a Shapefile cut to 10 characters; docs/geo.md)");
+  }
   settle_feature_ids(spec, read.fires, read.uavs, file);
   LocalProjection projection = place_on_plane(read, file);
   if (geo) {

@@ -4,6 +4,7 @@
 // for a value the file does not give is said on stderr.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -358,6 +359,37 @@ TEST(OgrRoundTrip, GeoPackageAndKmlKeepEveryValueOfAScenario) {
   if (!test::on_path("ogr2ogr")) GTEST_SKIP() << "ogr2ogr (gdal-bin) is not installed";
   TempDir dir;
   expect_round_trips_keep_everything(dir, dir.write("full.geojson", full_scenario().dump()));
+}
+
+// A Shapefile keeps 10 characters of a field's name: spread_rate comes back as spread_rat
+// (issue 24: a fire's own spread rate was silently lost). Read under its full name, with one
+// warning naming every such field, the trip gives back the same plan.
+TEST(OgrRoundTrip, AShapefilesCutNamesAreReadAsTheFieldsTheyCut) {
+  if (!test::on_path("ogr2ogr")) GTEST_SKIP() << "ogr2ogr (gdal-bin) is not installed";
+  TempDir dir;
+  const std::string original = dir.write("full.geojson", full_scenario().dump());
+  GeoContext geo;
+  const ScenarioSpec spec = parse_geojson_scenario(read_json_file(original), "o", &geo);
+  ASSERT_TRUE(std::any_of(spec.fires.begin(), spec.fires.end(),
+                          [](const FireSpec& f) { return f.spread_rate.has_value(); }));
+  const std::string shp = dir.file("trip.shp"), back = dir.file("back.geojson");
+  ASSERT_EQ(test::run("ogr2ogr -f 'ESRI Shapefile' " + shp + " " + original).status, 0);
+  ASSERT_EQ(test::run("ogr2ogr -f GeoJSON " + back + " " + shp).status, 0);
+  const json tripped_doc = read_json_file(back);
+  ASSERT_TRUE(tripped_doc["features"][0]["properties"].contains("spread_rat"));
+  const ScenarioSpec tripped = parse_geojson_scenario(tripped_doc, "back.geojson", &geo);
+  ASSERT_EQ(geo.warnings.size(), 1u) << joined(geo.warnings);
+  EXPECT_NE(geo.warnings[0].find("spread_rat as spread_rate"), std::string::npos)
+      << geo.warnings[0];
+  EXPECT_NE(geo.warnings[0].find("cut to 10 characters"), std::string::npos) << geo.warnings[0];
+  ASSERT_EQ(tripped.fires.size(), spec.fires.size());
+  for (std::size_t j = 0; j < spec.fires.size(); ++j)
+    EXPECT_EQ(tripped.fires[j].spread_rate.has_value(), spec.fires[j].spread_rate.has_value())
+        << j;
+  Routes routes, tripped_routes;
+  greedy_plan(spec, routes);
+  greedy_plan(tripped, tripped_routes);
+  EXPECT_EQ(tripped_routes, routes);
 }
 
 // The case of issue 12: a FIRMS import at a spread rate other than the default kept 156 fires
