@@ -384,8 +384,7 @@ TEST(OgrRoundTrip, AShapefilesCutNamesAreReadAsTheFieldsTheyCut) {
   EXPECT_NE(geo.warnings[0].find("cut to 10 characters"), std::string::npos) << geo.warnings[0];
   ASSERT_EQ(tripped.fires.size(), spec.fires.size());
   for (std::size_t j = 0; j < spec.fires.size(); ++j)
-    EXPECT_EQ(tripped.fires[j].spread_rate.has_value(), spec.fires[j].spread_rate.has_value())
-        << j;
+    EXPECT_EQ(tripped.fires[j].spread_rate.has_value(), spec.fires[j].spread_rate.has_value()) << j;
   Routes routes, tripped_routes;
   greedy_plan(spec, routes);
   greedy_plan(tripped, tripped_routes);

@@ -84,8 +84,9 @@ TEST(ViewerData, PlanLegsTimesAndRadiiFollowTheHandComputation) {
   EXPECT_EQ(f1["status"], "too late");
   // Past one UAV's critical area when reported: no deadline to show (it would be negative) and
   // the reason, with what a crew could do: the one UAV is the whole fleet.
-  EXPECT_EQ(f1["why"], "too large when reported: already past the critical area of alpha (not "
-                       "even the whole fleet together could)");
+  EXPECT_EQ(f1["why"],
+            "too large when reported: already past the critical area of alpha (not "
+            "even the whole fleet together could)");
   EXPECT_TRUE(f1["deadline_s"].is_null());
   const json& f2 = d["fires"][2];
   EXPECT_EQ(f2["status"], "in no route");
