@@ -290,13 +290,14 @@ TEST(Firms, AssetsRaiseThePriorityOfTheFiresNearThem) {
   const Scenario s(parse_geojson_scenario(doc, "p.geojson"));
   EXPECT_EQ(s.total_weight(), priority_weight(6 + 12 + 1 + 1));
   // Without assets no fire has the field: the import is what it was.
+  // (Each document is kept in a variable: a loop over a member of a temporary reads freed memory.)
   options.assets.clear();
-  for (const json& f : firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options)["features"])
-    EXPECT_FALSE(f["properties"].contains("priority"));
+  const json plain = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options);
+  for (const json& f : plain["features"]) EXPECT_FALSE(f["properties"].contains("priority"));
   // Priorities are capped at 1e6 (docs/geo.md#assets).
   options.assets.assign(11, Asset{{-122.50, 38.50}, kMaxAssetWeight, 1e6, ""});
-  for (const json& f :
-       firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options)["features"]) {
+  const json capped = firms_to_geojson(parse_firms_csv(six_rows(), "f.csv"), options);
+  for (const json& f : capped["features"]) {
     if (f["properties"]["role"] == "fire") {
       EXPECT_EQ(f["properties"]["priority"], kMaxPriority);
     }
