@@ -346,17 +346,30 @@ struct Cluster {
   bool all_frp = true;
 };
 
+// Where each asset is in the import's plane; an asset too far to project is nowhere near.
+std::vector<PlanePoint> asset_positions(const LocalProjection& projection,
+                                        const std::vector<Asset>& assets) {
+  std::vector<PlanePoint> out;
+  for (const Asset& a : assets) {
+    try {
+      out.push_back(projection.forward(a.at));
+    } catch (const std::runtime_error&) {
+      out.push_back({INFINITY, INFINITY});
+    }
+  }
+  return out;
+}
+
 // 1 + the weights of the assets within their radius of the fire's centre, capped at
 // kMaxPriority (docs/geo.md#assets); nullopt when no asset is that near (priority 1, not
-// written, so that an import without assets is what it was).
-std::optional<double> asset_priority(const Cluster& c, const LocalProjection& projection,
-                                     const std::vector<Asset>& assets) {
+// written, so that an import without assets is what it was). `at`: asset_positions().
+std::optional<double> asset_priority(const Cluster& c, const std::vector<Asset>& assets,
+                                     const std::vector<PlanePoint>& at) {
   double priority = 1;
   bool near = false;
-  for (const Asset& a : assets) {
-    const PlanePoint at = projection.forward(a.at);
-    if (std::hypot(at.x - c.wx / c.weight, at.y - c.wy / c.weight) <= a.radius_m) {
-      priority += a.weight;
+  for (std::size_t k = 0; k < assets.size(); ++k) {
+    if (std::hypot(at[k].x - c.wx / c.weight, at[k].y - c.wy / c.weight) <= assets[k].radius_m) {
+      priority += assets[k].weight;
       near = true;
     }
   }
@@ -386,8 +399,6 @@ json fire_feature(const Cluster& c, const LocalProjection& projection, std::size
   if (options.wind_from_deg) p["wind_from_deg"] = *options.wind_from_deg;
   if (t0)
     p["appears_s"] = static_cast<double>(firms_epoch_seconds(first) - firms_epoch_seconds(*t0));
-  if (const auto priority = asset_priority(c, projection, options.assets))
-    p["priority"] = *priority;
   if (c.members.size() == 1 && !head.confidence.empty()) p["confidence"] = head.confidence;
   if (c.members.size() == 1 && !head.satellite.empty()) p["satellite"] = head.satellite;
   auto round9 = [](double v) { return std::round(v * 1e9) / 1e9; };
@@ -424,16 +435,15 @@ double distance_from_centre(const LocalProjection& projection, LonLat p) {
   double fires_reach = 0;
   for (const LonLat& p : fires) fires_reach = std::max(fires_reach, distance_from_centre(alone, p));
   if (fires_reach <= LocalProjection::kMaxRadius) {
-    std::size_t worst = 0;
-    for (std::size_t k = 0; k < uavs.size(); ++k)
-      if (distance_from_centre(alone, uavs[k]) > distance_from_centre(alone, uavs[worst]))
-        worst = k;
+    std::vector<double> away;
+    for (const LonLat& u : uavs) away.push_back(distance_from_centre(alone, u));
+    const std::size_t worst =
+        static_cast<std::size_t>(std::max_element(away.begin(), away.end()) - away.begin());
     std::snprintf(text, sizeof text,
                   "import-firms: UAV base %zu (--uav %.6g,%.6g) is %.0f km from the detections "
                   "kept; garst plans within %.0f km: check its longitude and latitude (LON,LAT, "
                   "in that order)",
-                  worst + 1, uavs[worst].lon, uavs[worst].lat,
-                  distance_from_centre(alone, uavs[worst]) / 1000,
+                  worst + 1, uavs[worst].lon, uavs[worst].lat, away[worst] / 1000,
                   LocalProjection::kMaxRadius / 1000);
     throw InputError(text);
   }
@@ -586,14 +596,19 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
 
   json features = json::array();
   double last_appears = 0;
+  const std::vector<PlanePoint> asset_xy = asset_positions(projection, options.assets);
+  std::size_t prioritised = 0;
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     features.push_back(fire_feature(clusters[k], projection, k + 1, t0, options));
-    last_appears = std::max(last_appears, features.back()["properties"].value("appears_s", 0.0));
+    json& properties = features.back()["properties"];
+    last_appears = std::max(last_appears, properties.value("appears_s", 0.0));
+    if (const auto priority = asset_priority(clusters[k], options.assets, asset_xy)) {
+      properties["priority"] = *priority;
+      ++prioritised;
+    }
   }
   for (std::size_t k = 0; k < options.uavs.size(); ++k)
     features.push_back(uav_feature(options.uavs[k], k));
-  std::size_t prioritised = 0;
-  for (const json& f : features) prioritised += f["properties"].contains("priority");
   if (report) {
     counts.rows = table.rows;
     counts.kept = kept.size();

@@ -352,12 +352,29 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
   return spec;
 }
 
-ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo) {
+namespace {
+
+// parse_geojson_scenario, its warnings printed on stderr (into `geo` too, when given).
+ScenarioSpec parse_geojson_warning(const json& doc, const std::string& label, GeoContext* geo) {
   GeoContext local;
   GeoContext& context = geo ? *geo : local;
-  ScenarioSpec spec = parse_geojson_scenario(read_json_file(path), input_label(path), &context);
+  ScenarioSpec spec = parse_geojson_scenario(doc, label, &context);
   for (const std::string& w : context.warnings) std::cerr << "warning: " << one_line(w) << "\n";
   return spec;
+}
+
+// The extension of `path`, lower case (".geojson", ".gpkg", ...).
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo) {
+  return parse_geojson_warning(read_json_file(path), input_label(path), geo);
 }
 
 std::vector<Asset> parse_assets(const json& doc, const std::string& file) {
@@ -390,25 +407,15 @@ std::vector<Asset> read_assets_file(const std::string& path) {
   return parse_assets(read_json_file(path), input_label(path));
 }
 
-bool is_geojson_path(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".geojson";
-}
+bool is_geojson_path(const std::string& path) { return lower_extension(path) == ".geojson"; }
 
 namespace {
 
 // A FeatureCollection is GeoJSON, whatever the file is called: stdin has no name to tell the
 // formats apart, and a GeoJSON file saved as .json (GIS tools offer that name) is still one.
 ScenarioSpec scenario_from_document(const json& doc, const std::string& label, GeoContext* geo) {
-  if (doc.is_object() && doc.value("type", json()) == "FeatureCollection") {
-    GeoContext local;
-    GeoContext& context = geo ? *geo : local;
-    ScenarioSpec spec = parse_geojson_scenario(doc, label, &context);
-    for (const std::string& w : context.warnings) std::cerr << "warning: " << one_line(w) << "\n";
-    return spec;
-  }
+  if (doc.is_object() && doc.value("type", json()) == "FeatureCollection")
+    return parse_geojson_warning(doc, label, geo);
   if (geo) *geo = GeoContext{};
   return parse_scenario(doc, label);
 }
@@ -418,9 +425,7 @@ ScenarioSpec scenario_from_document(const json& doc, const std::string& label, G
 // its first byte a syntax error.
 void check_json_like(const std::string& path) {
   if (is_stdio(path)) return;
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lower_extension(path);
   const std::string stem = std::filesystem::path(path).replace_extension(".geojson").string();
   if (ext == ".gpkg" || ext == ".shp" || ext == ".kml" || ext == ".kmz" || ext == ".gml")
     throw InputError(one_line(path) + ": garst reads scenarios as JSON or GeoJSON, not " + ext +
