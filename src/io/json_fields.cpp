@@ -271,8 +271,9 @@ std::optional<double> Fields::optional_in_range(std::string_view key, double lo,
   if (!has(key)) return std::nullopt;
   const double d = number(key);
   if (!(d >= lo && d <= hi))
-    fail(key, "must be in [" + short_number(lo) + ", " + short_number(hi) + "] " +
-                  std::string(unit) + " (got " + show(object_.at(key)) + ")");
+    fail(key, "must be in [" + short_number(lo) + ", " + short_number(hi) + "]" +
+                  (unit.empty() ? "" : " " + std::string(unit)) + " (got " + show(object_.at(key)) +
+                  ")");
   return d;
 }
 

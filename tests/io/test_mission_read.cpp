@@ -114,6 +114,9 @@ TEST(MissionRead, RefusesBadRecordsWithOneLine) {
             "(got \"gone\")");
   EXPECT_EQ(with("/metrics/infeasible"_json_pointer, 4),
             "m.json: metrics.infeasible must be at most the scenario's 3 fires (got 4)");
+  // The unserved priority is at most the scenario's total (3 fires of priority 1).
+  EXPECT_EQ(with("/metrics/unserved_priority"_json_pointer, 4),
+            "m.json: metrics.unserved_priority must be in [0, 3] (got 4)");
   json doc = good;
   doc["tasks"][0]["colour"] = "red";
   EXPECT_EQ(message(doc, s), "m.json: tasks[0].colour is not a known field");
