@@ -38,7 +38,7 @@ endif()
 
 # The library: model, evaluator, solvers, I/O. Every source under src/ except the CLI front end.
 file(GLOB_RECURSE GARST_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER GARST_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER GARST_LIB_SOURCES EXCLUDE REGEX "/src/(cli|service)/")
 add_library(garst_lib STATIC ${GARST_LIB_SOURCES})
 target_include_directories(garst_lib PUBLIC include)
 target_compile_options(garst_lib PRIVATE ${GARST_WARNINGS})
@@ -87,6 +87,15 @@ if(GARST_MPI)
 endif()
 message(STATUS "garst: MPI studies ${GARST_MPI}")
 
+# The planning service (docs/service.md): HTTP with Debian's cpp-httplib, its database in SQLite.
+# A library of its own so that the Python module does not link a web server.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)
+file(GLOB GARST_SERVICE_SOURCES CONFIGURE_DEPENDS src/service/*.cpp)
+add_library(garst_service STATIC ${GARST_SERVICE_SOURCES})
+target_compile_options(garst_service PRIVATE ${GARST_WARNINGS})
+target_link_libraries(garst_service PUBLIC garst_lib PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE)
+
 # The thin command-line executable: main.cpp and the front end, compiled once as an object
 # library that fuzz_cli (fuzz/CMakeLists.txt) links too.
 file(GLOB GARST_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
@@ -94,7 +103,7 @@ list(FILTER GARST_CLI_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
 add_library(garst_cli OBJECT ${GARST_CLI_SOURCES})
 target_compile_options(garst_cli PRIVATE ${GARST_WARNINGS})
 target_include_directories(garst_cli PUBLIC src/cli)
-target_link_libraries(garst_cli PUBLIC garst_lib CLI11::CLI11)
+target_link_libraries(garst_cli PUBLIC garst_lib garst_service CLI11::CLI11)
 add_executable(garst src/cli/main.cpp)
 target_compile_options(garst PRIVATE ${GARST_WARNINGS})
 target_link_libraries(garst PRIVATE garst_cli)

@@ -11,6 +11,7 @@ packages=(
   libproj-dev gdal-bin
   libjs-leaflet  # plot --view html inlines Leaflet into the page
   chromium chromium-driver  # the viewer's browser test (tests/plot/viewer_browser_test.py)
+  libcpp-httplib-dev libsqlite3-dev curl  # docs/service.md: garst serve (curl runs its examples in the tests)
   coinor-libcbc-dev coinor-libclp-dev  # docs/exact.md: exact's integer program (optional at build)
   libopenmpi-dev openmpi-bin  # docs/cluster.md: studies over MPI processes (optional at build)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes

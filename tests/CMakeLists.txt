@@ -13,7 +13,7 @@ if(GARST_UNITY_TESTS)
   set_target_properties(garst_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 endif()
 target_compile_options(garst_tests PRIVATE ${GARST_WARNINGS})
-target_link_libraries(garst_tests PRIVATE garst_lib GTest::gtest GTest::gtest_main rapidcheck)
+target_link_libraries(garst_tests PRIVATE garst_lib garst_service GTest::gtest GTest::gtest_main rapidcheck)
 target_include_directories(garst_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_include_directories(garst_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/study)  # run_codec.hpp
@@ -36,6 +36,12 @@ add_test(NAME viewer_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/viewer_browser_test.py
           $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
 set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 COST 33)  # COST: tests/slow.cmake
+# garst serve over loopback: the docs' curl examples, the token, the errors, and SIGKILL during a
+# stream of events (tests/service/test_service.py, docs/service.md).
+add_test(NAME service
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_service.py
+          $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/service)
+set_tests_properties(service PROPERTIES TIMEOUT 300)
 # The layers of docs/contributing.md: every include of include/ and src/ goes up its table.
 add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
                              ${PROJECT_SOURCE_DIR})

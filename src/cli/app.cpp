@@ -17,6 +17,7 @@ void add_commands(CLI::App& app) {
   add_solvers(app);
   add_simulate(app);
   add_replan(app);
+  add_serve(app);
 }
 
 std::string parse_error_message(const CLI::App& app, const CLI::ParseError& error) {

@@ -24,5 +24,6 @@ void add_calibrate(CLI::App& app);
 void add_solvers(CLI::App& app);
 void add_simulate(CLI::App& app);
 void add_replan(CLI::App& app);
+void add_serve(CLI::App& app);
 
 }  // namespace garst::cli

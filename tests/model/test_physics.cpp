@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "garst/model/physics.hpp"
+#include "support/ode.hpp"
 
 namespace garst::physics {
 namespace {
@@ -143,19 +144,7 @@ TEST(Physics, AtOrAboveCriticalAreaIsInfeasible) {
 
 // A(τ) under mitigation against an RK4 integration of dA/dt = φs·K·sqrt(A) − φq over τ, from
 // small to near-critical fires and at several fractions of the quench time.
-double rk4_area_after(double area, double quench_rate, double spread_rate, double elapsed,
-                      int steps) {
-  const double c = 2.0 * std::sqrt(std::numbers::pi) * spread_rate;
-  auto rate = [&](double a) { return c * std::sqrt(std::max(a, 0.0)) - quench_rate; };
-  const double h = elapsed / steps;
-  double a = area;
-  for (int i = 0; i < steps; ++i) {
-    const double k1 = rate(a), k2 = rate(a + h / 2 * k1), k3 = rate(a + h / 2 * k2),
-                 k4 = rate(a + h * k3);
-    a += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return a;
-}
+using test::rk4_area_after;
 
 TEST(Physics, AreaUnderMitigationMatchesRk4) {
   const double ac = critical_area(kQuench, kSpread);

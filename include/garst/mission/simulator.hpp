@@ -104,6 +104,11 @@ struct ReplanResult {
   bool budget_cut = false;
   std::int64_t evaluations = 0;  // the solver's report (0 for insert and none)
 };
+// The warm start of a re-plan: the previous plan's remainder (mission indices), with every
+// burning fire it lacks (new, or left by a lost UAV) inserted at its cheapest place, or, for
+// `none`, handed out by greedy's rule after the routes. In the problem's indices.
+Routes warm_start(const ReplanProblem& problem, const Routes& previous, ReplanPolicy policy);
+
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
                     const SimulateOptions& options, const Routes& warm = {});
 

@@ -1,0 +1,252 @@
+#include "garst/service/live_mission.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string_view>
+
+#include "garst/io/json_fields.hpp"
+#include "garst/io/mission_io.hpp"
+#include "garst/io/scenario_io.hpp"
+#include "garst/io/solution_io.hpp"
+#include "garst/solvers/solver.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst::service {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kEvent = "event";
+
+// A mission's scenario says what is known at t = 0; what happens later comes as events.
+void check_static(const ScenarioSpec& s) {
+  for (std::size_t j = 0; j < s.fires.size(); ++j)
+    if (s.fires[j].appears_s > 0)
+      throw InputError("scenario: fires[" + std::to_string(j) +
+                       "].appears_s must be 0 in a service mission (got " +
+                       show_json(s.fires[j].appears_s) +
+                       "): report a later fire with a fires_reported event");
+  for (std::size_t i = 0; i < s.uavs.size(); ++i)
+    if (s.uavs[i].lost_s)
+      throw InputError("scenario: uavs[" + std::to_string(i) +
+                       "].lost_s is not allowed in a service mission: post a uav_lost event");
+}
+
+}  // namespace
+
+mission::SimulateOptions MissionOptions::simulate_options() const {
+  mission::SimulateOptions o;
+  o.solver = solver;
+  o.replan = mission::ReplanPolicy::reoptimise;
+  o.plan.time_limit_s = replan_time_limit_s;
+  o.plan.evaluation_limit = replan_evaluations;
+  o.plan.evaluation.kappa = kappa;
+  o.clairvoyant = false;
+  return o;
+}
+
+json options_to_json(const MissionOptions& o) {
+  return {{"solver", o.solver},
+          {"replan_time_limit_s", o.replan_time_limit_s},
+          {"replan_evaluations", o.replan_evaluations},
+          {"seed", io::seed_to_json(o.seed)},
+          {"kappa", o.kappa}};
+}
+
+MissionOptions parse_options(const json& doc, const std::string& label) {
+  const io::Fields f(doc, label, "");
+  f.allow_only({"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa"});
+  MissionOptions o;
+  if (const auto solver = f.optional_string("solver")) o.solver = *solver;
+  if (const auto t = f.optional_in_range("replan_time_limit_s", 0.001, 3600, "s"))
+    o.replan_time_limit_s = *t;
+  if (const auto e = f.optional_in_range("replan_evaluations", 0, 1e12, ""))
+    o.replan_evaluations = static_cast<std::int64_t>(*e);
+  if (f.has("seed")) o.seed = io::parse_seed(doc.at("seed"), label, "seed");
+  if (const auto k = f.optional_in_range("kappa", 0, 1e12, "s")) o.kappa = *k;
+  const auto names = solver_names();
+  if (std::find(names.begin(), names.end(), o.solver) == names.end())
+    f.fail("solver", "is not a solver (got " + show_json(o.solver) + ")");
+  return o;
+}
+
+LiveMission::LiveMission(ScenarioSpec scenario, MissionOptions options)
+    : scenario_(std::move(scenario)), options_(std::move(options)), run_(scenario_) {
+  check_static(scenario_);
+  rebuild_world();
+  for (int j = 0; j < world_->num_fires(); ++j) run_.fire_appears(j, world_->initial_area(j));
+  run_.mark_escaped(*world_);
+}
+
+LiveMission::LiveMission(const json& snapshot, MissionOptions options)
+    : options_(std::move(options)), run_(scenario_) {
+  io::StateFile file = io::parse_state(snapshot.at("state"), "snapshot");
+  scenario_ = std::move(file.scenario);
+  std::vector<mission::ExecutedTask> quenches;
+  for (const json& q : snapshot.at("quenches"))
+    quenches.push_back({q.at("uav").get<int>(), q.at("fire").get<int>(),
+                        q.at("start_s").get<double>(), q.at("start_area_m2").get<double>(), 0, 0,
+                        true});
+  run_ = mission::Execution(std::move(file.state), snapshot.at("plan").get<Routes>(), quenches);
+  seq_ = snapshot.at("seq").get<std::int64_t>();
+  rebuild_world();
+}
+
+json LiveMission::snapshot() const {
+  json quenches = json::array();
+  for (const mission::ExecutedTask& t : run_.open_quenches())
+    quenches.push_back({{"uav", t.uav},
+                        {"fire", t.fire},
+                        {"start_s", t.start_s},
+                        {"start_area_m2", t.start_area_m2}});
+  return {{"seq", seq_},
+          {"state", io::state_to_json(scenario_, run_.state())},
+          {"plan", run_.plan()},
+          {"quenches", quenches}};
+}
+
+void LiveMission::rebuild_world() { world_ = std::make_shared<const Scenario>(scenario_); }
+
+namespace {
+
+// The index of the UAV or fire that event[key] names by its id.
+template <class Specs>
+int index_by_id(const json& event, const char* key, const Specs& specs, const char* what) {
+  const io::Fields f(event, kEvent, "");
+  const auto id = f.optional_id(key);
+  if (!id) f.fail(key, "is missing");
+  for (std::size_t k = 0; k < specs.size(); ++k)
+    if (specs[k].id == *id) return static_cast<int>(k);
+  f.fail(key, std::string("is not a ") + what + " of the mission (got " + show_json(*id) + ")");
+}
+
+}  // namespace
+
+int LiveMission::uav_index(const json& event) const {
+  return index_by_id(event, "uav", scenario_.uavs, "UAV");
+}
+
+int LiveMission::fire_index(const json& event) const {
+  return index_by_id(event, "fire", scenario_.fires, "fire");
+}
+
+// A satellite pass: fires new to the mission, each with an id, read as a scenario's fires are
+// (errors name event.fires[k]); they are reported now, at their given size.
+void LiveMission::apply_fires(const json& event, double t) {
+  const io::Fields f(event, kEvent, "");
+  const json& fires = f.array("fires", io::kMaxFires);
+  if (fires.empty()) f.fail("fires", "must list at least one fire");
+  if (scenario_.fires.size() + fires.size() > io::kMaxFires)
+    f.fail("fires", "would make the mission more than " + std::to_string(io::kMaxFires) + " fires");
+  json doc = io::scenario_to_json(scenario_);
+  doc["fires"] = fires;
+  const ScenarioSpec reported = io::parse_scenario(doc, kEvent);
+  for (std::size_t k = 0; k < fires.size(); ++k) {
+    const io::Fields fire(fires[k], kEvent, "fires[" + std::to_string(k) + "]");
+    if (!fire.has("id")) fire.fail("id", "is missing: a reported fire needs an id");
+    if (fire.has("appears_s"))
+      fire.fail("appears_s", "is not allowed: a reported fire appears at the event's t_s");
+    for (const FireSpec& known : scenario_.fires)
+      if (known.id == reported.fires[k].id)
+        fire.fail("id", "is already a fire of the mission (got " + show_json(known.id) + ")");
+  }
+  for (FireSpec spec : reported.fires) {
+    spec.appears_s = t;
+    scenario_.fires.push_back(std::move(spec));
+    run_.add_fire();
+  }
+  rebuild_world();
+  for (std::size_t j = scenario_.fires.size() - fires.size(); j < scenario_.fires.size(); ++j)
+    run_.fire_appears(static_cast<int>(j), world_->initial_area(static_cast<int>(j)));
+}
+
+LiveMission LiveMission::applied(const json& event) const {
+  if (!event.is_object()) throw InputError(std::string(kEvent) + ": must be a JSON object");
+  const io::Fields f(event, kEvent, "");
+  const auto type = f.optional_string("type");
+  if (!type) f.fail("type", "is missing");
+  static constexpr std::array<std::string_view, 4> kTypes{"fires_reported", "uav_position",
+                                                          "uav_lost", "fire_out"};
+  if (std::find(kTypes.begin(), kTypes.end(), *type) == kTypes.end())
+    f.fail("type", "must be fires_reported, uav_position, uav_lost or fire_out (got " +
+                       show_json(*type) + ")");
+  if (!f.has("t_s")) f.fail("t_s", "is missing");
+  const double t = f.time_or_zero("t_s");
+  if (t < run_.state().t_s)
+    f.fail("t_s", "must not be before the mission's time " + show_json(run_.state().t_s) +
+                      " s (got " + show_json(event.at("t_s")) + ")");
+  LiveMission next = *this;
+  if (*type == "fires_reported") {
+    f.allow_only({"type", "t_s", "fires"});
+    next.run_.execute_until(*next.world_, next.scenario_, t);
+    next.apply_fires(event, t);
+  } else if (*type == "uav_position") {
+    f.allow_only({"type", "t_s", "uav", "x", "y"});
+    const int uav = uav_index(event);
+    const double x = f.coordinate("x"), y = f.coordinate("y");
+    next.run_.execute_until(*next.world_, next.scenario_, t);
+    const mission::UavState& u = next.run_.state().uavs[uav];
+    if (u.activity == mission::UavActivity::lost) f.fail("uav", "is lost");
+    if (u.activity == mission::UavActivity::quenching)
+      f.fail("uav", "is quenching fire " + show_json(scenario_.fires[u.fire].id) + " until " +
+                        show_json(u.until_s) +
+                        " s: it is at its fire (post fire_out when it is out)");
+    next.run_.uav_position(uav, x, y);
+  } else if (*type == "uav_lost") {
+    f.allow_only({"type", "t_s", "uav"});
+    const int uav = uav_index(event);
+    next.run_.execute_until(*next.world_, next.scenario_, t);
+    if (next.run_.state().uavs[uav].activity == mission::UavActivity::lost)
+      f.fail("uav", "is already lost");
+    next.run_.uav_lost(*next.world_, uav);
+  } else {  // fire_out
+    f.allow_only({"type", "t_s", "fire"});
+    const int fire = fire_index(event);
+    next.run_.execute_until(*next.world_, next.scenario_, t);
+    if (next.run_.state().fires[fire].status == mission::FireStatus::out)
+      f.fail("fire", "is already out");
+    next.run_.fire_out(fire);
+  }
+  next.run_.mark_escaped(*next.world_);
+  next.cover_every_fire();
+  ++next.seq_;
+  return next;
+}
+
+// The plan in force covers every burning fire: those it lacks go to their cheapest place.
+void LiveMission::cover_every_fire() {
+  mission::ReplanProblem p = mission::make_replan_problem(scenario_, run_.state());
+  Routes routes = p.to_mission(mission::warm_start(p, run_.plan(), mission::ReplanPolicy::insert),
+                               static_cast<int>(scenario_.uavs.size()));
+  run_.set_plan(std::move(routes), std::move(p));
+}
+
+json LiveMission::adopt(const Routes& routes, bool budget_cut) {
+  mission::ReplanProblem problem = mission::make_replan_problem(scenario_, run_.state());
+  const Routes mine = mission::warm_start(problem, routes, mission::ReplanPolicy::insert);
+  Evaluation evaluation =
+      evaluate(problem.scenario, mine, mission::mission_evaluation(options_.kappa));
+  Routes in_mission = problem.to_mission(mine, static_cast<int>(scenario_.uavs.size()));
+  mission::ReplanResult r{std::move(in_mission), std::move(evaluation), std::move(problem),
+                          budget_cut, 0};
+  json doc = io::replan_to_json(scenario_, r, options_.solver, options_.seed);
+  doc["t_s"] = run_.state().t_s;
+  run_.set_plan(r.routes, std::move(r.problem));
+  return doc;
+}
+
+mission::ReplanResult plan_mission(const PlanningInput& input, const MissionOptions& options,
+                                   std::int64_t version, const std::atomic<bool>* interrupt) {
+  mission::SimulateOptions o = options.simulate_options();
+  o.plan.interrupt = interrupt;
+  const bool first = version == 1;
+  if (first) o.solver = "greedy";
+  // One generator per plan, from the mission's seed and the plan's version: a plan made again
+  // from the same state with an evaluation budget is the same plan.
+  Rng rng(options.seed + static_cast<std::uint64_t>(version) * 0x9E3779B97F4A7C15ULL);
+  return mission::replan(input.scenario, input.state, rng, o, first ? Routes{} : input.plan);
+}
+
+}  // namespace garst::service
