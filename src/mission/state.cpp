@@ -59,7 +59,8 @@ std::string at(const char* list, std::size_t k, const char* field) {
 
 }  // namespace
 
-ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionState& state) {
+ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionState& state,
+                                  const Scenario* world) {
   ScenarioSpec spec = mission;
   spec.uavs.clear();
   spec.fires.clear();
@@ -74,7 +75,8 @@ ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionStat
     spec.fires.push_back(replan_fire(mission, state.fires[j], static_cast<int>(j), state.t_s));
     fires.push_back(static_cast<int>(j));
   }
-  return {Scenario(std::move(spec)), std::move(uavs), std::move(fires)};
+  Scenario problem = world ? Scenario(std::move(spec), *world, fires) : Scenario(std::move(spec));
+  return {std::move(problem), std::move(uavs), std::move(fires)};
 }
 
 Routes ReplanProblem::to_mission(const Routes& problem_routes, int mission_uavs) const {

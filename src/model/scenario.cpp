@@ -10,7 +10,13 @@
 
 namespace garst {
 
-Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
+Scenario::Scenario(ScenarioSpec spec) : Scenario(std::move(spec), nullptr, nullptr) {}
+
+Scenario::Scenario(ScenarioSpec spec, const Scenario& parent, const std::vector<int>& parent_fire)
+    : Scenario(std::move(spec), &parent, &parent_fire) {}
+
+Scenario::Scenario(ScenarioSpec spec, const Scenario* parent, const std::vector<int>* parent_fire)
+    : spec_(std::move(spec)) {
   fill_default_ids(
       spec_);  // so that every plan written from this scenario names its UAVs and fires
   m_ = static_cast<int>(spec_.uavs.size());
@@ -36,10 +42,21 @@ Scenario::Scenario(ScenarioSpec spec) : spec_(std::move(spec)) {
   }
 
   fire_distance_.resize(static_cast<std::size_t>(n_) * n_);
+  // A fire of the parent at its parent's place keeps the parent's distances (the same values).
+  std::vector<int> from_parent(n_, -1);
+  if (parent)
+    for (int a = 0; a < n_ && a < static_cast<int>(parent_fire->size()); ++a) {
+      const int pa = (*parent_fire)[a];
+      if (parent->spec_.fires[pa].x == spec_.fires[a].x &&
+          parent->spec_.fires[pa].y == spec_.fires[a].y)
+        from_parent[a] = pa;
+    }
   for (int a = 0; a < n_; ++a)
     for (int b = 0; b < n_; ++b)
-      fire_distance_[a * n_ + b] =
-          std::hypot(spec_.fires[a].x - spec_.fires[b].x, spec_.fires[a].y - spec_.fires[b].y);
+      fire_distance_[a * n_ + b] = from_parent[a] >= 0 && from_parent[b] >= 0
+                                       ? parent->distance(from_parent[a], from_parent[b])
+                                       : std::hypot(spec_.fires[a].x - spec_.fires[b].x,
+                                                    spec_.fires[a].y - spec_.fires[b].y);
 
   const std::size_t pairs = static_cast<std::size_t>(m_) * n_;
   for (auto* v :

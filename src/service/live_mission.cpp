@@ -9,6 +9,7 @@
 #include "garst/io/mission_io.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/mission/insertion.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 
@@ -178,10 +179,13 @@ LiveMission LiveMission::applied(const json& event) const {
     f.fail("t_s", "must not be before the mission's time " + show_json(run_.state().t_s) +
                       " s (got " + show_json(event.at("t_s")) + ")");
   LiveMission next = *this;
+  Route pool_gains;  // fires the event adds to those to put out: they go into the plan
   if (*type == "fires_reported") {
     f.allow_only({"type", "t_s", "fires"});
     next.run_.execute_until(*next.world_, next.scenario_, t);
     next.apply_fires(event, t);
+    for (std::size_t j = scenario_.fires.size(); j < next.scenario_.fires.size(); ++j)
+      pool_gains.push_back(static_cast<int>(j));
   } else if (*type == "uav_position") {
     f.allow_only({"type", "t_s", "uav", "x", "y"});
     const int uav = uav_index(event);
@@ -189,17 +193,17 @@ LiveMission LiveMission::applied(const json& event) const {
     next.run_.execute_until(*next.world_, next.scenario_, t);
     const mission::UavState& u = next.run_.state().uavs[uav];
     if (u.activity == mission::UavActivity::lost) f.fail("uav", "is lost");
-    if (u.activity == mission::UavActivity::quenching)
-      f.fail("uav", "is quenching fire " + show_json(scenario_.fires[u.fire].id) + " until " +
-                        show_json(u.until_s) +
-                        " s: it is at its fire (post fire_out when it is out)");
-    next.run_.uav_position(uav, x, y);
+    // A quenching UAV is at its fire until the quench ends: a re-plan never interrupts a quench,
+    // so its report is logged and changes nothing (telemetry streams report every UAV).
+    if (u.activity != mission::UavActivity::quenching) next.run_.uav_position(uav, x, y);
   } else if (*type == "uav_lost") {
     f.allow_only({"type", "t_s", "uav"});
     const int uav = uav_index(event);
     next.run_.execute_until(*next.world_, next.scenario_, t);
-    if (next.run_.state().uavs[uav].activity == mission::UavActivity::lost)
-      f.fail("uav", "is already lost");
+    const mission::UavState& u = next.run_.state().uavs[uav];
+    if (u.activity == mission::UavActivity::lost) f.fail("uav", "is already lost");
+    pool_gains = next.run_.plan()[uav];  // its route, and the fire it was quenching
+    if (u.activity == mission::UavActivity::quenching) pool_gains.push_back(u.fire);
     next.run_.uav_lost(*next.world_, uav);
   } else {  // fire_out
     f.allow_only({"type", "t_s", "fire"});
@@ -210,21 +214,34 @@ LiveMission LiveMission::applied(const json& event) const {
     next.run_.fire_out(fire);
   }
   next.run_.mark_escaped(*next.world_);
-  next.cover_every_fire();
+  next.insert_into_plan(std::move(pool_gains));
   ++next.seq_;
   return next;
 }
 
-// The plan in force covers every burning fire: those it lacks go to their cheapest place.
-void LiveMission::cover_every_fire() {
-  mission::ReplanProblem p = mission::make_replan_problem(scenario_, run_.state());
-  Routes routes = p.to_mission(mission::warm_start(p, run_.plan(), mission::ReplanPolicy::insert),
-                               static_cast<int>(scenario_.uavs.size()));
-  run_.set_plan(std::move(routes), std::move(p));
+// The fires an event adds to the pool go to their cheapest place in the plan in force, in
+// index order, as a re-plan's warm start puts them (mission::warm_start); one that no place
+// serves waits for the next re-plan. Fires that no place served before are not tried again at
+// every event: a position report would otherwise cost an insertion attempt per unserved fire.
+void LiveMission::insert_into_plan(Route fires) {
+  std::sort(fires.begin(), fires.end());
+  std::erase_if(
+      fires, [&](int j) { return run_.state().fires[j].status != mission::FireStatus::burning; });
+  if (fires.empty()) return;
+  mission::ReplanProblem p = mission::make_replan_problem(scenario_, run_.state(), world_.get());
+  Routes routes = p.from_mission(run_.plan());
+  std::size_t k = 0;
+  for (std::size_t f = 0; f < p.mission_fire.size() && k < fires.size(); ++f) {
+    if (p.mission_fire[f] != fires[k]) continue;
+    mission::insert_cheapest(p.scenario, routes, static_cast<int>(f));
+    ++k;
+  }
+  Routes in_mission = p.to_mission(routes, static_cast<int>(scenario_.uavs.size()));
+  run_.set_plan(std::move(in_mission), std::move(p));
 }
 
 json LiveMission::adopt(const Routes& routes, bool budget_cut) {
-  mission::ReplanProblem problem = mission::make_replan_problem(scenario_, run_.state());
+  mission::ReplanProblem problem = mission::make_replan_problem(scenario_, run_.state(), world_.get());
   const Routes mine = mission::warm_start(problem, routes, mission::ReplanPolicy::insert);
   Evaluation evaluation =
       evaluate(problem.scenario, mine, mission::mission_evaluation(options_.kappa));

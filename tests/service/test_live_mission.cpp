@@ -143,9 +143,12 @@ TEST(LiveMission, RefusesWhatDoesNotFitTheMissionInOneLine) {
   // b, r = 5 m, reported where the UAV is: it quenches b from 10 s, for about 4.5 s.
   m = m.applied(json::parse(R"({"type": "fires_reported", "t_s": 10,
                                 "fires": [{"id": "b", "x": 100, "y": 0, "radius": 5}]})"));
-  EXPECT_NE(refusal(m, R"({"type": "uav_position", "t_s": 12, "uav": "u", "x": 1, "y": 1})")
-                .find("event: uav is quenching fire \"b\" until"),
-            std::string::npos);
+  // A quenching UAV's report is logged and changes nothing: it is at its fire until the end.
+  const LiveMission after =
+      m.applied(json::parse(R"({"type": "uav_position", "t_s": 12, "uav": "u", "x": 1, "y": 1})"));
+  EXPECT_EQ(after.state().uavs[0].activity, UavActivity::quenching);
+  EXPECT_DOUBLE_EQ(after.state().uavs[0].x, 100);
+  EXPECT_EQ(after.seq(), 4);
   EXPECT_EQ(m.seq(), 3);
 }
 

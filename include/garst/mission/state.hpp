@@ -57,7 +57,10 @@ struct ReplanProblem {
 // `mission` gives the UAVs' speeds, rates and ids and the fires' positions, spread rates and ids;
 // `state` says where everything is. A loss the mission's UAV specs announce (lost_s later than
 // the state's time) is kept: the planner knows it.
-ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionState& state);
+// `world`, when given, is `mission` as a Scenario: the problem copies its fires' distances from
+// it instead of computing them again (the same values; the cost of re-planning many times).
+ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionState& state,
+                                  const Scenario* world = nullptr);
 
 // Why `state` does not fit `mission` (wrong list sizes, a UAV quenching a fire that is not being
 // quenched, a quench that ends before the state's time, ...), as "uavs[2].fire ..." text;

@@ -80,6 +80,10 @@ struct ScenarioSpec {
 class Scenario {
  public:
   explicit Scenario(ScenarioSpec spec);
+  // A scenario whose fire k is fire parent_fire[k] of `parent` (a re-plan problem: the same
+  // fires, fewer of them, at another time): the distances between fires at the same positions
+  // are copied from the parent's table rather than computed again, so they are the same values.
+  Scenario(ScenarioSpec spec, const Scenario& parent, const std::vector<int>& parent_fire);
 
   const ScenarioSpec& spec() const { return spec_; }
   int num_uavs() const { return m_; }
@@ -151,6 +155,7 @@ class Scenario {
   std::vector<double> inv_speed_, quench_rate_, available_, lost_, appears_;
   std::vector<FireModel> fire_model_;
   std::vector<double> fire_distance_;  // n × n
+  Scenario(ScenarioSpec spec, const Scenario* parent, const std::vector<int>* parent_fire);
   std::vector<double> start_flight_, critical_area_, deadline_, load0_, load_rate_,
       quench_scale_;  // m × n
   std::vector<int> smallest_team_;

@@ -1,10 +1,10 @@
 // One mission as the service runs it (docs/service.md#how-a-mission-runs): the scenario as
 // reported so far, the execution of the plan in force (mission/execution.hpp, the simulator's),
 // and the events that change them. An event is applied at its time t_s: the plan is carried out
-// up to t_s, the event changes the state, and every fire the plan then lacks (a new one, one a
-// lost UAV leaves) is inserted at its cheapest place, so the plan in force always covers every
-// burning fire. The planner (server.hpp) re-optimises in the background and its plan replaces
-// the one in force when it is ready.
+// up to t_s, the event changes the state, and the fires it adds to the pool (new ones, those a
+// lost UAV leaves) are inserted at their cheapest place, so the plan in force covers every fire
+// that some place serves. The planner (server.hpp) re-optimises in the background and its plan
+// replaces the one in force when it is ready.
 #pragma once
 
 #include <atomic>
@@ -73,7 +73,7 @@ class LiveMission {
   void apply_fires(const nlohmann::json& event, double t);
   int uav_index(const nlohmann::json& event) const;
   int fire_index(const nlohmann::json& event) const;
-  void cover_every_fire();
+  void insert_into_plan(Route fires);
 
   ScenarioSpec scenario_;
   MissionOptions options_;
