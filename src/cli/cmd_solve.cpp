@@ -10,7 +10,6 @@
 
 #include "commands.hpp"
 #include "garst/io/geojson.hpp"
-#include "garst/io/kml.hpp"
 #include "garst/io/output.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
@@ -21,6 +20,7 @@
 #include "garst/util/error.hpp"
 #include "garst/util/stopwatch.hpp"
 #include "interrupt.hpp"
+#include "map_outputs.hpp"
 #include "options.hpp"
 #include "solver_options.hpp"
 #include "summary.hpp"
@@ -63,7 +63,8 @@ bool set_default_time_limit(SolveOptions& options, bool no_time_limit, const Sol
 
 void add_solve(CLI::App& app) {
   struct Args {
-    std::string scenario, output, svg, geojson, kml, initial, solver = "memetic";
+    std::string scenario, output, svg, initial, solver = "memetic";
+    MapArgs map;
     std::uint64_t seed = 1;
     SolveOptions options;
     bool quiet = false, no_time_limit = false;
@@ -102,10 +103,7 @@ void add_solve(CLI::App& app) {
          "cbba: UAVs whose starts are at most this far apart (m) talk (= --option comm_radius=R)")
       ->check(cbba_comm_radius_range());
   add_solver_options(*cmd, args->solver_options, false);
-  cmd->add_option("--geojson", args->geojson,
-                  "Also write the plan as GeoJSON (needs a .geojson scenario)");
-  cmd->add_option("--kml", args->kml,
-                  "Also write the plan as KML for Google Earth (needs a .geojson scenario)");
+  add_map_options(*cmd, args->map, "the plan");
   cmd->add_flag("-q,--quiet", args->quiet, "Print no summary and no progress lines");
   add_evaluation_options(*cmd, args->options.evaluation);
   cmd->callback([args] {
@@ -114,12 +112,12 @@ void add_solve(CLI::App& app) {
     const Stopwatch command_clock;
     const std::string output = args->output.empty() ? default_output(args->scenario) : args->output;
     // Every output is checked before any work (docs/cli.md#atomic-output).
-    io::check_output_paths({output, args->svg, args->geojson, args->kml},
-                           {args->scenario, args->initial, args->solver_options.file});
+    std::vector<std::string> outputs{output, args->svg};
+    for (const std::string& path : map_output_paths(args->map)) outputs.push_back(path);
+    io::check_output_paths(outputs, {args->scenario, args->initial, args->solver_options.file});
     io::GeoContext geo;
     const Scenario scenario(io::read_any_scenario(args->scenario, &geo));
-    if (!args->geojson.empty()) io::require_projection(geo, "--geojson");
-    if (!args->kml.empty()) io::require_projection(geo, "--kml");
+    check_map_outputs(args->map, geo, scenario);
     // Checked here against the scenario, so that a bad file is an InputError naming it.
     if (!args->initial.empty())
       args->options.initial_routes = io::read_routes_file(args->initial, scenario);
@@ -156,17 +154,18 @@ void add_solve(CLI::App& app) {
       files.push_back({args->svg, plot::route_map_svg(scenario, evaluation,
                                                       {args->options.evaluation.policy,
                                                        args->options.evaluation.kappa})});
-    if (!args->geojson.empty() || !args->kml.empty()) {
-      const nlohmann::json plan =
-          io::plan_to_geojson(scenario, geo, evaluation, {solver->name(), args->seed});
-      if (!args->geojson.empty()) files.push_back({args->geojson, plan.dump(1) + "\n"});
-      if (!args->kml.empty()) files.push_back({args->kml, io::plan_geojson_to_kml(plan)});
-    }
-    io::write_outputs(files);  // all or none
-    for (const std::string& plan_file : {args->geojson, args->kml})
-      if (!plan_file.empty()) std::cerr << "plan written to " << where(plan_file) << "\n";
+    if (args->map.any())
+      add_map_files(files, args->map,
+                    {scenario,
+                     geo,
+                     evaluation,
+                     scenario,
+                     io::plan_timelines(scenario, evaluation),
+                     {solver->name(), args->seed}});
+    write_outputs_with_map(files, args->map);  // all or none
+    report_map_outputs(args->map);
     if (!args->quiet)
-      print_summary(report_stream({output, args->svg, args->geojson, args->kml}), scenario,
+      print_summary(report_stream({output, args->svg, args->map.geojson, args->map.kml}), scenario,
                     evaluation, solver->name(), runtime, &certificate);
     if (default_limit && result.report.stopped_by_time_limit)
       std::cerr << "stopped by the default time limit of " << time_limit_s << " s for "
