@@ -71,7 +71,8 @@ void add_map_files(std::vector<io::OutputFile>& files, const MapArgs& args, cons
   if (!args.geojson.empty() || !args.kml.empty()) {
     const nlohmann::json plan = io::plan_to_geojson(c.scenario, c.geo, c.evaluation, c.info);
     if (!args.geojson.empty()) files.push_back({args.geojson, plan.dump(1) + "\n"});
-    if (!args.kml.empty()) files.push_back({args.kml, io::plan_geojson_to_kml(plan)});
+    const io::KmlSchedule schedule{c.timeline_scenario, c.geo, c.timelines};
+    if (!args.kml.empty()) files.push_back({args.kml, io::plan_geojson_to_kml(plan, &schedule)});
   }
   if (args.qgc_dir.empty()) return;
   for (const io::QgcMission& m :

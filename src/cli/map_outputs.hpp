@@ -34,7 +34,7 @@ std::vector<std::string> map_output_paths(const MapArgs& args);
 void check_map_outputs(const MapArgs& args, const io::GeoContext& geo, const Scenario& s);
 
 // What the files show: `evaluation` of `scenario` (the GeoJSON and KML routes and fires) and
-// `timelines` of `timeline_scenario` (the QGC missions):
+// `timelines` of `timeline_scenario` (the KML's timed flights and quenches, the QGC missions):
 // the same scenario but for replan, whose plan is of its problem and whose timelines are in the
 // mission's indices.
 struct MapContent {

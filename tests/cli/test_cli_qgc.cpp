@@ -162,7 +162,10 @@ TEST(CliQgc, SimulateWritesTheExecutedMissionAndItsMaps) {
   int served = 0;
   for (const json& f : map["features"]) served += f["properties"].value("served", false);
   EXPECT_EQ(served, mission["tasks"].size());
-  EXPECT_NE(read_text(dir / "map.kml").find("<Folder><name>routes</name>"), std::string::npos);
+  const std::string kml = read_text(dir / "map.kml");
+  // The mission's clock from its t0_utc: the first flight leaves at t = 0.
+  EXPECT_NE(kml.find("<begin>2020-09-30T05:45:00.000Z</begin>"), std::string::npos);
+  EXPECT_NE(kml.find("<Folder><name>quenches</name>"), std::string::npos);
 
   // replan: the plan made from the state, on the map of the mission it came from.
   const auto p = garst(

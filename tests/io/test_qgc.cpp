@@ -2,7 +2,7 @@
 // (https://docs.qgroundcontrol.com/master/en/qgc-dev-guide/file_formats/plan.html), the QGC WPL
 // 110 lines (https://mavlink.io/en/file_formats/), MAVLink's command and frame numbers, loiter
 // times against quench times worked out by hand, positions against an independent geodesic
-// (Vincenty), and a mission's diverted flight.
+// (Vincenty), a mission's diverted flight, and the KML's colours and TimeSpans.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "garst/io/kml.hpp"
 #include "garst/io/qgc.hpp"
 #include "garst/io/timeline.hpp"
 #include "io/geo_test_support.hpp"
@@ -251,6 +252,64 @@ TEST(MissionTimelines, ADivertedFlightIsAWaypointWithoutLoiter) {
   EXPECT_EQ(e.schedule[0].fire, 1);
   EXPECT_TRUE(e.schedule[0].feasible);
   EXPECT_EQ(e.metrics.total_quench_time_s, 5);
+}
+
+TEST(KmlTimes, IsoUtcFromTheMissionsOrigin) {
+  EXPECT_EQ(utc_time("2020-09-30T05:45Z", 62.5), "2020-09-30T05:46:02.500Z");
+  EXPECT_EQ(utc_time("2020-09-30T23:59Z", 120), "2020-10-01T00:01:00.000Z");
+  EXPECT_EQ(utc_time("2020-02-28T23:00Z", 7200), "2020-02-29T01:00:00.000Z");  // a leap day
+  EXPECT_EQ(utc_time("", 90061.25), "1970-01-02T01:01:01.250Z");
+  EXPECT_THROW(utc_time("2020-09-30 05:45", 0), std::invalid_argument);
+}
+
+TEST(KmlPlan, EachUavItsColourAndEachFlightAndQuenchItsTimeSpan) {
+  ScenarioSpec spec = two_fires();
+  spec.uavs.push_back({0, 0, {}, {}, "second"});
+  const Scenario s(spec);
+  GeoContext geo;
+  geo.projection.emplace(LonLat{kLon0, kLat0});
+  geo.t0_utc = "2020-09-30T05:45Z";
+  const Evaluation e = evaluate(s, {{0}, {1}});
+  const json plan = plan_to_geojson(s, geo, e, {"hand", 1});
+  const std::vector<UavTimeline> timelines = plan_timelines(s, e);
+  const KmlSchedule schedule{s, geo, timelines};
+  const std::string kml = plan_geojson_to_kml(plan, &schedule);
+  auto count = [&kml](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = kml.find(what); at != std::string::npos; at = kml.find(what, at + 1)) ++n;
+    return n;
+  };
+  // Two routes, two flights, two quenches; the two UAVs in different colours.
+  EXPECT_EQ(count("<styleUrl>#uav-0</styleUrl>"), 3u);
+  EXPECT_EQ(count("<styleUrl>#uav-1</styleUrl>"), 3u);
+  EXPECT_NE(kml.find("<Style id=\"uav-0\"><LineStyle><color>ffb4771f"), std::string::npos);
+  EXPECT_NE(kml.find("<Style id=\"uav-1\"><LineStyle><color>ff0e7fff"), std::string::npos);
+  EXPECT_EQ(count("<TimeSpan>"), 4u);
+  // By hand: base to north, 1000 m at 20 m/s, leaves at 0 and arrives at 50 s; sprays 20 s.
+  EXPECT_NE(kml.find("<name>base to north</name><TimeSpan><begin>2020-09-30T05:45:00.000Z</begin>"
+                     "<end>2020-09-30T05:45:50.000Z</end></TimeSpan>"),
+            std::string::npos)
+      << kml;
+  EXPECT_NE(kml.find("<name>base quenches north</name><TimeSpan><begin>2020-09-30T05:45:50.000Z"
+                     "</begin><end>2020-09-30T05:46:10.000Z</end></TimeSpan>"),
+            std::string::npos)
+      << kml;
+  for (const char* folder : {"routes", "flights", "quenches", "fires", "mission"})
+    EXPECT_NE(kml.find(std::string("<Folder><name>") + folder + "</name>"), std::string::npos);
+  // Without a schedule: no timed folders.
+  const std::string plain = plan_geojson_to_kml(plan);
+  EXPECT_EQ(plain.find("<TimeSpan>"), std::string::npos);
+  EXPECT_EQ(plain.find("<name>flights</name>"), std::string::npos);
+}
+
+// The palette is cycled: UAV 10 has UAV 0's colour.
+TEST(KmlPlan, ColoursCycleThroughThePalette) {
+  json route = {{"type", "Feature"},
+                {"geometry", {{"type", "Point"}, {"coordinates", {kLon0, kLat0}}}},
+                {"properties", {{"role", "route"}, {"uav", "u10"}, {"uav_index", 10}}}};
+  const std::string kml =
+      plan_geojson_to_kml({{"type", "FeatureCollection"}, {"features", json::array({route})}});
+  EXPECT_NE(kml.find("<name>u10</name><styleUrl>#uav-0</styleUrl>"), std::string::npos) << kml;
 }
 
 }  // namespace
