@@ -450,12 +450,8 @@ ScenarioSpec read_any_scenario(const std::string& path, GeoContext* geo) {
 
 namespace {
 
-// 1e-9° is 0.1 mm: far below any position error, and it keeps the file short.
-double round_degrees(double d) { return std::round(d * 1e9) / 1e9; }
-
 json position(const LocalProjection& projection, double x, double y) {
-  const LonLat p = projection.inverse({x, y});
-  return json::array({round_degrees(p.lon), round_degrees(p.lat)});
+  return map_position(projection, {x, y});
 }
 
 json point_geometry(json coordinates) {
@@ -553,6 +549,11 @@ void describe_crew_fire(const Scenario& s, const FireOutcome& outcome, const Tas
 }
 
 }  // namespace
+
+json map_position(const LocalProjection& projection, PlanePoint p) {
+  const LonLat q = projection.inverse(p);
+  return json::array({round_degrees(q.lon), round_degrees(q.lat)});
+}
 
 json mission_feature(json properties) {
   properties["role"] = "mission";

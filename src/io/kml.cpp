@@ -110,10 +110,7 @@ std::string time_span(const std::string& t0_utc, double begin_s, double end_s) {
 
 ScheduleFolders schedule_folders(const KmlSchedule& schedule) {
   const LocalProjection& projection = *schedule.geo.projection;
-  auto position = [&projection](const PlanePoint& p) {
-    const LonLat q = projection.inverse(p);
-    return json::array({std::round(q.lon * 1e9) / 1e9, std::round(q.lat * 1e9) / 1e9});
-  };
+  auto position = [&projection](const PlanePoint& p) { return map_position(projection, p); };
   const ScenarioSpec& spec = schedule.scenario.spec();
   ScheduleFolders out;
   for (const UavTimeline& timeline : schedule.timelines) {

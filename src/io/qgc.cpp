@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -18,8 +17,6 @@ namespace {
 // QGroundControl's names (plan file format, docs/qgc.md): altitude mode 1 is "relative to home",
 // firmware 0 MAV_AUTOPILOT_GENERIC, vehicle 2 MAV_TYPE_QUADROTOR.
 constexpr int kAltitudeModeRelative = 1, kFirmwareGeneric = 0, kVehicleQuadrotor = 2;
-
-double round_degrees(double d) { return std::round(d * 1e9) / 1e9; }  // 0.1 mm, as GeoJSON plans
 
 // One mission item: a MAVLink command with its seven parameters.
 struct Item {

@@ -60,6 +60,9 @@ nlohmann::json mission_feature(nlohmann::json properties);
 // An RFC 7946 FeatureCollection: "type" and "features", no "properties" member (§7.1).
 nlohmann::json feature_collection(nlohmann::json features);
 
+// A point of the scenario's plane as a GeoJSON position, [lon, lat] in round_degrees.
+nlohmann::json map_position(const LocalProjection& projection, PlanePoint p);
+
 struct PlanInfo {
   std::string solver;
   std::uint64_t seed = 0;

@@ -5,6 +5,7 @@
 // kMaxRadius. See docs/geo.md.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <span>
 #include <string>
@@ -42,6 +43,10 @@ class LocalProjection {
   LonLat centre_;
   std::string definition_;
 };
+
+// Degrees as every map and mission file garst writes them: rounded to 1e-9° (0.1 mm), far below
+// any position error, which keeps the files short.
+inline double round_degrees(double d) { return std::round(d * 1e9) / 1e9; }
 
 // The centre used for a set of points: the normalised mean of their unit vectors on the sphere,
 // so that data straddling the antimeridian is centred correctly (a plain mean of longitudes
