@@ -14,6 +14,7 @@ import http.client
 import json
 import os
 import re
+import socket
 import statistics
 import subprocess
 import sys
@@ -32,6 +33,10 @@ def percentile(values, p):
 class Client:
     def __init__(self, port, token):
         self.conn = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+        self.conn.connect()
+        # http.client sends a request's headers and body in two writes: without TCP_NODELAY the
+        # second waits for the server's delayed ACK, and every post would measure that 40 ms.
+        self.conn.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.headers = {"Authorization": "Bearer " + token, "Content-Type": "application/json"}
 
     def call(self, method, path, body=None):

@@ -127,7 +127,8 @@ void Execution::close_flight(int uav, const Point& to, double t, bool diverted, 
 void Execution::execute_until(const Scenario& world, const ScenarioSpec& online, double te) {
   // Right after a re-plan the state is the one it planned from, so its problem (n² distances)
   // is the one to execute rather than built again; any later state gets its own.
-  const ReplanProblem p = planned_ ? std::move(*planned_) : make_replan_problem(online, state_, &world);
+  const ReplanProblem p =
+      planned_ ? std::move(*planned_) : make_replan_problem(online, state_, &world);
   planned_.reset();
   const Evaluation e = evaluate(p.scenario, p.from_mission(plan_), {InfeasiblePolicy::skip, 0.0});
   Routes remaining(state_.uavs.size());

@@ -49,16 +49,22 @@ mission::SimulateOptions MissionOptions::simulate_options() const {
 }
 
 json options_to_json(const MissionOptions& o) {
-  return {{"solver", o.solver},
-          {"replan_time_limit_s", o.replan_time_limit_s},
-          {"replan_evaluations", o.replan_evaluations},
-          {"seed", io::seed_to_json(o.seed)},
-          {"kappa", o.kappa}};
+  json out = {{"solver", o.solver},
+              {"replan_time_limit_s", o.replan_time_limit_s},
+              {"replan_evaluations", o.replan_evaluations},
+              {"seed", io::seed_to_json(o.seed)},
+              {"kappa", o.kappa}};
+  if (o.map_centre) out["map_centre"] = *o.map_centre;
+  return out;
 }
 
-MissionOptions parse_options(const json& doc, const std::string& label) {
+MissionOptions parse_options(const json& doc, const std::string& label, bool stored) {
   const io::Fields f(doc, label, "");
-  f.allow_only({"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa"});
+  if (stored)
+    f.allow_only(
+        {"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa", "map_centre"});
+  else
+    f.allow_only({"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa"});
   MissionOptions o;
   if (const auto solver = f.optional_string("solver")) o.solver = *solver;
   if (const auto t = f.optional_in_range("replan_time_limit_s", 0.001, 3600, "s"))
@@ -67,6 +73,8 @@ MissionOptions parse_options(const json& doc, const std::string& label) {
     o.replan_evaluations = static_cast<std::int64_t>(*e);
   if (f.has("seed")) o.seed = io::parse_seed(doc.at("seed"), label, "seed");
   if (const auto k = f.optional_in_range("kappa", 0, 1e12, "s")) o.kappa = *k;
+  if (stored && f.has("map_centre"))
+    o.map_centre = doc.at("map_centre").get<std::array<double, 2>>();
   const auto names = solver_names();
   if (std::find(names.begin(), names.end(), o.solver) == names.end())
     f.fail("solver", "is not a solver (got " + show_json(o.solver) + ")");
@@ -240,18 +248,58 @@ void LiveMission::insert_into_plan(Route fires) {
   run_.set_plan(std::move(in_mission), std::move(p));
 }
 
-json LiveMission::adopt(const Routes& routes, bool budget_cut) {
-  mission::ReplanProblem problem = mission::make_replan_problem(scenario_, run_.state(), world_.get());
-  const Routes mine = mission::warm_start(problem, routes, mission::ReplanPolicy::insert);
+mission::ReplanResult LiveMission::plan_in_force() const {
+  mission::ReplanProblem problem =
+      mission::make_replan_problem(scenario_, run_.state(), world_.get());
+  Routes mine = problem.from_mission(run_.plan());
   Evaluation evaluation =
       evaluate(problem.scenario, mine, mission::mission_evaluation(options_.kappa));
   Routes in_mission = problem.to_mission(mine, static_cast<int>(scenario_.uavs.size()));
-  mission::ReplanResult r{std::move(in_mission), std::move(evaluation), std::move(problem),
-                          budget_cut, 0};
+  return {std::move(in_mission), std::move(evaluation), std::move(problem), false, 0};
+}
+
+json LiveMission::adopt(const Routes& routes, bool budget_cut) {
+  mission::ReplanProblem problem =
+      mission::make_replan_problem(scenario_, run_.state(), world_.get());
+  const Routes mine = mission::warm_start(problem, routes, mission::ReplanPolicy::insert);
+  Routes in_mission = problem.to_mission(mine, static_cast<int>(scenario_.uavs.size()));
+  run_.set_plan(std::move(in_mission), std::move(problem));
+  mission::ReplanResult r = plan_in_force();
+  r.budget_cut = budget_cut;
   json doc = io::replan_to_json(scenario_, r, options_.solver, options_.seed);
   doc["t_s"] = run_.state().t_s;
-  run_.set_plan(r.routes, std::move(r.problem));
   return doc;
+}
+
+namespace {
+
+// {lon, lat} of `object` as {x, y}, in place.
+void to_plane(json& object, const std::string& where, const io::LocalProjection* projection) {
+  if (!object.is_object() || !(object.contains("lon") || object.contains("lat"))) return;
+  const io::Fields f(object, kEvent, where);
+  if (!projection)
+    f.fail("lon", "needs a mission made from a GeoJSON scenario (this one has no map): give x, y");
+  if (f.has("x") || f.has("y")) f.fail("lon", "and x, y are both given: give one");
+  if (!f.has("lon") || !f.has("lat")) f.fail(f.has("lon") ? "lat" : "lon", "is missing");
+  const double lon = f.number("lon"), lat = f.number("lat");
+  if (!(lon >= -180 && lon <= 180) || !(lat >= -90 && lat <= 90))
+    f.fail("lon", "and lat must be degrees in [-180, 180] and [-90, 90]");
+  const io::PlanePoint p = projection->forward({lon, lat});
+  object.erase("lon");
+  object.erase("lat");
+  object["x"] = p.x;
+  object["y"] = p.y;
+}
+
+}  // namespace
+
+json event_in_plane(const json& event, const io::LocalProjection* projection) {
+  json out = event;
+  to_plane(out, "", projection);
+  if (out.is_object() && out.contains("fires") && out["fires"].is_array())
+    for (std::size_t k = 0; k < out["fires"].size(); ++k)
+      to_plane(out["fires"][k], "fires[" + std::to_string(k) + "]", projection);
+  return out;
 }
 
 mission::ReplanResult plan_mission(const PlanningInput& input, const MissionOptions& options,

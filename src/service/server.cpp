@@ -16,9 +16,12 @@
 
 #include <httplib.h>
 
+#include "garst/io/geojson.hpp"
 #include "garst/io/json_fields.hpp"
 #include "garst/io/mission_io.hpp"
+#include "garst/io/qgc.hpp"
 #include "garst/io/scenario_io.hpp"
+#include "garst/io/timeline.hpp"
 #include "garst/service/live_mission.hpp"
 #include "garst/service/store.hpp"
 #include "garst/util/error.hpp"
@@ -64,9 +67,13 @@ struct Published {
 // its published plan under a lock of its own that is only ever held for a pointer copy, so that
 // reading the plan never waits for an event or a re-plan.
 struct Slot {
-  explicit Slot(LiveMission m) : mission(std::move(m)) {}
+  explicit Slot(LiveMission m) : mission(std::move(m)) {
+    if (const auto& c = mission.options().map_centre)
+      projection.emplace(io::LonLat{(*c)[0], (*c)[1]});
+  }
   std::mutex mutex;
   LiveMission mission;
+  std::optional<io::LocalProjection> projection;  // a GeoJSON mission's map
   bool needs_plan = false;
 
   std::mutex published_mutex;
@@ -131,11 +138,24 @@ class Service {
       return new httplib::ThreadPool(static_cast<std::size_t>(n));
     };
     server.set_payload_max_length(options_.max_body_bytes);
+    server.set_tcp_nodelay(true);  // an answer is sent at once, not held for the client's ACK
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-      if (req.path == "/" || authorized(req)) return httplib::Server::HandlerResponse::Unhandled;
-      res.set_header("WWW-Authenticate", "Bearer");
-      reply_error(res, 401, "missing or wrong bearer token (Authorization: Bearer TOKEN)");
-      return httplib::Server::HandlerResponse::Handled;
+      if (req.path != "/" && !authorized(req)) {
+        res.set_header("WWW-Authenticate", "Bearer");
+        reply_error(res, 401, "missing or wrong bearer token (Authorization: Bearer TOKEN)");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      // cpp-httplib reads a form-encoded body (curl -d's default) as a form and refuses one
+      // over 8 KiB with an empty 413: say what to send instead, before the body is read.
+      const std::string type = req.get_header_value("Content-Type");
+      if (req.method == "POST" && type.rfind("application/json", 0) != 0 &&
+          type.rfind("application/geo+json", 0) != 0) {
+        reply_error(res, 415,
+                    "send the body as JSON: Content-Type: application/json (got " +
+                        (type.empty() ? std::string("none") : type) + ")");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
     });
     routes(server);
     const int port = options_.port == 0
@@ -177,13 +197,14 @@ class Service {
   // applied again (the same events on the same state give the same mission).
   void recover() {
     for (const MissionRow& row : store_.missions()) {
-      const MissionOptions o = parse_options(json::parse(row.options), row.id + " options");
+      const MissionOptions o = parse_options(json::parse(row.options), row.id + " options", true);
       const std::optional<PlanRow> plan = store_.latest_plan(row.id);
       if (!plan) throw InputError(options_.db + ": mission " + row.id + " has no plan");
-      LiveMission m(json::parse(plan->snapshot), o);
+      auto slot = std::make_shared<Slot>(LiveMission(json::parse(plan->snapshot), o));
+      LiveMission& m = slot->mission;
+      const io::LocalProjection* map = slot->projection ? &*slot->projection : nullptr;
       for (const EventRow& e : store_.events(row.id, plan->adopted_seq))
-        m = m.applied(json::parse(e.body));
-      auto slot = std::make_shared<Slot>(std::move(m));
+        m = m.applied(event_in_plane(json::parse(e.body), map));
       slot->needs_plan = slot->mission.seq() > plan->planned_seq || plan->version == 1;
       slot->published = std::make_shared<const Published>(Published{plan->version, plan->document});
       slots_[row.id] = slot;
@@ -215,9 +236,18 @@ class Service {
   }
 
   void create_mission(const httplib::Request& req, httplib::Response& res) {
-    const MissionOptions o = parse_options(query_options(req), "options");
+    MissionOptions o = parse_options(query_options(req), "options");
     const json doc = io::parse_json_text(req.body, "scenario");
-    LiveMission m(io::parse_scenario(doc, "scenario"), o);
+    ScenarioSpec spec;
+    if (doc.is_object() && doc.value("type", json()) == "FeatureCollection") {
+      io::GeoContext geo;
+      spec = io::parse_geojson_scenario(doc, "scenario", &geo);
+      if (geo.projection)
+        o.map_centre = {geo.projection->centre().lon, geo.projection->centre().lat};
+    } else {
+      spec = io::parse_scenario(doc, "scenario");
+    }
+    LiveMission m(std::move(spec), o);
     const mission::ReplanResult first = plan_mission(m.planning_input(), o, 1, &stopping_);
     PlanRow row;
     const Published p = document(m, first.routes, first.budget_cut, 1, 0, row);
@@ -242,7 +272,8 @@ class Service {
     std::int64_t seq = 0;
     {
       const std::lock_guard lock(slot->mutex);
-      LiveMission next = slot->mission.applied(event);
+      LiveMission next = slot->mission.applied(
+          event_in_plane(event, slot->projection ? &*slot->projection : nullptr));
       seq = next.seq();
       store_.add_event(id, {seq, utc_now(), event.dump()});  // on disk before it is acknowledged
       slot->mission = std::move(next);
@@ -263,6 +294,37 @@ class Service {
   void get_state(const std::shared_ptr<Slot>& slot, httplib::Response& res) {
     const std::lock_guard lock(slot->mutex);
     reply(res, 200, io::state_to_json(slot->mission.scenario(), slot->mission.state()));
+  }
+
+  // The plan in force as QGroundControl missions (docs/qgc.md): one .plan and one WPL per UAV.
+  static void get_qgc(const std::shared_ptr<Slot>& slot, const httplib::Request& req,
+                      httplib::Response& res) {
+    if (!slot->projection)
+      return reply_error(res, 400,
+                         "the mission has no map (it was made from a JSON scenario): "
+                         "post a GeoJSON scenario to export to flight stacks");
+    io::QgcOptions q;
+    if (req.has_param("altitude_m")) {
+      json a = json::object();
+      try {
+        a["altitude_m"] = json::parse(req.get_param_value("altitude_m"));
+      } catch (const json::exception&) {
+        a["altitude_m"] = req.get_param_value("altitude_m");
+      }
+      q.altitude_m =
+          *io::Fields(a, "options", "")
+               .optional_in_range("altitude_m", io::kMinQgcAltitude, io::kMaxQgcAltitude, "m");
+    }
+    const std::lock_guard lock(slot->mutex);
+    const LiveMission& m = slot->mission;
+    const auto timelines = io::replan_timelines(m.world(), m.plan_in_force());
+    json uavs = json::array();
+    for (const io::QgcMission& f : io::qgc_missions(m.world(), *slot->projection, timelines, q))
+      uavs.push_back({{"uav", m.scenario().uavs[f.uav].id},
+                      {"stem", f.stem},
+                      {"plan", json::parse(f.plan)},
+                      {"wpl", f.wpl}});
+    reply(res, 200, {{"t_s", m.state().t_s}, {"uavs", uavs}});
   }
 
   void stream(const std::shared_ptr<Slot>& slot, httplib::Response& res) {
@@ -314,6 +376,8 @@ class Service {
     });
     with_mission(server, "state",
                  [this](auto& slot, auto&, auto&, auto& res) { get_state(slot, res); });
+    with_mission(server, "qgc",
+                 [](auto& slot, auto&, auto& req, auto& res) { get_qgc(slot, req, res); });
     with_mission(server, "stream",
                  [this](auto& slot, auto&, auto&, auto& res) { stream(slot, res); });
   }

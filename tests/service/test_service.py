@@ -51,12 +51,15 @@ class Service:
         for line in self.proc.stderr:
             self.log.write(line)
 
-    def request(self, method, path, body=None, token=True, timeout=30):
+    def request(self, method, path, body=None, token=True, timeout=30,
+                content_type="application/json"):
         """(status, text) of one request."""
         data = body.encode() if isinstance(body, str) else body
         req = urllib.request.Request(self.url + path, data=data, method=method)
         if token:
             req.add_header("Authorization", "Bearer " + (self.token if token is True else token))
+        if data is not None:
+            req.add_header("Content-Type", content_type)
         try:
             with urllib.request.urlopen(req, timeout=timeout) as r:
                 return r.status, r.read().decode()
@@ -122,6 +125,31 @@ def run_docs(service, folder):
     check("spot-1" in state["scenario"]["fires"][-1].get("id", ""),
           "the served state lacks the reported fire spot-1")
     check(state["uavs"][1]["status"] == "lost", "uav-1 is not lost in the served state")
+    # The map mission: one loiter per fire of the plan in force, which names the spot reported
+    # by lon/lat; the WPL has home plus one line per item.
+    check(json.load(open(os.path.join(folder, "qgc.json")))["uavs"][0]["plan"]["fileType"] == "Plan",
+          "the docs' qgc.json is no QGroundControl plan")
+    # Once a plan has seen the event, the export is that plan: a loiter per task it flies.
+    deadline = time.time() + 30
+    while time.time() < deadline:
+        _, plan = service.json("GET", "/missions/m2/plan")
+        if plan["adopted_seq"] == 1:
+            break
+        time.sleep(0.1)
+    _, qgc = service.json("GET", "/missions/m2/qgc?altitude_m=40")
+    flown = [t for t in plan["schedule"] if t["uav"] == 0 and t["feasible"]]
+    check(len(qgc["uavs"]) == 1, f"the map mission exports {len(qgc['uavs'])} UAVs, not 1")
+    items = qgc["uavs"][0]["plan"]["mission"]["items"]
+    loiters = [i for i in items if i["command"] == 19]
+    check([l["params"][0] for l in loiters] == [t["quench_s"] for t in flown],
+          f"loiters {[l['params'][0] for l in loiters]} are not the plan's quenches {flown}")
+    check(all(i["Altitude"] == 40 for i in items if i["command"] in (16, 19)),
+          "altitude_m=40 is not the items' altitude")
+    wpl = qgc["uavs"][0]["wpl"].splitlines()
+    check(wpl[0] == "QGC WPL 110" and len(wpl) == len(items) + 2, f"WPL of {len(wpl)} lines")
+    _, m2 = service.json("GET", "/missions/m2/state")
+    spot = m2["scenario"]["fires"][-1]
+    check(spot.get("id") == "spot", "the spot reported by lon/lat is not the mission's last fire")
 
 
 def run_access(service, folder):
@@ -133,6 +161,10 @@ def run_access(service, folder):
     check(status == 200 and "<html" in page, f"GET / without a token answered {status}")
     status, _ = service.request("POST", "/missions/m1/events", body="x" * (33 << 20))
     check(status == 413, f"a 33 MiB body answered {status}")
+    status, answer = service.request("POST", "/missions/m1/events", body="{}",
+                                     content_type="application/x-www-form-urlencoded")
+    check(status == 415 and "Content-Type: application/json" in answer,
+          f"a form-encoded body answered {status} {answer}")
     status, _ = service.request("GET", "/missions/m99/plan")
     check(status == 404, f"an unknown mission answered {status}")
 

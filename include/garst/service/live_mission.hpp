@@ -7,13 +7,16 @@
 // replaces the one in force when it is ready.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "garst/io/projection.hpp"
 #include "garst/mission/execution.hpp"
 #include "garst/mission/simulator.hpp"
 
@@ -27,11 +30,17 @@ struct MissionOptions {
   std::int64_t replan_evaluations = 0;  // 0: the time limit alone
   std::uint64_t seed = 1;
   double kappa = EvaluationOptions{}.kappa;
+  // A mission made from a GeoJSON scenario keeps where its plane is on the map (its local
+  // projection's centre, docs/geo.md): events may then give lon/lat, and its plans export to
+  // flight stacks (GET /missions/ID/qgc). Set from the scenario, never by a query parameter.
+  std::optional<std::array<double, 2>> map_centre;  // lon, lat
 
   mission::SimulateOptions simulate_options() const;
 };
 nlohmann::json options_to_json(const MissionOptions& o);
-MissionOptions parse_options(const nlohmann::json& doc, const std::string& label);
+// `stored`: the options as the database keeps them (map_centre allowed), else a request's.
+MissionOptions parse_options(const nlohmann::json& doc, const std::string& label,
+                             bool stored = false);
 
 // What the planner plans from: a copy, so that it plans while events go on being applied.
 struct PlanningInput {
@@ -61,6 +70,12 @@ class LiveMission {
   std::int64_t seq() const { return seq_; }
   PlanningInput planning_input() const { return {scenario_, run_.state(), run_.plan(), seq_}; }
 
+  // The plan in force as the evaluator schedules it from now: mission indices, the re-plan
+  // problem and its evaluation.
+  mission::ReplanResult plan_in_force() const;
+  // The scenario with its distances (the fires' growth, the UAVs' rates).
+  const Scenario& world() const { return *world_; }
+
   // Makes `routes` (mission indices; a re-plan from an earlier state) the plan in force from
   // now: the fires it lacks are inserted, those no longer burning dropped. Returns the plan as a
   // document (docs/service.md#plans), without version fields.
@@ -83,6 +98,10 @@ class LiveMission {
 };
 
 // The plan of `input` made by the mission's solver within its budget: mission indices.
+// `event` with positions given as lon/lat (docs/service.md#events) turned into the scenario's
+// plane by `projection` (a GeoJSON mission's); InputError when lon/lat come without one.
+nlohmann::json event_in_plane(const nlohmann::json& event, const io::LocalProjection* projection);
+
 // The first plan of a mission is greedy's (at once, so that POST /missions answers with a plan);
 // every later one the solver's, warm-started from the plan in force. `interrupt`, when raised,
 // stops the search as at its budget (the service is shutting down).
