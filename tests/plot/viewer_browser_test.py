@@ -205,6 +205,50 @@ def check_popup(browser, fire_index, fire_id, arrival_s, what):
     print("%s: fire %s's popup: %s" % (what, fire_id, popup[2][:120]))
 
 
+NUMBER = r"-?[0-9]+(?:\.[0-9]+)?"
+
+
+def numbers(text):
+    import re
+    return [float(x) for x in re.findall(NUMBER, text.replace("\u2212", "-"))]
+
+
+def check_readout(browser, fire_index, want, tolerance_px, what):
+    """A synthetic mouse move over the pixel of a fire's known position (`want`: (lat, lon) from
+    the GeoJSON input, or (x, y) metres from the scenario): the cursor readout gives that
+    position, to within `tolerance_px` pixels of the map's scale there."""
+    got = browser.js(
+        "const v = garstViewer, f = v.data.fires[arguments[0]];"
+        "v.map.setView(f.at, v.map.getZoom() + 2, {animate: false});"
+        "const p = v.map.latLngToContainerPoint(f.at), r = v.map.getContainer().getBoundingClientRect();"
+        "v.map.getContainer().dispatchEvent(new MouseEvent('mousemove', {clientX: r.left + p.x, clientY: r.top + p.y, bubbles: true}));"
+        "const a = v.map.containerPointToLatLng([p.x, p.y]), b = v.map.containerPointToLatLng([p.x + 1, p.y + 1]);"
+        "return [document.getElementById('cursor-readout').textContent, Math.abs(a.lat - b.lat), Math.abs(a.lng - b.lng)];", fire_index)
+    text, dlat, dlng = got
+    shown = numbers(text)[:2]
+    if len(shown) < 2:
+        fail("%s: the cursor readout says %r" % (what, text))
+    # On the metric map the readout is x then y; a position there is [y, x].
+    step = max(dlat, dlng) * tolerance_px + 1e-5
+    if abs(shown[0] - want[0]) > step or abs(shown[1] - want[1]) > step:
+        fail("%s: over fire %d the cursor readout says %r, the input puts it at %s" % (what, fire_index, text, want))
+    print("%s: cursor readout over fire %d: %s" % (what, fire_index, text))
+
+
+def check_popup_place_and_area(browser, want_place, want_area_m2, tolerance, what):
+    """The open popup's position (against the input's coordinates) and the fire's initial area in
+    m² and hectares (the hectares computed here as m²/10000)."""
+    place, area = browser.js("const p = document.querySelector('.leaflet-popup-content');"
+                             "return [p.querySelector('.popup-position').textContent, p.querySelector('.popup-initial-area').textContent];")
+    shown = numbers(place)[:2]
+    if len(shown) < 2 or abs(shown[0] - want_place[0]) > tolerance or abs(shown[1] - want_place[1]) > tolerance:
+        fail("%s: the popup places the fire at %r, the input at %s" % (what, place, want_place))
+    m2, ha = numbers(area)[:2]
+    if abs(m2 - want_area_m2) > 0.5 or abs(ha - want_area_m2 / 10000) > 0.006 * want_area_m2 / 10000:
+        fail("%s: the popup says initial area %r; the input's is %.1f m2 = %.4f ha" % (what, area, want_area_m2, want_area_m2 / 10000))
+    print("%s: popup at %s, initial area %s" % (what, place, area))
+
+
 def gantt_and_table(browser, solution, what):
     """Hovering a quench in the Gantt chart lights its fire up on the map and in the table; a click
     on the arrival column sorts the table by the schedule's arrival times."""
@@ -216,7 +260,7 @@ def gantt_and_table(browser, solution, what):
                      "return on.concat([garstViewer.fireMarkers[arguments[0]].getRadius()]);", task["fire"])
     if lit[0] <= lit[2] or "hl" not in lit[1]:
         fail("%s: hovering the quench of %s lit nothing up (%s)" % (what, task["fire_id"], lit))
-    browser.click("#fires th:nth-child(4)")  # arrival
+    browser.click("#fires th:nth-child(5)")  # arrival
     rows = browser.js("return Array.from(document.querySelectorAll('#fires tbody tr')).map(r => r.cells[0].textContent);")
     arrival = {t["fire_id"]: t["start_s"] for t in solution["schedule"]}
     want = sorted(arrival, key=lambda f: arrival[f])
@@ -271,6 +315,12 @@ def paper_plan(garst, source, work, browser, shots):
     check_positions(browser, legs, times_to_check(legs), 1e-6, "paper-n15 plan")
     gantt_and_table(browser, solution, "paper-n15 plan")
     popup_and_console(browser, solution, "paper-n15 plan")
+    first = next(t for t in solution["schedule"] if t["feasible"])["fire"]
+    spec = scenario["fires"][first]
+    check_popup_place_and_area(browser, (spec["x"], spec["y"]), math.pi * spec["radius"] ** 2, 0.051, "paper-n15 plan")
+    check_readout(browser, first, (spec["x"], spec["y"]), 1.0, "paper-n15 plan")
+    if "no geographic projection" not in browser.js("return document.getElementById('cursor-readout').textContent;"):
+        fail("paper-n15 plan: the readout does not say the map has no geographic projection")
     if shots:
         screenshot(browser, shots, "viewer-paper-n15.png", 0.35 * solution["metrics"]["completion_time_s"], 0.05)
 
@@ -297,6 +347,10 @@ def firms_plan(garst, source, work, browser, shots):
                 fail("FIRMS plan: at t = %g s UAV %d is at %s, the plan puts it at %s" % (t, u, shown[u], w))
     print("FIRMS plan: UAVs at their bases and on their fires at %d times" % len(times))
     popup_and_console(browser, solution, "FIRMS plan")
+    first = next(t for t in solution["schedule"] if t["feasible"])["fire"]
+    props = fires[first]["properties"]
+    check_popup_place_and_area(browser, lat_lng(fires[first]), math.pi * props["radius"] ** 2, 1e-5, "FIRMS plan")
+    check_readout(browser, first, lat_lng(fires[first]), 1.0, "FIRMS plan")
     if shots:
         screenshot(browser, shots, "viewer-firms.png", 0.4 * solution["metrics"]["completion_time_s"], 0.02)
 
@@ -352,6 +406,13 @@ def firms_mission(garst, source, work, browser, shots):
         if utc not in clock:
             fail("FIRMS mission: at t = %g s the clock says %r, not %s" % (t, clock, utc))
     print("FIRMS mission: %d quenches, UAVs on their fires, the clock in UTC" % len(tasks))
+    # The table gives UTC beside the mission minutes: the arrival of a fire's last quench.
+    fire = tasks[0]["fire"]
+    arrive = [t for t in record["tasks"] if t["fire"] == fire][-1]["start_s"]
+    cell = browser.js("return document.getElementById('fire-row-' + arguments[0]).cells[4].textContent;", fire)
+    utc = (t0 + datetime.timedelta(seconds=math.floor(arrive))).strftime("%H:%M:%S UTC")
+    if "%.2f min" % (arrive / 60) not in cell or utc not in cell:
+        fail("FIRMS mission: the table's arrival of %s reads %r, not %.2f min (%s)" % (tasks[0]["fire_id"], cell, arrive / 60, utc))
     check_clean(browser, "FIRMS mission")
     if shots:
         screenshot(browser, shots, "viewer-firms-mission.png", tasks[len(tasks) // 2]["start_s"], 0.02)

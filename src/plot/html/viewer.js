@@ -26,6 +26,17 @@
     return text;
   }
   const uavName = u => (u === null || u === undefined ? '\u2014' : data.uavs[u].id);
+  // The wall-clock time of mission time t, where the scenario records t = 0 (t0_utc); '' if not.
+  const utcText = t => (isNaN(t0Utc) || t === null || t === undefined ? ''
+    : new Date(t0Utc + t * 1000).toISOString().slice(11, 19) + ' UTC');
+  // Mission minutes, and beside them UTC where the scenario has it.
+  const when = s => minutes(s) + (utcText(s) ? ' (' + utcText(s) + ')' : '');
+  // An area in m² and in hectares (1 ha = 10 000 m²).
+  const areaText = m2 => m2.toFixed(0) + ' m\u00b2 (' + (m2 < 1e4 ? (m2 / 10000).toPrecision(3) : (m2 / 10000).toFixed(2)) + ' ha)';
+  // A map position in words: latitude and longitude in degrees, or, on the plain metric map,
+  // the scenario's x and y in metres (a position there is [y, x]).
+  const placeText = p => (geo ? p[0].toFixed(5) + '\u00b0, ' + p[1].toFixed(5) + '\u00b0 (lat, lon)'
+    : 'x ' + p[1].toFixed(1) + ' m, y ' + p[0].toFixed(1) + ' m');
 
   // ---- interpolation along the embedded values -------------------------------------------------
   const lerp = (a, b, f) => [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f];
@@ -119,17 +130,20 @@
         html: '<span>' + esc(f.id) + '</span>' }) }).addTo(map));
   });
 
+  const utcSpan = t => (utcText(t) ? ' <span class="popup-utc">(' + utcText(t) + ')</span>' : '');
   function firePopup(f) {
     const r = fireRadius(f, now);
     const row = (k, v) => '<tr><td>' + k + '</td><td>' + v + '</td></tr>';
     return '<b class="popup-id">' + esc(f.id) + '</b> <span class="popup-status">' + esc(f.status) + '</span>' +
-      '<table>' + row('now', esc(fireState(f, now)) + (r !== null ? ', area ' + (Math.PI * r * r).toFixed(0) + ' m\u00b2' : '')) +
-      row('reported', minutes(f.appears_s)) + row('UAV', esc(uavName(f.uav))) +
+      '<table>' + row('now', esc(fireState(f, now)) + (r !== null ? ', area <span class="popup-area">' + areaText(Math.PI * r * r) + '</span>' : '')) +
+      row(geo ? 'at' : 'at (m)', '<span class="popup-position">' + placeText(f.at) + '</span>' + (geo ? '' : ' <small>no geographic projection</small>')) +
+      row('reported', when(f.appears_s) + ', area <span class="popup-initial-area">' + areaText(f.initial_area_m2) + '</span>') +
+      row('UAV', esc(uavName(f.uav))) +
       (f.shape ? row('wind', '<span class="popup-wind">' + f.shape.wind_speed_mps.toFixed(1) + ' m/s from ' +
         f.shape.wind_from_deg.toFixed(0) + '\u00b0, length/width ' + f.shape.length_to_width.toFixed(2) + '</span>') : '') +
-      row('arrival', '<span class="popup-arrival">' + minutes(f.arrive_s) + '</span>') +
-      row('deadline', '<span class="popup-deadline">' + minutes(f.deadline_s) + '</span>') +
-      row('quench', minutes(f.quench_s)) + row('out at', minutes(f.out_s)) + '</table>' +
+      row('arrival', '<span class="popup-arrival">' + minutes(f.arrive_s) + '</span>' + utcSpan(f.arrive_s)) +
+      row('deadline', '<span class="popup-deadline">' + minutes(f.deadline_s) + '</span>' + utcSpan(f.deadline_s)) +
+      row('quench', minutes(f.quench_s)) + row('out at', when(f.out_s)) + '</table>' +
       '<div class="popup-why">' + esc(f.why) + '</div>';
   }
 
@@ -179,6 +193,22 @@
     return div;
   };
   legend.addTo(map);
+
+  // Where the cursor is: latitude/longitude, or the scenario's metres on the plain map (which has
+  // no geographic projection, and says so).
+  const readout = L.control({ position: 'bottomleft' });
+  readout.onAdd = () => {
+    const div = L.DomUtil.create('div', 'readout');
+    div.id = 'cursor-readout';
+    div.textContent = geo ? 'move over the map: lat, lon' : 'scenario metres, no geographic projection';
+    return div;
+  };
+  readout.addTo(map);
+  map.on('mousemove', e => {
+    document.getElementById('cursor-readout').textContent = geo
+      ? placeText([e.latlng.lat, e.latlng.lng])
+      : placeText([e.latlng.lat, e.latlng.lng]) + ' (scenario metres, no geographic projection)';
+  });
 
   // ---- the clock -------------------------------------------------------------------------------
   const slider = document.getElementById('slider'), clock = document.getElementById('clock');
@@ -288,8 +318,9 @@
   const columns = [
     ['fire', f => f.id, f => f.id], ['status', f => f.status, f => f.status],
     ['UAV', f => uavName(f.uav), f => (f.uav === null ? Infinity : f.uav)],
-    ['arrival', f => minutes(f.arrive_s), f => f.arrive_s], ['deadline', f => minutes(f.deadline_s), f => f.deadline_s],
-    ['quench', f => minutes(f.quench_s), f => f.quench_s], ['out at', f => minutes(f.out_s), f => f.out_s]];
+    [geo ? 'lat, lon' : 'x, y (m)', f => (geo ? f.at[0].toFixed(5) + ', ' + f.at[1].toFixed(5) : f.at[1].toFixed(0) + ', ' + f.at[0].toFixed(0)), f => f.at[0]],
+    ['arrival', f => when(f.arrive_s), f => f.arrive_s], ['deadline', f => when(f.deadline_s), f => f.deadline_s],
+    ['quench', f => minutes(f.quench_s), f => f.quench_s], ['out at', f => when(f.out_s), f => f.out_s]];
   let sortBy = 0, ascending = true;
   function drawTable() {
     const head = document.querySelector('#fires thead'), body = document.querySelector('#fires tbody');
@@ -303,7 +334,7 @@
       return (ascending ? c : -c) || a.index - b.index;
     });
     body.innerHTML = order.map(f => '<tr id="fire-row-' + f.index + '" data-fire="' + f.index + '"' + (served(f) ? '' : ' class="bad"') + '>' +
-      columns.map((c, k) => '<td class="' + (k === 1 ? 'status' : k >= 3 ? 'num' : '') + '">' + esc(c[1](f)) + '</td>').join('') + '</tr>').join('');
+      columns.map((c, k) => '<td class="' + (k === 1 ? 'status' : k === 3 ? 'place' : k >= 4 ? 'num' : '') + '">' + esc(c[1](f)) + '</td>').join('') + '</tr>').join('');
     head.querySelectorAll('th').forEach(th => th.addEventListener('click', () => {
       const k = Number(th.dataset.col);
       ascending = k === sortBy ? !ascending : true;
