@@ -212,6 +212,13 @@ void add_crew_fire(Json& fire, const Scenario& s, int f, const FireOutcome& outc
   fire["radius"] = samples_json(samples);
 }
 
+// Why an unserved fire is: the evaluator's reason (FireOutcome::reason, as `garst solve` writes it
+// in the solution's "fires"), for the page to name it. Served fires have none.
+void add_reason(Json& fire, const Evaluation& e, int f) {
+  if (static_cast<std::size_t>(f) >= e.fires.size() || e.fires[f].served) return;
+  fire["reason"] = std::string(name_of(kUnservedReasons, e.fires[f].reason));
+}
+
 }  // namespace
 
 Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions& o) {
@@ -252,6 +259,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     add_shape(fire, s, f);
     if (crews) {
       add_crew_fire(fire, s, f, e.fires[f], t_end);
+      add_reason(fire, e, f);
       too_late += fire["status"] == "too late";
       no_route += fire["status"] == "in no route";
       fires.push_back(std::move(fire));
@@ -275,6 +283,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     fire["quench_s"] = t && t->feasible ? Json(t->quench_s) : Json(nullptr);
     fire["out_s"] = t && t->feasible ? Json(t->end_s) : Json(nullptr);
     fire["why"] = plan_why(s, t, f);
+    add_reason(fire, e, f);
     fire["radius"] = samples_json(samples);
     fires.push_back(std::move(fire));
   }
@@ -320,6 +329,12 @@ std::string mission_why(const Scenario& s, mission::FireStatus status,
     return "still burning at the end: the quench by " + s.spec().uavs[last->uav].id +
            " stopped at " + min_text(last->end_s) + " (the UAV was lost)";
   return "still burning at the end: no UAV reached it";
+}
+
+// The short form of mission_why for a fire not put out, from the mission's final status.
+std::string mission_reason(mission::FireStatus status, const mission::ExecutedTask* last) {
+  if (status == mission::FireStatus::escaped) return "escaped";
+  return last ? "lost" : "not_reached";
 }
 
 }  // namespace
@@ -382,6 +397,7 @@ Json mission_view_data(const Scenario& s, const mission::MissionResult& m, const
     fire["why"] = mission_why(
         s, out || status != mission::FireStatus::out ? status : mission::FireStatus::burning,
         latest);
+    if (!out) fire["reason"] = mission_reason(status, latest);
     fire["radius"] = samples_json(samples);
     fires.push_back(std::move(fire));
   }

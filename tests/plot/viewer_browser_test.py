@@ -249,6 +249,50 @@ def check_popup_place_and_area(browser, want_place, want_area_m2, tolerance, wha
     print("%s: popup at %s, initial area %s" % (what, place, area))
 
 
+REASONS = {"out_of_reach": "out of reach", "too_large": "too large for the team sent", "not_sent": "no UAV sent"}
+
+
+def check_reasons(browser, garst, scenario_path, solution_path, what):
+    """Every unserved fire's reason in the table, and one in its popup, is the evaluator's
+    (`garst evaluate --fires`, the solution's file read by the one evaluator)."""
+    report = json.loads(run(garst, "evaluate", scenario_path, solution_path, "--fires").stdout)
+    want = {f["fire"]: REASONS[f["reason"]] for f in report["fires"] if not f["served"]}
+    if not want:
+        fail("%s: no fire is unserved: the reasons are not tested" % what)
+    shown = browser.js("return garstViewer.data.fires.map(f => document.getElementById('fire-row-' + f.index).cells[8].textContent);")
+    for k, text in enumerate(shown):
+        if text != want.get(k, ""):
+            fail("%s: the table gives fire %d the reason %r, the evaluator %r" % (what, k, text, want.get(k, "")))
+    fire = min(want)
+    browser.js("const v = garstViewer; v.setTime(0); v.map.closePopup(); v.map.setView(v.data.fires[arguments[0]].at, v.map.getZoom() + 3, {animate: false});", fire)
+    browser.click('path[data-fire="%d"]' % fire)
+    popup = browser.js("const p = document.querySelector('.leaflet-popup-content .popup-reason'); return p ? p.textContent : null;")
+    if popup != want[fire]:
+        fail("%s: fire %d's popup gives the reason %r, the evaluator %r" % (what, fire, popup, want[fire]))
+    print("%s: %d unserved fires, each with the evaluator's reason (%s)" % (what, len(want), ", ".join(sorted(set(want.values())))))
+
+
+def check_z_order(browser, what):
+    """Unserved (escaped) fires' areas lie beneath every route: in a pane drawn below the routes'
+    (a lower z-index), or earlier in the same pane."""
+    result = browser.js("""
+      const z = el => Number(getComputedStyle(el.closest('.leaflet-pane')).zIndex);
+      const areas = Array.from(document.querySelectorAll('.garst-fire-area.unserved'));
+      const routes = Array.from(document.querySelectorAll('.garst-route'));
+      const bad = [];
+      for (const a of areas) for (const r of routes) {
+        const pa = a.closest('.leaflet-pane'), pr = r.closest('.leaflet-pane');
+        const above = pa === pr ? (a.compareDocumentPosition(r) & Node.DOCUMENT_POSITION_PRECEDING) !== 0 : z(a) > z(r);
+        if (above) { bad.push([pa.className, pr.className]); break; }
+      }
+      return [areas.length, routes.length, bad.slice(0, 2)];""")
+    if result[0] == 0 or result[1] == 0:
+        fail("%s: %d unserved fire areas and %d routes drawn: nothing to order" % (what, result[0], result[1]))
+    if result[2]:
+        fail("%s: unserved fire areas are drawn above routes (%s)" % (what, result[2]))
+    print("%s: %d unserved fire areas beneath %d route legs" % (what, result[0], result[1]))
+
+
 def gantt_and_table(browser, solution, what):
     """Hovering a quench in the Gantt chart lights its fire up on the map and in the table; a click
     on the arrival column sorts the table by the schedule's arrival times."""
@@ -351,6 +395,9 @@ def firms_plan(garst, source, work, browser, shots):
     props = fires[first]["properties"]
     check_popup_place_and_area(browser, lat_lng(fires[first]), math.pi * props["radius"] ** 2, 1e-5, "FIRMS plan")
     check_readout(browser, first, lat_lng(fires[first]), 1.0, "FIRMS plan")
+    move_slider(browser, solution["metrics"]["completion_time_s"])
+    check_z_order(browser, "FIRMS plan")
+    check_reasons(browser, garst, scenario_path, os.path.join(work, "firms-sol.json"), "FIRMS plan")
     if shots:
         screenshot(browser, shots, "viewer-firms.png", 0.4 * solution["metrics"]["completion_time_s"], 0.02)
 

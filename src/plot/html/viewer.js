@@ -80,10 +80,16 @@
   data.uavs.forEach(u => bounds.extend(u.start));
   if (bounds.isValid()) map.fitBounds(bounds.pad(0.08)); else map.setView([0, 0], 0);
 
+  // Panes, bottom to top: the fires' true sizes (an escaped fire's disc grows for hours and
+  // would cover the routes), the routes, the fire symbols; Leaflet's markers (UAVs, labels) and
+  // popups stay above them all.
+  const PANES = [['garst-fire-areas', 380], ['garst-routes', 410], ['garst-fires', 420]];
+  PANES.forEach(([name, z]) => { if (!map.getPane(name)) map.createPane(name).style.zIndex = String(z); });
+
   // Routes: each UAV's legs, diverted ones dashed.
   data.uavs.forEach((u, k) => data.legs[k].forEach(leg => L.polyline([leg.from, leg.to], {
     color: u.colour, weight: 2.5, opacity: 0.85, dashArray: leg.diverted || leg.lost ? '6 5' : null,
-    interactive: false }).addTo(map)));
+    interactive: false, pane: 'garst-routes', className: 'garst-route' }).addTo(map)));
 
   // A wind-driven fire's outline when the disc of its area has radius r (garst's f.shape: the
   // ellipse's proportions and heading): a polygon of 48 points, offsets in metres east and north
@@ -113,11 +119,14 @@
   const fireDiscs = [], fireMarkers = [], fireLabels = [];
   data.fires.forEach(f => {
     const bad = !served(f);
-    const style = { stroke: false, fillColor: bad ? UNSERVED : FIRE, fillOpacity: 0.25, interactive: false };
-    fireDiscs.push((f.shape ? L.polygon([], Object.assign({ className: 'garst-fire-ellipse' }, style))
-      : L.circle(f.at, Object.assign({ radius: 0 }, style))).addTo(map));
+    // An unserved fire's size is an outline over a faint fill: it can grow to cover the map.
+    const style = bad ? { stroke: true, color: UNSERVED, weight: 1, opacity: 0.6, dashArray: '4 3', fillColor: UNSERVED, fillOpacity: 0.1 }
+      : { stroke: false, fillColor: FIRE, fillOpacity: 0.25 };
+    Object.assign(style, { interactive: false, pane: 'garst-fire-areas' });
+    fireDiscs.push((f.shape ? L.polygon([], Object.assign({ className: 'garst-fire-area garst-fire-ellipse' }, style))
+      : L.circle(f.at, Object.assign({ radius: 0, className: 'garst-fire-area' + (bad ? ' unserved' : '') }, style))).addTo(map));
     const marker = L.circleMarker(f.at, { radius: 5, weight: 1.5, color: bad ? UNSERVED : FIRE_EDGE,
-      fillColor: bad ? UNSERVED : FIRE, fillOpacity: 0.9, className: 'garst-fire' }).addTo(map);
+      fillColor: bad ? UNSERVED : FIRE, fillOpacity: 0.9, className: 'garst-fire', pane: 'garst-fires' }).addTo(map);
     marker.bindPopup(() => firePopup(f), { maxWidth: 340 });
     marker.bindTooltip(esc(f.id), { direction: 'top', offset: [0, -4] });
     marker.on('mouseover', () => highlight(f.index, true));
@@ -130,6 +139,11 @@
         html: '<span>' + esc(f.id) + '</span>' }) }).addTo(map));
   });
 
+  // Why a fire is not served, in short (the evaluator's reason, data `reason`); the sentence in
+  // `why` says more.
+  const REASONS = { out_of_reach: 'out of reach', too_large: 'too large for the team sent', not_sent: 'no UAV sent',
+    escaped: 'escaped', lost: 'its UAV was lost', not_reached: 'no UAV reached it' };
+  const reasonText = f => (f.reason ? REASONS[f.reason] || f.reason.replace(/_/g, ' ') : '');
   const utcSpan = t => (utcText(t) ? ' <span class="popup-utc">(' + utcText(t) + ')</span>' : '');
   function firePopup(f) {
     const r = fireRadius(f, now);
@@ -143,7 +157,8 @@
         f.shape.wind_from_deg.toFixed(0) + '\u00b0, length/width ' + f.shape.length_to_width.toFixed(2) + '</span>') : '') +
       row('arrival', '<span class="popup-arrival">' + minutes(f.arrive_s) + '</span>' + utcSpan(f.arrive_s)) +
       row('deadline', '<span class="popup-deadline">' + minutes(f.deadline_s) + '</span>' + utcSpan(f.deadline_s)) +
-      row('quench', minutes(f.quench_s)) + row('out at', when(f.out_s)) + '</table>' +
+      row('quench', minutes(f.quench_s)) + row('out at', when(f.out_s)) +
+      (f.reason ? row('not served', '<span class="popup-reason">' + esc(reasonText(f)) + '</span>') : '') + '</table>' +
       '<div class="popup-why">' + esc(f.why) + '</div>';
   }
 
@@ -320,7 +335,8 @@
     ['UAV', f => uavName(f.uav), f => (f.uav === null ? Infinity : f.uav)],
     [geo ? 'lat, lon' : 'x, y (m)', f => (geo ? f.at[0].toFixed(5) + ', ' + f.at[1].toFixed(5) : f.at[1].toFixed(0) + ', ' + f.at[0].toFixed(0)), f => f.at[0]],
     ['arrival', f => when(f.arrive_s), f => f.arrive_s], ['deadline', f => when(f.deadline_s), f => f.deadline_s],
-    ['quench', f => minutes(f.quench_s), f => f.quench_s], ['out at', f => when(f.out_s), f => f.out_s]];
+    ['quench', f => minutes(f.quench_s), f => f.quench_s], ['out at', f => when(f.out_s), f => f.out_s],
+    ['why not', f => reasonText(f), f => reasonText(f)]];
   let sortBy = 0, ascending = true;
   function drawTable() {
     const head = document.querySelector('#fires thead'), body = document.querySelector('#fires tbody');
@@ -334,7 +350,7 @@
       return (ascending ? c : -c) || a.index - b.index;
     });
     body.innerHTML = order.map(f => '<tr id="fire-row-' + f.index + '" data-fire="' + f.index + '"' + (served(f) ? '' : ' class="bad"') + '>' +
-      columns.map((c, k) => '<td class="' + (k === 1 ? 'status' : k === 3 ? 'place' : k >= 4 ? 'num' : '') + '">' + esc(c[1](f)) + '</td>').join('') + '</tr>').join('');
+      columns.map((c, k) => '<td class="' + (k === 1 ? 'status' : k === 3 ? 'place' : k === 8 ? 'reason' : k >= 4 ? 'num' : '') + '">' + esc(c[1](f)) + '</td>').join('') + '</tr>').join('');
     head.querySelectorAll('th').forEach(th => th.addEventListener('click', () => {
       const k = Number(th.dataset.col);
       ascending = k === sortBy ? !ascending : true;
