@@ -26,7 +26,7 @@ std::string priority_text(std::int64_t weight) {
 }
 
 // The crews of the plan, and why fires are unserved (docs/model.md#crews), when there are any.
-void print_fires(std::ostream& out, const Evaluation& e) {
+void print_fires(std::ostream& out, const Scenario& s, const Evaluation& e) {
   std::string crews;
   int unserved = 0, out_of_reach = 0, too_large = 0;
   for (std::size_t j = 0; j < e.fires.size(); ++j) {
@@ -36,8 +36,9 @@ void print_fires(std::ostream& out, const Evaluation& e) {
     too_large += f.reason == UnservedReason::too_large;
     if (f.crew.size() < 2) continue;
     std::string uavs;
-    for (const int u : f.crew) uavs += (uavs.empty() ? "" : ", ") + std::to_string(u);
-    crews += (crews.empty() ? "" : "; ") + format("fire %zu by UAVs %s", j, uavs.c_str());
+    for (const int u : f.crew) uavs += (uavs.empty() ? "" : ", ") + s.spec().uavs[u].id;
+    crews += (crews.empty() ? "" : "; ") +
+             format("%s by %s", s.spec().fires[j].id.c_str(), uavs.c_str());
   }
   if (!crews.empty()) out << "crews: " << crews << "\n";
   if (unserved > 0)
@@ -58,20 +59,32 @@ void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
                    const std::string& solver, double runtime_s, const PlanCertificate* bound) {
   out << format("solver %s: %d UAVs, %d fires, %.3f s\n", solver.c_str(), s.num_uavs(),
                 s.num_fires(), runtime_s);
+  // UAVs and fires by the scenario's ids, as the SVG, the viewer and the GeoJSON name them.
+  const auto& uavs = s.spec().uavs;
+  const auto& fires = s.spec().fires;
   std::vector<std::string> routes(s.num_uavs());
   for (const Task& t : e.schedule)
-    routes[t.uav] += (routes[t.uav].empty() ? "" : " -> ") + std::to_string(t.fire) +
-                     (t.feasible ? "" : "(late)");
+    routes[t.uav] +=
+        (routes[t.uav].empty() ? "" : " -> ") + fires[t.fire].id + (t.feasible ? "" : "(late)");
   for (int i = 0; i < s.num_uavs(); ++i)
-    out << format("UAV %d: %s\n", i, routes[i].empty() ? "(idle)" : routes[i].c_str());
+    out << format("UAV %s: %s\n", uavs[i].id.c_str(),
+                  routes[i].empty() ? "(idle)" : routes[i].c_str());
 
-  out << "\n  uav  fire   start_s   area_m2  deadline_s  quench_s     end_s\n";
+  int uw = 3, fw = 4;
   for (const Task& t : e.schedule) {
+    uw = std::max(uw, static_cast<int>(uavs[t.uav].id.size()));
+    fw = std::max(fw, static_cast<int>(fires[t.fire].id.size()));
+  }
+  out << format("\n  %*s  %*s   start_s   area_m2  deadline_s  quench_s     end_s\n", uw, "uav", fw,
+                "fire");
+  for (const Task& t : e.schedule) {
+    const char* uav = uavs[t.uav].id.c_str();
+    const char* fire = fires[t.fire].id.c_str();
     if (t.feasible)
-      out << format("  %3d  %4d  %8.1f  %8.1f  %10.1f  %8.1f  %8.1f\n", t.uav, t.fire, t.start_s,
-                    t.start_area_m2, s.deadline(t.uav, t.fire), t.quench_s, t.end_s);
+      out << format("  %*s  %*s  %8.1f  %8.1f  %10.1f  %8.1f  %8.1f\n", uw, uav, fw, fire,
+                    t.start_s, t.start_area_m2, s.deadline(t.uav, t.fire), t.quench_s, t.end_s);
     else
-      out << format("  %3d  %4d  %8.1f  %8.1f  %10.1f  too late (infeasible)\n", t.uav, t.fire,
+      out << format("  %*s  %*s  %8.1f  %8.1f  %10.1f  too late (infeasible)\n", uw, uav, fw, fire,
                     t.start_s, t.start_area_m2, s.deadline(t.uav, t.fire));
   }
   const Metrics& m = e.metrics;
@@ -84,7 +97,7 @@ void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
   if (!s.unit_priorities())
     out << format("unserved priority %s of %s\n", priority_text(m.unserved_weight).c_str(),
                   priority_text(s.total_weight()).c_str());
-  print_fires(out, e);
+  print_fires(out, s, e);
   if (bound)
     out << format(
         "bound (%s): at least %d unserved; serving %d fires takes at least %.1f s of quench; "

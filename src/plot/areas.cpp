@@ -157,12 +157,12 @@ std::string area_chart_svg(const Scenario& s, const std::vector<Curve>& curves, 
       const double a = std::min(ac, y_hi);
       const double t =
           c.growth_t0 + std::max(s.fire_model(c.fire).growth_time(c.growth_a0, a), 0.0);
-      const std::string name = detail::fire_name(c.fire) + " unserved";
+      const std::string name = detail::fire_name(s, c.fire) + " unserved";
       svg.text(labels.place({x(minutes(t)), y(a)}, name, 10, 4), name,
                {{"font-size", "10"}, {"fill", kUnservedColour}});
       continue;
     }
-    const std::string name = detail::fire_name(c.fire);
+    const std::string name = detail::fire_name(s, c.fire);
     svg.text(labels.place({x(minutes(c.peak_t)), y(c.peak_a)}, name, 10, 2), name,
              {{"font-size", "10"}, {"fill", palette(c.uav)}});
   }
@@ -171,7 +171,7 @@ std::string area_chart_svg(const Scenario& s, const std::vector<Curve>& curves, 
 
   std::vector<detail::LegendEntry> legend;
   for (int u = 0; u < s.num_uavs(); ++u)
-    legend.push_back({Swatch::line, palette(u), "served by UAV " + std::to_string(u)});
+    legend.push_back({Swatch::line, palette(u), "served by " + detail::uav_name(s, u)});
   if (std::any_of(curves.begin(), curves.end(), [](const Curve& c) { return c.uav < 0; }))
     legend.push_back({Swatch::dashed_line, kUnservedColour, "unserved (free growth)"});
   legend.push_back({Swatch::dashed_line, s.homogeneous() ? kInkColour : "#777777",

@@ -229,17 +229,18 @@ Point LabelPlacer::place(Point anchor, const std::string& text, double size, dou
 
 namespace {
 
-std::string join_fires(const std::vector<int>& fires, std::size_t from, std::size_t count) {
+std::string join_fires(const Scenario& s, const std::vector<int>& fires, std::size_t from,
+                       std::size_t count) {
   std::string out;
   for (std::size_t i = from; i < std::min(fires.size(), from + count); ++i)
-    out += (out.empty() ? "" : ", ") + fire_name(fires[i]);
+    out += (out.empty() ? "" : ", ") + fire_name(s, fires[i]);
   return out;
 }
 
 }  // namespace
 
-void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
-                          const std::vector<int>& unserved) {
+void add_unserved_entries(std::vector<LegendEntry>& entries, const Scenario& s,
+                          const std::string& what, const std::vector<int>& unserved) {
   entries.push_back(
       {Swatch::cross, kUnservedColour, what + ": " + std::to_string(unserved.size())});
   // The fires by name, 5 per line so that the panel keeps its width; past 8 lines the rest is
@@ -248,7 +249,7 @@ void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& 
   const std::size_t listed = std::min(unserved.size(), kMaxListed);
   for (std::size_t i = 0; i < listed; i += kPerLine)
     entries.push_back({Swatch::text, kUnservedColour,
-                       "  " + join_fires(unserved, i, std::min(kPerLine, listed - i))});
+                       "  " + join_fires(s, unserved, i, std::min(kPerLine, listed - i))});
   if (unserved.size() > listed)
     entries.push_back({Swatch::text, kUnservedColour,
                        "  and " + std::to_string(unserved.size() - listed) + " more"});

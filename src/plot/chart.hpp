@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "garst/model/scenario.hpp"
 #include "garst/plot/svg.hpp"
 
 namespace garst::plot::detail {
@@ -89,7 +90,7 @@ class LabelPlacer {
 
 // Legend lines: "<what>: N", then the fires by name, 5 per line, at most 8 lines (the rest
 // counted): the route maps' panel and the Gantt's list under the chart.
-void add_unserved_entries(std::vector<LegendEntry>& entries, const std::string& what,
-                          const std::vector<int>& unserved);
+void add_unserved_entries(std::vector<LegendEntry>& entries, const Scenario& s,
+                          const std::string& what, const std::vector<int>& unserved);
 
 }  // namespace garst::plot::detail

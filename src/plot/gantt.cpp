@@ -40,7 +40,7 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
     const Task& t = e.schedule[leg.task];
     detail::draw_flight_bar(svg, x(minutes(leg.depart_s)), x(minutes(leg.arrive_s)), mid);
     if (t.feasible)
-      detail::draw_quench_bar(svg, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire);
+      detail::draw_quench_bar(svg, s, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire);
   }
   // Deadlines of the fires this UAV serves, and the tasks it reaches too late.
   for (const Task& t : e.schedule) {
@@ -50,13 +50,13 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
       const double px = x(minutes(td));
       svg.line({px, row_top + 3}, {px, row_top + kGanttRowHeight - 3},
                {{"class", "deadline"}, {"stroke", kDeadlineColour}, {"stroke-width", "1.5"}});
-      const std::string name = detail::fire_name(t.fire);
+      const std::string name = detail::fire_name(s, t.fire);
       const Point at = labels.place({px, row_top + kGanttRowHeight - 6}, name, 9, 0);
       svg.text(at, name, {{"font-size", "9"}, {"fill", kDeadlineColour}});
     } else if (!t.feasible) {
       const Point at{x(minutes(t.start_s)), mid};
       detail::draw_cross(svg, at, 5, kUnservedColour, "too-late");
-      svg.text({at.x + 8, at.y - 7}, detail::fire_name(t.fire) + " late",
+      svg.text({at.x + 8, at.y - 7}, detail::fire_name(s, t.fire) + " late",
                {{"font-size", "9"}, {"fill", kUnservedColour}});
     }
   }
@@ -85,7 +85,7 @@ std::string gantt_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   // Listed 5 to a line and at most 8 lines, the rest counted: 157 names on one line ran off
   // the page.
   const std::vector<int> unassigned = unassigned_fires(s, e);
-  if (!unassigned.empty()) detail::add_unserved_entries(legend, "in no route", unassigned);
+  if (!unassigned.empty()) detail::add_unserved_entries(legend, s, "in no route", unassigned);
   const double legend_top = frame.bottom() + 50;
   const double height = legend_top + detail::legend_rows_height(frame.width, legend) + 12;
 
@@ -118,7 +118,7 @@ void draw_gantt_rows(SvgWriter& svg, const Scenario& s, const Frame& frame) {
     if (u % 2 == 1)
       svg.rect(frame.left, top, frame.width, kGanttRowHeight,
                {{"fill", "#000000"}, {"fill-opacity", "0.035"}});
-    svg.text({frame.left - 10, top + kGanttRowHeight / 2 + 4}, "UAV " + std::to_string(u),
+    svg.text({frame.left - 10, top + kGanttRowHeight / 2 + 4}, detail::uav_name(s, u),
              {{"text-anchor", "end"},
               {"font-size", "12"},
               {"fill", palette(u)},
@@ -130,8 +130,8 @@ void draw_flight_bar(SvgWriter& svg, double x0, double x1, double mid, const Att
   svg.rect(x0, mid - 3, x1 - x0, 6, style);
 }
 
-void draw_quench_bar(SvgWriter& svg, double x0, double x1, double mid, int uav, int fire,
-                     bool finished) {
+void draw_quench_bar(SvgWriter& svg, const Scenario& s, double x0, double x1, double mid, int uav,
+                     int fire, bool finished) {
   if (finished)
     svg.rect(x0, mid - 11, x1 - x0, 22,
              {{"class", "quench"},
@@ -146,7 +146,7 @@ void draw_quench_bar(SvgWriter& svg, double x0, double x1, double mid, int uav, 
               {"stroke", palette(uav)},
               {"stroke-width", "1.5"},
               {"stroke-dasharray", "3 2"}});
-  const std::string name = fire_name(fire);
+  const std::string name = fire_name(s, fire);
   if (x1 - x0 > text_width(name, 10) + 4)
     svg.text({(x0 + x1) / 2, mid + 3.5}, name,
              {{"text-anchor", "middle"},

@@ -22,7 +22,7 @@ void draw_flight_bar(SvgWriter& svg, double x0, double x1, double mid,
                      const Attributes& style = {{"class", "flight"}, {"fill", kFlightColour}});
 // A full-height bar in the UAV's colour (an outline only when unfinished) with the fire's name
 // inside, or above when it does not fit.
-void draw_quench_bar(SvgWriter& svg, double x0, double x1, double mid, int uav, int fire,
-                     bool finished = true);
+void draw_quench_bar(SvgWriter& svg, const Scenario& s, double x0, double x1, double mid, int uav,
+                     int fire, bool finished = true);
 
 }  // namespace garst::plot::detail

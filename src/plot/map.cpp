@@ -132,7 +132,7 @@ void draw_uav_starts(SvgWriter& svg, const Scenario& s, const MapGeometry& g, La
   for (int u = 0; u < s.num_uavs(); ++u) {
     const Point c = g.to_px(s.spec().uavs[u].x, s.spec().uavs[u].y);
     draw_swatch(svg, c, Swatch::triangle, palette(u));
-    const std::string text = "U" + std::to_string(u);
+    const std::string& text = uav_name(s, u);
     svg.text(labels.place(c, text, 11, 7), text,
              {{"class", "uav-label"},
               {"font-size", "11"},
@@ -149,7 +149,7 @@ void draw_fire_labels(SvgWriter& svg, const Scenario& s, const MapGeometry& g,
   for (int f = 0; f < s.num_fires(); ++f) {
     const auto& spec = s.spec().fires[f];
     const bool is_unserved = std::binary_search(unserved.begin(), unserved.end(), f);
-    const std::string text = fire_name(f);
+    const std::string& text = fire_name(s, f);
     const Point at = labels.place(g.to_px(spec.x, spec.y), text, 11, clearance[f]);
     svg.text(at, text,
              {{"class", "fire-label"},

@@ -133,7 +133,7 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, const Fra
   }
   for (const auto& t : m.tasks)
     if (t.uav == uav)
-      detail::draw_quench_bar(svg, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire,
+      detail::draw_quench_bar(svg, s, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire,
                               t.completed);
   if (std::isfinite(s.lost(uav))) {
     const Point at{x(minutes(s.lost(uav))), mid};

@@ -111,7 +111,7 @@ std::vector<detail::LegendEntry> mission_legend(const Scenario& s, const Mission
     int quenches = 0;
     for (const ExecutedTask& t : m.tasks) quenches += t.uav == u && t.completed;
     entries.push_back({Swatch::line, palette(u),
-                       "UAV " + std::to_string(u) + ": " + std::to_string(quenches) + " put out" +
+                       detail::uav_name(s, u) + ": " + std::to_string(quenches) + " put out" +
                            (std::isfinite(s.lost(u)) ? ", lost" : "")});
   }
   entries.push_back({Swatch::triangle, "#ffffff", "UAV start"});
@@ -120,7 +120,7 @@ std::vector<detail::LegendEntry> mission_legend(const Scenario& s, const Mission
   entries.push_back({Swatch::circle, kFireFill, "fire when first reached"});
   entries.push_back({Swatch::ring, kFireFill, "fire reported after t = 0"});
   entries.push_back({Swatch::faint_circle, kFireStroke, "fire when reported"});
-  detail::add_unserved_entries(entries, "never put out", not_out);
+  detail::add_unserved_entries(entries, s, "never put out", not_out);
   detail::add_scale_entries(entries, s);
   return entries;
 }

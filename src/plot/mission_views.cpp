@@ -33,8 +33,7 @@ std::string mission_subtitle(const Scenario& s, const mission::MissionResult& m)
 }
 
 std::string fire_tooltip(const Scenario& s, int fire) {
-  return fire_name(fire) + " (" + s.spec().fires[fire].id + "): reported at " +
-         label_number(minutes(s.appears(fire)), 4) + " min";
+  return fire_name(s, fire) + ": reported at " + label_number(minutes(s.appears(fire)), 4) + " min";
 }
 
 }  // namespace garst::plot::detail

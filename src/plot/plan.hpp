@@ -20,7 +20,10 @@ std::string plan_subtitle(const Scenario& scenario, const Evaluation& evaluation
 // Seconds to minutes, the unit every time axis uses.
 inline double minutes(double seconds) { return seconds / 60.0; }
 
-inline std::string fire_name(int fire) { return "F" + std::to_string(fire); }
+// The names the pictures give fires and UAVs: the scenario's ids ("fire-3", "firms-line-113",
+// "uav-0", "base-1"), as the viewer, the GeoJSON and the command line's summary give them.
+inline const std::string& fire_name(const Scenario& s, int fire) { return s.spec().fires[fire].id; }
+inline const std::string& uav_name(const Scenario& s, int uav) { return s.spec().uavs[uav].id; }
 
 // A fire of a plan with crews, over time, from the evaluator's record of its crew
 // (FireOutcome::spray_changes): (t s, area m²) from its report, `growth_samples` + 1 points of

@@ -82,13 +82,13 @@ std::vector<detail::LegendEntry> map_legend(const Scenario& s, const Evaluation&
     const std::size_t k = e.legs_of(u).size();
     entries.push_back(
         {Swatch::line, palette(u),
-         "UAV " + std::to_string(u) + ": " + std::to_string(k) + (k == 1 ? " fire" : " fires")});
+         detail::uav_name(s, u) + ": " + std::to_string(k) + (k == 1 ? " fire" : " fires")});
   }
   entries.push_back({Swatch::triangle, "#ffffff", "UAV start"});
   entries.push_back({Swatch::badge, kInkColour, "visit order"});
   entries.push_back({Swatch::circle, kFireFill, "fire when reached"});
   entries.push_back({Swatch::faint_circle, kFireStroke, "fire at t = 0"});
-  detail::add_unserved_entries(entries, "unserved", unserved);
+  detail::add_unserved_entries(entries, s, "unserved", unserved);
   detail::add_scale_entries(entries, s);
   return entries;
 }

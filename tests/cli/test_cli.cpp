@@ -83,7 +83,7 @@ TEST_P(CliSolver, EvaluateReproducesSolveAndSeedIsDeterministic) {
   const std::string solve = "solve s.json --time-limit 20 --seed 3 --solver " + GetParam();
   const CliRun first = garst(solve + " -o a.json", dir);
   ASSERT_EQ(first.status, 0) << first.err;
-  EXPECT_NE(first.out.find("UAV 0:"), std::string::npos);
+  EXPECT_NE(first.out.find("UAV uav-0:"), std::string::npos);  // the scenario's ids
   ASSERT_EQ(garst(solve + " -o b.json", dir).status, 0);
 
   json a = json::parse(read_text(dir / "a.json")), b = json::parse(read_text(dir / "b.json"));

@@ -89,11 +89,11 @@ TEST_F(MissionViews, MapDrawsEveryLegWithTheDivertedStyleOnlyOnDivertedOnes) {
 
 TEST_F(MissionViews, MapMarksLaterFiresQuenchesAndFiresNeverPutOut) {
   EXPECT_EQ(count(map, "class=\"appeared-ring\""), 1);  // fire 2, reported at 120 s
-  EXPECT_NE(map.find("<title>F2 (&lt;&amp;&gt;x): reported at 2 min</title>"), std::string::npos);
+  EXPECT_NE(map.find("<title>&lt;&amp;&gt;x: reported at 2 min</title>"), std::string::npos);
   EXPECT_EQ(count(map, "class=\"quench-at\""), 2);
   EXPECT_EQ(count(map, "class=\"quench-at unfinished\""), 1);
-  EXPECT_EQ(count(map, "class=\"unserved-mark\""), 1);  // fire 1 escaped
-  EXPECT_NE(map.find(">  F1<"), std::string::npos);     // listed in the legend
+  EXPECT_EQ(count(map, "class=\"unserved-mark\""), 1);   // fire 1 escaped
+  EXPECT_NE(map.find(">  fire-1<"), std::string::npos);  // listed in the legend
 }
 
 TEST_F(MissionViews, GanttDrawsOneLinePerReplanAtItsTime) {
@@ -125,7 +125,7 @@ TEST_F(MissionViews, AreasDrawEveryQuenchAndTheRegrowthOfFiresNotPutOut) {
   // growth for fire 1, which UAV 1 left unfinished when it was lost at 300 s and nobody took.
   EXPECT_EQ(count(areas, "class=\"area-curve\""), 3);
   EXPECT_EQ(count(areas, "class=\"area-curve unserved\""), 1);
-  EXPECT_NE(areas.find("F1 unserved"), std::string::npos);
+  EXPECT_NE(areas.find("fire-1 unserved"), std::string::npos);
 }
 
 TEST_F(MissionViews, EscapeTextFromTheInput) {

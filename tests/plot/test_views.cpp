@@ -180,10 +180,10 @@ TEST(RouteMap, MarksUnservedFires) {
   const std::string svg = route_map_svg(s, e);
   EXPECT_EQ(count(svg, "class=\"unserved-mark\""), 2);
   EXPECT_EQ(count(svg, "class=\"fire unserved\""), 2);
-  EXPECT_NE(svg.find(">  F2, F3<"), std::string::npos);  // listed in the legend
-  EXPECT_NE(gantt_svg(s, e).find("F3 late"), std::string::npos);
+  EXPECT_NE(svg.find(">  fire-2, fire-3<"), std::string::npos);  // listed in the legend
+  EXPECT_NE(gantt_svg(s, e).find("fire-3 late"), std::string::npos);
   EXPECT_NE(gantt_svg(s, e).find(">in no route: 1<"), std::string::npos);
-  EXPECT_NE(gantt_svg(s, e).find(">  F2<"), std::string::npos);
+  EXPECT_NE(gantt_svg(s, e).find(">  fire-2<"), std::string::npos);
 }
 
 // 157 fires in no route (the NorCal day with 3 UAVs) once made one legend line of 1 000 px on a
@@ -200,9 +200,9 @@ TEST(Gantt, AListOfManyFiresInNoRouteStaysOnThePage) {
   const Scenario s(spec);
   const std::string svg = gantt_svg(s, evaluate(s, {{0}, {}}));
   EXPECT_NE(svg.find(">in no route: 60<"), std::string::npos);
-  EXPECT_NE(svg.find(">  F1, F2, F3, F4, F5<"), std::string::npos);
+  EXPECT_NE(svg.find(">  fire-1, fire-2, fire-3, fire-4, fire-5<"), std::string::npos);
   EXPECT_NE(svg.find(">  and 20 more<"), std::string::npos);
-  EXPECT_EQ(svg.find("F41, F42"), std::string::npos);  // past the 40 listed
+  EXPECT_EQ(svg.find("fire-41, fire-42"), std::string::npos);  // past the 40 listed
 }
 
 TEST(RouteMap, AreaCornersLandOnFrameCorners) {
