@@ -40,6 +40,10 @@ endif()
 file(GLOB_RECURSE GARST_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER GARST_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
 add_library(garst_lib STATIC ${GARST_LIB_SOURCES})
+# Where scripts/install-deps.sh puts the viewer's basemap data (docs/plots.md#the-offline-basemap);
+# GARST_BASEMAP_DIR overrides it at run time. Only this file needs it.
+set_source_files_properties(src/plot/basemap.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GARST_DEFAULT_BASEMAP_DIR=\"${PROJECT_SOURCE_DIR}/third_party/basemap/node_modules\"")
 target_include_directories(garst_lib PUBLIC include)
 target_compile_options(garst_lib PRIVATE ${GARST_WARNINGS})
 target_compile_definitions(garst_lib PUBLIC GARST_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@
 #include "garst/io/mission_io.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/solution_io.hpp"
+#include "garst/plot/basemap.hpp"
 #include "garst/plot/html.hpp"
 #include "garst/plot/views.hpp"
 #include "garst/util/error.hpp"
@@ -75,13 +76,23 @@ std::string draw_viewer(const std::string& scenario_path, const std::string& sol
     throw InputError("plot: --tiles needs a geographic scenario (GeoJSON); " +
                      one_line(scenario_path) + " is in plain metres");
   const nlohmann::json doc = io::read_json_file(solution_path);
+  nlohmann::json data;
   if (is_mission(doc)) {
     const mission::MissionResult m = io::parse_mission(doc, solution_path, scenario);
-    return plot::viewer_html(plot::mission_view_data(scenario, m, options), leaflet);
+    data = plot::mission_view_data(scenario, m, options);
+  } else {
+    const Routes routes = io::parse_routes(doc, solution_path, scenario);
+    data = plot::plan_view_data(scenario, evaluate(scenario, routes, evaluation), options);
   }
-  const Routes routes = io::parse_routes(doc, solution_path, scenario);
-  const Evaluation e = evaluate(scenario, routes, evaluation);
-  return plot::viewer_html(plot::plan_view_data(scenario, e, options), leaflet);
+  // A geographic scenario's page gets the offline basemap around it; without the data folder it
+  // is written without one and says so, here in one line and on the page.
+  nlohmann::json basemap = nullptr;
+  if (options.projection) {
+    basemap = plot::read_basemap(plot::basemap_dir(), plot::viewer_box(data));
+    if (basemap["status"] != "ok")
+      std::cerr << "warning: " << basemap["note"].get<std::string>() << "\n";
+  }
+  return plot::viewer_html(data, leaflet, basemap);
 }
 
 // A tile URL as Leaflet takes it: http(s) with {z}, {x} and {y}.

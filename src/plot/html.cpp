@@ -49,13 +49,15 @@ LeafletAssets read_leaflet(const std::string& dir) {
   return {read_asset(dir + "/leaflet.js"), read_asset(dir + "/leaflet.css")};
 }
 
-std::string viewer_html(const nlohmann::json& data, const LeafletAssets& leaflet) {
+std::string viewer_html(const nlohmann::json& data, const LeafletAssets& leaflet,
+                        const nlohmann::json& basemap) {
   std::string page(resources::kViewerHtml);
   // Markers are replaced in the order they appear, each inserted text after the marker that
   // follows it, so nothing inserted is searched again.
   replace_once(page, "/*GARST_LEAFLET_CSS*/", leaflet.css);
   replace_once(page, "/*GARST_VIEWER_CSS*/", std::string(resources::kViewerCss));
   replace_once(page, "/*GARST_DATA*/", script_safe(data.dump(-1, ' ', true)));
+  replace_once(page, "/*GARST_BASEMAP*/", script_safe(basemap.dump(-1, ' ', true)));
   replace_once(page, "/*GARST_LEAFLET_JS*/", script_safe(leaflet.js));
   replace_once(page, "/*GARST_VIEWER_JS*/", script_safe(std::string(resources::kViewerJs)));
   return page;

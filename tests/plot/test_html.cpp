@@ -214,3 +214,24 @@ TEST(ViewerCli, RefusesWhatItCannotDoWithStatus2AndNoFile) {
 
 }  // namespace
 }  // namespace garst::plot
+
+namespace garst::plot {
+namespace {
+
+// Each unserved fire carries the evaluator's reason, as `garst evaluate --fires` names it; a
+// served fire none. Fire 1 is too large for the one UAV sent to it; fire 2 is in no route.
+TEST(ViewerData, UnservedFiresCarryTheEvaluatorsReason) {
+  const Scenario s(spec());
+  const Evaluation e = evaluate(s, {{0, 1}});
+  const json d = plan_view_data(s, e, {});
+  ASSERT_EQ(e.fires.size(), 3u);
+  EXPECT_FALSE(d["fires"][0].contains("reason"));
+  for (int f : {1, 2}) {
+    ASSERT_TRUE(d["fires"][f].contains("reason")) << f;
+    EXPECT_EQ(d["fires"][f]["reason"], std::string(name_of(kUnservedReasons, e.fires[f].reason)));
+  }
+  EXPECT_EQ(d["fires"][2]["reason"], "not_sent");
+}
+
+}  // namespace
+}  // namespace garst::plot

@@ -40,7 +40,10 @@ struct LeafletAssets {
 LeafletAssets read_leaflet(const std::string& dir);
 std::string leaflet_dir();  // GARST_LEAFLET_DIR or kLeafletDir
 
-// The page: the template built into garst (src/plot/html/) with Leaflet and `data` inlined.
-std::string viewer_html(const nlohmann::json& data, const LeafletAssets& leaflet);
+// The page: the template built into garst (src/plot/html/) with Leaflet, `data` and the basemap
+// (plot/basemap.hpp: read_basemap's JSON, or null for none) inlined. The basemap is an element of
+// its own (garst-basemap), so that `data` keeps its shape (garst-viewer/1).
+std::string viewer_html(const nlohmann::json& data, const LeafletAssets& leaflet,
+                        const nlohmann::json& basemap = nullptr);
 
 }  // namespace garst::plot
