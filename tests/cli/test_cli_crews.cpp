@@ -79,7 +79,11 @@ TEST(CliCrews, MemeticPlansCrewsWhenAskedAndNeverWorse) {
   EXPECT_FALSE(a["schedule"][0].contains("arrive_s"));
   EXPECT_EQ(b["metrics"]["infeasible"], 0);
   EXPECT_EQ(b["fires"][0]["crew"].size(), 2u);
-  EXPECT_NE(on.out.find("crews: fire 0 by UAVs"), std::string::npos) << on.out;
+  // The summary names the fire and its crew by the scenario's ids: "big" by "north" and "south".
+  const std::size_t crews = on.out.find("crews: big by ");
+  ASSERT_NE(crews, std::string::npos) << on.out;
+  const std::string line = on.out.substr(crews, on.out.find('\n', crews) - crews);
+  EXPECT_TRUE(line == "crews: big by north, south" || line == "crews: big by south, north") << line;
   EXPECT_NE(off.out.find("unserved: 0 out of reach, "), std::string::npos) << off.out;
 }
 

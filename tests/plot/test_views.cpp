@@ -110,15 +110,16 @@ TEST(Views, RsvgRendersEveryView) {
 
 TEST(RouteMap, LabelsEveryFireAndDrawsOnePathPerFlyingUav) {
   const Scenario s(small_spec());
-  // UAV 1 has no route: only UAV 0 flies.
+  // UAV 1 has no route: only UAV 0 flies. Fires are labelled by id; small_spec gives none, so
+  // each has the id of its position, "fire-<k>" (model/ids.hpp).
   const Evaluation e = evaluate(s, {{0, 1, 2}, {}});
   const std::string svg = route_map_svg(s, e);
   for (int f = 0; f < 3; ++f)
-    EXPECT_EQ(
-        count(svg,
-              "class=\"fire-label\" font-size=\"11\" font-weight=\"normal\" fill=\"#222222\">F" +
-                  std::to_string(f) + "<"),
-        1)
+    EXPECT_EQ(count(svg,
+                    "class=\"fire-label\" font-size=\"11\" font-weight=\"normal\" "
+                    "fill=\"#222222\">fire-" +
+                        std::to_string(f) + "<"),
+              1)
         << f;
   EXPECT_EQ(count(svg, "class=\"uav-path\""), 1);
   const Evaluation both = evaluate(s, {{0, 1}, {2}});
