@@ -52,19 +52,36 @@ target_link_libraries(garst_lib PRIVATE PkgConfig::PROJ)
 # Position-independent so that the Python module (python/, a shared object) can link it.
 set_target_properties(garst_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Text files built into a target as a generated header (cmake/embed_text.cmake): each NAME=FILE
+# becomes a std::string_view garst::plot::resources::NAME.
+function(garst_embed_text target header)
+  set(inputs "")
+  set(files "")
+  foreach(pair IN LISTS ARGN)
+    string(REPLACE "=" ";" parts "${pair}")
+    list(GET parts 1 file)
+    list(APPEND files ${file})
+    if(inputs)
+      string(APPEND inputs "|")
+    endif()
+    string(APPEND inputs "${pair}")
+  endforeach()
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${header} "-DINPUTS=${inputs}"
+            -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${files} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    VERBATIM)
+  target_sources(${target} PRIVATE ${header})
+  target_include_directories(${target} PRIVATE ${CMAKE_BINARY_DIR}/generated)
+endfunction()
+
 # The HTML viewer's page template (src/plot/html/), built into the library as a generated header.
 set(GARST_VIEWER_DIR ${CMAKE_SOURCE_DIR}/src/plot/html)
-set(GARST_VIEWER_HEADER ${CMAKE_BINARY_DIR}/generated/viewer_resources.hpp)
-add_custom_command(
-  OUTPUT ${GARST_VIEWER_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${GARST_VIEWER_HEADER}
-          "-DINPUTS=kViewerHtml=${GARST_VIEWER_DIR}/viewer.html|kViewerJs=${GARST_VIEWER_DIR}/viewer.js|kViewerCss=${GARST_VIEWER_DIR}/viewer.css"
-          -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${GARST_VIEWER_DIR}/viewer.html ${GARST_VIEWER_DIR}/viewer.js
-          ${GARST_VIEWER_DIR}/viewer.css ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
-  VERBATIM)
-target_sources(garst_lib PRIVATE ${GARST_VIEWER_HEADER})
-target_include_directories(garst_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
+garst_embed_text(garst_lib ${CMAKE_BINARY_DIR}/generated/viewer_resources.hpp
+  kViewerHtml=${GARST_VIEWER_DIR}/viewer.html kViewerJs=${GARST_VIEWER_DIR}/viewer.js
+  kViewerCss=${GARST_VIEWER_DIR}/viewer.css)
+
 # COIN-OR CBC/CLP (coinor-libcbc-dev, coinor-libclp-dev): solver exact combines its per-UAV sets
 # with an integer program (docs/exact.md#method). Built in when found; without it exact combines
 # with its dense tables (slower past 20 fires).
@@ -99,6 +116,9 @@ file(GLOB GARST_SERVICE_SOURCES CONFIGURE_DEPENDS src/service/*.cpp)
 add_library(garst_service STATIC ${GARST_SERVICE_SOURCES})
 target_compile_options(garst_service PRIVATE ${GARST_WARNINGS})
 target_link_libraries(garst_service PUBLIC garst_lib PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE)
+# The live map's script (src/service/live/), built in as the viewer's template is.
+garst_embed_text(garst_service ${CMAKE_BINARY_DIR}/generated/live_resources.hpp
+  kLiveJs=${CMAKE_SOURCE_DIR}/src/service/live/live.js)
 
 # The thin command-line executable: main.cpp and the front end, compiled once as an object
 # library that fuzz_cli (fuzz/CMakeLists.txt) links too.

@@ -42,6 +42,12 @@ add_test(NAME service
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_service.py
           $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/service)
 set_tests_properties(service PROPERTIES TIMEOUT 300)
+# The live map in headless Chromium, following a mission as events arrive; skipped without
+# chromium, chromium-driver or libjs-leaflet (tests/service/test_live_map.py).
+add_test(NAME live_map
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_live_map.py
+          $<TARGET_FILE:garst> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_map)
+set_tests_properties(live_map PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # The layers of docs/contributing.md: every include of include/ and src/ goes up its table.
 add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
                              ${PROJECT_SOURCE_DIR})

@@ -22,9 +22,12 @@
 #include "garst/io/qgc.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/timeline.hpp"
+#include "garst/plot/html.hpp"
 #include "garst/service/live_mission.hpp"
 #include "garst/service/store.hpp"
 #include "garst/util/error.hpp"
+#include "garst/util/xml.hpp"
+#include "live_resources.hpp"
 
 namespace garst::service {
 
@@ -61,7 +64,20 @@ bool token_character(char c) {
 struct Published {
   std::int64_t version = 0;
   std::string document;  // compact JSON: one line, as the stream sends it
+  std::string view;      // the viewer's data of the same plan: {"version", "made_utc", "data"}
 };
+
+// The viewer's data (plot/html.hpp, garst-viewer/1) of the plan `m` has in force: the live map
+// draws what the evaluator scheduled, as every other picture does.
+std::string view_of(const LiveMission& m, const io::LocalProjection* map, std::int64_t version,
+                    const std::string& made_utc) {
+  const mission::ReplanResult r = m.plan_in_force();
+  plot::ViewerOptions o;
+  o.projection = map;
+  json data = plot::plan_view_data(r.problem.scenario, r.evaluation, o);
+  return json{{"version", version}, {"made_utc", made_utc}, {"t_s", m.state().t_s}, {"data", data}}
+      .dump();
+}
 
 // One mission: its state under `mutex` (events and plan adoptions, each with its database write),
 // its published plan under a lock of its own that is only ever held for a pointer copy, so that
@@ -74,6 +90,7 @@ struct Slot {
   std::mutex mutex;
   LiveMission mission;
   std::optional<io::LocalProjection> projection;  // a GeoJSON mission's map
+  const io::LocalProjection* map() const { return projection ? &*projection : nullptr; }
   bool needs_plan = false;
 
   std::mutex published_mutex;
@@ -202,11 +219,13 @@ class Service {
       if (!plan) throw InputError(options_.db + ": mission " + row.id + " has no plan");
       auto slot = std::make_shared<Slot>(LiveMission(json::parse(plan->snapshot), o));
       LiveMission& m = slot->mission;
-      const io::LocalProjection* map = slot->projection ? &*slot->projection : nullptr;
+      const io::LocalProjection* map = slot->map();
+      // The snapshot is the mission as the plan was adopted: its plan in force is the plan.
+      slot->published = std::make_shared<const Published>(
+          Published{plan->version, plan->document, view_of(m, map, plan->version, plan->made_utc)});
       for (const EventRow& e : store_.events(row.id, plan->adopted_seq))
         m = m.applied(event_in_plane(json::parse(e.body), map));
       slot->needs_plan = slot->mission.seq() > plan->planned_seq || plan->version == 1;
-      slot->published = std::make_shared<const Published>(Published{plan->version, plan->document});
       slots_[row.id] = slot;
     }
   }
@@ -223,8 +242,9 @@ class Service {
   }
 
   // The document of a plan adopted by `m` (a copy the caller keeps only once it is stored).
-  static Published document(LiveMission& m, const Routes& routes, bool budget_cut,
-                            std::int64_t version, std::int64_t planned_seq, PlanRow& row) {
+  static Published document(LiveMission& m, const io::LocalProjection* map, const Routes& routes,
+                            bool budget_cut, std::int64_t version, std::int64_t planned_seq,
+                            PlanRow& row) {
     json doc = m.adopt(routes, budget_cut);
     row = {version, utc_now(), planned_seq, m.seq(), m.snapshot().dump(), ""};
     doc["version"] = version;
@@ -232,7 +252,7 @@ class Service {
     doc["planned_seq"] = planned_seq;
     doc["adopted_seq"] = m.seq();
     row.document = doc.dump();
-    return {version, row.document};
+    return {version, row.document, view_of(m, map, version, row.made_utc)};
   }
 
   void create_mission(const httplib::Request& req, httplib::Response& res) {
@@ -247,13 +267,13 @@ class Service {
     } else {
       spec = io::parse_scenario(doc, "scenario");
     }
-    LiveMission m(std::move(spec), o);
+    auto slot = std::make_shared<Slot>(LiveMission(std::move(spec), o));
+    LiveMission& m = slot->mission;
     const mission::ReplanResult first = plan_mission(m.planning_input(), o, 1, &stopping_);
     PlanRow row;
-    const Published p = document(m, first.routes, first.budget_cut, 1, 0, row);
+    const Published p = document(m, slot->map(), first.routes, first.budget_cut, 1, 0, row);
     const std::string id = store_.add_mission(utc_now(), options_to_json(o).dump(),
                                               io::scenario_to_json(m.scenario()).dump(), row);
-    auto slot = std::make_shared<Slot>(std::move(m));
     slot->needs_plan = true;
     slot->published = std::make_shared<const Published>(p);
     {
@@ -272,8 +292,7 @@ class Service {
     std::int64_t seq = 0;
     {
       const std::lock_guard lock(slot->mutex);
-      LiveMission next = slot->mission.applied(
-          event_in_plane(event, slot->projection ? &*slot->projection : nullptr));
+      LiveMission next = slot->mission.applied(event_in_plane(event, slot->map()));
       seq = next.seq();
       store_.add_event(id, {seq, utc_now(), event.dump()});  // on disk before it is acknowledged
       slot->mission = std::move(next);
@@ -376,6 +395,9 @@ class Service {
     });
     with_mission(server, "state",
                  [this](auto& slot, auto&, auto&, auto& res) { get_state(slot, res); });
+    with_mission(server, "view", [](auto& slot, auto&, auto&, auto& res) {
+      res.set_content(slot->plan()->view + "\n", "application/json");
+    });
     with_mission(server, "qgc",
                  [](auto& slot, auto&, auto& req, auto& res) { get_qgc(slot, req, res); });
     with_mission(server, "stream",
@@ -437,7 +459,7 @@ class Service {
         const std::lock_guard lock(slot->mutex);
         LiveMission next = slot->mission;
         PlanRow row;
-        Published p = document(next, r.routes, r.budget_cut, version, input.seq, row);
+        Published p = document(next, slot->map(), r.routes, r.budget_cut, version, input.seq, row);
         store_.add_plan(id, row);
         slot->mission = std::move(next);
         slot->publish(std::make_shared<const Published>(std::move(p)));
@@ -476,10 +498,29 @@ class Service {
   std::condition_variable planner_cv_;
 };
 
+// The live map: the viewer's page with no mission drawn yet and the live script, which loads the
+// mission named in the address's fragment. Without Leaflet the page says what to install.
+std::string live_page() {
+  plot::LeafletAssets leaflet;
+  try {
+    leaflet = plot::read_leaflet(plot::leaflet_dir());
+  } catch (const InputError& e) {
+    return "<!doctype html><html><head><meta charset=\"utf-8\"><title>garst serve</title></head>"
+           "<body><p>The live map needs Leaflet: " +
+           xml_escape(e.what()) + "</p></body></html>\n";
+  }
+  ScenarioSpec nothing;  // one UAV and no fire: an empty map until the mission's view arrives
+  nothing.uavs.push_back({0, 0, {}, {}});
+  const Scenario empty(nothing);
+  json data = plot::plan_view_data(empty, evaluate(empty, Routes(1)), {});
+  std::string page = plot::viewer_html(data, leaflet);
+  const std::string script = "<script>" + std::string(plot::resources::kLiveJs) + "</script>\n";
+  page.insert(page.rfind("</body>"), script);
+  return page;
+}
+
 const std::string& Service::viewer_page() {
-  static const std::string page =
-      "<!doctype html><html><head><meta charset=\"utf-8\"><title>garst serve</title></head>"
-      "<body><h1>garst serve</h1><p>See docs/service.md.</p></body></html>\n";
+  static const std::string page = live_page();
   return page;
 }
 

@@ -43,7 +43,8 @@ def run(*args):
 # ---- a minimal W3C WebDriver client --------------------------------------------------------
 
 class Browser:
-    def __init__(self, driver):
+    def __init__(self, driver, loopback=False):
+        """loopback: pages on 127.0.0.1 are reached (garst serve's live map); else none is."""
         self.port = free_port()
         self.driver = subprocess.Popen([driver, "--port=%d" % self.port],
                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -57,8 +58,10 @@ class Browser:
         options = {"args": ["--headless=new", "--no-sandbox", "--disable-gpu",
                             "--disable-dev-shm-usage", "--window-size=1400,900",
                             # The network off: no name resolves, every proxy request fails.
-                            "--host-resolver-rules=MAP * ~NOTFOUND",
-                            "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=<-loopback>",
+                            "--host-resolver-rules=MAP * ~NOTFOUND" +
+                            (", EXCLUDE 127.0.0.1" if loopback else ""),
+                            "--proxy-server=127.0.0.1:9",
+                            "--proxy-bypass-list=" + ("127.0.0.1" if loopback else "<-loopback>"),
                             "--user-data-dir=" + os.environ["VIEWER_PROFILE"]]}
         chromium = shutil.which("chromium")
         if chromium:
