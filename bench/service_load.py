@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Load on `garst serve` over loopback (docs/service.md#load): a mission of FIRES fires and UAVS
 UAVs, RATE events/s for SECONDS s (UAV position reports, and a satellite pass of one new fire in
-every 20 events), while a reader reads the plan every 50 ms. Reports the p50/p99 latency of
+every PASS_EVERY events: 200 by default, one a second at 200/s, so the mission stays about
+FIRES fires), while a reader reads the plan every 50 ms. Reports the p50/p99 latency of
 posting an event and of reading the plan, and the re-plan lag: from an event's acknowledgement
 to the first plan served that was planned from it (planned_seq >= its seq).
 
@@ -53,6 +54,7 @@ def main():
     ap.add_argument("--rate", type=float, default=200)
     ap.add_argument("--seconds", type=float, default=60)
     ap.add_argument("--replan-time-limit", type=float, default=2)
+    ap.add_argument("--pass-every", type=int, default=200)
     args = ap.parse_args()
 
     work = tempfile.mkdtemp(prefix="garst-load-")
@@ -104,7 +106,7 @@ def main():
         if now > deadline:
             break
         t_s = round(time.time() - start, 3)
-        if k % 20 == 19:
+        if k % args.pass_every == args.pass_every - 1:
             event = {"type": "fires_reported", "t_s": t_s,
                      "fires": [{"id": f"pass-{k}", "x": (37 * k) % width, "y": (91 * k) % width,
                                 "radius": 3}]}

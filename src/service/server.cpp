@@ -22,6 +22,7 @@
 #include "garst/io/qgc.hpp"
 #include "garst/io/scenario_io.hpp"
 #include "garst/io/timeline.hpp"
+#include "garst/plot/basemap.hpp"
 #include "garst/plot/html.hpp"
 #include "garst/service/live_mission.hpp"
 #include "garst/service/store.hpp"
@@ -397,6 +398,14 @@ class Service {
                  [this](auto& slot, auto&, auto&, auto& res) { get_state(slot, res); });
     with_mission(server, "view", [](auto& slot, auto&, auto&, auto& res) {
       res.set_content(slot->plan()->view + "\n", "application/json");
+    });
+    with_mission(server, "basemap", [](auto& slot, auto&, auto&, auto& res) {
+      // The offline basemap around the mission (plot/basemap.hpp), null for one without a map.
+      json basemap = nullptr;
+      if (slot->projection)
+        basemap = plot::read_basemap(plot::basemap_dir(),
+                                     plot::viewer_box(json::parse(slot->plan()->view).at("data")));
+      reply(res, 200, basemap);
     });
     with_mission(server, "qgc",
                  [](auto& slot, auto&, auto& req, auto& res) { get_qgc(slot, req, res); });

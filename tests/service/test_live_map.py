@@ -10,6 +10,7 @@ import importlib.util
 import json
 import os
 import shutil
+import subprocess
 import sys
 import time
 
@@ -81,6 +82,29 @@ def main():
         served = {f for route in plan["route_fire_ids"] for f in route}
         drawn = set(browser.js("return window.garstViewer.data.fires.map(f => f.id);"))
         assert served <= drawn, f"fires the plan serves are not drawn: {served - drawn}"
+
+        # A NorCal mission from a GeoJSON scenario: on its offline basemap, with its towns.
+        geo = os.path.join(work, "norcal.geojson")
+        subprocess.run([garst, "import-firms",
+                        os.path.join(source, "data", "firms", "modis_usa_2020-09-30.csv"),
+                        "--bbox=-123,38,-122,39", "--uav=-122.435,38.578", "--static", "-o", geo],
+                       check=True, capture_output=True)
+        status, answer = service.json("POST", "/missions?replan_time_limit_s=0.3", open(geo).read())
+        assert status == 201, answer
+        _, basemap = service.json("GET", f"/missions/{answer['id']}/basemap")
+        browser.open(f"{service.url}/#mission={answer['id']}&token={service.token}")
+        wait_for(browser, "const s = document.getElementById('live-status');"
+                          "return s && Number(s.dataset.version) >= 1;", "the NorCal plan")
+        if basemap and basemap.get("status") == "ok":
+            want = {t[2] for t in basemap["towns"]}
+            assert "Santa Rosa" in want, "the NorCal basemap lacks Santa Rosa"
+            drawn = wait_for(browser, "const b = window.garstViewer.basemap;"
+                                      "return b && b.towns && b.towns.map(t => t[2]);",
+                             "the towns of the NorCal basemap")
+            assert set(drawn) == want, f"the page drew towns {sorted(drawn)[:5]}..., not {sorted(want)[:5]}..."
+        else:
+            assert os.environ.get("CI") != "true", f"no basemap data in CI: {basemap}"
+            print("note: no basemap data installed; the towns check is skipped", file=sys.stderr)
 
         # A wrong token: the page says so instead of drawing.
         browser.open(f"{service.url}/#mission={mission}&token=wrong")

@@ -4,8 +4,9 @@
 // the model's rules live in garst, not here.
 (function () {
   'use strict';
-  // The offline basemap garst cut for this page (plot/basemap.hpp), null for a metric scenario.
-  const basemap = JSON.parse(document.getElementById('garst-basemap').textContent || 'null');
+  // The offline basemap garst cut for this page (plot/basemap.hpp), null for a metric scenario;
+  // load() may bring another (garst serve's live map, which learns its mission after loading).
+  let basemap = JSON.parse(document.getElementById('garst-basemap').textContent || 'null');
   let teardown = null;  // ends the view running now: its map, its listeners, its playback
 
   // Draws everything from `data` (garst-viewer/1); `view` ({center, zoom}) keeps a map's view.
@@ -532,9 +533,11 @@
 
   // The live-update hook (docs/plots.md#live-updates): redraw everything from a new data object
   // of the shape the page embeds (garst-viewer/1), keeping the map's centre and zoom (and the
-  // time shown) when the new data is on the same kind of map, and the basemap garst inlined.
-  function load(next) {
+  // time shown) when the new data is on the same kind of map, and the basemap garst inlined
+  // unless `nextBasemap` (read_basemap's JSON, or null) is given.
+  function load(next, nextBasemap) {
     if (!next || next.format !== 'garst-viewer/1') throw new Error('garstViewer.load: not garst-viewer/1 data');
+    if (nextBasemap !== undefined) basemap = nextBasemap;
     const old = window.garstViewer, sameMap = old.data.crs === next.crs;
     const view = sameMap ? { center: old.map.getCenter(), zoom: old.map.getZoom(), time: old.time() } : null;
     teardown();

@@ -18,7 +18,7 @@
   }
   const headers = { Authorization: 'Bearer ' + token };
   const base = '/missions/' + encodeURIComponent(mission);
-  let shown = 0;
+  let shown = 0, basemap;  // basemap: fetched once, with the first view (undefined until then)
 
   async function show() {
     const r = await fetch(base + '/view', { headers });
@@ -27,8 +27,12 @@
       return false;
     }
     const view = await r.json();
+    if (basemap === undefined) {
+      const b = await fetch(base + '/basemap', { headers });
+      basemap = b.ok ? await b.json() : null;
+    }
     if (view.version > shown) {
-      window.garstViewer.load(view.data);
+      window.garstViewer.load(view.data, basemap);
       shown = view.version;
     }
     status.dataset.version = String(shown);
