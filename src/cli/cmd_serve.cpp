@@ -31,6 +31,9 @@ void add_serve(CLI::App& app) {
                   "Requests served at once (each open stream holds one)")
       ->capture_default_str()
       ->check(CLI::Range(2, 256));
+  cmd->add_option("--tiles", args->options.tiles_url,
+                  "Live map of GeoJSON missions: a tile server URL with {z}/{x}/{y} (fetched when "
+                  "the page is viewed; local servers too), as plot --tiles");
   cmd->add_flag("-q,--quiet", args->quiet, "No log lines");
   cmd->callback([args] {
     if (!args->quiet)

@@ -71,10 +71,11 @@ struct Published {
 // The viewer's data (plot/html.hpp, garst-viewer/1) of the plan `m` has in force: the live map
 // draws what the evaluator scheduled, as every other picture does.
 std::string view_of(const LiveMission& m, const io::LocalProjection* map, std::int64_t version,
-                    const std::string& made_utc) {
+                    const std::string& made_utc, const std::string& tiles_url) {
   const mission::ReplanResult r = m.plan_in_force();
   plot::ViewerOptions o;
   o.projection = map;
+  if (map) o.tiles_url = tiles_url;
   json data = plot::plan_view_data(r.problem.scenario, r.evaluation, o);
   return json{{"version", version}, {"made_utc", made_utc}, {"t_s", m.state().t_s}, {"data", data}}
       .dump();
@@ -223,7 +224,8 @@ class Service {
       const io::LocalProjection* map = slot->map();
       // The snapshot is the mission as the plan was adopted: its plan in force is the plan.
       slot->published = std::make_shared<const Published>(
-          Published{plan->version, plan->document, view_of(m, map, plan->version, plan->made_utc)});
+          Published{plan->version, plan->document,
+                    view_of(m, map, plan->version, plan->made_utc, options_.tiles_url)});
       for (const EventRow& e : store_.events(row.id, plan->adopted_seq))
         m = m.applied(event_in_plane(json::parse(e.body), map));
       slot->needs_plan = slot->mission.seq() > plan->planned_seq || plan->version == 1;
@@ -243,9 +245,9 @@ class Service {
   }
 
   // The document of a plan adopted by `m` (a copy the caller keeps only once it is stored).
-  static Published document(LiveMission& m, const io::LocalProjection* map, const Routes& routes,
-                            bool budget_cut, std::int64_t version, std::int64_t planned_seq,
-                            PlanRow& row) {
+  Published document(LiveMission& m, const io::LocalProjection* map, const Routes& routes,
+                     bool budget_cut, std::int64_t version, std::int64_t planned_seq,
+                     PlanRow& row) const {
     json doc = m.adopt(routes, budget_cut);
     row = {version, utc_now(), planned_seq, m.seq(), m.snapshot().dump(), ""};
     doc["version"] = version;
@@ -253,7 +255,7 @@ class Service {
     doc["planned_seq"] = planned_seq;
     doc["adopted_seq"] = m.seq();
     row.document = doc.dump();
-    return {version, row.document, view_of(m, map, version, row.made_utc)};
+    return {version, row.document, view_of(m, map, version, row.made_utc, options_.tiles_url)};
   }
 
   void create_mission(const httplib::Request& req, httplib::Response& res) {

@@ -47,7 +47,8 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     os.environ["VIEWER_PROFILE"] = os.path.join(work, "profile")
-    service = service_test.Service(os.path.join(work, "live.db"))
+    tiles = "http://127.0.0.1:9/{z}/{x}/{y}.png"  # a local tile server that is not there
+    service = service_test.Service(os.path.join(work, "live.db"), extra=["--tiles", tiles])
     browser = viewer_test.Browser(shutil.which("chromedriver"), loopback=True)
     try:
         status, page = service.request("GET", "/", token=None)
@@ -92,6 +93,10 @@ def main():
         status, answer = service.json("POST", "/missions?replan_time_limit_s=0.3", open(geo).read())
         assert status == 201, answer
         _, basemap = service.json("GET", f"/missions/{answer['id']}/basemap")
+        _, view = service.json("GET", f"/missions/{answer['id']}/view")
+        assert view["data"]["tiles_url"] == tiles, f"the map mission's view has tiles {view['data'].get('tiles_url')}"
+        _, metric = service.json("GET", f"/missions/{mission}/view")
+        assert metric["data"]["tiles_url"] is None, "a mission without a map got tiles"
         browser.open(f"{service.url}/#mission={answer['id']}&token={service.token}")
         wait_for(browser, "const s = document.getElementById('live-status');"
                           "return s && Number(s.dataset.version) >= 1;", "the NorCal plan")
@@ -106,6 +111,11 @@ def main():
             assert os.environ.get("CI") != "true", f"no basemap data in CI: {basemap}"
             print("note: no basemap data installed; the towns check is skipped", file=sys.stderr)
 
+        # --tiles: the map mission's page asks the tile server for tiles (there is none: refused).
+        wait_for(browser, "return performance.getEntriesByType('resource')"
+                          ".some(e => e.name.startsWith('http://127.0.0.1:9/'));",
+                 "a tile request to the --tiles server")
+
         # A wrong token: the page says so instead of drawing.
         browser.open(f"{service.url}/#mission={mission}&token=wrong")
         text = wait_for(browser, "const s = document.getElementById('live-status');"
@@ -113,7 +123,7 @@ def main():
                         "the page to report the refused token")
         assert "401" in text
         severe = [e for e in browser.logs() if e.get("level") == "SEVERE"
-                  and "401" not in e.get("message", "")]
+                  and "401" not in e.get("message", "") and "127.0.0.1:9/" not in e.get("message", "")]
         assert not severe, f"browser errors: {severe}"
     finally:
         browser.quit()

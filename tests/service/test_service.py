@@ -34,9 +34,9 @@ def check(condition, what):
 class Service:
     """One `garst serve` process on a free port of 127.0.0.1."""
 
-    def __init__(self, db, port=0):
+    def __init__(self, db, port=0, extra=()):
         self.log = open(db + ".log", "a")
-        self.proc = subprocess.Popen([GARST, "serve", "--db", db, "--port", str(port)],
+        self.proc = subprocess.Popen([GARST, "serve", "--db", db, "--port", str(port), *extra],
                                      stderr=subprocess.PIPE, text=True)
         line = self.proc.stderr.readline()  # "serve: listening on http://127.0.0.1:PORT (...)"
         m = re.search(r"http://127\.0\.0\.1:(\d+)", line)
@@ -189,7 +189,7 @@ def run_access(service, folder):
     check(len(events["events"]) == 2, f"refused events were logged: {events}")
 
 
-def run_kills(folder, kills=8, seconds_between=(0.3, 0.9)):
+def run_kills(folder, kills=15, seconds_between=(0.2, 0.7)):
     """SIGKILL during a stream of events; count what is lost (must be 0)."""
     db = os.path.join(folder, "kill.db")
     service = Service(db)
@@ -235,10 +235,11 @@ def run_kills(folder, kills=8, seconds_between=(0.3, 0.9)):
         with lock:
             state["service"] = Service(db)
         s = state["service"]
+        with lock:  # what was acknowledged before the log is read (the client goes on posting)
+            acknowledged = dict(acked)
         _, log = s.json("GET", f"/missions/{mission}/events")
         logged = {e["seq"]: e["event"] for e in log["events"]}
-        with lock:
-            lost += sum(1 for seq, e in acked.items() if logged.get(seq) != e)
+        lost += sum(1 for seq, e in acknowledged.items() if logged.get(seq) != e)
         seqs = sorted(logged)
         check(seqs == list(range(1, len(seqs) + 1)), "the event log has gaps after a restart")
         if before:

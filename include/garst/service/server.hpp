@@ -19,8 +19,11 @@ struct ServeOptions {
   // The bearer token's file: read when it exists, else created (mode 0600) with a new token.
   // "" = "<db>.token".
   std::string token_file;
-  std::size_t max_body_bytes = 32u << 20;       // a request body past it gets 413
-  int threads = 8;                              // requests served at once (streams hold one each)
+  std::size_t max_body_bytes = 32u << 20;  // a request body past it gets 413
+  int threads = 8;                         // requests served at once (streams hold one each)
+  // A tile server for the live map of GeoJSON missions ({z}/{x}/{y} URL, plot --tiles); "" = the
+  // offline basemap only.
+  std::string tiles_url;
   std::function<void(const std::string&)> log;  // one line per start, plan and stop
 };
 
