@@ -10,6 +10,7 @@
 #include <mutex>
 #include <random>
 #include <sstream>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <thread>
 #include <unistd.h>
@@ -158,6 +159,12 @@ class Service {
     };
     server.set_payload_max_length(options_.max_body_bytes);
     server.set_tcp_nodelay(true);  // an answer is sent at once, not held for the client's ACK
+    // SO_REUSEADDR only: cpp-httplib's default adds SO_REUSEPORT, with which a second service
+    // binds the same port and the two share its requests. A port in use is an error instead.
+    server.set_socket_options([](socket_t sock) {
+      int yes = 1;
+      ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       if (req.path != "/" && !authorized(req)) {
         res.set_header("WWW-Authenticate", "Bearer");
@@ -187,7 +194,8 @@ class Service {
         std::to_string(slots_.size()) + " mission(s) in " + options_.db + ")");
     std::thread planner([this] { plan_forever(); });
     std::thread watcher([this, &server] {
-      while (!stop_) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      // Until a signal, or until the server has stopped by itself (then stopping_ is set).
+      while (!stop_ && !stopping_) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       stopping_ = true;
       planner_cv_.notify_all();
       for (const auto& [id, slot] : snapshot_slots()) slot->published_cv.notify_all();

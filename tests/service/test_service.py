@@ -165,6 +165,10 @@ def run_access(service, folder):
                                      content_type="application/x-www-form-urlencoded")
     check(status == 415 and "Content-Type: application/json" in answer,
           f"a form-encoded body answered {status} {answer}")
+    second = subprocess.run([GARST, "serve", "--db", os.path.join(folder, "second.db"), "--port",
+                             str(service.port)], capture_output=True, text=True, timeout=30)
+    check(second.returncode == 2 and "cannot listen on 127.0.0.1:" in second.stderr,
+          f"a second service on the same port exited {second.returncode}: {second.stderr}")
     status, _ = service.request("GET", "/missions/m99/plan")
     check(status == 404, f"an unknown mission answered {status}")
 
