@@ -248,26 +248,31 @@ void LiveMission::insert_into_plan(Route fires) {
   run_.set_plan(std::move(in_mission), std::move(p));
 }
 
+// `problem_routes` (the problem's indices) on `problem`, as the evaluator schedules them.
+mission::ReplanResult LiveMission::scheduled(mission::ReplanProblem problem,
+                                             const Routes& problem_routes) const {
+  Evaluation evaluation =
+      evaluate(problem.scenario, problem_routes, mission::mission_evaluation(options_.kappa));
+  Routes in_mission = problem.to_mission(problem_routes, static_cast<int>(scenario_.uavs.size()));
+  return {std::move(in_mission), std::move(evaluation), std::move(problem), false, 0};
+}
+
 mission::ReplanResult LiveMission::plan_in_force() const {
   mission::ReplanProblem problem =
       mission::make_replan_problem(scenario_, run_.state(), world_.get());
-  Routes mine = problem.from_mission(run_.plan());
-  Evaluation evaluation =
-      evaluate(problem.scenario, mine, mission::mission_evaluation(options_.kappa));
-  Routes in_mission = problem.to_mission(mine, static_cast<int>(scenario_.uavs.size()));
-  return {std::move(in_mission), std::move(evaluation), std::move(problem), false, 0};
+  const Routes mine = problem.from_mission(run_.plan());
+  return scheduled(std::move(problem), mine);
 }
 
 json LiveMission::adopt(const Routes& routes, bool budget_cut) {
   mission::ReplanProblem problem =
       mission::make_replan_problem(scenario_, run_.state(), world_.get());
   const Routes mine = mission::warm_start(problem, routes, mission::ReplanPolicy::insert);
-  Routes in_mission = problem.to_mission(mine, static_cast<int>(scenario_.uavs.size()));
-  run_.set_plan(std::move(in_mission), std::move(problem));
-  mission::ReplanResult r = plan_in_force();
+  mission::ReplanResult r = scheduled(std::move(problem), mine);
   r.budget_cut = budget_cut;
   json doc = io::replan_to_json(scenario_, r, options_.solver, options_.seed);
   doc["t_s"] = run_.state().t_s;
+  run_.set_plan(std::move(r.routes), std::move(r.problem));  // the problem built once, kept
   return doc;
 }
 

@@ -334,17 +334,11 @@ class Service {
                          "the mission has no map (it was made from a JSON scenario): "
                          "post a GeoJSON scenario to export to flight stacks");
     io::QgcOptions q;
-    if (req.has_param("altitude_m")) {
-      json a = json::object();
-      try {
-        a["altitude_m"] = json::parse(req.get_param_value("altitude_m"));
-      } catch (const json::exception&) {
-        a["altitude_m"] = req.get_param_value("altitude_m");
-      }
+    const json query = query_options(req);
+    if (query.contains("altitude_m"))
       q.altitude_m =
-          *io::Fields(a, "options", "")
+          *io::Fields(query, "options", "")
                .optional_in_range("altitude_m", io::kMinQgcAltitude, io::kMaxQgcAltitude, "m");
-    }
     const std::lock_guard lock(slot->mutex);
     const LiveMission& m = slot->mission;
     const auto timelines = io::replan_timelines(m.world(), m.plan_in_force());

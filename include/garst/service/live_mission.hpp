@@ -89,6 +89,8 @@ class LiveMission {
   int uav_index(const nlohmann::json& event) const;
   int fire_index(const nlohmann::json& event) const;
   void insert_into_plan(Route fires);
+  mission::ReplanResult scheduled(mission::ReplanProblem problem,
+                                  const Routes& problem_routes) const;
 
   ScenarioSpec scenario_;
   MissionOptions options_;
