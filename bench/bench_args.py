@@ -8,14 +8,19 @@ import tempfile
 SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 
 
-def side_by_side(prefix):
-    """(args, work folder, thread pool of args.jobs) from --garst, --runs, --jobs, --work."""
+def side_by_side(prefix, sections=()):
+    """(args, work folder, thread pool of args.jobs) from --garst, --runs, --jobs, --work, and,
+    when the bench has `sections`, --only SECTION (repeatable; default: every section)."""
     parser = argparse.ArgumentParser()
+    if sections:
+        parser.add_argument("--only", action="append", choices=sections)
     parser.add_argument("--garst", default=os.path.join(SOURCE, "build", "garst"))
     parser.add_argument("--runs", type=int, default=100)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--work", default=None)
     args = parser.parse_args()
+    if sections and not args.only:
+        args.only = list(sections)
     work = args.work or tempfile.mkdtemp(prefix=prefix)
     os.makedirs(work, exist_ok=True)
     return args, work, concurrent.futures.ThreadPoolExecutor(args.jobs)

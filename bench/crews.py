@@ -4,13 +4,17 @@ in one run, on the two sets of issue 21.
 
   1. The NorCal day (data/firms-norcal-2020-09-30.geojson, 164 fires, 3 bases) as a static plan,
      with 1, 2 and 4 UAVs per base (3, 6 and 12 UAVs): fires put out.
-  2. The paper's protocol (`garst generate`, m = 5) at n/m = 6, 8 and 10: success rate (every
+  2. The same day as a mission (`garst import-firms` of data/firms/modis_usa_2020-09-30.csv,
+     each fire reported at its first detection; `garst simulate --replan reoptimise
+     --no-clairvoyant`), with 3, 6 and 12 UAVs: fires put out.
+  3. The paper's protocol (`garst generate`, m = 5) at n/m = 6, 8 and 10: success rate (every
      fire put out), mean fires unserved and mean total quench time over the instances.
 
 Every solve is `garst solve --solver memetic --seed 1 --threads 1` with the default budget, with
 `--option crews=true` or not; the instances are `garst generate --seed k`, k = 1..runs.
 
 usage: bench/crews.py [--garst build/garst] [--runs 100] [--jobs 2] [--work DIR]
+                     [--only static|mission|paper ...]
 """
 import json
 import os
@@ -35,6 +39,38 @@ def solve(garst, scenario, crews, out):
     return doc["metrics"], doc["runtime_s"], crewed
 
 
+BASES = ["-122.435,38.578", "-122.579,38.579", "-122.470,38.505"]
+
+
+def norcal_day(garst, uavs_per_base, work):
+    """The FIRMS file imported as docs/dynamic.md does, with `uavs_per_base` UAVs at each base."""
+    scenario = os.path.join(work, f"norcal-day-{uavs_per_base}.geojson")
+    uavs = [f"--uav={b}" for b in BASES for _ in range(uavs_per_base)]
+    subprocess.run([garst, "import-firms",
+                    os.path.join(SOURCE, "data", "firms", "modis_usa_2020-09-30.csv"),
+                    "--bbox=-123,38,-122,39", *uavs, "-o", scenario], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return scenario
+
+
+def mission(garst, scenario, crews):
+    """Fires put out by the day replayed as a mission, and how many a crew put out."""
+    out = f"{scenario}.{'on' if crews else 'off'}.mission.json"
+    cmd = [garst, "simulate", scenario, "--solver", "memetic", "--seed", "1", "--threads", "1",
+           "--replan", "reoptimise", "--no-clairvoyant", "-o", out]
+    if crews:
+        cmd += ["--option", "crews=true"]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(out) as f:
+        doc = json.load(f)
+    by_fire = {}
+    for t in doc["tasks"]:
+        if t["completed"]:
+            by_fire.setdefault(t["fire"], set()).add(t["uav"])
+    crewed = sum(1 for uavs in by_fire.values() if len(uavs) > 1)
+    return len(doc["fire_status"]) - doc["metrics"]["infeasible"], crewed
+
+
 def norcal_with(uavs_per_base, path):
     with open(NORCAL) as f:
         doc = json.load(f)
@@ -54,8 +90,16 @@ def norcal_with(uavs_per_base, path):
 
 
 def main():
-    args, work, pool = bench_args.side_by_side("garst-crews-")
+    args, work, pool = bench_args.side_by_side("garst-crews-", ("static", "mission", "paper"))
+    if "static" in args.only:
+        static_norcal(args, work, pool)
+    if "mission" in args.only:
+        mission_norcal(args, work, pool)
+    if "paper" in args.only:
+        paper_protocol(args, work, pool)
 
+
+def static_norcal(args, work, pool):
     print("NorCal day, static plan (164 fires, 3 bases)\n")
     print("| UAVs | fires put out, crews off | crews on | fires with a crew | runtime off / on, s |")
     print("|---|---|---|---|---|")
@@ -67,6 +111,21 @@ def main():
         print(f"| {3 * per_base} | {164 - m_off['infeasible']} | {164 - m_on['infeasible']} | "
               f"{crewed} | {t_off:.1f} / {t_on:.1f} |", flush=True)
 
+
+def mission_norcal(args, work, pool):
+    print("\nNorCal day as a mission (fires reported at their first detection, re-planned at each "
+          "overpass)\n")
+    print("| UAVs | fires put out, crews off | crews on | fires put out by a crew |")
+    print("|---|---|---|---|")
+    for per_base in (1, 2, 4):
+        scenario = norcal_day(args.garst, per_base, work)
+        off = pool.submit(mission, args.garst, scenario, False)
+        on = pool.submit(mission, args.garst, scenario, True)
+        (out_off, _), (out_on, crewed) = off.result(), on.result()
+        print(f"| {3 * per_base} | {out_off} | {out_on} | {crewed} |", flush=True)
+
+
+def paper_protocol(args, work, pool):
     print(f"\nPaper protocol, m = 5, {args.runs} instances per row (garst generate --seed k)\n")
     print("| n/m | success off | success on | unserved off | unserved on | quench off, min | "
           "quench on, min | fires with a crew |")

@@ -192,6 +192,10 @@ void bind_state(py::module_& m) {
            py::arg("doc"), "From a dict in the state file's format, checked like the file")
       .def_property_readonly("t_s", [](const State& s) { return s.file.state.t_s; })
       .def_property_readonly(
+          "crews", [](const State& s) { return s.file.state.crews; },
+          "Whether the mission plans crews: its quenches under way are shared and re-planned "
+          "(docs/dynamic.md#crews)")
+      .def_property_readonly(
           "scenario", [](const State& s) { return Scenario(s.file.scenario); },
           "What the planner knows: the mission without the losses to come")
       .def_property_readonly(

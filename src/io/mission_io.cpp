@@ -117,12 +117,14 @@ UavState parse_uav_state(const json& j, const std::string& file, std::size_t k, 
   return u;
 }
 
-FireState parse_fire_state(const json& j, const std::string& file, std::size_t k) {
+// `crews`: the state of a mission with crews, whose quenching fires keep their area too.
+FireState parse_fire_state(const json& j, const std::string& file, std::size_t k, bool crews) {
   const Fields f(j, file, "fires[" + std::to_string(k) + "]");
   f.allow_only({"status", "area_m2"});
   FireState s;
   s.status = one_of(f, "status", statuses());
-  if (s.status == FireStatus::burning) s.area_m2 = f.positive("area_m2");
+  if (s.status == FireStatus::burning || (crews && s.status == FireStatus::quenching))
+    s.area_m2 = f.positive("area_m2");
   return s;
 }
 
@@ -162,17 +164,18 @@ json mission_to_json(const MissionRecord& r) {
 
 StateFile parse_state(const json& doc, const std::string& file) {
   const Fields top(doc, file, "");
-  top.allow_only({"scenario", "t_s", "uavs", "fires"});
+  top.allow_only({"scenario", "t_s", "uavs", "fires", "crews"});
   StateFile out{parse_inline_scenario(top.object("scenario"), file), {}};
   if (!top.has("t_s")) top.fail("t_s", "is missing");
   out.state.t_s = top.time_or_zero("t_s");
+  out.state.crews = top.has("crews") && top.boolean("crews");
   const std::size_t m = out.scenario.uavs.size(), n = out.scenario.fires.size();
   const json& uavs = top.array("uavs", m);
   for (std::size_t k = 0; k < uavs.size(); ++k)
     out.state.uavs.push_back(parse_uav_state(uavs[k], file, k, n));
   const json& fires = top.array("fires", n);
   for (std::size_t k = 0; k < fires.size(); ++k)
-    out.state.fires.push_back(parse_fire_state(fires[k], file, k));
+    out.state.fires.push_back(parse_fire_state(fires[k], file, k, out.state.crews));
   if (const auto why = state_problem(out.scenario, out.state)) throw InputError(file + ": " + *why);
   return out;
 }
@@ -195,13 +198,16 @@ json state_to_json(const ScenarioSpec& scenario, const MissionState& state) {
   }
   for (const FireState& f : state.fires) {
     json j = {{"status", status_name(f.status)}};
-    if (f.status == FireStatus::burning) j["area_m2"] = f.area_m2;
+    if (f.status == FireStatus::burning || (state.crews && f.status == FireStatus::quenching))
+      j["area_m2"] = f.area_m2;
     fires.push_back(j);
   }
-  return {{"scenario", scenario_to_json(scenario)},
-          {"t_s", state.t_s},
-          {"uavs", uavs},
-          {"fires", fires}};
+  json doc = {{"scenario", scenario_to_json(scenario)},
+              {"t_s", state.t_s},
+              {"uavs", uavs},
+              {"fires", fires}};
+  if (state.crews) doc["crews"] = true;  // absent: the state of a mission without crews
+  return doc;
 }
 
 std::optional<StateFile> snapshot_state(const Scenario& mission, const MissionResult& result) {

@@ -1,5 +1,6 @@
 #include "garst/mission/execution.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -15,7 +16,8 @@ Point lerp(const Point& a, const Point& b, double f) {
 
 EvaluationOptions mission_evaluation(double kappa) { return {InfeasiblePolicy::skip, kappa}; }
 
-Execution::Execution(const ScenarioSpec& mission) {
+Execution::Execution(const ScenarioSpec& mission, bool crews) {
+  state_.crews = crews;
   const std::size_t m = mission.uavs.size();
   state_.uavs.resize(m);
   for (std::size_t i = 0; i < m; ++i)
@@ -64,14 +66,23 @@ void Execution::uav_lost(const Scenario& world, int uav) {
   UavState& u = state_.uavs[uav];
   const double t = state_.t_s;
   if (u.activity == UavActivity::quenching && open_task_[uav] >= 0) {
-    // The fire grows back from what the quench has left (docs/model.md#area-under-mitigation).
     ExecutedTask& task = tasks_[open_task_[uav]];
     task.quench_s = t - task.start_s;
     task.end_s = t;
     task.completed = false;
-    const double area = world.fire_model(task.fire).area_under_mitigation(
-        task.start_area_m2, world.quench_rate(uav), task.quench_s);
-    state_.fires[task.fire] = {FireStatus::burning, area};
+    if (state_.crews) {
+      // The fire's area now is in the state already; the crew left goes on without this UAV,
+      // and with nobody left the fire burns.
+      const auto others = std::count_if(state_.uavs.begin(), state_.uavs.end(), [&](auto& o) {
+        return &o != &u && o.activity == UavActivity::quenching && o.fire == task.fire;
+      });
+      if (others == 0) state_.fires[task.fire].status = FireStatus::burning;
+    } else {
+      // The fire grows back from what the quench has left (docs/model.md#area-under-mitigation).
+      const double area = world.fire_model(task.fire).area_under_mitigation(
+          task.start_area_m2, world.quench_rate(uav), task.quench_s);
+      state_.fires[task.fire] = {FireStatus::burning, area};
+    }
   } else if (open_flight_[uav]) {
     close_flight(uav, {u.x, u.y}, t, false, true);
   }
@@ -139,7 +150,10 @@ void Execution::execute_until(const Scenario& world, const ScenarioSpec& online,
     execute_uav(p, k, e, begin, next, te, remaining[p.mission_uav[k]]);
   }
   plan_ = std::move(remaining);
-  if (std::isfinite(te)) {
+  if (state_.crews) {
+    settle_crew_fires(p, e, te);
+    if (std::isfinite(te)) state_.t_s = te;
+  } else if (std::isfinite(te)) {
     for (int j = 0; j < world.num_fires(); ++j) {
       FireState& f = state_.fires[j];
       if (f.status == FireStatus::burning)
@@ -155,22 +169,41 @@ void Execution::execute_uav(const ReplanProblem& p, int k, const Evaluation& e, 
                             std::size_t end, double te, Route& remaining) {
   const int u = p.mission_uav[k];
   UavState& us = state_.uavs[u];
+  const auto keep_rest = [&](std::size_t from) {
+    for (std::size_t i = from; i < end; ++i)
+      remaining.push_back(p.mission_fire[e.schedule[i].fire]);
+  };
+  // In a mission with crews a UAV spraying a fire is free at it now, and its plan may go on
+  // with that spray (the first leg: from its start, the fire, to the fire, no flight).
+  int continuing = -1;
   if (us.activity == UavActivity::quenching) {
-    if (!(us.until_s <= te)) {  // still at it: nothing of its route starts before te
-      for (std::size_t i = begin; i < end; ++i)
-        remaining.push_back(p.mission_fire[e.schedule[i].fire]);
-      return;
+    if (state_.crews) {
+      if (!(te > state_.t_s)) return keep_rest(begin);  // no time passes: it sprays on
+      continuing = us.fire;
+    } else {
+      if (!(us.until_s <= te)) return keep_rest(begin);  // still at it: nothing starts before te
+      state_.fires[us.fire].status = FireStatus::out;
+      open_task_[u] = -1;
     }
-    state_.fires[us.fire].status = FireStatus::out;
-    open_task_[u] = -1;
   }
   const Point start = place_position(p.scenario, k, Place::start());
   us = {UavActivity::idle, start[0], start[1], -1, 0};
   // Under `skip` the legs are the feasible tasks: one the UAV reaches too late is not flown
   // to, and its fire stays in the pool for the next re-plan.
   const std::span<const Leg> legs = e.legs_of(k);
+  const bool stays = continuing >= 0 && !legs.empty() && legs[0].from.is_start() &&
+                     p.mission_fire[e.schedule[legs[0].task].fire] == continuing;
+  if (continuing >= 0 && !stays && open_task_[u] >= 0) {  // called away, or it gives up now
+    ExecutedTask& task = tasks_[open_task_[u]];
+    task.end_s = state_.t_s;
+    task.quench_s = state_.t_s - task.start_s;
+    task.completed = false;
+    open_task_[u] = -1;
+  }
   std::size_t rest = end;  // the first task not started on
-  for (const Leg& leg : legs) {
+  for (std::size_t n = 0; n < legs.size(); ++n) {
+    const Leg& leg = legs[n];
+    const bool spray_on = stays && n == 0;
     const Task& t = e.schedule[leg.task];
     const int fire = p.mission_fire[t.fire];
     const Point from = place_position(p.scenario, k, leg.from),
@@ -181,7 +214,7 @@ void Execution::execute_uav(const ReplanProblem& p, int k, const Evaluation& e, 
       rest = leg.task;
       break;
     }
-    if (!open_flight_[u])
+    if (!spray_on && !open_flight_[u])
       open_flight_[u] = Flight{u, fire, leg.depart_s, 0, from, {}, false, false};
     if (!(leg.arrive_s < te)) {  // under way at te
       const Point now = lerp(from, at, (te - leg.depart_s) / (leg.arrive_s - leg.depart_s));
@@ -189,21 +222,86 @@ void Execution::execute_uav(const ReplanProblem& p, int k, const Evaluation& e, 
       rest = leg.task;
       break;
     }
-    close_flight(u, at, leg.arrive_s, false, false);
-    tasks_.push_back({u, fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, true});
+    if (!spray_on) close_flight(u, at, leg.arrive_s, false, false);
+    record_task(u, fire, t, spray_on && t.start_s == state_.t_s);
     if (!(t.end_s <= te)) {
       us = {UavActivity::quenching, at[0], at[1], fire, t.end_s};
-      state_.fires[fire].status = FireStatus::quenching;
-      open_task_[u] = static_cast<int>(tasks_.size()) - 1;
-      rest = leg.task + 1;
+      // With crews the fire's status is the whole crew's (settle_crew_fires), and the spray
+      // stays in the plan, to be re-planned with the crew.
+      if (!state_.crews) state_.fires[fire].status = FireStatus::quenching;
+      rest = state_.crews ? leg.task : leg.task + 1;
       break;
     }
-    state_.fires[fire].status = FireStatus::out;
+    if (!state_.crews) state_.fires[fire].status = FireStatus::out;
+    open_task_[u] = -1;
     us = {UavActivity::idle, at[0], at[1], -1, 0};
   }
   // A flight under way to a fire the re-plan gave this UAV no leg for ends where it was found.
   if (legs.empty() && open_flight_[u]) close_flight(u, start, p.scenario.available(k), true, false);
-  for (std::size_t i = rest; i < end; ++i) remaining.push_back(p.mission_fire[e.schedule[i].fire]);
+  keep_rest(rest);
+}
+
+// One spray that began (or, `continued`, the one under way going on) as the evaluator schedules
+// it; it stays open until it ends.
+void Execution::record_task(int u, int fire, const Task& t, bool continued) {
+  if (continued && open_task_[u] >= 0) {
+    ExecutedTask& task = tasks_[open_task_[u]];
+    task.end_s = t.end_s;
+    task.quench_s = t.end_s - task.start_s;
+    task.completed = t.feasible;
+    return;
+  }
+  if (open_task_[u] >= 0) {  // a spray under way that does not go on ends where this one begins
+    ExecutedTask& task = tasks_[open_task_[u]];
+    task.end_s = state_.t_s;
+    task.quench_s = state_.t_s - task.start_s;
+    task.completed = false;
+  }
+  // Without crews every task flown to is a quench that ends with the fire out.
+  tasks_.push_back(
+      {u, fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, !state_.crews || t.feasible});
+  open_task_[u] = static_cast<int>(tasks_.size()) - 1;
+}
+
+namespace {
+
+// Fire k's area at `te` under the plan evaluated in `e`: from the last change of its crew
+// before te, the spray of its one UAV, or free growth from the problem's start at `t0`.
+double planned_area(const ReplanProblem& p, const Evaluation& e, int k, double te, double t0) {
+  const FireModel& model = p.scenario.fire_model(k);
+  const std::vector<SprayChange>& changes = e.fires[k].spray_changes;
+  const auto after = std::upper_bound(changes.begin(), changes.end(), te,
+                                      [](double t, const SprayChange& c) { return t < c.t_s; });
+  if (after != changes.begin()) {
+    const SprayChange& c = *(after - 1);
+    return model.area_under_spray(c.area_m2, c.rate, te - c.t_s);
+  }
+  if (changes.empty())
+    for (const Task& t : e.schedule)
+      if (t.fire == k && t.feasible && t.start_s <= te)
+        return model.area_under_mitigation(t.start_area_m2, p.scenario.quench_rate(t.uav),
+                                           te - t.start_s);
+  return model.area_after(p.scenario.initial_area(k), te - t0);
+}
+
+}  // namespace
+
+// With crews a fire's state is its crew's: out when the plan puts it out by te, quenching while
+// some UAV sprays it, burning otherwise, its area from the evaluator's record of the sprays.
+void Execution::settle_crew_fires(const ReplanProblem& p, const Evaluation& e, double te) {
+  for (int k = 0; k < p.scenario.num_fires(); ++k) {
+    const int fire = p.mission_fire[k];
+    FireState& f = state_.fires[fire];
+    if (e.fires[k].served && e.fires[k].out_s <= te) {
+      f = {FireStatus::out, 0};
+      continue;
+    }
+    const bool sprayed = std::any_of(state_.uavs.begin(), state_.uavs.end(), [&](const auto& u) {
+      return u.activity == UavActivity::quenching && u.fire == fire;
+    });
+    f.status = sprayed ? FireStatus::quenching : FireStatus::burning;
+    if (std::isfinite(te)) f.area_m2 = planned_area(p, e, k, te, state_.t_s);
+  }
 }
 
 }  // namespace garst::mission

@@ -43,21 +43,20 @@ Routes warm_start(const ReplanProblem& p, const Routes& previous, ReplanPolicy p
 
 namespace {
 
-// Missions carry one UAV per fire so far (docs/dynamic.md#crews): a planner asked for crews, or
-// a plan that has them, is refused rather than executed by rules made for single-UAV tasks.
-void refuse_crews(const SimulateOptions& o) {
+// A mission plans crews when its solver does (docs/dynamic.md#crews); then its quenches under
+// way are shared and re-planned with their crews.
+bool plans_crews(const SimulateOptions& o) {
   const auto crews = o.solver_options.find("crews");
-  if (crews != o.solver_options.end() && crews->second == true)
-    throw RefusedError(
-        "missions do not plan crews yet: drop the solver option crews=true "
-        "(docs/dynamic.md#crews)");
+  return crews != o.solver_options.end() && crews->second == true;
 }
 
-const Routes& single_uav_plan(const Scenario& s, const Routes& routes) {
-  if (has_crews(s, routes))
+// A plan with crews from a planner not asked for them (a Python solver) is refused rather than
+// executed by the rules of a mission without crews.
+const Routes& checked_plan(const Scenario& s, const Routes& routes, const SimulateOptions& o) {
+  if (!plans_crews(o) && has_crews(s, routes))
     throw RefusedError(
-        "the solver's plan has crews (a fire in several routes); missions carry "
-        "one UAV per fire so far (docs/dynamic.md#crews)");
+        "the solver's plan has crews (a fire in several routes), but the mission does not plan "
+        "crews: give the solver option crews=true (docs/dynamic.md#crews)");
   return routes;
 }
 
@@ -82,7 +81,6 @@ SolveOptions plan_options(const SimulateOptions& o, double budget_factor) {
 
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
                     const SimulateOptions& options, const Routes& warm) {
-  refuse_crews(options);
   ReplanResult out{{}, {}, make_replan_problem(mission, state), false, 0};
   const ReplanProblem& p = out.problem;
   Routes routes;
@@ -97,7 +95,7 @@ ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng&
     if (!warm.empty()) so.initial_routes = warm_start(p, warm, options.replan);
     const SolveResult r =
         make_solver(options.solver, options.solver_options)->solve(p.scenario, rng, so);
-    routes = single_uav_plan(p.scenario, r.routes);
+    routes = checked_plan(p.scenario, r.routes, options);
     out.budget_cut = r.report.stopped_by_time_limit;
     out.evaluations = r.report.evaluations.value_or(0);
   }
@@ -131,7 +129,11 @@ std::vector<Event> events_of(const Scenario& world) {
 class Simulation {
  public:
   Simulation(const Scenario& world, Rng& rng, const SimulateOptions& options)
-      : world_(world), online_(world.spec()), rng_(rng), options_(options), run_(world.spec()) {
+      : world_(world),
+        online_(world.spec()),
+        rng_(rng),
+        options_(options),
+        run_(world.spec(), plans_crews(options)) {
     for (UavSpec& u : online_.uavs) u.lost_s.reset();  // the planner does not know the losses
     for (int j = 0; j < world.num_fires(); ++j)
       if (!(world.appears(j) > 0)) fire_appears(j);
@@ -208,20 +210,53 @@ class Simulation {
       result_.final_status.push_back(s == FireStatus::out ? s : FireStatus::escaped);
       if (s != FireStatus::out) ++m.infeasible, m.unserved_weight += world_.weight(j);
     }
-    double fer_sum = 0;
-    int completed = 0;
-    for (const ExecutedTask& t : result_.tasks) {
-      m.total_quench_time_s += t.quench_s;
-      if (!t.completed) continue;
-      m.completion_time_s = std::max(m.completion_time_s, t.end_s);
-      fer_sum += (t.start_area_m2 - world_.initial_area(t.fire)) / world_.initial_area(t.fire);
-      ++completed;
+    if (run_.state().crews) {
+      crew_metrics(m);
+    } else {
+      double fer_sum = 0;
+      int completed = 0;
+      for (const ExecutedTask& t : result_.tasks) {
+        m.total_quench_time_s += t.quench_s;
+        if (!t.completed) continue;
+        m.completion_time_s = std::max(m.completion_time_s, t.end_s);
+        fer_sum += (t.start_area_m2 - world_.initial_area(t.fire)) / world_.initial_area(t.fire);
+        ++completed;
+      }
+      m.mean_fer = completed > 0 ? fer_sum / completed : 0.0;
     }
     m.success = m.infeasible == 0;
-    m.mean_fer = completed > 0 ? fer_sum / completed : 0.0;
     m.J = Objective{m.unserved_weight, m.infeasible, m.total_quench_time_s}.J(
         options_.plan.evaluation.kappa);
     if (options_.clairvoyant) solve_clairvoyant();
+  }
+
+  // With crews a fire's quench time is the time some UAV sprayed it (from first spray to out for
+  // a crew that stays together); its FER is its area at the first spray of the spell that put
+  // it out. Without crews these are the single-UAV sums above.
+  void crew_metrics(Metrics& m) const {
+    std::vector<std::vector<const ExecutedTask*>> sprays(world_.num_fires());
+    for (const ExecutedTask& t : result_.tasks) sprays[t.fire].push_back(&t);
+    double fer_sum = 0;
+    int out = 0;
+    for (int j = 0; j < world_.num_fires(); ++j) {
+      std::vector<const ExecutedTask*>& tasks = sprays[j];
+      std::sort(tasks.begin(), tasks.end(),
+                [](auto* a, auto* b) { return a->start_s < b->start_s; });
+      double spell_start = 0, spell_end = -INFINITY, spell_area = 0;
+      for (const ExecutedTask* t : tasks) {
+        if (t->start_s > spell_end) {  // a new spell: nobody was spraying just before
+          if (spell_end > -INFINITY) m.total_quench_time_s += spell_end - spell_start;
+          spell_start = t->start_s, spell_end = t->end_s, spell_area = t->start_area_m2;
+        }
+        spell_end = std::max(spell_end, t->end_s);
+      }
+      if (spell_end > -INFINITY) m.total_quench_time_s += spell_end - spell_start;
+      if (run_.state().fires[j].status != FireStatus::out || tasks.empty()) continue;
+      m.completion_time_s = std::max(m.completion_time_s, spell_end);
+      fer_sum += (spell_area - world_.initial_area(j)) / world_.initial_area(j);
+      ++out;
+    }
+    m.mean_fer = out > 0 ? fer_sum / out : 0.0;
   }
 
   // The best static plan that knew every fire and loss in advance, with the budget of all the
@@ -234,7 +269,8 @@ class Simulation {
     const SolveResult r =
         make_solver(options_.solver, options_.solver_options)->solve(world_, rng_, so);
     result_.clairvoyant =
-        evaluate(world_, single_uav_plan(world_, r.routes), mission_evaluation(options_)).metrics;
+        evaluate(world_, checked_plan(world_, r.routes, options_), mission_evaluation(options_))
+            .metrics;
   }
 
   const Scenario& world_;
@@ -256,7 +292,6 @@ Routes MissionResult::executed_routes(int uavs) const {
 }
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options) {
-  refuse_crews(options);
   return Simulation(mission, rng, options).run();
 }
 

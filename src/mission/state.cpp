@@ -29,12 +29,14 @@ const char* status_name(FireStatus s) {
 namespace {
 
 // The UAV as the re-plan sees it: where it will next be free, and when.
-UavSpec replan_uav(const ScenarioSpec& mission, const UavState& u, int index, double t) {
+UavSpec replan_uav(const ScenarioSpec& mission, const UavState& u, int index, double t,
+                   bool crews) {
   UavSpec spec = mission.uavs[index];
   if (u.activity == UavActivity::quenching) {
     spec.x = mission.fires[u.fire].x;
     spec.y = mission.fires[u.fire].y;
-    spec.available_s = u.until_s;
+    // Committed, it is free when its quench ends; in a crew, now, at the fire it sprays.
+    spec.available_s = crews ? std::max(t, spec.available_s) : u.until_s;
   } else {
     spec.x = u.x;
     spec.y = u.y;
@@ -67,11 +69,14 @@ ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionStat
   std::vector<int> uavs, fires;
   for (std::size_t i = 0; i < state.uavs.size(); ++i) {
     if (state.uavs[i].activity == UavActivity::lost) continue;
-    spec.uavs.push_back(replan_uav(mission, state.uavs[i], static_cast<int>(i), state.t_s));
+    spec.uavs.push_back(
+        replan_uav(mission, state.uavs[i], static_cast<int>(i), state.t_s, state.crews));
     uavs.push_back(static_cast<int>(i));
   }
   for (std::size_t j = 0; j < state.fires.size(); ++j) {
-    if (state.fires[j].status != FireStatus::burning) continue;
+    const FireStatus status = state.fires[j].status;
+    if (status != FireStatus::burning && !(state.crews && status == FireStatus::quenching))
+      continue;
     spec.fires.push_back(replan_fire(mission, state.fires[j], static_cast<int>(j), state.t_s));
     fires.push_back(static_cast<int>(j));
   }
@@ -126,7 +131,7 @@ std::optional<std::string> state_problem(const ScenarioSpec& mission, const Miss
     if (state.fires[u.fire].status != FireStatus::quenching)
       return at("uavs", i, "fire") + " is fire " + std::to_string(u.fire) + ", which is " +
              status_name(state.fires[u.fire].status) + ", not quenching";
-    if (quenched_by[u.fire] >= 0)
+    if (quenched_by[u.fire] >= 0 && !state.crews)
       return at("uavs", i, "fire") + " is fire " + std::to_string(u.fire) +
              ", already quenched by uavs[" + std::to_string(quenched_by[u.fire]) + "]";
     quenched_by[u.fire] = static_cast<int>(i);
@@ -140,16 +145,22 @@ std::optional<std::string> state_problem(const ScenarioSpec& mission, const Miss
       return at("fires", j, "status") + " is quenching, but no UAV quenches it";
     if (f.status == FireStatus::burning && !(f.area_m2 > 0 && std::isfinite(f.area_m2)))
       return at("fires", j, "area_m2") + " must be > 0 for a burning fire";
+    if (state.crews && f.status == FireStatus::quenching &&
+        !(f.area_m2 > 0 && std::isfinite(f.area_m2)))
+      return at("fires", j, "area_m2") +
+             " must be > 0 for a quenching fire in a mission with crews";
   }
   return std::nullopt;
 }
 
 double largest_critical_area(const Scenario& mission, const MissionState& state, int fire) {
-  double largest = 0;
+  double largest = 0, fleet_rate = 0;
   for (int i = 0; i < mission.num_uavs(); ++i)
-    if (state.uavs[i].activity != UavActivity::lost)
+    if (state.uavs[i].activity != UavActivity::lost) {
       largest = std::max(largest, mission.critical_area(i, fire));
-  return largest;
+      fleet_rate += mission.quench_rate(i);
+    }
+  return state.crews ? mission.fire_model(fire).critical_area(fleet_rate) : largest;
 }
 
 }  // namespace garst::mission

@@ -77,11 +77,13 @@ Json uav_json(const Scenario& s, const ViewerOptions& o, int u) {
 
 Json fire_base_json(const Scenario& s, const ViewerOptions& o, int f) {
   const FireSpec& spec = s.spec().fires[f];
-  return {{"index", f},
-          {"id", spec.id},
-          {"at", map_point(o, spec.x, spec.y)},
-          {"appears_s", s.appears(f)},
-          {"initial_area_m2", spec.initial_area}};
+  Json fire = {{"index", f},
+               {"id", spec.id},
+               {"at", map_point(o, spec.x, spec.y)},
+               {"appears_s", s.appears(f)},
+               {"initial_area_m2", spec.initial_area}};
+  if (spec.priority) fire["priority"] = *spec.priority;  // absent: the default 1, data as before
+  return fire;
 }
 
 // A wind-driven fire's shape (docs/model.md#wind-driven-fires), for the page to draw the ellipse
@@ -337,6 +339,55 @@ std::string mission_reason(mission::FireStatus status, const mission::ExecutedTa
   return last ? "lost" : "not_reached";
 }
 
+// The sprays of fire `f` in a mission, when two of them overlap (a crew, docs/dynamic.md#crews),
+// as the changes of the crew present: at each start or end the summed rate from then on and the
+// area, the recorded start area where a spray begins, else carried by the spray physics.
+// Empty when no two overlap: the single-UAV drawing below is then the one, as before crews.
+std::vector<SprayChange> mission_crew_changes(const Scenario& s, int f,
+                                              const std::vector<mission::ExecutedTask>& all) {
+  std::vector<const mission::ExecutedTask*> tasks;
+  for (const auto& t : all)
+    if (t.fire == f) tasks.push_back(&t);
+  bool overlap = false;
+  for (const auto* a : tasks)
+    for (const auto* b : tasks) overlap |= a != b && a->start_s < b->end_s && b->start_s < a->end_s;
+  if (!overlap) return {};
+  struct Step {
+    double t, rate;
+    const mission::ExecutedTask* starts;  // the spray beginning, or null at an end
+  };
+  std::vector<Step> steps;
+  for (const auto* t : tasks) {
+    steps.push_back({t->start_s, s.quench_rate(t->uav), t});
+    steps.push_back({t->end_s, -s.quench_rate(t->uav), nullptr});
+  }
+  std::stable_sort(steps.begin(), steps.end(), [](auto& a, auto& b) { return a.t < b.t; });
+  std::vector<SprayChange> changes;
+  double rate = 0;
+  int present = 0;
+  for (const Step& step : steps) {
+    double area = 0;
+    if (changes.empty())
+      area = step.starts->start_area_m2;
+    else
+      area = s.fire_model(f).area_under_spray(changes.back().area_m2, changes.back().rate,
+                                              step.t - changes.back().t_s);
+    if (step.starts && step.starts->start_s == step.t) area = step.starts->start_area_m2;
+    rate += step.rate;
+    present += step.starts ? 1 : -1;
+    if (present == 0) rate = 0;
+    const bool out = present == 0 && !step.starts &&
+                     std::any_of(tasks.begin(), tasks.end(),
+                                 [&](auto* t) { return t->completed && t->end_s == step.t; });
+    if (out) area = 0;
+    if (!changes.empty() && changes.back().t_s == step.t)
+      changes.back() = {step.t, area, rate};
+    else
+      changes.push_back({step.t, area, rate});
+  }
+  return changes;
+}
+
 }  // namespace
 
 Json mission_view_data(const Scenario& s, const mission::MissionResult& m, const ViewerOptions& o) {
@@ -381,6 +432,15 @@ Json mission_view_data(const Scenario& s, const mission::MissionResult& m, const
       latest = &t;
     }
     if (a0 > 0) add_growth(samples, s, f, t0, a0, t_end);
+    FireOutcome crew;
+    crew.spray_changes = mission_crew_changes(s, f, m.tasks);
+    if (!crew.spray_changes.empty()) {  // drawn as a plan's crew is, from its changes
+      samples.clear();
+      const detail::CrewFireCurve drawn = detail::crew_fire_curve(s, f, crew, 1, kQuenchSamples);
+      for (const auto& [t, a] : drawn.points) samples.emplace_back(t, detail::radius_of(a));
+      if (drawn.given_up)
+        add_growth(samples, s, f, drawn.given_up->first, drawn.given_up->second, t_end);
+    }
     const auto status = f < static_cast<int>(m.final_status.size()) ? m.final_status[f]
                                                                     : mission::FireStatus::unknown;
     const bool out = status == mission::FireStatus::out && latest;
@@ -393,10 +453,33 @@ Json mission_view_data(const Scenario& s, const mission::MissionResult& m, const
     fire["deadline_s"] = shown_deadline(s, f, latest ? latest->uav : -1);
     fire["quench_s"] = out ? Json(latest->quench_s) : Json(nullptr);
     fire["out_s"] = out ? Json(latest->end_s) : Json(nullptr);
+    if (!crew.spray_changes.empty()) {  // a crew: its members, in the order they began
+      Json members = Json::array();
+      for (const auto& t : m.tasks)
+        if (t.fire == f && std::find(members.begin(), members.end(), Json(t.uav)) == members.end())
+          members.push_back(t.uav);
+      fire["crew"] = std::move(members);
+      // Put out by the spell of sprays after the last moment nobody sprayed it.
+      const std::vector<SprayChange>& changes = crew.spray_changes;
+      double spell = changes.front().t_s;
+      for (std::size_t i = 1; i < changes.size(); ++i)
+        if (changes[i - 1].rate == 0) spell = changes[i].t_s;
+      if (out) {
+        fire["out_s"] = changes.back().t_s;
+        fire["quench_s"] = changes.back().t_s - spell;
+      }
+    }
+    const bool by_crew = out && fire.contains("crew");
     // A fire the file marks out but whose quench it does not record is told as still burning.
     fire["why"] = mission_why(
         s, out || status != mission::FireStatus::out ? status : mission::FireStatus::burning,
         latest);
+    if (by_crew) {
+      std::string names;
+      for (const Json& u : fire["crew"])
+        names += (names.empty() ? "" : " and ") + s.spec().uavs[u.get<int>()].id;
+      fire["why"] = "put out by a crew, " + names + ", at " + min_text(fire["out_s"].get<double>());
+    }
     if (!out) fire["reason"] = mission_reason(status, latest);
     fire["radius"] = samples_json(samples);
     fires.push_back(std::move(fire));

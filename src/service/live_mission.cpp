@@ -44,6 +44,7 @@ mission::SimulateOptions MissionOptions::simulate_options() const {
   o.plan.time_limit_s = replan_time_limit_s;
   o.plan.evaluation_limit = replan_evaluations;
   o.plan.evaluation.kappa = kappa;
+  if (crews) o.solver_options["crews"] = true;
   o.clairvoyant = false;
   return o;
 }
@@ -54,6 +55,7 @@ json options_to_json(const MissionOptions& o) {
               {"replan_evaluations", o.replan_evaluations},
               {"seed", io::seed_to_json(o.seed)},
               {"kappa", o.kappa}};
+  if (o.crews) out["crews"] = true;  // absent: a mission without crews, as stored before them
   if (o.map_centre) out["map_centre"] = *o.map_centre;
   return out;
 }
@@ -61,10 +63,10 @@ json options_to_json(const MissionOptions& o) {
 MissionOptions parse_options(const json& doc, const std::string& label, bool stored) {
   const io::Fields f(doc, label, "");
   if (stored)
-    f.allow_only(
-        {"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa", "map_centre"});
+    f.allow_only({"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa", "crews",
+                  "map_centre"});
   else
-    f.allow_only({"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa"});
+    f.allow_only({"solver", "replan_time_limit_s", "replan_evaluations", "seed", "kappa", "crews"});
   MissionOptions o;
   if (const auto solver = f.optional_string("solver")) o.solver = *solver;
   if (const auto t = f.optional_in_range("replan_time_limit_s", 0.001, 3600, "s"))
@@ -73,16 +75,27 @@ MissionOptions parse_options(const json& doc, const std::string& label, bool sto
     o.replan_evaluations = static_cast<std::int64_t>(*e);
   if (f.has("seed")) o.seed = io::parse_seed(doc.at("seed"), label, "seed");
   if (const auto k = f.optional_in_range("kappa", 0, 1e12, "s")) o.kappa = *k;
+  o.crews = f.has("crews") && f.boolean("crews");
   if (stored && f.has("map_centre"))
     o.map_centre = doc.at("map_centre").get<std::array<double, 2>>();
   const auto names = solver_names();
   if (std::find(names.begin(), names.end(), o.solver) == names.end())
     f.fail("solver", "is not a solver (got " + show_json(o.solver) + ")");
+  if (o.crews) {  // refused now, not by the background planner later
+    try {
+      make_solver(o.solver, {{"crews", true}});
+    } catch (const InputError&) {
+      f.fail("crews", "is true, but solver " + o.solver +
+                          " plans one UAV per fire (garst solvers: those with option crews)");
+    }
+  }
   return o;
 }
 
 LiveMission::LiveMission(ScenarioSpec scenario, MissionOptions options)
-    : scenario_(std::move(scenario)), options_(std::move(options)), run_(scenario_) {
+    : scenario_(std::move(scenario)),
+      options_(std::move(options)),
+      run_(scenario_, options_.crews) {
   check_static(scenario_);
   rebuild_world();
   for (int j = 0; j < world_->num_fires(); ++j) run_.fire_appears(j, world_->initial_area(j));

@@ -87,16 +87,36 @@ TEST(CliCrews, MemeticPlansCrewsWhenAskedAndNeverWorse) {
   EXPECT_NE(off.out.find("unserved: 0 out of reach, "), std::string::npos) << off.out;
 }
 
-TEST(CliCrews, MissionsRefuseCrewsAtOnce) {
+TEST(CliCrews, AMissionPlansCrewsWhenAsked) {
+  // The scenario above as a mission: without crews "big" escapes; with them both UAVs spray it,
+  // each task its own record, and the state mid-crew says so.
   const TempDir dir;
-  const CliRun r = garst("simulate " + source_path("data/dynamic-n15.json") +
-                             " --solver memetic --option crews=true -o m.json",
-                         dir.path());
-  EXPECT_EQ(r.status, 3);
-  EXPECT_EQ(r.err,
-            "error: missions do not plan crews yet: drop the solver option crews=true "
-            "(docs/dynamic.md#crews)\n");
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "m.json"));
+  write_text(dir.path() / "s.json", kScenario);
+  const CliRun off = garst("simulate s.json --solver memetic --seed 3 -o off.json", dir.path());
+  const CliRun on = garst(
+      "simulate s.json --solver memetic --seed 3 --option crews=true -o on.json "
+      "--state-at 100 --state state.json",
+      dir.path());
+  ASSERT_EQ(off.status, 0) << off.err;
+  ASSERT_EQ(on.status, 0) << on.err;
+  const json a = json::parse(read_text(dir.path() / "off.json"));
+  const json b = json::parse(read_text(dir.path() / "on.json"));
+  EXPECT_EQ(a["metrics"]["infeasible"], 1);
+  EXPECT_EQ(b["metrics"]["infeasible"], 0);
+  int on_big = 0;
+  for (const json& t : b["tasks"]) on_big += t["fire"] == 0;
+  EXPECT_EQ(on_big, 2);
+  const json state = json::parse(read_text(dir.path() / "state.json"));
+  EXPECT_EQ(state["crews"], true);
+  EXPECT_EQ(state["fires"][0]["status"], "quenching");
+  EXPECT_TRUE(state["fires"][0].contains("area_m2"));
+  // A state without crews still reads as before: the field is absent.
+  const CliRun plain = garst(
+      "simulate s.json --solver memetic --seed 3 -o off2.json --state-at 100 "
+      "--state plain.json",
+      dir.path());
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_FALSE(json::parse(read_text(dir.path() / "plain.json")).contains("crews"));
 }
 
 }  // namespace

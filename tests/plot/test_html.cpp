@@ -10,8 +10,10 @@
 #include <string>
 
 #include "garst/io/projection.hpp"
+#include "garst/mission/simulator.hpp"
 #include "garst/plot/html.hpp"
 #include "garst/util/error.hpp"
+#include "support/ode.hpp"
 #include "support/run.hpp"
 
 namespace garst::plot {
@@ -231,6 +233,57 @@ TEST(ViewerData, UnservedFiresCarryTheEvaluatorsReason) {
     EXPECT_EQ(d["fires"][f]["reason"], std::string(name_of(kUnservedReasons, e.fires[f].reason)));
   }
   EXPECT_EQ(d["fires"][2]["reason"], "not_sent");
+}
+
+TEST(ViewerData, AMissionCrewsFireIsDrawnFromEveryChangeOfItsCrew) {
+  // "big" (r = 60 m) is too large for one UAV: a mission with crews sends both, and the page's
+  // radius at each sample is the RK4 integration through the crew's changes (free growth, one
+  // UAV spraying, then both), 0 when the fire is out.
+  ScenarioSpec spec;
+  spec.speed = 10;
+  UavSpec north, south;
+  north.id = "north", south.id = "south", south.x = -600;
+  spec.uavs = {north, south};
+  spec.fires = {fire_at(200, 0, 60, "big")};
+  const Scenario s(spec);
+  mission::SimulateOptions o;
+  o.solver_options = {{"crews", true}};
+  o.plan.evaluation_limit = 5000;
+  o.clairvoyant = false;
+  Rng rng(1);
+  const mission::MissionResult m = mission::simulate(s, rng, o);
+  ASSERT_EQ(m.tasks.size(), 2u);
+  const json d = mission_view_data(s, m, {});
+  const json& fire = d["fires"][0];
+  ASSERT_EQ(fire["crew"].size(), 2u);
+  EXPECT_EQ(fire["status"], "out");
+  const double first = std::min(m.tasks[0].start_s, m.tasks[1].start_s),
+               second = std::max(m.tasks[0].start_s, m.tasks[1].start_s);
+  const double out = fire["out_s"].get<double>();
+  EXPECT_NEAR(out, std::max(m.tasks[0].end_s, m.tasks[1].end_s), 1e-9);
+  const auto rk4 = [&](double t) {  // the area at t by the ODE, piece by piece, 0.01 s steps
+    double a = s.initial_area(0), from = 0;
+    for (const auto& [until, rate] : {std::pair{first, 0.0}, {second, 20.0}, {t, 40.0}}) {
+      const double to = std::min(until, t);
+      if (to > from)
+        a = test::rk4_area_after(a, rate, 0.07, to - from,
+                                 std::max(1, static_cast<int>((to - from) / 0.01)));
+      from = std::max(from, to);
+    }
+    return a;
+  };
+  int checked = 0;
+  for (const json& sample : fire["radius"]) {
+    const double t = sample[0], r = sample[1];
+    if (t >= out - 1e-9) {
+      EXPECT_NEAR(r, 0, 1e-9);
+      continue;
+    }
+    const double a = rk4(t);
+    EXPECT_NEAR(std::numbers::pi * r * r, a, 1e-6 * a) << "t = " << t;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }
 
 }  // namespace

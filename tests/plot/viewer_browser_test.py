@@ -564,6 +564,35 @@ def paper_plan(garst, source, work, browser, shots):
         screenshot(browser, shots, "viewer-paper-n15.png", 0.35 * solution["metrics"]["completion_time_s"], 0.05)
 
 
+def priority_plan(garst, source, work, browser):
+    """A scenario with priorities shows them: a column in the table and a line in the popup, each
+    fire's as the scenario gives it (1 where it gives none); one without has no such column."""
+    headers = browser.js("return [...document.querySelectorAll('#fires thead th')].map(th => th.textContent);")
+    if "priority" in headers:
+        fail("paper-n15 plan: a scenario without priorities has a priority column")
+    scenario = json.load(open(os.path.join(source, "data", "paper-n15.json")))
+    scenario["fires"][2]["priority"] = 3
+    scenario["fires"][5]["priority"] = 0.5
+    path = os.path.join(work, "priorities.json")
+    json.dump(scenario, open(path, "w"))
+    _, page = solve_and_plot(garst, path, work, "priorities")
+    load(browser, page, "priorities")
+    headers = browser.js("return [...document.querySelectorAll('#fires thead th')].map(th => th.textContent);")
+    if "priority" not in headers:
+        fail("priorities: the table has no priority column: %s" % headers)
+    col = headers.index("priority")
+    shown = browser.js("return garstViewer.data.fires.map(f => document.getElementById('fire-row-' + f.index).cells[arguments[0]].textContent);", col)
+    want = [str(f.get("priority", 1)) for f in scenario["fires"]]
+    if shown != want:
+        fail("priorities: the table shows %s, the scenario gives %s" % (shown, want))
+    browser.js("const v = garstViewer; v.setTime(0); v.map.closePopup(); v.map.setView(v.data.fires[2].at, v.map.getZoom() + 3, {animate: false});")
+    browser.click('path[data-fire="2"]')
+    popup = browser.js("const p = document.querySelector('.leaflet-popup-content .popup-priority'); return p ? p.textContent : null;")
+    if popup != "3":
+        fail("priorities: fire 2's popup gives priority %r, the scenario 3" % popup)
+    print("priorities: the table and the popup show each fire's priority")
+
+
 def firms_plan(garst, source, work, browser, shots):
     scenario_path = os.path.join(source, "data", "firms-norcal-2020-09-30.geojson")
     doc = json.load(open(scenario_path))
@@ -736,6 +765,7 @@ def main():
     browser = Browser(driver)
     try:
         paper_plan(garst, source, work, browser, shots)
+        priority_plan(garst, source, work, browser)
         firms_plan(garst, source, work, browser, shots)
         mission(garst, source, work, browser, shots)
         firms_mission(garst, source, work, browser, shots)

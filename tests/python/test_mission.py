@@ -139,3 +139,26 @@ def test_bad_state_names_the_field(tmp_path, data):
     doc["t_s"] = -5
     with pytest.raises(garst.InputError, match=r"^state: t_s"):
         garst.replan(doc)
+
+
+def test_a_mission_with_crews_shares_its_quenches(tmp_path):
+    # "big" is too large for one UAV: with crews both spray it, and the state at 100 s (both at
+    # it) says the mission plans crews, with the fire's area; a re-plan keeps both on it.
+    path = tmp_path / "pair.json"
+    path.write_text(json.dumps({
+        "speed": 10, "quench_rate": 20, "spread_rate": 0.07,
+        "uavs": [{"x": 0, "y": 0, "id": "north"}, {"x": -600, "y": 0, "id": "south"}],
+        "fires": [{"x": 200, "y": 0, "radius": 60, "id": "big"}]}))
+    s = garst.load(str(path))
+    m = garst.simulate(s, seed=1, replan_evaluations=2000, options={"crews": True}, state_at=100)
+    assert m.metrics.infeasible == 0
+    assert sorted(t.uav for t in m.tasks if t.fire == 0) == [0, 1]
+    assert m.state.crews
+    assert m.state.to_dict()["crews"] is True
+    assert [u["status"] for u in m.state.uavs] == ["quenching", "quenching"]
+    assert m.state.fires[0]["area_m2"] > 0
+    plan = garst.replan(m.state, seed=2, replan_evaluations=1000, options={"crews": True})
+    assert plan.routes == [[0], [0]]
+    without = garst.simulate(s, seed=1, replan_evaluations=2000)
+    assert without.metrics.infeasible == 1
+    assert not garst.simulate(s, seed=1, replan_evaluations=2000, state_at=100).state.crews

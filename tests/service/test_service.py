@@ -193,6 +193,30 @@ def run_access(service, folder):
     check(len(events["events"]) == 2, f"refused events were logged: {events}")
 
 
+def run_crews(service):
+    """crews=true: the mission's plans put two UAVs on the fire one cannot take alone, and a
+    solver without crews is refused at once."""
+    scenario = {"speed": 10, "quench_rate": 20, "spread_rate": 0.07,
+                "uavs": [{"x": 0, "y": 0, "id": "north"}, {"x": -600, "y": 0, "id": "south"}],
+                "fires": [{"x": 200, "y": 0, "radius": 60, "id": "big"},
+                          {"x": 0, "y": 300, "radius": 5, "id": "small"}]}
+    status, answer = service.json("POST", "/missions?crews=true&replan_evaluations=5000",
+                                  json.dumps(scenario))
+    check(status == 201, f"a mission with crews answered {status} {answer}")
+    mission = answer["id"]
+    for _ in range(100):  # bounded: the background plan takes well under a second
+        status, plan = service.json("GET", f"/missions/{mission}/plan")
+        if plan.get("version", 0) >= 2:
+            break
+        time.sleep(0.1)
+    check(plan.get("version", 0) >= 2, f"no background plan with crews: {plan}")
+    check(all(0 in route for route in plan["routes"]) and plan["metrics"]["infeasible"] == 0,
+          f"the plan with crews does not put both UAVs on the big fire: {plan['routes']}")
+    status, answer = service.json("POST", "/missions?crews=true&solver=cbba", json.dumps(scenario))
+    check(status == 400 and answer["error"].startswith("options: crews is true, but solver cbba"),
+          f"cbba with crews answered {status} {answer}")
+
+
 def run_kills(folder, kills=15, seconds_between=(0.2, 0.7)):
     """SIGKILL during a stream of events; count what is lost (must be 0)."""
     db = os.path.join(folder, "kill.db")
@@ -285,6 +309,7 @@ def main():
     try:
         run_docs(service, folder)
         run_access(service, folder)
+        run_crews(service)
     finally:
         check(service.stop() == 0, "garst serve did not exit 0 on SIGINT")
     mode = os.stat(os.path.join(WORK, "missions.db.token")).st_mode & 0o777

@@ -16,8 +16,8 @@ namespace garst::mission {
 class Execution {
  public:
   // Every UAV idle at its start and every fire unknown, at t = 0; fires are reported with
-  // fire_appears().
-  explicit Execution(const ScenarioSpec& mission);
+  // fire_appears(). `crews`: the mission plans crews (MissionState::crews).
+  explicit Execution(const ScenarioSpec& mission, bool crews = false);
   // From a state kept elsewhere (a service's snapshot), with the plan then in force and the
   // quenches under way (one per quenching UAV: its start, from which a loss makes it regrow).
   Execution(MissionState state, Routes plan, const std::vector<ExecutedTask>& open_quenches);
@@ -50,6 +50,8 @@ class Execution {
  private:
   void execute_uav(const ReplanProblem& p, int k, const Evaluation& e, std::size_t begin,
                    std::size_t end, double te, Route& remaining);
+  void record_task(int u, int fire, const Task& t, bool continued);
+  void settle_crew_fires(const ReplanProblem& p, const Evaluation& e, double te);
   void close_flight(int uav, const Point& to, double t, bool diverted, bool lost);
 
   MissionState state_;

@@ -29,7 +29,7 @@ struct UavState {
 
 struct FireState {
   FireStatus status = FireStatus::unknown;
-  double area_m2 = 0;  // burning: its area at the state's time
+  double area_m2 = 0;  // burning (and quenching, in a mission with crews): its area now
 };
 
 // Indices are those of the mission's scenario (ScenarioSpec::uavs / fires).
@@ -37,13 +37,19 @@ struct MissionState {
   double t_s = 0;
   std::vector<UavState> uavs;
   std::vector<FireState> fires;
+  // A mission that plans crews (docs/dynamic.md#crews): a quench under way is shared and
+  // re-planned with the rest instead of committed. Several UAVs may quench one fire, a
+  // quenching fire keeps its area, and the re-plan problem holds the fire (at that area) and
+  // its crew (UAVs at the fire, free now), so a re-plan can send more UAVs or call one away.
+  bool crews = false;
 };
 
 // The static problem of re-planning from a state, and how its indices map to the mission's.
 // Its UAVs are the ones not lost: each leaves where it is at the state's time (a quenching one:
 // from its fire when the quench ends; a flying one: from the point it has reached, so a flight
 // may be diverted). Its fires are the burning ones, each reported at the state's time with its
-// current area. Fires being quenched are not in it: a re-plan never interrupts a quench.
+// current area. Fires being quenched are not in it: a re-plan never interrupts a quench; in a
+// mission with crews (MissionState::crews) they are, and their crews are UAVs at the fire.
 struct ReplanProblem {
   Scenario scenario;
   std::vector<int> mission_uav;   // problem UAV k is mission UAV mission_uav[k]
@@ -68,7 +74,8 @@ ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionStat
 std::optional<std::string> state_problem(const ScenarioSpec& mission, const MissionState& state);
 
 // The largest critical area any UAV still in the mission has for `fire`: past it the fire has
-// escaped (no UAV can put it out alone).
+// escaped (no UAV can put it out alone). In a mission with crews, the whole fleet still flying
+// together: its summed quench rate's critical area.
 double largest_critical_area(const Scenario& mission, const MissionState& state, int fire);
 
 }  // namespace garst::mission

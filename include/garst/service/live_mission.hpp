@@ -30,6 +30,7 @@ struct MissionOptions {
   std::int64_t replan_evaluations = 0;  // 0: the time limit alone
   std::uint64_t seed = 1;
   double kappa = EvaluationOptions{}.kappa;
+  bool crews = false;  // the solver plans crews (its option crews=true, docs/dynamic.md#crews)
   // A mission made from a GeoJSON scenario keeps where its plane is on the map (its local
   // projection's centre, docs/geo.md): events may then give lon/lat, and its plans export to
   // flight stacks (GET /missions/ID/qgc). Set from the scenario, never by a query parameter.

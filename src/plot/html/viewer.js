@@ -196,6 +196,7 @@
       row(geo ? 'at' : 'at (m)', '<span class="popup-position">' + placeText(f.at) + '</span>' + (geo ? '' : ' <small>no geographic projection</small>')) +
       row('reported', when(f.appears_s) + ', area <span class="popup-initial-area">' + areaText(f.initial_area_m2) + '</span>') +
       row('UAV', esc(uavName(f.uav))) +
+      (f.priority !== undefined ? row('priority', '<span class="popup-priority">' + esc(String(f.priority)) + '</span>') : '') +
       (f.shape ? row('wind', '<span class="popup-wind">' + f.shape.wind_speed_mps.toFixed(1) + ' m/s from ' +
         f.shape.wind_from_deg.toFixed(0) + '\u00b0, length/width ' + f.shape.length_to_width.toFixed(2) + '</span>') : '') +
       row('arrival', '<span class="popup-arrival">' + minutes(f.arrive_s) + '</span>' + utcSpan(f.arrive_s)) +
@@ -465,6 +466,9 @@
     ['arrival', f => when(f.arrive_s), f => f.arrive_s], ['deadline', f => when(f.deadline_s), f => f.deadline_s],
     ['quench', f => minutes(f.quench_s), f => f.quench_s], ['out at', f => when(f.out_s), f => f.out_s],
     ['why not', f => reasonText(f), f => reasonText(f)]];
+  // Priorities (a fire's weight in the objective) get a column only when the scenario gives some.
+  if (data.fires.some(f => f.priority !== undefined))
+    columns.push(['priority', f => String(f.priority ?? 1), f => f.priority ?? 1]);
   let sortBy = 0, ascending = true;
   function drawTable() {
     const head = document.querySelector('#fires thead'), body = document.querySelector('#fires tbody');
