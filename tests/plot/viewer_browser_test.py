@@ -593,6 +593,32 @@ def priority_plan(garst, source, work, browser):
     print("priorities: the table and the popup show each fire's priority")
 
 
+def crew_plan(garst, work, browser):
+    """A plan with crews marks the crew's bars in the Gantt chart: one outlined bar per member's
+    spray of a fire several UAVs share, and only those; each names the whole crew."""
+    path = os.path.join(work, "crew.json")
+    json.dump({"speed": 10, "quench_rate": 20, "spread_rate": 0.07,
+               "uavs": [{"x": 0, "y": 0, "id": "north"}, {"x": -600, "y": 0, "id": "south"}],
+               "fires": [{"x": 200, "y": 0, "radius": 60, "id": "big"},
+                         {"x": 0, "y": 300, "radius": 5, "id": "small"}]}, open(path, "w"))
+    solution_path, page = os.path.join(work, "crew-sol.json"), os.path.join(work, "crew.html")
+    run(garst, "solve", path, "--solver", "memetic", "--option", "crews=true", "--seed", "1", "-q",
+        "-o", solution_path)
+    run(garst, "plot", path, solution_path, "--view", "html", "-o", page)
+    solution = json.load(open(solution_path))
+    crew_fires = {f["fire"] for f in solution["fires"] if len(f["crew"]) > 1}
+    if not crew_fires:
+        fail("crew plan: memetic with crews sent no crew to the big fire")
+    want = sum(1 for t in solution["schedule"] if t["fire"] in crew_fires and t["end_s"] > t["start_s"])
+    load(browser, page, "crew plan")
+    shown = browser.js("return [...document.querySelectorAll('#gantt rect.shared')].map(r => [Number(r.dataset.taskFire), r.querySelector('title').textContent]);")
+    if len(shown) != want or any(f not in crew_fires for f, _ in shown):
+        fail("crew plan: the Gantt marks %s as shared bars, the plan has %d on fires %s" % (shown, want, crew_fires))
+    if not all("crew: north, south" in title or "crew: south, north" in title for _, title in shown):
+        fail("crew plan: a shared bar does not name the crew: %s" % shown)
+    print("crew plan: %d shared bars in the Gantt chart, each naming the crew" % len(shown))
+
+
 def firms_plan(garst, source, work, browser, shots):
     scenario_path = os.path.join(source, "data", "firms-norcal-2020-09-30.geojson")
     doc = json.load(open(scenario_path))
@@ -766,6 +792,7 @@ def main():
     try:
         paper_plan(garst, source, work, browser, shots)
         priority_plan(garst, source, work, browser)
+        crew_plan(garst, work, browser)
         firms_plan(garst, source, work, browser, shots)
         mission(garst, source, work, browser, shots)
         firms_mission(garst, source, work, browser, shots)

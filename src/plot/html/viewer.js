@@ -433,10 +433,14 @@
         add('text', { x: ganttX(task.start_s), y: mid + 4, 'font-size': 11, 'text-anchor': 'middle', fill: UNSERVED, 'data-task-fire': task.fire }).textContent = '\u00d7';
         return;
       }
+      // A crew's bars (one fire, several UAVs) are outlined in black and name the whole crew.
+      const shared = Array.isArray(f.crew) && f.crew.length > 1;
       const bar = add('rect', { x: ganttX(task.start_s), y: mid - 9, width: Math.max(ganttX(task.end_s) - ganttX(task.start_s), 1.5), height: 18,
-        fill: data.uavs[task.uav].colour, 'fill-opacity': task.completed ? 1 : 0.3, stroke: task.completed ? '#fff' : data.uavs[task.uav].colour,
-        'stroke-dasharray': task.completed ? '' : '3 2', class: 'quench', 'data-task-fire': task.fire });
-      add('title', {}, bar).textContent = f.id + ': ' + minutes(task.start_s) + ' \u2013 ' + minutes(task.end_s) + (task.completed ? '' : ' (unfinished)');
+        fill: data.uavs[task.uav].colour, 'fill-opacity': task.completed ? 1 : 0.3,
+        stroke: shared ? '#000' : task.completed ? '#fff' : data.uavs[task.uav].colour, 'stroke-width': shared ? 1.5 : 1,
+        'stroke-dasharray': task.completed ? '' : '3 2', class: shared ? 'quench shared' : 'quench', 'data-task-fire': task.fire });
+      add('title', {}, bar).textContent = f.id + ': ' + minutes(task.start_s) + ' \u2013 ' + minutes(task.end_s) + (task.completed ? '' : ' (unfinished)') +
+        (shared ? ' \u00b7 crew: ' + f.crew.map(uavName).join(', ') : '');
       bar.addEventListener('mouseenter', () => highlight(task.fire, true));
       bar.addEventListener('mouseleave', () => highlight(task.fire, false));
       bar.addEventListener('click', () => { stop(); setTime(task.start_s); });
