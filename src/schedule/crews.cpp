@@ -35,6 +35,24 @@ struct FireRun {
   double first_area = 0;  // its area at the first spray
 };
 
+// Whether `crew`, spraying `fire` (of area `area` at t) with nobody else to come, puts it out:
+// each member leaves at its known loss, and the rest must still finish. Empties `crew` as the
+// members leave.
+bool crew_finishes(const Scenario& s, int fire, double area, double t, std::vector<int>& crew) {
+  const FireModel& model = s.fire_model(fire);
+  double time = t;
+  while (!crew.empty()) {
+    double rate = 0, loss = kNever;
+    for (const int u : crew) rate += s.quench_rate(u), loss = std::min(loss, s.lost(u));
+    if (!(area < model.critical_area(rate))) return false;
+    if (time + model.quench_time(area, rate) <= loss) return true;
+    area = model.area_under_mitigation(area, rate, loss - time);
+    time = loss;
+    std::erase_if(crew, [&](int u) { return s.lost(u) <= loss; });
+  }
+  return false;
+}
+
 // The one pass over a plan with crews (docs/model.md#crews): decisions in time order, each
 // either a UAV reaching the next fire of its route or a fire changing (out, or a member lost).
 class CrewSimulation {
@@ -236,18 +254,7 @@ class CrewSimulation {
     std::vector<int>& crew = crew_scratch_;  // a copy, reused across calls
     crew.assign(fires_[fire].present.begin(), fires_[fire].present.end());
     if (joining >= 0) crew.push_back(joining);
-    const FireModel& model = s_.fire_model(fire);
-    double area = area_at(fire, t), time = t;
-    while (!crew.empty()) {
-      double rate = 0, loss = kNever;
-      for (const int u : crew) rate += s_.quench_rate(u), loss = std::min(loss, s_.lost(u));
-      if (!(area < model.critical_area(rate))) return false;
-      if (time + model.quench_time(area, rate) <= loss) return true;
-      area = model.area_under_mitigation(area, rate, loss - time);
-      time = loss;
-      std::erase_if(crew, [&](int u) { return s_.lost(u) <= loss; });
-    }
-    return false;
+    return crew_finishes(s_, fire, area_at(fire, t), t, crew);
   }
 
   void decide(int uav, double t) {
@@ -398,6 +405,294 @@ class CrewSimulation {
   std::vector<std::vector<Leg>> legs_;
 };
 
+// The objective of a plan with crews, simulated only where crews couple the routes
+// (crew_objective): the pass of CrewSimulation without its records, to the bit.
+//
+// A route entry naming a fire no other route names (a free entry) depends on its UAV alone: the
+// pass takes it at the UAV's own start there, whatever else happens, and it is the single-UAV
+// task (CrewSimulation::decide()). So each UAV runs through its free entries at once, and the
+// pass in time order is kept only for the entries of fires several routes name (coupled) and the
+// changes of those fires. What the pass shares between routes is its clock, now_: a coupled
+// entry is decided at max(start, now_). That is the UAV's own clock here: the latest of its own
+// steps (decisions and leaves) so far. Why: the pass takes the earliest step first, so from a
+// UAV's last step on nothing later than its own next decision time is taken before that
+// decision (now_ cannot pass it), and every step of the UAV but a free one taken "at the same
+// time" after a skip (which leaves now_ where it is) comes at now_ or later; so now_ after each
+// step of a UAV is the latest of that UAV's own steps. The steps on coupled fires are then taken
+// in the same order as the pass takes them (its ties too: a fire's change before a decision at
+// the same time, UAVs by index), and they read nothing a free entry changes.
+class CoupledRun {
+ public:
+  // False when members wait on each other for ever (a deadlock).
+  bool run(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
+    start(s, routes, policy);
+    while (true) {
+      int fire = -1, uav = -1;
+      double fire_time = kNever, uav_time = kNever;
+      for (const int j : active_) {
+        const double t = next_change_of(fires_[j]);
+        if (t < fire_time) fire = j, fire_time = t;
+      }
+      for (std::size_t u = 0; u < members_.size(); ++u) {
+        const Member& m = members_[u];
+        if (m.at >= 0 || m.next >= (*routes_)[u].size()) continue;
+        const double t = std::max(m.start, m.clock);
+        if (t < uav_time) uav = static_cast<int>(u), uav_time = t;
+      }
+      if (fire < 0 && uav < 0) break;
+      if (fire >= 0 && fire_time <= uav_time)
+        change(fire, fire_time);
+      else
+        decide(uav, uav_time);
+    }
+    for (const int j : coupled_)
+      if (!fires_[j].present.empty()) return false;
+    return true;
+  }
+
+  Objective objective() const {
+    Objective o;
+    for (int j = 0; j < s_->num_fires(); ++j) {
+      if (served_[j]) {
+        o.total_quench += quench_[j];
+      } else {
+        ++o.infeasible;
+        o.unserved_weight += s_->weight(j);
+      }
+    }
+    return o;
+  }
+
+ private:
+  struct Member {
+    std::size_t next = 0;  // the route entry it decides next
+    RouteState state;      // where and when it is free
+    double clock = 0;      // the latest of its own steps (the pass's now_ after them)
+    int at = -1;           // the coupled fire it is spraying, or -1
+    double arrive = 0;     // when it reaches routes[uav][next] (a coupled entry) ...
+    double start = 0;      // ... and may begin there
+  };
+  // A fire that several routes name.
+  struct Fire {
+    int to_come = 0;
+    std::vector<int> present;  // kept across runs: its capacity is reused
+    double rate = 0, area = 0, time = 0, out_at = kNever, first_spray = 0;
+    bool sprayed = false, closed = false;
+  };
+
+  void start(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
+    s_ = &s;
+    routes_ = &routes;
+    policy_ = policy;
+    const std::size_t n = static_cast<std::size_t>(s.num_fires());
+    listed_.assign(n, 0);
+    served_.assign(n, 0);
+    quench_.resize(n);
+    if (fires_.size() < n) fires_.resize(n);
+    coupled_.clear();
+    active_.clear();
+    for (const Route& route : routes)
+      for (const int fire : route)
+        if (++listed_[fire] == 2) coupled_.push_back(fire);
+    for (const int j : coupled_) {
+      Fire& f = fires_[j];
+      f.to_come = listed_[j];
+      f.present.clear();
+      f.rate = f.area = f.time = f.first_spray = 0;
+      f.out_at = kNever;
+      f.sprayed = f.closed = false;
+    }
+    members_.assign(routes.size(), Member{});
+    for (std::size_t u = 0; u < routes.size(); ++u) {
+      Member& m = members_[u];
+      m.state = route_start(s, static_cast<int>(u));
+      run_free(static_cast<int>(u));
+    }
+  }
+
+  // Takes the UAV's free entries from its next one on, each the single-UAV task at its own start
+  // (as CrewSimulation::decide() does for them), up to its next coupled entry, which it aims at.
+  void run_free(int uav) {
+    Member& m = members_[uav];
+    const Route& route = (*routes_)[uav];
+    const Scenario& s = *s_;
+    for (; m.next < route.size(); ++m.next) {
+      const int fire = route[m.next];
+      if (listed_[fire] > 1) {
+        m.arrive = arrival(s, uav, m.state, fire);
+        m.start = std::max(m.arrive, s.appears(fire));
+        return;
+      }
+      const TaskStep step = task_on_arrival(s, uav, fire, arrival(s, uav, m.state, fire));
+      m.clock = std::max(m.clock, step.start);
+      if (s.lost(uav) > step.start && step.feasible) {
+        const double out = step.start + step.quench;
+        served_[fire] = 1;
+        quench_[fire] = out - step.start;
+        m.state = {Place::at_fire(fire), out};
+        m.clock = std::max(m.clock, out);
+      } else if (policy_ == InfeasiblePolicy::visit) {
+        m.state = {Place::at_fire(fire), step.start};
+      }
+    }
+  }
+
+  double next_change_of(const Fire& f) const {
+    double t = f.out_at;
+    for (const int u : f.present) t = std::min(t, s_->lost(u));
+    return t;
+  }
+
+  double area_at(int fire, double t) const {
+    const Fire& f = fires_[fire];
+    if (!f.sprayed) return s_->area_at(fire, t);
+    return s_->fire_model(fire).area_under_spray(f.area, f.rate, t - f.time);
+  }
+
+  void settle(int fire, double t) {
+    Fire& f = fires_[fire];
+    if (!f.sprayed) return;
+    f.area = area_at(fire, t);
+    f.time = t;
+  }
+
+  void crew_changed(int fire) {
+    Fire& f = fires_[fire];
+    f.rate = 0;
+    for (const int u : f.present) f.rate += s_->quench_rate(u);
+    const FireModel& model = s_->fire_model(fire);
+    f.out_at = !f.present.empty() && f.area < model.critical_area(f.rate)
+                   ? f.time + model.quench_time(f.area, f.rate)
+                   : kNever;
+  }
+
+  bool finishes(int fire, double t, int joining) {
+    std::vector<int>& crew = crew_scratch_;
+    crew.assign(fires_[fire].present.begin(), fires_[fire].present.end());
+    if (joining >= 0) crew.push_back(joining);
+    return crew_finishes(*s_, fire, area_at(fire, t), t, crew);
+  }
+
+  // Whether the crew present and `joining` cannot shrink the fire at any moment from its last
+  // change on: a fire under a weak spray (or none) only grows, and the area under it is never
+  // below its last area (the bisection's root is at least sqrt of it; 1e-14 covers the squaring),
+  // so finishes() would refuse it, with `joining` and without.
+  bool too_large_for_all(int fire, int joining) const {
+    const Fire& f = fires_[fire];
+    if (!f.sprayed) return false;
+    const FireModel& model = s_->fire_model(fire);
+    if (f.area < model.critical_area(f.rate)) return false;  // it shrinks
+    double rate = 0;                                         // summed as finishes() sums it
+    for (const int u : f.present) rate += s_->quench_rate(u);
+    rate += s_->quench_rate(joining);
+    return !(f.area * (1 - 1e-14) < model.critical_area(rate));
+  }
+
+  void decide(int uav, double t) {
+    Member& m = members_[uav];
+    m.clock = std::max(m.clock, t);
+    const int fire = (*routes_)[uav][m.next];
+    Fire& f = fires_[fire];
+    // The area now matters only to a fire still open, and not to one the last member finds too
+    // large for the whole crew whatever it is now: that one is given up.
+    const bool given_up = !f.closed && f.to_come == 1 && too_large_for_all(fire, uav);
+    if (!f.closed && !given_up) settle(fire, t);
+    --f.to_come;
+    const bool can_join = !f.closed && !given_up && s_->lost(uav) > t;
+    if (can_join && !f.sprayed && f.to_come == 0 && t == m.start) {
+      const TaskStep step = task_on_arrival(*s_, uav, fire, m.arrive);
+      if (step.feasible) {
+        join(uav, fire, t, false);
+        f.out_at = t + step.quench;
+        return;
+      }
+    } else if (can_join && (f.to_come > 0 || finishes(fire, t, uav))) {
+      join(uav, fire, t, true);
+      return;
+    }
+    if (policy_ == InfeasiblePolicy::visit) m.state = {Place::at_fire(fire), t};
+    ++m.next;
+    run_free(uav);
+    if (!f.closed && f.to_come == 0 && (given_up || f.present.empty() || !finishes(fire, t, -1)))
+      abandon(fire, t);
+  }
+
+  // `changed`: recompute the crew's out time (the single-UAV task sets its own).
+  void join(int uav, int fire, double t, bool changed) {
+    Fire& f = fires_[fire];
+    if (!f.sprayed) {
+      f.sprayed = true;
+      f.area = s_->area_at(fire, t);
+      f.time = t;
+      f.first_spray = t;
+    }
+    if (f.present.empty()) active_.push_back(fire);
+    f.present.push_back(uav);
+    if (changed) {
+      crew_changed(fire);
+    } else {
+      f.rate = s_->quench_rate(uav);  // 0 + φq, as crew_changed() sums it
+    }
+    members_[uav].at = fire;
+  }
+
+  void leave(int uav, int fire, double t) {
+    Member& m = members_[uav];
+    std::erase(fires_[fire].present, uav);
+    m.at = -1;
+    m.state = {Place::at_fire(fire), t};
+    m.clock = std::max(m.clock, t);
+    ++m.next;
+    run_free(uav);
+  }
+
+  void close(int fire) {
+    fires_[fire].closed = true;
+    std::erase(active_, fire);
+  }
+
+  void abandon(int fire, double t) {
+    Fire& f = fires_[fire];
+    while (!f.present.empty()) leave(f.present.front(), fire, t);
+    close(fire);
+  }
+
+  void change(int fire, double t) {
+    Fire& f = fires_[fire];
+    if (f.out_at <= next_change_of(f)) {
+      served_[fire] = 1;
+      quench_[fire] = t - f.first_spray;
+      while (!f.present.empty()) leave(f.present.front(), fire, t);
+      close(fire);
+      return;
+    }
+    settle(fire, t);
+    scratch_.assign(f.present.begin(), f.present.end());
+    for (const int u : scratch_)
+      if (s_->lost(u) <= t) leave(u, fire, t);
+    crew_changed(fire);
+    if (f.to_come == 0 && (f.present.empty() || !finishes(fire, t, -1))) abandon(fire, t);
+  }
+
+  const Scenario* s_ = nullptr;
+  const Routes* routes_ = nullptr;
+  InfeasiblePolicy policy_ = InfeasiblePolicy::skip;
+  std::vector<Member> members_;
+  std::vector<int> listed_;     // per fire: the route entries naming it
+  std::vector<char> served_;    // per fire
+  std::vector<double> quench_;  // per fire served: out − first spray
+  std::vector<Fire> fires_;     // per fire; only the coupled ones are used
+  std::vector<int> coupled_;    // the fires several routes name
+  std::vector<int> active_;     // coupled fires with a crew present
+  std::vector<int> scratch_, crew_scratch_;
+};
+
+// One per thread, so that a run allocates nothing once its buffers have grown.
+CoupledRun& coupled_run() {
+  thread_local CoupledRun run;
+  return run;
+}
+
 }  // namespace
 
 bool has_crews(const Scenario& s, const Routes& routes) {
@@ -423,15 +718,15 @@ Evaluation evaluate_crews(const Scenario& s, const Routes& routes,
 }
 
 Objective crew_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
-  CrewSimulation run(s, routes, policy, false);
-  if (!run.run()) return deadlocked_objective(s);
+  CoupledRun& run = coupled_run();
+  if (!run.run(s, routes, policy)) return deadlocked_objective(s);
   return run.objective();
 }
 
 std::optional<std::string> crew_deadlock(const Scenario& s, const Routes& routes,
                                          InfeasiblePolicy policy) {
-  if (!has_crews(s, routes)) return std::nullopt;
-  CrewSimulation run(s, routes, policy, false);
+  if (!has_crews(s, routes) || coupled_run().run(s, routes, policy)) return std::nullopt;
+  CrewSimulation run(s, routes, policy, false);  // the full pass, for the loop's names
   if (run.run()) return std::nullopt;
   return run.deadlock_text();
 }

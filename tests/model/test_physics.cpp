@@ -2,8 +2,11 @@
 // series of the quench time for tiny fires, and the definitions of A_c and T_d.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <random>
 
 #include "garst/model/physics.hpp"
 #include "support/ode.hpp"
@@ -188,6 +191,45 @@ TEST(Physics, AreaUnderWeakSprayMatchesRk4) {
   // A rate that can shrink the fire is mitigation.
   EXPECT_EQ(area_under_spray(0.5 * ac, kQuench, kSpread, 10.0),
             area_under_mitigation(0.5 * ac, kQuench, kSpread, 10.0));
+}
+
+// quench_shape_inverse and area_under_weak_spray skip the evaluations of their bisection whose
+// outcome a certified window decides, never the result: against the same bisection with every
+// step evaluated (certify = false), bit for bit, over shapes from 1e-200 to past F's range (and
+// at F's branch point 0.1), and weak sprays from a rounding past A_c to 100 times it, at rates,
+// spread rates and times far beyond the model's.
+TEST(Physics, CertifiedInversesAreThePlainBisectionToTheBit) {
+  std::mt19937_64 gen(21);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  for (int k = 0; k < 200000; ++k) {
+    double shape = 0;
+    switch (k % 4) {
+      case 0: shape = std::pow(10.0, -200.0 + 202.0 * unit(gen)); break;
+      case 1: shape = quench_shape(unit(gen)); break;
+      case 2:
+        shape = quench_shape(std::nextafter(0.1, k % 8 < 4 ? 0.0 : 1.0) + 1e-15 * unit(gen));
+        break;
+      default: shape = 40 * unit(gen); break;
+    }
+    const double certified = quench_shape_inverse(shape),
+                 plain = quench_shape_inverse(shape, false);
+    ASSERT_TRUE(same(certified, plain))
+        << std::hexfloat << "shape " << shape << ": " << certified << " vs " << plain;
+  }
+  for (int k = 0; k < 100000; ++k) {
+    const double spread = std::pow(10.0, -2.0 + 2.0 * unit(gen));
+    const double rate = std::pow(10.0, -1.0 + 3.0 * unit(gen));
+    const double past = k % 3 == 0 ? std::pow(10.0, -15.0 + 13.0 * unit(gen)) : 100 * unit(gen);
+    const double a0 = critical_area(rate, spread) * (1 + past);
+    const double tau = std::pow(10.0, -4.0 + 9.0 * unit(gen));
+    const double certified = area_under_weak_spray(a0, rate, spread, tau);
+    const double plain = area_under_weak_spray(a0, rate, spread, tau, false);
+    ASSERT_TRUE(same(certified, plain)) << std::hexfloat << "A0 " << a0 << ", rate " << rate
+                                        << ", spread " << spread << ", tau " << tau;
+  }
 }
 
 // The inverse of the quench time: the area left after τ needs exactly Q(A0) − τ more.

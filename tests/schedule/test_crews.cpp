@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "garst/model/generator.hpp"
@@ -289,6 +292,94 @@ TEST(Crews, WithoutCrewsTheSimulationIsThePerRouteEvaluation) {
       EXPECT_EQ(o.infeasible, fast.metrics.infeasible);
     }
   }
+}
+
+// crew_objective simulates only where crews couple the routes (src/schedule/crews.cpp,
+// CoupledRun); the full pass of evaluate_crews() is its oracle, to the bit, on random plans with
+// crews: late fires, UAVs lost (some mid-quench), mixed speeds and quench rates, wind-driven
+// fires, fires too large for one UAV, members that do not go, crews waiting on each other, both
+// policies. The counts at the end make sure each of those happened.
+TEST(Crews, TheCoupledObjectiveIsTheFullPassToTheBit) {
+  Rng rng(21);
+  int plans = 0, deadlocks = 0, crews_served = 0, crews_unserved = 0, waited = 0, lost_spraying = 0,
+      stayed_away = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    GeneratorOptions g;
+    g.fires = rng.uniform_int(1, 10);
+    g.uavs = rng.uniform_int(1, 5);
+    g.radius_max = rng.uniform(10, 90);
+    g.width = g.height = rng.uniform(300, 2000);
+    DynamicOptions d;
+    d.late_fires = rng.uniform_int(0, 3);
+    d.uav_losses = rng.uniform_int(0, g.uavs);
+    d.loss_window = rng.uniform(50, 800);
+    ScenarioSpec spec = generate_dynamic_scenario(g, d, rng);
+    for (UavSpec& u : spec.uavs) {
+      if (rng.bernoulli(0.5)) u.speed = rng.uniform(5, 40);
+      if (rng.bernoulli(0.5)) u.quench_rate = rng.uniform(5, 60);
+      if (rng.bernoulli(0.2)) u.available_s = rng.uniform(0, 200);
+    }
+    for (FireSpec& f : spec.fires)
+      if (rng.bernoulli(0.3))
+        f.wind_speed = rng.uniform(0, 8), f.wind_from_deg = rng.uniform(0, 360);
+    const Scenario s(spec);
+    // Each fire in 0 to 3 routes (most often 1 or 2), at random places.
+    Routes routes(s.num_uavs());
+    for (int j = 0; j < s.num_fires(); ++j) {
+      const int copies = std::min(s.num_uavs(), rng.uniform_int(0, 3));
+      std::vector<int> uavs(s.num_uavs());
+      for (int u = 0; u < s.num_uavs(); ++u) uavs[u] = u;
+      rng.shuffle(std::span(uavs));
+      for (int k = 0; k < copies; ++k) {
+        Route& r = routes[uavs[k]];
+        r.insert(r.begin() + rng.uniform_int(0, static_cast<int>(r.size())), j);
+      }
+    }
+    for (const InfeasiblePolicy policy : {InfeasiblePolicy::skip, InfeasiblePolicy::visit}) {
+      ++plans;
+      const Objective fast = crew_objective(s, routes, policy);
+      Evaluation full;
+      try {
+        full = evaluate_crews(s, routes, {policy});
+      } catch (const InputError&) {
+        ++deadlocks;
+        const Objective locked = deadlocked_objective(s);
+        EXPECT_EQ(fast.unserved_weight, locked.unserved_weight) << "trial " << trial;
+        EXPECT_EQ(fast.infeasible, locked.infeasible) << "trial " << trial;
+        EXPECT_TRUE(crew_deadlock(s, routes, policy).has_value()) << "trial " << trial;
+        continue;
+      }
+      EXPECT_FALSE(crew_deadlock(s, routes, policy).has_value()) << "trial " << trial;
+      const Objective oracle = full.objective();
+      EXPECT_EQ(fast.unserved_weight, oracle.unserved_weight) << "trial " << trial;
+      EXPECT_EQ(fast.infeasible, oracle.infeasible) << "trial " << trial;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(fast.total_quench),
+                std::bit_cast<std::uint64_t>(oracle.total_quench))
+          << "trial " << trial << ": " << fast.total_quench << " vs " << oracle.total_quench;
+      if (has_crews(s, routes)) {
+        const Objective dispatched = evaluate_objective(s, routes, policy);
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(dispatched.total_quench),
+                  std::bit_cast<std::uint64_t>(oracle.total_quench));
+      }
+      for (const FireOutcome& f : full.fires)
+        if (f.crew.size() > 1) ++(f.served ? crews_served : crews_unserved);
+      for (const Task& t : full.schedule) {
+        if (t.start_s > std::max(t.arrive_s, s.appears(t.fire))) ++waited;
+        if (!t.feasible && t.end_s > t.start_s && t.end_s == s.lost(t.uav)) ++lost_spraying;
+        if (!t.feasible && t.end_s == t.start_s) ++stayed_away;
+      }
+    }
+  }
+  std::printf(
+      "%d plans: %d deadlocks, crews %d served, %d unserved; %d waits for the pass, "
+      "%d members lost spraying, %d not going\n",
+      plans, deadlocks, crews_served, crews_unserved, waited, lost_spraying, stayed_away);
+  EXPECT_GT(deadlocks, 20);
+  EXPECT_GT(crews_served, 500);
+  EXPECT_GT(crews_unserved, 100);
+  EXPECT_GT(waited, 20);
+  EXPECT_GT(lost_spraying, 20);
+  EXPECT_GT(stayed_away, 1000);
 }
 
 // The objective of a plan with crews is its evaluation's, and a plan with crews scores its
