@@ -5,7 +5,9 @@
 // reaches too late costs nothing and changes nothing else, so removing it from the route leaves
 // the objective unchanged; an unassigned fire counts infeasible just the same. So the optimum is
 // a choice of disjoint served sets S_1..S_m, each served by its UAV in some order that starts
-// every task strictly before its deadline, minimising (n − Σ|S_i|, Σ f_i(S_i)) lexicographically.
+// every task strictly before its deadline, minimising (Σ of the weights of the fires in no S_i,
+// Σ f_i(S_i)) lexicographically, i.e. maximising the weight served (n − Σ|S_i| with every
+// priority 1), then minimising the quench time.
 // (Under the visit policy the value is the same: dropping a late fire from a route only makes the
 // rest earlier, by the triangle inequality; and our routes contain no late fire.)
 //
@@ -40,7 +42,6 @@ namespace garst {
 namespace {
 
 using set_dp::Budget;
-using set_dp::combine_by_tables;
 using set_dp::kInf;
 using set_dp::Mask;
 using set_dp::OutOfReach;
@@ -59,10 +60,30 @@ UavSets single_uav_sets(const Scenario& s, int uav, Budget& budget, std::int64_t
   return set_dp::single_uav_sets(s, uav, all_fires(s), budget, labels_total);
 }
 
+// The fires' weights in whole units (docs/exact.md#priorities): each fire's integer weight
+// (model/scenario.hpp) divided by the greatest common divisor of them all, so that every sum of
+// them is an exact integer and two plans serving different weights differ by at least 1. With
+// every priority 1 each fire weighs 1 unit: the count, and every number of the program and the
+// tables is what it was before priorities.
+struct Units {
+  std::vector<std::int64_t> fire;
+  std::int64_t size = 1;  // one unit, in the scenario's weight (kPriorityUnit for priority 1)
+  std::int64_t of(std::int64_t weight) const { return weight / size; }
+};
+
+Units weight_units(const Scenario& s) {
+  Units u;
+  u.size = 0;
+  for (int j = 0; j < s.num_fires(); ++j) u.size = std::gcd(u.size, s.weight(j));
+  if (u.size == 0) u.size = 1;
+  for (int j = 0; j < s.num_fires(); ++j) u.fire.push_back(s.weight(j) / u.size);
+  return u;
+}
+
 // The greedy plan as a packing: each UAV's served fires (those its route reaches in time; the
 // late ones cost nothing under the skip policy) with f_i of that set, which is ≤ greedy's cost.
 exact_detail::PackingPlan greedy_packing(const Scenario& s, const Routes& greedy,
-                                         const std::vector<UavSets>& all) {
+                                         const std::vector<UavSets>& all, const Units& units) {
   exact_detail::PackingPlan p;
   for (int i = 0; i < s.num_uavs(); ++i) {
     RouteState state = route_start(s, i);
@@ -73,6 +94,8 @@ exact_detail::PackingPlan greedy_packing(const Scenario& s, const Routes& greedy
     if (served == 0) continue;
     const auto it = std::lower_bound(all[i].masks.begin(), all[i].masks.end(), served);
     p.served += std::popcount(served);
+    for (Mask rest = served; rest != 0; rest &= rest - 1)
+      p.weight += units.fire[std::countr_zero(rest)];
     p.cost += all[i].cost[it - all[i].masks.begin()];
   }
   return p;
@@ -92,16 +115,25 @@ bool use_program(const ExactLimits& limits) {
 // Step 3 as an integer program over the per-UAV sets (docs/exact.md): always returns a plan,
 // the incumbent's sets when nothing beats it.
 Plan combine_by_program(const Scenario& s, const std::vector<UavSets>& all, const Routes& greedy,
-                        nlohmann::json& extra) {
+                        const Units& units, nlohmann::json& extra) {
   std::vector<exact_detail::PackingColumns> columns;
   for (const UavSets& u : all) columns.push_back({&u.masks, &u.cost});
   exact_detail::PackingStats stats;
-  const exact_detail::PackingPlan p =
-      exact_detail::solve_packing(columns, s.num_fires(), greedy_packing(s, greedy, all), stats);
+  const exact_detail::PackingPlan p = exact_detail::solve_packing(
+      columns, units.fire, greedy_packing(s, greedy, all, units), stats);
   extra["lp_rounds"] = stats.lp_rounds;
   extra["mip_runs"] = stats.mip_runs;
   extra["mip_columns"] = stats.mip_columns;
-  return Plan{p.served, p.cost, p.sets};
+  return Plan{p.served, p.weight, p.cost, p.sets};
+}
+
+// Step 3 by the dense tables: counts with every priority 1 (the 1-byte tables of before),
+// weights in units otherwise.
+Plan combine_by_tables(const Scenario& s, const std::vector<UavSets>& all, Objective incumbent,
+                       const Units& units, Budget& budget) {
+  if (s.unit_priorities()) return set_dp::combine_by_tables(all, s.num_fires(), incumbent, budget);
+  incumbent.unserved_weight = units.of(incumbent.unserved_weight);
+  return set_dp::combine_by_tables(all, s.num_fires(), incumbent, budget, units.fire);
 }
 
 SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& budget) {
@@ -114,6 +146,7 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
   std::int64_t labels = 0, feasible_sets = 0;
   double cost = 0;
   int served = 0;
+  std::int64_t unserved_weight = s.total_weight();
   nlohmann::json program_stats = nlohmann::json::object();
   if (m > 0) {
     std::vector<UavSets> all;
@@ -126,15 +159,18 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
     // the count bound of step 3 prunes from the first option on (docs/exact.md).
     const Routes greedy = greedy_routes(s);
     const Objective incumbent = evaluate_objective(s, greedy);
-    const Plan plan = use_program(limits) ? combine_by_program(s, all, greedy, program_stats)
-                                          : combine_by_tables(all, n, incumbent, budget);
+    const Units units = weight_units(s);
+    const Plan plan = use_program(limits) ? combine_by_program(s, all, greedy, units, program_stats)
+                                          : combine_by_tables(s, all, incumbent, units, budget);
     if (plan.served < 0) {
       result.routes = greedy;
       served = n - incumbent.infeasible;
+      unserved_weight = incumbent.unserved_weight;
       cost = incumbent.total_quench;
     } else {
       for (int i = 0; i < m; ++i) result.routes[i] = route_of(all[i], plan.sets[i]);
       served = plan.served;
+      unserved_weight -= plan.weight * units.size;
       cost = plan.cost;
     }
   }
@@ -144,6 +180,8 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
                          {"work", budget.work()},
                          {"infeasible", n - served},
                          {"total_quench_s", cost}};
+  if (!s.unit_priorities())
+    result.report.extra["unserved_priority"] = weight_as_priority(unserved_weight);
   result.report.extra.update(program_stats);
   return result;
 }
@@ -190,12 +228,6 @@ constexpr int kQuickProofFires = 20;
 // is only the floor of the result (an optimum is never beaten; a best-effort answer may be).
 SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
   checked_initial_routes(scenario, options);
-  // The DP and the program count the fires served; weighing them is the next step
-  // (docs/exact.md#priorities).
-  if (!scenario.unit_priorities())
-    throw RefusedError(
-        "exact: proves optima where every fire has priority 1, and this scenario gives other "
-        "priorities (docs/exact.md#priorities); use memetic");
   if (scenario.num_fires() > kQuickProofFires && !(options.time_limit_s < kInf) &&
       scenario.num_fires() <= limits_.max_fires && options.progress && !use_program(limits_))
     options.progress("exact: " + std::to_string(scenario.num_fires()) +

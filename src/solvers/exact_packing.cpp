@@ -1,11 +1,12 @@
 // Step 3 of solver "exact" as a set-packing integer program; the method, and why each pruning is
 // safe, in docs/exact.md#step-3-as-an-integer-program. Rows: one per fire (≤ 1), one per UAV
-// (≤ 1: a UAV with no column chosen serves nothing), and in the cost stage one count row
-// (Σ |S| x ≥ k*). Columns: every feasible set of every UAV.
+// (≤ 1: a UAV with no column chosen serves nothing), and in the cost stage one weight row
+// (Σ w(S) x ≥ w*). Columns: every feasible set of every UAV. w(S) is the weight of S in whole
+// units (each fire's integer weight divided by their gcd: |S| when every priority is 1).
 //
 // Two stages, each "improve on an incumbent or prove it optimal":
-//  1. count: minimise −Σ |S| x (skipped when the incumbent serves every fire);
-//  2. cost: minimise Σ f_i(S) x subject to the count row at the optimum count k*.
+//  1. weight: minimise −Σ w(S) x (skipped when the incumbent serves every fire);
+//  2. cost: minimise Σ f_i(S) x subject to the weight row at the optimum weight w*.
 // Each stage: the LP over all columns by column generation (CLP on a restricted master, pricing
 // by a scan of all columns), then a bound valid for any duals (the Lagrangian bound below), then
 // reduced-cost fixing, then CBC on the columns that can still be part of a better plan.
@@ -34,8 +35,8 @@ namespace garst::exact_detail {
 
 bool packing_available() { return false; }
 
-PackingPlan solve_packing(const std::vector<PackingColumns>&, int, const PackingPlan&,
-                          PackingStats&) {
+PackingPlan solve_packing(const std::vector<PackingColumns>&, const std::vector<std::int64_t>&,
+                          const PackingPlan&, PackingStats&) {
   throw std::logic_error("exact: built without CBC (docs/exact.md)");
 }
 
@@ -53,20 +54,28 @@ struct Column {
   std::size_t index = 0;
 };
 
-// One stage of the program. `by_count`: the count stage (objective −|S|), else the cost stage
-// with the count row Σ |S| x ≥ min_count and costs in units of `cost_unit` seconds (the
+// One stage of the program. `by_count`: the weight stage (objective −w(S)), else the cost stage
+// with the weight row Σ w(S) x ≥ min_count and costs in units of `cost_unit` seconds (the
 // incumbent's cost), so that the LP's numbers are about 1 whatever the scenario's magnitudes and
-// every tolerance below is relative.
+// every tolerance below is relative. `units`: each fire's weight in whole units.
 class Stage {
  public:
-  Stage(const std::vector<PackingColumns>& uavs, int fires, bool by_count, int min_count,
-        double cost_unit = 1)
+  Stage(const std::vector<PackingColumns>& uavs, const std::vector<std::int64_t>& units,
+        bool by_count, std::int64_t min_count, double cost_unit = 1)
       : uavs_(uavs),
-        fires_(fires),
+        units_(units),
+        fires_(static_cast<int>(units.size())),
         m_(static_cast<int>(uavs.size())),
         by_count_(by_count),
         min_count_(min_count),
-        unit_(cost_unit > 0 && std::isfinite(cost_unit) ? cost_unit : 1.0) {}
+        unit_(cost_unit > 0 && std::isfinite(cost_unit) ? cost_unit : 1.0) {
+    double total = 0;
+    for (const std::int64_t u : units) total += static_cast<double>(u);
+    // Rounding in the bound sums grows with the weights' magnitude: the slack grows with it
+    // (1e-6 up to a total of 10^6 units, so exactly today's with every priority 1), and stays
+    // below half a unit up to 5·10^11 units; a larger slack only keeps more columns.
+    count_margin_ = std::max(1e-6, 1e-12 * total);
+  }
 
   // The least objective among plans that reach `target` (objective ≤ target), or the incumbent
   // `best` unchanged when none does.
@@ -89,7 +98,7 @@ class Stage {
     column_generation(master, true, stats);
     if (master.empty()) return std::nullopt;
     std::optional<PackingPlan> p = run_mip(master, COIN_DBL_MAX, 1e-6, stats);
-    if (p && p->served < min_count_) return std::nullopt;
+    if (p && p->weight < min_count_) return std::nullopt;
     return p;
   }
 
@@ -103,18 +112,28 @@ class Stage {
 
   int rows() const { return fires_ + m_ + (by_count_ ? 0 : 1); }
   Mask mask(const Column& c) const { return (*uavs_[c.uav].masks)[c.index]; }
-  double objective(const Column& c) const {
-    return by_count_ ? -std::popcount(mask(c)) : (*uavs_[c.uav].costs)[c.index] / unit_;
+  // w(S): the weight of S in units (|S| with every priority 1).
+  std::int64_t weight(Mask s) const {
+    std::int64_t w = 0;
+    for (; s != 0; s &= s - 1) w += units_[std::countr_zero(s)];
+    return w;
   }
-  double value(const PackingPlan& p) const { return by_count_ ? -p.served : p.cost / unit_; }
+  double objective(const Column& c) const {
+    return by_count_ ? -static_cast<double>(weight(mask(c)))
+                     : (*uavs_[c.uav].costs)[c.index] / unit_;
+  }
+  double value(const PackingPlan& p) const {
+    return by_count_ ? -static_cast<double>(p.weight) : p.cost / unit_;
+  }
   // Slack for rounding in the bounds: below the cost tolerance, so the cutoff stays below the
   // incumbent.
-  double margin() const { return by_count_ ? 1e-6 : 0.1 * kCostTolerance; }
+  double margin() const { return by_count_ ? count_margin_ : 0.1 * kCostTolerance; }
 
-  // The objective a better plan must reach. Counts are integers; a cost must be lower by more
+  // The objective a better plan must reach. Weights are integers; a cost must be lower by more
   // than the tolerance of docs/exact.md#what-proven-means.
   double target(const PackingPlan& p) const {
-    return by_count_ ? -(p.served + 1) : value(p) - kCostTolerance * std::max(1.0, value(p));
+    return by_count_ ? -static_cast<double>(p.weight + 1)
+                     : value(p) - kCostTolerance * std::max(1.0, value(p));
   }
 
   std::vector<Column> columns_of(const PackingPlan& p) const {
@@ -134,7 +153,7 @@ class Stage {
     double rc = objective(c) - d.uav[c.uav];
     const Mask s = mask(c);
     for (Mask rest = s; rest != 0; rest &= rest - 1) rc -= d.fire[std::countr_zero(rest)];
-    if (!by_count_) rc -= d.count * std::popcount(s);
+    if (!by_count_) rc -= d.count * static_cast<double>(weight(s));
     return rc;
   }
 
@@ -149,7 +168,8 @@ class Stage {
     d.bound = 0;
     for (int j = 0; j < fires_; ++j) d.bound += d.fire[j] = std::min(0.0, y[j]);
     for (int i = 0; i < m_; ++i) d.bound += d.uav[i] = std::min(0.0, y[fires_ + i]);
-    if (!by_count_) d.bound += min_count_ * (d.count = std::max(0.0, y[fires_ + m_]));
+    if (!by_count_)
+      d.bound += static_cast<double>(min_count_) * (d.count = std::max(0.0, y[fires_ + m_]));
     d.least_rc.assign(m_, 0.0);
     for (int i = 0; i < m_; ++i)
       for (std::size_t k = 0; k < uavs_[i].masks->size(); ++k)
@@ -183,7 +203,7 @@ class Stage {
     element.push_back(1.0);
     if (!by_count_) {
       index.push_back(fires_ + m_);
-      element.push_back(std::popcount(s));
+      element.push_back(static_cast<double>(weight(s)));
     }
   }
 
@@ -191,7 +211,7 @@ class Stage {
     lower.assign(rows(), -COIN_DBL_MAX);
     upper.assign(rows(), 1.0);
     if (!by_count_) {
-      lower.back() = min_count_;
+      lower.back() = static_cast<double>(min_count_);
       upper.back() = COIN_DBL_MAX;
     }
   }
@@ -221,7 +241,7 @@ class Stage {
     add_columns(lp, master);
     if (artificial) {
       int row = fires_ + m_;
-      double zero = 0, one = 1, cost = kArtificialCost, element = min_count_;
+      double zero = 0, one = 1, cost = kArtificialCost, element = static_cast<double>(min_count_);
       CoinBigIndex starts[2] = {0, 1};
       lp.addColumns(1, &zero, &one, &cost, starts, &row, &element);
     }
@@ -331,14 +351,19 @@ class Stage {
       const auto k = static_cast<std::size_t>(
           std::lower_bound(masks.begin(), masks.end(), p.sets[i]) - masks.begin());
       p.served += std::popcount(p.sets[i]);
+      p.weight += weight(p.sets[i]);
       p.cost += (*uavs_[i].costs)[k];
     }
     return p;
   }
 
+  // A plan CBC returns below the weight row (possible only through its feasibility tolerance,
+  // which the integer weights make far smaller than a unit) would leave the cost stage without
+  // its proof: an error, never a silent "proven" (docs/exact.md#what-proven-means).
   void take_if_better(const std::optional<PackingPlan>& candidate, PackingPlan& best) const {
     if (!candidate) return;
-    if (!by_count_ && candidate->served < min_count_) return;
+    if (!by_count_ && candidate->weight < min_count_)
+      throw std::logic_error("exact: CBC's plan serves less weight than the weight row asks");
     if (value(*candidate) < value(best)) best = *candidate;
   }
 
@@ -348,26 +373,31 @@ class Stage {
   static constexpr std::size_t kColumnsPerRound = 64;  // entering columns per UAV and round
 
   const std::vector<PackingColumns>& uavs_;
+  const std::vector<std::int64_t>& units_;
   int fires_, m_;
   bool by_count_;
-  int min_count_;
+  std::int64_t min_count_;
   double unit_;
+  double count_margin_ = 1e-6;
 };
 
 }  // namespace
 
-PackingPlan solve_packing(const std::vector<PackingColumns>& uavs, int fires,
-                          const PackingPlan& incumbent, PackingStats& stats) {
+PackingPlan solve_packing(const std::vector<PackingColumns>& uavs,
+                          const std::vector<std::int64_t>& units, const PackingPlan& incumbent,
+                          PackingStats& stats) {
   PackingPlan best = incumbent;
   if (std::all_of(uavs.begin(), uavs.end(),
                   [](const PackingColumns& u) { return u.masks->empty(); }))
     return best;  // no UAV can serve any fire
-  if (best.served < fires) {
-    // Serving every fire needs no proof of the count: try that first, cheaply.
-    if (auto all = Stage(uavs, fires, false, fires, best.cost).price_and_branch(stats)) best = *all;
+  std::int64_t total = 0;
+  for (const std::int64_t u : units) total += u;
+  if (best.weight < total) {
+    // Serving every fire needs no proof of the weight: try that first, cheaply.
+    if (auto all = Stage(uavs, units, false, total, best.cost).price_and_branch(stats)) best = *all;
   }
-  if (best.served < fires) best = Stage(uavs, fires, true, 0).improve(best, stats);
-  return Stage(uavs, fires, false, best.served, best.cost).improve(best, stats);
+  if (best.weight < total) best = Stage(uavs, units, true, 0).improve(best, stats);
+  return Stage(uavs, units, false, best.weight, best.cost).improve(best, stats);
 }
 
 #endif

@@ -18,7 +18,8 @@ struct PackingColumns {
 
 // A plan: one set per UAV (0 = serves nothing), with its served count and summed cost.
 struct PackingPlan {
-  int served = 0;
+  int served = 0;           // fires served
+  std::int64_t weight = 0;  // their weight in the units of solve_packing
   double cost = 0;
   std::vector<std::uint32_t> sets;
 };
@@ -32,11 +33,13 @@ struct PackingStats {
 // True when garst was built with CBC/CLP (else exact combines with its dense tables).
 bool packing_available();
 
-// The lexicographic optimum over the columns, given a valid `incumbent` (its sets must be
-// columns of their UAVs, or 0). Returns the incumbent itself when nothing beats it by more than
-// the tolerance of docs/exact.md#what-proven-means. Throws std::logic_error when built without
-// CBC or when the LP/MIP solver reports a failure.
-PackingPlan solve_packing(const std::vector<PackingColumns>& uavs, int fires,
-                          const PackingPlan& incumbent, PackingStats& stats);
+// The lexicographic optimum over the columns (most weight served, then least cost), given a
+// valid `incumbent` (its sets must be columns of their UAVs, or 0). `units`: per fire, its
+// weight in whole units (all 1 when every priority is 1: the count). Returns the incumbent itself
+// when nothing beats it by more than the tolerance of docs/exact.md#what-proven-means. Throws
+// std::logic_error when built without CBC or when the LP/MIP solver reports a failure.
+PackingPlan solve_packing(const std::vector<PackingColumns>& uavs,
+                          const std::vector<std::int64_t>& units, const PackingPlan& incumbent,
+                          PackingStats& stats);
 
 }  // namespace garst::exact_detail

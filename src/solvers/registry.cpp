@@ -42,8 +42,8 @@ const std::vector<Entry>& registry() {
                           "the UAV free earliest takes the reachable fire adding the least quench; "
                           "crews (joining or starting one) with --option crews=true"),
       entry<ExactSolver>("exact",
-                         "proves the lexicographic optimum over plans of one UAV per fire, "
-                         "every priority 1, by dynamic programming (docs/exact.md)"),
+                         "proves the optimum (priorities weighed) over plans of one UAV per "
+                         "fire, by dynamic programming (docs/exact.md)"),
       entry<RandomSearchSolver>("random",
                                 "random chromosomes with the GA's evaluation budget; one UAV per "
                                 "fire"),

@@ -196,25 +196,31 @@ std::vector<Mask> split_group(const GroupTable& g, Mask S) {
 }
 
 // "Best subset" table of a group: for every S, the subset B ⊆ S the group can serve exactly with
-// the most fires, then the least cost. The empty set (0 fires, cost 0) always qualifies.
+// the most weight (the most fires when each weighs 1), then the least cost. The empty set
+// (weight 0, cost 0) always qualifies. W is std::int8_t for counts (1-byte tables that stay in
+// cache), std::int64_t for weights in units (docs/exact.md#priorities).
+template <typename W>
 struct BestSubset {
-  std::vector<std::int8_t> count;
+  std::vector<W> count;
   std::vector<double> cost;
   std::vector<Mask> subset;
 };
-// (count_a, cost_a) is better than (count_b, cost_b): more fires, then less cost.
-bool better(int count_a, double cost_a, int count_b, double cost_b) {
+// (count_a, cost_a) is better than (count_b, cost_b): more weight, then less cost.
+template <typename W>
+bool better(W count_a, double cost_a, W count_b, double cost_b) {
   return count_a != count_b ? count_a > count_b : cost_a < cost_b;
 }
 
-// The best-subset table of the group over `bits` fires.
-BestSubset best_subset(const GroupTable& g, int bits, Budget& budget) {
+// The best-subset table of the group over `bits` fires; `weight_of(S)` is the weight of S.
+template <typename W, typename WeightOf>
+BestSubset<W> best_subset(const GroupTable& g, int bits, const WeightOf& weight_of,
+                          Budget& budget) {
   const std::size_t size = std::size_t{1} << bits;
-  BestSubset b{std::vector<std::int8_t>(size, 0), std::vector<double>(size, 0.0),
-               std::vector<Mask>(size, 0)};
+  BestSubset<W> b{std::vector<W>(size, 0), std::vector<double>(size, 0.0),
+                  std::vector<Mask>(size, 0)};
   for (std::size_t S = 0; S < size; ++S) {
     if (g.cost[S] == kInf) continue;
-    b.count[S] = static_cast<std::int8_t>(std::popcount(static_cast<Mask>(S)));
+    b.count[S] = static_cast<W>(weight_of(static_cast<Mask>(S)));
     b.cost[S] = g.cost[S];
     b.subset[S] = static_cast<Mask>(S);
   }
@@ -236,17 +242,21 @@ BestSubset best_subset(const GroupTable& g, int bits, Budget& budget) {
   return b;
 }
 
-// `incumbent`: a plan already known (served, cost); only strictly better plans are searched for,
-// which lets the count bound below skip options from the start. Plan::served stays -1 when
-// nothing beats it.
+// `incumbent_weight`, `incumbent_cost`: a plan already known; only strictly better plans are
+// searched for, which lets the weight bound below skip options from the start. Plan::served
+// stays -1 when nothing beats it. With every fire weighing 1, W = std::int8_t and the weight is
+// the count.
+template <typename W, typename WeightOf>
 Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const GroupTable& gb, int n,
-               const Objective& incumbent, Budget& budget) {
+               std::int64_t incumbent_weight, double incumbent_cost, const WeightOf& weight_of,
+               Budget& budget) {
   const int m = static_cast<int>(all.size());
   const Mask full = (Mask{1} << n) - 1;
-  const BestSubset a = best_subset(ga, n, budget), b = best_subset(gb, n, budget);
+  const BestSubset<W> a = best_subset<W>(ga, n, weight_of, budget),
+                      b = best_subset<W>(gb, n, weight_of, budget);
 
-  // The last UAV's options, the empty set included; most fires first, so a good plan is found
-  // early and the count bound below prunes the rest.
+  // The last UAV's options, the empty set included; most weight first, so a good plan is found
+  // early and the weight bound below prunes the rest.
   struct Option {
     Mask mask;
     double cost;
@@ -255,25 +265,25 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
   const UavSets& last = all[m - 1];
   for (std::size_t k = 0; k < last.masks.size(); ++k)
     options.push_back({last.masks[k], last.cost[k]});
-  std::stable_sort(options.begin(), options.end(), [](const Option& x, const Option& y) {
-    const int cx = std::popcount(x.mask), cy = std::popcount(y.mask);
+  std::stable_sort(options.begin(), options.end(), [&](const Option& x, const Option& y) {
+    const std::int64_t cx = weight_of(x.mask), cy = weight_of(y.mask);
     return cx != cy ? cx > cy : x.cost < y.cost;
   });
 
-  int best_served = n - incumbent.infeasible;
-  double best_cost = incumbent.total_quench;
+  std::int64_t best_served = incumbent_weight;
+  double best_cost = incumbent_cost;
   bool found = false;
   Mask best_t = 0, best_x = 0, best_rest = 0;
   for (const Option& o : options) {
     const Mask rest = full & ~o.mask;
-    const int t_count = std::popcount(o.mask);
-    // Upper bound on fires served: each group alone serves at most its best count within rest.
-    const int bound = t_count + a.count[rest] + b.count[rest];
+    const std::int64_t t_count = weight_of(o.mask);
+    // Upper bound on the weight served: each group alone serves at most its best within rest.
+    const std::int64_t bound = t_count + a.count[rest] + b.count[rest];
     if (bound < best_served || (bound == best_served && o.cost >= best_cost)) continue;
     // The hot loop: counts first (1-byte tables that stay in cache), costs only for candidates.
     for (Mask X = rest;; X = (X - 1) & rest) {
       const Mask Y = rest ^ X;
-      const int served = t_count + a.count[X] + b.count[Y];
+      const std::int64_t served = t_count + a.count[X] + b.count[Y];
       if (served >= best_served) {
         const double cost = o.cost + a.cost[X] + b.cost[Y];
         if (served > best_served || cost < best_cost) {
@@ -292,13 +302,15 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
 
   Plan plan;
   if (!found) return plan;
-  plan.served = best_served;
+  plan.weight = best_served;
   plan.cost = best_cost;
   const std::vector<Mask> parts_a = split_group(ga, a.subset[best_x]);
   const std::vector<Mask> parts_b = split_group(gb, b.subset[best_rest & ~best_x]);
   plan.sets.insert(plan.sets.end(), parts_a.begin(), parts_a.end());
   plan.sets.insert(plan.sets.end(), parts_b.begin(), parts_b.end());
   plan.sets.push_back(best_t);
+  plan.served = 0;
+  for (const Mask part : plan.sets) plan.served += std::popcount(part);
   return plan;
 }
 
@@ -307,13 +319,26 @@ Plan best_plan(const std::vector<UavSets>& all, const GroupTable& ga, const Grou
 // Steps 2–3 by the dense group tables: the plan strictly better than `incumbent`, or
 // Plan::served = -1 when there is none.
 Plan combine_by_tables(const std::vector<UavSets>& all, int n, const Objective& incumbent,
-                       Budget& budget) {
+                       Budget& budget, std::span<const std::int64_t> units) {
   const int m = static_cast<int>(all.size());
   // UAVs 0..m−2 are split into two groups of (nearly) equal size; the last UAV is kept sparse.
   const int split = m / 2;
   const GroupTable ga = group_table(all, 0, split, n, budget);
   const GroupTable gb = group_table(all, split, m - 1, n, budget);
-  return best_plan(all, ga, gb, n, incumbent, budget);
+  if (units.empty()) {
+    const auto count = [](Mask S) { return std::int64_t{std::popcount(S)}; };
+    return best_plan<std::int8_t>(all, ga, gb, n, n - incumbent.infeasible, incumbent.total_quench,
+                                  count, budget);
+  }
+  std::int64_t total = 0;
+  for (const std::int64_t u : units) total += u;
+  const auto weight = [&](Mask S) {
+    std::int64_t w = 0;
+    for (; S != 0; S &= S - 1) w += units[std::countr_zero(S)];
+    return w;
+  };
+  return best_plan<std::int64_t>(all, ga, gb, n, total - incumbent.unserved_weight,
+                                 incumbent.total_quench, weight, budget);
 }
 
 }  // namespace garst::set_dp

@@ -80,7 +80,8 @@ Route route_of(const UavSets& sets, Mask mask);
 
 // A choice of one set per UAV of `all` (0 = serves nothing), with its served count and cost.
 struct Plan {
-  int served = -1;  // -1: none yet
+  int served = -1;           // fires served; -1: none yet
+  std::int64_t weight = -1;  // weight served, in the units of combine_by_tables (= served without)
   double cost = kInf;
   std::vector<Mask> sets;  // one per UAV
 };
@@ -89,7 +90,9 @@ struct Plan {
 // the plan that serves more fires than `incumbent` (infeasible = bits − served) or as many at
 // less cost, found by splitting all but the last UAV into two groups and trying every set of the
 // last one against the best split of the rest; Plan::served = −1 when nothing beats it.
+// With `units` (per bit, the fire's weight in whole units, docs/exact.md#priorities) it is the
+// weight served that counts, and `incumbent.unserved_weight` must be in those units.
 Plan combine_by_tables(const std::vector<UavSets>& all, int bits, const Objective& incumbent,
-                       Budget& budget);
+                       Budget& budget, std::span<const std::int64_t> units = {});
 
 }  // namespace garst::set_dp

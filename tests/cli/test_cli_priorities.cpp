@@ -1,5 +1,5 @@
 // Priorities from the command line (docs/model.md#priorities): a bad one is one line and exit 2
-// with no output, exact refuses with exit 3, a plan's files and summary give the unserved
+// with no output, exact proves the weighted optimum, a plan's files and summary give the unserved
 // priority where it is not the count, and a mission carries priorities into its state.
 #include <gtest/gtest.h>
 
@@ -60,14 +60,20 @@ TEST(CliPriorities, ABadPriorityIsOneLineExitTwoAndNoOutput) {
   }
 }
 
-TEST(CliPriorities, ExactRefusesWithExitThreeAndSaysWhatToUse) {
+TEST(CliPriorities, ExactProvesTheWeightedOptimum) {
   const TempDir dir;
+  // The town at priority 3 outweighs a and b (docs/exact.md#priorities): exact takes it alone,
+  // by hand, and on both of its combinations.
   write_text(dir.path() / "s.json", town_or_two("3"));
-  const CliRun r = garst("solve s.json --solver exact -q -o sol.json", dir.path());
-  EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_NE(r.err.find("every fire has priority 1"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("use memetic"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "sol.json"));
+  for (const std::string combination : {"0", "1"}) {
+    const CliRun r =
+        garst("solve s.json --solver exact --option combination=" + combination + " -q -o sol.json",
+              dir.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json sol = json::parse(read_text(dir.path() / "sol.json"));
+    EXPECT_EQ(sol["routes"], json::parse("[[0]]")) << combination;
+    EXPECT_EQ(sol["metrics"]["infeasible"], 2) << combination;
+  }
   // A priority of 1 written out is the default: exact proves the optimum.
   write_text(dir.path() / "s.json", town_or_two("1"));
   EXPECT_EQ(garst("solve s.json --solver exact -q -o sol.json", dir.path()).status, 0);

@@ -1,8 +1,8 @@
 // The solvers with priorities (docs/model.md#priorities, docs/solvers.md#priorities): the
 // brute-force optimum under the weighted objective is the oracle; the instances are made so
 // that on several of them the weighted optimum leaves more fires unserved than the unweighted
-// one, so a solver that counted fires would fail. exact refuses, and the bound says it covers
-// unit priorities only.
+// one, so a solver that counted fires would fail. exact proves the weighted optimum (more in
+// test_exact_priorities.cpp), and the bound says it covers unit priorities only.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "garst/solvers/bound.hpp"
+#include "garst/solvers/exact.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
 #include "solvers/brute_force.hpp"
@@ -96,24 +97,34 @@ TEST(PrioritySolvers, MemeticFindsTheWeightedBruteForceOptimum) {
               instances, priorities_matter);
 }
 
-TEST(PrioritySolvers, ExactRefusesAndTheBoundSaysWhatItCovers) {
-  const Scenario s = town_or_two(3);
-  Rng rng(1);
-  try {
-    make_solver("exact")->solve(s, rng, {});
-    ADD_FAILURE() << "exact solved a scenario with priorities";
-  } catch (const RefusedError& e) {
-    EXPECT_NE(std::string(e.what()).find("priority 1"), std::string::npos) << e.what();
+TEST(PrioritySolvers, ExactWeighsTheTownAndTheBoundSaysWhatItCovers) {
+  // docs/model.md#priorities by hand: at 1.9 a and b (unserved 1.9 < 2), at 2.1 the town
+  // (unserved 2 < 2.1), on both combinations (integer program, if built, and dense tables).
+  for (const int combination : {0, 1}) {
+    ExactLimits limits;
+    limits.combination = combination;
+    Rng rng(1);
+    const Scenario light = town_or_two(1.9), heavy = town_or_two(2.1);
+    const SolveResult a = ExactSolver(limits).solve(light, rng, {});
+    EXPECT_EQ(served(light, a.routes), (std::vector<int>{1, 2})) << combination;
+    EXPECT_TRUE(a.report.proven_optimal.value());
+    EXPECT_DOUBLE_EQ(a.report.extra.at("unserved_priority").get<double>(), 1.9);
+    const SolveResult b = ExactSolver(limits).solve(heavy, rng, {});
+    EXPECT_EQ(served(heavy, b.routes), (std::vector<int>{0})) << combination;
+    EXPECT_DOUBLE_EQ(b.report.extra.at("unserved_priority").get<double>(), 2.0);
+    // At 2 the weights tie: the quench time decides, as between the two plans by hand.
+    const Scenario tie = town_or_two(2.0);
+    const Objective town = evaluate_objective(tie, {{0}}), two = evaluate_objective(tie, {{1, 2}});
+    ASSERT_EQ(town.unserved_weight, two.unserved_weight);
+    const Objective got = evaluate_objective(tie, ExactSolver(limits).solve(tie, rng, {}).routes);
+    EXPECT_TRUE(testing::same_objective(got, std::min(town, two))) << combination;
+    EXPECT_TRUE(testing::same_objective(got, testing::brute_force_optimum(tie))) << combination;
   }
+  const Scenario s = town_or_two(3);
   const PlanCertificate c = certify(s, plan_lower_bound(s), evaluate_objective(s, {{0}}));
   EXPECT_EQ(c.method.rfind("none", 0), 0u) << c.method;
   EXPECT_EQ(c.unserved_at_least, 0);
   EXPECT_EQ(c.quench_time_s_at_least, 0);
-  // With every priority 1 exact still proves the optimum, the brute force's.
-  const Scenario unit = town_or_two(1);
-  const Objective proven =
-      evaluate_objective(unit, make_solver("exact")->solve(unit, rng, {}).routes);
-  EXPECT_TRUE(testing::same_objective(proven, testing::brute_force_optimum(unit)));
 }
 
 }  // namespace

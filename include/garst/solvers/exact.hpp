@@ -1,4 +1,4 @@
-// Solver "exact": proves the lexicographic optimum (fewest infeasible fires, then least total
+// Solver "exact": proves the lexicographic optimum (least unserved priority, then least total
 // quench time of the served fires) by dynamic programming. See docs/exact.md and exact.cpp for
 // the method and the proof that its pruning is safe.
 //
