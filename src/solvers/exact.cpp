@@ -26,10 +26,12 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
 
+#include "exact_crews.hpp"
 #include "exact_packing.hpp"
 #include "garst/solvers/budget.hpp"
 #include "garst/solvers/greedy.hpp"
@@ -214,7 +216,11 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
           .add("max_candidates", &P::max_candidates, 0, 1e12, "labels generated for one DP layer")
           .add("max_work", &P::max_work, 0, 1e15, "elementary steps (table updates, subset probes)")
           .add("combination", &P::combination, 0, 2,
-               "steps 2-3: 0 integer program if built with CBC, else tables; 1 tables; 2 program");
+               "steps 2-3: 0 integer program if built with CBC, else tables; 1 tables; 2 program")
+          .add("crews", &P::crews, 0, 1,
+               "prove the optimum over plans with crews (several UAVs on a fire), small instances")
+          .add("max_crew_plans", &P::max_crew_plans, 0, 1e15,
+               "crews: refuse instances with more plans, (sum_k n!/(n-k)!)^m");
   return table;
 }
 
@@ -226,8 +232,10 @@ constexpr int kQuickProofFires = 20;
 
 // options.evaluation_limit does not apply: the DP scores no plans (docs/exact.md). A warm start
 // is only the floor of the result (an optimum is never beaten; a best-effort answer may be).
-SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
+SolveResult ExactSolver::solve(const Scenario& scenario, Rng& rng,
+                               const SolveOptions& options) const {
   checked_initial_routes(scenario, options);
+  if (limits_.crews) return solve_with_crews(scenario, rng, options);
   if (scenario.num_fires() > kQuickProofFires && !(options.time_limit_s < kInf) &&
       scenario.num_fires() <= limits_.max_fires && options.progress && !use_program(limits_))
     options.progress("exact: " + std::to_string(scenario.num_fires()) +
@@ -260,6 +268,67 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
     if (options.progress) options.progress(why + "; returning the greedy plan");
     return result;
   }
+}
+
+// With crews (docs/exact.md#crews): the single-UAV optimum above, then the branch and bound of
+// exact_crews.cpp from the better of it and greedy's crew plan. Proven when the search ends.
+SolveResult ExactSolver::solve_with_crews(const Scenario& scenario, Rng& rng,
+                                          const SolveOptions& options) const {
+  const int n = scenario.num_fires(), m = scenario.num_uavs();
+  const std::int64_t plans = exact_detail::crew_plan_count(n, m);
+  const bool limited = options.time_limit_s < kInf;
+  if (plans > limits_.max_crew_plans && !limited)
+    throw RefusedError(
+        "exact: with crews, instance out of reach (" + std::to_string(n) + " fires and " +
+        std::to_string(m) + " UAVs: " +
+        (plans == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9e18")
+                                                           : std::to_string(plans)) +
+        " plans, more than max_crew_plans = " + std::to_string(limits_.max_crew_plans) +
+        ", which takes n <= 6 with 2 UAVs, n <= 4 with 3); set a time limit for the best plan "
+        "found, or use memetic --option crews=true");
+  SolveBudget stop(options);  // one clock for both stages
+  ExactLimits single_limits = limits_;
+  single_limits.crews = false;
+  SolveResult single = ExactSolver(single_limits).solve(scenario, rng, options);
+  const InfeasiblePolicy policy = options.evaluation.policy;
+  Routes incumbent = single.routes;
+  const Routes greedy = greedy_crew_routes(scenario, policy);
+  if (evaluate_objective(scenario, greedy, policy) <
+      evaluate_objective(scenario, incumbent, policy))
+    incumbent = greedy;
+  SolveResult result;
+  exact_detail::CrewSearch search;
+  if (m < 2) {  // one UAV: no crews, the single-UAV plan is the answer
+    search.routes = incumbent;
+    search.complete = single.report.proven_optimal.value_or(false);
+  } else {
+    search = exact_detail::crew_optimum(scenario, incumbent, policy, stop);
+  }
+  result.routes = std::move(search.routes);
+  const Objective o = evaluate_objective(scenario, result.routes, policy);
+  result.report.proven_optimal = search.complete;
+  result.report.evaluations = stop.evaluations();
+  result.report.extra = {{"crews", true},
+                         {"plans", search.plans},
+                         {"set_nodes", search.set_nodes},
+                         {"pruned", search.pruned},
+                         {"single_uav_proven", single.report.proven_optimal.value_or(false)},
+                         {"infeasible", o.infeasible},
+                         {"total_quench_s", o.total_quench}};
+  if (!scenario.unit_priorities())
+    result.report.extra["unserved_priority"] = weight_as_priority(o.unserved_weight);
+  if (!search.complete) {
+    const std::string reason = stop.clock().interrupted()   ? "interrupted"
+                               : stop.out_of_evaluations(0) ? "evaluation limit reached"
+                                                            : "time limit reached";
+    result.report.extra["reason"] = reason;
+    stop.record(result.report);
+    if (options.progress)
+      options.progress("exact: with crews, " + reason +
+                       " before the proof; returning the best "
+                       "plan found");
+  }
+  return result;
 }
 
 }  // namespace garst

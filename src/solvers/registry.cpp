@@ -42,8 +42,9 @@ const std::vector<Entry>& registry() {
                           "the UAV free earliest takes the reachable fire adding the least quench; "
                           "crews (joining or starting one) with --option crews=true"),
       entry<ExactSolver>("exact",
-                         "proves the optimum (priorities weighed) over plans of one UAV per "
-                         "fire, by dynamic programming (docs/exact.md)"),
+                         "proves the optimum over plans of one UAV per fire by dynamic "
+                         "programming; over plans with crews on small instances with --option "
+                         "crews=true (docs/exact.md)"),
       entry<RandomSearchSolver>("random",
                                 "random chromosomes with the GA's evaluation budget; one UAV per "
                                 "fire"),

@@ -70,6 +70,22 @@ inline bool same_objective(const Objective& a, const Objective& b, double relati
              relative * std::max(1.0, std::abs(b.total_quench));
 }
 
+// The crew tests' instances (test_memetic_crews.cpp, test_exact_crews.cpp): n fires, m UAVs,
+// radii 10–70 m, past one UAV's critical radius (45.5 m) for some; with `priorities`, each fire
+// a priority in [0.5, 4] drawn after the scenario.
+inline Scenario crew_instance(int n, int m, std::uint64_t seed, bool priorities = false) {
+  GeneratorOptions g;
+  g.fires = n;
+  g.uavs = m;
+  g.radius_min = 10;
+  g.radius_max = 70;
+  Rng rng(seed);
+  ScenarioSpec spec = generate_scenario(g, rng);
+  if (priorities)
+    for (FireSpec& f : spec.fires) f.priority = rng.uniform(0.5, 4.0);
+  return Scenario(std::move(spec));
+}
+
 // A paper-style generated scenario.
 inline Scenario generated(int fires, int uavs, double spread_rate, std::uint64_t seed) {
   GeneratorOptions g;

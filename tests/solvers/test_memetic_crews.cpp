@@ -21,15 +21,7 @@ bool same(const Objective& a, const Objective& b) {
 }
 
 // n fires, m UAVs; radii up to 70 m, past one UAV's critical radius (45.5 m) for some.
-Scenario instance(int n, int m, std::uint64_t seed) {
-  GeneratorOptions g;
-  g.fires = n;
-  g.uavs = m;
-  g.radius_min = 10;
-  g.radius_max = 70;
-  Rng rng(seed);
-  return Scenario(generate_scenario(g, rng));
-}
+Scenario instance(int n, int m, std::uint64_t seed) { return testing::crew_instance(n, m, seed); }
 
 Objective solve(const Scenario& s, bool crews, std::uint64_t seed,
                 const std::string& solver = "memetic") {

@@ -1,5 +1,6 @@
 // Solver "exact": proves the lexicographic optimum (least unserved priority, then least total
-// quench time of the served fires) by dynamic programming. See docs/exact.md and exact.cpp for
+// quench time of the served fires) by dynamic programming; with crews (ExactLimits::crews) by a
+// branch and bound over plans with crews, on small instances. See docs/exact.md and exact.cpp for
 // the method and the proof that its pruning is safe.
 //
 //  1. Per UAV, a label DP over (served set S, last fire j) keeping Pareto labels
@@ -32,6 +33,11 @@ struct ExactLimits {
   // How the per-UAV sets are combined (docs/exact.md#method): 0 = the integer program when built
   // with COIN-OR CBC, else the dense tables; 1 = the dense tables; 2 = the integer program.
   int combination = 0;
+  // Crews (docs/exact.md#crews): also plans where several UAVs name a fire, by a branch and bound
+  // over every plan, on small instances: refused (without a time limit) past max_crew_plans
+  // plans, (Σ_k n!/(n−k)!)^m. Off: one UAV per fire, the plans of before.
+  bool crews = false;
+  std::int64_t max_crew_plans = 4'000'000;
 };
 
 // Step 1 alone, for tests and tools: every non-empty set (bit mask of fires) UAV `uav` can serve
@@ -58,6 +64,8 @@ class ExactSolver final : public Solver {
   bool takes_default_budget() const override { return false; }
 
  private:
+  SolveResult solve_with_crews(const Scenario& scenario, Rng& rng,
+                               const SolveOptions& options) const;
   ExactLimits limits_;
 };
 
