@@ -301,6 +301,7 @@ SolveResult ExactSolver::solve_with_crews(const Scenario& scenario, Rng& rng,
   if (m < 2) {  // one UAV: no crews, the single-UAV plan is the answer
     search.routes = incumbent;
     search.complete = single.report.proven_optimal.value_or(false);
+    if (single.report.stopped_by_time_limit || single.report.interrupted) stop.mark_out_of_time();
   } else {
     search = exact_detail::crew_optimum(scenario, incumbent, policy, stop);
   }
@@ -318,15 +319,15 @@ SolveResult ExactSolver::solve_with_crews(const Scenario& scenario, Rng& rng,
   if (!scenario.unit_priorities())
     result.report.extra["unserved_priority"] = weight_as_priority(o.unserved_weight);
   if (!search.complete) {
-    const std::string reason = stop.clock().interrupted()   ? "interrupted"
+    const std::string reason = m < 2 ? single.report.extra.value("reason", std::string("stopped"))
+                               : stop.clock().interrupted() ? "interrupted"
                                : stop.out_of_evaluations(0) ? "evaluation limit reached"
                                                             : "time limit reached";
     result.report.extra["reason"] = reason;
     stop.record(result.report);
     if (options.progress)
       options.progress("exact: with crews, " + reason +
-                       " before the proof; returning the best "
-                       "plan found");
+                       " before the proof; returning the best plan");
   }
   return result;
 }

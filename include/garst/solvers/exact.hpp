@@ -57,7 +57,9 @@ class ExactSolver final : public Solver {
   explicit ExactSolver(ExactLimits limits = {}) : limits_(limits) {}
   std::string name() const override { return "exact"; }
   // report: proven_optimal; extra: labels, feasible_sets, work, infeasible, total_quench_s
-  // (the objective the DP claims; the evaluator reproduces it).
+  // (the objective the DP claims; the evaluator reproduces it), unserved_priority with
+  // priorities. With crews: evaluations (plans scored); extra: crews, plans, set_nodes, pruned,
+  // single_uav_proven, infeasible, total_quench_s, and reason when stopped.
   SolveResult solve(const Scenario& scenario, Rng& rng, const SolveOptions& options) const override;
   // A proof has no useful midpoint under a default clock: exact refuses what is out of its reach
   // at once and runs to the proof otherwise (docs/exact.md#reach-refusals-time-limit).
