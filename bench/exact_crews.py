@@ -15,7 +15,8 @@ m = 3 (the sizes that test brute-forces), k = 1..runs/2 each. Each is solved by
 memetic's plan is optimal when its unserved priority equals the optimum's and its total quench
 time is within 1e-6 relative. Prints the count, and on how many instances crews beat every
 single-UAV plan; then what exact's proof costs at n = 4..6, m = 2 and n = 3..4, m = 3 (seeds 1
-and 2, one solve at a time).
+and 2, one solve at a time), and with EXACT_CREWS_N5M3=1 in the environment also at n = 5, m = 3
+(past the default limit: --option max_crew_plans=40000000, minutes).
 
 usage: bench/exact_crews.py [--garst build/garst] [--runs 100] [--jobs 2] [--work DIR]
 """
@@ -42,8 +43,8 @@ def scenario(garst, n, m, k, path):
     return path
 
 
-def solve(garst, path, solver, crews, out):
-    cmd = [garst, "solve", path, "--solver", solver, "-q", "-o", out]
+def solve(garst, path, solver, crews, out, extra=()):
+    cmd = [garst, "solve", path, "--solver", solver, "-q", "-o", out, *extra]
     if solver == "memetic":
         cmd += ["--seed", "1", "--threads", "1"]
     if crews:
@@ -91,11 +92,15 @@ def main():
     # What a proof costs as the instances grow (one solve at a time, wall time).
     print("\n| n | m | seed | plans scored | set choices cut / asked | wall s |")
     print("|---|---|---|---|---|---|")
-    for n, m in ((4, 2), (3, 3), (5, 2), (4, 3), (6, 2)):
+    sizes = [(4, 2), (3, 3), (5, 2), (4, 3), (6, 2)]
+    if os.environ.get("EXACT_CREWS_N5M3"):  # past the default limit: minutes
+        sizes.append((5, 3))
+    for n, m in sizes:
         for k in (1, 2):
             path = scenario(args.garst, n, m, k, os.path.join(work, f"t-n{n}-m{m}-{k}.json"))
+            extra = ["--option", "max_crew_plans=40000000"] if (n, m) == (5, 3) else []
             start = time.monotonic()
-            _, _, info = solve(args.garst, path, "exact", True, path + ".out.json")
+            _, _, info = solve(args.garst, path, "exact", True, path + ".out.json", extra)
             wall = time.monotonic() - start
             assert info["proven_optimal"]
             print(f"| {n} | {m} | {k} | {info['plans']} | {info['pruned']} / {info['set_nodes']} | "
