@@ -5,7 +5,9 @@
 // reaches too late costs nothing and changes nothing else, so removing it from the route leaves
 // the objective unchanged; an unassigned fire counts infeasible just the same. So the optimum is
 // a choice of disjoint served sets S_1..S_m, each served by its UAV in some order that starts
-// every task strictly before its deadline, minimising (n − Σ|S_i|, Σ f_i(S_i)) lexicographically.
+// every task strictly before its deadline, minimising (Σ of the weights of the fires in no S_i,
+// Σ f_i(S_i)) lexicographically, i.e. maximising the weight served (n − Σ|S_i| with every
+// priority 1), then minimising the quench time.
 // (Under the visit policy the value is the same: dropping a late fire from a route only makes the
 // rest earlier, by the triangle inequality; and our routes contain no late fire.)
 //
@@ -24,10 +26,12 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
 
+#include "exact_crews.hpp"
 #include "exact_packing.hpp"
 #include "garst/solvers/budget.hpp"
 #include "garst/solvers/greedy.hpp"
@@ -40,7 +44,6 @@ namespace garst {
 namespace {
 
 using set_dp::Budget;
-using set_dp::combine_by_tables;
 using set_dp::kInf;
 using set_dp::Mask;
 using set_dp::OutOfReach;
@@ -59,10 +62,30 @@ UavSets single_uav_sets(const Scenario& s, int uav, Budget& budget, std::int64_t
   return set_dp::single_uav_sets(s, uav, all_fires(s), budget, labels_total);
 }
 
+// The fires' weights in whole units (docs/exact.md#priorities): each fire's integer weight
+// (model/scenario.hpp) divided by the greatest common divisor of them all, so that every sum of
+// them is an exact integer and two plans serving different weights differ by at least 1. With
+// every priority 1 each fire weighs 1 unit: the count, and every number of the program and the
+// tables is what it was before priorities.
+struct Units {
+  std::vector<std::int64_t> fire;
+  std::int64_t size = 1;  // one unit, in the scenario's weight (kPriorityUnit for priority 1)
+  std::int64_t of(std::int64_t weight) const { return weight / size; }
+};
+
+Units weight_units(const Scenario& s) {
+  Units u;
+  u.size = 0;
+  for (int j = 0; j < s.num_fires(); ++j) u.size = std::gcd(u.size, s.weight(j));
+  if (u.size == 0) u.size = 1;
+  for (int j = 0; j < s.num_fires(); ++j) u.fire.push_back(s.weight(j) / u.size);
+  return u;
+}
+
 // The greedy plan as a packing: each UAV's served fires (those its route reaches in time; the
 // late ones cost nothing under the skip policy) with f_i of that set, which is ≤ greedy's cost.
 exact_detail::PackingPlan greedy_packing(const Scenario& s, const Routes& greedy,
-                                         const std::vector<UavSets>& all) {
+                                         const std::vector<UavSets>& all, const Units& units) {
   exact_detail::PackingPlan p;
   for (int i = 0; i < s.num_uavs(); ++i) {
     RouteState state = route_start(s, i);
@@ -73,6 +96,8 @@ exact_detail::PackingPlan greedy_packing(const Scenario& s, const Routes& greedy
     if (served == 0) continue;
     const auto it = std::lower_bound(all[i].masks.begin(), all[i].masks.end(), served);
     p.served += std::popcount(served);
+    for (Mask rest = served; rest != 0; rest &= rest - 1)
+      p.weight += units.fire[std::countr_zero(rest)];
     p.cost += all[i].cost[it - all[i].masks.begin()];
   }
   return p;
@@ -92,16 +117,25 @@ bool use_program(const ExactLimits& limits) {
 // Step 3 as an integer program over the per-UAV sets (docs/exact.md): always returns a plan,
 // the incumbent's sets when nothing beats it.
 Plan combine_by_program(const Scenario& s, const std::vector<UavSets>& all, const Routes& greedy,
-                        nlohmann::json& extra) {
+                        const Units& units, nlohmann::json& extra) {
   std::vector<exact_detail::PackingColumns> columns;
   for (const UavSets& u : all) columns.push_back({&u.masks, &u.cost});
   exact_detail::PackingStats stats;
-  const exact_detail::PackingPlan p =
-      exact_detail::solve_packing(columns, s.num_fires(), greedy_packing(s, greedy, all), stats);
+  const exact_detail::PackingPlan p = exact_detail::solve_packing(
+      columns, units.fire, greedy_packing(s, greedy, all, units), stats);
   extra["lp_rounds"] = stats.lp_rounds;
   extra["mip_runs"] = stats.mip_runs;
   extra["mip_columns"] = stats.mip_columns;
-  return Plan{p.served, p.cost, p.sets};
+  return Plan{p.served, p.weight, p.cost, p.sets};
+}
+
+// Step 3 by the dense tables: counts with every priority 1 (the 1-byte tables of before),
+// weights in units otherwise.
+Plan combine_by_tables(const Scenario& s, const std::vector<UavSets>& all, Objective incumbent,
+                       const Units& units, Budget& budget) {
+  if (s.unit_priorities()) return set_dp::combine_by_tables(all, s.num_fires(), incumbent, budget);
+  incumbent.unserved_weight = units.of(incumbent.unserved_weight);
+  return set_dp::combine_by_tables(all, s.num_fires(), incumbent, budget, units.fire);
 }
 
 SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& budget) {
@@ -114,6 +148,7 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
   std::int64_t labels = 0, feasible_sets = 0;
   double cost = 0;
   int served = 0;
+  std::int64_t unserved_weight = s.total_weight();
   nlohmann::json program_stats = nlohmann::json::object();
   if (m > 0) {
     std::vector<UavSets> all;
@@ -126,15 +161,18 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
     // the count bound of step 3 prunes from the first option on (docs/exact.md).
     const Routes greedy = greedy_routes(s);
     const Objective incumbent = evaluate_objective(s, greedy);
-    const Plan plan = use_program(limits) ? combine_by_program(s, all, greedy, program_stats)
-                                          : combine_by_tables(all, n, incumbent, budget);
+    const Units units = weight_units(s);
+    const Plan plan = use_program(limits) ? combine_by_program(s, all, greedy, units, program_stats)
+                                          : combine_by_tables(s, all, incumbent, units, budget);
     if (plan.served < 0) {
       result.routes = greedy;
       served = n - incumbent.infeasible;
+      unserved_weight = incumbent.unserved_weight;
       cost = incumbent.total_quench;
     } else {
       for (int i = 0; i < m; ++i) result.routes[i] = route_of(all[i], plan.sets[i]);
       served = plan.served;
+      unserved_weight -= plan.weight * units.size;
       cost = plan.cost;
     }
   }
@@ -144,6 +182,8 @@ SolveResult solve_exact(const Scenario& s, const ExactLimits& limits, Budget& bu
                          {"work", budget.work()},
                          {"infeasible", n - served},
                          {"total_quench_s", cost}};
+  if (!s.unit_priorities())
+    result.report.extra["unserved_priority"] = weight_as_priority(unserved_weight);
   result.report.extra.update(program_stats);
   return result;
 }
@@ -176,7 +216,11 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
           .add("max_candidates", &P::max_candidates, 0, 1e12, "labels generated for one DP layer")
           .add("max_work", &P::max_work, 0, 1e15, "elementary steps (table updates, subset probes)")
           .add("combination", &P::combination, 0, 2,
-               "steps 2-3: 0 integer program if built with CBC, else tables; 1 tables; 2 program");
+               "steps 2-3: 0 integer program if built with CBC, else tables; 1 tables; 2 program")
+          .add("crews", &P::crews, 0, 1,
+               "prove the optimum over plans with crews (several UAVs on a fire), small instances")
+          .add("max_crew_plans", &P::max_crew_plans, 0, 1e15,
+               "crews: refuse instances with more plans, (sum_k n!/(n-k)!)^m");
   return table;
 }
 
@@ -188,14 +232,10 @@ constexpr int kQuickProofFires = 20;
 
 // options.evaluation_limit does not apply: the DP scores no plans (docs/exact.md). A warm start
 // is only the floor of the result (an optimum is never beaten; a best-effort answer may be).
-SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOptions& options) const {
+SolveResult ExactSolver::solve(const Scenario& scenario, Rng& rng,
+                               const SolveOptions& options) const {
   checked_initial_routes(scenario, options);
-  // The DP and the program count the fires served; weighing them is the next step
-  // (docs/exact.md#priorities).
-  if (!scenario.unit_priorities())
-    throw RefusedError(
-        "exact: proves optima where every fire has priority 1, and this scenario gives other "
-        "priorities (docs/exact.md#priorities); use memetic");
+  if (limits_.crews) return solve_with_crews(scenario, rng, options);
   if (scenario.num_fires() > kQuickProofFires && !(options.time_limit_s < kInf) &&
       scenario.num_fires() <= limits_.max_fires && options.progress && !use_program(limits_))
     options.progress("exact: " + std::to_string(scenario.num_fires()) +
@@ -228,6 +268,68 @@ SolveResult ExactSolver::solve(const Scenario& scenario, Rng&, const SolveOption
     if (options.progress) options.progress(why + "; returning the greedy plan");
     return result;
   }
+}
+
+// With crews (docs/exact.md#crews): the single-UAV optimum above, then the branch and bound of
+// exact_crews.cpp from the better of it and greedy's crew plan. Proven when the search ends.
+SolveResult ExactSolver::solve_with_crews(const Scenario& scenario, Rng& rng,
+                                          const SolveOptions& options) const {
+  const int n = scenario.num_fires(), m = scenario.num_uavs();
+  const std::int64_t plans = exact_detail::crew_plan_count(n, m);
+  const bool limited = options.time_limit_s < kInf;
+  if (plans > limits_.max_crew_plans && !limited)
+    throw RefusedError(
+        "exact: with crews, instance out of reach (" + std::to_string(n) + " fires and " +
+        std::to_string(m) + " UAVs: " +
+        (plans == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9e18")
+                                                           : std::to_string(plans)) +
+        " plans, more than max_crew_plans = " + std::to_string(limits_.max_crew_plans) +
+        ", which takes n <= 6 with 2 UAVs, n <= 4 with 3); set a time limit for the best plan "
+        "found, or use memetic --option crews=true");
+  SolveBudget stop(options);  // one clock for both stages
+  ExactLimits single_limits = limits_;
+  single_limits.crews = false;
+  SolveResult single = ExactSolver(single_limits).solve(scenario, rng, options);
+  const InfeasiblePolicy policy = options.evaluation.policy;
+  Routes incumbent = single.routes;
+  const Routes greedy = greedy_crew_routes(scenario, policy);
+  if (evaluate_objective(scenario, greedy, policy) <
+      evaluate_objective(scenario, incumbent, policy))
+    incumbent = greedy;
+  SolveResult result;
+  exact_detail::CrewSearch search;
+  if (m < 2) {  // one UAV: no crews, the single-UAV plan is the answer
+    search.routes = incumbent;
+    search.complete = single.report.proven_optimal.value_or(false);
+    if (single.report.stopped_by_time_limit || single.report.interrupted) stop.mark_out_of_time();
+  } else {
+    search = exact_detail::crew_optimum(scenario, incumbent, policy, stop);
+  }
+  result.routes = std::move(search.routes);
+  const Objective o = evaluate_objective(scenario, result.routes, policy);
+  result.report.proven_optimal = search.complete;
+  result.report.evaluations = stop.evaluations();
+  result.report.extra = {{"crews", true},
+                         {"plans", search.plans},
+                         {"set_nodes", search.set_nodes},
+                         {"pruned", search.pruned},
+                         {"single_uav_proven", single.report.proven_optimal.value_or(false)},
+                         {"infeasible", o.infeasible},
+                         {"total_quench_s", o.total_quench}};
+  if (!scenario.unit_priorities())
+    result.report.extra["unserved_priority"] = weight_as_priority(o.unserved_weight);
+  if (!search.complete) {
+    const std::string reason = m < 2 ? single.report.extra.value("reason", std::string("stopped"))
+                               : stop.clock().interrupted() ? "interrupted"
+                               : stop.out_of_evaluations(0) ? "evaluation limit reached"
+                                                            : "time limit reached";
+    result.report.extra["reason"] = reason;
+    stop.record(result.report);
+    if (options.progress)
+      options.progress("exact: with crews, " + reason +
+                       " before the proof; returning the best plan");
+  }
+  return result;
 }
 
 }  // namespace garst
