@@ -77,6 +77,22 @@ SolveOptions plan_options(const SimulateOptions& o, double budget_factor) {
   return so;
 }
 
+// A plan by the mission's solver from `warm` (none: a cold start). Only memetic with crews starts
+// from a plan with crews (docs/memetic.md#crews); any other planner of a mission with crews
+// (greedy, exact) starts cold, and the warm start is kept when it is better, so a plan is never
+// worse than the one it starts from.
+SolveResult solve_from(const SimulateOptions& o, const Scenario& s, Rng& rng, SolveOptions so,
+                       std::optional<Routes> warm) {
+  const bool aside =
+      warm && has_crews(s, *warm) && !(o.solver == "memetic" && plans_crews(o));
+  if (!aside) so.initial_routes = warm;
+  SolveResult r = make_solver(o.solver, o.solver_options)->solve(s, rng, so);
+  const InfeasiblePolicy policy = so.evaluation.policy;
+  if (aside && evaluate_objective(s, *warm, policy) < evaluate_objective(s, r.routes, policy))
+    r.routes = *warm;
+  return r;
+}
+
 }  // namespace
 
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
@@ -91,10 +107,9 @@ ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng&
   } else if (!warm.empty() && options.replan != ReplanPolicy::reoptimise) {
     routes = warm_start(p, warm, options.replan);
   } else {
-    SolveOptions so = plan_options(options, 1.0);
-    if (!warm.empty()) so.initial_routes = warm_start(p, warm, options.replan);
-    const SolveResult r =
-        make_solver(options.solver, options.solver_options)->solve(p.scenario, rng, so);
+    std::optional<Routes> start;
+    if (!warm.empty()) start = warm_start(p, warm, options.replan);
+    const SolveResult r = solve_from(options, p.scenario, rng, plan_options(options, 1.0), start);
     routes = checked_plan(p.scenario, r.routes, options);
     out.budget_cut = r.report.stopped_by_time_limit;
     out.evaluations = r.report.evaluations.value_or(0);
@@ -264,10 +279,10 @@ class Simulation {
   // as a static plan), so that it is never worse than that plan: a heuristic that misses a plan
   // the mission found would otherwise make not knowing look profitable.
   void solve_clairvoyant() {
-    SolveOptions so = plan_options(options_, static_cast<double>(result_.replans.size()));
-    so.initial_routes = result_.executed_routes(world_.num_uavs());
     const SolveResult r =
-        make_solver(options_.solver, options_.solver_options)->solve(world_, rng_, so);
+        solve_from(options_, world_, rng_,
+                   plan_options(options_, static_cast<double>(result_.replans.size())),
+                   result_.executed_routes(world_.num_uavs()));
     result_.clairvoyant =
         evaluate(world_, checked_plan(world_, r.routes, options_), mission_evaluation(options_))
             .metrics;

@@ -16,6 +16,7 @@
 #include "garst/mission/simulator.hpp"
 #include "garst/model/generator.hpp"
 #include "garst/schedule/crews.hpp"
+#include "mission/dynamic_scenarios.hpp"
 #include "support/ode.hpp"
 
 namespace garst::mission::crew_missions_test {
@@ -236,6 +237,30 @@ TEST(CrewMissions, WithNoEventTheMissionIsItsPlansSchedule) {
   }
   EXPECT_GE(crews, 3) << "too few plans with a crew";
   EXPECT_GE(compared, 6);
+}
+
+TEST(CrewMissions, PlannersThatStartColdPlanCrewMissionsToo) {
+  // greedy and exact take no warm start with crews: each re-plan starts cold and keeps the plan
+  // in force when that is better, so a mission with crews runs with them too, and re-planning
+  // at an event never serves fewer of the fires it knows than the plan in force.
+  for (const char* solver : {"greedy", "exact"}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      test::DynamicOptions d;
+      d.base.fires = 5;
+      d.base.uavs = 2;
+      d.base.radius_min = 10;
+      d.base.radius_max = 60;
+      d.late_share = 0.5;
+      d.appear_until = 300;
+      const Scenario s(test::dynamic_scenario(d, seed));
+      SimulateOptions o = crew_options(ReplanPolicy::reoptimise);
+      o.solver = solver;
+      Rng rng(seed);
+      MissionResult r;
+      EXPECT_NO_THROW(r = simulate(s, rng, o)) << solver << " seed " << seed;
+      EXPECT_EQ(r.final_status.size(), 5u) << solver << " seed " << seed;
+    }
+  }
 }
 
 TEST(CrewMissions, AStateWithACrewUnderWayIsWrittenReadAndReplanned) {
