@@ -47,7 +47,11 @@ SOLVERS = ["memetic", "cbba", "garst", "greedy"]
 PROGRESS = re.compile(r"memetic: ([0-9.]+) s, best (\d+) unserved, ([0-9.eE+-]+) s quench")
 CSV_FIELDS = ["instance", "n", "m", "best_unserved", "best_quench_s", "found_by",
               "bound_unserved_at_least", "bound_quench_s_at_least", "bound_method",
-              "gap_to_bound_pct", "date"]
+              "gap_to_bound_pct", "date",
+              # the route bound of the best plan under a longer clock, by bench/bound_gaps.py
+              # --update-csv (docs/bound.md); emptied here when a better plan replaces the row
+              "route_bound_quench_s_at_least", "route_bound_method", "route_gap_to_bound_pct",
+              "route_bound_time_limit_s"]
 
 
 def width(n):

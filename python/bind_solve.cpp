@@ -70,12 +70,20 @@ SolveOptions solve_options(std::optional<double> time_limit, int threads,
   return o;
 }
 
-// The routes' evaluation and certificate, scored as `garst solve` scores them.
+// The routes' evaluation and certificate, scored as `garst solve` scores them: the route bound
+// gets what is left of `time_limit_s` since `start` (docs/bound.md#budget).
 void score(Result& r, const py::object& scenario_object, const PlanBound& bound,
-           const EvaluationOptions& evaluation) {
+           const EvaluationOptions& evaluation, double time_limit_s,
+           std::chrono::steady_clock::time_point start, const std::atomic<bool>* interrupt) {
   const Scenario& scenario = scenario_object.cast<const Scenario&>();
   r.evaluation = evaluate(scenario, r.routes, evaluation);
-  r.certificate = certify(scenario, bound, r.evaluation.objective(), r.evaluation.crews);
+  RouteBoundLimits limits;
+  limits.time_limit_s = route_bound_time_s(
+      scenario, time_limit_s,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  limits.interrupt = interrupt;
+  r.certificate =
+      certify_plan(scenario, bound, r.routes, r.evaluation.objective(), r.evaluation.crews, limits);
   r.scenario = scenario_object;
 }
 
@@ -107,7 +115,7 @@ Result solve_in_python(const py::object& scenario_object, const py::object& func
   const py::object routes = function(scenario_object, Rng(seed).child_seed());
   r.runtime_s = seconds_since(t0);
   r.routes = routes_from_python(routes, scenario, "solver " + name);
-  score(r, scenario_object, bound, evaluation);
+  score(r, scenario_object, bound, evaluation, INFINITY, start, nullptr);
   return r;
 }
 
@@ -146,7 +154,8 @@ Result solve(const py::object& scenario_given, const py::object& solver_given, s
   o.bound = &bound;
   if (std::isfinite(o.time_limit_s)) r.timing.time_limit_s = o.time_limit_s;
   r.timing.setup_s = seconds_since(start);
-  o.time_limit_s = std::max(0.0, o.time_limit_s - r.timing.setup_s);
+  const double time_limit_s = o.time_limit_s;
+  o.time_limit_s = solver_time_limit_s(time_limit_s, r.timing.setup_s);
 
   r.solver = solver->name();
   r.seed = seed;
@@ -162,7 +171,7 @@ Result solve(const py::object& scenario_given, const py::object& solver_given, s
   r.routes = std::move(solved.routes);
   r.history = std::move(solved.history);
   r.report = std::move(solved.report);
-  score(r, scenario_object, bound, o.evaluation);
+  score(r, scenario_object, bound, o.evaluation, time_limit_s, start, &stop);
   return r;
 }
 

@@ -134,15 +134,20 @@ void add_solve(CLI::App& app) {
     args->options.interrupt = catch_interrupts();
     Rng rng(args->seed);
     const double setup_s = command_clock.elapsed_s(), time_limit_s = args->options.time_limit_s;
-    args->options.time_limit_s = std::max(0.0, time_limit_s - setup_s);
+    // The route bound's share of the limit is kept back for the certificate (docs/bound.md#budget).
+    args->options.time_limit_s = solver_time_limit_s(time_limit_s, setup_s);
     const auto t0 = std::chrono::steady_clock::now();
     const SolveResult result = solver->solve(scenario, rng, args->options);
     const double runtime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Evaluation evaluation = evaluate(scenario, result.routes, args->options.evaluation);
     // The certificate of docs/bound.md: valid under either policy (a late task only delays).
-    const PlanCertificate certificate =
-        certify(scenario, bound, evaluation.objective(), evaluation.crews);
+    RouteBoundLimits route_limits;
+    route_limits.time_limit_s =
+        route_bound_time_s(scenario, time_limit_s, command_clock.elapsed_s());
+    route_limits.interrupt = args->options.interrupt;
+    const PlanCertificate certificate = certify_plan(
+        scenario, bound, result.routes, evaluation.objective(), evaluation.crews, route_limits);
 
     io::SolveTiming timing{setup_s, std::nullopt, default_limit};
     if (std::isfinite(time_limit_s)) timing.time_limit_s = time_limit_s;

@@ -17,6 +17,8 @@
 #include <limits>
 #include <numeric>
 
+#include "garst/solvers/budget.hpp"
+
 namespace garst {
 namespace {
 
@@ -290,6 +292,41 @@ PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const 
     c.unserved_at_least = trivial.unserved_at_least;
     c.quench_time_s_at_least = trivial.quench_for(served);
   }
+  c.gap = plan.total_quench > 0 ? (plan.total_quench - c.quench_time_s_at_least) / plan.total_quench
+                                : 0.0;
+  return c;
+}
+
+double solver_time_limit_s(double time_limit_s, double setup_s) {
+  return std::max(0.0, (1 - kRouteBoundShare) * time_limit_s - setup_s);
+}
+
+double route_bound_time_s(const Scenario& scenario, double time_limit_s, double elapsed_s) {
+  if (std::isfinite(time_limit_s)) return std::max(0.0, time_limit_s - elapsed_s);
+  return kRouteBoundShare * default_time_limit_s(scenario);
+}
+
+PlanCertificate certify_plan(const Scenario& scenario, const PlanBound& bound, const Routes& routes,
+                             const Objective& plan, bool crews, const RouteBoundLimits& limits) {
+  PlanCertificate c = certify(scenario, bound, plan, crews);
+  if (crews || !route_bound_available()) return c;
+  if (!(limits.time_limit_s >= kRouteBoundMinSeconds)) {
+    if (scenario.unit_priorities()) c.method += " (no time left for the route bound)";
+    return c;
+  }
+  const RouteBound r =
+      route_lower_bound(scenario, routes, scenario.total_weight() - plan.unserved_weight, limits);
+  if (!r.available) return c;
+  const bool priorities = !scenario.unit_priorities();
+  if (!priorities && r.quench_at_least <= c.quench_time_s_at_least) return c;
+  // With priorities the count bound is still the slot bound's (a count of fires holds whatever
+  // they weigh), and the quench bound is over the plans that leave at most this plan's unserved
+  // priority (docs/bound.md#the-route-bound).
+  if (priorities) c.unserved_at_least = bound.unserved_at_least;
+  c.quench_time_s_at_least = r.quench_at_least;
+  c.method = r.stopped_by.empty() || r.converged
+                 ? "routes"
+                 : "routes (stopped by its " + r.stopped_by + " limit)";
   c.gap = plan.total_quench > 0 ? (plan.total_quench - c.quench_time_s_at_least) / plan.total_quench
                                 : 0.0;
   return c;

@@ -210,7 +210,9 @@ TEST(Bound, SolveReportsItInTheSolutionFileAndTheSummary) {
   ASSERT_EQ(test::garst("generate --fires 8 --uavs 2 --seed 3 -o s.json", dir).status, 0);
   const test::CliRun run = test::garst("solve s.json --solver exact -o out.json", dir);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_NE(run.out.find("bound (slots-per-uav): at least 0 unserved"), std::string::npos)
+  // The route bound (docs/bound.md#the-route-bound) is the stronger one here when built with CLP.
+  const std::string method = route_bound_available() ? "routes" : "slots-per-uav";
+  EXPECT_NE(run.out.find("bound (" + method + "): at least 0 unserved"), std::string::npos)
       << run.out;
   const nlohmann::json doc = nlohmann::json::parse(test::read_text(dir / "out.json"));
   const nlohmann::json& bound = doc.at("bound");
@@ -221,7 +223,7 @@ TEST(Bound, SolveReportsItInTheSolutionFileAndTheSummary) {
   EXPECT_GT(bound.at("quench_time_s_at_least").get<double>(), 0.0);
   EXPECT_NEAR(bound.at("gap").get<double>(),
               (quench - bound.at("quench_time_s_at_least").get<double>()) / quench, 1e-12);
-  EXPECT_EQ(bound.at("method").get<std::string>(), "slots-per-uav");
+  EXPECT_EQ(bound.at("method").get<std::string>(), method);
 }
 
 }  // namespace

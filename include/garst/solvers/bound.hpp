@@ -11,6 +11,7 @@
 #include "garst/model/scenario.hpp"
 #include "garst/schedule/certificate.hpp"
 #include "garst/schedule/evaluator.hpp"
+#include "garst/solvers/route_bound.hpp"
 
 namespace garst {
 
@@ -43,5 +44,24 @@ PlanBound plan_lower_bound(const Scenario& scenario, BoundMethod method = BoundM
 // A plan's objective beside the bound for its own number of served fires.
 PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const Objective& plan,
                         bool crews = false);
+
+// The route bound's share of a solve's time limit (docs/bound.md#budget): the solver gets the
+// limit less this share (and less the setup), the bound what is left when the solver returns.
+// Without a time limit the bound gets this share of the default budget (default_time_limit_s).
+// Below kRouteBoundMinSeconds it is not tried: the certificate is the slot bound's.
+constexpr double kRouteBoundShare = 0.1;
+constexpr double kRouteBoundMinSeconds = 0.02;
+// The time limit the solver gets of a solve's `time_limit_s` after `setup_s` of setup.
+double solver_time_limit_s(double time_limit_s, double setup_s);
+// The route bound's clock: what remains of a finite limit after `elapsed_s`, else the share of
+// the default budget.
+double route_bound_time_s(const Scenario& scenario, double time_limit_s, double elapsed_s);
+
+// The certificate of a finished plan, `garst solve`'s: certify()'s, raised to the route bound
+// (route_bound.hpp, computed within `limits`) when that is larger, method "routes" (or "routes
+// (stopped by ...)", still valid). Plans with crews get certify()'s "none"; so does a plan
+// under a scenario with priorities when the route bound is not available.
+PlanCertificate certify_plan(const Scenario& scenario, const PlanBound& bound, const Routes& routes,
+                             const Objective& plan, bool crews, const RouteBoundLimits& limits);
 
 }  // namespace garst
