@@ -12,7 +12,12 @@ JSON is compared without its time fields (cpu_s, runtime_s, ...), SVG and GeoJSO
 byte (GeoJSON as JSON without time fields), HTML by the data it embeds (the page's script may
 change). Exit 0 when everything is the same.
 
-usage: bench/plans_unchanged.py BEFORE_GARST AFTER_GARST [--work DIR] [--quick]
+usage: bench/plans_unchanged.py BEFORE_GARST AFTER_GARST [--work DIR] [--quick] [--ignore KEY]
+       [--no-run]
+
+--ignore KEY leaves out the JSON objects' fields named KEY (e.g. `bound`, the certificate, which
+the route bound of docs/bound.md changed and nothing else); --no-run compares the outputs already
+in DIR.
 """
 import argparse
 import json
@@ -66,9 +71,13 @@ def run_all(garst, work, quick):
                                               result.stderr.strip()))
 
 
+IGNORED = set()
+
+
 def without_time(value):
     if isinstance(value, dict):
-        return {k: without_time(v) for k, v in value.items() if k not in TIME_FIELDS}
+        return {k: without_time(v) for k, v in value.items()
+                if k not in TIME_FIELDS and k not in IGNORED}
     if isinstance(value, list):
         return [without_time(v) for v in value]
     return value
@@ -93,10 +102,15 @@ def main():
     parser.add_argument("after")
     parser.add_argument("--work", default="/tmp/garst-plans-unchanged")
     parser.add_argument("--quick", action="store_true", help="fewer instances (a smoke test)")
+    parser.add_argument("--ignore", action="append", default=[],
+                        help="leave out JSON fields with this name (repeatable)")
+    parser.add_argument("--no-run", action="store_true", help="compare the outputs in --work")
     args = parser.parse_args()
+    IGNORED.update(args.ignore)
     dirs = [os.path.join(args.work, "before"), os.path.join(args.work, "after")]
-    for garst, work in zip((args.before, args.after), dirs):
-        run_all(os.path.abspath(garst), work, args.quick)
+    if not args.no_run:
+        for garst, work in zip((args.before, args.after), dirs):
+            run_all(os.path.abspath(garst), work, args.quick)
     differ = 0
     for name in sorted(os.listdir(dirs[0])):
         a = open(os.path.join(dirs[0], name), encoding="utf-8").read()

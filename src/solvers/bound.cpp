@@ -316,7 +316,10 @@ PlanCertificate certify_plan(const Scenario& scenario, const PlanBound& bound, c
   }
   const RouteBound r =
       route_lower_bound(scenario, routes, scenario.total_weight() - plan.unserved_weight, limits);
-  if (!r.available) return c;
+  if (!r.available) {  // no exactly priced round in its time: the slot bound, saying why
+    if (scenario.unit_priorities()) c.method += " (the route bound ran out of time)";
+    return c;
+  }
   const bool priorities = !scenario.unit_priorities();
   if (!priorities && r.quench_at_least <= c.quench_time_s_at_least) return c;
   // With priorities the count bound is still the slot bound's (a count of fires holds whatever
