@@ -16,6 +16,7 @@
 #include "garst/solvers/bound.hpp"
 #include "garst/solvers/exact.hpp"
 #include "garst/solvers/solver.hpp"
+#include "solvers/random_instance.hpp"
 #include "support/run.hpp"
 
 namespace garst {
@@ -23,28 +24,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Random small instance; `tight` draws the spread rate from 0.08–0.12 m/s (issue 11's hard set).
-Scenario random_instance(std::uint64_t seed, int max_fires, int max_uavs, bool tight,
-                         bool heterogeneous = false) {
-  Rng rng(seed);
-  GeneratorOptions o;
-  o.fires = rng.uniform_int(1, max_fires);
-  o.uavs = rng.uniform_int(1, max_uavs);
-  o.spread_rate = tight ? rng.uniform(0.08, 0.12) : 0.07;
-  ScenarioSpec spec = generate_scenario(o, rng);
-  if (heterogeneous) {
-    for (auto& u : spec.uavs) {
-      u.speed = rng.uniform(8, 30);
-      u.quench_rate = rng.uniform(12, 28);
-      u.available_s = rng.bernoulli(0.3) ? rng.uniform(0, 200) : 0.0;
-    }
-    for (auto& f : spec.fires) {
-      f.spread_rate = o.spread_rate * rng.uniform(0.6, 1.6);
-      f.appears_s = rng.bernoulli(0.3) ? rng.uniform(0, 300) : 0.0;
-    }
-  }
-  return Scenario(std::move(spec));
-}
+using testing::random_small_instance;  // solvers/random_instance.hpp
 
 // Least total quench time of any plan serving exactly q fires, for every q (inf: impossible),
 // by enumerating every assignment of fires to UAVs or to nobody and every order of each route;
@@ -82,7 +62,7 @@ std::vector<double> brute_force_least_quench_per_count(const Scenario& s) {
 
 TEST(Bound, NeverAboveTheLeastQuenchOfAnyServedCount) {
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-    const Scenario s = random_instance(seed, 6, 3, seed % 2 == 0, seed % 3 == 0);
+    const Scenario s = random_small_instance(seed, 6, 3, seed % 2 == 0, seed % 3 == 0);
     const std::vector<double> least = brute_force_least_quench_per_count(s);
     const PlanBound b = plan_lower_bound(s);
     int most = 0;
@@ -98,7 +78,7 @@ TEST(Bound, NeverAboveTheLeastQuenchOfAnyServedCount) {
 TEST(Bound, NeverAboveTheExactOptimumOnTightInstances) {
   int better_than_trivial = 0, with_unserved = 0;
   for (std::uint64_t seed = 500; seed < 800; ++seed) {
-    const Scenario s = random_instance(seed, 11, 4, seed % 4 != 0, seed % 5 == 0);
+    const Scenario s = random_small_instance(seed, 11, 4, seed % 4 != 0, seed % 5 == 0);
     Rng rng(1);
     const Objective opt = evaluate_objective(s, ExactSolver().solve(s, rng, {}).routes);
     const PlanBound b = plan_lower_bound(s);

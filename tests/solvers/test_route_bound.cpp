@@ -16,35 +16,14 @@
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/route_bound.hpp"
 #include "garst/solvers/solver.hpp"
+#include "solvers/random_instance.hpp"
 
 namespace garst::route_bound_test {  // named: the unity build batches solver tests
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Scenario random_instance(std::uint64_t seed, int max_fires, int max_uavs, bool tight,
-                         bool heterogeneous, bool priorities) {
-  Rng rng(seed);
-  GeneratorOptions o;
-  o.fires = rng.uniform_int(1, max_fires);
-  o.uavs = rng.uniform_int(1, max_uavs);
-  o.spread_rate = tight ? rng.uniform(0.08, 0.12) : 0.07;
-  ScenarioSpec spec = generate_scenario(o, rng);
-  if (heterogeneous) {
-    for (auto& u : spec.uavs) {
-      u.speed = rng.uniform(8, 30);
-      u.quench_rate = rng.uniform(12, 28);
-      u.available_s = rng.bernoulli(0.3) ? rng.uniform(0, 200) : 0.0;
-    }
-    for (auto& f : spec.fires) {
-      f.spread_rate = o.spread_rate * rng.uniform(0.6, 1.6);
-      f.appears_s = rng.bernoulli(0.3) ? rng.uniform(0, 300) : 0.0;
-    }
-  }
-  if (priorities)
-    for (auto& f : spec.fires) f.priority = rng.bernoulli(0.5) ? 1.0 : rng.uniform(0.2, 4.0);
-  return Scenario(std::move(spec));
-}
+using testing::random_small_instance;  // solvers/random_instance.hpp
 
 // Every plan of single-UAV routes by brute force, as (served weight, least quench) pairs: per UAV
 // and set, the least quench over the orders that serve every fire of the set in time (a plan
@@ -103,7 +82,7 @@ TEST(RouteBound, NeverAboveTheBruteForceOptimumWithHeterogeneousRatesAndPrioriti
   if (!route_bound_available()) GTEST_SKIP() << "built without CLP";
   int converged = 0, closer_than_slots = 0;
   for (std::uint64_t seed = 1; seed <= 160; ++seed) {
-    const Scenario s = random_instance(seed, 6, 3, seed % 2 == 0, seed % 4 < 2, seed % 5 < 2);
+    const Scenario s = random_small_instance(seed, 6, 3, seed % 2 == 0, seed % 4 < 2, seed % 5 < 2);
     const std::vector<PlanValue> plans = every_plan(s);
     const Routes routes = plan_for(s, seed);
     const Objective plan = evaluate_objective(s, routes);
@@ -142,7 +121,7 @@ TEST(RouteBound, NeverAboveExactsOptimumAndCloseToIt) {
     Rng rng(1);
     const Routes opt = ExactSolver().solve(s, rng, {}).routes;
     const Objective value = evaluate_objective(s, opt);
-    // Certifying greedy's plan at the optimal count: the bound is over plans serving as many.
+    // Certifying the optimum itself: the bound is over plans serving as many fires.
     const RouteBound b =
         route_lower_bound(s, opt, s.total_weight() - value.unserved_weight, RouteBoundLimits{});
     ASSERT_TRUE(b.available);

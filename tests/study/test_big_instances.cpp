@@ -4,6 +4,7 @@
 // with it is below the plan. So a best-known value cannot drift from the plan that claims it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -38,7 +39,11 @@ TEST(BigInstances, EveryBestKnownLineIsWhatItsStoredPlanScores) {
   ASSERT_EQ(header[3], "best_unserved");
   ASSERT_EQ(header[4], "best_quench_s");
   ASSERT_EQ(header[7], "bound_quench_s_at_least");
-  int rows = 0;
+  // The route bound of the best plan under a longer clock (bench/bound_gaps.py --update-csv).
+  const auto route = std::find(header.begin(), header.end(), "route_bound_quench_s_at_least");
+  ASSERT_NE(route, header.end());
+  const auto route_column = static_cast<std::size_t>(route - header.begin());
+  int rows = 0, route_bounds = 0;
   while (std::getline(csv, line)) {
     const std::vector<std::string> f = split(line);
     ASSERT_GE(f.size(), 8U) << line;
@@ -56,8 +61,13 @@ TEST(BigInstances, EveryBestKnownLineIsWhatItsStoredPlanScores) {
     std::ifstream in(best);
     const nlohmann::json sol = nlohmann::json::parse(in);
     EXPECT_LE(sol.at("bound").at("quench_time_s_at_least").get<double>(), o.total_quench) << name;
+    if (route_column < f.size() && !f[route_column].empty()) {
+      EXPECT_LE(std::stod(f[route_column]), o.total_quench) << name;
+      route_bounds += std::stod(f[route_column]) > std::stod(f[7]);
+    }
     ++rows;
   }
+  EXPECT_GE(route_bounds, 4);  // b100, b200 at least: the route bound is above the slot bound
   EXPECT_EQ(rows, 10);  // b100 … b2000, seeds 1 and 2
 }
 
