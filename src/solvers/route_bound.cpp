@@ -4,9 +4,10 @@
 // over routes instead of sets: a row per fire (≤ 1), a row per UAV (≤ 1), and the served-priority
 // row Σ w(route) x ≥ W (W: what the certified plan serves). A column is a route of one UAV,
 // every task started before its deadline; its cost is the route's total quench time. CLP solves
-// the restricted master; every round prices every UAV exactly over its ng-routes (below) and
-// gives the Lagrangian bound, valid for any duals y clamped to their signs (y ≤ 0 on the ≤ rows,
-// y ≥ 0 on the priority row): for any plan x of single-UAV routes,
+// the restricted master; heuristic rounds (a capped search) add columns, and an exact round
+// prices every UAV exactly over its ng-routes (below) and gives the Lagrangian bound, valid for
+// any duals y clamped to their signs (y ≤ 0 on the ≤ rows, y ≥ 0 on the priority row): for any
+// plan x of single-UAV routes,
 //   Σ c x = Σ rc x + y·(A x) ≥ Σ_i min(0, least rc of UAV i) + y·b,
 // as each UAV takes at most one route, A x ≤ 1 on the ≤ rows and ≥ W on the priority row. The
 // least rc may be taken over any superset of the real routes (a relaxed pricing), and any lower
@@ -63,9 +64,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPricingTolerance = 1e-9;  // a column enters when its rc is below −this (units)
 constexpr double kArtificialCost = 1e6;     // per unit of the priority row left uncovered
 constexpr std::size_t kColumnsPerUav = 8;   // entering columns per UAV and round
-// The heuristic pricing: from each label, only the nearest candidates, and a capped search.
-constexpr int kHeuristicNeighbours = 8;
-constexpr std::int64_t kHeuristicLabels = 20'000;
+// The heuristic pricings, light and wide: from each label only the nearest candidates, and a
+// capped search. Level kExact is the exact pricing.
+constexpr int kExact = 2;
+constexpr int kHeuristicNeighbours[kExact] = {8, 16};
+constexpr std::int64_t kHeuristicLabels[kExact] = {20'000, 200'000};
 // The Lagrangian bound is summed in double over n + m + 1 terms: it is lowered by this relative
 // margin (of the sum of the absolute values of the terms) so that rounding never lifts it.
 constexpr double kRoundingMargin = 1e-9;
@@ -126,9 +129,10 @@ class RouteMaster {
     add_columns(lp, first);
     double best = -kInf;
     // Rounds price heuristically (a capped search near each fire: columns, no bound) until that
-    // finds no column; then one exact round gives the bound and its columns, if any, continue the
-    // generation. Past half the clock without an exact round, the next one is exact.
-    bool exact = false;
+    // finds no column, then with a wider search, then exactly: an exact round gives the bound,
+    // and its columns, if any, continue the generation from the lightest search again. Past half
+    // the clock without an exact round, the next one is exact.
+    int level = 0;
     for (;;) {
       if (out.rounds >= limits_.max_rounds) {
         out.stopped_by = "rounds";
@@ -137,7 +141,8 @@ class RouteMaster {
       lp.primal();
       if (lp.status() != 0) break;  // no bound from this round on; keep the best so far
       ++out.rounds;
-      if (!out.available && clock_.elapsed_s() > 0.5 * limits_.time_limit_s) exact = true;
+      if (!out.available && clock_.elapsed_s() > 0.5 * limits_.time_limit_s) level = kExact;
+      const bool exact = level == kExact;
       const double* y = lp.dualRowSolution();
       std::vector<double> prize(n_);
       const double yw = std::max(0.0, y[n_ + m_]);
@@ -154,7 +159,7 @@ class RouteMaster {
         const double yi = std::min(0.0, y[n_ + i]);
         bound += yi;
         magnitude += -yi;
-        const double least = std::min(0.0, price(i, prize, yi, exact, entering, complete));
+        const double least = std::min(0.0, price(i, prize, yi, level, entering, complete));
         bound += least;
         magnitude += -least;
       }
@@ -182,10 +187,10 @@ class RouteMaster {
           out.converged = true;
           break;
         }
-        exact = true;
+        ++level;
         continue;
       }
-      exact = false;
+      level = 0;
       if (best >= 1.0) break;  // the certified plan's own value (the unit): nothing to gain
       if (clock_.expired()) {
         out.stopped_by = "time";
@@ -295,7 +300,7 @@ class RouteMaster {
   // The least rc of UAV `uav`'s ng-routes (or a lower bound on that of its elementary routes
   // when the search passes its limit); appends its most negative routes to `entering`.
   // `complete` becomes false when the clock or the total label limit stopped the search.
-  double price(int uav, const std::vector<double>& prize, double y_uav, bool exact,
+  double price(int uav, const std::vector<double>& prize, double y_uav, int level,
                std::vector<Column>& entering, bool& complete) {
     const RouteState begin = route_start(s_, uav);
     std::vector<Label> labels;
@@ -373,7 +378,7 @@ class RouteMaster {
       int tried = 0;
       for (const int k : near[from.fire]) {
         if (s_.distance(from.fire, k) >= reach) break;
-        if (!exact && ++tried > kHeuristicNeighbours) break;
+        if (level < kExact && ++tried > kHeuristicNeighbours[level]) break;
         const double arrive = from.free + s_.flight_time(uav, from.fire, k);
         if (!(arrive < useful[k])) continue;
         const int pk = position(from.fire, k);
@@ -395,7 +400,7 @@ class RouteMaster {
         insert({free, from.rc + gain, from.cost + t.quench, memory, k, at, false});
         ++created;
       }
-      if (!exact && created > kHeuristicLabels) break;
+      if (level < kExact && created > kHeuristicLabels[level]) break;
       if (created > limits_.max_labels_per_pricing) {
         capped = true;
         break;

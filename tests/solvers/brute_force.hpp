@@ -17,6 +17,26 @@
 
 namespace garst::testing {
 
+// Per UAV and set of fires (bit j = fire j), the least total quench time over the orders of
+// the set that serve every fire of it in time, +inf when none does (a route with a late task is,
+// for the objective, the route without it).
+inline std::vector<std::vector<double>> least_quench_per_uav_set(const Scenario& s) {
+  const int n = s.num_fires(), m = s.num_uavs();
+  std::vector<std::vector<double>> best(
+      m, std::vector<double>(1u << n, std::numeric_limits<double>::infinity()));
+  for (int i = 0; i < m; ++i)
+    for (unsigned set = 0; set < (1u << n); ++set) {
+      std::vector<int> route;
+      for (int j = 0; j < n; ++j)
+        if (set >> j & 1u) route.push_back(j);
+      do {
+        const RouteResult r = evaluate_route(s, i, route);
+        if (r.infeasible == 0) best[i][set] = std::min(best[i][set], r.total_quench);
+      } while (std::next_permutation(route.begin(), route.end()));
+    }
+  return best;
+}
+
 // `every_uav_busy`: only assignments that give each UAV at least one fire (the space the
 // paper's chromosome can express when n >= m).
 inline Objective brute_force_optimum(const Scenario& s, bool every_uav_busy = false) {

@@ -16,6 +16,7 @@
 #include "garst/solvers/bound.hpp"
 #include "garst/solvers/exact.hpp"
 #include "garst/solvers/solver.hpp"
+#include "solvers/brute_force.hpp"
 #include "solvers/random_instance.hpp"
 #include "support/run.hpp"
 
@@ -32,17 +33,7 @@ using testing::random_small_instance;  // solvers/random_instance.hpp
 // with one is a plan serving fewer fires).
 std::vector<double> brute_force_least_quench_per_count(const Scenario& s) {
   const int n = s.num_fires(), m = s.num_uavs();
-  std::vector<std::vector<double>> best(m, std::vector<double>(1u << n, kInf));
-  for (int i = 0; i < m; ++i)
-    for (unsigned set = 0; set < (1u << n); ++set) {
-      std::vector<int> route;
-      for (int j = 0; j < n; ++j)
-        if (set >> j & 1u) route.push_back(j);
-      do {
-        const RouteResult r = evaluate_route(s, i, route);
-        if (r.infeasible == 0) best[i][set] = std::min(best[i][set], r.total_quench);
-      } while (std::next_permutation(route.begin(), route.end()));
-    }
+  const std::vector<std::vector<double>> best = testing::least_quench_per_uav_set(s);
   std::vector<double> least(n + 1, kInf);
   std::vector<int> owner(n, 0);
   for (;;) {

@@ -16,6 +16,7 @@
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/route_bound.hpp"
 #include "garst/solvers/solver.hpp"
+#include "solvers/brute_force.hpp"
 #include "solvers/random_instance.hpp"
 
 namespace garst::route_bound_test {  // named: the unity build batches solver tests
@@ -34,17 +35,7 @@ struct PlanValue {
 };
 std::vector<PlanValue> every_plan(const Scenario& s) {
   const int n = s.num_fires(), m = s.num_uavs();
-  std::vector<std::vector<double>> best(m, std::vector<double>(1u << n, kInf));
-  for (int i = 0; i < m; ++i)
-    for (unsigned set = 0; set < (1u << n); ++set) {
-      std::vector<int> route;
-      for (int j = 0; j < n; ++j)
-        if (set >> j & 1u) route.push_back(j);
-      do {
-        const RouteResult r = evaluate_route(s, i, route);
-        if (r.infeasible == 0) best[i][set] = std::min(best[i][set], r.total_quench);
-      } while (std::next_permutation(route.begin(), route.end()));
-    }
+  const std::vector<std::vector<double>> best = testing::least_quench_per_uav_set(s);
   std::vector<PlanValue> plans;
   std::vector<int> owner(n, 0);
   for (;;) {
