@@ -68,7 +68,7 @@ TEST(BigInstances, EveryBestKnownLineIsWhatItsStoredPlanScores) {
     ++rows;
   }
   EXPECT_GE(route_bounds, 4);  // b100, b200 at least: the route bound is above the slot bound
-  EXPECT_EQ(rows, 10);  // b100 … b2000, seeds 1 and 2
+  EXPECT_EQ(rows, 10);         // b100 … b2000, seeds 1 and 2
 }
 
 }  // namespace
