@@ -18,6 +18,7 @@
 #include <numeric>
 
 #include "garst/solvers/budget.hpp"
+#include "garst/util/stopwatch.hpp"
 
 namespace garst {
 namespace {
@@ -314,18 +315,33 @@ PlanCertificate certify_plan(const Scenario& scenario, const PlanBound& bound, c
     if (scenario.unit_priorities()) c.method += " (no time left for the route bound)";
     return c;
   }
-  const RouteBound r =
-      route_lower_bound(scenario, routes, scenario.total_weight() - plan.unserved_weight, limits);
+  // A plan that leaves fires unserved: first the count stage, with a third of the time, for
+  // unserved_at_least (a count of fires holds whatever they weigh); then the cost stage.
+  RouteBoundLimits cost_limits = limits;
+  if (plan.infeasible > 0) {
+    const Stopwatch clock;
+    RouteBoundLimits count_limits = limits;
+    count_limits.time_limit_s = limits.time_limit_s / 3;
+    const int n = scenario.num_fires();
+    const RouteBound k = route_count_bound(scenario, routes, n - plan.infeasible, count_limits);
+    if (k.available && k.served_at_most >= 0)
+      c.unserved_at_least = std::max(c.unserved_at_least, n - k.served_at_most);
+    cost_limits.time_limit_s = std::max(0.0, limits.time_limit_s - clock.elapsed_s());
+  }
+  const RouteBound r = route_lower_bound(
+      scenario, routes, scenario.total_weight() - plan.unserved_weight, cost_limits);
   if (!r.available) {  // no exactly priced round in its time: the slot bound, saying why
-    if (scenario.unit_priorities()) c.method += " (the route bound ran out of time)";
+    if (scenario.unit_priorities())
+      c.method += " (the route bound ran out of time)";
+    else
+      c.unserved_at_least = 0;  // "none": the bounds 0 and 0
     return c;
   }
   const bool priorities = !scenario.unit_priorities();
   if (!priorities && r.quench_at_least <= c.quench_time_s_at_least) return c;
-  // With priorities the count bound is still the slot bound's (a count of fires holds whatever
-  // they weigh), and the quench bound is over the plans that leave at most this plan's unserved
+  // With priorities the quench bound is over the plans that leave at most this plan's unserved
   // priority (docs/bound.md#the-route-bound).
-  if (priorities) c.unserved_at_least = bound.unserved_at_least;
+  if (priorities) c.unserved_at_least = std::max(c.unserved_at_least, bound.unserved_at_least);
   c.quench_time_s_at_least = r.quench_at_least;
   c.method = r.stopped_by.empty() || r.converged
                  ? "routes"

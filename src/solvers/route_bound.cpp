@@ -54,6 +54,10 @@ RouteBound route_lower_bound(const Scenario&, const Routes&, std::int64_t,
   return {};
 }
 
+RouteBound route_count_bound(const Scenario&, const Routes&, int, const RouteBoundLimits&) {
+  return {};
+}
+
 #else
 
 bool route_bound_available() { return true; }
@@ -92,16 +96,22 @@ struct Label {
 
 class RouteMaster {
  public:
-  RouteMaster(const Scenario& s, const RouteBoundLimits& limits, double target, double unit)
+  // `count`: the count stage (objective −Σ visits, no priority row; docs/bound.md); else the
+  // cost stage with the priority row ≥ `target`. The generation stops once its bound reaches
+  // `enough` (nothing to gain past it).
+  RouteMaster(const Scenario& s, const RouteBoundLimits& limits, double target, double unit,
+              bool count, double enough)
       : s_(s),
         limits_(limits),
         n_(s.num_fires()),
         m_(s.num_uavs()),
         target_(target),
         unit_(unit),
+        count_(count),
+        enough_(enough),
         clock_(limits.time_limit_s, limits.interrupt) {
     weight_.resize(n_);
-    for (int j = 0; j < n_; ++j) weight_[j] = weight_as_priority(s.weight(j));
+    for (int j = 0; j < n_; ++j) weight_[j] = count ? 1.0 : weight_as_priority(s.weight(j));
     build_neighbourhoods();
   }
 
@@ -115,7 +125,7 @@ class RouteMaster {
       lp.setRowLower(r, -COIN_DBL_MAX);
       lp.setRowUpper(r, 1.0);
     }
-    lp.setRowLower(n_ + m_, target_);
+    lp.setRowLower(n_ + m_, count_ ? -COIN_DBL_MAX : target_);
     lp.setRowUpper(n_ + m_, COIN_DBL_MAX);
     {  // the artificial column keeps the priority row satisfiable
       int row = n_ + m_;
@@ -145,13 +155,13 @@ class RouteMaster {
       const bool exact = level == kExact;
       const double* y = lp.dualRowSolution();
       std::vector<double> prize(n_);
-      const double yw = std::max(0.0, y[n_ + m_]);
+      const double yw = count_ ? 0.0 : std::max(0.0, y[n_ + m_]);
       double bound = yw * target_, magnitude = std::abs(bound);
       for (int j = 0; j < n_; ++j) {
         const double yj = std::min(0.0, y[j]);
         bound += yj;
         magnitude += -yj;
-        prize[j] = yj + yw * weight_[j];
+        prize[j] = count_ ? 1 + yj : yj + yw * weight_[j];
       }
       std::vector<Column> entering;
       bool complete = true;
@@ -191,7 +201,7 @@ class RouteMaster {
         continue;
       }
       level = 0;
-      if (best >= 1.0) break;  // the certified plan's own value (the unit): nothing to gain
+      if (best >= enough_) break;
       if (clock_.expired()) {
         out.stopped_by = "time";
         break;
@@ -199,7 +209,13 @@ class RouteMaster {
       add_columns(lp, entering);
     }
     out.labels = labels_total_;
-    out.quench_at_least = out.available ? std::max(0.0, best * unit_) : 0.0;
+    if (count_) {
+      // Σ visits ≤ −bound: no plan serves more fires than its floor (a slack of 10⁻⁶ for
+      // rounding only weakens it).
+      if (out.available) out.served_at_most = static_cast<int>(std::floor(-best + 1e-6));
+    } else {
+      out.quench_at_least = out.available ? std::max(0.0, best * unit_) : 0.0;
+    }
     return out;
   }
 
@@ -234,7 +250,7 @@ class RouteMaster {
   double useless_arrival(int uav, int fire, double useful_at, double prize) const {
     const auto of_use = [&](double a) {
       const TaskStep t = task_on_arrival(s_, uav, fire, a);
-      return t.feasible && t.quench / unit_ - prize < 0;
+      return t.feasible && quench_term(t.quench) - prize < 0;
     };
     // From the deadline on no start is feasible (start ≥ arrival).
     double lo = useful_at, hi = std::max(lo, s_.deadline(uav, fire));
@@ -245,6 +261,9 @@ class RouteMaster {
     }
     return hi;
   }
+
+  // A task's part of the objective: its quench time in units, or nothing when counting.
+  double quench_term(double quench) const { return count_ ? 0.0 : quench / unit_; }
 
   int position(int of, int fire) const {
     const std::vector<int>& nb = neighbours_[of];
@@ -277,7 +296,7 @@ class RouteMaster {
     std::vector<CoinBigIndex> starts{0};
     std::vector<int> index;
     for (const Column& c : cols) {
-      obj.push_back(c.cost / unit_);
+      obj.push_back(count_ ? -c.weight : c.cost / unit_);
       std::vector<int> fires = c.fires;
       std::sort(fires.begin(), fires.end());
       for (std::size_t k = 0; k < fires.size();) {
@@ -343,7 +362,7 @@ class RouteMaster {
     for (int j = 0; j < n_; ++j) {
       const TaskStep t = next_task(s_, uav, begin, j);
       if (!t.feasible) continue;
-      const double gain = t.quench / unit_ - prize[j];
+      const double gain = quench_term(t.quench) - prize[j];
       if (!(gain < 0)) continue;
       candidates.push_back(j);
       candidate[j] = 1;
@@ -385,7 +404,7 @@ class RouteMaster {
         if (pk >= 0 && (from.memory >> pk & 1u)) continue;
         const TaskStep t = task_on_arrival(s_, uav, k, arrive);
         if (!t.feasible) continue;
-        const double gain = t.quench / unit_ - prize[k];
+        const double gain = quench_term(t.quench) - prize[k];
         if (!(gain < 0)) continue;
         // The memory keeps only fires the route could still use: one whose useful arrivals
         // end before the UAV is free forbids nothing (a stronger dominance, no other routes).
@@ -439,6 +458,8 @@ class RouteMaster {
   RouteBoundLimits limits_;
   int n_, m_;
   double target_, unit_;
+  bool count_;
+  double enough_;
   Stopwatch clock_;
   std::vector<double> weight_;
   std::vector<std::vector<int> > neighbours_, by_distance_, near_;
@@ -461,7 +482,19 @@ RouteBound route_lower_bound(const Scenario& scenario, const Routes& routes,
   // Costs in units of the plan's quench time, so that the LP's numbers are about 1.
   const double unit = plan.total_quench > 0 ? plan.total_quench : 1.0;
   const double target = weight_as_priority(served_weight) * (1 - 1e-12) - 1e-9;
-  return RouteMaster(scenario, limits, target, unit).run(routes);
+  return RouteMaster(scenario, limits, target, unit, false, 1.0).run(routes);
+}
+
+RouteBound route_count_bound(const Scenario& scenario, const Routes& routes, int served,
+                             const RouteBoundLimits& limits) {
+  if (scenario.num_uavs() == 0 || scenario.num_fires() == 0) {
+    RouteBound none;
+    none.available = none.converged = true;
+    none.served_at_most = 0;
+    return none;
+  }
+  // Past −(served + 1) + 10⁻⁶ the bound proves that no plan serves more than `served`.
+  return RouteMaster(scenario, limits, 0, 1.0, true, -(served + 1) + 1e-6).run(routes);
 }
 
 #endif

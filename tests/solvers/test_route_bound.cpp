@@ -97,6 +97,29 @@ TEST(RouteBound, NeverAboveTheBruteForceOptimumWithHeterogeneousRatesAndPrioriti
   EXPECT_GT(closer_than_slots, 20);  // a regression to a weak bound fails here
 }
 
+// The count stage never says fewer fires can be served than some plan serves, and on tight
+// instances it often proves the plan's count (here: the brute-force optimum's) optimal.
+TEST(RouteBound, CountStageNeverBelowTheMostFiresAnyPlanServes) {
+  if (!route_bound_available()) GTEST_SKIP() << "built without CLP";
+  int proved = 0, with_unserved = 0;
+  for (std::uint64_t seed = 2000; seed < 2120; ++seed) {
+    const Scenario s = random_small_instance(seed, 6, 3, true, seed % 2 == 0);
+    int most = 0;
+    for (const PlanValue& p : every_plan(s))
+      most = std::max(most, static_cast<int>(p.served_weight / kPriorityUnit));
+    const Routes routes = plan_for(s, seed);
+    const Objective plan = evaluate_objective(s, routes);
+    const RouteBound b = route_count_bound(s, routes, s.num_fires() - plan.infeasible);
+    ASSERT_TRUE(b.available) << "seed " << seed;
+    EXPECT_GE(b.served_at_most, most) << "seed " << seed;
+    EXPECT_LE(b.served_at_most, s.num_fires()) << "seed " << seed;
+    with_unserved += most < s.num_fires();
+    proved += most < s.num_fires() && b.served_at_most == most;
+  }
+  EXPECT_GT(with_unserved, 20);  // the tight family really leaves fires out
+  EXPECT_GT(proved, with_unserved / 2);
+}
+
 // With elementary pricing (every neighbourhood all fires) the LP over routes is at least the LP
 // over exact's sets, and exact's plan is integral: the bound sits just below the optimum.
 TEST(RouteBound, NeverAboveExactsOptimumAndCloseToIt) {

@@ -35,6 +35,8 @@ struct RouteBound {
   // fires with every priority 1) has a total quench time below this.
   double quench_at_least = 0;
   double served_weight = 0;
+  // route_count_bound only: no single-UAV plan serves more fires than this (−1: not known).
+  int served_at_most = -1;
   int rounds = 0;        // column-generation rounds
   int exact_rounds = 0;  // of which priced exactly (each gives a bound)
   std::int64_t labels = 0;
@@ -47,6 +49,13 @@ struct RouteBound {
 // policy); it must serve at least `served_weight` so.
 RouteBound route_lower_bound(const Scenario& scenario, const Routes& routes,
                              std::int64_t served_weight, const RouteBoundLimits& limits = {});
+
+// The count stage: the same master without the priority row, maximising the number of fires
+// served (the LP exact's count stage solves over sets); `served_at_most` bounds every
+// single-UAV plan. `routes` (the plan, `served` fires) gives the first columns and the point
+// past which nothing is gained (the bound proving that no plan serves more).
+RouteBound route_count_bound(const Scenario& scenario, const Routes& routes, int served,
+                             const RouteBoundLimits& limits = {});
 
 // True when garst was built with COIN-OR CLP (else route_lower_bound returns !available).
 bool route_bound_available();
