@@ -16,6 +16,8 @@
 #include "garst/solvers/bound.hpp"
 #include "garst/solvers/exact.hpp"
 #include "garst/solvers/solver.hpp"
+#include "solvers/brute_force.hpp"
+#include "solvers/random_instance.hpp"
 #include "support/run.hpp"
 
 namespace garst {
@@ -23,28 +25,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Random small instance; `tight` draws the spread rate from 0.08–0.12 m/s (issue 11's hard set).
-Scenario random_instance(std::uint64_t seed, int max_fires, int max_uavs, bool tight,
-                         bool heterogeneous = false) {
-  Rng rng(seed);
-  GeneratorOptions o;
-  o.fires = rng.uniform_int(1, max_fires);
-  o.uavs = rng.uniform_int(1, max_uavs);
-  o.spread_rate = tight ? rng.uniform(0.08, 0.12) : 0.07;
-  ScenarioSpec spec = generate_scenario(o, rng);
-  if (heterogeneous) {
-    for (auto& u : spec.uavs) {
-      u.speed = rng.uniform(8, 30);
-      u.quench_rate = rng.uniform(12, 28);
-      u.available_s = rng.bernoulli(0.3) ? rng.uniform(0, 200) : 0.0;
-    }
-    for (auto& f : spec.fires) {
-      f.spread_rate = o.spread_rate * rng.uniform(0.6, 1.6);
-      f.appears_s = rng.bernoulli(0.3) ? rng.uniform(0, 300) : 0.0;
-    }
-  }
-  return Scenario(std::move(spec));
-}
+using testing::random_small_instance;  // solvers/random_instance.hpp
 
 // Least total quench time of any plan serving exactly q fires, for every q (inf: impossible),
 // by enumerating every assignment of fires to UAVs or to nobody and every order of each route;
@@ -52,17 +33,7 @@ Scenario random_instance(std::uint64_t seed, int max_fires, int max_uavs, bool t
 // with one is a plan serving fewer fires).
 std::vector<double> brute_force_least_quench_per_count(const Scenario& s) {
   const int n = s.num_fires(), m = s.num_uavs();
-  std::vector<std::vector<double>> best(m, std::vector<double>(1u << n, kInf));
-  for (int i = 0; i < m; ++i)
-    for (unsigned set = 0; set < (1u << n); ++set) {
-      std::vector<int> route;
-      for (int j = 0; j < n; ++j)
-        if (set >> j & 1u) route.push_back(j);
-      do {
-        const RouteResult r = evaluate_route(s, i, route);
-        if (r.infeasible == 0) best[i][set] = std::min(best[i][set], r.total_quench);
-      } while (std::next_permutation(route.begin(), route.end()));
-    }
+  const std::vector<std::vector<double>> best = testing::least_quench_per_uav_set(s);
   std::vector<double> least(n + 1, kInf);
   std::vector<int> owner(n, 0);
   for (;;) {
@@ -82,7 +53,7 @@ std::vector<double> brute_force_least_quench_per_count(const Scenario& s) {
 
 TEST(Bound, NeverAboveTheLeastQuenchOfAnyServedCount) {
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-    const Scenario s = random_instance(seed, 6, 3, seed % 2 == 0, seed % 3 == 0);
+    const Scenario s = random_small_instance(seed, 6, 3, seed % 2 == 0, seed % 3 == 0);
     const std::vector<double> least = brute_force_least_quench_per_count(s);
     const PlanBound b = plan_lower_bound(s);
     int most = 0;
@@ -98,7 +69,7 @@ TEST(Bound, NeverAboveTheLeastQuenchOfAnyServedCount) {
 TEST(Bound, NeverAboveTheExactOptimumOnTightInstances) {
   int better_than_trivial = 0, with_unserved = 0;
   for (std::uint64_t seed = 500; seed < 800; ++seed) {
-    const Scenario s = random_instance(seed, 11, 4, seed % 4 != 0, seed % 5 == 0);
+    const Scenario s = random_small_instance(seed, 11, 4, seed % 4 != 0, seed % 5 == 0);
     Rng rng(1);
     const Objective opt = evaluate_objective(s, ExactSolver().solve(s, rng, {}).routes);
     const PlanBound b = plan_lower_bound(s);
@@ -210,7 +181,9 @@ TEST(Bound, SolveReportsItInTheSolutionFileAndTheSummary) {
   ASSERT_EQ(test::garst("generate --fires 8 --uavs 2 --seed 3 -o s.json", dir).status, 0);
   const test::CliRun run = test::garst("solve s.json --solver exact -o out.json", dir);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_NE(run.out.find("bound (slots-per-uav): at least 0 unserved"), std::string::npos)
+  // The route bound (docs/bound.md#the-route-bound) is the stronger one here when built with CLP.
+  const std::string method = route_bound_available() ? "routes" : "slots-per-uav";
+  EXPECT_NE(run.out.find("bound (" + method + "): at least 0 unserved"), std::string::npos)
       << run.out;
   const nlohmann::json doc = nlohmann::json::parse(test::read_text(dir / "out.json"));
   const nlohmann::json& bound = doc.at("bound");
@@ -221,7 +194,7 @@ TEST(Bound, SolveReportsItInTheSolutionFileAndTheSummary) {
   EXPECT_GT(bound.at("quench_time_s_at_least").get<double>(), 0.0);
   EXPECT_NEAR(bound.at("gap").get<double>(),
               (quench - bound.at("quench_time_s_at_least").get<double>()) / quench, 1e-12);
-  EXPECT_EQ(bound.at("method").get<std::string>(), "slots-per-uav");
+  EXPECT_EQ(bound.at("method").get<std::string>(), method);
 }
 
 }  // namespace
