@@ -144,7 +144,7 @@ void add_solve(CLI::App& app) {
     // The certificate of docs/bound.md: valid under either policy (a late task only delays).
     RouteBoundLimits route_limits;
     route_limits.time_limit_s =
-        route_bound_time_s(scenario, time_limit_s, command_clock.elapsed_s());
+        route_bound_time_s(scenario, time_limit_s, command_clock.elapsed_s(), runtime);
     route_limits.interrupt = args->options.interrupt;
     const PlanCertificate certificate = certify_plan(
         scenario, bound, result.routes, evaluation.objective(), evaluation.crews, route_limits);

@@ -302,9 +302,12 @@ double solver_time_limit_s(double time_limit_s, double setup_s) {
   return std::max(0.0, (1 - kRouteBoundShare) * time_limit_s - setup_s);
 }
 
-double route_bound_time_s(const Scenario& scenario, double time_limit_s, double elapsed_s) {
-  if (std::isfinite(time_limit_s)) return std::max(0.0, time_limit_s - elapsed_s);
-  return kRouteBoundShare * default_time_limit_s(scenario);
+double route_bound_time_s(const Scenario& scenario, double time_limit_s, double elapsed_s,
+                          double solve_s) {
+  const double earned =
+      std::max(kRouteBoundFloorSeconds, kRouteBoundShare / (1 - kRouteBoundShare) * solve_s);
+  if (std::isfinite(time_limit_s)) return std::clamp(time_limit_s - elapsed_s, 0.0, earned);
+  return std::min(kRouteBoundShare * default_time_limit_s(scenario), earned);
 }
 
 PlanCertificate certify_plan(const Scenario& scenario, const PlanBound& bound, const Routes& routes,

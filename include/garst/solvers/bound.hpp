@@ -48,14 +48,20 @@ PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const 
 // The route bound's share of a solve's time limit (docs/bound.md#budget): the solver gets the
 // limit less this share (and less the setup), the bound what is left when the solver returns.
 // Without a time limit the bound gets this share of the default budget (default_time_limit_s).
+// Either way it gets no more than the share's worth of the solver's own time (share/(1 − share)
+// of it), and at least kRouteBoundFloorSeconds: a solver that answers at once (greedy) is not
+// made to wait for a bound many times its own time.
 // Below kRouteBoundMinSeconds it is not tried: the certificate is the slot bound's.
 constexpr double kRouteBoundShare = 0.1;
+constexpr double kRouteBoundFloorSeconds = 1.0;
 constexpr double kRouteBoundMinSeconds = 0.02;
 // The time limit the solver gets of a solve's `time_limit_s` after `setup_s` of setup.
 double solver_time_limit_s(double time_limit_s, double setup_s);
 // The route bound's clock: what remains of a finite limit after `elapsed_s`, else the share of
-// the default budget.
-double route_bound_time_s(const Scenario& scenario, double time_limit_s, double elapsed_s);
+// the default budget; in both cases at most the share's worth of the solver's `solve_s`, and at
+// least kRouteBoundFloorSeconds (within a finite limit's remainder).
+double route_bound_time_s(const Scenario& scenario, double time_limit_s, double elapsed_s,
+                          double solve_s);
 
 // The certificate of a finished plan, `garst solve`'s: certify()'s, raised to the route bound
 // (route_bound.hpp, computed within `limits`) when that is larger, method "routes" (or "routes
