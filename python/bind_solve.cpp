@@ -80,8 +80,7 @@ void score(Result& r, const py::object& scenario_object, const PlanBound& bound,
   RouteBoundLimits limits;
   limits.time_limit_s = route_bound_time_s(
       scenario, time_limit_s,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-      r.runtime_s);
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), r.runtime_s);
   limits.interrupt = interrupt;
   r.certificate =
       certify_plan(scenario, bound, r.routes, r.evaluation.objective(), r.evaluation.crews, limits);

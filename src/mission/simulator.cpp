@@ -83,8 +83,7 @@ SolveOptions plan_options(const SimulateOptions& o, double budget_factor) {
 // worse than the one it starts from.
 SolveResult solve_from(const SimulateOptions& o, const Scenario& s, Rng& rng, SolveOptions so,
                        std::optional<Routes> warm) {
-  const bool aside =
-      warm && has_crews(s, *warm) && !(o.solver == "memetic" && plans_crews(o));
+  const bool aside = warm && has_crews(s, *warm) && !(o.solver == "memetic" && plans_crews(o));
   if (!aside) so.initial_routes = warm;
   SolveResult r = make_solver(o.solver, o.solver_options)->solve(s, rng, so);
   const InfeasiblePolicy policy = so.evaluation.policy;
@@ -279,10 +278,9 @@ class Simulation {
   // as a static plan), so that it is never worse than that plan: a heuristic that misses a plan
   // the mission found would otherwise make not knowing look profitable.
   void solve_clairvoyant() {
-    const SolveResult r =
-        solve_from(options_, world_, rng_,
-                   plan_options(options_, static_cast<double>(result_.replans.size())),
-                   result_.executed_routes(world_.num_uavs()));
+    const SolveResult r = solve_from(
+        options_, world_, rng_, plan_options(options_, static_cast<double>(result_.replans.size())),
+        result_.executed_routes(world_.num_uavs()));
     result_.clairvoyant =
         evaluate(world_, checked_plan(world_, r.routes, options_), mission_evaluation(options_))
             .metrics;
