@@ -105,6 +105,49 @@ void BM_EvaluatePlan(benchmark::State& state, bool crews) {
 BENCHMARK_CAPTURE(BM_EvaluatePlan, CrewsNone, false);
 BENCHMARK_CAPTURE(BM_EvaluatePlan, CrewsOfTwoOnFiveFires, true);
 
+// Water and batteries (docs/model.md#water-and-batteries): the same paper-size plans scored as
+// they are on the scenario without supplies (the per-route evaluation), and on the scenario
+// with a base at the centre of the area, a water point, 60 s tanks and 30-minute batteries and a
+// stop after every second fire, side by side in one run:
+//   build/bench/bench_evaluator --benchmark_filter=Supplies
+Scenario supplied_paper_scenario() {
+  ScenarioSpec spec = paper_scenario(25, 5, 1).spec();
+  spec.bases = {{"base", 500, 500, 120}};
+  spec.water_points = {{"lake", 200, 800, 30}};
+  for (UavSpec& u : spec.uavs) {
+    u.tank_s = 60;
+    u.endurance_s = 1800;
+  }
+  return Scenario(spec);
+}
+
+void BM_EvaluateSupplied(benchmark::State& state, bool supplies) {
+  const Scenario plain = paper_scenario(25, 5, 1);
+  const Scenario supplied = supplied_paper_scenario();
+  std::vector<Routes> plans = paper_plans(plain, false);
+  std::size_t stops = 0;
+  if (supplies)  // a stop after every second fire, at the base and the lake in turn
+    for (Routes& routes : plans)
+      for (Route& r : routes) {
+        Route with;
+        for (std::size_t k = 0; k < r.size(); ++k) {
+          with.push_back(r[k]);
+          if (k % 2 == 1 && k + 1 < r.size())
+            with.push_back(stop_item(static_cast<int>(k / 2 % 2)));
+        }
+        stops += with.size() - r.size();
+        r = std::move(with);
+      }
+  const Scenario& s = supplies ? supplied : plain;
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate_objective(s, plans[k++ % plans.size()]));
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["stops_per_plan"] = static_cast<double>(stops) / static_cast<double>(plans.size());
+}
+BENCHMARK_CAPTURE(BM_EvaluateSupplied, SuppliesNone, false);
+BENCHMARK_CAPTURE(BM_EvaluateSupplied, SuppliesTanksBatteriesAndStops, true);
+
 void BM_Solve(benchmark::State& state, const char* solver_name) {
   const Scenario s = paper_scenario(static_cast<int>(state.range(0)), 5, 1);
   std::unique_ptr<Solver> solver;

@@ -55,18 +55,22 @@ void bind_records(py::module_& m) {
                         "end of the last served task, s")
           .def_readonly("mean_fer", &Metrics::mean_fer, "mean fire extinguish ratio")
           .def_readonly("J", &Metrics::J, "total quench time + kappa · unserved priority, s")
+          .def_readonly("battery_excess_s", &Metrics::battery_excess_s,
+                        "s flown past the UAVs' endurance (0: can be flown); None without "
+                        "tanks, batteries or refill points")
           .def("to_dict", [](const Metrics& x) { return from_json(io::metrics_to_json(x)); })
           .def("__repr__", &metrics_repr);
   add_value_semantics<Metrics>(
       metrics,
       [](const Metrics& x) {
         return py::make_tuple(x.success, x.infeasible, x.unserved_weight, x.total_quench_time_s,
-                              x.completion_time_s, x.mean_fer, x.J);
+                              x.completion_time_s, x.mean_fer, x.J, x.battery_excess_s);
       },
       [](const py::tuple& t) {
-        return Metrics{t[0].cast<bool>(),   t[1].cast<int>(),    t[2].cast<std::int64_t>(),
-                       t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>(),
-                       t[6].cast<double>()};
+        return Metrics{t[0].cast<bool>(),         t[1].cast<int>(),
+                       t[2].cast<std::int64_t>(), t[3].cast<double>(),
+                       t[4].cast<double>(),       t[5].cast<double>(),
+                       t[6].cast<double>(),       t[7].cast<std::optional<double>>()};
       });
 
   auto task =
@@ -78,18 +82,20 @@ void bind_records(py::module_& m) {
           .def_readonly("quench_s", &Task::quench_s, "Q (0 when infeasible)")
           .def_readonly("end_s", &Task::end_s, "T_s + Q")
           .def_readonly("feasible", &Task::feasible)
+          .def_readonly("tank_empty", &Task::tank_empty,
+                        "the tank ran dry before the fire was out (docs/model.md)")
           .def_readonly("arrive_s", &Task::arrive_s, "when the UAV reaches the fire")
           .def("__repr__", &task_repr);
   add_value_semantics<Task>(
       task,
       [](const Task& x) {
         return py::make_tuple(x.uav, x.fire, x.start_s, x.start_area_m2, x.quench_s, x.end_s,
-                              x.feasible, x.arrive_s);
+                              x.feasible, x.arrive_s, x.tank_empty);
       },
       [](const py::tuple& t) {
         return Task{t[0].cast<int>(),    t[1].cast<int>(),    t[2].cast<double>(),
                     t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>(),
-                    t[6].cast<bool>(),   t[7].cast<double>()};
+                    t[6].cast<bool>(),   t[7].cast<double>(), t[8].cast<bool>()};
       });
 
   auto fire =
@@ -177,12 +183,25 @@ void bind_records(py::module_& m) {
           .def_property_readonly(
               "from_fire",
               [](const Leg& l) -> std::optional<int> {
-                if (l.from.is_start()) return std::nullopt;
+                if (l.from.kind != Place::Kind::fire) return std::nullopt;
                 return l.from.index;
               },
-              "the fire it leaves, None for the UAV's start")
+              "the fire it leaves, None for the UAV's start or a refill point")
           .def_property_readonly(
-              "to_fire", [](const Leg& l) { return l.to.index; }, "the fire it flies to")
+              "to_fire",
+              [](const Leg& l) -> std::optional<int> {
+                if (l.to.kind != Place::Kind::fire) return std::nullopt;
+                return l.to.index;
+              },
+              "the fire it flies to, None for a stop")
+          .def_property_readonly(
+              "to_point",
+              [](const Leg& l) -> std::optional<int> {
+                if (!l.to.is_point()) return std::nullopt;
+                return l.to.index;
+              },
+              "the refill point it flies to (docs/model.md#water-and-batteries), None for a fire")
+          .def_readonly("stop", &Leg::stop, "the index in Evaluation.stops of its stop, or -1")
           .def_readonly("depart_s", &Leg::depart_s)
           .def_readonly("arrive_s", &Leg::arrive_s)
           .def_readonly("task", &Leg::task, "the index in the schedule of the task at to_fire")
@@ -194,14 +213,18 @@ void bind_records(py::module_& m) {
                    ", arrive_s=" + short_number(l.arrive_s) + ")";
           });
 
-  // A place in a pickled leg: -1 for the UAV's start, else the fire.
-  auto place_state = [](const Place& p) { return p.is_start() ? -1 : p.index; };
-  auto place_from_state = [](int k) { return k < 0 ? Place::start() : Place::at_fire(k); };
+  // A place in a pickled leg: -1 for the UAV's start, -2 - k for refill point k, else the fire.
+  auto place_state = [](const Place& p) {
+    return p.is_start() ? -1 : p.is_point() ? -2 - p.index : p.index;
+  };
+  auto place_from_state = [](int k) {
+    return k == -1 ? Place::start() : k < -1 ? Place::at_point(-2 - k) : Place::at_fire(k);
+  };
   add_value_semantics<Leg>(
       leg,
       [place_state](const Leg& x) {
         return py::make_tuple(x.uav, place_state(x.from), place_state(x.to), x.depart_s, x.arrive_s,
-                              x.task);
+                              x.task, x.stop);
       },
       [place_from_state](const py::tuple& t) {
         return Leg{t[0].cast<int>(),
@@ -209,7 +232,27 @@ void bind_records(py::module_& m) {
                    place_from_state(t[2].cast<int>()),
                    t[3].cast<double>(),
                    t[4].cast<double>(),
-                   t[5].cast<int>()};
+                   t[5].cast<int>(),
+                   t[6].cast<int>()};
+      });
+
+  auto stop =
+      py::class_<StopVisit>(m, "StopVisit",
+                            "A UAV's stop at a refill point (docs/model.md#water-and-batteries)")
+          .def_readonly("uav", &StopVisit::uav)
+          .def_readonly("point", &StopVisit::point, "the refill point's index")
+          .def_readonly("arrive_s", &StopVisit::arrive_s)
+          .def_readonly("end_s", &StopVisit::end_s, "the end of the refill")
+          .def_readonly("home", &StopVisit::home,
+                        "the flight home after the last fire (no refill)");
+  add_value_semantics<StopVisit>(
+      stop,
+      [](const StopVisit& x) {
+        return py::make_tuple(x.uav, x.point, x.arrive_s, x.end_s, x.home);
+      },
+      [](const py::tuple& t) {
+        return StopVisit{t[0].cast<int>(), t[1].cast<int>(), t[2].cast<double>(),
+                         t[3].cast<double>(), t[4].cast<bool>()};
       });
 
   auto evaluation =
@@ -223,6 +266,8 @@ void bind_records(py::module_& m) {
           .def_readonly("fires", &Evaluation::fires,
                         "one FireOutcome per fire: crew, out time, or why it is unserved")
           .def_readonly("crews", &Evaluation::crews, "whether some fire is in two or more routes")
+          .def_readonly("stops", &Evaluation::stops,
+                        "the stops at refill points, per UAV in visit order")
           .def_property_readonly(
               "objective",
               [](const Evaluation& e) {
@@ -235,12 +280,15 @@ void bind_records(py::module_& m) {
   add_value_semantics<Evaluation>(
       evaluation,
       [](const Evaluation& e) {
-        return py::make_tuple(e.schedule, e.legs, e.metrics, e.fires, e.crews);
+        return py::make_tuple(e.schedule, e.legs, e.metrics, e.fires, e.crews, e.stops);
       },
       [](const py::tuple& t) {
-        return Evaluation{t[0].cast<std::vector<Task>>(), t[1].cast<std::vector<Leg>>(),
-                          t[2].cast<Metrics>(), t[3].cast<std::vector<FireOutcome>>(),
-                          t[4].cast<bool>()};
+        return Evaluation{t[0].cast<std::vector<Task>>(),
+                          t[1].cast<std::vector<Leg>>(),
+                          t[2].cast<Metrics>(),
+                          t[3].cast<std::vector<FireOutcome>>(),
+                          t[4].cast<bool>(),
+                          t[5].cast<std::vector<StopVisit>>()};
       });
 }
 

@@ -266,7 +266,14 @@ void bind_result(py::module_& m) {
           .def_readonly("solver", &Result::solver)
           .def_readonly("seed", &Result::seed)
           .def_readonly("runtime_s", &Result::runtime_s, "the solver's wall-clock time, s")
-          .def_readonly("routes", &Result::routes, "one list of fire indices per UAV")
+          .def_property_readonly(
+              "routes",
+              [](const Result& r) {
+                // Stops as {"stop": "ID"}, as in solution files (docs/formats.md#stops).
+                return from_json(io::routes_to_json(r.scenario.cast<const Scenario&>(), r.routes));
+              },
+              "one list per UAV: fire indices, and stops {'stop': ID} where the scenario has "
+              "refill points")
           .def_readonly("evaluation", &Result::evaluation)
           .def_property_readonly("metrics", [](const Result& r) { return r.evaluation.metrics; })
           .def_property_readonly("schedule",

@@ -88,6 +88,7 @@ class Metrics:
     completion_time_s: float
     mean_fer: float
     J: float
+    battery_excess_s: Optional[float]  # None without tanks, batteries or refill points
     def to_dict(self) -> Dict[str, Any]: ...
 
 class Task:
@@ -99,6 +100,7 @@ class Task:
     end_s: float
     feasible: bool
     arrive_s: float
+    tank_empty: bool  # the tank ran dry before the fire was out (docs/model.md#water-and-batteries)
 
 class Schedule:
     def __len__(self) -> int: ...
@@ -110,13 +112,24 @@ class Schedule:
         """A pandas DataFrame with the columns of to_numpy() (needs pandas)."""
 
 class Leg:
-    """One flight: from a fire (None: the UAV's start) to a fire, as the evaluator scheduled it."""
+    """One flight: from a fire (None: the UAV's start or a refill point) to a fire or a refill
+    point, as the evaluator scheduled it."""
     uav: int
     from_fire: Optional[int]
-    to_fire: int
+    to_fire: Optional[int]  # None for a stop
+    to_point: Optional[int]  # the refill point of a stop
     depart_s: float
     arrive_s: float
     task: int
+    stop: int  # the index in Evaluation.stops, or -1
+
+class StopVisit:
+    """A stop at a refill point (docs/model.md#water-and-batteries)."""
+    uav: int
+    point: int
+    arrive_s: float
+    end_s: float
+    home: bool
 
 class FireOutcome:
     """One fire under a plan: its crew and out time, or why it is unserved (docs/model.md#crews)."""
@@ -124,7 +137,7 @@ class FireOutcome:
     served: bool
     first_spray_s: float
     out_s: float
-    reason: Optional[str]  # None when served; out_of_reach, too_large or not_sent
+    reason: Optional[str]  # None when served; out_of_reach, too_large, not_sent or out_of_water
     smallest_team: int
     spray_changes: List[Tuple[float, float, float]]  # crews: (t_s, area_m2, rate)
 
@@ -133,6 +146,7 @@ class Evaluation:
     legs: List[Leg]
     fires: List[FireOutcome]
     crews: bool
+    stops: List[StopVisit]
     @property
     def schedule(self) -> Schedule: ...
     @property
@@ -201,7 +215,8 @@ class SolverInfo:
     summary: str
     options: List[OptionInfo]
 
-Routes = Sequence[Sequence[int]]
+# Fire indices, and stops {"stop": ID} where the scenario has refill points.
+Routes = Sequence[Sequence[Union[int, Dict[str, str]]]]
 
 def generate(*, fires: int, uavs: int, seed: int = 1, width: float = 1000.0, height: float = 1000.0,
              radius_min: float = 5.0, radius_max: float = 15.0, speed: float = 20.0,

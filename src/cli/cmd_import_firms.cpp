@@ -28,8 +28,10 @@ std::string appearances(const io::FirmsImportReport& report) {
 
 void add_import_firms(CLI::App& app) {
   struct Args {
-    std::string csv, output, bbox, since, t0, radius = "frp", assets;
-    std::vector<std::string> uavs;
+    std::string csv, output, bbox, since, t0, radius = "frp", assets, water_points;
+    std::vector<std::string> uavs, bases;
+    double refill_s = 300;
+    std::optional<double> tank_s, endurance_s;
     double cluster_distance = 0;
     std::optional<double> wind_speed, wind_from;
     bool static_fires = false;
@@ -64,9 +66,23 @@ void add_import_firms(CLI::App& app) {
   cmd->add_option("--assets", args->assets,
                   "GeoJSON points with a weight and a radius (m): each fire within an asset's "
                   "radius gets its weight added to its priority of 1 (docs/geo.md#assets)");
+  cmd->add_option("--base", args->bases,
+                  "A refill base LON,LAT, where UAVs refill and swap batteries (repeat; a --uav "
+                  "at one starts there; docs/geo.md#bases-and-water-points)");
+  cmd->add_option("--water-points", args->water_points,
+                  "GeoJSON points where UAVs refill their tanks (optional id and refill_s)");
+  cmd->add_option("--refill-s", args->refill_s,
+                  "How long a refill takes at a base, or a water point that gives none, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--tank-s", args->tank_s, "Every UAV's tank: seconds of spraying")
+      ->check(CLI::Range(1e-12, 1e12));
+  cmd->add_option("--endurance-s", args->endurance_s,
+                  "Every UAV's battery: seconds away from a base")
+      ->check(CLI::Range(1e-12, 1e12));
   cmd->add_option("-o,--output", args->output, "Scenario file (.geojson; default and - : stdout)");
   cmd->callback([args] {
-    io::check_output_paths({args->output}, {args->csv, args->assets});
+    io::check_output_paths({args->output}, {args->csv, args->assets, args->water_points});
     io::FirmsImport options;
     if (!args->bbox.empty()) options.bbox = io::parse_bbox(args->bbox, "--bbox");
     if (!args->since.empty()) options.since = io::parse_firms_time(args->since, "--since");
@@ -78,6 +94,12 @@ void add_import_firms(CLI::App& app) {
     if (!args->t0.empty()) options.time_origin = io::parse_firms_time(args->t0, "--t0");
     for (const auto& u : args->uavs) options.uavs.push_back(io::parse_lonlat(u, "--uav"));
     if (!args->assets.empty()) options.assets = io::read_assets_file(args->assets);
+    for (const auto& b : args->bases) options.bases.push_back(io::parse_lonlat(b, "--base"));
+    if (!args->water_points.empty())
+      options.water_points = io::read_water_points_file(args->water_points);
+    options.refill_s = args->refill_s;
+    options.tank_s = args->tank_s;
+    options.endurance_s = args->endurance_s;
     if (options.uavs.empty())
       throw InputError(
           "import-firms needs at least one UAV base: give --uav LON,LAT (once per UAV)");

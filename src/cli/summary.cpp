@@ -28,12 +28,13 @@ std::string priority_text(std::int64_t weight) {
 // The crews of the plan, and why fires are unserved (docs/model.md#crews), when there are any.
 void print_fires(std::ostream& out, const Scenario& s, const Evaluation& e) {
   std::string crews;
-  int unserved = 0, out_of_reach = 0, too_large = 0;
+  int unserved = 0, out_of_reach = 0, too_large = 0, out_of_water = 0;
   for (std::size_t j = 0; j < e.fires.size(); ++j) {
     const FireOutcome& f = e.fires[j];
     unserved += !f.served;
     out_of_reach += f.reason == UnservedReason::out_of_reach;
     too_large += f.reason == UnservedReason::too_large;
+    out_of_water += f.reason == UnservedReason::out_of_water;
     if (f.crew.size() < 2) continue;
     std::string uavs;
     for (const int u : f.crew) uavs += (uavs.empty() ? "" : ", ") + s.spec().uavs[u].id;
@@ -41,11 +42,14 @@ void print_fires(std::ostream& out, const Scenario& s, const Evaluation& e) {
              format("%s by %s", s.spec().fires[j].id.c_str(), uavs.c_str());
   }
   if (!crews.empty()) out << "crews: " << crews << "\n";
+  // Out of water only with tanks (docs/model.md#water-and-batteries): without, the line is as it
+  // was.
+  const std::string water = out_of_water > 0 ? format(", %d out of water", out_of_water) : "";
   if (unserved > 0)
     out << format(
-        "unserved: %d out of reach, %d too large for the crew sent, %d not sent "
+        "unserved: %d out of reach, %d too large for the crew sent%s, %d not sent "
         "(garst evaluate --fires lists them)\n",
-        out_of_reach, too_large, unserved - out_of_reach - too_large);
+        out_of_reach, too_large, water.c_str(), unserved - out_of_reach - too_large - out_of_water);
 }
 
 }  // namespace
@@ -63,9 +67,21 @@ void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
   const auto& uavs = s.spec().uavs;
   const auto& fires = s.spec().fires;
   std::vector<std::string> routes(s.num_uavs());
-  for (const Task& t : e.schedule)
-    routes[t.uav] +=
-        (routes[t.uav].empty() ? "" : " -> ") + fires[t.fire].id + (t.feasible ? "" : "(late)");
+  if (s.has_supplies()) {
+    // Stops too, as [id] (docs/model.md#water-and-batteries): read from the flights made, in order.
+    for (const Leg& leg : e.legs) {
+      const std::string place =
+          leg.to.is_point()
+              ? "[" + s.point(leg.to.index).id + (e.stops[leg.stop].home ? " home]" : "]")
+              : fires[leg.to.index].id + (e.schedule[leg.task].tank_empty ? "(dry)" : "") +
+                    (e.schedule[leg.task].feasible ? "" : "(late)");
+      routes[leg.uav] += (routes[leg.uav].empty() ? "" : " -> ") + place;
+    }
+  } else {
+    for (const Task& t : e.schedule)
+      routes[t.uav] +=
+          (routes[t.uav].empty() ? "" : " -> ") + fires[t.fire].id + (t.feasible ? "" : "(late)");
+  }
   for (int i = 0; i < s.num_uavs(); ++i)
     out << format("UAV %s: %s\n", uavs[i].id.c_str(),
                   routes[i].empty() ? "(idle)" : routes[i].c_str());
@@ -93,6 +109,9 @@ void print_summary(std::ostream& out, const Scenario& s, const Evaluation& e,
       "mean FER %.3f, J %.1f\n",
       m.success ? "yes" : "no", m.infeasible, m.total_quench_time_s, m.total_quench_time_s / 60,
       m.completion_time_s, m.completion_time_s / 60, m.mean_fer, m.J);
+  if (m.battery_excess_s && *m.battery_excess_s > 0)
+    out << format("battery: the plan flies %.1f s past the UAVs' endurance: it cannot be flown\n",
+                  *m.battery_excess_s);
   // With priorities, what the objective weighs first (docs/model.md#priorities).
   if (!s.unit_priorities())
     out << format("unserved priority %s of %s\n", priority_text(m.unserved_weight).c_str(),

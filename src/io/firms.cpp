@@ -413,6 +413,37 @@ json uav_feature(LonLat at, std::size_t k) {
           {"properties", {{"role", "uav"}, {"id", "base-" + std::to_string(k + 1)}}}};
 }
 
+// A UAV's tank and battery, and the base it starts at (the first --base at its position).
+void add_supplies(json& properties, LonLat at, const FirmsImport& options) {
+  if (options.tank_s) properties["tank_s"] = *options.tank_s;
+  if (options.endurance_s) properties["endurance_s"] = *options.endurance_s;
+  for (std::size_t k = 0; k < options.bases.size(); ++k)
+    if (options.bases[k].lon == at.lon && options.bases[k].lat == at.lat) {
+      properties["base"] = "station-" + std::to_string(k + 1);
+      return;
+    }
+}
+
+json point_feature(LonLat at, json properties) {
+  return {{"type", "Feature"},
+          {"geometry", {{"type", "Point"}, {"coordinates", {at.lon, at.lat}}}},
+          {"properties", std::move(properties)}};
+}
+
+void add_refill_features(json& features, const FirmsImport& options) {
+  for (std::size_t k = 0; k < options.bases.size(); ++k)
+    features.push_back(point_feature(options.bases[k], {{"role", "base"},
+                                                        {"id", "station-" + std::to_string(k + 1)},
+                                                        {"refill_s", options.refill_s}}));
+  for (std::size_t k = 0; k < options.water_points.size(); ++k) {
+    const GeoRefillPoint& w = options.water_points[k];
+    features.push_back(
+        point_feature(w.at, {{"role", "water_point"},
+                             {"id", w.id.empty() ? "water-" + std::to_string(k + 1) : w.id},
+                             {"refill_s", w.refill_s.value_or(options.refill_s)}}));
+  }
+}
+
 // How far `p` is from the centre of `projection`, m (infinite where it cannot project).
 double distance_from_centre(const LocalProjection& projection, LonLat p) {
   try {
@@ -607,8 +638,11 @@ json firms_to_geojson(const FirmsTable& table, const FirmsImport& options,
       ++prioritised;
     }
   }
-  for (std::size_t k = 0; k < options.uavs.size(); ++k)
+  for (std::size_t k = 0; k < options.uavs.size(); ++k) {
     features.push_back(uav_feature(options.uavs[k], k));
+    add_supplies(features.back()["properties"], options.uavs[k], options);
+  }
+  add_refill_features(features, options);
   if (report) {
     counts.rows = table.rows;
     counts.kept = kept.size();

@@ -85,6 +85,9 @@ UavSpec parse_uav_properties(const Fields& p) {
   uav.quench_rate = p.optional_positive("quench_rate");
   uav.available_s = p.time_or_zero("available_s");
   uav.lost_s = p.optional_loss_time("lost_s", "available_s");
+  uav.tank_s = p.optional_positive("tank_s");
+  uav.endurance_s = p.optional_positive("endurance_s");
+  uav.base = p.optional_id("base");
   return uav;
 }
 
@@ -185,8 +188,17 @@ void apply_mission(const MissionValues& m, const std::string& file, ScenarioSpec
 // Ids are unique over all the features, fires and UAVs alike (RFC 7946 makes an id name a
 // feature): the file's own, then "fire-<k>" / "uav-<k>" (model/ids.hpp) for those without one.
 void settle_feature_ids(ScenarioSpec& spec, const std::vector<GeoPoint>& fires,
-                        const std::vector<GeoPoint>& uavs, const std::string& file) {
+                        const std::vector<GeoPoint>& uavs, const std::vector<GeoPoint>& bases,
+                        const std::vector<GeoPoint>& waters, const std::string& file) {
   std::vector<std::pair<std::size_t, IdSlot>> slots;  // by feature index
+  for (std::size_t k = 0; k < bases.size(); ++k)
+    slots.push_back(
+        {bases[k].feature,
+         {feature_path(bases[k].feature), &spec.bases[k].id, "base-" + std::to_string(k)}});
+  for (std::size_t k = 0; k < waters.size(); ++k)
+    slots.push_back({waters[k].feature,
+                     {feature_path(waters[k].feature), &spec.water_points[k].id,
+                      "water-" + std::to_string(k)}});
   for (std::size_t k = 0; k < fires.size(); ++k)
     slots.push_back({fires[k].feature,
                      {feature_path(fires[k].feature), &spec.fires[k].id, default_fire_id(k)}});
@@ -234,7 +246,8 @@ struct ReadFeatures {
   std::vector<GeoPoint> fires, uavs;  // parallel to spec.fires / spec.uavs
   std::optional<MissionValues> mission;
   std::size_t mission_feature = 0;
-  std::set<std::string> cut_names;  // properties read under their Shapefile-cut names
+  std::set<std::string> cut_names;          // properties read under their Shapefile-cut names
+  std::vector<GeoPoint> bases{}, waters{};  // parallel to spec.bases / spec.water_points
 };
 
 // A Shapefile's table keeps 10 characters of a field's name, so a scenario taken through one
@@ -283,8 +296,15 @@ void read_feature(const json& j, const std::string& file, std::size_t k, ReadFea
     out.spec.uavs.push_back(parse_uav_properties(properties));
     out.spec.uavs.back().id = parse_id(feature, properties);
     out.uavs.push_back(point);
+  } else if (role == "base" || role == "water_point") {  // docs/geo.md#bases-and-water-points
+    const bool base = role == "base";
+    (base ? out.spec.bases : out.spec.water_points)
+        .push_back({parse_id(feature, properties), 0, 0, properties.time_or_zero("refill_s")});
+    (base ? out.bases : out.waters).push_back(point);
   } else {
-    properties.fail("role", "must be \"fire\", \"uav\" or \"mission\" (got " + show(role) + ")");
+    properties.fail("role",
+                    "must be \"fire\", \"uav\", \"base\", \"water_point\" or \"mission\" (got " +
+                        show(role) + ")");
   }
 }
 
@@ -305,7 +325,7 @@ void check_counts(const Fields& top, const ReadFeatures& r) {
 LocalProjection place_on_plane(ReadFeatures& r, const std::string& file) {
   std::vector<LonLat> positions;
   std::vector<const GeoPoint*> all;
-  for (const auto* list : {&r.fires, &r.uavs})
+  for (const auto* list : {&r.fires, &r.uavs, &r.bases, &r.waters})
     for (const GeoPoint& p : *list) {
       positions.push_back(p.at);
       all.push_back(&p);
@@ -315,9 +335,36 @@ LocalProjection place_on_plane(ReadFeatures& r, const std::string& file) {
   const std::size_t n = r.spec.fires.size();
   for (std::size_t k = 0; k < n; ++k)
     std::tie(r.spec.fires[k].x, r.spec.fires[k].y) = std::tie(xy[k].x, xy[k].y);
-  for (std::size_t k = 0; k < r.spec.uavs.size(); ++k)
+  const std::size_t m = r.spec.uavs.size();
+  for (std::size_t k = 0; k < m; ++k)
     std::tie(r.spec.uavs[k].x, r.spec.uavs[k].y) = std::tie(xy[n + k].x, xy[n + k].y);
+  std::size_t next = n + m;
+  for (auto* points : {&r.spec.bases, &r.spec.water_points})
+    for (RefillPointSpec& p : *points)
+      std::tie(p.x, p.y) = std::tie(xy[next].x, xy[next].y), ++next;
   return projection;
+}
+
+// A UAV that names its base starts there: its point must be the base's, to within 1 m.
+void place_uavs_at_bases(ScenarioSpec& spec, const std::vector<GeoPoint>& uavs,
+                         const std::string& file) {
+  for (std::size_t k = 0; k < spec.uavs.size(); ++k) {
+    UavSpec& u = spec.uavs[k];
+    if (!u.base) continue;
+    const auto base = std::find_if(spec.bases.begin(), spec.bases.end(),
+                                   [&](const RefillPointSpec& b) { return b.id == *u.base; });
+    const std::string where = feature_path(uavs[k].feature);
+    if (base == spec.bases.end())
+      throw InputError(file + ": " + where + ".properties.base names no base (got " +
+                       show(json(*u.base)) + ")");
+    if (std::hypot(base->x - u.x, base->y - u.y) > 1)
+      throw InputError(file + ": " + where + ".geometry.coordinates is not the position of base " +
+                       show(json(base->id)) + " (" +
+                       format_number(std::hypot(base->x - u.x, base->y - u.y), "%.0f") +
+                       " m away)");
+    u.x = base->x;
+    u.y = base->y;
+  }
 }
 
 }  // namespace
@@ -342,8 +389,10 @@ ScenarioSpec parse_geojson_scenario(const json& doc, const std::string& file, Ge
     warnings.push_back(file + ": read " + names +
                        " (names a Shapefile cut to 10 characters; docs/geo.md)");
   }
-  settle_feature_ids(spec, read.fires, read.uavs, file);
+  settle_feature_ids(spec, read.fires, read.uavs, read.bases, read.waters, file);
   LocalProjection projection = place_on_plane(read, file);
+  place_uavs_at_bases(spec, read.uavs, file);
+  check_refills_reachable(spec, file);
   if (geo) {
     geo->projection = std::move(projection);
     geo->warnings = std::move(warnings);
@@ -407,6 +456,34 @@ std::vector<Asset> read_assets_file(const std::string& path) {
   return parse_assets(read_json_file(path), input_label(path));
 }
 
+std::vector<GeoRefillPoint> parse_water_points(const json& doc, const std::string& file) {
+  const Fields top(doc, file, "");
+  const std::string type = required_string(top, "type");
+  if (type != "FeatureCollection")
+    top.fail("type", "must be \"FeatureCollection\" (got " + show(type) + ")");
+  const json& features = top.array("features", kMaxFeatures);
+  std::vector<GeoRefillPoint> points;
+  for (std::size_t k = 0; k < features.size(); ++k) {
+    const std::string where = feature_path(k);
+    const Fields feature(features[k], file, where);
+    const json properties_json =
+        feature.has("properties") && !features[k].at("properties").is_null()
+            ? without_nulls(feature.object("properties"))
+            : json::object();
+    const Fields properties(properties_json, file, where + ".properties");
+    GeoRefillPoint p;
+    p.at = parse_point_geometry(feature, file, where);
+    p.id = parse_id(feature, properties);
+    if (properties.has("refill_s")) p.refill_s = properties.time_or_zero("refill_s");
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+std::vector<GeoRefillPoint> read_water_points_file(const std::string& path) {
+  return parse_water_points(read_json_file(path), input_label(path));
+}
+
 bool is_geojson_path(const std::string& path) { return lower_extension(path) == ".geojson"; }
 
 namespace {
@@ -464,23 +541,30 @@ json feature(json geometry, json properties) {
           {"properties", std::move(properties)}};
 }
 
-json route_feature(const Scenario& s, const LocalProjection& projection,
-                   const std::vector<Task>& schedule, int uav) {
+json route_feature(const Scenario& s, const LocalProjection& projection, const Evaluation& e,
+                   int uav) {
   const UavSpec& base = s.spec().uavs[uav];
   json line = json::array({position(projection, base.x, base.y)});
-  json served = json::array(), skipped = json::array();
+  json served = json::array(), skipped = json::array(), stops = json::array();
   double end = 0, quench = 0;
-  for (const Task& t : schedule) {  // the evaluator lists each UAV's tasks in route order
+  for (const Task& t : e.schedule) {  // the evaluator lists each UAV's tasks in route order
     if (t.uav != uav) continue;
     if (!t.feasible) {
       skipped.push_back(s.spec().fires[t.fire].id);
       continue;
     }
     const FireSpec& f = s.spec().fires[t.fire];
-    line.push_back(position(projection, f.x, f.y));
+    if (!s.has_supplies()) line.push_back(position(projection, f.x, f.y));
     served.push_back(f.id);
     end = t.end_s;
     quench += t.quench_s;
+  }
+  if (s.has_supplies()) {  // the line through every place flown to, stops included, in order
+    for (const Leg& leg : e.legs_of(uav)) {
+      const auto [x, y] = place_position(s, uav, leg.to);
+      line.push_back(position(projection, x, y));
+      if (leg.to.is_point()) stops.push_back(s.point(leg.to.index).id);
+    }
   }
   json properties = {{"role", "route"},
                      {"uav", base.id},
@@ -491,6 +575,7 @@ json route_feature(const Scenario& s, const LocalProjection& projection,
                      {"served_count", served.size()},
                      {"fires", served},
                      {"skipped", skipped}};
+  if (s.has_supplies()) properties["stops"] = stops;
   // RFC 7946 wants two or more positions in a LineString: a UAV that serves nothing is its base.
   json geometry = line.size() >= 2 ? json{{"type", "LineString"}, {"coordinates", line}}
                                    : point_geometry(line[0]);
@@ -570,10 +655,16 @@ json plan_to_geojson(const Scenario& s, const GeoContext& geo, const Evaluation&
   for (const Task& t : evaluation.schedule) task_of[t.fire] = &t;
   json features = json::array();
   for (int i = 0; i < s.num_uavs(); ++i)
-    features.push_back(route_feature(s, *geo.projection, evaluation.schedule, i));
+    features.push_back(route_feature(s, *geo.projection, evaluation, i));
+  for (int k = 0; k < s.num_points(); ++k) {  // docs/geo.md#bases-and-water-points
+    const RefillPointSpec& p = s.point(k);
+    features.push_back(feature(
+        point_geometry(position(*geo.projection, p.x, p.y)),
+        {{"role", s.is_base(k) ? "base" : "water_point"}, {"id", p.id}, {"refill_s", p.refill_s}}));
+  }
   for (int j = 0; j < s.num_fires(); ++j) {
     features.push_back(fire_feature(s, *geo.projection, task_of[j], j));
-    if (evaluation.crews && !evaluation.fires.empty())
+    if ((evaluation.crews || s.has_supplies()) && !evaluation.fires.empty())
       describe_crew_fire(s, evaluation.fires[j], task_of[j], features.back()["properties"]);
   }
   // Flat properties (GIS tables have no nested fields): the mission, then the metrics.

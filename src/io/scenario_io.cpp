@@ -1,5 +1,6 @@
 #include "garst/io/scenario_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -19,16 +20,69 @@ std::string item(const char* list, std::size_t k) {
   return std::string(list) + "[" + std::to_string(k) + "]";
 }
 
-UavSpec parse_uav(const json& j, const std::string& file, std::size_t k) {
+// A UAV that starts at a base takes the base's position; it may repeat it, not contradict it.
+void place_at_base(const Fields& f, UavSpec& uav, const std::vector<RefillPointSpec>& bases) {
+  const auto base = std::find_if(bases.begin(), bases.end(),
+                                 [&](const RefillPointSpec& b) { return b.id == *uav.base; });
+  if (base == bases.end()) f.fail("base", "names no base (got " + show(json(*uav.base)) + ")");
+  for (const char* axis : {"x", "y"}) {
+    const double at = axis[0] == 'x' ? base->x : base->y;
+    if (f.has(axis) && f.coordinate(axis) != at)
+      f.fail(axis, "is not the position of base " + show(json(base->id)) + " (got " +
+                       show(json(f.coordinate(axis))) + ", the base's is " + show(json(at)) + ")");
+  }
+  uav.x = base->x;
+  uav.y = base->y;
+}
+
+UavSpec parse_uav(const json& j, const std::string& file, std::size_t k,
+                  const std::vector<RefillPointSpec>& bases) {
   const Fields f(j, file, item("uavs", k));
-  f.allow_only({"x", "y", "speed", "quench_rate", "id", "available_s", "lost_s"});
-  return {f.coordinate("x"),
-          f.coordinate("y"),
-          f.optional_positive("speed"),
-          f.optional_positive("quench_rate"),
-          f.optional_id("id").value_or(""),
-          f.time_or_zero("available_s"),
-          f.optional_loss_time("lost_s", "available_s")};
+  f.allow_only({"x", "y", "speed", "quench_rate", "id", "available_s", "lost_s", "tank_s",
+                "endurance_s", "base"});
+  UavSpec uav;
+  uav.base = f.optional_id("base");
+  if (!uav.base) {  // the same order of checks as before bases were modelled
+    uav.x = f.coordinate("x");
+    uav.y = f.coordinate("y");
+  }
+  uav.speed = f.optional_positive("speed");
+  uav.quench_rate = f.optional_positive("quench_rate");
+  uav.id = f.optional_id("id").value_or("");
+  uav.available_s = f.time_or_zero("available_s");
+  uav.lost_s = f.optional_loss_time("lost_s", "available_s");
+  uav.tank_s = f.optional_positive("tank_s");
+  uav.endurance_s = f.optional_positive("endurance_s");
+  if (uav.base) place_at_base(f, uav, bases);
+  return uav;
+}
+
+RefillPointSpec parse_point(const json& j, const std::string& file, const std::string& where) {
+  const Fields f(j, file, where);
+  f.allow_only({"id", "x", "y", "refill_s"});
+  return {f.optional_id("id").value_or(""), f.coordinate("x"), f.coordinate("y"),
+          f.time_or_zero("refill_s")};
+}
+
+std::vector<RefillPointSpec> parse_points(const Fields& top, const std::string& file,
+                                          const char* name) {
+  std::vector<RefillPointSpec> points;
+  if (!top.has(name)) return points;
+  const json& list = top.array(name, kMaxFires);
+  for (std::size_t k = 0; k < list.size(); ++k)
+    points.push_back(parse_point(list[k], file, item(name, k)));
+  return points;
+}
+
+// Bases and water points share one list of ids: a route's stop names either.
+void settle_point_ids(ScenarioSpec& spec, const std::string& file) {
+  std::vector<IdSlot> slots;
+  for (std::size_t k = 0; k < spec.bases.size(); ++k)
+    slots.push_back({item("bases", k), &spec.bases[k].id, "base-" + std::to_string(k)});
+  for (std::size_t k = 0; k < spec.water_points.size(); ++k)
+    slots.push_back(
+        {item("water_points", k), &spec.water_points[k].id, "water-" + std::to_string(k)});
+  settle_ids(slots, file);
 }
 
 FireSpec parse_fire(const json& j, const std::string& file, std::size_t k) {
@@ -55,6 +109,27 @@ void settle_list_ids(std::vector<Item>& list, const std::string& file, const cha
 }
 
 }  // namespace
+
+// A UAV with a battery must reach a base on it from its start; one with a tank must have some
+// refill point (docs/model.md#water-and-batteries).
+void check_refills_reachable(const ScenarioSpec& spec, const std::string& file) {
+  for (std::size_t k = 0; k < spec.uavs.size(); ++k) {
+    const UavSpec& u = spec.uavs[k];
+    const Fields f(json::object(), file, item("uavs", k));
+    if (u.endurance_s) {
+      const double reach = *u.endurance_s * u.speed.value_or(spec.speed);
+      const bool reachable = std::any_of(spec.bases.begin(), spec.bases.end(), [&](const auto& b) {
+        return std::hypot(b.x - u.x, b.y - u.y) <= reach;
+      });
+      if (!reachable)
+        f.fail("endurance_s", "reaches no base from the UAV's start (got " +
+                                  show(json(*u.endurance_s)) + " s, " + show(json(reach)) +
+                                  " m of flight)");
+    }
+    if (u.tank_s && spec.bases.empty() && spec.water_points.empty())
+      f.fail("tank_s", "is given but the scenario lists no bases or water_points to refill at");
+  }
+}
 
 void settle_ids(const std::vector<IdSlot>& slots, const std::string& file) {
   std::map<std::string, const IdSlot*> owner;
@@ -111,7 +186,8 @@ std::optional<double> parse_priority(const Fields& f) {
 
 ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
   const Fields top(doc, file, "");
-  top.allow_only({"name", "area", "speed", "quench_rate", "spread_rate", "uavs", "fires"});
+  top.allow_only({"name", "area", "speed", "quench_rate", "spread_rate", "uavs", "fires", "bases",
+                  "water_points"});
   ScenarioSpec spec;
   spec.name = top.optional_string("name").value_or("");
   if (top.has("area")) {
@@ -123,10 +199,16 @@ ScenarioSpec parse_scenario(const json& doc, const std::string& file) {
   spec.quench_rate = top.positive("quench_rate");
   spec.spread_rate = top.positive("spread_rate");
 
+  spec.bases = parse_points(top, file, "bases");
+  spec.water_points = parse_points(top, file, "water_points");
+  settle_point_ids(spec, file);
+
   const json& uavs = top.array("uavs", kMaxUavs);
   if (uavs.empty()) top.fail("uavs", "must not be empty");
-  for (std::size_t k = 0; k < uavs.size(); ++k) spec.uavs.push_back(parse_uav(uavs[k], file, k));
+  for (std::size_t k = 0; k < uavs.size(); ++k)
+    spec.uavs.push_back(parse_uav(uavs[k], file, k, spec.bases));
   settle_list_ids(spec.uavs, file, "uavs", default_uav_id);
+  check_refills_reachable(spec, file);
 
   const json& fires = top.array("fires", kMaxFires);
   if (fires.empty()) top.fail("fires", "must not be empty");
@@ -155,6 +237,9 @@ json scenario_to_json(const ScenarioSpec& spec) {
     if (!u.id.empty() && u.id != default_uav_id(doc["uavs"].size())) j["id"] = u.id;
     if (u.available_s != 0) j["available_s"] = u.available_s;
     if (u.lost_s) j["lost_s"] = *u.lost_s;
+    if (u.tank_s) j["tank_s"] = *u.tank_s;
+    if (u.endurance_s) j["endurance_s"] = *u.endurance_s;
+    if (u.base) j["base"] = *u.base;
     doc["uavs"].push_back(j);
   }
   doc["fires"] = json::array();
@@ -171,6 +256,16 @@ json scenario_to_json(const ScenarioSpec& spec) {
     if (f.appears_s != 0) j["appears_s"] = f.appears_s;
     if (f.priority) j["priority"] = *f.priority;
     doc["fires"].push_back(j);
+  }
+  for (const auto& [name, points] :
+       {std::pair{"bases", &spec.bases}, {"water_points", &spec.water_points}}) {
+    if (points->empty()) continue;
+    json& list = doc[name] = json::array();
+    for (const RefillPointSpec& p : *points) {
+      json j = {{"id", p.id}, {"x", p.x}, {"y", p.y}};
+      if (p.refill_s != 0) j["refill_s"] = p.refill_s;
+      list.push_back(j);
+    }
   }
   return doc;
 }

@@ -15,6 +15,53 @@ namespace garst::io {
 
 using nlohmann::json;
 
+namespace {
+
+// A stop written {"stop": "ID"} (docs/formats.md#stops): the item of the refill point it names.
+int parse_stop(const json& j, const std::string& file, const std::string& where,
+               const Scenario& scenario) {
+  const Fields f(j, file, where);
+  f.allow_only({"stop"});
+  const std::optional<std::string> id = f.optional_id("stop");
+  if (!id) f.fail("stop", "is missing (a stop is {\"stop\": \"ID\"})");
+  const int point = scenario.point_index(*id);
+  if (point < 0) f.fail("stop", "names no base or water point (got " + show(json(*id)) + ")");
+  return stop_item(point);
+}
+
+}  // namespace
+
+json route_item_to_json(const Scenario& scenario, int item) {
+  if (is_stop(item)) return {{"stop", scenario.point(stop_point(item)).id}};
+  return item;
+}
+
+json routes_to_json(const Scenario& scenario, const Routes& routes) {
+  json out = json::array();
+  for (const Route& route : routes) {
+    json items = json::array();
+    for (const int item : route) items.push_back(route_item_to_json(scenario, item));
+    out.push_back(std::move(items));
+  }
+  return out;
+}
+
+json stops_to_json(const Scenario& scenario, const std::vector<StopVisit>& stops) {
+  json out = json::array();
+  for (const StopVisit& v : stops) {
+    json j = {{"uav", v.uav},
+              {"uav_id", scenario.spec().uavs[v.uav].id},
+              {"stop", scenario.point(v.point).id},
+              {"arrive_s", v.arrive_s}};
+    if (v.home)
+      j["home"] = true;
+    else
+      j["refill_end_s"] = v.end_s;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 Routes parse_routes(const json& doc, const std::string& file, const Scenario& scenario) {
   const Fields top(doc, file, "");
   const json& routes_json = top.array("routes", kMaxRoutes);
@@ -27,6 +74,10 @@ Routes parse_routes(const json& doc, const std::string& file, const Scenario& sc
     Route route;
     for (std::size_t k = 0; k < r.size(); ++k) {
       const json& f = r[k];
+      if (f.is_object() && scenario.num_points() > 0) {
+        route.push_back(parse_stop(f, file, where + "[" + std::to_string(k) + "]", scenario));
+        continue;
+      }
       // A number with a fraction or an exponent (1.0, 1e0) is not an index, even when whole.
       const std::string not_integer = f.is_number() && !f.is_number_integer() ? "an integer, " : "";
       if (!f.is_number_integer() || f.get<double>() < 0 || f.get<double>() >= scenario.num_fires())
@@ -75,6 +126,7 @@ json metrics_to_json(const Metrics& m) {
   j["completion_time_s"] = m.completion_time_s;
   j["mean_fer"] = m.mean_fer;
   j["J"] = m.J;
+  if (m.battery_excess_s) j["battery_excess_s"] = *m.battery_excess_s;
   return j;
 }
 
@@ -96,8 +148,11 @@ json schedule_to_json(const Scenario& scenario, const std::vector<Task>& schedul
 
 json schedule_to_json(const Scenario& scenario, const Evaluation& e) {
   json out = schedule_to_json(scenario, e.schedule);
-  if (e.crews)
+  if (e.crews || scenario.has_supplies())
     for (std::size_t k = 0; k < e.schedule.size(); ++k) out[k]["arrive_s"] = e.schedule[k].arrive_s;
+  if (scenario.has_supplies())
+    for (std::size_t k = 0; k < e.schedule.size(); ++k)
+      if (e.schedule[k].tank_empty) out[k]["tank_empty"] = true;
   return out;
 }
 
@@ -173,20 +228,25 @@ json timing_to_json(const SolveTiming& t, double solve_s) {
 
 json solution_to_json(const SolutionRecord& r) {
   json doc = {{"solver", r.solver}, {"seed", seed_to_json(r.seed)}, {"runtime_s", r.runtime_s}};
-  doc["routes"] = *r.routes;
+  doc["routes"] = routes_to_json(*r.scenario, *r.routes);
   doc["uav_ids"] = json::array();
   doc["route_fire_ids"] = json::array();
   for (std::size_t i = 0; i < r.routes->size(); ++i) {
     doc["uav_ids"].push_back(r.scenario->spec().uavs[i].id);
     json fire_ids = json::array();
-    for (int fire : (*r.routes)[i]) fire_ids.push_back(r.scenario->spec().fires[fire].id);
+    for (const int item : (*r.routes)[i])
+      fire_ids.push_back(is_stop(item) ? route_item_to_json(*r.scenario, item)
+                                       : json(r.scenario->spec().fires[item].id));
     doc["route_fire_ids"].push_back(std::move(fire_ids));
   }
   doc["metrics"] = metrics_to_json(r.evaluation->metrics);
   doc["schedule"] = schedule_to_json(*r.scenario, *r.evaluation);
-  // Written for plans with crews only: a plan of single-UAV tasks keeps the file it had before
-  // crews (`garst evaluate --fires` gives these records for any plan).
-  if (r.evaluation->crews) doc["fires"] = fires_to_json(*r.scenario, r.evaluation->fires);
+  const bool supplies = r.scenario->has_supplies();
+  if (supplies) doc["stops"] = stops_to_json(*r.scenario, r.evaluation->stops);
+  // Written for plans with crews or supplies only: a plan of single-UAV tasks keeps the file it
+  // had before crews (`garst evaluate --fires` gives these records for any plan).
+  if (r.evaluation->crews || supplies)
+    doc["fires"] = fires_to_json(*r.scenario, r.evaluation->fires);
   if (r.history && !r.history->empty()) doc["history"] = history_to_json(*r.history);
   if (r.report) doc["info"] = report_to_json(*r.report);
   if (r.bound) doc["bound"] = certificate_to_json(*r.bound);

@@ -94,8 +94,18 @@ SolveResult solve_from(const SimulateOptions& o, const Scenario& s, Rng& rng, So
 
 }  // namespace
 
+// Missions do not carry tank and battery levels yet (docs/dynamic.md#what-is-not-modelled): a
+// scenario with supplies is refused before any work, not planned as if it had none.
+void refuse_supplies(const ScenarioSpec& mission) {
+  if (has_supplies(mission))
+    throw RefusedError(
+        "missions with tanks, batteries or refill points are not modelled yet: plan the "
+        "scenario with garst solve");
+}
+
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
                     const SimulateOptions& options, const Routes& warm) {
+  refuse_supplies(mission);
   ReplanResult out{{}, {}, make_replan_problem(mission, state), false, 0};
   const ReplanProblem& p = out.problem;
   Routes routes;
@@ -305,6 +315,7 @@ Routes MissionResult::executed_routes(int uavs) const {
 }
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options) {
+  refuse_supplies(mission.spec());
   return Simulation(mission, rng, options).run();
 }
 

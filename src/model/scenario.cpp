@@ -81,6 +81,45 @@ Scenario::Scenario(ScenarioSpec spec, const Scenario* parent, const std::vector<
     }
   }
   for (int j = 0; j < n_; ++j) smallest_team_.push_back(fewest_uavs_for(j));
+  settle_supplies();
+}
+
+void Scenario::settle_supplies() {
+  points_ = spec_.bases;
+  points_.insert(points_.end(), spec_.water_points.begin(), spec_.water_points.end());
+  const int p = num_points();
+  has_supplies_ = garst::has_supplies(spec_);
+  for (const auto& u : spec_.uavs) {
+    tank_.push_back(u.tank_s.value_or(INFINITY));
+    endurance_.push_back(u.endurance_s.value_or(INFINITY));
+    start_base_.push_back(u.base ? point_index(*u.base) : -1);
+  }
+  point_distance_.resize(static_cast<std::size_t>(p) * n_);
+  start_point_distance_.resize(static_cast<std::size_t>(m_) * p);
+  for (int k = 0; k < p; ++k) {
+    for (int j = 0; j < n_; ++j)
+      point_distance_[k * n_ + j] =
+          std::hypot(points_[k].x - spec_.fires[j].x, points_[k].y - spec_.fires[j].y);
+    for (int i = 0; i < m_; ++i)
+      start_point_distance_[i * p + k] =
+          std::hypot(points_[k].x - spec_.uavs[i].x, points_[k].y - spec_.uavs[i].y);
+  }
+  const int bases = static_cast<int>(spec_.bases.size());
+  for (int j = 0; j < n_; ++j) {
+    int base = -1, any = -1;
+    for (int k = 0; k < p; ++k) {
+      if (any < 0 || point_distance(k, j) < point_distance(any, j)) any = k;
+      if (k < bases && (base < 0 || point_distance(k, j) < point_distance(base, j))) base = k;
+    }
+    nearest_base_.push_back(base);
+    nearest_point_.push_back(any);
+  }
+}
+
+int Scenario::point_index(const std::string& id) const {
+  for (int k = 0; k < num_points(); ++k)
+    if (points_[k].id == id) return k;
+  return -1;
 }
 
 namespace {

@@ -191,7 +191,8 @@ void add_crew_fire(Json& fire, const Scenario& s, int f, const FireOutcome& outc
     crew += (crew.empty() ? "" : " and ") + s.spec().uavs[u].id;
     members.push_back(u);
   }
-  const bool sent = !outcome.crew.empty() || outcome.reason == UnservedReason::too_large;
+  const bool sent = !outcome.crew.empty() || outcome.reason == UnservedReason::too_large ||
+                    outcome.reason == UnservedReason::out_of_water;
   fire["status"] = outcome.served ? "served" : sent ? "too late" : "in no route";
   fire["uav"] = outcome.crew.empty() ? Json(nullptr) : Json(outcome.crew.front());
   fire["crew"] = std::move(members);
@@ -209,6 +210,9 @@ void add_crew_fire(Json& fire, const Scenario& s, int f, const FireOutcome& outc
   else if (outcome.reason == UnservedReason::too_large)
     fire["why"] =
         "too large for the crew sent" + (crew.empty() ? "" : " (" + crew + ")") + "; " + team;
+  else if (outcome.reason == UnservedReason::out_of_water)
+    fire["why"] =
+        "out of water: the UAVs sent ran dry before it was out, and none came back in time";
   else
     fire["why"] = "in no route: no UAV was sent to it; " + team;
   fire["radius"] = samples_json(samples);

@@ -696,11 +696,13 @@ CoupledRun& coupled_run() {
 }  // namespace
 
 bool has_crews(const Scenario& s, const Routes& routes) {
-  std::vector<char> seen(s.num_fires(), 0);
-  for (const Route& route : routes)
-    for (const int fire : route) {
-      if (seen[fire]) return true;
-      seen[fire] = 1;
+  // A fire named again by the same route is a visit after a refill, not a crew.
+  std::vector<int> route_of(s.num_fires(), -1);
+  for (int i = 0; i < static_cast<int>(routes.size()); ++i)
+    for (const int fire : routes[i]) {
+      if (is_stop(fire)) continue;
+      if (route_of[fire] >= 0 && route_of[fire] != i) return true;
+      route_of[fire] = i;
     }
   return false;
 }
@@ -745,7 +747,8 @@ void describe_fires(const Scenario& s, const Routes& routes, Evaluation& e) {
   }
   std::vector<char> sent(s.num_fires(), 0);
   for (const Route& route : routes)
-    for (const int fire : route) sent[fire] = 1;
+    for (const int fire : route)
+      if (!is_stop(fire)) sent[fire] = 1;
   for (int j = 0; j < s.num_fires(); ++j) {
     FireOutcome& f = e.fires[j];
     f.smallest_team = s.smallest_team(j);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "garst/schedule/crews.hpp"
+#include "garst/schedule/supplies.hpp"
 
 namespace garst {
 namespace {
@@ -32,6 +33,7 @@ struct NoTask {
 
 RouteResult evaluate_route(const Scenario& s, int uav, std::span<const int> route,
                            InfeasiblePolicy policy) {
+  if (s.has_supplies()) return supplied_route(s, uav, route, policy);
   return simulate(s, uav, route, policy, NoTask{});
 }
 
@@ -51,6 +53,7 @@ Objective objective_of(const Scenario& s, int uavs, RouteOf route_of, Infeasible
 }  // namespace
 
 Objective evaluate_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
+  if (s.has_supplies()) return supplied_objective(s, routes, policy);
   if (has_crews(s, routes)) return crew_objective(s, routes, policy);
   return objective_of(
       s, static_cast<int>(routes.size()), [&](int i) { return std::span<const int>(routes[i]); },
@@ -59,6 +62,15 @@ Objective evaluate_objective(const Scenario& s, const Routes& routes, Infeasible
 
 Objective evaluate_objective(const Scenario& s, std::span<const int> order,
                              std::span<const int> counts, InfeasiblePolicy policy) {
+  if (s.has_supplies()) {  // the giant tour is cut into Routes: the supplies' path takes those
+    Routes routes;
+    std::size_t first = 0;
+    for (const int count : counts) {
+      routes.emplace_back(order.begin() + first, order.begin() + first + count);
+      first += count;
+    }
+    return supplied_objective(s, routes, policy);
+  }
   std::size_t begin = 0;
   return objective_of(
       s, static_cast<int>(counts.size()),
@@ -71,6 +83,7 @@ Objective evaluate_objective(const Scenario& s, std::span<const int> order,
 }
 
 Evaluation evaluate(const Scenario& s, const Routes& routes, const EvaluationOptions& options) {
+  if (s.has_supplies()) return evaluate_supplied(s, routes, options);
   if (has_crews(s, routes)) return evaluate_crews(s, routes, options);
   Evaluation e;
   Metrics& m = e.metrics;
@@ -125,14 +138,21 @@ std::optional<std::string> validate_routes(const Scenario& s, const Routes& rout
     for (std::size_t k = 0; k < routes[i].size(); ++k) {
       const int f = routes[i][k];
       const std::string where = "routes[" + std::to_string(i) + "][" + std::to_string(k) + "]";
+      if (is_stop(f) && s.num_points() > 0) {
+        if (stop_point(f) >= s.num_points())
+          return where + " must be a stop at a refill point in [0, " +
+                 std::to_string(s.num_points()) + ") (got " + std::to_string(stop_point(f)) + ")";
+        continue;
+      }
       if (f < 0 || f >= s.num_fires())
         return where + " must be a fire index in [0, " + std::to_string(s.num_fires()) + ") (got " +
                std::to_string(f) + ")";
-      if (route_of[f] == static_cast<int>(i))
+      if (route_of[f] == static_cast<int>(i) && !s.has_supplies())
         return where + " names fire " + std::to_string(f) + " twice in one route";
       route_of[f] = static_cast<int>(i);
     }
   }
+  if (s.has_supplies()) return supplied_routes_problem(s, routes);
   return std::nullopt;
 }
 

@@ -276,9 +276,13 @@ PlanCertificate certify(const Scenario& scenario, const PlanBound& bound, const 
   PlanCertificate c;
   // A crew quenches faster than any one UAV, and with priorities the optimum may serve fewer
   // fires than the plan: only the bounds 0 and 0 hold then.
-  if (crews || !scenario.unit_priorities()) {
+  // Tanks and refills change what a visit costs in ways the bound does not see yet.
+  if (crews || !scenario.unit_priorities() || scenario.has_supplies()) {
     c.method = crews ? "none (the bound covers single-UAV plans; this plan has crews)"
-                     : "none (the bound counts fires; this scenario gives them priorities)";
+               : scenario.has_supplies()
+                   ? "none (the bound covers plans without tanks, batteries or stops; this "
+                     "scenario has them)"
+                   : "none (the bound counts fires; this scenario gives them priorities)";
     c.gap = plan.total_quench > 0 ? 1.0 : 0.0;
     return c;
   }
@@ -313,7 +317,7 @@ double route_bound_time_s(const Scenario& scenario, double time_limit_s, double 
 PlanCertificate certify_plan(const Scenario& scenario, const PlanBound& bound, const Routes& routes,
                              const Objective& plan, bool crews, const RouteBoundLimits& limits) {
   PlanCertificate c = certify(scenario, bound, plan, crews);
-  if (crews || !route_bound_available()) return c;
+  if (crews || scenario.has_supplies() || !route_bound_available()) return c;
   if (!(limits.time_limit_s >= kRouteBoundMinSeconds)) {
     if (scenario.unit_priorities()) c.method += " (no time left for the route bound)";
     return c;

@@ -12,6 +12,7 @@
 #include "garst/solvers/runtime_solvers.hpp"
 #include "garst/solvers/solver.hpp"
 #include "garst/util/error.hpp"
+#include "supplied.hpp"
 
 namespace garst {
 namespace {
@@ -116,7 +117,11 @@ std::unique_ptr<Solver> make_solver(std::string_view name, const OptionMap& opti
       return make();
     }
   }
-  return find(name).make(options);
+  // Every built-in solver plans with water and batteries through the refill rule
+  // (solvers/supplied.hpp); a scenario without them goes straight to the solver.
+  const auto crews = options.find("crews");
+  const bool wants_crews = crews != options.end() && (crews->second == true || crews->second == 1);
+  return with_supplies(find(name).make(options), name == "memetic", name == "exact", wants_crews);
 }
 
 void add_runtime_solver(const std::string& name, SolverFactory make) {

@@ -13,7 +13,7 @@
 #include "garst/util/error.hpp"
 #include "io/geo_test_support.hpp"
 
-namespace garst::io {
+namespace garst::io::geojson_test {  // named: the unity build batches io tests together
 namespace {
 
 using nlohmann::json;
@@ -270,8 +270,8 @@ TEST(GeoJsonScenario, RejectsBadInputWithOneLineMessages) {
        "f.geojson: features[1].properties.id must be a non-empty string or a whole number (got "
        "1.5)"},
       {"unknown role", [](json& d) { d["features"][1]["properties"]["role"] = "tree"; },
-       "f.geojson: features[1].properties.role must be \"fire\", \"uav\" or \"mission\" (got "
-       "\"tree\")"},
+       "f.geojson: features[1].properties.role must be \"fire\", \"uav\", \"base\", "
+       "\"water_point\" or \"mission\" (got \"tree\")"},
       {"no role", [](json& d) { d["features"][1]["properties"].erase("role"); },
        "f.geojson: features[1].properties.role is missing"},
       {"radius and area", [](json& d) { d["features"][2]["properties"]["area"] = 3; },
@@ -478,4 +478,4 @@ TEST(GeoJsonPlan, SolveAndEvaluateExitTwoOnABadGeojson) {
 }
 
 }  // namespace
-}  // namespace garst::io
+}  // namespace garst::io::geojson_test

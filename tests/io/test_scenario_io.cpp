@@ -8,7 +8,7 @@
 #include "garst/io/scenario_io.hpp"
 #include "garst/util/error.hpp"
 
-namespace garst::io {
+namespace garst::io::scenario_io_test {  // named: the unity build batches io tests together
 namespace {
 
 using nlohmann::json;
@@ -248,4 +248,4 @@ TEST(ScenarioIo, TopLevelMustBeAnObject) {
 }
 
 }  // namespace
-}  // namespace garst::io
+}  // namespace garst::io::scenario_io_test

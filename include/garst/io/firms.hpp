@@ -77,6 +77,14 @@ struct Asset {
 // Priorities add up to at most this (kMaxPriority, model/scenario.hpp).
 inline constexpr double kMaxAssetWeight = 1e5;
 
+// A refill point for import-firms (docs/geo.md#bases-and-water-points): where, its id ("" for
+// the default) and its refill time (absent: the import's --refill-s).
+struct GeoRefillPoint {
+  LonLat at;
+  std::string id;
+  std::optional<double> refill_s;
+};
+
 struct FirmsImport {
   std::optional<BBox> bbox;
   std::optional<FirmsTime> since;
@@ -92,6 +100,13 @@ struct FirmsImport {
   std::optional<double> wind_speed, wind_from_deg;
   // Fires near these get priorities (docs/geo.md#assets); none: no fire has a priority field.
   std::vector<Asset> assets;
+  // Water and batteries (docs/geo.md#bases-and-water-points): refill bases (a UAV at one starts
+  // there), water points, the refill time of those that give none, and every UAV's tank and
+  // endurance. All absent: the scenario is as before.
+  std::vector<LonLat> bases{};
+  std::vector<GeoRefillPoint> water_points{};
+  double refill_s = 300;
+  std::optional<double> tank_s{}, endurance_s{};
 };
 
 struct FirmsImportReport {

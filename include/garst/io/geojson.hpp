@@ -49,6 +49,11 @@ ScenarioSpec read_geojson_scenario(const std::string& path, GeoContext* geo = nu
 std::vector<Asset> parse_assets(const nlohmann::json& doc, const std::string& file);
 std::vector<Asset> read_assets_file(const std::string& path);
 
+// A file of water points: a FeatureCollection of Point features with an optional `id` and
+// `refill_s` (s, ≥ 0). InputError naming the feature and field otherwise.
+std::vector<GeoRefillPoint> parse_water_points(const nlohmann::json& doc, const std::string& file);
+std::vector<GeoRefillPoint> read_water_points_file(const std::string& path);
+
 // By extension: ".geojson" (any case) is GeoJSON, anything else the JSON scenario format.
 // `geo`, when given, is filled for GeoJSON and left without a projection for JSON.
 ScenarioSpec read_any_scenario(const std::string& path, GeoContext* geo = nullptr);

@@ -17,6 +17,10 @@ inline constexpr std::size_t kMaxUavs = 1000;
 
 class Fields;
 
+// Refuses a UAV with a battery limit that reaches no base from its start, and one with a tank in
+// a scenario with no refill point (docs/model.md#water-and-batteries); both readers ask.
+void check_refills_reachable(const ScenarioSpec& spec, const std::string& file);
+
 ScenarioSpec parse_scenario(const nlohmann::json& doc, const std::string& file);
 
 // A fire's size, spread rate and wind from its fields, shared by the JSON and GeoJSON readers:

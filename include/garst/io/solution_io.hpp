@@ -29,6 +29,13 @@ nlohmann::json seed_to_json(std::uint64_t seed);
 std::uint64_t parse_seed(const nlohmann::json& value, const std::string& file,
                          const std::string& field);
 
+// A route's item as a file writes it: a fire's index, or a stop {"stop": "ID"}
+// (docs/formats.md#stops); and the plan's routes so.
+nlohmann::json route_item_to_json(const Scenario& scenario, int item);
+nlohmann::json routes_to_json(const Scenario& scenario, const Routes& routes);
+// The plan's stops at refill points (docs/formats.md#stops), per UAV in visit order.
+nlohmann::json stops_to_json(const Scenario& scenario, const std::vector<StopVisit>& stops);
+
 nlohmann::json metrics_to_json(const Metrics& m);
 // One entry per task; beside the indices "uav" and "fire", their ids "uav_id" and "fire_id",
 // and the task's deadline "deadline_s" (Scenario::deadline of that UAV and fire).

@@ -21,6 +21,21 @@ struct UavSpec {
   std::string id{};                   // a label for people (model/ids.hpp); "" = uav-<k>
   double available_s = 0;             // when it can leave its start (docs/model.md#release-times)
   std::optional<double> lost_s{};     // when it leaves the mission (docs/model.md#losses)
+  // Water and battery (docs/model.md#water-and-batteries): seconds of spraying in a full tank,
+  // seconds of flight and spraying on one battery; absent = unlimited, the model without them.
+  std::optional<double> tank_s{};
+  std::optional<double> endurance_s{};
+  // The id of the base it starts at (its x, y are the base's); absent: it starts at its own
+  // x, y, which is no refill point.
+  std::optional<std::string> base{};
+};
+
+// A place a UAV refills at (docs/model.md#water-and-batteries): a base refills the tank and
+// swaps the battery, a water point refills the tank only; either takes `refill_s`.
+struct RefillPointSpec {
+  std::string id;
+  double x = 0, y = 0;
+  double refill_s = 0;
 };
 
 struct FireSpec {
@@ -75,7 +90,16 @@ struct ScenarioSpec {
   double spread_rate = kDefaultSpreadRate;
   std::vector<UavSpec> uavs;
   std::vector<FireSpec> fires;
+  std::vector<RefillPointSpec> bases{}, water_points{};
 };
+
+// Whether the water-and-battery model applies to `spec` (docs/model.md#water-and-batteries): it
+// lists refill points, or some UAV has a tank or a battery limit.
+inline bool has_supplies(const ScenarioSpec& spec) {
+  for (const UavSpec& u : spec.uavs)
+    if (u.tank_s || u.endurance_s) return true;
+  return !spec.bases.empty() || !spec.water_points.empty();
+}
 
 class Scenario {
  public:
@@ -106,6 +130,8 @@ class Scenario {
   double flight_time(int uav, int from_fire, int to_fire) const {
     return fire_distance_[from_fire * n_ + to_fire] * inv_speed_[uav];
   }
+  // The time UAV `uav` takes to fly `metres`.
+  double flight_time_over(int uav, double metres) const { return metres * inv_speed_[uav]; }
 
   // How fire `fire` grows and how a quench of it goes (model/fire_model.hpp): every question
   // about a fire's area, outline or quench at a given rate is asked here.
@@ -137,6 +163,28 @@ class Scenario {
   // lost by then); 0 when the whole fleet could not (docs/model.md#crews). Precomputed.
   int smallest_team(int fire) const { return smallest_team_[fire]; }
 
+  // Refill points (docs/model.md#water-and-batteries): the bases, then the water points, indexed
+  // 0 .. num_points() − 1 in that order; a route's stop names one (schedule/evaluator.hpp).
+  int num_points() const { return static_cast<int>(points_.size()); }
+  const RefillPointSpec& point(int k) const { return points_[k]; }
+  bool is_base(int k) const { return k < static_cast<int>(spec_.bases.size()); }
+  // The refill point whose id is `id`, or −1.
+  int point_index(const std::string& id) const;
+  double tank(int uav) const { return tank_[uav]; }            // s of spraying; inf: unlimited
+  double endurance(int uav) const { return endurance_[uav]; }  // s per battery; inf: unlimited
+  int start_base(int uav) const { return start_base_[uav]; }   // a point index, or −1
+  // Whether the water-and-battery model applies: some UAV has a tank or an endurance, or the
+  // scenario lists refill points. When not, every plan is evaluated exactly as before it.
+  bool has_supplies() const { return has_supplies_; }
+  // Flight distances (m) between refill point k and fire j, and from UAV i's start to point k.
+  double point_distance(int k, int fire) const { return point_distance_[k * n_ + fire]; }
+  double start_point_distance(int uav, int k) const {
+    return start_point_distance_[uav * num_points() + k];
+  }
+  // The nearest base to fire j (−1 when there is none), and the nearest refill point of any kind.
+  int nearest_base(int fire) const { return nearest_base_[fire]; }
+  int nearest_point(int fire) const { return nearest_point_[fire]; }
+
   // Fire `fire`'s priority as a weight (kPriorityUnit for the default priority 1), the sum over
   // all fires, and whether every fire weighs the same 1: then the unserved weight is the number
   // of unserved fires times kPriorityUnit, and the solvers that count fires (exact, the bound,
@@ -161,6 +209,11 @@ class Scenario {
   std::vector<int> smallest_team_;
   std::vector<std::int64_t> weight_;
   std::int64_t total_weight_ = 0;
+  void settle_supplies();
+  std::vector<RefillPointSpec> points_;
+  std::vector<double> tank_, endurance_, point_distance_, start_point_distance_;
+  std::vector<int> start_base_, nearest_base_, nearest_point_;
+  bool has_supplies_ = false;
   bool unit_priorities_ = true;
 };
 

@@ -18,6 +18,13 @@ namespace garst {
 using Route = std::vector<int>;
 using Routes = std::vector<Route>;  // one route per UAV, fire indices in visit order
 
+// A route's items are fire indices (≥ 0) and, in scenarios with refill points, stops: refill
+// point k (Scenario::point) is the item −1 − k (docs/model.md#water-and-batteries). Files write a
+// stop as {"stop": "ID"}.
+constexpr int stop_item(int point) { return -1 - point; }
+constexpr bool is_stop(int item) { return item < 0; }
+constexpr int stop_point(int item) { return -1 - item; }
+
 // What a UAV does with a task it cannot start before the deadline.
 //  skip  (default): it does not fly there and spends no time on it.
 //  visit: it still flies there (arriving too late) and continues from there.
@@ -37,12 +44,19 @@ struct EvaluationOptions {
 // time (docs/model.md#objective). The unserved priority is a weight in whole millionths
 // (model/scenario.hpp): with every priority 1 it is the number of infeasible fires times
 // kPriorityUnit, and the order is the paper's (fewer infeasible fires, then less quench time).
+//
+// Ahead of both comes the battery excess: seconds flown past the UAVs' endurance (docs/model.md
+// #water-and-batteries), 0 for every plan that can be flown and for every UAV without a battery
+// limit, so that the search is steered to plans that can be flown and never prefers one that
+// cannot.
 struct Objective {
   std::int64_t unserved_weight = 0;  // Σ of the unserved fires' weights
   int infeasible = 0;                // how many fires are unserved
   double total_quench = 0;           // s, over feasible tasks only
+  double battery_excess = 0;         // s flown past the endurance, over all sorties
 
   friend bool operator<(const Objective& a, const Objective& b) {
+    if (a.battery_excess != b.battery_excess) return a.battery_excess < b.battery_excess;
     if (a.unserved_weight != b.unserved_weight) return a.unserved_weight < b.unserved_weight;
     return a.total_quench < b.total_quench;
   }
@@ -61,6 +75,18 @@ struct Task {
   bool feasible = false;
   double arrive_s =
       0;  // when the UAV reaches the fire (≤ start_s; where it would, if it does not go)
+  // The UAV's tank ran dry before the fire was out: it sprayed quench_s and left
+  // (docs/model.md#water-and-batteries). Never set without tanks.
+  bool tank_empty = false;
+};
+
+// A UAV's stop at a refill point: it arrives, refills from arrive_s to end_s (refill_s), and
+// flies on. The last stop of a UAV with a battery limit may be its flight home to the nearest
+// base after its last fire (home: no refill, end_s = arrive_s).
+struct StopVisit {
+  int uav = 0, point = 0;
+  double arrive_s = 0, end_s = 0;
+  bool home = false;
 };
 
 struct Metrics {
@@ -71,25 +97,30 @@ struct Metrics {
   double completion_time_s = 0;
   double mean_fer = 0;
   double J = 0;
+  // s flown past the endurance, over all sorties (0: the plan can be flown); only for scenarios
+  // with supplies (docs/model.md#water-and-batteries), absent otherwise.
+  std::optional<double> battery_excess_s{};
 };
 
-// A place a UAV can be at: its own start position, or a fire. Every flight goes from one place
-// to another; a new kind of place (a refill stop) is a new Kind here, its position in
-// place_position() and its flight time in arrival().
+// A place a UAV can be at: its own start position, a fire, or a refill point. Every flight goes
+// from one place to another.
 struct Place {
-  enum class Kind : int { start, fire };
+  enum class Kind : int { start, fire, point };
   Kind kind = Kind::start;
-  int index = -1;  // the fire (scenario index) for Kind::fire; -1 for the start
+  int index = -1;  // the fire or refill point (scenario index); -1 for the start
 
   static constexpr Place start() { return {}; }
   static constexpr Place at_fire(int fire) { return {Kind::fire, fire}; }
+  static constexpr Place at_point(int point) { return {Kind::point, point}; }
   bool is_start() const { return kind == Kind::start; }
+  bool is_point() const { return kind == Kind::point; }
   friend bool operator==(const Place&, const Place&) = default;
 };
 
 // Where `place` is for UAV `uav`, in the scenario's plane (m): its start, or the fire's centre.
 inline std::array<double, 2> place_position(const Scenario& s, int uav, const Place& place) {
   if (place.is_start()) return {s.spec().uavs[uav].x, s.spec().uavs[uav].y};
+  if (place.is_point()) return {s.point(place.index).x, s.point(place.index).y};
   const FireSpec& f = s.spec().fires[place.index];
   return {f.x, f.y};
 }
@@ -101,18 +132,21 @@ struct Leg {
   int uav = 0;
   Place from, to;
   double depart_s = 0, arrive_s = 0;
-  int task = -1;  // the index in Evaluation::schedule of the task at `to`
+  int task = -1;  // the index in Evaluation::schedule of the task at `to`, or −1 for a stop
+  int stop = -1;  // the index in Evaluation::stops of the stop at `to`, or −1 for a task
 };
 
 // Why a fire is not put out (docs/model.md#unserved-fires): no team of the UAVs could take it
 // even flying straight there (out of reach), the crew the plan sent could not (too large), or the
-// plan sends no UAV.
-enum class UnservedReason { none, out_of_reach, too_large, not_sent };
-inline constexpr Choices<UnservedReason, 4> kUnservedReasons{
+// plan sends no UAV; or, with tanks (docs/model.md#water-and-batteries), the plan's UAVs sprayed
+// it but ran dry before it was out, and none came back in time (out of water).
+enum class UnservedReason { none, out_of_reach, too_large, not_sent, out_of_water };
+inline constexpr Choices<UnservedReason, 5> kUnservedReasons{
     {{"none", UnservedReason::none},
      {"out_of_reach", UnservedReason::out_of_reach},
      {"too_large", UnservedReason::too_large},
-     {"not_sent", UnservedReason::not_sent}}};
+     {"not_sent", UnservedReason::not_sent},
+     {"out_of_water", UnservedReason::out_of_water}}};
 
 // A moment the crew spraying a fire changed: the fire's area then and the crew's summed quench
 // rate from then on (0: nobody is left). From one change to the next the area follows
@@ -145,8 +179,10 @@ struct Evaluation {
   Metrics metrics;
   std::vector<FireOutcome> fires;  // one per fire (empty when options.fire_outcomes is off)
   bool crews = false;              // some fire is in two or more routes (docs/model.md#crews)
+  std::vector<StopVisit> stops{};  // per UAV in UAV order, its stops in visit order
   Objective objective() const {
-    return {metrics.unserved_weight, metrics.infeasible, metrics.total_quench_time_s};
+    return {metrics.unserved_weight, metrics.infeasible, metrics.total_quench_time_s,
+            metrics.battery_excess_s.value_or(0.0)};
   }
   // The legs of UAV `uav`, in visit order.
   std::span<const Leg> legs_of(int uav) const;
@@ -177,7 +213,8 @@ struct RouteResult {
   int infeasible = 0;
   std::int64_t unserved_weight = 0;  // the infeasible tasks' fires' weights
   double total_quench = 0;
-  double completion = 0;  // end of the last served task (0 if none)
+  double completion = 0;      // end of the last served task (0 if none)
+  double battery_excess = 0;  // s flown past the endurance (docs/model.md#water-and-batteries)
 
   // Counts one task of a fire weighing `weight`, `after` being the UAV's state once it is done:
   // the one place a route's totals are summed, in route order, so every caller's sums are the
@@ -199,15 +236,22 @@ class PlanTotal {
  public:
   explicit PlanTotal(const Scenario& s) : s_(&s) {}
   void add(const RouteResult& route, std::span<const int> fires) {
+    std::int64_t weight = 0;
+    for (const int fire : fires) weight += s_->weight(fire);
+    add(route, static_cast<int>(fires.size()), weight);
+  }
+  // A route that names `assigned` fires (each once) of total weight `assigned_weight`.
+  void add(const RouteResult& route, int assigned, std::int64_t assigned_weight) {
     sum_.unserved_weight += route.unserved_weight;
     sum_.infeasible += route.infeasible;
     sum_.total_quench += route.total_quench;
-    assigned_ += static_cast<int>(fires.size());
-    for (const int fire : fires) assigned_weight_ += s_->weight(fire);
+    sum_.battery_excess += route.battery_excess;
+    assigned_ += assigned;
+    assigned_weight_ += assigned_weight;
   }
   Objective objective() const {
     return {sum_.unserved_weight + s_->total_weight() - assigned_weight_,
-            sum_.infeasible + s_->num_fires() - assigned_, sum_.total_quench};
+            sum_.infeasible + s_->num_fires() - assigned_, sum_.total_quench, sum_.battery_excess};
   }
 
  private:

@@ -8,14 +8,12 @@
 #include <functional>
 
 #include "garst/schedule/evaluator.hpp"
+#include "garst/search/move_stats.hpp"
 #include "garst/util/random.hpp"
 
 namespace garst::search {
 
-struct CrewSearchStats {
-  int moves = 0;                 // moves applied
-  std::int64_t evaluations = 0;  // plans scored
-};
+using CrewSearchStats = MoveStats;
 
 // Improves `routes` in place by first-improvement passes over three moves until a pass finds
 // none or `stop()` says so (asked before every candidate):

@@ -1,0 +1,30 @@
+// Stop moves (docs/memetic.md#refill-stops): a local search over where a plan's UAVs stop to
+// refill, on top of a plan of fires (docs/model.md#water-and-batteries). Routes are still
+// independent with supplies (a fire in one route only), so a candidate is scored by re-running
+// only the routes it changes, with the one evaluator (supplied_route).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "garst/schedule/evaluator.hpp"
+#include "garst/search/move_stats.hpp"
+
+namespace garst::search {
+
+using StopSearchStats = MoveStats;
+
+// Improves `routes` in place by first-improvement passes until a pass finds none, `stop()` says
+// so (asked before every candidate) or `max_evaluations` routes have been scored:
+//  - insert: a stop at any refill point, at any position of a route;
+//  - remove: a stop taken out;
+//  - move: a stop taken out and put at another position of its route, or made another point;
+//  - return: after a visit whose tank ran dry, a stop at the nearest refill point and the fire
+//    again (the fire finished after the refill);
+//  - trip swap: two UAVs exchange whole trips (the fires between two of their stops).
+// A move is taken only when it makes the objective strictly better, so the result is never
+// worse than the plan given.
+StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolicy policy,
+                              const std::function<bool()>& stop, std::int64_t max_evaluations);
+
+}  // namespace garst::search

@@ -1,0 +1,427 @@
+#include "garst/schedule/supplies.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "garst/schedule/crews.hpp"
+
+namespace garst {
+namespace {
+
+// What became of a fire this route has visited.
+struct FireRecord {
+  enum class State { pending, out, lost };
+  int fire = -1;
+  State state = State::pending;
+  double first_spray = 0;  // the first visit's start
+  double left_t = 0;       // pending: when the UAV left it
+  // Its area then: computed when it is wanted (a visit again, a record), from the area the last
+  // spray began on and how long it lasted; most dry visits are never followed by another.
+  // (A first spray's area is the free fire's at its start: spray_area is NaN, spray_t0 says when.)
+  double spray_area = 0, spray_t0 = 0, spray_s = 0;
+  double left_area(const Scenario& s, double rate) const {
+    const double from = std::isnan(spray_area) ? s.area_at(fire, spray_t0) : spray_area;
+    return s.fire_model(fire).area_under_mitigation(from, rate, spray_s);
+  }
+  double first_area = 0;  // its area at the first spray (for the FER)
+  double out_s = 0;       // out: when
+  int visits = 0;         // sprays
+  int changes = -1;       // with a record: its index in RouteRun::changes()
+};
+
+// One visit to a fire: the task as the schedule writes it, and what it did to the fire.
+struct Visit {
+  TaskStep step;       // step.quench is the time sprayed on this visit
+  double area = 0;     // at step.start
+  bool flies = false;  // the UAV goes there
+  bool tank_empty = false;
+  bool puts_out = false;
+};
+
+// A route run item by item (docs/model.md#water-and-batteries). Copyable, so that the refill
+// rule can try a step ahead.
+class RouteRun {
+ public:
+  // `record`: keep each fire's spray changes (for the full evaluation; the search needs none).
+  RouteRun(const Scenario& s, int uav, InfeasiblePolicy policy, bool record = false) {
+    reset(s, uav, policy, record);
+  }
+
+  // The route of UAV `uav` from its start again, keeping the records' memory (the search runs
+  // millions of routes: one allocation per thread, not per route).
+  void reset(const Scenario& s, int uav, InfeasiblePolicy policy, bool record) {
+    s_ = &s;
+    uav_ = uav;
+    policy_ = policy;
+    record_ = record;
+    tank_ = s.tank(uav);
+    const RouteState start = route_start(s, uav);
+    at_ = start.at;
+    free_ = sortie_start_ = start.free;
+    records_.clear();
+    changes_.clear();
+    result_ = {};
+  }
+
+  const Place& at() const { return at_; }
+  double free() const { return free_; }
+  double tank() const { return tank_; }
+  const RouteResult& result() const { return result_; }
+  const std::vector<FireRecord>& records() const { return records_; }
+  // Each recorded fire's spray changes, apart from the records so that a record stays small.
+  const std::vector<std::vector<SprayChange>>& changes() const { return changes_; }
+
+  // The flight time from where the UAV is to fire `fire` or refill point `point`.
+  double flight_to_fire(int fire) const {
+    if (at_.is_point()) return s_->flight_time_over(uav_, s_->point_distance(at_.index, fire));
+    return arrival(*s_, uav_, {at_, 0.0}, fire);
+  }
+  double flight_to_point(int point) const {
+    return s_->flight_time_over(uav_, distance_to_point(point));
+  }
+  double distance_to_point(int point) const {
+    switch (at_.kind) {
+      case Place::Kind::start: return s_->start_point_distance(uav_, point);
+      case Place::Kind::fire: return s_->point_distance(point, at_.index);
+      case Place::Kind::point: break;
+    }
+    const RefillPointSpec &a = s_->point(at_.index), &b = s_->point(point);
+    return std::hypot(a.x - b.x, a.y - b.y);
+  }
+
+  // The visit to `fire` taken.
+  Visit fire(int fire) {
+    FireRecord* record = find(fire);
+    const double flight = flight_to_fire(fire);
+    const double arrive = free_ + flight;
+    Visit v;
+    if (record && record->state != FireRecord::State::pending) {
+      // Out already, or lost: the UAV does not go (docs/model.md#water-and-batteries).
+      v.step = {arrive, arrive, 0.0, false};
+      return v;
+    }
+    const bool first = record == nullptr;
+    double need = 0;
+    if (first) {
+      v.step = task_on_arrival(*s_, uav_, fire, arrive);
+      need = v.step.quench;
+      // The area is wanted for a record only (a dry visit's is computed if the fire is visited
+      // again: FireRecord::left_area).
+      if (record_) v.area = s_->area_at(fire, v.step.start);
+    } else {
+      const FireModel& model = s_->fire_model(fire);
+      v.step = {arrive, arrive, 0.0, false};
+      v.area =
+          model.area_after(record->left_area(*s_, s_->quench_rate(uav_)), arrive - record->left_t);
+      need = model.quench_time(v.area, s_->quench_rate(uav_));
+      v.step.feasible = need < INFINITY;
+    }
+    const double spray = std::min(need, tank_);
+    if (v.step.feasible && v.step.start + spray > s_->lost(uav_)) v.step.feasible = false;
+    if (first) {
+      records_.push_back({fire});
+      record = &records_.back();
+    }
+    if (!v.step.feasible) {
+      v.step.quench = 0;
+      record->state = FireRecord::State::lost;
+      v.flies = flies_to(v.step, policy_);
+      if (v.flies) at_ = Place::at_fire(fire), free_ = v.step.start;
+      return v;
+    }
+    v.flies = true;
+    // A UAV on the ground (at its start or a base) waits there for a fire not reported yet, and
+    // takes off to arrive at the report: the wait costs no battery.
+    if (on_ground()) sortie_start_ = std::max(sortie_start_, v.step.start - flight);
+    v.step.quench = spray;
+    v.puts_out = spray == need;
+    v.tank_empty = !v.puts_out;
+    const double rate = s_->quench_rate(uav_);
+    if (first) record->first_spray = v.step.start, record->first_area = v.area;
+    ++record->visits;
+    if (record_) change(*record, {v.step.start, v.area, rate});
+    at_ = Place::at_fire(fire);
+    free_ = v.step.start + spray;
+    tank_ -= spray;
+    if (v.puts_out) {
+      record->state = FireRecord::State::out;
+      record->out_s = free_;
+      if (record_) change(*record, {free_, 0.0, 0.0});
+      // A fire put out in one visit adds its quench time as the model without supplies does,
+      // to the bit; one visited again, from its first spray to its out time.
+      result_.total_quench += first ? need : free_ - record->first_spray;
+      result_.completion = free_;
+    } else {
+      record->left_t = free_;
+      record->spray_area = first ? NAN : v.area;
+      record->spray_t0 = v.step.start;
+      record->spray_s = spray;
+      if (record_) change(*record, {free_, record->left_area(*s_, rate), 0.0});
+    }
+    return v;
+  }
+
+  // The stop at refill point `point` taken: its arrival and the end of its refill.
+  StopVisit stop(int point) {
+    const double arrive = free_ + flight_to_point(point);
+    if (s_->is_base(point)) close_sortie(arrive);
+    const double end = arrive + s_->point(point).refill_s;
+    tank_ = s_->tank(uav_);
+    if (s_->is_base(point)) sortie_start_ = end;
+    at_ = Place::at_point(point);
+    free_ = end;
+    return {uav_, point, arrive, end, false};
+  }
+
+  // After the route's last item, a UAV with a battery limit flies to the nearest base (unless it
+  // is at one): that flight ends its last sortie.
+  std::optional<StopVisit> home() {
+    if (!(s_->endurance(uav_) < INFINITY) || at_.is_start()) return std::nullopt;
+    if (at_.is_point() && s_->is_base(at_.index)) return std::nullopt;
+    const int base = nearest_base();
+    if (base < 0) return std::nullopt;  // the reader refuses such a scenario
+    const double arrive = free_ + flight_to_point(base);
+    close_sortie(arrive);
+    return StopVisit{uav_, base, arrive, arrive, true};
+  }
+
+  // The battery time left if the UAV flew from its place now to its nearest base.
+  double battery_margin_home() const {
+    const int base = nearest_base();
+    if (base < 0) return INFINITY;
+    return s_->endurance(uav_) - (free_ + flight_to_point(base) - sortie_start_);
+  }
+
+  int nearest_base() const { return nearest(true); }
+  int nearest_point() const { return nearest(false); }
+
+  // The fires the route names, each once, and their total weight.
+  int fires_named() const { return static_cast<int>(records_.size()); }
+  std::int64_t weight_named() const {
+    std::int64_t w = 0;
+    for (const FireRecord& r : records_) w += s_->weight(r.fire);
+    return w;
+  }
+
+  // The route's totals: every fire it names once, unserved unless put out.
+  RouteResult finish() {
+    for (const FireRecord& r : records_)
+      if (r.state != FireRecord::State::out) {
+        ++result_.infeasible;
+        result_.unserved_weight += s_->weight(r.fire);
+      }
+    return result_;
+  }
+
+ private:
+  void change(FireRecord& r, const SprayChange& c) {
+    if (r.changes < 0) {
+      r.changes = static_cast<int>(changes_.size());
+      changes_.emplace_back();
+    }
+    changes_[r.changes].push_back(c);
+  }
+  bool on_ground() const { return at_.is_start() || (at_.is_point() && s_->is_base(at_.index)); }
+  FireRecord* find(int fire) {
+    for (FireRecord& r : records_)
+      if (r.fire == fire) return &r;
+    return nullptr;
+  }
+  void close_sortie(double arrive) {
+    result_.battery_excess += std::max(0.0, arrive - sortie_start_ - s_->endurance(uav_));
+  }
+  int nearest(bool bases_only) const {
+    if (at_.kind == Place::Kind::fire)
+      return bases_only ? s_->nearest_base(at_.index) : s_->nearest_point(at_.index);
+    int best = -1;
+    for (int k = 0; k < s_->num_points(); ++k) {
+      if (bases_only && !s_->is_base(k)) continue;
+      if (best < 0 || distance_to_point(k) < distance_to_point(best)) best = k;
+    }
+    return best;
+  }
+
+  const Scenario* s_ = nullptr;
+  int uav_ = 0;
+  InfeasiblePolicy policy_ = InfeasiblePolicy::skip;
+  bool record_ = false;
+  Place at_;
+  double free_ = 0, tank_ = 0, sortie_start_ = 0;
+  std::vector<FireRecord> records_;
+  std::vector<std::vector<SprayChange>> changes_;
+  RouteResult result_;
+};
+
+// Runs UAV `uav`'s route, calling on_visit(fire, visit, before) for each fire visit and
+// on_stop(stop, before) for each stop, the home flight included; `before` is where the UAV was
+// and when it was free there.
+template <class OnVisit, class OnStop>
+void run_route(RouteRun& run, std::span<const int> route, OnVisit&& on_visit, OnStop&& on_stop) {
+  for (const int item : route) {
+    const RouteState before{run.at(), run.free()};
+    if (is_stop(item))
+      on_stop(run.stop(stop_point(item)), before);
+    else
+      on_visit(item, run.fire(item), before);
+  }
+  const RouteState before{run.at(), run.free()};
+  if (const auto home = run.home()) on_stop(*home, before);
+}
+
+// The search's runs, one per thread, reused.
+RouteRun& scratch_run(const Scenario& s, int uav, InfeasiblePolicy policy) {
+  thread_local RouteRun run(s, uav, policy);
+  run.reset(s, uav, policy, false);
+  return run;
+}
+
+struct Ignore {
+  template <class... Args>
+  void operator()(const Args&...) const {}
+};
+
+}  // namespace
+
+RouteResult supplied_route(const Scenario& s, int uav, std::span<const int> route,
+                           InfeasiblePolicy policy) {
+  RouteRun& run = scratch_run(s, uav, policy);
+  run_route(run, route, Ignore{}, Ignore{});
+  return run.finish();
+}
+
+Objective supplied_objective(const Scenario& s, const Routes& routes, InfeasiblePolicy policy) {
+  PlanTotal total(s);
+  for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
+    RouteRun& run = scratch_run(s, i, policy);
+    run_route(run, routes[i], Ignore{}, Ignore{});
+    total.add(run.finish(), run.fires_named(), run.weight_named());
+  }
+  return total.objective();
+}
+
+Evaluation evaluate_supplied(const Scenario& s, const Routes& routes,
+                             const EvaluationOptions& options) {
+  Evaluation e;
+  e.fires.resize(s.num_fires());
+  Metrics& m = e.metrics;
+  PlanTotal total(s);
+  double fer_sum = 0;
+  int served = 0;
+  for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
+    auto on_visit = [&](int fire, const Visit& v, const RouteState& before) {
+      if (v.flies)
+        e.legs.push_back({i, before.at, Place::at_fire(fire), before.free, v.step.arrive,
+                          static_cast<int>(e.schedule.size()), -1});
+      e.schedule.push_back({i, fire, v.step.start, v.area, v.step.quench,
+                            v.step.start + v.step.quench, v.step.feasible, v.step.arrive,
+                            v.tank_empty});
+    };
+    auto on_stop = [&](const StopVisit& stop, const RouteState& before) {
+      e.legs.push_back({i, before.at, Place::at_point(stop.point), before.free, stop.arrive_s, -1,
+                        static_cast<int>(e.stops.size())});
+      e.stops.push_back(stop);
+    };
+    RouteRun run(s, i, options.policy, true);
+    run_route(run, routes[i], on_visit, on_stop);
+    for (const FireRecord& r : run.records()) {
+      if (r.state != FireRecord::State::out) continue;
+      FireOutcome& f = e.fires[r.fire];
+      f.crew = {i};
+      f.served = true;
+      f.first_spray_s = r.first_spray;
+      f.out_s = r.out_s;
+      if (r.visits > 1) f.spray_changes = run.changes()[r.changes];
+      fer_sum += (r.first_area - s.initial_area(r.fire)) / s.initial_area(r.fire);
+      ++served;
+    }
+    const RouteResult result = run.finish();
+    total.add(result, run.fires_named(), run.weight_named());
+    m.completion_time_s = std::max(m.completion_time_s, result.completion);
+  }
+  const Objective o = total.objective();
+  m.infeasible = o.infeasible;
+  m.unserved_weight = o.unserved_weight;
+  m.total_quench_time_s = o.total_quench;
+  m.battery_excess_s = o.battery_excess;
+  m.success = m.infeasible == 0 && o.battery_excess == 0;
+  m.mean_fer = served > 0 ? fer_sum / served : 0.0;
+  m.J = e.objective().J(options.kappa);
+  describe_fires(s, routes, e);
+  for (const Task& t : e.schedule)  // sprayed, ran dry, and never put out
+    if (t.tank_empty && !e.fires[t.fire].served && e.fires[t.fire].smallest_team > 0)
+      e.fires[t.fire].reason = UnservedReason::out_of_water;
+  if (!options.fire_outcomes) e.fires.clear();
+  return e;
+}
+
+std::optional<std::string> supplied_routes_problem(const Scenario& s, const Routes& routes) {
+  std::vector<int> route_of(s.num_fires(), -1);
+  for (std::size_t i = 0; i < routes.size(); ++i) {
+    std::vector<char> since_stop(s.num_fires(), 0);  // named since the route's last stop
+    for (std::size_t k = 0; k < routes[i].size(); ++k) {
+      const int item = routes[i][k];
+      if (is_stop(item)) {
+        std::fill(since_stop.begin(), since_stop.end(), 0);
+        continue;
+      }
+      const std::string where = "routes[" + std::to_string(i) + "][" + std::to_string(k) + "]";
+      if (route_of[item] >= 0 && route_of[item] != static_cast<int>(i))
+        return where + " names fire " + std::to_string(item) + ", which routes[" +
+               std::to_string(route_of[item]) +
+               "] names too: crews are not modelled with tanks, batteries or stops yet";
+      if (since_stop[item])
+        return where + " names fire " + std::to_string(item) +
+               " twice in one route with no refill stop between";
+      route_of[item] = static_cast<int>(i);
+      since_stop[item] = 1;
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// Whether a stop at `point` before `fire` lets the visit put the fire out, or keeps the battery,
+// where going straight would not; the stop is taken only then.
+bool stop_helps(const RouteRun& straight_run, const Visit& straight, RouteRun with_stop, int point,
+                int fire) {
+  with_stop.stop(point);
+  const Visit v = with_stop.fire(fire);
+  const bool tank_fixed = !straight.puts_out && v.puts_out;
+  const bool battery_fixed =
+      straight_run.battery_margin_home() < 0 && with_stop.battery_margin_home() >= 0;
+  return tank_fixed || battery_fixed;
+}
+
+}  // namespace
+
+Route with_refill_rule(const Scenario& s, int uav, std::span<const int> route) {
+  Route out;
+  RouteRun run(s, uav, InfeasiblePolicy::skip);
+  for (const int fire : route) {
+    RouteRun straight = run;
+    const Visit v = straight.fire(fire);
+    const bool short_of_water = v.step.feasible && !v.puts_out;
+    const bool short_of_battery = v.flies && straight.battery_margin_home() < 0;
+    if (short_of_water || short_of_battery) {
+      const int point = short_of_battery ? run.nearest_base() : run.nearest_point();
+      if (point >= 0 && stop_helps(straight, v, run, point, fire)) {
+        run.stop(point);
+        out.push_back(stop_item(point));
+      }
+    }
+    run.fire(fire);
+    out.push_back(fire);
+  }
+  return out;
+}
+
+Routes with_refill_rule(const Scenario& s, const Routes& routes) {
+  Routes out;
+  for (int i = 0; i < static_cast<int>(routes.size()); ++i)
+    out.push_back(with_refill_rule(s, i, routes[i]));
+  return out;
+}
+
+}  // namespace garst

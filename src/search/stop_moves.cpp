@@ -1,0 +1,218 @@
+#include "garst/search/stop_moves.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "garst/schedule/supplies.hpp"
+
+namespace garst::search {
+namespace {
+
+// Strictly better by more than a rounding error, so that passes end.
+bool better(const Objective& a, const Objective& b) {
+  if (a.battery_excess < b.battery_excess - 1e-9) return true;
+  if (a.battery_excess > b.battery_excess + 1e-9) return false;
+  if (a.unserved_weight != b.unserved_weight) return a.unserved_weight < b.unserved_weight;
+  return a.total_quench < b.total_quench - 1e-9 * std::max(1.0, std::abs(b.total_quench));
+}
+
+// Whether a route names no fire twice without a stop between (docs/model.md#water-and-batteries).
+bool valid_route(std::span<const int> route) {
+  std::vector<int> since_stop;
+  for (const int item : route) {
+    if (is_stop(item)) {
+      since_stop.clear();
+      continue;
+    }
+    if (std::find(since_stop.begin(), since_stop.end(), item) != since_stop.end()) return false;
+    since_stop.push_back(item);
+  }
+  return true;
+}
+
+// The plan's routes with their scores; the fires each route names never change but by a trip
+// swap, which keeps every fire in one route, so the plan's objective is the sum of its routes'.
+class ScoredPlan {
+ public:
+  ScoredPlan(const Scenario& s, Routes& routes, InfeasiblePolicy policy)
+      : s_(s), routes_(routes), policy_(policy) {
+    for (int i = 0; i < static_cast<int>(routes.size()); ++i)
+      results_.push_back(supplied_route(s, i, routes[i], policy));
+    count_assigned();
+  }
+
+  // The objective if the routes of `changed` (uav, its new route, its score) replaced theirs.
+  Objective objective_with(const std::vector<std::pair<int, RouteResult>>& changed) const {
+    PlanTotal total(s_);
+    for (int i = 0; i < static_cast<int>(results_.size()); ++i) {
+      const RouteResult* r = &results_[i];
+      for (const auto& [uav, result] : changed)
+        if (uav == i) r = &result;
+      total.add(*r, 0, 0);
+    }
+    // The fires nobody takes, and the assigned ones, are the same before and after any move.
+    total.add(RouteResult{}, assigned_, assigned_weight_);
+    return total.objective();
+  }
+
+  RouteResult score(int uav, const Route& route) {
+    ++evaluations_;
+    return supplied_route(s_, uav, route, policy_);
+  }
+
+  // Tries `route` for UAV `uav` (and `other` for UAV `other_uav`, for a swap); keeps it if better.
+  bool try_routes(int uav, const Route& route, int other_uav = -1, const Route* other = nullptr) {
+    if (!valid_route(route) || (other && !valid_route(*other))) return false;
+    std::vector<std::pair<int, RouteResult>> changed{{uav, score(uav, route)}};
+    if (other) changed.emplace_back(other_uav, score(other_uav, *other));
+    const Objective o = objective_with(changed);
+    if (!better(o, best_)) return false;
+    routes_[uav] = route;
+    results_[uav] = changed[0].second;
+    if (other) routes_[other_uav] = *other, results_[other_uav] = changed[1].second;
+    best_ = o;
+    ++moves_;
+    return true;
+  }
+
+  const Routes& routes() const { return routes_; }
+  std::int64_t evaluations() const { return evaluations_; }
+  int moves() const { return moves_; }
+
+ private:
+  void count_assigned() {
+    for (const Route& route : routes_) {
+      std::vector<int> fires;
+      for (const int item : route)
+        if (!is_stop(item) && std::find(fires.begin(), fires.end(), item) == fires.end())
+          fires.push_back(item);
+      assigned_ += static_cast<int>(fires.size());
+      for (const int f : fires) assigned_weight_ += s_.weight(f);
+    }
+    best_ = objective_with({});
+  }
+
+  const Scenario& s_;
+  Routes& routes_;
+  InfeasiblePolicy policy_;
+  std::vector<RouteResult> results_;
+  Objective best_;
+  int assigned_ = 0;
+  std::int64_t assigned_weight_ = 0;
+  std::int64_t evaluations_ = 0;
+  int moves_ = 0;
+};
+
+// The candidates of one route, in the order tried: inserts, removes, moves and changes of point,
+// returns after a dry visit.
+std::vector<Route> route_candidates(const Scenario& s, const Route& r) {
+  std::vector<Route> out;
+  const int points = s.num_points();
+  const int n = static_cast<int>(r.size());
+  for (int pos = 0; pos <= n; ++pos)
+    for (int k = 0; k < points; ++k) {
+      if ((pos > 0 && r[pos - 1] == stop_item(k)) || (pos < n && r[pos] == stop_item(k))) continue;
+      Route c = r;
+      c.insert(c.begin() + pos, stop_item(k));
+      out.push_back(std::move(c));
+    }
+  for (int pos = 0; pos < n; ++pos) {
+    if (!is_stop(r[pos])) continue;
+    Route without = r;
+    without.erase(without.begin() + pos);
+    out.push_back(without);
+    for (int to = 0; to <= n - 1; ++to) {
+      if (to == pos) continue;
+      Route c = without;
+      c.insert(c.begin() + to, r[pos]);
+      out.push_back(std::move(c));
+    }
+    for (int k = 0; k < points; ++k) {
+      if (stop_item(k) == r[pos]) continue;
+      Route c = r;
+      c[pos] = stop_item(k);
+      out.push_back(std::move(c));
+    }
+  }
+  for (int pos = 0; pos < n; ++pos) {
+    const int fire = r[pos];
+    if (is_stop(fire) || std::find(r.begin() + pos + 1, r.end(), fire) != r.end()) continue;
+    const int point = s.nearest_point(fire);
+    if (point < 0) continue;
+    Route c = r;
+    c.insert(c.begin() + pos + 1, {stop_item(point), fire});
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// A route cut at its stops: [begin, end) of each trip's fires.
+std::vector<std::pair<int, int>> trips(const Route& r) {
+  std::vector<std::pair<int, int>> out;
+  int begin = 0;
+  for (int k = 0; k <= static_cast<int>(r.size()); ++k)
+    if (k == static_cast<int>(r.size()) || is_stop(r[k])) {
+      out.emplace_back(begin, k);
+      begin = k + 1;
+    }
+  return out;
+}
+
+// Whether the fires of r[b, e) are named nowhere else in r (so moving them keeps each fire in
+// one route).
+bool trip_alone(const Route& r, int b, int e) {
+  for (int k = b; k < e; ++k)
+    for (int j = 0; j < static_cast<int>(r.size()); ++j)
+      if ((j < b || j >= e) && r[j] == r[k]) return false;
+  return true;
+}
+
+Route with_trip(const Route& r, std::pair<int, int> trip, const Route& from,
+                std::pair<int, int> other) {
+  Route c(r.begin(), r.begin() + trip.first);
+  c.insert(c.end(), from.begin() + other.first, from.begin() + other.second);
+  c.insert(c.end(), r.begin() + trip.second, r.end());
+  return c;
+}
+
+}  // namespace
+
+StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolicy policy,
+                              const std::function<bool()>& stop, std::int64_t max_evaluations) {
+  ScoredPlan plan(s, routes, policy);
+  const int m = static_cast<int>(routes.size());
+  auto spent = [&] { return plan.evaluations() >= max_evaluations || stop(); };
+  for (bool improved = true; improved && !spent();) {
+    improved = false;
+    for (int i = 0; i < m && !spent(); ++i)
+      for (const Route& c : route_candidates(s, routes[i])) {
+        if (spent()) break;
+        if (plan.try_routes(i, c)) {
+          improved = true;
+          break;  // the route changed: its candidates are made again on the next pass
+        }
+      }
+    for (int i = 0; i < m && !spent(); ++i)
+      for (int j = i + 1; j < m && !spent(); ++j) {
+        bool swapped = false;
+        for (const auto& a : trips(routes[i])) {
+          if (swapped || spent()) break;
+          if (!trip_alone(routes[i], a.first, a.second)) continue;
+          for (const auto& b : trips(routes[j])) {
+            if (a.first == a.second && b.first == b.second) continue;
+            if (!trip_alone(routes[j], b.first, b.second)) continue;
+            const Route ri = with_trip(routes[i], a, routes[j], b);
+            const Route rj = with_trip(routes[j], b, routes[i], a);
+            if (plan.try_routes(i, ri, j, &rj)) {
+              improved = swapped = true;
+              break;
+            }
+          }
+        }
+      }
+  }
+  return {plan.moves(), plan.evaluations()};
+}
+
+}  // namespace garst::search

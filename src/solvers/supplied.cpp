@@ -1,0 +1,105 @@
+#include "supplied.hpp"
+
+#include <algorithm>
+
+#include "garst/schedule/crews.hpp"
+#include "garst/schedule/supplies.hpp"
+#include "garst/search/stop_moves.hpp"
+#include "garst/solvers/budget.hpp"
+#include "garst/solvers/greedy.hpp"
+#include "garst/util/error.hpp"
+
+namespace garst {
+namespace {
+
+// A plan's fires in the order of their first visits, each once, without stops: what a solver
+// that plans no stops can take as its warm start.
+Routes fires_only(const Routes& routes) {
+  Routes out;
+  for (const Route& route : routes) {
+    Route fires;
+    for (const int item : route)
+      if (!is_stop(item) && std::find(fires.begin(), fires.end(), item) == fires.end())
+        fires.push_back(item);
+    out.push_back(std::move(fires));
+  }
+  return out;
+}
+
+// Stop moves get at most this many route evaluations; a pass over a 25-fire plan of 5 UAVs
+// at 3 refill points scores about 2 000.
+constexpr std::int64_t kMaxStopEvaluations = 400'000;
+
+class SuppliedSolver final : public Solver {
+ public:
+  SuppliedSolver(std::unique_ptr<Solver> inner, bool searches_stops, bool proves, bool crews)
+      : inner_(std::move(inner)), searches_stops_(searches_stops), proves_(proves), crews_(crews) {}
+
+  std::string name() const override { return inner_->name(); }
+  bool takes_default_budget() const override { return inner_->takes_default_budget(); }
+
+  SolveResult solve(const Scenario& scenario, Rng& rng,
+                    const SolveOptions& options) const override {
+    if (!scenario.has_supplies()) return inner_->solve(scenario, rng, options);
+    refuse_what_is_not_modelled();
+    SolveBudget budget(options);
+    const Scenario plain(without_supplies(scenario.spec()));
+    SolveOptions plain_options = options;
+    plain_options.bound = nullptr;  // the bound is the real scenario's
+    if (options.initial_routes) plain_options.initial_routes = fires_only(*options.initial_routes);
+    SolveResult result = inner_->solve(plain, rng, plain_options);
+    if (has_crews(plain, result.routes))
+      throw RefusedError("crews are not modelled with tanks, batteries or stops yet");
+    const InfeasiblePolicy policy = options.evaluation.policy;
+    result.routes = with_refill_rule(scenario, result.routes);
+    if (searches_stops_) {
+      // Never worse than greedy's rule (docs/memetic.md#refill-stops).
+      const Routes greedy = with_refill_rule(scenario, greedy_routes(plain));
+      if (evaluate_objective(scenario, greedy, policy) <
+          evaluate_objective(scenario, result.routes, policy))
+        result.routes = greedy;
+      const search::StopSearchStats stats = search::improve_stops(
+          scenario, result.routes, policy, [&] { return budget.out_of_time(); },
+          kMaxStopEvaluations);
+      result.report.extra["stop_moves"] = stats.moves;
+      result.report.extra["stop_evaluations"] = stats.evaluations;
+    }
+    if (options.initial_routes && evaluate_objective(scenario, *options.initial_routes, policy) <
+                                      evaluate_objective(scenario, result.routes, policy))
+      result.routes = *options.initial_routes;
+    result.report.extra["refills"] = searches_stops_ ? "rule, then stop moves" : "rule";
+    return result;
+  }
+
+ private:
+  void refuse_what_is_not_modelled() const {
+    if (proves_)
+      throw RefusedError(inner_->name() +
+                         " proves optima without tanks, batteries or stops only: this scenario "
+                         "has them (docs/exact.md)");
+    if (crews_) throw RefusedError("crews are not modelled with tanks, batteries or stops yet");
+  }
+
+  std::unique_ptr<Solver> inner_;
+  bool searches_stops_, proves_, crews_;
+};
+
+}  // namespace
+
+ScenarioSpec without_supplies(ScenarioSpec spec) {
+  spec.bases.clear();
+  spec.water_points.clear();
+  for (UavSpec& u : spec.uavs) {
+    u.tank_s.reset();
+    u.endurance_s.reset();
+    u.base.reset();
+  }
+  return spec;
+}
+
+std::unique_ptr<Solver> with_supplies(std::unique_ptr<Solver> solver, bool searches_stops,
+                                      bool proves, bool crews) {
+  return std::make_unique<SuppliedSolver>(std::move(solver), searches_stops, proves, crews);
+}
+
+}  // namespace garst

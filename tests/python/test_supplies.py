@@ -1,0 +1,49 @@
+"""Water and batteries from Python (docs/model.md#water-and-batteries): a scenario with a base,
+tanks and batteries is solved with stops written {"stop": ID}, as in solution files; the
+evaluation's stops, dry visits and battery excess are those of `garst evaluate`, and pickle."""
+
+import json
+import pickle
+
+import garst
+
+SCENARIO = {
+    "speed": 20, "quench_rate": 20, "spread_rate": 0.07,
+    "bases": [{"id": "home", "x": 0, "y": 0, "refill_s": 30}],
+    "water_points": [{"id": "lake", "x": 300, "y": 0, "refill_s": 10}],
+    "uavs": [{"base": "home", "tank_s": 15, "endurance_s": 1200}],
+    "fires": [{"x": 200, "y": 0, "radius": 6, "id": "a"},
+              {"x": 400, "y": 0, "radius": 6, "id": "b"}],
+}
+
+
+def test_a_solve_places_a_stop_and_the_plan_evaluates_the_same():
+    s = garst.Scenario(SCENARIO)
+    result = garst.solve(s, solver="memetic", seed=1)
+    route = result.routes[0]
+    assert any(isinstance(item, dict) and item["stop"] in ("home", "lake") for item in route)
+    e = garst.evaluate(s, result.routes)
+    assert e.metrics.infeasible == 0
+    assert e.metrics.battery_excess_s == 0
+    assert e.stops and e.stops[-1].home  # the flight home after the last fire
+    assert pickle.loads(pickle.dumps(e)) == e
+
+
+def test_a_dry_visit_is_marked_and_matches_the_cli(cli, tmp_path):
+    s = garst.Scenario(SCENARIO)
+    e = garst.evaluate(s, [[0, 1]])  # 8 s and 11 s of spraying with 15 s in the tank
+    assert e.schedule[1].tank_empty and not e.schedule[0].tank_empty
+    assert e.fires[1].reason == "out_of_water"
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(SCENARIO))
+    solution = tmp_path / "sol.json"
+    solution.write_text(json.dumps({"routes": [[0, 1]]}))
+    out = json.loads(cli("evaluate", path, solution).stdout)
+    assert out["battery_excess_s"] == e.metrics.battery_excess_s
+    assert out["total_quench_time_s"] == e.metrics.total_quench_time_s
+
+
+def test_without_supplies_the_metrics_have_no_battery_excess():
+    plain = {k: v for k, v in SCENARIO.items() if k not in ("bases", "water_points")}
+    plain["uavs"] = [{"x": 0, "y": 0}]
+    assert garst.evaluate(garst.Scenario(plain), [[0, 1]]).metrics.battery_excess_s is None

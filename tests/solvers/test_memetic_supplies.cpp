@@ -1,0 +1,108 @@
+// memetic with water and batteries (docs/memetic.md#refill-stops) against a brute force over
+// every plan without revisits on tiny instances: each fire unassigned or given to a UAV, every
+// order of each route, and before each fire no stop or a stop at either refill point. exact does
+// not model supplies yet, so the brute force is the oracle; memetic may beat it (it can come back
+// to a fire after a refill), never lose to it on more than a few instances.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "garst/schedule/evaluator.hpp"
+#include "garst/schedule/supplies.hpp"
+#include "garst/solvers/solver.hpp"
+#include "solvers/random_instance.hpp"
+
+namespace garst::memetic_supplies_test {  // named: the unity build batches solver tests
+namespace {
+
+Scenario tiny_supplied_instance(std::uint64_t seed) {
+  const Scenario plain = testing::random_small_instance(seed, 4, 2, seed % 2 == 0);
+  ScenarioSpec spec = plain.spec();
+  Rng rng(seed * 7919);
+  spec.bases = {{"base", 500, 500, rng.uniform(20, 120)}};
+  spec.water_points = {{"lake", rng.uniform(0, 1000), rng.uniform(0, 1000), rng.uniform(5, 40)}};
+  for (UavSpec& u : spec.uavs) {
+    u.tank_s = rng.uniform(8, 40);
+    if (rng.bernoulli(0.5)) u.endurance_s = rng.uniform(200, 1200);
+  }
+  return Scenario(spec);
+}
+
+// The best plan without revisits, by enumeration.
+Objective brute_force(const Scenario& s) {
+  const int n = s.num_fires(), m = s.num_uavs(), items = s.num_points() + 1;
+  Objective best = evaluate_objective(s, Routes(m));
+  // Every stop choice for one UAV's order: item 0 none, k + 1 point k, before each fire.
+  auto plans_of = [&](const std::vector<int>& order, std::vector<Route>& out) {
+    const int len = static_cast<int>(order.size());
+    int combos = 1;
+    for (int k = 0; k < len; ++k) combos *= items;
+    for (int c = 0; c < combos; ++c) {
+      Route r;
+      for (int k = 0, code = c; k < len; ++k, code /= items) {
+        if (code % items > 0) r.push_back(stop_item(code % items - 1));
+        r.push_back(order[k]);
+      }
+      out.push_back(std::move(r));
+    }
+  };
+  int assignments = 1;
+  for (int j = 0; j < n; ++j) assignments *= m + 1;
+  for (int a = 0; a < assignments; ++a) {
+    std::vector<std::vector<int>> fires(m);
+    for (int j = 0, code = a; j < n; ++j, code /= m + 1)
+      if (code % (m + 1) > 0) fires[code % (m + 1) - 1].push_back(j);
+    // Every route of each UAV: its orders, each with every choice of stops.
+    std::vector<std::vector<Route>> options(m);
+    for (int i = 0; i < m; ++i) {
+      std::sort(fires[i].begin(), fires[i].end());
+      do plans_of(fires[i], options[i]);
+      while (std::next_permutation(fires[i].begin(), fires[i].end()));
+    }
+    // Routes are independent: the best plan takes each UAV's best route.
+    Routes plan(m);
+    for (int i = 0; i < m; ++i) {
+      Objective best_route;
+      bool first = true;
+      for (const Route& r : options[i]) {
+        Routes one(m);
+        one[i] = r;
+        const Objective o = evaluate_objective(s, one);
+        if (first || o < best_route) best_route = o, plan[i] = r, first = false;
+      }
+    }
+    best = std::min(best, evaluate_objective(s, plan));
+  }
+  return best;
+}
+
+TEST(MemeticSupplies, AtOrBelowTheBruteForceOnAlmostEveryTinyInstance) {
+  constexpr int kInstances = 100;
+  int at_or_below = 0;
+  for (std::uint64_t seed = 1; seed <= kInstances; ++seed) {
+    const Scenario s = tiny_supplied_instance(seed);
+    const Objective oracle = brute_force(s);
+    SolveOptions options;
+    options.evaluation_limit = 20'000;
+    Rng rng(seed);
+    const Routes plan = make_solver("memetic")->solve(s, rng, options).routes;
+    ASSERT_FALSE(validate_routes(s, plan)) << seed;
+    const Objective got = evaluate_objective(s, plan);
+    const bool ok = !(oracle < got) || (got.battery_excess == oracle.battery_excess &&
+                                        got.unserved_weight == oracle.unserved_weight &&
+                                        got.total_quench <= oracle.total_quench * (1 + 1e-9));
+    at_or_below += ok;
+    if (!ok)
+      std::printf("seed %d: memetic %.3f s, %d unserved, excess %.1f; brute force %.3f, %d, %.1f\n",
+                  static_cast<int>(seed), got.total_quench, got.infeasible, got.battery_excess,
+                  oracle.total_quench, oracle.infeasible, oracle.battery_excess);
+  }
+  std::printf("memetic at or below the brute force on %d of %d instances\n", at_or_below,
+              kInstances);
+  EXPECT_GE(at_or_below, 90);
+}
+
+}  // namespace
+}  // namespace garst::memetic_supplies_test
