@@ -16,12 +16,17 @@ std::vector<TimelineStep> steps_of(const Scenario& s, const Evaluation& evaluati
                                    FireOf fire_of) {
   std::vector<TimelineStep> steps;
   for (const Leg& leg : evaluation.legs_of(uav)) {
-    const Task& task = evaluation.schedule[leg.task];
     TimelineStep step;
     step.from = plane(place_position(s, uav, leg.from));
     step.to = plane(place_position(s, uav, leg.to));
     step.depart_s = leg.depart_s;
     step.arrive_s = leg.arrive_s;
+    if (leg.to.is_point()) {  // a stop: no fire, no quench
+      step.point = leg.to.index;
+      steps.push_back(step);
+      continue;
+    }
+    const Task& task = evaluation.schedule[leg.task];
     step.fire = fire_of(task.fire);
     // A crew member that gives up has sprayed too (quench_s > 0 on an unserved task).
     step.quench = task.quench_s > 0;

@@ -37,8 +37,9 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
   // The evaluator's legs: under `skip` no flight to a fire reached too late. A UAV that arrives
   // before a fire's report waits between its flight and its quench.
   for (const Leg& leg : e.legs_of(uav)) {
-    const Task& t = e.schedule[leg.task];
     detail::draw_flight_bar(svg, x(minutes(leg.depart_s)), x(minutes(leg.arrive_s)), mid);
+    if (leg.task < 0) continue;  // a stop at a refill point: the flight there only
+    const Task& t = e.schedule[leg.task];
     if (t.feasible)
       detail::draw_quench_bar(svg, s, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire);
   }

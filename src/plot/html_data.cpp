@@ -232,7 +232,9 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
   for (const Task& t : e.schedule) task_of[t.fire] = &t;
 
   double last = e.metrics.completion_time_s;
-  for (const Leg& leg : e.legs) last = std::max({last, leg.arrive_s, e.schedule[leg.task].end_s});
+  for (const Leg& leg : e.legs)
+    last = std::max({last, leg.arrive_s,
+                     leg.task >= 0 ? e.schedule[leg.task].end_s : e.stops[leg.stop].end_s});
   const double t_end = padded_end(last, s);
 
   Json doc = header_json(s, o, "plan", t_end);
@@ -246,7 +248,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     for (const Leg& leg : e.legs_of(u)) {
       const auto [from_x, from_y] = place_position(s, u, leg.from);
       const auto [to_x, to_y] = place_position(s, u, leg.to);
-      row.push_back({{"fire", e.schedule[leg.task].fire},
+      row.push_back({{"fire", leg.task >= 0 ? Json(e.schedule[leg.task].fire) : Json(nullptr)},
                      {"depart_s", leg.depart_s},
                      {"arrive_s", leg.arrive_s},
                      {"from", map_point(o, from_x, from_y)},
@@ -294,6 +296,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     fires.push_back(std::move(fire));
   }
   for (const Leg& leg : e.legs) {  // the tasks flown to, with their flights
+    if (leg.task < 0) continue;     // a stop at a refill point
     const Task& t = e.schedule[leg.task];
     Json task =
         task_json(t.uav, t.fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, t.feasible);

@@ -92,9 +92,19 @@ TEST(CliSupplies, ImportFirmsWritesBasesTanksAndBatteries) {
   }
   EXPECT_EQ(bases, 1);
   EXPECT_EQ(waters, 1);
-  const CliRun s =
-      garst("solve s.geojson --solver greedy -o p.json -q --geojson plan.geojson", dir.path());
+  const CliRun s = garst(
+      "solve s.geojson --solver memetic -o p.json -q --geojson plan.geojson --kml plan.kml",
+      dir.path());
   ASSERT_EQ(s.status, 0) << s.err;
+  // Every picture of a plan with stops (under the sanitizers too: a stop has no task).
+  ASSERT_NE(read_text(dir.path() / "p.json").find("\"stop\""), std::string::npos);
+  EXPECT_NE(read_text(dir.path() / "plan.kml").find("refill at station-1"), std::string::npos);
+  for (const std::string view : {"map", "gantt", "areas", "html"}) {
+    const CliRun p = garst("plot s.geojson p.json --view " + view + " -o view." +
+                               (view == "html" ? "html" : "svg"),
+                           dir.path());
+    EXPECT_EQ(p.status, 0) << view << ": " << p.err;
+  }
   const json plan = read_json(dir.path() / "plan.geojson");
   int drawn_points = 0;
   for (const json& f : plan["features"])
