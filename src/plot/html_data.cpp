@@ -233,8 +233,8 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
 
   double last = e.metrics.completion_time_s;
   for (const Leg& leg : e.legs)
-    last = std::max({last, leg.arrive_s,
-                     leg.task >= 0 ? e.schedule[leg.task].end_s : e.stops[leg.stop].end_s});
+    last = std::max(
+        {last, leg.arrive_s, leg.task >= 0 ? e.schedule[leg.task].end_s : e.stops[leg.stop].end_s});
   const double t_end = padded_end(last, s);
 
   Json doc = header_json(s, o, "plan", t_end);
@@ -255,6 +255,10 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
                      {"to", map_point(o, to_x, to_y)},
                      {"diverted", false},
                      {"lost", false}});
+      if (leg.to.is_point()) {  // a stop (docs/model.md#water-and-batteries): drawn apart
+        row.back()["stop"] = s.point(leg.to.index).id;
+        row.back()["refill_end_s"] = e.stops[leg.stop].end_s;
+      }
     }
     legs_json.push_back(std::move(row));
     uavs.push_back(std::move(uav));
@@ -296,7 +300,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
     fires.push_back(std::move(fire));
   }
   for (const Leg& leg : e.legs) {  // the tasks flown to, with their flights
-    if (leg.task < 0) continue;     // a stop at a refill point
+    if (leg.task < 0) continue;    // a stop at a refill point
     const Task& t = e.schedule[leg.task];
     Json task =
         task_json(t.uav, t.fire, t.start_s, t.start_area_m2, t.quench_s, t.end_s, t.feasible);

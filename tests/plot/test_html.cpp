@@ -141,6 +141,27 @@ TEST(ViewerData, LegsAreTheEvaluatorsWithReleaseTimes) {
   EXPECT_DOUBLE_EQ(d["tasks"][0]["depart_s"].get<double>(), 110.0);
 }
 
+// A stop (docs/model.md#water-and-batteries): a leg to the refill point, drawn apart, with its
+// refill; no task. By hand: the UAV at (0, 0) flies 500 m to fire 0 (25 s), sprays Q, flies 500 m
+// back to the base at the origin (25 s) and refills for 40 s.
+TEST(ViewerData, AStopIsALegToItsRefillPointWithItsRefill) {
+  ScenarioSpec g = spec();
+  g.bases = {{"home", 0, 0, 40}};
+  g.uavs[0].base = "home";
+  const Scenario s(g);
+  const Evaluation e = evaluate(s, {{0, stop_item(0)}});
+  const double q = e.schedule[0].quench_s;
+  const json d = plan_view_data(s, e, {});
+  ASSERT_EQ(d["legs"][0].size(), 2u);
+  const json& stop = d["legs"][0][1];
+  EXPECT_EQ(stop["stop"], "home");
+  EXPECT_TRUE(stop["fire"].is_null());
+  EXPECT_NEAR(stop["depart_s"].get<double>(), 25 + q, 1e-9);
+  EXPECT_NEAR(stop["arrive_s"].get<double>(), 50 + q, 1e-9);
+  EXPECT_NEAR(stop["refill_end_s"].get<double>(), 90 + q, 1e-9);
+  EXPECT_EQ(d["tasks"].size(), 1u);  // the stop is no task
+}
+
 TEST(ViewerData, GeographicPositionsAreLatitudeLongitude) {
   const io::LocalProjection projection({-122.5, 38.4});
   ScenarioSpec g = spec();

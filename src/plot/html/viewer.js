@@ -129,10 +129,11 @@
   const PANES = [['garst-fire-areas', 380], ['garst-routes', 410], ['garst-fires', 420]];
   PANES.forEach(([name, z]) => { if (!map.getPane(name)) map.createPane(name).style.zIndex = String(z); });
 
-  // Routes: each UAV's legs, diverted ones dashed.
+  // Routes: each UAV's legs, diverted ones dashed, flights to a refill stop dotted.
   data.uavs.forEach((u, k) => data.legs[k].forEach(leg => L.polyline([leg.from, leg.to], {
-    color: u.colour, weight: 2.5, opacity: 0.85, dashArray: leg.diverted || leg.lost ? '6 5' : null,
-    interactive: false, pane: 'garst-routes', className: 'garst-route' }).addTo(map)));
+    color: u.colour, weight: 2.5, opacity: 0.85,
+    dashArray: leg.diverted || leg.lost ? '6 5' : leg.stop ? '2 5' : null,
+    interactive: false, pane: 'garst-routes', className: leg.stop ? 'garst-route garst-refill' : 'garst-route' }).addTo(map)));
 
   // A wind-driven fire's outline when the disc of its area has radius r (garst's f.shape: the
   // ellipse's proportions and heading): a polygon of 48 points, offsets in metres east and north
@@ -423,8 +424,14 @@
     data.uavs.forEach((u, k) => {
       const mid = G.top + G.row * k + G.row / 2;
       add('text', { x: G.left - 6, y: mid + 4, 'font-size': 11, 'text-anchor': 'end', fill: u.colour, 'font-weight': 'bold' }, svg).textContent = u.id;
-      data.legs[k].forEach(leg => add('rect', { x: ganttX(leg.depart_s), y: mid - 2.5, width: Math.max(ganttX(leg.arrive_s) - ganttX(leg.depart_s), 0.5),
-        height: 5, fill: leg.diverted || leg.lost ? '#c8c8c8' : '#9a9a9a' }));
+      data.legs[k].forEach(leg => {
+        add('rect', { x: ganttX(leg.depart_s), y: mid - 2.5, width: Math.max(ganttX(leg.arrive_s) - ganttX(leg.depart_s), 0.5),
+          height: 5, fill: leg.diverted || leg.lost ? '#c8c8c8' : '#9a9a9a' });
+        // A refill at a stop: a blue bar from the arrival to the end of the refill.
+        if (leg.stop && leg.refill_end_s > leg.arrive_s)
+          add('rect', { x: ganttX(leg.arrive_s), y: mid - 5, width: Math.max(ganttX(leg.refill_end_s) - ganttX(leg.arrive_s), 1),
+            height: 10, fill: '#3b7dd8', class: 'refill', 'data-stop': leg.stop });
+      });
       if (u.lost_s !== null && u.lost_s <= tEnd) add('text', { x: ganttX(u.lost_s), y: mid + 4, 'font-size': 12, 'text-anchor': 'middle', fill: UNSERVED }).textContent = '\u2715';
     });
     data.tasks.forEach(task => {
