@@ -120,7 +120,9 @@ std::unique_ptr<Solver> make_solver(std::string_view name, const OptionMap& opti
   // Every built-in solver plans with water and batteries through the refill rule
   // (solvers/supplied.hpp); a scenario without them goes straight to the solver.
   const auto crews = options.find("crews");
-  const bool wants_crews = crews != options.end() && (crews->second == true || crews->second == 1);
+  const bool wants_crews =
+      crews != options.end() &&
+      (crews->second.is_boolean() ? crews->second.get<bool>() : crews->second == 1);
   return with_supplies(find(name).make(options), name == "memetic", name == "exact", wants_crews);
 }
 

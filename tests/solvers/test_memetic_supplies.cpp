@@ -104,5 +104,27 @@ TEST(MemeticSupplies, AtOrBelowTheBruteForceOnAlmostEveryTinyInstance) {
   EXPECT_GE(at_or_below, 90);
 }
 
+// docs/memetic.md#refill-stops: memetic's plan is never worse than greedy's rule (greedy's fires
+// with the refill rule's stops), whatever the instance.
+TEST(MemeticSupplies, NeverWorseThanGreedysRule) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Scenario plain = testing::random_small_instance(seed, 12, 3, seed % 2 == 0, true);
+    ScenarioSpec spec = plain.spec();
+    spec.bases = {{"base", 500, 500, 60}};
+    spec.water_points = {{"lake", 100, 900, 20}};
+    for (UavSpec& u : spec.uavs) {
+      u.tank_s = 20 + 5.0 * static_cast<double>(seed % 5);
+      if (seed % 3 == 0) u.endurance_s = 900;
+    }
+    const Scenario s(spec);
+    SolveOptions options;
+    options.evaluation_limit = 5'000;
+    Rng a(seed), b(seed);
+    const Routes memetic = make_solver("memetic")->solve(s, a, options).routes;
+    const Routes greedy = make_solver("greedy")->solve(s, b, options).routes;
+    EXPECT_FALSE(evaluate_objective(s, greedy) < evaluate_objective(s, memetic)) << seed;
+  }
+}
+
 }  // namespace
 }  // namespace garst::memetic_supplies_test
