@@ -117,10 +117,11 @@ ScheduleFolders schedule_folders(const KmlSchedule& schedule) {
     const std::string uav = spec.uavs[timeline.uav].id, style = uav_style(timeline.uav);
     for (const TimelineStep& step : timeline.steps) {
       const std::string fire = step.fire >= 0 ? spec.fires[step.fire].id : "";
-      const std::string to = step.lost         ? "lost"
-                             : step.point >= 0 ? "refill at " + schedule.scenario.point(step.point).id
-                             : step.fire < 0   ? "turned away"
-                                               : fire;
+      const std::string to = step.lost ? "lost"
+                             : step.point >= 0
+                                 ? "refill at " + schedule.scenario.point(step.point).id
+                             : step.fire < 0 ? "turned away"
+                                             : fire;
       const json flight = {{"uav", uav},
                            {"fire", step.fire >= 0 ? json(fire) : json(nullptr)},
                            {"depart_s", step.depart_s},
