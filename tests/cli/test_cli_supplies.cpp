@@ -92,9 +92,9 @@ TEST(CliSupplies, ImportFirmsWritesBasesTanksAndBatteries) {
   }
   EXPECT_EQ(bases, 1);
   EXPECT_EQ(waters, 1);
-  const CliRun s = garst(
-      "solve s.geojson --solver memetic -o p.json -q --geojson plan.geojson --kml plan.kml",
-      dir.path());
+  const CliRun s =
+      garst("solve s.geojson --solver memetic -o p.json -q --geojson plan.geojson --kml plan.kml",
+            dir.path());
   ASSERT_EQ(s.status, 0) << s.err;
   // Every picture of a plan with stops (under the sanitizers too: a stop has no task).
   ASSERT_NE(read_text(dir.path() / "p.json").find("\"stop\""), std::string::npos);
