@@ -14,9 +14,10 @@ Two sets of issue 22:
      each, tank 120 s, endurance 40 min, refill 5 min: fires put out, and the battery excess
      (s flown past the endurance; a plan with any cannot be flown).
   2. The paper's protocol (`garst generate --fires 25 --uavs 5 --seed k`, k = 1..runs) with one
-     base at the centre of the area (refill 120 s, a 60-minute battery) and tanks sized to 1, 2
+     base at the centre of the area (refill 60 s, a 60-minute battery) and tanks sized to 1, 2
      and 3 average fires (the mean quench time of memetic's plan without limits): success (every
-     fire put out and the plan flyable) and the mean total quench time of the successes.
+     fire put out and the plan flyable), the mean number of fires unserved, and the mean total
+     quench time of the successes.
 
 Every solve is `--seed 1 --threads 1` with the default budget.
 
@@ -99,7 +100,7 @@ def norcal_section(args, work, pool):
 def with_supplies(scenario, out, tank_s):
     with open(scenario) as f:
         doc = json.load(f)
-    doc["bases"] = [{"id": "centre", "x": 500, "y": 500, "refill_s": 120}]
+    doc["bases"] = [{"id": "centre", "x": 500, "y": 500, "refill_s": 60}]
     for u in doc["uavs"]:
         u["tank_s"] = tank_s
         u["endurance_s"] = 3600
@@ -110,10 +111,10 @@ def with_supplies(scenario, out, tank_s):
 
 def paper_section(args, work, pool):
     print(f"\nPaper protocol, n = 25, m = 5, {args.runs} instances per row; one base at the "
-          "centre (refill 120 s, 60-minute battery)\n")
-    print("| tank | success: memetic | greedy's rule | cut | mean quench of the successes, min: "
-          "memetic / rule / cut |")
-    print("|---|---|---|---|---|")
+          "centre (refill 60 s, 60-minute battery)\n")
+    print("| tank | success: memetic / rule / cut | mean unserved: memetic / rule / cut | "
+          "mean quench of the successes, min: memetic / rule / cut |")
+    print("|---|---|---|---|")
     plains = []
     for k in range(1, args.runs + 1):
         plain = os.path.join(work, f"paper-{k}.json")
@@ -140,8 +141,10 @@ def paper_section(args, work, pool):
         ok = [[r[i] for r in rows if r[i]["metrics"]["success"]] for i in range(3)]
         quench = [statistics.mean(d["metrics"]["total_quench_time_s"] for d in o) / 60 if o
                   else float("nan") for o in ok]
+        unserved = [statistics.mean(r[i]["metrics"]["infeasible"] for r in rows) for i in range(3)]
         print(f"| {fires_per_tank} average fire{'s' if fires_per_tank > 1 else ''} | "
-              f"{len(ok[0])}/{args.runs} | {len(ok[1])}/{args.runs} | {len(ok[2])}/{args.runs} | "
+              f"{len(ok[0])} / {len(ok[1])} / {len(ok[2])} of {args.runs} | "
+              f"{unserved[0]:.2f} / {unserved[1]:.2f} / {unserved[2]:.2f} | "
               f"{quench[0]:.1f} / {quench[1]:.1f} / {quench[2]:.1f} |", flush=True)
 
 

@@ -42,8 +42,10 @@ class ScoredPlan {
     count_assigned();
   }
 
-  // The objective if the routes of `changed` (uav, its new route, its score) replaced theirs.
-  Objective objective_with(const std::vector<std::pair<int, RouteResult>>& changed) const {
+  // The objective if the routes of `changed` (uav, its new route, its score) replaced theirs and
+  // the fire `added` (−1: none), which no route named, were now named by one.
+  Objective objective_with(const std::vector<std::pair<int, RouteResult>>& changed,
+                           int added = -1) const {
     PlanTotal total(s_);
     for (int i = 0; i < static_cast<int>(results_.size()); ++i) {
       const RouteResult* r = &results_[i];
@@ -51,8 +53,9 @@ class ScoredPlan {
         if (uav == i) r = &result;
       total.add(*r, 0, 0);
     }
-    // The fires nobody takes, and the assigned ones, are the same before and after any move.
-    total.add(RouteResult{}, assigned_, assigned_weight_);
+    // The fires nobody takes change only by `added`.
+    total.add(RouteResult{}, assigned_ + (added >= 0 ? 1 : 0),
+              assigned_weight_ + (added >= 0 ? s_.weight(added) : 0));
     return total.objective();
   }
 
@@ -71,6 +74,21 @@ class ScoredPlan {
     routes_[uav] = route;
     results_[uav] = changed[0].second;
     if (other) routes_[other_uav] = *other, results_[other_uav] = changed[1].second;
+    best_ = o;
+    ++moves_;
+    return true;
+  }
+
+  // Tries `route` for UAV `uav`, which names `fire`, a fire no route named; keeps it if better.
+  bool try_adding(int uav, const Route& route, int fire) {
+    if (!valid_route(route)) return false;
+    const RouteResult result = score(uav, route);
+    const Objective o = objective_with({{uav, result}}, fire);
+    if (!better(o, best_)) return false;
+    routes_[uav] = route;
+    results_[uav] = result;
+    ++assigned_;
+    assigned_weight_ += s_.weight(fire);
     best_ = o;
     ++moves_;
     return true;
@@ -176,6 +194,37 @@ Route with_trip(const Route& r, std::pair<int, int> trip, const Route& from,
   return c;
 }
 
+// The fires no route names.
+std::vector<int> fires_in_no_route(const Scenario& s, const Routes& routes) {
+  std::vector<char> named(s.num_fires(), 0);
+  for (const Route& r : routes)
+    for (const int item : r)
+      if (!is_stop(item)) named[item] = 1;
+  std::vector<int> out;
+  for (int j = 0; j < s.num_fires(); ++j)
+    if (!named[j]) out.push_back(j);
+  return out;
+}
+
+// A fire no route names, put into a route: at any position, alone or after a stop at the
+// refill point nearest to it. Taken at the first that makes the plan better.
+bool add_a_fire(const Scenario& s, ScoredPlan& plan, const Routes& routes,
+                const std::function<bool()>& spent) {
+  for (const int fire : fires_in_no_route(s, routes))
+    for (int i = 0; i < static_cast<int>(routes.size()); ++i)
+      for (int pos = 0; pos <= static_cast<int>(routes[i].size()); ++pos) {
+        if (spent()) return false;
+        Route c = routes[i];
+        c.insert(c.begin() + pos, fire);
+        if (plan.try_adding(i, c, fire)) return true;
+        const int point = s.nearest_point(fire);
+        if (point < 0) continue;
+        c.insert(c.begin() + pos, stop_item(point));
+        if (plan.try_adding(i, c, fire)) return true;
+      }
+  return false;
+}
+
 }  // namespace
 
 StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolicy policy,
@@ -211,6 +260,7 @@ StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolic
           }
         }
       }
+    if (!spent() && add_a_fire(s, plan, routes, spent)) improved = true;
   }
   return {plan.moves(), plan.evaluations()};
 }

@@ -21,7 +21,9 @@ using StopSearchStats = MoveStats;
 //  - move: a stop taken out and put at another position of its route, or made another point;
 //  - return: after a visit whose tank ran dry, a stop at the nearest refill point and the fire
 //    again (the fire finished after the refill);
-//  - trip swap: two UAVs exchange whole trips (the fires between two of their stops).
+//  - trip swap: two UAVs exchange whole trips (the fires between two of their stops);
+//  - add a fire: a fire no route names, put at any position of a route, alone or after a stop
+//    at the refill point nearest to it.
 // A move is taken only when it makes the objective strictly better, so the result is never
 // worse than the plan given.
 StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolicy policy,
