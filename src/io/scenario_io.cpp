@@ -113,9 +113,10 @@ void settle_list_ids(std::vector<Item>& list, const std::string& file, const cha
 // A UAV with a battery must reach a base on it from its start; one with a tank must have some
 // refill point (docs/model.md#water-and-batteries).
 void check_refills_reachable(const ScenarioSpec& spec, const std::string& file) {
+  const json none = json::object();  // Fields keeps a reference: not a temporary
   for (std::size_t k = 0; k < spec.uavs.size(); ++k) {
     const UavSpec& u = spec.uavs[k];
-    const Fields f(json::object(), file, item("uavs", k));
+    const Fields f(none, file, item("uavs", k));
     if (u.endurance_s) {
       const double reach = *u.endurance_s * u.speed.value_or(spec.speed);
       const bool reachable = std::any_of(spec.bases.begin(), spec.bases.end(), [&](const auto& b) {

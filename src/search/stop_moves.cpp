@@ -225,6 +225,52 @@ bool add_a_fire(const Scenario& s, ScoredPlan& plan, const Routes& routes,
   return false;
 }
 
+// Route `r` without fire `fire` (every visit of it), and a stop left next to another dropped.
+Route without_fire(const Route& r, int fire) {
+  Route out;
+  for (const int item : r) {
+    if (item == fire) continue;
+    if (is_stop(item) && !out.empty() && out.back() == item) continue;
+    out.push_back(item);
+  }
+  return out;
+}
+
+// A fire a route names but nobody puts out (too late, or dry), moved: out of its route and into
+// any route at any position, alone or after a stop at the refill point nearest to it. Taken at
+// the first that makes the plan better.
+bool move_an_unserved_fire(const Scenario& s, ScoredPlan& plan, const Routes& routes,
+                           InfeasiblePolicy policy, const std::function<bool()>& spent) {
+  EvaluationOptions options;
+  options.policy = policy;
+  const Evaluation e = evaluate(s, routes, options);
+  for (int from = 0; from < static_cast<int>(routes.size()); ++from) {
+    std::vector<int> unserved;
+    for (const int item : routes[from])
+      if (!is_stop(item) && !e.fires[item].served &&
+          std::find(unserved.begin(), unserved.end(), item) == unserved.end())
+        unserved.push_back(item);
+    for (const int fire : unserved) {
+      const Route left = without_fire(routes[from], fire);
+      for (int to = 0; to < static_cast<int>(routes.size()); ++to) {
+        const Route& base = to == from ? left : routes[to];
+        for (int pos = 0; pos <= static_cast<int>(base.size()); ++pos) {
+          if (spent()) return false;
+          Route c = base;
+          c.insert(c.begin() + pos, fire);
+          const bool same = to == from;
+          if (same ? plan.try_routes(to, c) : plan.try_routes(to, c, from, &left)) return true;
+          const int point = s.nearest_point(fire);
+          if (point < 0) continue;
+          c.insert(c.begin() + pos, stop_item(point));
+          if (same ? plan.try_routes(to, c) : plan.try_routes(to, c, from, &left)) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolicy policy,
@@ -261,6 +307,7 @@ StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolic
         }
       }
     if (!spent() && add_a_fire(s, plan, routes, spent)) improved = true;
+    if (!spent() && move_an_unserved_fire(s, plan, routes, policy, spent)) improved = true;
   }
   return {plan.moves(), plan.evaluations()};
 }

@@ -1,6 +1,7 @@
 #include "supplied.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "garst/schedule/crews.hpp"
 #include "garst/schedule/supplies.hpp"
@@ -30,6 +31,10 @@ Routes fires_only(const Routes& routes) {
 // at 3 refill points scores about 2 000.
 constexpr std::int64_t kMaxStopEvaluations = 400'000;
 
+// Under a time limit the search of the fires takes this share and the stop moves the rest
+// (docs/memetic.md#refill-stops), as the crew moves do (solvers/memetic.cpp).
+constexpr double kFireSearchShare = 0.8;
+
 class SuppliedSolver final : public Solver {
  public:
   SuppliedSolver(std::unique_ptr<Solver> inner, bool searches_stops, bool proves, bool crews)
@@ -46,6 +51,8 @@ class SuppliedSolver final : public Solver {
     const Scenario plain(without_supplies(scenario.spec()));
     SolveOptions plain_options = options;
     plain_options.bound = nullptr;  // the bound is the real scenario's
+    if (searches_stops_ && std::isfinite(options.time_limit_s))
+      plain_options.time_limit_s = kFireSearchShare * options.time_limit_s;
     if (options.initial_routes) plain_options.initial_routes = fires_only(*options.initial_routes);
     SolveResult result = inner_->solve(plain, rng, plain_options);
     if (has_crews(plain, result.routes))

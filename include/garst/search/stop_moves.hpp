@@ -23,7 +23,9 @@ using StopSearchStats = MoveStats;
 //    again (the fire finished after the refill);
 //  - trip swap: two UAVs exchange whole trips (the fires between two of their stops);
 //  - add a fire: a fire no route names, put at any position of a route, alone or after a stop
-//    at the refill point nearest to it.
+//    at the refill point nearest to it;
+//  - move an unserved fire: one a route names but nobody puts out, out of its route and into
+//    any route (its own included) at any position, alone or after such a stop.
 // A move is taken only when it makes the objective strictly better, so the result is never
 // worse than the plan given.
 StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolicy policy,
