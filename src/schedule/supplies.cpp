@@ -1,7 +1,10 @@
 #include "garst/schedule/supplies.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "garst/schedule/crews.hpp"
@@ -60,8 +63,20 @@ class RouteRun {
     at_ = start.at;
     free_ = sortie_start_ = start.free;
     records_.clear();
+    index_.clear();
     changes_.clear();
     result_ = {};
+  }
+
+  // A run at the same place, time, tank and battery, but with no fire visited: what a first
+  // visit from here would do, at no cost to copy (greedy's look-ahead, greedy_supplied_routes).
+  RouteRun probe() const {
+    RouteRun p(*s_, uav_, policy_, false);
+    p.at_ = at_;
+    p.free_ = free_;
+    p.tank_ = tank_;
+    p.sortie_start_ = sortie_start_;
+    return p;
   }
 
   const Place& at() const { return at_; }
@@ -119,10 +134,7 @@ class RouteRun {
     }
     const double spray = std::min(need, tank_);
     if (v.step.feasible && v.step.start + spray > s_->lost(uav_)) v.step.feasible = false;
-    if (first) {
-      records_.push_back({fire});
-      record = &records_.back();
-    }
+    if (first) record = &add_record(fire);
     if (!v.step.feasible) {
       v.step.quench = 0;
       record->state = FireRecord::State::lost;
@@ -223,10 +235,24 @@ class RouteRun {
     changes_[r.changes].push_back(c);
   }
   bool on_ground() const { return at_.is_start() || (at_.is_point() && s_->is_base(at_.index)); }
+  // A route names a few fires: a scan finds one. A long one (a file may hold millions of items)
+  // gets an index, so that a route costs linear time whatever its length.
+  static constexpr std::size_t kScanRecords = 32;
   FireRecord* find(int fire) {
-    for (FireRecord& r : records_)
-      if (r.fire == fire) return &r;
-    return nullptr;
+    if (records_.size() <= kScanRecords) {
+      for (FireRecord& r : records_)
+        if (r.fire == fire) return &r;
+      return nullptr;
+    }
+    if (index_.empty())
+      for (std::size_t k = 0; k < records_.size(); ++k) index_[records_[k].fire] = k;
+    const auto it = index_.find(fire);
+    return it == index_.end() ? nullptr : &records_[it->second];
+  }
+  FireRecord& add_record(int fire) {
+    records_.push_back({fire});
+    if (!index_.empty()) index_[fire] = records_.size() - 1;
+    return records_.back();
   }
   void close_sortie(double arrive) {
     result_.battery_excess += std::max(0.0, arrive - sortie_start_ - s_->endurance(uav_));
@@ -249,6 +275,7 @@ class RouteRun {
   Place at_;
   double free_ = 0, tank_ = 0, sortie_start_ = 0;
   std::vector<FireRecord> records_;
+  std::unordered_map<int, std::size_t> index_;  // fire → its record, for long routes only
   std::vector<std::vector<SprayChange>> changes_;
   RouteResult result_;
 };
@@ -357,12 +384,15 @@ Evaluation evaluate_supplied(const Scenario& s, const Routes& routes,
 
 std::optional<std::string> supplied_routes_problem(const Scenario& s, const Routes& routes) {
   std::vector<int> route_of(s.num_fires(), -1);
-  for (std::size_t i = 0; i < routes.size(); ++i) {
-    std::vector<char> since_stop(s.num_fires(), 0);  // named since the route's last stop
+  // The trip (the stretch between two stops, counted over all routes) each fire was last named
+  // in: linear in the routes' length, however many stops they hold.
+  std::vector<std::int64_t> trip_of(s.num_fires(), -1);
+  std::int64_t trip = 0;
+  for (std::size_t i = 0; i < routes.size(); ++i, ++trip) {
     for (std::size_t k = 0; k < routes[i].size(); ++k) {
       const int item = routes[i][k];
       if (is_stop(item)) {
-        std::fill(since_stop.begin(), since_stop.end(), 0);
+        ++trip;
         continue;
       }
       const std::string where = "routes[" + std::to_string(i) + "][" + std::to_string(k) + "]";
@@ -370,11 +400,11 @@ std::optional<std::string> supplied_routes_problem(const Scenario& s, const Rout
         return where + " names fire " + std::to_string(item) + ", which routes[" +
                std::to_string(route_of[item]) +
                "] names too: crews are not modelled with tanks, batteries or stops yet";
-      if (since_stop[item])
+      if (trip_of[item] == trip)
         return where + " names fire " + std::to_string(item) +
                " twice in one route with no refill stop between";
       route_of[item] = static_cast<int>(i);
-      since_stop[item] = 1;
+      trip_of[item] = trip;
     }
   }
   return std::nullopt;
@@ -415,6 +445,70 @@ Route with_refill_rule(const Scenario& s, int uav, std::span<const int> route) {
     out.push_back(fire);
   }
   return out;
+}
+
+namespace {
+
+// Greedy's choice for one UAV: the fire it can put out that adds the least quench time per unit
+// of priority (the earlier deadline, then the lower index, on a tie), straight or, only where
+// going straight would not do, after a stop at the refill point nearest to it (a base when the
+// battery is short). −1 when there is none.
+struct GreedyPick {
+  int fire = -1, stop = -1;  // stop: the refill point, or −1
+  double cost = INFINITY;
+};
+
+GreedyPick greedy_pick(const Scenario& s, int uav, const RouteRun& run,
+                       const std::vector<char>& taken) {
+  GreedyPick best;
+  const int water = run.nearest_point(), base = run.nearest_base();
+  for (int f = 0; f < s.num_fires(); ++f) {
+    if (taken[f]) continue;
+    const std::array<int, 3> options{-1, water, base == water ? -1 : base};
+    for (std::size_t k = 0; k < options.size(); ++k) {
+      const int stop = options[k];
+      if (k > 0 && stop < 0) continue;  // no such point, or the same one again
+      RouteRun probe = run.probe();
+      if (stop >= 0) probe.stop(stop);
+      const Visit v = probe.fire(f);
+      if (!v.puts_out || probe.battery_margin_home() < 0) continue;
+      const double cost = v.step.quench / weight_as_priority(s.weight(f));
+      if (cost < best.cost ||
+          (cost == best.cost && best.fire >= 0 && s.deadline(uav, f) < s.deadline(uav, best.fire)))
+        best = {f, stop, cost};
+      break;  // straight when it does: a stop only where it must
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Routes greedy_supplied_routes(const Scenario& s) {
+  const int m = s.num_uavs();
+  std::vector<RouteRun> runs;
+  for (int i = 0; i < m; ++i) runs.emplace_back(s, i, InfeasiblePolicy::skip);
+  Routes routes(m);
+  std::vector<char> taken(s.num_fires(), 0), active(m, 1);
+  for (;;) {
+    int uav = -1;
+    for (int i = 0; i < m; ++i)
+      if (active[i] && (uav < 0 || runs[i].free() < runs[uav].free())) uav = i;
+    if (uav < 0) break;
+    const GreedyPick pick = greedy_pick(s, uav, runs[uav], taken);
+    if (pick.fire < 0) {
+      active[uav] = 0;
+      continue;
+    }
+    if (pick.stop >= 0) {
+      runs[uav].stop(pick.stop);
+      routes[uav].push_back(stop_item(pick.stop));
+    }
+    runs[uav].fire(pick.fire);
+    routes[uav].push_back(pick.fire);
+    taken[pick.fire] = 1;
+  }
+  return routes;
 }
 
 Routes with_refill_rule(const Scenario& s, const Routes& routes) {

@@ -7,7 +7,6 @@
 #include "garst/schedule/supplies.hpp"
 #include "garst/search/stop_moves.hpp"
 #include "garst/solvers/budget.hpp"
-#include "garst/solvers/greedy.hpp"
 #include "garst/util/error.hpp"
 
 namespace garst {
@@ -15,13 +14,16 @@ namespace {
 
 // A plan's fires in the order of their first visits, each once, without stops: what a solver
 // that plans no stops can take as its warm start.
-Routes fires_only(const Routes& routes) {
+Routes fires_only(const Scenario& s, const Routes& routes) {
   Routes out;
+  std::vector<char> seen(s.num_fires(), 0);
   for (const Route& route : routes) {
     Route fires;
     for (const int item : route)
-      if (!is_stop(item) && std::find(fires.begin(), fires.end(), item) == fires.end())
+      if (!is_stop(item) && !seen[item]) {
+        seen[item] = 1;
         fires.push_back(item);
+      }
     out.push_back(std::move(fires));
   }
   return out;
@@ -38,7 +40,11 @@ constexpr double kFireSearchShare = 0.8;
 class SuppliedSolver final : public Solver {
  public:
   SuppliedSolver(std::unique_ptr<Solver> inner, bool searches_stops, bool proves, bool crews)
-      : inner_(std::move(inner)), searches_stops_(searches_stops), proves_(proves), crews_(crews) {}
+      : inner_(std::move(inner)),
+        searches_stops_(searches_stops),
+        proves_(proves),
+        crews_(crews),
+        is_greedy_(inner_->name() == "greedy") {}
 
   std::string name() const override { return inner_->name(); }
   bool takes_default_budget() const override { return inner_->takes_default_budget(); }
@@ -53,15 +59,19 @@ class SuppliedSolver final : public Solver {
     plain_options.bound = nullptr;  // the bound is the real scenario's
     if (searches_stops_ && std::isfinite(options.time_limit_s))
       plain_options.time_limit_s = kFireSearchShare * options.time_limit_s;
-    if (options.initial_routes) plain_options.initial_routes = fires_only(*options.initial_routes);
+    if (options.initial_routes)
+      plain_options.initial_routes = fires_only(scenario, *options.initial_routes);
     SolveResult result = inner_->solve(plain, rng, plain_options);
     if (has_crews(plain, result.routes))
       throw RefusedError("crews are not modelled with tanks, batteries or stops yet");
     const InfeasiblePolicy policy = options.evaluation.policy;
     result.routes = with_refill_rule(scenario, result.routes);
+    // greedy's rule is a construction of its own (docs/model.md#the-refill-rule): greedy's
+    // plan, and the floor of memetic's.
+    const Routes greedy = greedy_supplied_routes(scenario);
+    if (is_greedy_) result.routes = greedy;
     if (searches_stops_) {
       // Never worse than greedy's rule (docs/memetic.md#refill-stops).
-      const Routes greedy = with_refill_rule(scenario, greedy_routes(plain));
       if (evaluate_objective(scenario, greedy, policy) <
           evaluate_objective(scenario, result.routes, policy))
         result.routes = greedy;
@@ -74,7 +84,9 @@ class SuppliedSolver final : public Solver {
     if (options.initial_routes && evaluate_objective(scenario, *options.initial_routes, policy) <
                                       evaluate_objective(scenario, result.routes, policy))
       result.routes = *options.initial_routes;
-    result.report.extra["refills"] = searches_stops_ ? "rule, then stop moves" : "rule";
+    result.report.extra["refills"] = searches_stops_ ? "rule, then stop moves"
+                                     : is_greedy_    ? "greedy's rule"
+                                                     : "rule";
     return result;
   }
 
@@ -88,7 +100,7 @@ class SuppliedSolver final : public Solver {
   }
 
   std::unique_ptr<Solver> inner_;
-  bool searches_stops_, proves_, crews_;
+  bool searches_stops_, proves_, crews_, is_greedy_;
 };
 
 }  // namespace

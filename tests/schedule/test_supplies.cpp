@@ -203,6 +203,34 @@ TEST(Supplies, RefillPointsAloneChangeNoPlan) {
   }
 }
 
+// A route naming more fires than a scan finds quickly (RouteRun indexes them past 32): with a
+// water point but no limit its fires cost what the model without supplies says, and a second
+// pass over them after a stop finds every one out already and changes nothing.
+TEST(Supplies, ALongRouteVisitingItsFiresAgainCountsEachOnce) {
+  ScenarioSpec spec;
+  spec.uavs = {UavSpec{}};
+  for (int j = 0; j < 40; ++j) {
+    FireSpec f;
+    f.x = 20.0 * j;
+    f.y = 10;
+    f.initial_area = 3;
+    spec.fires.push_back(f);
+  }
+  const Scenario plain(spec);
+  spec.water_points = {{"w", 0, 0, 5}};
+  const Scenario listed(spec);
+  Route once, twice;
+  for (int j = 0; j < 40; ++j) once.push_back(j);
+  twice = once;
+  twice.push_back(stop_item(0));
+  twice.insert(twice.end(), once.begin(), once.end());
+  const Objective a = evaluate_objective(plain, {once});
+  const Objective b = evaluate_objective(listed, {twice});
+  EXPECT_EQ(a.infeasible, b.infeasible);
+  EXPECT_EQ(a.total_quench, b.total_quench);
+  EXPECT_EQ(evaluate(listed, {twice}).metrics.infeasible, a.infeasible);
+}
+
 TEST(Supplies, StopMovesAreNeverWorseThanTheRule) {
   int improved = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {

@@ -37,4 +37,12 @@ std::optional<std::string> supplied_routes_problem(const Scenario& s, const Rout
 Route with_refill_rule(const Scenario& s, int uav, std::span<const int> route);
 Routes with_refill_rule(const Scenario& s, const Routes& routes);
 
+// Greedy's rule as a construction (docs/model.md#the-refill-rule): the UAV free earliest takes,
+// among the fires no UAV has taken, the one it can put out that adds the least quench time per
+// unit of priority (the earlier deadline on a tie), flying straight there or, only where that
+// would not put it out or would leave the battery short of a base, after a stop at the refill
+// point nearest to it (the nearest base when that is the one that helps); it stops when no fire
+// is left that it can put out.
+Routes greedy_supplied_routes(const Scenario& s);
+
 }  // namespace garst
