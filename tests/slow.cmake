@@ -20,6 +20,8 @@ set_tests_properties(WarmStartAtASmallBudget.BeatsAColdStart PROPERTIES LABELS s
 set_tests_properties(Memetic.NeverWorseThanGreedy PROPERTIES LABELS slow COST 12)
 set_tests_properties(MemeticCrews.OptimalOnTinyInstancesAgainstBruteForce PROPERTIES LABELS slow COST 2)
 set_tests_properties(PrioritySolvers.MemeticFindsTheWeightedBruteForceOptimum PROPERTIES LABELS slow COST 2)
+set_tests_properties(MemeticSupplies.AtOrBelowTheBruteForceOnAlmostEveryTinyInstance PROPERTIES LABELS slow COST 1)
+set_tests_properties(MemeticSupplies.NeverWorseThanGreedysRule PROPERTIES LABELS slow COST 1)
 # Long, but not about the quality of a search: every build runs them. (viewer_browser and
 # python_tests, added after this file is read, have their COST where they are added.)
 set_tests_properties(CliSimulate.SameSeedSameMissionForAnyThreadCount PROPERTIES COST 100)
