@@ -54,24 +54,17 @@ class SuppliedSolver final : public Solver {
     if (!scenario.has_supplies()) return inner_->solve(scenario, rng, options);
     refuse_what_is_not_modelled();
     SolveBudget budget(options);
-    const Scenario plain(without_supplies(scenario.spec()));
-    SolveOptions plain_options = options;
-    plain_options.bound = nullptr;  // the bound is the real scenario's
-    if (searches_stops_ && std::isfinite(options.time_limit_s))
-      plain_options.time_limit_s = kFireSearchShare * options.time_limit_s;
-    if (options.initial_routes)
-      plain_options.initial_routes = fires_only(scenario, *options.initial_routes);
-    SolveResult result = inner_->solve(plain, rng, plain_options);
-    if (has_crews(plain, result.routes))
-      throw RefusedError("crews are not modelled with tanks, batteries or stops yet");
     const InfeasiblePolicy policy = options.evaluation.policy;
-    result.routes = with_refill_rule(scenario, result.routes);
     // greedy's rule is a construction of its own (docs/model.md#the-refill-rule): greedy's
-    // plan, and the floor of memetic's.
-    const Routes greedy = greedy_supplied_routes(scenario);
-    if (is_greedy_) result.routes = greedy;
+    // plan, and the floor of memetic's; the other solvers plan the fires, then take the rule.
+    SolveResult result;
+    if (is_greedy_)
+      result.routes = greedy_supplied_routes(scenario);
+    else
+      result = fires_then_rule(scenario, rng, options);
     if (searches_stops_) {
       // Never worse than greedy's rule (docs/memetic.md#refill-stops).
+      const Routes greedy = greedy_supplied_routes(scenario);
       if (evaluate_objective(scenario, greedy, policy) <
           evaluate_objective(scenario, result.routes, policy))
         result.routes = greedy;
@@ -91,6 +84,24 @@ class SuppliedSolver final : public Solver {
   }
 
  private:
+  // The inner solver's plan of the fires, made on the scenario without supplies (a warm start
+  // enters as its fires), with the refill rule's stops.
+  SolveResult fires_then_rule(const Scenario& scenario, Rng& rng,
+                              const SolveOptions& options) const {
+    const Scenario plain(without_supplies(scenario.spec()));
+    SolveOptions plain_options = options;
+    plain_options.bound = nullptr;  // the bound is the real scenario's
+    if (searches_stops_ && std::isfinite(options.time_limit_s))
+      plain_options.time_limit_s = kFireSearchShare * options.time_limit_s;
+    if (options.initial_routes)
+      plain_options.initial_routes = fires_only(scenario, *options.initial_routes);
+    SolveResult result = inner_->solve(plain, rng, plain_options);
+    if (has_crews(plain, result.routes))
+      throw RefusedError("crews are not modelled with tanks, batteries or stops yet");
+    result.routes = with_refill_rule(scenario, result.routes);
+    return result;
+  }
+
   void refuse_what_is_not_modelled() const {
     if (proves_)
       throw RefusedError(inner_->name() +
