@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the whole project, its tests and the libFuzzer targets with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-asan, and runs every test but those labelled `slow` (the
-# search-quality tests, which the normal build runs: scripts/test.sh). Any report stops the
+# search-quality tests) or `long` (large repeats of paths quicker tests cover), which the normal
+# build runs (scripts/test.sh; tests/slow.cmake says which and why). Any report stops the
 # process (-fno-sanitize-recover=all), so a test, or a CLI run a test makes, fails on it.
 # The same build dir serves scripts/fuzz.sh: everything is also compiled with
 # -fsanitize=fuzzer-no-link (coverage for libFuzzer, inert without it) and GARST_FUZZ=ON adds the
@@ -30,4 +31,4 @@ cmake --build build-asan -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # shellcheck disable=SC2086  # GARST_CTEST_ARGS is a list of words
-ctest --test-dir build-asan --output-on-failure -j "$jobs" ${GARST_CTEST_ARGS:--LE slow}
+ctest --test-dir build-asan --output-on-failure -j "$jobs" ${GARST_CTEST_ARGS:--LE "slow|long"}

@@ -22,11 +22,20 @@ set_tests_properties(MemeticCrews.OptimalOnTinyInstancesAgainstBruteForce PROPER
 set_tests_properties(PrioritySolvers.MemeticFindsTheWeightedBruteForceOptimum PROPERTIES LABELS slow COST 2)
 set_tests_properties(MemeticSupplies.AtOrBelowTheBruteForceOnAlmostEveryTinyInstance PROPERTIES LABELS slow COST 1)
 set_tests_properties(MemeticSupplies.NeverWorseThanGreedysRule PROPERTIES LABELS slow COST 1)
-# Long, but not about the quality of a search: every build runs them. (viewer_browser and
+# Label `long`: tests whose cost is their size (many instances, or a large one), each running
+# code that quicker tests also run under the sanitizers: the thread-count determinism of a
+# mission (Memetic.SameSeedSameResultForOneAndTwoThreads and the other CliSimulate tests run the
+# same paths), the bound against every solver on 12 instances (Bound.* runs the bound on its own
+# and against exact), and 96 replayed missions (the SimulatorReplay and Execution tests run the
+# same execution). Under the sanitizers they took 101 s, 91 s and 32 s of the stage's 464 s, so
+# scripts/sanitize.sh leaves them out with the slow ones (ctest -LE "slow|long"), as it must to
+# keep CI under 30 minutes (docs/contributing.md#ci-stages); the optimised build runs them.
+set_tests_properties(CliSimulate.SameSeedSameMissionForAnyThreadCount PROPERTIES LABELS long COST 100)
+set_tests_properties(Bound.NeverAboveAnySolversPlan PROPERTIES LABELS long COST 30)
+set_tests_properties(SimulatorReplay.EveryExecutedMissionFollowsFromThePhysics PROPERTIES LABELS long)
+# Long, but not about the quality of a search, and run everywhere. (viewer_browser and
 # python_tests, added after this file is read, have their COST where they are added.)
-set_tests_properties(CliSimulate.SameSeedSameMissionForAnyThreadCount PROPERTIES COST 100)
 set_tests_properties(Searching/EvaluationLimit.StopsWithinTheLimitAndRepeats/memetic PROPERTIES COST 40)
-set_tests_properties(Bound.NeverAboveAnySolversPlan PROPERTIES COST 30)
 set_tests_properties(CliMpi.CtrlCToMpirunLeavesTheFinishedRunsAndSaysSo PROPERTIES COST 14)
 set_tests_properties(HostileInputs.EveryReaderSharesTheInputLimit PROPERTIES COST 14)
 set_tests_properties(HostileInputs.ConvergenceOfAMillionRecordsIsAPictureOfBoundedSize PROPERTIES COST 11)
