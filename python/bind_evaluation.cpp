@@ -255,6 +255,23 @@ void bind_records(py::module_& m) {
                          t[3].cast<double>(), t[4].cast<bool>()};
       });
 
+  auto level = py::class_<LevelPoint>(
+                   m, "LevelPoint",
+                   "A UAV's tank and battery at one moment (docs/model.md#tank-and-battery-levels)")
+                   .def_readonly("uav", &LevelPoint::uav)
+                   .def_readonly("t_s", &LevelPoint::t_s)
+                   .def_readonly("tank_s", &LevelPoint::tank_s,
+                                 "seconds of spraying left; inf without a tank")
+                   .def_readonly("battery_s", &LevelPoint::battery_s,
+                                 "seconds of flight left (below 0: past the endurance); inf "
+                                 "without a battery limit");
+  add_value_semantics<LevelPoint>(
+      level, [](const LevelPoint& x) { return py::make_tuple(x.uav, x.t_s, x.tank_s, x.battery_s); },
+      [](const py::tuple& t) {
+        return LevelPoint{t[0].cast<int>(), t[1].cast<double>(), t[2].cast<double>(),
+                          t[3].cast<double>()};
+      });
+
   auto evaluation =
       py::class_<Evaluation>(m, "Evaluation",
                              "Routes scored by the evaluator: schedule and metrics")
@@ -268,6 +285,8 @@ void bind_records(py::module_& m) {
           .def_readonly("crews", &Evaluation::crews, "whether some fire is in two or more routes")
           .def_readonly("stops", &Evaluation::stops,
                         "the stops at refill points, per UAV in visit order")
+          .def_readonly("levels", &Evaluation::levels,
+                        "the tank and battery levels, per UAV in time order (linear between)")
           .def_property_readonly(
               "objective",
               [](const Evaluation& e) {
@@ -280,7 +299,8 @@ void bind_records(py::module_& m) {
   add_value_semantics<Evaluation>(
       evaluation,
       [](const Evaluation& e) {
-        return py::make_tuple(e.schedule, e.legs, e.metrics, e.fires, e.crews, e.stops);
+        return py::make_tuple(e.schedule, e.legs, e.metrics, e.fires, e.crews, e.stops,
+                              e.levels);
       },
       [](const py::tuple& t) {
         return Evaluation{t[0].cast<std::vector<Task>>(),
@@ -288,7 +308,8 @@ void bind_records(py::module_& m) {
                           t[2].cast<Metrics>(),
                           t[3].cast<std::vector<FireOutcome>>(),
                           t[4].cast<bool>(),
-                          t[5].cast<std::vector<StopVisit>>()};
+                          t[5].cast<std::vector<StopVisit>>(),
+                          t[6].cast<std::vector<LevelPoint>>()};
       });
 }
 

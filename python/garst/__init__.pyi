@@ -131,6 +131,13 @@ class StopVisit:
     end_s: float
     home: bool
 
+class LevelPoint:
+    """A UAV's tank and battery at one moment (docs/model.md#tank-and-battery-levels)."""
+    uav: int
+    t_s: float
+    tank_s: float  # s of spraying left; inf without a tank
+    battery_s: float  # s of flight left (below 0: past the endurance); inf without a limit
+
 class FireOutcome:
     """One fire under a plan: its crew and out time, or why it is unserved (docs/model.md#crews)."""
     crew: List[int]
@@ -147,6 +154,7 @@ class Evaluation:
     fires: List[FireOutcome]
     crews: bool
     stops: List[StopVisit]
+    levels: List[LevelPoint]  # per UAV in time order, linear between points
     @property
     def schedule(self) -> Schedule: ...
     @property

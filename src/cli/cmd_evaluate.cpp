@@ -50,8 +50,10 @@ void add_evaluate(CLI::App& app) {
     if (args->with_schedule || args->with_fires) {
       out = {{"metrics", out}};
       if (args->with_schedule) out["schedule"] = io::schedule_to_json(scenario, e);
-      if (args->with_schedule && scenario.has_supplies())
+      if (args->with_schedule && scenario.has_supplies()) {
         out["stops"] = io::stops_to_json(scenario, e.stops);
+        out["levels"] = io::levels_to_json(scenario, e.levels);
+      }
       if (args->with_fires) out["fires"] = io::fires_to_json(scenario, e.fires);
     }
     std::cout << out.dump(2) << "\n";

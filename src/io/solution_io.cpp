@@ -1,6 +1,7 @@
 #include "garst/io/solution_io.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +58,17 @@ json stops_to_json(const Scenario& scenario, const std::vector<StopVisit>& stops
       j["home"] = true;
     else
       j["refill_end_s"] = v.end_s;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+json levels_to_json(const Scenario& scenario, const std::vector<LevelPoint>& levels) {
+  json out = json::array();
+  for (const LevelPoint& p : levels) {
+    json j = {{"uav", p.uav}, {"uav_id", scenario.spec().uavs[p.uav].id}, {"t_s", p.t_s}};
+    if (std::isfinite(p.tank_s)) j["tank_s"] = p.tank_s;
+    if (std::isfinite(p.battery_s)) j["battery_s"] = p.battery_s;
     out.push_back(std::move(j));
   }
   return out;
@@ -242,7 +254,10 @@ json solution_to_json(const SolutionRecord& r) {
   doc["metrics"] = metrics_to_json(r.evaluation->metrics);
   doc["schedule"] = schedule_to_json(*r.scenario, *r.evaluation);
   const bool supplies = r.scenario->has_supplies();
-  if (supplies) doc["stops"] = stops_to_json(*r.scenario, r.evaluation->stops);
+  if (supplies) {
+    doc["stops"] = stops_to_json(*r.scenario, r.evaluation->stops);
+    doc["levels"] = levels_to_json(*r.scenario, r.evaluation->levels);
+  }
   // Written for plans with crews or supplies only: a plan of single-UAV tasks keeps the file it
   // had before crews (`garst evaluate --fires` gives these records for any plan).
   if (r.evaluation->crews || supplies)

@@ -1,6 +1,8 @@
 // The schedule as a Gantt chart: one row per UAV, a thin bar per flight, a full bar per quench,
 // a red tick at the deadline of each fire the row's UAV serves, a red cross where it arrives too
-// late.
+// late. With water and batteries (docs/model.md#tank-and-battery-levels) a blue bar per refill
+// and, across each row of a UAV with a tank or a battery limit, its levels as the evaluator
+// records them (Evaluation::levels): empty at the row's foot, full at its head.
 #include <algorithm>
 #include <cmath>
 
@@ -18,8 +20,10 @@ using detail::minutes;
 using detail::kFlightColour;
 using detail::kGanttRowHeight;
 const char* const kDeadlineColour = "#d62728";
+const char* const kRefillColour = "#3b7dd8";   // as the viewer's refills (html/viewer.js)
+const char* const kBatteryColour = "#b35900";  // dark orange, apart from every UAV colour
 
-// The time axis covers every task's end and every deadline of a task on the chart.
+// The time axis covers every task's and stop's end and every deadline of a task on the chart.
 double time_axis_end_min(const Scenario& s, const Evaluation& e) {
   double end = 0;
   for (const Task& t : e.schedule) {
@@ -27,6 +31,7 @@ double time_axis_end_min(const Scenario& s, const Evaluation& e) {
     const double td = s.deadline(t.uav, t.fire);
     if (std::isfinite(td)) end = std::max(end, td);
   }
+  for (const StopVisit& stop : e.stops) end = std::max(end, stop.end_s);  // the flights home too
   return nice_range(0, std::max(minutes(end), 1e-3), 8).second;
 }
 
@@ -38,7 +43,14 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
   // before a fire's report waits between its flight and its quench.
   for (const Leg& leg : e.legs_of(uav)) {
     detail::draw_flight_bar(svg, x(minutes(leg.depart_s)), x(minutes(leg.arrive_s)), mid);
-    if (leg.task < 0) continue;  // a stop at a refill point: the flight there only
+    if (leg.task < 0) {  // a stop at a refill point: the flight there, then the refill
+      const StopVisit& stop = e.stops[leg.stop];
+      if (stop.end_s > stop.arrive_s)
+        svg.rect(x(minutes(stop.arrive_s)), mid - 5,
+                 x(minutes(stop.end_s)) - x(minutes(stop.arrive_s)), 10,
+                 {{"class", "refill"}, {"fill", kRefillColour}});
+      continue;
+    }
     const Task& t = e.schedule[leg.task];
     if (t.feasible)
       detail::draw_quench_bar(svg, s, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire);
@@ -64,6 +76,33 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
   svg.close();
 }
 
+// UAV `uav`'s tank and battery levels as lines across its row, each as a share of the full level
+// (a battery past its endurance stays at the row's foot).
+void draw_levels(SvgWriter& svg, const Scenario& s, const LinearScale& x, double row_top, int uav,
+                 const Evaluation& e) {
+  std::vector<Point> tank, battery;
+  const auto y = [&](double share) {
+    return row_top + 2 + (1 - std::clamp(share, 0.0, 1.0)) * (kGanttRowHeight - 4);
+  };
+  for (const LevelPoint& p : e.levels) {
+    if (p.uav != uav) continue;
+    const double px = x(minutes(p.t_s));
+    if (std::isfinite(p.tank_s)) tank.push_back({px, y(p.tank_s / s.tank(uav))});
+    if (std::isfinite(p.battery_s)) battery.push_back({px, y(p.battery_s / s.endurance(uav))});
+  }
+  if (tank.size() > 1)
+    svg.polyline(tank, {{"class", "tank-level"},
+                        {"fill", "none"},
+                        {"stroke", kRefillColour},
+                        {"stroke-width", "1.2"}});
+  if (battery.size() > 1)
+    svg.polyline(battery, {{"class", "battery-level"},
+                           {"fill", "none"},
+                           {"stroke", kBatteryColour},
+                           {"stroke-width", "1.2"},
+                           {"stroke-dasharray", "4 2"}});
+}
+
 std::vector<int> unassigned_fires(const Scenario& s, const Evaluation& e) {
   std::vector<char> in_route(s.num_fires(), 0);
   for (const Task& t : e.schedule) in_route[t.fire] = 1;
@@ -83,6 +122,16 @@ std::string gantt_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
       {Swatch::bar, palette(0), "quench (UAV colour)"},
       {Swatch::tick, kDeadlineColour, "deadline T_d of a served fire"},
       {Swatch::cross, kUnservedColour, "reached too late"}};
+  if (!e.stops.empty()) legend.push_back({Swatch::thin_bar, kRefillColour, "refill at a stop"});
+  bool tanks = false, batteries = false;
+  for (const LevelPoint& p : e.levels) {
+    tanks = tanks || std::isfinite(p.tank_s);
+    batteries = batteries || std::isfinite(p.battery_s);
+  }
+  if (tanks) legend.push_back({Swatch::line, kRefillColour, "tank level (full at the row's head)"});
+  if (batteries)
+    legend.push_back(
+        {Swatch::dashed_line, kBatteryColour, "battery level (full at the row's head)"});
   // Listed 5 to a line and at most 8 lines, the rest counted: 157 names on one line ran off
   // the page.
   const std::vector<int> unassigned = unassigned_fires(s, e);
@@ -97,8 +146,10 @@ std::string gantt_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
   detail::draw_x_axis(svg, frame, x, nice_ticks(x.data_lo(), x.data_hi(), 8), "time (min)");
   detail::LabelPlacer labels;
   detail::draw_gantt_rows(svg, s, frame);
-  for (int u = 0; u < s.num_uavs(); ++u)
+  for (int u = 0; u < s.num_uavs(); ++u) {
     draw_row(svg, s, x, frame.top + kGanttRowHeight * u, u, e, labels);
+    draw_levels(svg, s, x, frame.top + kGanttRowHeight * u, u, e);
+  }
   detail::draw_frame_border(svg, frame);
   detail::draw_legend_rows(svg, frame.left, legend_top, frame.width, legend);
   return svg.str();

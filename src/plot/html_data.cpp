@@ -225,6 +225,22 @@ void add_reason(Json& fire, const Evaluation& e, int f) {
   fire["reason"] = std::string(name_of(kUnservedReasons, e.fires[f].reason));
 }
 
+// A UAV's tank and battery levels as the evaluator records them (Evaluation::levels,
+// docs/model.md#tank-and-battery-levels), with its full tank and battery, for the schedule to
+// draw; a level it does not carry is null. UAVs without either carry none: the data is as before.
+void add_levels(Json& uav, const Scenario& s, const Evaluation& e, int u) {
+  Json levels = Json::array();
+  for (const LevelPoint& p : e.levels)
+    if (p.uav == u)
+      levels.push_back({{"t_s", p.t_s},
+                        {"tank_s", time_or_null(p.tank_s)},
+                        {"battery_s", time_or_null(p.battery_s)}});
+  if (levels.empty()) return;
+  uav["tank_s"] = time_or_null(s.tank(u));
+  uav["endurance_s"] = time_or_null(s.endurance(u));
+  uav["levels"] = std::move(levels);
+}
+
 }  // namespace
 
 Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions& o) {
@@ -261,6 +277,7 @@ Json plan_view_data(const Scenario& s, const Evaluation& e, const ViewerOptions&
       }
     }
     legs_json.push_back(std::move(row));
+    add_levels(uav, s, e, u);
     uavs.push_back(std::move(uav));
   }
   int too_late = 0, no_route = 0;

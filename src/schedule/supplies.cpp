@@ -66,6 +66,9 @@ class RouteRun {
     index_.clear();
     changes_.clear();
     result_ = {};
+    levels_.clear();
+    track_levels_ = record && (s.tank(uav) < INFINITY || s.endurance(uav) < INFINITY);
+    level(free_);
   }
 
   // A run at the same place, time, tank and battery, but with no fire visited: what a first
@@ -86,6 +89,9 @@ class RouteRun {
   const std::vector<FireRecord>& records() const { return records_; }
   // Each recorded fire's spray changes, apart from the records so that a record stays small.
   const std::vector<std::vector<SprayChange>>& changes() const { return changes_; }
+  // With a record, for a UAV with a tank or a battery limit: its levels so far
+  // (Evaluation::levels).
+  const std::vector<LevelPoint>& levels() const { return levels_; }
 
   // The flight time from where the UAV is to fire `fire` or refill point `point`.
   double flight_to_fire(int fire) const {
@@ -139,13 +145,20 @@ class RouteRun {
       v.step.quench = 0;
       record->state = FireRecord::State::lost;
       v.flies = flies_to(v.step, policy_);
-      if (v.flies) at_ = Place::at_fire(fire), free_ = v.step.start;
+      if (v.flies) {
+        at_ = Place::at_fire(fire), free_ = v.step.start;
+        level(free_);
+      }
       return v;
     }
     v.flies = true;
     // A UAV on the ground (at its start or a base) waits there for a fire not reported yet, and
-    // takes off to arrive at the report: the wait costs no battery.
-    if (on_ground()) sortie_start_ = std::max(sortie_start_, v.step.start - flight);
+    // takes off to arrive at the report: the wait costs no battery. (Only then: start − flight
+    // is not exactly the free time when nothing waits, and the sortie must start at that.)
+    if (on_ground() && v.step.start > arrive) {
+      sortie_start_ = std::max(sortie_start_, v.step.start - flight);
+      level(sortie_start_);  // its take-off
+    }
     v.step.quench = spray;
     v.puts_out = spray == need;
     v.tank_empty = !v.puts_out;
@@ -154,8 +167,10 @@ class RouteRun {
     ++record->visits;
     if (record_) change(*record, {v.step.start, v.area, rate});
     at_ = Place::at_fire(fire);
+    level(v.step.start);
     free_ = v.step.start + spray;
     tank_ -= spray;
+    level(free_);
     if (v.puts_out) {
       record->state = FireRecord::State::out;
       record->out_s = free_;
@@ -175,12 +190,20 @@ class RouteRun {
   }
 
   // The stop at refill point `point` taken: its arrival and the end of its refill.
+  // Levels: as flown on arrival; at a base the battery is swapped then (it drains no more on the
+  // ground); the tank is full at the refill's end.
   StopVisit stop(int point) {
     const double arrive = free_ + flight_to_point(point);
-    if (s_->is_base(point)) close_sortie(arrive);
+    level(arrive);
     const double end = arrive + s_->point(point).refill_s;
+    if (s_->is_base(point)) {
+      close_sortie(arrive);
+      sortie_start_ = end;
+      level(arrive);
+    }
+    level(end);
     tank_ = s_->tank(uav_);
-    if (s_->is_base(point)) sortie_start_ = end;
+    level(end);
     at_ = Place::at_point(point);
     free_ = end;
     return {uav_, point, arrive, end, false};
@@ -194,6 +217,7 @@ class RouteRun {
     const int base = nearest_base();
     if (base < 0) return std::nullopt;  // the reader refuses such a scenario
     const double arrive = free_ + flight_to_point(base);
+    level(arrive);
     close_sortie(arrive);
     return StopVisit{uav_, base, arrive, arrive, true};
   }
@@ -254,6 +278,14 @@ class RouteRun {
     if (!index_.empty()) index_[fire] = records_.size() - 1;
     return records_.back();
   }
+  // The levels at time t from the UAV's last change: its tank now, and its battery drained since
+  // its sortie began (full before: on the ground). Recorded unless the same as the last point.
+  void level(double t) {
+    if (!track_levels_) return;
+    const double battery = s_->endurance(uav_) - std::max(0.0, t - sortie_start_);
+    const LevelPoint p{uav_, t, tank_, battery};
+    if (levels_.empty() || !(levels_.back() == p)) levels_.push_back(p);
+  }
   void close_sortie(double arrive) {
     result_.battery_excess += std::max(0.0, arrive - sortie_start_ - s_->endurance(uav_));
   }
@@ -278,6 +310,8 @@ class RouteRun {
   std::unordered_map<int, std::size_t> index_;  // fire → its record, for long routes only
   std::vector<std::vector<SprayChange>> changes_;
   RouteResult result_;
+  bool track_levels_ = false;
+  std::vector<LevelPoint> levels_;
 };
 
 // Runs UAV `uav`'s route, calling on_visit(fire, visit, before) for each fire visit and
@@ -362,6 +396,7 @@ Evaluation evaluate_supplied(const Scenario& s, const Routes& routes,
       fer_sum += (r.first_area - s.initial_area(r.fire)) / s.initial_area(r.fire);
       ++served;
     }
+    e.levels.insert(e.levels.end(), run.levels().begin(), run.levels().end());
     const RouteResult result = run.finish();
     total.add(result, run.fires_named(), run.weight_named());
     m.completion_time_s = std::max(m.completion_time_s, result.completion);

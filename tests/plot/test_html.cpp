@@ -162,6 +162,28 @@ TEST(ViewerData, AStopIsALegToItsRefillPointWithItsRefill) {
   EXPECT_EQ(d["tasks"].size(), 1u);  // the stop is no task
 }
 
+TEST(ViewerData, AUavWithATankCarriesItsLevelsForTheSchedule) {
+  ScenarioSpec g = spec();
+  g.bases = {{"home", 0, 0, 40}};
+  g.uavs[0].base = "home";
+  g.uavs[0].tank_s = 1000;
+  const Scenario s(g);
+  const Evaluation e = evaluate(s, {{0}});
+  const json d = plan_view_data(s, e, {});
+  const json& uav = d["uavs"][0];
+  EXPECT_EQ(uav["tank_s"], 1000.0);
+  EXPECT_TRUE(uav["endurance_s"].is_null());
+  // Full at the start, less fire 0's quench after it; no battery limit: null.
+  ASSERT_EQ(uav["levels"].size(), e.levels.size());
+  EXPECT_EQ(uav["levels"].front()["tank_s"], 1000.0);
+  EXPECT_NEAR(uav["levels"].back()["tank_s"].get<double>(), 1000 - e.schedule[0].quench_s, 1e-9);
+  EXPECT_TRUE(uav["levels"].back()["battery_s"].is_null());
+  // Without supplies the UAV's data is as before.
+  EXPECT_FALSE(
+      plan_view_data(Scenario(spec()), evaluate(Scenario(spec()), {{0}}), {})["uavs"][0].contains(
+          "levels"));
+}
+
 TEST(ViewerData, GeographicPositionsAreLatitudeLongitude) {
   const io::LocalProjection projection({-122.5, 38.4});
   ScenarioSpec g = spec();

@@ -3,6 +3,7 @@
 // computed by hand, text escaped; and `garst plot` refusing bad solutions with exit status 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -159,6 +160,47 @@ TEST(Gantt, AFirstFlightStartsWhenTheUavIsAvailable) {
 }
 
 // The paths are the evaluation's legs: without them the map draws none.
+// The y of every point of the <polyline> whose class is `css_class`.
+std::vector<double> polyline_ys(const std::string& svg, const std::string& css_class) {
+  std::smatch m;
+  const std::regex line("<polyline points=\"([^\"]*)\" class=\"" + css_class + "\"");
+  EXPECT_TRUE(std::regex_search(svg, m, line)) << css_class;
+  std::vector<double> ys;
+  std::istringstream points(m[1].str());
+  for (std::string p; points >> p;) ys.push_back(std::stod(p.substr(p.find(',') + 1)));
+  return ys;
+}
+
+TEST(Gantt, DrawsTheRefillsAndTheTankAndBatteryLevels) {
+  // UAV 0 at a base with a tank of twice fire 0's quench: half of it is left after fire 0, full
+  // again after the refill, and fire 1 takes it from there.
+  ScenarioSpec spec = small_spec();
+  spec.bases = {{"home", 0, 0, 30}};
+  const double q0 = evaluate(Scenario(spec), {{0}, {}}).schedule[0].quench_s;
+  spec.uavs[0].base = "home";
+  spec.uavs[0].tank_s = 2 * q0;
+  spec.uavs[0].endurance_s = 3600;
+  const Scenario s(spec);
+  const Evaluation e = evaluate(s, {{0, stop_item(0), 1}, {}});
+  const std::string svg = gantt_svg(s, e);
+  EXPECT_EQ(count(svg, "class=\"refill\""), 1);
+  EXPECT_EQ(count(svg, "class=\"tank-level\""), 1);  // UAV 1 carries neither
+  EXPECT_EQ(count(svg, "class=\"battery-level\""), 1);
+  // Row 0 spans y 70 to 110; a level is drawn from 72 (full) to 108 (empty).
+  const std::vector<double> tank = polyline_ys(svg, "tank-level");
+  ASSERT_GE(tank.size(), 3u);
+  EXPECT_NEAR(tank.front(), 72, 0.01);
+  EXPECT_NEAR(tank[1], 72, 0.01);             // at fire 0
+  EXPECT_NEAR(tank[2], 72 + 36 * 0.5, 0.01);  // after it: half left
+  EXPECT_LE(*std::max_element(tank.begin(), tank.end()), 108.001);
+  for (const double y : polyline_ys(svg, "battery-level")) EXPECT_LT(y, 72 + 36 * 0.05);
+  // Without supplies the chart has none of these.
+  const std::string plain =
+      gantt_svg(Scenario(small_spec()), evaluate(Scenario(small_spec()), {{0, 1}, {}}));
+  EXPECT_EQ(count(plain, "refill"), 0);
+  EXPECT_EQ(count(plain, "level"), 0);
+}
+
 TEST(RouteMap, DrawsTheEvaluationsLegs) {
   const Scenario s(small_spec());
   Evaluation e = evaluate(s, {{0, 1}, {2}});

@@ -619,6 +619,35 @@ def crew_plan(garst, work, browser):
     print("crew plan: %d shared bars in the Gantt chart, each naming the crew" % len(shown))
 
 
+def supplies_plan(garst, work, browser):
+    """A plan with a tank, a battery and refills draws, in the Gantt chart, a blue bar per refill
+    and the UAV's tank and battery levels as lines with one point per level the solution lists
+    (the evaluator's record, docs/model.md#tank-and-battery-levels), without a console error."""
+    path = os.path.join(work, "supplies.json")
+    json.dump({"speed": 20, "quench_rate": 20, "spread_rate": 0.07,
+               "bases": [{"id": "home", "x": 0, "y": 0, "refill_s": 30}],
+               "water_points": [{"id": "lake", "x": 300, "y": 0, "refill_s": 10}],
+               "uavs": [{"base": "home", "tank_s": 15, "endurance_s": 1200}],
+               "fires": [{"x": 200, "y": 0, "radius": 6, "id": "a"},
+                         {"x": 400, "y": 0, "radius": 6, "id": "b"}]}, open(path, "w"))
+    solution_path, page = os.path.join(work, "supplies-sol.json"), os.path.join(work, "supplies.html")
+    run(garst, "solve", path, "--solver", "greedy", "-q", "-o", solution_path)
+    run(garst, "plot", path, solution_path, "--view", "html", "-o", page)
+    solution = json.load(open(solution_path))
+    load(browser, page, "supplies plan")
+    refills = browser.js("return document.querySelectorAll('#gantt rect.refill').length;")
+    want_refills = sum(1 for s in solution["stops"] if not s.get("home"))
+    if refills != want_refills or want_refills == 0:
+        fail("supplies plan: %d refill bars in the Gantt chart, the plan has %d refills" % (refills, want_refills))
+    for name, key in (("tank", "tank_s"), ("battery", "battery_s")):
+        points = browser.js("const l = document.querySelector('#gantt polyline.%s-level'); return l ? l.getAttribute('points').trim().split(/\\s+/).length : 0;" % name)
+        want = sum(1 for p in solution["levels"] if key in p)
+        if points != want:
+            fail("supplies plan: the %s line has %d points, the solution %d levels" % (name, points, want))
+    check_clean(browser, "supplies plan")
+    print("supplies plan: %d refill bars and the tank and battery lines in the Gantt chart" % refills)
+
+
 def firms_plan(garst, source, work, browser, shots):
     scenario_path = os.path.join(source, "data", "firms-norcal-2020-09-30.geojson")
     doc = json.load(open(scenario_path))
@@ -793,6 +822,7 @@ def main():
         paper_plan(garst, source, work, browser, shots)
         priority_plan(garst, source, work, browser)
         crew_plan(garst, work, browser)
+        supplies_plan(garst, work, browser)
         firms_plan(garst, source, work, browser, shots)
         mission(garst, source, work, browser, shots)
         firms_mission(garst, source, work, browser, shots)

@@ -47,3 +47,28 @@ def test_without_supplies_the_metrics_have_no_battery_excess():
     plain = {k: v for k, v in SCENARIO.items() if k not in ("bases", "water_points")}
     plain["uavs"] = [{"x": 0, "y": 0}]
     assert garst.evaluate(garst.Scenario(plain), [[0, 1]]).metrics.battery_excess_s is None
+
+
+def test_levels_follow_the_schedule_and_match_the_cli(cli, tmp_path):
+    s = garst.Scenario(SCENARIO)
+    routes = [[0, {"stop": "lake"}, 1]]
+    e = garst.evaluate(s, routes)
+    levels = e.levels
+    assert levels[0].t_s == 0 and levels[0].tank_s == 15 and levels[0].battery_s == 1200
+    # By hand from the schedule: the tank drops by each spray, and is full after the refill.
+    first, second = e.schedule[0], e.schedule[1]
+    after_first = [p for p in levels if p.t_s == first.end_s]
+    assert after_first[-1].tank_s == 15 - first.quench_s
+    refilled = [p for p in levels if p.t_s == e.stops[0].end_s]
+    assert refilled[-1].tank_s == 15
+    assert levels[-1].tank_s == 15 - second.quench_s
+    # No base on the way: one sortie from t = 0 to the flight home.
+    assert abs(levels[-1].battery_s - (1200 - e.stops[-1].arrive_s)) < 1e-9
+    assert pickle.loads(pickle.dumps(levels[1])) == levels[1]
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(SCENARIO))
+    solution = tmp_path / "sol.json"
+    solution.write_text(json.dumps({"routes": routes}))
+    out = json.loads(cli("evaluate", path, solution, "--schedule").stdout)
+    assert [(p["t_s"], p["tank_s"], p["battery_s"]) for p in out["levels"]] == [
+        (p.t_s, p.tank_s, p.battery_s) for p in levels]

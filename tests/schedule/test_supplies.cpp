@@ -4,6 +4,7 @@
 // battery or stop, the evaluation of the model without supplies to the bit.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -154,6 +155,54 @@ TEST(Supplies, ABaseSwapsTheBatteryAndAWaterPointDoesNot) {
   EXPECT_GT(straight.battery_excess, 0);
   // Through the lake (a water point): the battery is not swapped, and the flight is longer.
   EXPECT_GT(evaluate_objective(s, {{0, stop_item(1), 1}}).battery_excess, straight.battery_excess);
+}
+
+// Levels (docs/model.md#tank-and-battery-levels) by hand: every point of the trace.
+void expect_levels(const Evaluation& e, const std::vector<std::array<double, 3>>& expected) {
+  ASSERT_EQ(e.levels.size(), expected.size());
+  const auto near = [](double got, double want) {  // an unlimited level is INFINITY exactly
+    return std::isinf(want) ? got == want : std::abs(got - want) < 1e-9;
+  };
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const LevelPoint& p = e.levels[k];
+    EXPECT_TRUE(near(p.t_s, expected[k][0]) && near(p.tank_s, expected[k][1]) &&
+                near(p.battery_s, expected[k][2]))
+        << "point " << k << ": (" << p.t_s << ", " << p.tank_s << ", " << p.battery_s << ")";
+  }
+}
+
+TEST(Supplies, TheLevelsDropWithEachSprayAndFlightAndRiseAtTheBase) {
+  // Fire 0 (10 s out), the base (10 s back, 30 s refill), fire 1 (10 s out), home (10 s).
+  const Scenario s(base_and_lake(1000, 1000));
+  const Evaluation e = evaluate(s, {{0, stop_item(0), 1}});
+  ASSERT_EQ(e.schedule.size(), 2u);
+  const double q0 = e.schedule[0].quench_s, q1 = e.schedule[1].quench_s;
+  expect_levels(e, {{0, 1000, 1000},
+                    {10, 1000, 990},  // at fire 0: 10 s of flight
+                    {10 + q0, 1000 - q0, 990 - q0},
+                    {20 + q0, 1000 - q0, 980 - q0},  // at the base ...
+                    {20 + q0, 1000 - q0, 1000},      // ... a fresh battery at once
+                    {50 + q0, 1000 - q0, 1000},      // the refill on the ground costs none
+                    {50 + q0, 1000, 1000},           // the tank full at its end
+                    {60 + q0, 1000, 990},
+                    {60 + q0 + q1, 1000 - q1, 990 - q1},
+                    {70 + q0 + q1, 1000 - q1, 980 - q1}});  // the flight home
+  // A UAV without a tank or a battery limit has no levels, nor a scenario without supplies.
+  EXPECT_TRUE(evaluate(Scenario(base_and_lake(std::nullopt, std::nullopt)), {{0}}).levels.empty());
+}
+
+TEST(Supplies, OnTheGroundAUavWaitsForAReportWithoutDrainingItsBattery) {
+  ScenarioSpec spec = base_and_lake(std::nullopt, 1000);
+  spec.fires[0].appears_s = 100;
+  const Scenario s(spec);
+  const Evaluation e = evaluate(s, {{0}});
+  const double q = e.schedule[0].quench_s;
+  // It takes off at 90 s to arrive at the report; no tank: no tank level.
+  expect_levels(e, {{0, INFINITY, 1000},
+                    {90, INFINITY, 1000},
+                    {100, INFINITY, 990},
+                    {100 + q, INFINITY, 990 - q},
+                    {110 + q, INFINITY, 980 - q}});
 }
 
 TEST(Supplies, AFireAlreadyOutIsNotVisitedAgain) {

@@ -35,6 +35,9 @@ nlohmann::json route_item_to_json(const Scenario& scenario, int item);
 nlohmann::json routes_to_json(const Scenario& scenario, const Routes& routes);
 // The plan's stops at refill points (docs/formats.md#stops), per UAV in visit order.
 nlohmann::json stops_to_json(const Scenario& scenario, const std::vector<StopVisit>& stops);
+// The UAVs' tank and battery levels (docs/formats.md#levels): one point per change, per UAV in
+// time order; a level the UAV does not carry is left out.
+nlohmann::json levels_to_json(const Scenario& scenario, const std::vector<LevelPoint>& levels);
 
 nlohmann::json metrics_to_json(const Metrics& m);
 // One entry per task; beside the indices "uav" and "fire", their ids "uav_id" and "fire_id",

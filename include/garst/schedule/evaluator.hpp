@@ -89,6 +89,16 @@ struct StopVisit {
   bool home = false;
 };
 
+// A UAV's tank and battery at one moment (docs/model.md#tank-and-battery-levels): the seconds of
+// spraying left in its tank and of flight left on its battery (below 0: past its endurance);
+// INFINITY for one it does not carry. Between two points of one UAV each level is linear, so
+// a picture joins them; a step (a refill, a battery swap) is two points at one time.
+struct LevelPoint {
+  int uav = 0;
+  double t_s = 0, tank_s = 0, battery_s = 0;
+  friend bool operator==(const LevelPoint&, const LevelPoint&) = default;
+};
+
 struct Metrics {
   bool success = false;
   int infeasible = 0;
@@ -180,6 +190,9 @@ struct Evaluation {
   std::vector<FireOutcome> fires;  // one per fire (empty when options.fire_outcomes is off)
   bool crews = false;              // some fire is in two or more routes (docs/model.md#crews)
   std::vector<StopVisit> stops{};  // per UAV in UAV order, its stops in visit order
+  // With supplies: per UAV that carries a tank or a battery limit, in UAV order, its levels from
+  // its start to its last item (its flight home included), in time order. Empty otherwise.
+  std::vector<LevelPoint> levels{};
   Objective objective() const {
     return {metrics.unserved_weight, metrics.infeasible, metrics.total_quench_time_s,
             metrics.battery_excess_s.value_or(0.0)};

@@ -432,6 +432,14 @@
           add('rect', { x: ganttX(leg.arrive_s), y: mid - 5, width: Math.max(ganttX(leg.refill_end_s) - ganttX(leg.arrive_s), 1),
             height: 10, fill: '#3b7dd8', class: 'refill', 'data-stop': leg.stop });
       });
+      // Tank (blue) and battery (orange, dashed) levels across the row: full at its head.
+      [['tank_s', u.tank_s, '#3b7dd8', '', 'tank'], ['battery_s', u.endurance_s, '#b35900', '4 2', 'battery']].forEach(([key, full, colour, dash, name]) => {
+        const points = (u.levels || []).filter(p => p[key] !== null && full)
+          .map(p => ganttX(p.t_s) + ',' + (mid - G.row / 2 + 2 + (1 - Math.min(Math.max(p[key] / full, 0), 1)) * (G.row - 4)));
+        if (points.length < 2) return;
+        const line = add('polyline', { points: points.join(' '), fill: 'none', stroke: colour, 'stroke-width': 1.2, 'stroke-dasharray': dash, class: name + '-level' });
+        add('title', {}, line).textContent = u.id + ': ' + name + ' level (full at the top of the row)';
+      });
       if (u.lost_s !== null && u.lost_s <= tEnd) add('text', { x: ganttX(u.lost_s), y: mid + 4, 'font-size': 12, 'text-anchor': 'middle', fill: UNSERVED }).textContent = '\u2715';
     });
     data.tasks.forEach(task => {
