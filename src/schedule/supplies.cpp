@@ -63,9 +63,11 @@ class RouteRun {
     at_ = start.at;
     free_ = sortie_start_ = start.free;
     records_.clear();
-    index_.clear();
+    if (!index_.empty()) index_.clear();  // clear() sweeps every bucket, even of an empty map
     changes_.clear();
     result_ = {};
+    named_weight_ = open_weight_ = 0;
+    open_ = 0;
     levels_.clear();
     track_levels_ = record && (s.tank(uav) < INFINITY || s.endurance(uav) < INFINITY);
     level(free_);
@@ -173,6 +175,8 @@ class RouteRun {
     level(free_);
     if (v.puts_out) {
       record->state = FireRecord::State::out;
+      --open_;
+      open_weight_ -= s_->weight(fire);
       record->out_s = free_;
       if (record_) change(*record, {free_, 0.0, 0.0});
       // A fire put out in one visit adds its quench time as the model without supplies does,
@@ -234,19 +238,12 @@ class RouteRun {
 
   // The fires the route names, each once, and their total weight.
   int fires_named() const { return static_cast<int>(records_.size()); }
-  std::int64_t weight_named() const {
-    std::int64_t w = 0;
-    for (const FireRecord& r : records_) w += s_->weight(r.fire);
-    return w;
-  }
+  std::int64_t weight_named() const { return named_weight_; }
 
   // The route's totals: every fire it names once, unserved unless put out.
   RouteResult finish() {
-    for (const FireRecord& r : records_)
-      if (r.state != FireRecord::State::out) {
-        ++result_.infeasible;
-        result_.unserved_weight += s_->weight(r.fire);
-      }
+    result_.infeasible += open_;
+    result_.unserved_weight += open_weight_;
     return result_;
   }
 
@@ -273,7 +270,12 @@ class RouteRun {
     const auto it = index_.find(fire);
     return it == index_.end() ? nullptr : &records_[it->second];
   }
+  // A fire named for the first time: not out (yet), so counted among the open ones.
   FireRecord& add_record(int fire) {
+    const std::int64_t weight = s_->weight(fire);
+    named_weight_ += weight;
+    ++open_;
+    open_weight_ += weight;
     records_.push_back({fire});
     if (!index_.empty()) index_[fire] = records_.size() - 1;
     return records_.back();
@@ -310,6 +312,9 @@ class RouteRun {
   std::unordered_map<int, std::size_t> index_;  // fire → its record, for long routes only
   std::vector<std::vector<SprayChange>> changes_;
   RouteResult result_;
+  // The weight of the fires named, and the number and weight of those not out.
+  std::int64_t named_weight_ = 0, open_weight_ = 0;
+  int open_ = 0;
   bool track_levels_ = false;
   std::vector<LevelPoint> levels_;
 };
