@@ -282,8 +282,12 @@ void bind_plan_class(py::module_& m) {
       .def_readonly("solver", &Plan::solver)
       .def_readonly("seed", &Plan::seed)
       .def_property_readonly(
-          "routes", [](const Plan& p) { return p.result.routes; },
-          "Per mission UAV, the mission fires it is to serve, in order")
+          "routes",
+          [](const Plan& p) {
+            // Stops as {"stop": "ID"}, as in plan files (docs/dynamic.md#tank-and-battery-levels).
+            return from_json(io::routes_to_json(p.result.problem.scenario, p.result.routes));
+          },
+          "Per mission UAV, the mission fires it is to serve, in order, and its stops")
       .def_property_readonly(
           "metrics", [](const Plan& p) { return p.result.evaluation.metrics; },
           "Of the re-plan problem's plan (absolute times)")

@@ -87,6 +87,7 @@ UavSpec parse_uav_properties(const Fields& p) {
   uav.lost_s = p.optional_loss_time("lost_s", "available_s");
   uav.tank_s = p.optional_positive("tank_s");
   uav.endurance_s = p.optional_positive("endurance_s");
+  read_levels_at_start(p, uav);
   uav.base = p.optional_id("base");
   return uav;
 }

@@ -101,7 +101,7 @@ int fire_index(const Fields& f, const json& object, std::size_t fires) {
 
 UavState parse_uav_state(const json& j, const std::string& file, std::size_t k, std::size_t fires) {
   const Fields f(j, file, "uavs[" + std::to_string(k) + "]");
-  f.allow_only({"status", "x", "y", "fire", "until_s"});
+  f.allow_only({"status", "x", "y", "fire", "until_s", "tank_s", "battery_s"});
   UavState u;
   u.activity = one_of(f, "status", activities());
   if (u.activity == UavActivity::idle || u.activity == UavActivity::flying) {
@@ -114,6 +114,10 @@ UavState parse_uav_state(const json& j, const std::string& file, std::size_t k, 
     if (!f.has("until_s")) f.fail("until_s", "is missing");
     u.until_s = f.time_or_zero("until_s");
   }
+  // Levels (docs/dynamic.md#tank-and-battery-levels); state_problem() checks them against the
+  // scenario's UAV.
+  u.tank_s = f.optional_in_range("tank_s", 0, Fields::kMaxTime, "s");
+  u.battery_s = f.optional_in_range("battery_s", 0, Fields::kMaxTime, "s");
   return u;
 }
 
@@ -194,6 +198,8 @@ json state_to_json(const ScenarioSpec& scenario, const MissionState& state) {
     }
     if (u.fire >= 0) j["fire"] = u.fire;
     if (u.activity == UavActivity::quenching) j["until_s"] = u.until_s;
+    if (u.tank_s) j["tank_s"] = *u.tank_s;
+    if (u.battery_s) j["battery_s"] = *u.battery_s;
     uavs.push_back(j);
   }
   for (const FireState& f : state.fires) {
@@ -220,7 +226,11 @@ std::optional<StateFile> snapshot_state(const Scenario& mission, const MissionRe
 json replan_to_json(const ScenarioSpec& scenario, const ReplanResult& plan,
                     const std::string& solver, std::uint64_t seed) {
   const ReplanProblem& p = plan.problem;
-  json schedule = schedule_to_json(p.scenario, plan.evaluation.schedule);
+  // With supplies the schedule has its arrivals and dry visits, and the plan its stops and
+  // levels, as a solution's (docs/formats.md#stops); the refill points are the mission's.
+  const bool supplies = p.scenario.has_supplies();
+  json schedule = supplies ? schedule_to_json(p.scenario, plan.evaluation)
+                           : schedule_to_json(p.scenario, plan.evaluation.schedule);
   for (json& task : schedule) {  // the problem's indices become the mission's
     task["uav"] = p.mission_uav[task["uav"].get<int>()];
     task["fire"] = p.mission_fire[task["fire"].get<int>()];
@@ -229,17 +239,29 @@ json replan_to_json(const ScenarioSpec& scenario, const ReplanResult& plan,
   for (std::size_t i = 0; i < plan.routes.size(); ++i) {
     ids.push_back(scenario.uavs[i].id);
     json route = json::array();
-    for (const int f : plan.routes[i]) route.push_back(scenario.fires[f].id);
+    for (const int f : plan.routes[i])
+      route.push_back(is_stop(f) ? route_item_to_json(p.scenario, f) : json(scenario.fires[f].id));
     fire_ids.push_back(route);
   }
-  return {{"solver", solver},
-          {"seed", seed_to_json(seed)},
-          {"routes", plan.routes},
-          {"uav_ids", ids},
-          {"route_fire_ids", fire_ids},
-          {"budget_cut", plan.budget_cut},
-          {"metrics", metrics_to_json(plan.evaluation.metrics)},
-          {"schedule", schedule}};
+  json doc = {{"solver", solver},
+              {"seed", seed_to_json(seed)},
+              {"routes", routes_to_json(p.scenario, plan.routes)},
+              {"uav_ids", ids},
+              {"route_fire_ids", fire_ids},
+              {"budget_cut", plan.budget_cut},
+              {"metrics", metrics_to_json(plan.evaluation.metrics)},
+              {"schedule", schedule}};
+  if (supplies) {
+    doc["stops"] = stops_to_json(p.scenario, plan.evaluation.stops);
+    doc["levels"] = levels_to_json(p.scenario, plan.evaluation.levels);
+    for (const char* list : {"stops", "levels"})
+      for (json& entry : doc[list]) {
+        const int k = entry["uav"].get<int>();
+        entry["uav"] = p.mission_uav[k];
+        entry["uav_id"] = scenario.uavs[p.mission_uav[k]].id;
+      }
+  }
+  return doc;
 }
 
 }  // namespace garst::io

@@ -35,11 +35,30 @@ void place_at_base(const Fields& f, UavSpec& uav, const std::vector<RefillPointS
   uav.y = base->y;
 }
 
+}  // namespace
+
+// A UAV's levels at its start (docs/model.md#levels-at-the-start): each within its full level,
+// and only for a UAV that carries that tank or battery.
+void read_levels_at_start(const Fields& f, UavSpec& uav) {
+  const auto level = [&](const char* key, const std::optional<double>& full, const char* full_key) {
+    const std::optional<double> left = f.optional_in_range(key, 0, Fields::kMaxTime, "s");
+    if (left && !full) f.fail(key, std::string("is given but the UAV has no ") + full_key);
+    if (left && *left > *full)
+      f.fail(key, std::string("must be at most ") + full_key + " (got " + short_number(*left) +
+                      ", " + full_key + " " + short_number(*full) + ")");
+    return left;
+  };
+  uav.tank_left_s = level("tank_left_s", uav.tank_s, "tank_s");
+  uav.battery_left_s = level("battery_left_s", uav.endurance_s, "endurance_s");
+}
+
+namespace {
+
 UavSpec parse_uav(const json& j, const std::string& file, std::size_t k,
                   const std::vector<RefillPointSpec>& bases) {
   const Fields f(j, file, item("uavs", k));
   f.allow_only({"x", "y", "speed", "quench_rate", "id", "available_s", "lost_s", "tank_s",
-                "endurance_s", "base"});
+                "endurance_s", "base", "tank_left_s", "battery_left_s"});
   UavSpec uav;
   uav.base = f.optional_id("base");
   if (!uav.base) {  // the same order of checks as before bases were modelled
@@ -53,6 +72,7 @@ UavSpec parse_uav(const json& j, const std::string& file, std::size_t k,
   uav.lost_s = f.optional_loss_time("lost_s", "available_s");
   uav.tank_s = f.optional_positive("tank_s");
   uav.endurance_s = f.optional_positive("endurance_s");
+  read_levels_at_start(f, uav);
   if (uav.base) place_at_base(f, uav, bases);
   return uav;
 }
@@ -241,6 +261,8 @@ json scenario_to_json(const ScenarioSpec& spec) {
     if (u.tank_s) j["tank_s"] = *u.tank_s;
     if (u.endurance_s) j["endurance_s"] = *u.endurance_s;
     if (u.base) j["base"] = *u.base;
+    if (u.tank_left_s) j["tank_left_s"] = *u.tank_left_s;
+    if (u.battery_left_s) j["battery_left_s"] = *u.battery_left_s;
     doc["uavs"].push_back(j);
   }
   doc["fires"] = json::array();

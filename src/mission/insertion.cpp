@@ -14,9 +14,9 @@ bool insert_cheapest(const Scenario& s, Routes& routes, int fire) {
       route.insert(route.begin() + static_cast<std::ptrdiff_t>(pos), fire);
       const RouteResult after = evaluate_route(s, i, route);
       route.erase(route.begin() + static_cast<std::ptrdiff_t>(pos));
-      const Objective change{after.unserved_weight - before.unserved_weight,
-                             after.infeasible - before.infeasible,
-                             after.total_quench - before.total_quench};
+      const Objective change{
+          after.unserved_weight - before.unserved_weight, after.infeasible - before.infeasible,
+          after.total_quench - before.total_quench, after.battery_excess - before.battery_excess};
       if (change < best_change) {
         best_change = change;
         best_uav = i;

@@ -32,7 +32,13 @@ std::string seconds(double t) {
 
 Routes warm_start(const ReplanProblem& p, const Routes& previous, ReplanPolicy policy) {
   Routes routes = p.from_mission(previous);
-  if (policy == ReplanPolicy::none) return greedy_extend(p.scenario, std::move(routes));
+  if (policy == ReplanPolicy::none) {
+    if (p.scenario.has_supplies())  // greedy_extend hands out fires by the rule without tanks
+      throw RefusedError(
+          "--replan none is not modelled with tanks, batteries or refill points: use insert or "
+          "reoptimise");
+    return greedy_extend(p.scenario, std::move(routes));
+  }
   std::vector<char> planned(p.scenario.num_fires(), 0);
   for (const Route& r : routes)
     for (const int f : r) planned[f] = 1;
@@ -94,18 +100,15 @@ SolveResult solve_from(const SimulateOptions& o, const Scenario& s, Rng& rng, So
 
 }  // namespace
 
-// Missions do not carry tank and battery levels yet (docs/dynamic.md#what-is-not-modelled): a
-// scenario with supplies is refused before any work, not planned as if it had none.
 void refuse_supplies(const ScenarioSpec& mission) {
   if (has_supplies(mission))
     throw RefusedError(
-        "missions with tanks, batteries or refill points are not modelled yet: plan the "
-        "scenario with garst solve");
+        "missions executed with tanks, batteries or refill points are not modelled yet: plan "
+        "the scenario with garst solve, or from a state with its levels with garst replan");
 }
 
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
                     const SimulateOptions& options, const Routes& warm) {
-  refuse_supplies(mission);
   ReplanResult out{{}, {}, make_replan_problem(mission, state), false, 0};
   const ReplanProblem& p = out.problem;
   Routes routes;

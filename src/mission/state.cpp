@@ -28,6 +28,36 @@ const char* status_name(FireStatus s) {
 
 namespace {
 
+// The base a UAV idle at (x, y) is on, within 1 m; −1 for none.
+int base_at(const ScenarioSpec& mission, double x, double y) {
+  for (std::size_t k = 0; k < mission.bases.size(); ++k)
+    if (std::hypot(mission.bases[k].x - x, mission.bases[k].y - y) <= 1.0)
+      return static_cast<int>(k);
+  return -1;
+}
+
+// The UAV's levels when the re-plan's UAV starts (docs/dynamic.md#tank-and-battery-levels):
+// the state's, less the quench a committed UAV sprays until it is free. A UAV idle at a base is
+// on the ground there with a fresh battery (as a stop at a base swaps it); any other UAV given
+// a battery level is in the air.
+void set_levels(UavSpec& spec, const ScenarioSpec& mission, const UavState& u, double t,
+                bool crews) {
+  spec.tank_left_s.reset();  // the state's levels are the UAV's now, the scenario's are not
+  spec.battery_left_s.reset();
+  spec.base.reset();  // it starts where it is now, at a base only if it is idle there
+  const double busy = u.activity == UavActivity::quenching && !crews ? u.until_s - t : 0.0;
+  if (u.tank_s) spec.tank_left_s = std::max(0.0, *u.tank_s - busy);
+  if (!u.battery_s) return;
+  const int base = u.activity == UavActivity::idle ? base_at(mission, u.x, u.y) : -1;
+  if (base < 0) {
+    spec.battery_left_s = *u.battery_s - busy;
+    return;
+  }
+  spec.base = mission.bases[base].id;
+  spec.x = mission.bases[base].x;
+  spec.y = mission.bases[base].y;
+}
+
 // The UAV as the re-plan sees it: where it will next be free, and when.
 UavSpec replan_uav(const ScenarioSpec& mission, const UavState& u, int index, double t,
                    bool crews) {
@@ -43,6 +73,7 @@ UavSpec replan_uav(const ScenarioSpec& mission, const UavState& u, int index, do
     spec.available_s = std::max(t, spec.available_s);  // not before it was released
   }
   if (spec.lost_s && !(*spec.lost_s > spec.available_s)) spec.lost_s = spec.available_s;
+  set_levels(spec, mission, u, t, crews);
   return spec;
 }
 
@@ -57,6 +88,21 @@ FireSpec replan_fire(const ScenarioSpec& mission, const FireState& f, int index,
 
 std::string at(const char* list, std::size_t k, const char* field) {
   return std::string(list) + "[" + std::to_string(k) + "]." + field;
+}
+
+// A level the UAV does not carry, or above its full level.
+std::optional<std::string> level_problem(const UavSpec& spec, const UavState& u, std::size_t i) {
+  const auto check = [&](const std::optional<double>& level, const std::optional<double>& full,
+                         const char* key, const char* full_key) -> std::optional<std::string> {
+    if (!level) return std::nullopt;
+    if (!full) return at("uavs", i, key) + " is given but the scenario's UAV has no " + full_key;
+    if (*level > *full)
+      return at("uavs", i, key) + " must be at most the UAV's " + full_key + " (got " +
+             std::to_string(*level) + ", " + full_key + " " + std::to_string(*full) + ")";
+    return std::nullopt;
+  };
+  if (auto why = check(u.tank_s, spec.tank_s, "tank_s", "tank_s")) return why;
+  return check(u.battery_s, spec.endurance_s, "battery_s", "endurance_s");
 }
 
 }  // namespace
@@ -87,7 +133,8 @@ ReplanProblem make_replan_problem(const ScenarioSpec& mission, const MissionStat
 Routes ReplanProblem::to_mission(const Routes& problem_routes, int mission_uavs) const {
   Routes out(mission_uavs);
   for (std::size_t k = 0; k < problem_routes.size(); ++k)
-    for (const int f : problem_routes[k]) out[mission_uav[k]].push_back(mission_fire[f]);
+    for (const int f : problem_routes[k])  // a stop names the same refill point in both
+      out[mission_uav[k]].push_back(is_stop(f) ? f : mission_fire[f]);
   return out;
 }
 
@@ -103,7 +150,9 @@ Routes ReplanProblem::from_mission(const Routes& mission_routes) const {
     const int uav = mission_uav[k];
     if (uav >= static_cast<int>(mission_routes.size())) continue;
     for (const int f : mission_routes[uav])
-      if (f < static_cast<int>(problem_fire_of.size()) && problem_fire_of[f] >= 0)
+      if (is_stop(f))
+        out[k].push_back(f);
+      else if (f < static_cast<int>(problem_fire_of.size()) && problem_fire_of[f] >= 0)
         out[k].push_back(problem_fire_of[f]);
   }
   return out;
@@ -120,6 +169,7 @@ std::optional<std::string> state_problem(const ScenarioSpec& mission, const Miss
   std::vector<int> quenched_by(n, -1);
   for (std::size_t i = 0; i < m; ++i) {
     const UavState& u = state.uavs[i];
+    if (auto why = level_problem(mission.uavs[i], u, i)) return why;
     const bool has_fire = u.activity == UavActivity::flying || u.activity == UavActivity::quenching;
     if (has_fire && (u.fire < 0 || u.fire >= static_cast<int>(n)))
       return at("uavs", i, "fire") + " must be a fire index in [0, " + std::to_string(n) +

@@ -92,6 +92,9 @@ void Scenario::settle_supplies() {
   for (const auto& u : spec_.uavs) {
     tank_.push_back(u.tank_s.value_or(INFINITY));
     endurance_.push_back(u.endurance_s.value_or(INFINITY));
+    tank_at_start_.push_back(u.tank_left_s.value_or(tank_.back()));
+    sortie_flown_at_start_.push_back(u.battery_left_s ? endurance_.back() - *u.battery_left_s
+                                                      : 0.0);
     start_base_.push_back(u.base ? point_index(*u.base) : -1);
   }
   point_distance_.resize(static_cast<std::size_t>(p) * n_);

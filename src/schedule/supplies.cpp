@@ -58,10 +58,14 @@ class RouteRun {
     uav_ = uav;
     policy_ = policy;
     record_ = record;
-    tank_ = s.tank(uav);
+    // A UAV already at work starts with what its tank and battery hold then, and in the air
+    // (docs/model.md#levels-at-the-start).
+    tank_ = s.tank_at_start(uav);
     const RouteState start = route_start(s, uav);
     at_ = start.at;
-    free_ = sortie_start_ = start.free;
+    free_ = start.free;
+    sortie_start_ = start.free - s.sortie_flown_at_start(uav);
+    in_the_air_at_start_ = s.starts_in_the_air(uav);
     records_.clear();
     if (!index_.empty()) index_.clear();  // clear() sweeps every bucket, even of an empty map
     changes_.clear();
@@ -81,6 +85,7 @@ class RouteRun {
     p.free_ = free_;
     p.tank_ = tank_;
     p.sortie_start_ = sortie_start_;
+    p.in_the_air_at_start_ = in_the_air_at_start_;
     return p;
   }
 
@@ -214,10 +219,10 @@ class RouteRun {
   }
 
   // After the route's last item, a UAV with a battery limit flies to the nearest base (unless it
-  // is at one): that flight ends its last sortie.
+  // is on the ground: at one, or at a start it did not leave in the air): that flight ends its
+  // last sortie.
   std::optional<StopVisit> home() {
-    if (!(s_->endurance(uav_) < INFINITY) || at_.is_start()) return std::nullopt;
-    if (at_.is_point() && s_->is_base(at_.index)) return std::nullopt;
+    if (!(s_->endurance(uav_) < INFINITY) || on_ground()) return std::nullopt;
     const int base = nearest_base();
     if (base < 0) return std::nullopt;  // the reader refuses such a scenario
     const double arrive = free_ + flight_to_point(base);
@@ -255,7 +260,10 @@ class RouteRun {
     }
     changes_[r.changes].push_back(c);
   }
-  bool on_ground() const { return at_.is_start() || (at_.is_point() && s_->is_base(at_.index)); }
+  bool on_ground() const {
+    if (at_.is_start()) return !in_the_air_at_start_;
+    return at_.is_point() && s_->is_base(at_.index);
+  }
   // A route names a few fires: a scan finds one. A long one (a file may hold millions of items)
   // gets an index, so that a route costs linear time whatever its length.
   static constexpr std::size_t kScanRecords = 32;
@@ -316,6 +324,7 @@ class RouteRun {
   std::int64_t named_weight_ = 0, open_weight_ = 0;
   int open_ = 0;
   bool track_levels_ = false;
+  bool in_the_air_at_start_ = false;  // Scenario::starts_in_the_air
   std::vector<LevelPoint> levels_;
 };
 

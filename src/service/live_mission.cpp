@@ -23,6 +23,7 @@ constexpr const char* kEvent = "event";
 
 // A mission's scenario says what is known at t = 0; what happens later comes as events.
 void check_static(const ScenarioSpec& s) {
+  mission::refuse_supplies(s);
   for (std::size_t j = 0; j < s.fires.size(); ++j)
     if (s.fires[j].appears_s > 0)
       throw InputError("scenario: fires[" + std::to_string(j) +

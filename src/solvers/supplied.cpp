@@ -123,6 +123,8 @@ ScenarioSpec without_supplies(ScenarioSpec spec) {
     u.tank_s.reset();
     u.endurance_s.reset();
     u.base.reset();
+    u.tank_left_s.reset();
+    u.battery_left_s.reset();
   }
   return spec;
 }

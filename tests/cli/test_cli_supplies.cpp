@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -54,9 +56,58 @@ TEST(CliSupplies, WhatIsNotModelledYetIsRefusedInOneLine) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "p.json"));
   const CliRun mission = garst("simulate s.json -o m.json", dir.path());
   EXPECT_EQ(mission.status, 3);
-  EXPECT_NE(mission.err.find("missions with tanks"), std::string::npos) << mission.err;
+  EXPECT_NE(mission.err.find("missions executed with tanks"), std::string::npos) << mission.err;
   const CliRun crews = garst("solve s.json --option crews=true -o p.json", dir.path());
   EXPECT_EQ(crews.status, 3);
+}
+
+// A state with the UAV's levels (docs/dynamic.md#tank-and-battery-levels): at t = 100 s the UAV
+// hovers over fire a, put out; fire b (150 m², 200 m east, about 10 s of spraying) burns.
+std::string state_with(const std::string& uav) {
+  return R"({"scenario": )" + std::string(kScenario) + R"(, "t_s": 100, "uavs": [)" + uav +
+         R"(], "fires": [{"status": "out"}, {"status": "burning", "area_m2": 150}]})";
+}
+
+json replan_of(const TempDir& dir, const std::string& uav, const std::string& options = "") {
+  write_text(dir.path() / "state.json", state_with(uav));
+  const CliRun r = garst("replan state.json -o plan.json " + options, dir.path());
+  EXPECT_EQ(r.status, 0) << r.err;
+  return r.status == 0 ? read_json(dir.path() / "plan.json") : json();
+}
+
+TEST(CliSupplies, AReplanStartsFromTheLevelsOfTheState) {
+  const TempDir dir;
+  const std::string at_a = R"({"status": "idle", "x": 200, "y": 0, )";
+  const json stop_lake = {{"stop", "lake"}};
+  // A full tank puts b out straight away; with 1 s left the UAV refills at the lake on its way.
+  const json full = replan_of(dir, at_a + R"("tank_s": 15, "battery_s": 600})");
+  EXPECT_EQ(full["routes"], json::parse("[[1]]"));
+  const json dry = replan_of(dir, at_a + R"("tank_s": 1, "battery_s": 600})");
+  EXPECT_EQ(dry["routes"], json::array({json::array({stop_lake, 1})}));
+  EXPECT_EQ(dry["metrics"]["infeasible"], 0);
+  EXPECT_EQ(dry["levels"][0]["tank_s"], 1.0);
+  EXPECT_EQ(dry["route_fire_ids"], json::array({json::array({stop_lake, "b"})}));
+  // 30 s of battery cannot take it to b (10 s), spray it (10 s) and home (20 s): the plan goes
+  // home first for a fresh battery, and can be flown.
+  const json short_battery = replan_of(dir, at_a + R"("tank_s": 15, "battery_s": 30})");
+  EXPECT_EQ(short_battery["routes"][0][0], json({{"stop", "home"}}));
+  EXPECT_EQ(short_battery["metrics"]["battery_excess_s"], 0.0);
+  EXPECT_EQ(short_battery["metrics"]["infeasible"], 0);
+  // Idle at the base, a UAV is on the ground with a fresh battery, whatever the state says.
+  const json at_base = replan_of(dir, R"({"status": "idle", "x": 0, "y": 0, "battery_s": 1})");
+  EXPECT_EQ(at_base["levels"][0]["battery_s"], 1200.0);
+  EXPECT_EQ(at_base["routes"], json::parse("[[1]]"));
+  // Refused in one line, exit 2, nothing written: a level above the full one, or one the UAV
+  // does not carry.
+  for (const auto& [uav, what] : std::vector<std::pair<std::string, std::string>>{
+           {at_a + R"("tank_s": 20})", "uavs[0].tank_s must be at most the UAV's tank_s"},
+           {at_a + R"("battery_s": -1})", "uavs[0].battery_s must be in [0, 1e+09] s (got -1)"}}) {
+    write_text(dir.path() / "state.json", state_with(uav));
+    const CliRun bad = garst("replan state.json -o plan2.json", dir.path());
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find(what), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "plan2.json"));
+  }
 }
 
 TEST(CliSupplies, ImportFirmsWritesBasesTanksAndBatteries) {

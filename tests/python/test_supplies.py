@@ -72,3 +72,16 @@ def test_levels_follow_the_schedule_and_match_the_cli(cli, tmp_path):
     out = json.loads(cli("evaluate", path, solution, "--schedule").stdout)
     assert [(p["t_s"], p["tank_s"], p["battery_s"]) for p in out["levels"]] == [
         (p.t_s, p.tank_s, p.battery_s) for p in levels]
+
+
+def test_a_replan_starts_from_the_levels_of_the_state():
+    def plan_with(tank_s):
+        state = {"scenario": SCENARIO, "t_s": 100,
+                 "uavs": [{"status": "idle", "x": 200, "y": 0, "tank_s": tank_s, "battery_s": 600}],
+                 "fires": [{"status": "out"}, {"status": "burning", "area_m2": 150}]}
+        return garst.replan(state, seed=1)
+    assert plan_with(15).routes == [[1]]  # a full tank goes straight to fire b
+    dry = plan_with(1)  # 1 s of water: a refill at the lake on the way
+    assert dry.routes == [[{"stop": "lake"}, 1]]
+    assert dry.metrics.infeasible == 0
+    assert dry.to_dict()["levels"][0]["tank_s"] == 1

@@ -205,6 +205,41 @@ TEST(Supplies, OnTheGroundAUavWaitsForAReportWithoutDrainingItsBattery) {
                     {110 + q, INFINITY, 980 - q}});
 }
 
+// A UAV already at work (docs/model.md#levels-at-the-start): what its tank holds is all it
+// sprays before a refill, and its battery drains from its start, in the air, waiting or not.
+TEST(Supplies, AUavStartsWithTheLevelsItIsGiven) {
+  const double q0 =
+      evaluate(Scenario(base_and_lake(std::nullopt, std::nullopt)), {{0}}).schedule[0].quench_s;
+  ScenarioSpec spec = base_and_lake(2 * q0, std::nullopt);
+  spec.uavs[0].tank_left_s = q0 / 2;
+  const Evaluation half = evaluate(Scenario(spec), {{0}});
+  EXPECT_TRUE(half.schedule[0].tank_empty);
+  EXPECT_DOUBLE_EQ(half.schedule[0].quench_s, q0 / 2);
+  EXPECT_EQ(half.levels.front().tank_s, q0 / 2);
+  EXPECT_EQ(half.metrics.infeasible, 2);  // fire 0 dry before it was out, fire 1 in no route
+  // In the air 100 m from the base with 15 s of battery left, fire 0 reported at 100 s: the UAV
+  // waits there in the air, so the sortie is all its flying and waiting until it is home.
+  spec = base_and_lake(std::nullopt, 1000);
+  spec.uavs[0].base.reset();
+  spec.uavs[0].y = 100;
+  spec.fires[0].appears_s = 100;
+  spec.uavs[0].battery_left_s = 15;
+  const Evaluation in_air = evaluate(Scenario(spec), {{0}});
+  ASSERT_EQ(in_air.stops.size(), 1u);
+  EXPECT_NEAR(*in_air.metrics.battery_excess_s, in_air.stops[0].arrive_s - 15, 1e-9);
+  EXPECT_EQ(in_air.levels.front().battery_s, 15);
+  // On the ground at the same point it takes off to arrive at the report: one sortie of flight
+  // and quench, well within 1000 s.
+  spec.uavs[0].battery_left_s.reset();
+  EXPECT_EQ(*evaluate(Scenario(spec), {{0}}).metrics.battery_excess_s, 0);
+  // With nothing to do, in the air, it still flies home: 5 s on 3 s of battery is 2 s past.
+  spec.uavs[0].battery_left_s = 3;
+  const Evaluation idle = evaluate(Scenario(spec), {{}});
+  ASSERT_EQ(idle.stops.size(), 1u);
+  EXPECT_TRUE(idle.stops[0].home);
+  EXPECT_NEAR(*idle.metrics.battery_excess_s, 2, 1e-9);
+}
+
 TEST(Supplies, AFireAlreadyOutIsNotVisitedAgain) {
   const Scenario s(base_and_lake(1000, std::nullopt));
   const Evaluation e = evaluate(s, {{0, stop_item(1), 0}});
@@ -342,6 +377,16 @@ TEST(Supplies, BadInputIsRefusedNamingTheField) {
   EXPECT_NE(with(R"("bases": [{"id": "b", "x": 0, "y": 0}], "uavs": [{"base": "b", "x": 3}])")
                 .find("uavs[0].x is not the position of base \"b\""),
             std::string::npos);
+  // Levels at the start (docs/model.md#levels-at-the-start).
+  const std::string base = R"("bases": [{"id": "b", "x": 0, "y": 0}], )";
+  EXPECT_EQ(with(base + R"("uavs": [{"base": "b", "tank_s": 60, "tank_left_s": 61}])"),
+            "s.json: uavs[0].tank_left_s must be at most tank_s (got 61, tank_s 60)");
+  EXPECT_EQ(with(base + R"("uavs": [{"base": "b", "tank_left_s": 10}])"),
+            "s.json: uavs[0].tank_left_s is given but the UAV has no tank_s");
+  EXPECT_EQ(with(base + R"("uavs": [{"base": "b", "endurance_s": 600, "battery_left_s": -1}])"),
+            "s.json: uavs[0].battery_left_s must be in [0, 1e+09] s (got -1)");
+  EXPECT_EQ(with(base + R"("uavs": [{"base": "b", "battery_left_s": 10}])"),
+            "s.json: uavs[0].battery_left_s is given but the UAV has no endurance_s");
 }
 
 TEST(Supplies, BadRoutesAreRefusedNamingTheItem) {

@@ -23,6 +23,11 @@ void check_refills_reachable(const ScenarioSpec& spec, const std::string& file);
 
 ScenarioSpec parse_scenario(const nlohmann::json& doc, const std::string& file);
 
+// A UAV's optional tank_left_s and battery_left_s (docs/model.md#levels-at-the-start), each in
+// [0, its tank_s or endurance_s], into `uav` (whose tank_s and endurance_s are read already);
+// shared by the JSON and GeoJSON readers.
+void read_levels_at_start(const Fields& fields, UavSpec& uav);
+
 // A fire's size, spread rate and wind from its fields, shared by the JSON and GeoJSON readers:
 // exactly one of radius (m) or area (m²), both > 0, an optional spread_rate > 0, and an optional
 // wind (wind_speed in [0, kMaxWindSpeed] m/s, wind_from_deg in [0, 360]).

@@ -95,6 +95,12 @@ struct MissionResult {
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options);
 
+// A mission executed through time (simulate, serve) does not carry tank and battery levels
+// through its execution yet (docs/dynamic.md#tank-and-battery-levels): a scenario with supplies
+// is refused (RefusedError) before any work, not run as if it had none. `garst replan` plans
+// from a state with its levels.
+void refuse_supplies(const ScenarioSpec& mission);
+
 // The plan the solver makes from `state` (the command `garst replan`): the problem's routes, in
 // mission indices. `warm` (mission indices) is its warm start; empty for a cold one.
 struct ReplanResult {

@@ -25,6 +25,10 @@ struct UavState {
   double x = 0, y = 0;  // where it is at the state's time (quenching: at its fire)
   int fire = -1;        // flying to / quenching this fire (mission index); -1 otherwise
   double until_s = 0;   // quenching: when the quench ends (the UAV is busy until then)
+  // With water and batteries (docs/dynamic.md#tank-and-battery-levels): the seconds of spraying
+  // left in its tank and of flight left on its battery now; absent, a full tank, and on the
+  // ground with a fresh battery.
+  std::optional<double> tank_s{}, battery_s{};
 };
 
 struct FireState {

@@ -28,6 +28,13 @@ struct UavSpec {
   // The id of the base it starts at (its x, y are the base's); absent: it starts at its own
   // x, y, which is no refill point.
   std::optional<std::string> base{};
+  // Its levels at its start, for a UAV already at work (a re-plan from a mission state,
+  // docs/model.md#levels-at-the-start): the seconds of spraying left in its tank (absent: full),
+  // and the seconds of flight left on its battery; given, the UAV is in the air at its start, its
+  // sortie under way, and the battery drains from then on; absent, it is on the ground with a
+  // full battery (the model before these fields).
+  std::optional<double> tank_left_s{};
+  std::optional<double> battery_left_s{};
 };
 
 // A place a UAV refills at (docs/model.md#water-and-batteries): a base refills the tank and
@@ -173,6 +180,11 @@ class Scenario {
   double tank(int uav) const { return tank_[uav]; }            // s of spraying; inf: unlimited
   double endurance(int uav) const { return endurance_[uav]; }  // s per battery; inf: unlimited
   int start_base(int uav) const { return start_base_[uav]; }   // a point index, or −1
+  // Its levels at its start (UavSpec::tank_left_s, battery_left_s): the tank then, the seconds
+  // of its sortie already flown (0 on the ground), and whether it starts in the air.
+  double tank_at_start(int uav) const { return tank_at_start_[uav]; }
+  double sortie_flown_at_start(int uav) const { return sortie_flown_at_start_[uav]; }
+  bool starts_in_the_air(int uav) const { return spec_.uavs[uav].battery_left_s.has_value(); }
   // Whether the water-and-battery model applies: some UAV has a tank or an endurance, or the
   // scenario lists refill points. When not, every plan is evaluated exactly as before it.
   bool has_supplies() const { return has_supplies_; }
@@ -212,6 +224,7 @@ class Scenario {
   void settle_supplies();
   std::vector<RefillPointSpec> points_;
   std::vector<double> tank_, endurance_, point_distance_, start_point_distance_;
+  std::vector<double> tank_at_start_, sortie_flown_at_start_;
   std::vector<int> start_base_, nearest_base_, nearest_point_;
   bool has_supplies_ = false;
   bool unit_priorities_ = true;
