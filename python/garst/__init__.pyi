@@ -191,7 +191,7 @@ class Result:
     solver: str
     seed: int
     runtime_s: float
-    routes: List[List[int]]
+    routes: List[List[Union[int, Dict[str, str]]]]  # stops as {"stop": ID}
     evaluation: Evaluation
     history: List[GenerationRecord]
     report: SolveReport
@@ -337,7 +337,7 @@ class Plan:
     solver: str
     seed: int
     @property
-    def routes(self) -> List[List[int]]: ...
+    def routes(self) -> List[List[Union[int, Dict[str, str]]]]: ...  # stops as {"stop": ID}
     @property
     def metrics(self) -> Metrics: ...
     @property
