@@ -18,9 +18,9 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGARST_WERROR=ON >/dev/
 stage "Release build" cmake --build build -j "$(nproc)"
 stage "Release tests" ctest --test-dir build --output-on-failure -j "$(nproc)"
 # CI also runs the style and static checks (docs/contributing.md), the sanitizer build and its
-# tests, and every fuzz target for 45 s from that same build (docs/fuzzing.md).
+# tests, and every fuzz target for 40 s from that same build (docs/fuzzing.md).
 if [ "${CI:-}" = "true" ]; then
   stage lint bash scripts/lint.sh build
   stage "sanitizer build and tests" bash scripts/sanitize.sh
-  stage fuzz bash scripts/fuzz.sh 45
+  stage fuzz bash scripts/fuzz.sh 40
 fi

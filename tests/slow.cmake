@@ -18,6 +18,7 @@ set_tests_properties(MemeticTight.ServesAsManyFiresAsTheOptimumOnTightDeadlines 
 set_tests_properties(SimulatorPolicies.ReoptimisingIsNotWorseThanNeverReplanningOnAverage PROPERTIES LABELS slow COST 60)
 set_tests_properties(WarmStartAtASmallBudget.BeatsAColdStart PROPERTIES LABELS slow COST 18)
 set_tests_properties(Memetic.NeverWorseThanGreedy PROPERTIES LABELS slow COST 12)
+set_tests_properties(Memetic.FindsTheBruteForceOptimumOnTinyInstances PROPERTIES LABELS slow COST 3)
 set_tests_properties(MemeticCrews.OptimalOnTinyInstancesAgainstBruteForce PROPERTIES LABELS slow COST 2)
 set_tests_properties(PrioritySolvers.MemeticFindsTheWeightedBruteForceOptimum PROPERTIES LABELS slow COST 2)
 set_tests_properties(MemeticSupplies.AtOrBelowTheBruteForceOnAlmostEveryTinyInstance PROPERTIES LABELS slow COST 1)
