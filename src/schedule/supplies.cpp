@@ -58,8 +58,8 @@ class RouteRun {
     uav_ = uav;
     policy_ = policy;
     record_ = record;
-    // A UAV already at work starts with what its tank and battery hold then, and in the air
-    // (docs/model.md#levels-at-the-start).
+    // A UAV already at work starts with what its tank and battery hold then, in the air when it
+    // gives its battery level (docs/model.md#levels-at-the-start).
     tank_ = s.tank_at_start(uav);
     const RouteState start = route_start(s, uav);
     at_ = start.at;
