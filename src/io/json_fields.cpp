@@ -15,11 +15,16 @@
 
 namespace garst::io {
 
+namespace {
+
+// A limit as people write it: 0, 100, 360, 0.5 (not nlohmann's 100.0).
 std::string short_number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
   return buffer;
 }
+
+}  // namespace
 
 using nlohmann::json;
 

@@ -42,10 +42,7 @@ void place_at_base(const Fields& f, UavSpec& uav, const std::vector<RefillPointS
 void read_levels_at_start(const Fields& f, UavSpec& uav) {
   const auto level = [&](const char* key, const std::optional<double>& full, const char* full_key) {
     const std::optional<double> left = f.optional_in_range(key, 0, Fields::kMaxTime, "s");
-    if (left && !full) f.fail(key, std::string("is given but the UAV has no ") + full_key);
-    if (left && *left > *full)
-      f.fail(key, std::string("must be at most ") + full_key + " (got " + short_number(*left) +
-                      ", " + full_key + " " + short_number(*full) + ")");
+    if (const auto why = level_problem(left, full, full_key)) f.fail(key, *why);
     return left;
   };
   uav.tank_left_s = level("tank_left_s", uav.tank_s, "tank_s");

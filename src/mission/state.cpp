@@ -90,19 +90,15 @@ std::string at(const char* list, std::size_t k, const char* field) {
   return std::string(list) + "[" + std::to_string(k) + "]." + field;
 }
 
-// A level the UAV does not carry, or above its full level.
-std::optional<std::string> level_problem(const UavSpec& spec, const UavState& u, std::size_t i) {
-  const auto check = [&](const std::optional<double>& level, const std::optional<double>& full,
-                         const char* key, const char* full_key) -> std::optional<std::string> {
-    if (!level) return std::nullopt;
-    if (!full) return at("uavs", i, key) + " is given but the scenario's UAV has no " + full_key;
-    if (*level > *full)
-      return at("uavs", i, key) + " must be at most the UAV's " + full_key + " (got " +
-             std::to_string(*level) + ", " + full_key + " " + std::to_string(*full) + ")";
-    return std::nullopt;
-  };
-  if (auto why = check(u.tank_s, spec.tank_s, "tank_s", "tank_s")) return why;
-  return check(u.battery_s, spec.endurance_s, "battery_s", "endurance_s");
+// A level the scenario's UAV does not carry, or above its full level (the rule of the
+// scenario's own levels at the start, garst::level_problem).
+std::optional<std::string> state_level_problem(const UavSpec& spec, const UavState& u,
+                                               std::size_t i) {
+  if (const auto why = level_problem(u.tank_s, spec.tank_s, "tank_s"))
+    return at("uavs", i, "tank_s") + " " + *why;
+  if (const auto why = level_problem(u.battery_s, spec.endurance_s, "endurance_s"))
+    return at("uavs", i, "battery_s") + " " + *why;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -169,7 +165,7 @@ std::optional<std::string> state_problem(const ScenarioSpec& mission, const Miss
   std::vector<int> quenched_by(n, -1);
   for (std::size_t i = 0; i < m; ++i) {
     const UavState& u = state.uavs[i];
-    if (auto why = level_problem(mission.uavs[i], u, i)) return why;
+    if (auto why = state_level_problem(mission.uavs[i], u, i)) return why;
     const bool has_fire = u.activity == UavActivity::flying || u.activity == UavActivity::quenching;
     if (has_fire && (u.fire < 0 || u.fire >= static_cast<int>(n)))
       return at("uavs", i, "fire") + " must be a fire index in [0, " + std::to_string(n) +

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <queue>
 
@@ -9,6 +10,17 @@
 #include "garst/model/physics.hpp"
 
 namespace garst {
+
+std::optional<std::string> level_problem(const std::optional<double>& level,
+                                         const std::optional<double>& full,
+                                         const std::string& full_name) {
+  if (!level) return std::nullopt;
+  if (!full) return "is given but the UAV has no " + full_name;
+  if (!(*level > *full)) return std::nullopt;
+  char numbers[64];  // as people write them: 61, not 61.000000
+  std::snprintf(numbers, sizeof numbers, "(got %g, %s %g)", *level, full_name.c_str(), *full);
+  return "must be at most the UAV's " + full_name + " " + numbers;
+}
 
 Scenario::Scenario(ScenarioSpec spec) : Scenario(std::move(spec), nullptr, nullptr) {}
 

@@ -380,7 +380,7 @@ TEST(Supplies, BadInputIsRefusedNamingTheField) {
   // Levels at the start (docs/model.md#levels-at-the-start).
   const std::string base = R"("bases": [{"id": "b", "x": 0, "y": 0}], )";
   EXPECT_EQ(with(base + R"("uavs": [{"base": "b", "tank_s": 60, "tank_left_s": 61}])"),
-            "s.json: uavs[0].tank_left_s must be at most tank_s (got 61, tank_s 60)");
+            "s.json: uavs[0].tank_left_s must be at most the UAV's tank_s (got 61, tank_s 60)");
   EXPECT_EQ(with(base + R"("uavs": [{"base": "b", "tank_left_s": 10}])"),
             "s.json: uavs[0].tank_left_s is given but the UAV has no tank_s");
   EXPECT_EQ(with(base + R"("uavs": [{"base": "b", "endurance_s": 600, "battery_left_s": -1}])"),

@@ -62,8 +62,6 @@ class Fields {
 
 // The value as it would appear in the file, shortened to keep the error on one line.
 inline std::string show(const nlohmann::json& value) { return show_json(value); }
-// A limit as people write it: 0, 100, 360, 0.5 (not nlohmann's 100.0).
-std::string short_number(double value);
 
 // Limits of every JSON reader (docs/limits.md). The parser is iterative, but dump(), copies and
 // comparisons of nlohmann::json recurse, so nesting is capped far above what any garst file needs

@@ -100,6 +100,15 @@ struct ScenarioSpec {
   std::vector<RefillPointSpec> bases{}, water_points{};
 };
 
+// Why a UAV's level `level` (its tank_left_s or battery_left_s, or a mission state's tank_s or
+// battery_s) does not fit the full level `full` it would be part of (its tank_s or endurance_s,
+// named `full_name`): "is given but the UAV has no tank_s", "must be at most the UAV's tank_s
+// (got 61, tank_s 60)", for the reader to put after the field's name; nullopt when it fits or is
+// absent (docs/model.md#levels-at-the-start).
+std::optional<std::string> level_problem(const std::optional<double>& level,
+                                         const std::optional<double>& full,
+                                         const std::string& full_name);
+
 // Whether the water-and-battery model applies to `spec` (docs/model.md#water-and-batteries): it
 // lists refill points, or some UAV has a tank or a battery limit.
 inline bool has_supplies(const ScenarioSpec& spec) {
