@@ -19,10 +19,17 @@ Two sets of issue 22:
      fire put out and the plan flyable), the mean number of fires unserved, and the mean total
      quench time of the successes.
 
+  3. The NorCal day as a mission (`garst simulate`: each fire reported at its first detection, a
+     re-plan at each overpass and each time a UAV that a re-plan saw spraying runs dry), with the
+     limits of set 1, then with a 600 s tank and a 2-hour battery: fires put out by the memetic
+     mission, the greedy mission (greedy's rule at every re-plan), and the cut mission: the
+     routes the memetic mission without limits flew (its fires, in order), evaluated with the
+     limits.
+
 Every solve is `--seed 1 --threads 1` with the default budget.
 
 usage: bench/supplies.py [--garst build/garst] [--runs 100] [--jobs 2] [--work DIR]
-                        [--only norcal|paper ...]
+                        [--only norcal|paper|mission ...]
 """
 import json
 import os
@@ -57,14 +64,15 @@ def served(doc):
     return sum(1 for f in doc["fires"] if f["served"])
 
 
-def norcal(garst, per_base, work, supplies):
-    path = os.path.join(work, f"norcal-{per_base}{'-limits' if supplies else ''}.geojson")
+def norcal(garst, per_base, work, supplies, tank_s=120, endurance_s=2400):
+    path = os.path.join(
+        work, f"norcal-{per_base}{f'-limits-{tank_s}' if supplies else ''}.geojson")
     cmd = [garst, "import-firms", os.path.join(SOURCE, "data", "firms", "modis_usa_2020-09-30.csv"),
            "--bbox=-123,38,-122,39", *[f"--uav={b}" for b in BASES for _ in range(per_base)],
            "-o", path]
     if supplies:
-        cmd += [*[f"--base={b}" for b in BASES], "--tank-s", "120", "--endurance-s", "2400",
-                "--refill-s", "300"]
+        cmd += [*[f"--base={b}" for b in BASES], "--tank-s", str(tank_s), "--endurance-s",
+                str(endurance_s), "--refill-s", "300"]
     run(cmd)
     return path
 
@@ -78,14 +86,22 @@ def three_plans(garst, limited, plain, pool):
     return memetic.result(), greedy.result(), cut(garst, limited, plain + ".free.json")
 
 
-def norcal_section(args, work, pool):
-    print("NorCal day, 164 fires at 3 bases: tank 120 s, endurance 40 min, refill 5 min\n")
-    print("| UAVs | memetic | greedy's rule | cut | without limits | battery excess, s: memetic / "
-          "rule / cut | stops: memetic / rule |")
-    print("|---|---|---|---|---|---|---|")
+def norcal_sizes(args, work, title, columns, tank_s=120, endurance_s=2400):
+    """Prints the table's head; yields (UAVs per base, the NorCal day with the limits, without)
+    for 1, 2 and 4 UAVs at each base."""
+    print(f"{title}, 164 fires at 3 bases: tank {tank_s} s, endurance {endurance_s // 60} min, "
+          "refill 5 min\n")
+    print("| UAVs | memetic | greedy's rule | cut | without limits | " + " | ".join(columns) + " |")
+    print("|---" * (5 + len(columns)) + "|")
     for per_base in (1, 2, 4):
-        limited = norcal(args.garst, per_base, work, True)
-        plain = norcal(args.garst, per_base, work, False)
+        yield (per_base, norcal(args.garst, per_base, work, True, tank_s, endurance_s),
+               norcal(args.garst, per_base, work, False))
+
+
+def norcal_section(args, work, pool):
+    for per_base, limited, plain in norcal_sizes(
+            args, work, "NorCal day",
+            ["battery excess, s: memetic / rule / cut", "stops: memetic / rule"]):
         m, g, c = three_plans(args.garst, limited, plain, pool)
         with open(plain + ".free.json") as f:
             free = json.load(f)
@@ -148,12 +164,55 @@ def paper_section(args, work, pool):
               f"{quench[0]:.1f} / {quench[1]:.1f} / {quench[2]:.1f} |", flush=True)
 
 
+def simulate(garst, scenario, solver, out):
+    run([garst, "simulate", scenario, "--solver", solver, "--seed", "1", "--threads", "1",
+         "--no-clairvoyant", "-q", "-o", out])
+    with open(out) as f:
+        return json.load(f)
+
+
+def put_out(mission):
+    return sum(1 for s in mission["fire_status"] if s == "out")
+
+
+def mission_cut(garst, limited, free_mission, out):
+    """The fires the mission without limits put out, in its order, flown with the limits."""
+    with open(out, "w") as f:
+        json.dump({"routes": free_mission["routes"]}, f)
+    return cut(garst, limited, out)
+
+
+def mission_section(args, work, pool):
+    # The issue's limits, then a tank five times as large and a 2-hour battery: fires reached
+    # minutes after their report need more than 120 s of water.
+    for tank_s, endurance_s in ((120, 2400), (600, 7200)):
+        print()
+        mission_table(args, work, pool, tank_s, endurance_s)
+
+
+def mission_table(args, work, pool, tank_s, endurance_s):
+    for per_base, limited, plain in norcal_sizes(
+            args, work, "NorCal day as a mission",
+            ["stops: memetic / rule", "re-plans: memetic (of which a UAV ran dry)"], tank_s,
+            endurance_s):
+        jobs = [pool.submit(simulate, args.garst, path, solver, f"{path}.{solver}.mission.json")
+                for path, solver in ((limited, "memetic"), (limited, "greedy"), (plain, "memetic"))]
+        m, g, free = (j.result() for j in jobs)
+        c = mission_cut(args.garst, limited, free, plain + ".free.routes.json")
+        stops = [sum(1 for s in d["stops"] if not s.get("home")) for d in (m, g)]
+        dry = sum(1 for r in m["replans"] if "runs dry" in r["trigger"])
+        print(f"| {3 * per_base} | {put_out(m)} | {put_out(g)} | {served(c)} | {put_out(free)} | "
+              f"{stops[0]} / {stops[1]} | {len(m['replans'])} ({dry}) |", flush=True)
+
+
 def main():
-    args, work, pool = bench_args.side_by_side("garst-supplies-", ("norcal", "paper"))
+    args, work, pool = bench_args.side_by_side("garst-supplies-", ("norcal", "paper", "mission"))
     if "norcal" in args.only:
         norcal_section(args, work, pool)
     if "paper" in args.only:
         paper_section(args, work, pool)
+    if "mission" in args.only:
+        mission_section(args, work, pool)
 
 
 if __name__ == "__main__":

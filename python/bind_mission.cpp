@@ -149,6 +149,8 @@ void bind_records(py::module_& m) {
       .def_readonly("quench_s", &mission::ExecutedTask::quench_s)
       .def_readonly("end_s", &mission::ExecutedTask::end_s)
       .def_readonly("completed", &mission::ExecutedTask::completed)
+      .def_readonly("tank_empty", &mission::ExecutedTask::tank_empty,
+                    "the UAV's tank ran dry: it left the fire burning")
       .def("__repr__", [](const mission::ExecutedTask& t) {
         return "ExecutedTask(uav=" + std::to_string(t.uav) + ", fire=" + std::to_string(t.fire) +
                ", start_s=" + short_number(t.start_s) + ", end_s=" + short_number(t.end_s) +
@@ -165,6 +167,8 @@ void bind_records(py::module_& m) {
       .def_readonly("to", &mission::Flight::to, "(x, y) where it ended, m")
       .def_readonly("diverted", &mission::Flight::diverted)
       .def_readonly("lost", &mission::Flight::lost)
+      .def_readonly("point", &mission::Flight::point,
+                    "the refill point flown to (fire is then -1), or -1")
       .def("__repr__", [](const mission::Flight& f) {
         return "Flight(uav=" + std::to_string(f.uav) + ", fire=" + std::to_string(f.fire) +
                ", depart_s=" + short_number(f.depart_s) + ", arrive_s=" + short_number(f.arrive_s) +
@@ -200,7 +204,8 @@ void bind_state(py::module_& m) {
           "What the planner knows: the mission without the losses to come")
       .def_property_readonly(
           "uavs", [](const State& s) { return from_json(s.to_json()["uavs"]); },
-          "Per UAV: status (idle, flying, quenching, lost), x, y, fire, until_s")
+          "Per UAV: status (idle, flying, quenching, refilling, lost), x, y, fire, stop, until_s, "
+          "tank_s, battery_s")
       .def_property_readonly(
           "fires", [](const State& s) { return from_json(s.to_json()["fires"]); },
           "Per fire: status (unknown, burning, quenching, out, escaped), area_m2")
@@ -228,12 +233,14 @@ void bind_mission_class(py::module_& m) {
       .def_property_readonly("tasks", [](const Mission& x) { return x.result.tasks; })
       .def_property_readonly("flights", [](const Mission& x) { return x.result.flights; })
       .def_property_readonly("replans", [](const Mission& x) { return x.result.replans; })
+      .def_property_readonly("stops", [](const Mission& x) { return x.result.stops; })
       .def_property_readonly(
           "routes",
           [](const Mission& x) {
-            return x.result.executed_routes(x.scenario.cast<const Scenario&>().num_uavs());
+            const Scenario& s = x.scenario.cast<const Scenario&>();
+            return from_json(io::routes_to_json(s, x.result.executed_routes(s.num_uavs())));
           },
-          "Per UAV, the fires it put out, in order")
+          "Per UAV, the fires it put out, in order (with supplies, its stops as {\"stop\": ID})")
       .def_property_readonly(
           "fire_status",
           [](const Mission& x) {

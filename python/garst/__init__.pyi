@@ -276,6 +276,7 @@ class ExecutedTask:
     quench_s: float
     end_s: float
     completed: bool
+    tank_empty: bool
 
 class Flight:
     uav: int
@@ -287,6 +288,7 @@ class Flight:
     to: Tuple[float, float]
     diverted: bool
     lost: bool
+    point: int
 
 class ReplanRecord:
     t_s: float
@@ -321,7 +323,9 @@ class Mission:
     @property
     def replans(self) -> List[ReplanRecord]: ...
     @property
-    def routes(self) -> List[List[int]]: ...
+    def stops(self) -> List[StopVisit]: ...
+    @property
+    def routes(self) -> List[List[Union[int, Dict[str, str]]]]: ...  # stops as {"stop": ID}
     @property
     def fire_status(self) -> List[str]: ...
     @property

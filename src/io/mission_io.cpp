@@ -30,20 +30,28 @@ json tasks_to_json(const Scenario& s, const std::vector<ExecutedTask>& tasks) {
                    {"quench_s", t.quench_s},
                    {"end_s", t.end_s},
                    {"completed", t.completed}});
+  if (s.has_supplies())  // a dry spray left its fire burning (docs/dynamic.md#metrics)
+    for (std::size_t k = 0; k < tasks.size(); ++k) out[k]["tank_empty"] = tasks[k].tank_empty;
   return out;
 }
 
-json flights_to_json(const std::vector<Flight>& flights) {
+// A flight's target: its fire, or with supplies the refill point it flies to (`stop`).
+json flights_to_json(const Scenario& s, const std::vector<Flight>& flights) {
   json out = json::array();
-  for (const Flight& f : flights)
-    out.push_back({{"uav", f.uav},
-                   {"fire", f.fire},
-                   {"depart_s", f.depart_s},
-                   {"from", point(f.from)},
-                   {"to", point(f.to)},
-                   {"arrive_s", f.arrive_s},
-                   {"diverted", f.diverted},
-                   {"lost", f.lost}});
+  for (const Flight& f : flights) {
+    json j = {{"uav", f.uav}};
+    if (f.point >= 0)
+      j["stop"] = s.point(f.point).id;
+    else
+      j["fire"] = f.fire;
+    j.update({{"depart_s", f.depart_s},
+              {"from", point(f.from)},
+              {"to", point(f.to)},
+              {"arrive_s", f.arrive_s},
+              {"diverted", f.diverted},
+              {"lost", f.lost}});
+    out.push_back(std::move(j));
+  }
   return out;
 }
 
@@ -63,6 +71,7 @@ const std::map<std::string, UavActivity>& activities() {
   static const std::map<std::string, UavActivity> m = {{"idle", UavActivity::idle},
                                                        {"flying", UavActivity::flying},
                                                        {"quenching", UavActivity::quenching},
+                                                       {"refilling", UavActivity::refilling},
                                                        {"lost", UavActivity::lost}};
   return m;
 }
@@ -99,18 +108,42 @@ int fire_index(const Fields& f, const json& object, std::size_t fires) {
   return v->get<int>();
 }
 
-UavState parse_uav_state(const json& j, const std::string& file, std::size_t k, std::size_t fires) {
+// The refill point a state's UAV names by id (`stop`): bases first, then water points, as
+// Scenario::point indexes them.
+int stop_index(const Fields& f, const ScenarioSpec& scenario) {
+  const std::optional<std::string> id = f.optional_string("stop");
+  if (!id) f.fail("stop", "is missing");
+  int k = 0;
+  for (const auto* list : {&scenario.bases, &scenario.water_points})
+    for (const RefillPointSpec& p : *list) {
+      if (p.id == *id) return k;
+      ++k;
+    }
+  f.fail("stop", "must name a base or water point of the scenario (got " + show(json(*id)) + ")");
+  return -1;
+}
+
+const std::string& stop_id(const ScenarioSpec& scenario, int k) {
+  const auto bases = static_cast<int>(scenario.bases.size());
+  return k < bases ? scenario.bases[k].id : scenario.water_points[k - bases].id;
+}
+
+UavState parse_uav_state(const json& j, const std::string& file, std::size_t k,
+                         const ScenarioSpec& scenario) {
   const Fields f(j, file, "uavs[" + std::to_string(k) + "]");
-  f.allow_only({"status", "x", "y", "fire", "until_s", "tank_s", "battery_s"});
+  f.allow_only({"status", "x", "y", "fire", "stop", "until_s", "tank_s", "battery_s"});
   UavState u;
   u.activity = one_of(f, "status", activities());
   if (u.activity == UavActivity::idle || u.activity == UavActivity::flying) {
     u.x = f.coordinate("x");
     u.y = f.coordinate("y");
   }
-  if (u.activity == UavActivity::flying || u.activity == UavActivity::quenching)
-    u.fire = fire_index(f, j, fires);
-  if (u.activity == UavActivity::quenching) {
+  // A flight goes to a fire or to a refill point (`stop`); a refill is at a point.
+  const bool to_point = f.has("stop");
+  if (to_point || u.activity == UavActivity::refilling) u.point = stop_index(f, scenario);
+  if ((u.activity == UavActivity::flying && !to_point) || u.activity == UavActivity::quenching)
+    u.fire = fire_index(f, j, scenario.fires.size());
+  if (u.activity == UavActivity::quenching || u.activity == UavActivity::refilling) {
     if (!f.has("until_s")) f.fail("until_s", "is missing");
     u.until_s = f.time_or_zero("until_s");
   }
@@ -155,14 +188,15 @@ json mission_to_json(const MissionRecord& r) {
   for (const FireStatus f : m.final_status) status.push_back(status_name(f));
   json doc = {{"solver", r.solver},
               {"replan", r.replan},
-              {"routes", m.executed_routes(s.num_uavs())},
+              {"routes", routes_to_json(s, m.executed_routes(s.num_uavs()))},
               {"seed", seed_to_json(r.seed)},
               {"tasks", tasks_to_json(s, m.tasks)},
-              {"flights", flights_to_json(m.flights)},
+              {"flights", flights_to_json(s, m.flights)},
               {"replans", replans_to_json(m.replans)},
               {"fire_status", status},
               {"metrics", metrics_to_json(m.metrics)}};
   doc["clairvoyant"] = m.clairvoyant ? metrics_to_json(*m.clairvoyant) : json(nullptr);
+  if (s.has_supplies()) doc["stops"] = stops_to_json(s, m.stops);
   return doc;
 }
 
@@ -176,7 +210,7 @@ StateFile parse_state(const json& doc, const std::string& file) {
   const std::size_t m = out.scenario.uavs.size(), n = out.scenario.fires.size();
   const json& uavs = top.array("uavs", m);
   for (std::size_t k = 0; k < uavs.size(); ++k)
-    out.state.uavs.push_back(parse_uav_state(uavs[k], file, k, n));
+    out.state.uavs.push_back(parse_uav_state(uavs[k], file, k, out.scenario));
   const json& fires = top.array("fires", n);
   for (std::size_t k = 0; k < fires.size(); ++k)
     out.state.fires.push_back(parse_fire_state(fires[k], file, k, out.state.crews));
@@ -197,7 +231,9 @@ json state_to_json(const ScenarioSpec& scenario, const MissionState& state) {
       j["y"] = u.y;
     }
     if (u.fire >= 0) j["fire"] = u.fire;
-    if (u.activity == UavActivity::quenching) j["until_s"] = u.until_s;
+    if (u.point >= 0) j["stop"] = stop_id(scenario, u.point);
+    if (u.activity == UavActivity::quenching || u.activity == UavActivity::refilling)
+      j["until_s"] = u.until_s;
     if (u.tank_s) j["tank_s"] = *u.tank_s;
     if (u.battery_s) j["battery_s"] = *u.battery_s;
     uavs.push_back(j);

@@ -77,7 +77,7 @@ Point point(const Fields& f, const json& object, const char* key) {
 ExecutedTask parse_task(const json& j, const std::string& file, std::size_t k, const Scenario& s) {
   const Fields f(j, file, entry("tasks", k));
   f.allow_only({"uav", "uav_id", "fire", "fire_id", "start_s", "start_area_m2", "quench_s", "end_s",
-                "completed"});
+                "completed", "tank_empty"});
   ExecutedTask t;
   t.uav = uav_index(f, s);
   t.fire = fire_index(f, s);
@@ -86,15 +86,26 @@ ExecutedTask parse_task(const json& j, const std::string& file, std::size_t k, c
   t.quench_s = required_time(f, "quench_s");
   t.end_s = end_time(f, j, "end_s", "start_s", t.start_s);
   t.completed = f.boolean("completed");
+  t.tank_empty = f.has("tank_empty") && f.boolean("tank_empty");
   return t;
 }
 
 Flight parse_flight(const json& j, const std::string& file, std::size_t k, const Scenario& s) {
   const Fields f(j, file, entry("flights", k));
-  f.allow_only({"uav", "fire", "depart_s", "from", "to", "arrive_s", "diverted", "lost"});
+  f.allow_only({"uav", "fire", "stop", "depart_s", "from", "to", "arrive_s", "diverted", "lost"});
   Flight fl;
   fl.uav = f.index("uav", static_cast<std::size_t>(s.num_uavs()), "UAV");
-  fl.fire = f.index("fire", static_cast<std::size_t>(s.num_fires()), "fire");
+  // A flight to a refill point names it (`stop`) instead of a fire.
+  const std::optional<std::string> stop = f.optional_string("stop");
+  if (stop) {
+    fl.point = s.point_index(*stop);
+    if (fl.point < 0)
+      f.fail("stop",
+             "must name a base or water point of the scenario (got " + show(json(*stop)) + ")");
+    fl.fire = -1;
+  } else {
+    fl.fire = f.index("fire", static_cast<std::size_t>(s.num_fires()), "fire");
+  }
   fl.depart_s = required_time(f, "depart_s");
   fl.arrive_s = end_time(f, j, "arrive_s", "depart_s", fl.depart_s);
   fl.from = point(f, j, "from");
@@ -103,14 +114,36 @@ Flight parse_flight(const json& j, const std::string& file, std::size_t k, const
   fl.lost = f.boolean("lost");
   // A flight that got there ends on its fire: a mission of another scenario with as many fires
   // and the same default ids would pass every other check (issue 24: plot drew one).
-  const FireSpec& target = s.spec().fires[fl.fire];
-  const double tolerance = 1e-6 * std::max({1.0, std::abs(target.x), std::abs(target.y)});
-  if (!fl.diverted && !fl.lost &&
-      !(std::hypot(fl.to[0] - target.x, fl.to[1] - target.y) <= tolerance))
-    f.fail("to", "must be fire " + show(json(target.id)) + "'s position [" + show(json(target.x)) +
-                     ", " + show(json(target.y)) + "] in the scenario (got " + show(j.at("to")) +
+  const std::string target = fl.point >= 0 ? s.point(fl.point).id : s.spec().fires[fl.fire].id;
+  const double x = fl.point >= 0 ? s.point(fl.point).x : s.spec().fires[fl.fire].x;
+  const double y = fl.point >= 0 ? s.point(fl.point).y : s.spec().fires[fl.fire].y;
+  const double tolerance = 1e-6 * std::max({1.0, std::abs(x), std::abs(y)});
+  if (!fl.diverted && !fl.lost && !(std::hypot(fl.to[0] - x, fl.to[1] - y) <= tolerance))
+    f.fail("to", std::string(fl.point >= 0 ? "must be refill point " : "must be fire ") +
+                     show(json(target)) + "'s position [" + show(json(x)) + ", " + show(json(y)) +
+                     "] in the scenario (got " + show(j.at("to")) +
                      "): is this mission of another scenario?");
   return fl;
+}
+
+// A stop the mission made (stops_to_json): a flight home has no refill end.
+StopVisit parse_stop_visit(const json& j, const std::string& file, std::size_t k,
+                           const Scenario& s) {
+  const Fields f(j, file, entry("stops", k));
+  f.allow_only({"uav", "uav_id", "stop", "arrive_s", "refill_end_s", "home"});
+  StopVisit v;
+  v.uav = uav_index(f, s);
+  const std::optional<std::string> id = f.optional_string("stop");
+  v.point = id ? s.point_index(*id) : -1;
+  if (v.point < 0)
+    f.fail("stop", "must name a base or water point of the scenario (got " +
+                       (id ? show(json(*id)) : std::string("nothing")) + ")");
+  v.arrive_s = required_time(f, "arrive_s");
+  v.home = f.has("home") && f.boolean("home");
+  v.end_s = v.home && !f.has("refill_end_s")
+                ? v.arrive_s
+                : end_time(f, j, "refill_end_s", "arrive_s", v.arrive_s);
+  return v;
 }
 
 // A number of fires: a whole number up to the scenario's.
@@ -190,6 +223,10 @@ MissionResult parse_mission(const json& doc, const std::string& file, const Scen
   m.replans = parse_list<Replan>(top, "replans", [&](const json& j, std::size_t k) {
     return parse_replan(j, file, k, scenario);
   });
+  if (top.has("stops"))
+    m.stops = parse_list<StopVisit>(top, "stops", [&](const json& j, std::size_t k) {
+      return parse_stop_visit(j, file, k, scenario);
+    });
   const json& status = top.array("fire_status", kMaxJsonValues);
   if (status.size() != static_cast<std::size_t>(scenario.num_fires()))
     top.fail("fire_status", "must have one entry per fire of the scenario, " +

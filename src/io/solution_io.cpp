@@ -54,10 +54,9 @@ json stops_to_json(const Scenario& scenario, const std::vector<StopVisit>& stops
               {"uav_id", scenario.spec().uavs[v.uav].id},
               {"stop", scenario.point(v.point).id},
               {"arrive_s", v.arrive_s}};
-    if (v.home)
-      j["home"] = true;
-    else
-      j["refill_end_s"] = v.end_s;
+    if (v.home) j["home"] = true;
+    // A plan's flight home has no refill; a mission's UAV refills where it lands.
+    if (!v.home || v.end_s > v.arrive_s) j["refill_end_s"] = v.end_s;
     out.push_back(std::move(j));
   }
   return out;

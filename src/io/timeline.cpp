@@ -62,7 +62,9 @@ std::vector<UavTimeline> mission_timelines(const Scenario& mission,
     step.depart_s = f.depart_s;
     step.arrive_s = f.arrive_s;
     step.lost = f.lost;
-    if (!f.diverted && !f.lost) {
+    if (!f.diverted && !f.lost && f.point >= 0) {
+      step.point = f.point;  // a stop: no fire, no quench
+    } else if (!f.diverted && !f.lost) {
       step.fire = f.fire;
       std::size_t& k = next_task[f.uav];
       if (k < tasks[f.uav].size() && tasks[f.uav][k]->fire == f.fire) {

@@ -41,7 +41,8 @@ Routes warm_start(const ReplanProblem& p, const Routes& previous, ReplanPolicy p
   }
   std::vector<char> planned(p.scenario.num_fires(), 0);
   for (const Route& r : routes)
-    for (const int f : r) planned[f] = 1;
+    for (const int f : r)
+      if (!is_stop(f)) planned[f] = 1;
   for (int f = 0; f < p.scenario.num_fires(); ++f)
     if (!planned[f]) insert_cheapest(p.scenario, routes, f);
   return routes;
@@ -103,8 +104,8 @@ SolveResult solve_from(const SimulateOptions& o, const Scenario& s, Rng& rng, So
 void refuse_supplies(const ScenarioSpec& mission) {
   if (has_supplies(mission))
     throw RefusedError(
-        "missions executed with tanks, batteries or refill points are not modelled yet: plan "
-        "the scenario with garst solve, or from a state with its levels with garst replan");
+        "garst serve does not run missions with tanks, batteries or refill points yet: run the "
+        "mission with garst simulate, or re-plan from a state with its levels with garst replan");
 }
 
 ReplanResult replan(const ScenarioSpec& mission, const MissionState& state, Rng& rng,
@@ -171,6 +172,7 @@ class Simulation {
     const std::vector<Event> events = events_of(world_);
     for (std::size_t e = 0; e < events.size();) {
       const double t = events[e].t;
+      replan_at_dry_ends(t);
       advance_to(t);
       std::string trigger;
       for (; e < events.size() && events[e].t == t; ++e) {
@@ -188,6 +190,7 @@ class Simulation {
       if (snapshot_pending() && *options_.snapshot_at_s == t) take_snapshot();
       replan_now(trigger, false);
     }
+    replan_at_dry_ends(INFINITY);
     advance_to(INFINITY);
     finish();
     return std::move(result_);
@@ -212,6 +215,29 @@ class Simulation {
     run_.execute_until(world_, online_, t);
   }
 
+  // With supplies: a UAV whose tank runs dry leaves its fire burning when its spray ends. A plan
+  // made during that spray could not send anyone back (the fire was being quenched), so the
+  // mission re-plans then, before `t` (docs/dynamic.md#tank-and-battery-levels). Each such
+  // re-plan ends a spray; kMaxDryReplans guards against a planner that would keep sending
+  // UAVs to run dry on fires for ever.
+  void replan_at_dry_ends(double t) {
+    static constexpr int kMaxDryReplans = 10'000;
+    for (double dry = run_.next_dry_end(); dry < t && dry_replans_ < kMaxDryReplans;
+         dry = run_.next_dry_end(), ++dry_replans_) {
+      std::string trigger;
+      for (std::size_t u = 0; u < run_.state().uavs.size(); ++u) {
+        const UavState& us = run_.state().uavs[u];
+        if (us.activity == UavActivity::quenching && us.until_s == dry)
+          trigger += std::string(trigger.empty() ? "" : ", ") + "uav " + world_.spec().uavs[u].id +
+                     " runs dry at fire " + world_.spec().fires[us.fire].id;
+      }
+      advance_to(dry);
+      run_.mark_escaped(world_);
+      if (snapshot_pending() && *options_.snapshot_at_s == dry) take_snapshot();
+      replan_now(trigger, false);
+    }
+  }
+
   void fire_appears(int j) {
     run_.fire_appears(j, world_.initial_area(j));
     ++known_;
@@ -231,6 +257,7 @@ class Simulation {
   void finish() {
     result_.tasks = run_.tasks();
     result_.flights = run_.flights();
+    result_.stops = run_.stops();
     Metrics& m = result_.metrics;
     for (int j = 0; j < world_.num_fires(); ++j) {
       const FireStatus s = run_.state().fires[j].status;
@@ -239,6 +266,8 @@ class Simulation {
     }
     if (run_.state().crews) {
       crew_metrics(m);
+    } else if (world_.has_supplies()) {
+      supplied_metrics(m);
     } else {
       double fer_sum = 0;
       int completed = 0;
@@ -286,6 +315,35 @@ class Simulation {
     m.mean_fer = out > 0 ? fer_sum / out : 0.0;
   }
 
+  // With supplies a fire put out has its quench time from its first spray to its out time, time
+  // away refilling included, and its FER from its area at the first spray, as the evaluator
+  // counts them (docs/model.md#water-and-batteries); a fire never put out counts the time it
+  // was sprayed.
+  void supplied_metrics(Metrics& m) const {
+    std::vector<double> first(world_.num_fires(), INFINITY), first_area(world_.num_fires(), 0),
+        out_s(world_.num_fires(), -INFINITY), sprayed(world_.num_fires(), 0);
+    for (const ExecutedTask& t : result_.tasks) {
+      if (t.start_s < first[t.fire])
+        first[t.fire] = t.start_s, first_area[t.fire] = t.start_area_m2;
+      if (t.completed) out_s[t.fire] = std::max(out_s[t.fire], t.end_s);
+      sprayed[t.fire] += t.quench_s;
+    }
+    double fer_sum = 0;
+    int out = 0;
+    for (int j = 0; j < world_.num_fires(); ++j) {
+      if (!std::isfinite(first[j])) continue;
+      if (run_.state().fires[j].status != FireStatus::out || !std::isfinite(out_s[j])) {
+        m.total_quench_time_s += sprayed[j];
+        continue;
+      }
+      m.total_quench_time_s += out_s[j] - first[j];
+      m.completion_time_s = std::max(m.completion_time_s, out_s[j]);
+      fer_sum += (first_area[j] - world_.initial_area(j)) / world_.initial_area(j);
+      ++out;
+    }
+    m.mean_fer = out > 0 ? fer_sum / out : 0.0;
+  }
+
   // The best static plan that knew every fire and loss in advance, with the budget of all the
   // mission's plans together. It starts from what the mission did (each UAV's completed quenches
   // as a static plan), so that it is never worse than that plan: a heuristic that misses a plan
@@ -306,19 +364,29 @@ class Simulation {
   Execution run_;
   MissionResult result_;
   int known_ = 0;
+  int dry_replans_ = 0;
 };
 
 }  // namespace
 
 Routes MissionResult::executed_routes(int uavs) const {
-  Routes routes(uavs);
+  // Per UAV its fires put out, or with supplies sprayed dry, and its stops (not its flights
+  // home), merged by time: each list is in time order per UAV.
+  std::vector<std::vector<std::pair<double, int>>> timed(uavs);
   for (const ExecutedTask& t : tasks)
-    if (t.completed) routes[t.uav].push_back(t.fire);
+    if (t.completed || t.tank_empty) timed[t.uav].emplace_back(t.start_s, t.fire);
+  for (const StopVisit& s : stops)
+    if (!s.home) timed[s.uav].emplace_back(s.arrive_s, stop_item(s.point));
+  Routes routes(uavs);
+  for (int i = 0; i < uavs; ++i) {
+    std::stable_sort(timed[i].begin(), timed[i].end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [t, item] : timed[i]) routes[i].push_back(item);
+  }
   return routes;
 }
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options) {
-  refuse_supplies(mission.spec());
   return Simulation(mission, rng, options).run();
 }
 

@@ -10,6 +10,7 @@ const char* activity_name(UavActivity a) {
     case UavActivity::idle: return "idle";
     case UavActivity::flying: return "flying";
     case UavActivity::quenching: return "quenching";
+    case UavActivity::refilling: return "refilling";
     case UavActivity::lost: return "lost";
   }
   return "?";
@@ -28,6 +29,16 @@ const char* status_name(FireStatus s) {
 
 namespace {
 
+// Refill point k of the mission (bases first, then water points, as Scenario::point).
+const RefillPointSpec& refill_point(const ScenarioSpec& mission, int k) {
+  const auto bases = static_cast<int>(mission.bases.size());
+  return k < bases ? mission.bases[k] : mission.water_points[k - bases];
+}
+
+int num_points(const ScenarioSpec& mission) {
+  return static_cast<int>(mission.bases.size() + mission.water_points.size());
+}
+
 // The base a UAV idle at (x, y) is on, within 1 m; −1 for none.
 int base_at(const ScenarioSpec& mission, double x, double y) {
   for (std::size_t k = 0; k < mission.bases.size(); ++k)
@@ -39,23 +50,29 @@ int base_at(const ScenarioSpec& mission, double x, double y) {
 // The UAV's levels when the re-plan's UAV starts (docs/dynamic.md#tank-and-battery-levels):
 // the state's, less the quench a committed UAV sprays until it is free. A UAV idle at a base is
 // on the ground there with a fresh battery (as a stop at a base swaps it); any other UAV given
-// a battery level is in the air.
+// a battery level is in the air. A refilling UAV starts when its refill ends, with a full tank,
+// on the ground at a base or in the air at a water point, its battery drained while it pumps.
 void set_levels(UavSpec& spec, const ScenarioSpec& mission, const UavState& u, double t,
                 bool crews) {
   spec.tank_left_s.reset();  // the state's levels are the UAV's now, the scenario's are not
   spec.battery_left_s.reset();
   spec.base.reset();  // it starts where it is now, at a base only if it is idle there
-  const double busy = u.activity == UavActivity::quenching && !crews ? u.until_s - t : 0.0;
-  if (u.tank_s) spec.tank_left_s = std::max(0.0, *u.tank_s - busy);
-  if (!u.battery_s) return;
-  const int base = u.activity == UavActivity::idle ? base_at(mission, u.x, u.y) : -1;
-  if (base < 0) {
+  const bool refilling = u.activity == UavActivity::refilling;
+  const double busy =
+      (u.activity == UavActivity::quenching && !crews) || refilling ? u.until_s - t : 0.0;
+  if (u.tank_s && !refilling) spec.tank_left_s = std::max(0.0, *u.tank_s - busy);
+  int base = -1;
+  if (refilling && u.point < static_cast<int>(mission.bases.size()))
+    base = u.point;
+  else if (u.activity == UavActivity::idle && u.battery_s)
+    base = base_at(mission, u.x, u.y);
+  if (base >= 0) {
+    spec.base = mission.bases[base].id;
+    spec.x = mission.bases[base].x;
+    spec.y = mission.bases[base].y;
+  } else if (u.battery_s) {
     spec.battery_left_s = *u.battery_s - busy;
-    return;
   }
-  spec.base = mission.bases[base].id;
-  spec.x = mission.bases[base].x;
-  spec.y = mission.bases[base].y;
 }
 
 // The UAV as the re-plan sees it: where it will next be free, and when.
@@ -67,6 +84,11 @@ UavSpec replan_uav(const ScenarioSpec& mission, const UavState& u, int index, do
     spec.y = mission.fires[u.fire].y;
     // Committed, it is free when its quench ends; in a crew, now, at the fire it sprays.
     spec.available_s = crews ? std::max(t, spec.available_s) : u.until_s;
+  } else if (u.activity == UavActivity::refilling) {  // free at the point when the refill ends
+    const RefillPointSpec& at = refill_point(mission, u.point);
+    spec.x = at.x;
+    spec.y = at.y;
+    spec.available_s = std::max(u.until_s, spec.available_s);
   } else {
     spec.x = u.x;
     spec.y = u.y;
@@ -98,6 +120,26 @@ std::optional<std::string> state_level_problem(const UavSpec& spec, const UavSta
     return at("uavs", i, "tank_s") + " " + *why;
   if (const auto why = level_problem(u.battery_s, spec.endurance_s, "endurance_s"))
     return at("uavs", i, "battery_s") + " " + *why;
+  return std::nullopt;
+}
+
+// A UAV flying to or refilling at a refill point: the point must be the mission's, and only
+// those two activities have one; a refill ends after the state's time.
+std::optional<std::string> point_problem(const ScenarioSpec& mission, const MissionState& state,
+                                         const UavState& u, std::size_t i) {
+  const bool takes_point =
+      u.activity == UavActivity::refilling || u.activity == UavActivity::flying;
+  if (u.point < 0) {
+    if (u.activity == UavActivity::refilling) return at("uavs", i, "stop") + " is missing";
+    return std::nullopt;
+  }
+  if (!takes_point)
+    return at("uavs", i, "stop") + " is only for a flying or refilling UAV (got status " +
+           activity_name(u.activity) + ")";
+  if (u.point >= num_points(mission))
+    return at("uavs", i, "stop") + " must name a base or water point of the scenario";
+  if (u.activity == UavActivity::refilling && !(u.until_s > state.t_s))
+    return at("uavs", i, "until_s") + " must be after t_s (got " + std::to_string(u.until_s) + ")";
   return std::nullopt;
 }
 
@@ -166,11 +208,15 @@ std::optional<std::string> state_problem(const ScenarioSpec& mission, const Miss
   for (std::size_t i = 0; i < m; ++i) {
     const UavState& u = state.uavs[i];
     if (auto why = state_level_problem(mission.uavs[i], u, i)) return why;
-    const bool has_fire = u.activity == UavActivity::flying || u.activity == UavActivity::quenching;
+    if (auto why = point_problem(mission, state, u, i)) return why;
+    const bool to_point = u.point >= 0;
+    const bool has_fire =
+        (u.activity == UavActivity::flying && !to_point) || u.activity == UavActivity::quenching;
     if (has_fire && (u.fire < 0 || u.fire >= static_cast<int>(n)))
       return at("uavs", i, "fire") + " must be a fire index in [0, " + std::to_string(n) +
              ") (got " + std::to_string(u.fire) + ")";
-    if (u.activity == UavActivity::flying && state.fires[u.fire].status != FireStatus::burning)
+    if (has_fire && u.activity == UavActivity::flying &&
+        state.fires[u.fire].status != FireStatus::burning)
       return at("uavs", i, "fire") + " is fire " + std::to_string(u.fire) + ", which is " +
              status_name(state.fires[u.fire].status) + ", not burning";
     if (u.activity != UavActivity::quenching) continue;

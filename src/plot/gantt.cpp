@@ -20,7 +20,6 @@ using detail::minutes;
 using detail::kFlightColour;
 using detail::kGanttRowHeight;
 const char* const kDeadlineColour = "#d62728";
-const char* const kRefillColour = "#3b7dd8";   // as the viewer's refills (html/viewer.js)
 const char* const kBatteryColour = "#b35900";  // dark orange, apart from every UAV colour
 
 // The time axis covers every task's and stop's end and every deadline of a task on the chart.
@@ -48,7 +47,7 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
       if (stop.end_s > stop.arrive_s)
         svg.rect(x(minutes(stop.arrive_s)), mid - 5,
                  x(minutes(stop.end_s)) - x(minutes(stop.arrive_s)), 10,
-                 {{"class", "refill"}, {"fill", kRefillColour}});
+                 {{"class", "refill"}, {"fill", detail::kRefillColour}});
       continue;
     }
     const Task& t = e.schedule[leg.task];
@@ -93,7 +92,7 @@ void draw_levels(SvgWriter& svg, const Scenario& s, const LinearScale& x, double
   if (tank.size() > 1)
     svg.polyline(tank, {{"class", "tank-level"},
                         {"fill", "none"},
-                        {"stroke", kRefillColour},
+                        {"stroke", detail::kRefillColour},
                         {"stroke-width", "1.2"}});
   if (battery.size() > 1)
     svg.polyline(battery, {{"class", "battery-level"},
@@ -122,13 +121,15 @@ std::string gantt_svg(const Scenario& s, const Evaluation& e, const PlotOptions&
       {Swatch::bar, palette(0), "quench (UAV colour)"},
       {Swatch::tick, kDeadlineColour, "deadline T_d of a served fire"},
       {Swatch::cross, kUnservedColour, "reached too late"}};
-  if (!e.stops.empty()) legend.push_back({Swatch::thin_bar, kRefillColour, "refill at a stop"});
+  if (!e.stops.empty())
+    legend.push_back({Swatch::thin_bar, detail::kRefillColour, "refill at a stop"});
   bool tanks = false, batteries = false;
   for (const LevelPoint& p : e.levels) {
     tanks = tanks || std::isfinite(p.tank_s);
     batteries = batteries || std::isfinite(p.battery_s);
   }
-  if (tanks) legend.push_back({Swatch::line, kRefillColour, "tank level (full at the row's head)"});
+  if (tanks)
+    legend.push_back({Swatch::line, detail::kRefillColour, "tank level (full at the row's head)"});
   if (batteries)
     legend.push_back(
         {Swatch::dashed_line, kBatteryColour, "battery level (full at the row's head)"});

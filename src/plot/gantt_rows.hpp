@@ -11,6 +11,7 @@ namespace garst::plot::detail {
 inline constexpr double kGanttWidth = 900;
 inline constexpr double kGanttRowHeight = 40;
 inline constexpr const char* kFlightColour = "#9a9a9a";
+inline constexpr const char* kRefillColour = "#3b7dd8";  // as the viewer's refills (html/viewer.js)
 
 // The rectangle of the rows: one per UAV (at least one), starting `top` px down.
 Frame gantt_frame(const Scenario& s, double top);

@@ -131,6 +131,11 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, const Fra
                {"stroke-width", "1.2"}};
     detail::draw_flight_bar(svg, x(minutes(f.depart_s)), x(minutes(f.arrive_s)), mid, style);
   }
+  for (const StopVisit& stop : m.stops)  // with supplies: its refills, as the plan's Gantt
+    if (stop.uav == uav && stop.end_s > stop.arrive_s)
+      svg.rect(x(minutes(stop.arrive_s)), mid - 5,
+               x(minutes(stop.end_s)) - x(minutes(stop.arrive_s)), 10,
+               {{"class", "refill"}, {"fill", detail::kRefillColour}});
   for (const auto& t : m.tasks)
     if (t.uav == uav)
       detail::draw_quench_bar(svg, s, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire,
@@ -148,7 +153,7 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, const Fra
 std::string mission_gantt_svg(const Scenario& s, const MissionResult& m) {
   using detail::Swatch;
   const Frame frame = detail::gantt_frame(s, 70 + 11.0 * kReplanLabelLevels);
-  const std::vector<detail::LegendEntry> legend = {
+  std::vector<detail::LegendEntry> legend = {
       {Swatch::thin_bar, detail::kFlightColour, "flight"},
       {Swatch::dashed_line, detail::kFlightColour, "diverted flight (outlined)"},
       {Swatch::bar, palette(0), "quench (UAV colour)"},
@@ -156,6 +161,8 @@ std::string mission_gantt_svg(const Scenario& s, const MissionResult& m) {
       {Swatch::tick, kReplanColour, "re-plan (+fire reported, -UAV lost)"},
       {Swatch::triangle, kFireFill, "fire reported"},
       {Swatch::cross, kLossColour, "UAV lost"}};
+  if (std::any_of(m.stops.begin(), m.stops.end(), [](auto& v) { return v.end_s > v.arrive_s; }))
+    legend.push_back({Swatch::thin_bar, detail::kRefillColour, "refill"});
   const double legend_top = frame.bottom() + 50;
   const double height = legend_top + detail::legend_rows_height(frame.width, legend) + 12;
 

@@ -54,9 +54,6 @@ TEST(CliSupplies, WhatIsNotModelledYetIsRefusedInOneLine) {
   EXPECT_EQ(exact.status, 3);
   EXPECT_NE(exact.err.find("exact proves optima without tanks"), std::string::npos) << exact.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "p.json"));
-  const CliRun mission = garst("simulate s.json -o m.json", dir.path());
-  EXPECT_EQ(mission.status, 3);
-  EXPECT_NE(mission.err.find("missions executed with tanks"), std::string::npos) << mission.err;
   const CliRun crews = garst("solve s.json --option crews=true -o p.json", dir.path());
   EXPECT_EQ(crews.status, 3);
 }
@@ -110,6 +107,67 @@ TEST(CliSupplies, AReplanStartsFromTheLevelsOfTheState) {
   }
 }
 
+// A mission executed with water and batteries (docs/dynamic.md#tank-and-battery-levels): the
+// mission file has its stops, its flights to them and its dry sprays; its state during the flight
+// to b has the levels; every picture draws it, and a state names a refill by its point's id.
+TEST(CliSupplies, SimulateFliesTheStopsAndWritesThemBack) {
+  const TempDir dir;
+  write_text(dir.path() / "s.json", kScenario);
+  const CliRun r = garst("simulate s.json -o m.json --state-at 25 --state st.json -q", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json m = read_json(dir.path() / "m.json");
+  EXPECT_EQ(m["fire_status"], json::parse(R"(["out", "out"])"));
+  ASSERT_FALSE(m["stops"].empty()) << m.dump();
+  int refills = 0, to_stops = 0;
+  for (const json& v : m["stops"]) refills += v.contains("refill_end_s") ? 1 : 0;
+  for (const json& f : m["flights"]) to_stops += f.contains("stop") ? 1 : 0;
+  EXPECT_GE(refills, 1);
+  EXPECT_EQ(to_stops, static_cast<int>(m["stops"].size()));  // one flight to each stop
+  for (const json& t : m["tasks"]) EXPECT_TRUE(t.contains("tank_empty")) << t.dump();
+  bool stop_in_route = false;
+  for (const json& item : m["routes"][0]) stop_in_route = stop_in_route || item.is_object();
+  EXPECT_TRUE(stop_in_route) << m["routes"].dump();
+  const json st = read_json(dir.path() / "st.json");
+  EXPECT_TRUE(st["uavs"][0].contains("tank_s")) << st.dump();
+  EXPECT_TRUE(st["uavs"][0].contains("battery_s")) << st.dump();
+  // Home after b, it lands at the base and refills (30 s): then it is full, on the ground there.
+  const json& home = m["stops"].back();
+  ASSERT_EQ(home["home"], true) << m["stops"].dump();
+  EXPECT_EQ(home["stop"], "home");
+  EXPECT_NEAR(home["refill_end_s"].get<double>(), home["arrive_s"].get<double>() + 30, 1e-9);
+  const double landed = home["refill_end_s"].get<double>() + 1;
+  ASSERT_EQ(garst("simulate s.json -o m2.json -q --state-at " + std::to_string(landed) +
+                      " --state landed.json",
+                  dir.path())
+                .status,
+            0);
+  EXPECT_EQ(read_json(dir.path() / "landed.json")["uavs"][0],
+            json::parse(R"({"status": "idle", "x": 0.0, "y": 0.0, "tank_s": 15.0,
+                            "battery_s": 1200.0})"));
+  const CliRun re = garst("replan st.json -o plan.json -q", dir.path());
+  EXPECT_EQ(re.status, 0) << re.err;
+  for (const std::string view : {"map", "gantt", "areas", "html"}) {
+    const std::string out = "view." + std::string(view == "html" ? "html" : "svg");
+    const CliRun p = garst("plot s.json m.json --view " + view + " -o " + out, dir.path());
+    EXPECT_EQ(p.status, 0) << view << ": " << p.err;
+  }
+  const CliRun g = garst("plot s.json m.json --view gantt -o gantt.svg", dir.path());
+  ASSERT_EQ(g.status, 0) << g.err;
+  EXPECT_NE(read_text(dir.path() / "gantt.svg").find("class=\"refill\""), std::string::npos);
+  // A UAV refilling at a point the scenario does not have: one line, exit 2.
+  write_text(dir.path() / "bad.json",
+             R"({"scenario": )" + std::string(kScenario) +
+                 R"(, "t_s": 100, "uavs": [{"status": "refilling", "stop": "sea", "until_s": 120}],
+                 "fires": [{"status": "out"}, {"status": "burning", "area_m2": 150}]})");
+  const CliRun bad = garst("replan bad.json -o plan2.json", dir.path());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.json: uavs[0].stop must name a base or water point of the "
+                         "scenario (got \"sea\")"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "plan2.json"));
+}
+
 TEST(CliSupplies, ImportFirmsWritesBasesTanksAndBatteries) {
   const TempDir dir;
   const std::string csv = source_path("data/firms/modis_usa_2020-09-30.csv");
@@ -155,6 +213,14 @@ TEST(CliSupplies, ImportFirmsWritesBasesTanksAndBatteries) {
                                (view == "html" ? "html" : "svg"),
                            dir.path());
     EXPECT_EQ(p.status, 0) << view << ": " << p.err;
+  }
+  // The same scenario run as a mission, with its GeoJSON and KML (a flight to a stop names it).
+  const CliRun sim =
+      garst("simulate s.geojson -o m.json -q --geojson m.geojson --kml m.kml --no-clairvoyant",
+            dir.path());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  if (!read_json(dir.path() / "m.json")["stops"].empty()) {
+    EXPECT_NE(read_text(dir.path() / "m.kml").find("refill at"), std::string::npos);
   }
   const json plan = read_json(dir.path() / "plan.geojson");
   int drawn_points = 0;

@@ -205,7 +205,7 @@ TEST(CliReplan, BadStateFilesAreRefusedInOneLineNamingFieldAndValue) {
       {"negative time", json::json_pointer("/t_s"), -5,
        "t_s must be a time in [0, 1e9] s (got -5)"},
       {"unknown status", json::json_pointer("/uavs/2/status"), "hovering",
-       "uavs[2].status must be one of flying, idle, lost, quenching (got \"hovering\")"},
+       "uavs[2].status must be one of flying, idle, lost, quenching, refilling (got \"hovering\")"},
       {"lost before released", json::json_pointer("/scenario/uavs/3/lost_s"), 120,
        "scenario.uavs[3].lost_s must be after available_s = 150 (got 120)"},
       {"burning without area", json::json_pointer("/fires/0/area_m2"), nullptr,

@@ -85,3 +85,21 @@ def test_a_replan_starts_from_the_levels_of_the_state():
     assert dry.routes == [[{"stop": "lake"}, 1]]
     assert dry.metrics.infeasible == 0
     assert dry.to_dict()["levels"][0]["tank_s"] == 1
+
+
+def test_a_simulated_mission_flies_its_stops_as_the_cli_writes_them(cli, tmp_path):
+    s = garst.Scenario(SCENARIO)
+    m = garst.simulate(s, seed=3, clairvoyant=False)
+    assert m.fire_status == ["out", "out"]
+    assert m.stops and any(not v.home for v in m.stops)  # a refill between the two fires
+    assert any(isinstance(item, dict) for item in m.routes[0])
+    to_stops = [f for f in m.flights if f.point >= 0]
+    assert len(to_stops) == len(m.stops) and all(f.fire == -1 for f in to_stops)
+    assert all(t.tank_empty == (not t.completed) for t in m.tasks)
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(SCENARIO))
+    cli("simulate", path, "--seed", "3", "--no-clairvoyant", "-o", tmp_path / "m.json")
+    written = json.loads((tmp_path / "m.json").read_text())
+    mine = m.to_dict()
+    for key in ("routes", "stops", "tasks", "flights", "metrics"):
+        assert mine[key] == written[key], key

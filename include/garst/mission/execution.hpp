@@ -26,6 +26,11 @@ class Execution {
   const Routes& plan() const { return plan_; }  // mission indices: fires not started on
   const std::vector<ExecutedTask>& tasks() const { return tasks_; }
   const std::vector<Flight>& flights() const { return flights_; }
+  const std::vector<StopVisit>& stops() const { return stops_; }
+  // With supplies: the earliest end of a spray under way that will leave its fire burning (the
+  // UAV's tank runs dry), INFINITY if none. The fire is not in a re-plan until then, so a plan
+  // made meanwhile cannot send the UAV back: the mission re-plans at that time.
+  double next_dry_end() const;
   // The quenches under way, one per quenching UAV.
   std::vector<ExecutedTask> open_quenches() const;
 
@@ -50,6 +55,18 @@ class Execution {
  private:
   void execute_uav(const ReplanProblem& p, int k, const Evaluation& e, std::size_t begin,
                    std::size_t end, double te, Route& remaining);
+  // With supplies (docs/dynamic.md#tank-and-battery-levels): `route` is the problem's route k,
+  // walked item by item, stops included; `regrown` collects, per fire a dry spray left burning
+  // by te, when it left and the area it left.
+  struct Regrowth {
+    double from_s = 0, area_m2 = 0;
+  };
+  void execute_supplied_uav(const Scenario& world, const ReplanProblem& p, int k,
+                            const Route& route, const Evaluation& e, std::size_t first_task,
+                            std::size_t first_stop, double te, Route& remaining,
+                            std::vector<std::optional<Regrowth>>& regrown);
+  bool end_commitment(const Scenario& world, int u, double te,
+                      std::vector<std::optional<Regrowth>>& regrown);
   void record_task(int u, int fire, const Task& t, bool continued);
   void settle_crew_fires(const ReplanProblem& p, const Evaluation& e, double te);
   void close_flight(int uav, const Point& to, double t, bool diverted, bool lost);
@@ -61,6 +78,7 @@ class Execution {
   std::vector<int> open_task_;  // per UAV: its quench under way (index in tasks_), or -1
   std::vector<ExecutedTask> tasks_;
   std::vector<Flight> flights_;
+  std::vector<StopVisit> stops_;
 };
 
 // The mission's plans are scored as its execution runs: a UAV skips a task it reaches too late.

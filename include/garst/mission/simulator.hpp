@@ -55,19 +55,23 @@ struct SimulateOptions {
 using Point = std::array<double, 2>;
 
 // One quench that started. A UAV lost during it leaves it unfinished (completed = false, end_s
-// the loss).
+// the loss); so does one whose tank ran dry (tank_empty: it left the fire burning, at the area
+// its spray left, docs/dynamic.md#tank-and-battery-levels).
 struct ExecutedTask {
   int uav = 0, fire = 0;
   double start_s = 0, start_area_m2 = 0, quench_s = 0, end_s = 0;
   bool completed = true;
+  bool tank_empty{false};
 };
 
 // One flight leg. A leg ends at its fire, or where the UAV turned away (diverted) or was lost.
+// A flight to a refill point has `point` (Scenario::point) and fire −1.
 struct Flight {
   int uav = 0, fire = 0;
   double depart_s = 0, arrive_s = 0;
   Point from{}, to{};
   bool diverted = false, lost = false;
+  int point{-1};
 };
 
 struct Replan {
@@ -82,6 +86,7 @@ struct Replan {
 struct MissionResult {
   std::vector<ExecutedTask> tasks;
   std::vector<Flight> flights;
+  std::vector<StopVisit> stops{};  // with supplies: the stops made (flights home included)
   std::vector<Replan> replans;
   std::vector<FireStatus> final_status;  // per mission fire: out or escaped (or burning)
   Metrics metrics;                       // of the executed mission (docs/dynamic.md#metrics)
@@ -89,16 +94,18 @@ struct MissionResult {
   std::optional<MissionState> snapshot;  // at SimulateOptions::snapshot_at_s
   Routes snapshot_plan;                  // mission indices: the plan's remainder then
 
-  // Per UAV, the fires it put out, in order: with no event, the routes of `solve`'s plan.
+  // Per UAV, the fires it put out, in order: with no event, the routes of `solve`'s plan. With
+  // supplies, every fire it sprayed (dry or not) and every stop it made, in time order.
   Routes executed_routes(int uavs) const;
 };
 
 MissionResult simulate(const Scenario& mission, Rng& rng, const SimulateOptions& options);
 
-// A mission executed through time (simulate, serve) does not carry tank and battery levels
-// through its execution yet (docs/dynamic.md#tank-and-battery-levels): a scenario with supplies
-// is refused (RefusedError) before any work, not run as if it had none. `garst replan` plans
-// from a state with its levels.
+// `garst serve` does not run a mission with tanks, batteries or refill points yet
+// (docs/dynamic.md#what-is-not-modelled): its missions advance by the events posted to it, and a
+// UAV running dry between two of them would need a re-plan no event asks for (simulate re-plans
+// then, Simulation::replan_at_dry_ends). Such a scenario is refused (RefusedError) before any
+// work, not run as if it had none.
 void refuse_supplies(const ScenarioSpec& mission);
 
 // The plan the solver makes from `state` (the command `garst replan`): the problem's routes, in

@@ -14,7 +14,7 @@
 
 namespace garst::mission {
 
-enum class UavActivity { idle, flying, quenching, lost };
+enum class UavActivity { idle, flying, quenching, refilling, lost };
 enum class FireStatus { unknown, burning, quenching, out, escaped };
 
 const char* activity_name(UavActivity a);
@@ -24,11 +24,14 @@ struct UavState {
   UavActivity activity = UavActivity::idle;
   double x = 0, y = 0;  // where it is at the state's time (quenching: at its fire)
   int fire = -1;        // flying to / quenching this fire (mission index); -1 otherwise
-  double until_s = 0;   // quenching: when the quench ends (the UAV is busy until then)
+  double until_s = 0;   // quenching, refilling: when it ends (the UAV is busy until then)
   // With water and batteries (docs/dynamic.md#tank-and-battery-levels): the seconds of spraying
   // left in its tank and of flight left on its battery now; absent, a full tank, and on the
   // ground with a fresh battery.
   std::optional<double> tank_s{}, battery_s{};
+  // Flying to / refilling at this refill point (Scenario::point index; then `fire` is −1);
+  // −1 otherwise. A refilling UAV is at the point until `until_s`.
+  int point{-1};
 };
 
 struct FireState {
