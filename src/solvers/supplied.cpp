@@ -37,6 +37,35 @@ constexpr std::int64_t kMaxStopEvaluations = 400'000;
 // (docs/memetic.md#refill-stops), as the crew moves do (solvers/memetic.cpp).
 constexpr double kFireSearchShare = 0.8;
 
+// A visit that sprays a fire the plan never puts out (it runs dry and nobody comes back in time)
+// and a stop are often worth nothing the objective counts, yet they spend water, battery and
+// time: in a mission, taken from the fires reported later (docs/memetic.md#refill-stops). Each
+// such visit, then each stop, is dropped unless that makes the plan worse.
+void drop_wasted_items(const Scenario& s, Routes& routes, InfeasiblePolicy policy) {
+  const Evaluation e = evaluate(s, routes, {policy, 0.0});
+  Objective best = e.objective();
+  const auto wasted = [&](int item, bool stops) {
+    return stops ? is_stop(item) : !is_stop(item) && !e.fires[item].served;
+  };
+  for (const bool stops : {false, true})
+    for (Route& route : routes)
+      for (std::size_t i = 0; i < route.size();) {
+        const int item = route[i];
+        if (!wasted(item, stops)) {
+          ++i;
+          continue;
+        }
+        route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));
+        const Objective without = evaluate_objective(s, routes, policy);
+        if (!(best < without)) {
+          best = without;
+          continue;
+        }
+        route.insert(route.begin() + static_cast<std::ptrdiff_t>(i), item);
+        ++i;
+      }
+}
+
 class SuppliedSolver final : public Solver {
  public:
   SuppliedSolver(std::unique_ptr<Solver> inner, bool searches_stops, bool proves, bool crews)
@@ -74,6 +103,7 @@ class SuppliedSolver final : public Solver {
       result.report.extra["stop_moves"] = stats.moves;
       result.report.extra["stop_evaluations"] = stats.evaluations;
     }
+    drop_wasted_items(scenario, result.routes, policy);
     if (options.initial_routes && evaluate_objective(scenario, *options.initial_routes, policy) <
                                       evaluate_objective(scenario, result.routes, policy))
       result.routes = *options.initial_routes;

@@ -126,5 +126,35 @@ TEST(MemeticSupplies, NeverWorseThanGreedysRule) {
   }
 }
 
+// A fire no plan can put out costs a plan nothing to visit, but the visit spends the water and
+// battery the UAV carries (docs/memetic.md#refill-stops): no solver sends a UAV to it. Fire a
+// needs about 20 s of spraying, the tank holds 5 s, and the only refill (600 s at the base) lets
+// it pass its critical area; fire b needs under 2 s.
+TEST(SuppliedSolvers, NoSolverSpraysAFireItCannotPutOut) {
+  ScenarioSpec spec;
+  spec.bases = {{"home", 0, 0, 600}};
+  spec.uavs.resize(1);
+  spec.uavs[0].base = "home";
+  spec.uavs[0].tank_s = 5;
+  spec.fires.resize(2);
+  spec.fires[0].x = 100;
+  spec.fires[0].initial_area = 300;
+  spec.fires[1].x = 200;
+  spec.fires[1].initial_area = 20;
+  const Scenario s(spec);
+  // What makes a hopeless: alone it runs the tank dry, and coming back after the refill is late.
+  const Evaluation alone = evaluate(s, {{0, stop_item(0), 0}});
+  ASSERT_TRUE(alone.schedule[0].tank_empty);
+  ASSERT_FALSE(alone.fires[0].served);
+  for (const std::string& solver : solver_names()) {
+    if (solver == "exact") continue;  // exact refuses supplies (docs/exact.md)
+    SolveOptions options;
+    options.evaluation_limit = 5'000;
+    Rng rng(1);
+    const Routes routes = make_solver(solver)->solve(s, rng, options).routes;
+    EXPECT_EQ(routes, (Routes{{1}})) << solver;
+  }
+}
+
 }  // namespace
 }  // namespace garst::memetic_supplies_test
