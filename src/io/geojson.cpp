@@ -358,7 +358,7 @@ void place_uavs_at_bases(ScenarioSpec& spec, const std::vector<GeoPoint>& uavs,
     if (base == spec.bases.end())
       throw InputError(file + ": " + where + ".properties.base names no base (got " +
                        show(json(*u.base)) + ")");
-    if (std::hypot(base->x - u.x, base->y - u.y) > 1)
+    if (std::hypot(base->x - u.x, base->y - u.y) > kAtBaseTolerance_m)
       throw InputError(file + ": " + where + ".geometry.coordinates is not the position of base " +
                        show(json(base->id)) + " (" +
                        format_number(std::hypot(base->x - u.x, base->y - u.y), "%.0f") +

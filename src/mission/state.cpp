@@ -39,10 +39,10 @@ int num_points(const ScenarioSpec& mission) {
   return static_cast<int>(mission.bases.size() + mission.water_points.size());
 }
 
-// The base a UAV idle at (x, y) is on, within 1 m; −1 for none.
+// The base a UAV idle at (x, y) is on (within kAtBaseTolerance_m); −1 for none.
 int base_at(const ScenarioSpec& mission, double x, double y) {
   for (std::size_t k = 0; k < mission.bases.size(); ++k)
-    if (std::hypot(mission.bases[k].x - x, mission.bases[k].y - y) <= 1.0)
+    if (std::hypot(mission.bases[k].x - x, mission.bases[k].y - y) <= kAtBaseTolerance_m)
       return static_cast<int>(k);
   return -1;
 }

@@ -45,6 +45,10 @@ struct RefillPointSpec {
   double refill_s = 0;
 };
 
+// A UAV this close to a base (m) is at it: a GeoJSON UAV placed on a base's point, or a mission
+// state's UAV idle there, whose position went through a map projection and back.
+inline constexpr double kAtBaseTolerance_m = 1.0;
+
 struct FireSpec {
   double x = 0, y = 0;
   double initial_area = 0;            // m², A_j0 (= pi·radius² when a radius was given)
