@@ -140,6 +140,8 @@ UavState parse_uav_state(const json& j, const std::string& file, std::size_t k,
   }
   // A flight goes to a fire or to a refill point (`stop`); a refill is at a point.
   const bool to_point = f.has("stop");
+  if (to_point && f.has("fire"))
+    f.fail("stop", "and fire are both given: a UAV flies to a fire or to a refill point");
   if (to_point || u.activity == UavActivity::refilling) u.point = stop_index(f, scenario);
   if ((u.activity == UavActivity::flying && !to_point) || u.activity == UavActivity::quenching)
     u.fire = fire_index(f, j, scenario.fires.size());

@@ -3,6 +3,7 @@
 // reads back to the same metrics; what is not modelled yet is refused in one line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -154,18 +155,27 @@ TEST(CliSupplies, SimulateFliesTheStopsAndWritesThemBack) {
   const CliRun g = garst("plot s.json m.json --view gantt -o gantt.svg", dir.path());
   ASSERT_EQ(g.status, 0) << g.err;
   EXPECT_NE(read_text(dir.path() / "gantt.svg").find("class=\"refill\""), std::string::npos);
-  // A UAV refilling at a point the scenario does not have: one line, exit 2.
-  write_text(dir.path() / "bad.json",
-             R"({"scenario": )" + std::string(kScenario) +
-                 R"(, "t_s": 100, "uavs": [{"status": "refilling", "stop": "sea", "until_s": 120}],
+  // A UAV refilling at a point the scenario does not have, a stop where the UAV is not going to
+  // one, a flight to both a fire and a stop: one line each, exit 2, nothing written.
+  for (const auto& [uav, what] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"status": "refilling", "stop": "sea", "until_s": 120})",
+            "uavs[0].stop must name a base or water point of the scenario (got \"sea\")"},
+           {R"({"status": "refilling", "until_s": 120})", "uavs[0].stop is missing"},
+           {R"({"status": "refilling", "stop": "lake", "until_s": 90})",
+            "uavs[0].until_s must be after t_s"},
+           {R"({"status": "idle", "x": 0, "y": 0, "stop": "lake"})",
+            "uavs[0].stop is only for a flying or refilling UAV (got status idle)"},
+           {R"({"status": "flying", "x": 0, "y": 0, "stop": "lake", "fire": 1})",
+            "uavs[0].stop and fire are both given"}}) {
+    write_text(dir.path() / "bad.json", R"({"scenario": )" + std::string(kScenario) +
+                                            R"(, "t_s": 100, "uavs": [)" + uav + R"(],
                  "fires": [{"status": "out"}, {"status": "burning", "area_m2": 150}]})");
-  const CliRun bad = garst("replan bad.json -o plan2.json", dir.path());
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("bad.json: uavs[0].stop must name a base or water point of the "
-                         "scenario (got \"sea\")"),
-            std::string::npos)
-      << bad.err;
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "plan2.json"));
+    const CliRun bad = garst("replan bad.json -o plan2.json", dir.path());
+    EXPECT_EQ(bad.status, 2) << uav;
+    EXPECT_NE(bad.err.find("bad.json: " + what), std::string::npos) << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "plan2.json"));
+  }
 }
 
 TEST(CliSupplies, ImportFirmsWritesBasesTanksAndBatteries) {
