@@ -39,6 +39,8 @@ std::vector<Item> items_of(const LocalProjection& projection, const UavTimeline&
     const double hold = step.quench ? std::max(0.0, step.start_s - step.arrive_s) : 0.0;
     items.push_back(at(kMavCmdNavWaypoint, p, altitude, hold));
     if (step.quench) items.push_back(at(kMavCmdNavLoiterTime, p, altitude, step.quench_s));
+    // A refill: as long as the schedule gives it, over the point (docs/qgc.md#refills).
+    if (step.refill_s > 0) items.push_back(at(kMavCmdNavLoiterTime, p, altitude, step.refill_s));
   }
   items.push_back({kMavCmdNavReturnToLaunch, kMavFrameMission, {}});
   return items;

@@ -23,6 +23,8 @@ std::vector<TimelineStep> steps_of(const Scenario& s, const Evaluation& evaluati
     step.arrive_s = leg.arrive_s;
     if (leg.to.is_point()) {  // a stop: no fire, no quench
       step.point = leg.to.index;
+      const StopVisit& stop = evaluation.stops[leg.stop];
+      step.refill_s = stop.end_s - stop.arrive_s;
       steps.push_back(step);
       continue;
     }
@@ -55,6 +57,10 @@ std::vector<UavTimeline> mission_timelines(const Scenario& mission,
   std::vector<std::size_t> next_task(mission.num_uavs(), 0);
   std::vector<std::vector<const mission::ExecutedTask*>> tasks(mission.num_uavs());
   for (const mission::ExecutedTask& t : result.tasks) tasks[t.uav].push_back(&t);
+  // Likewise the k-th flight of a UAV that reaches a refill point is its k-th stop's.
+  std::vector<std::size_t> next_stop(mission.num_uavs(), 0);
+  std::vector<std::vector<const StopVisit*>> stops(mission.num_uavs());
+  for (const StopVisit& v : result.stops) stops[v.uav].push_back(&v);
   for (const mission::Flight& f : result.flights) {
     TimelineStep step;
     step.from = {f.from[0], f.from[1]};
@@ -64,6 +70,10 @@ std::vector<UavTimeline> mission_timelines(const Scenario& mission,
     step.lost = f.lost;
     if (!f.diverted && !f.lost && f.point >= 0) {
       step.point = f.point;  // a stop: no fire, no quench
+      std::size_t& k = next_stop[f.uav];
+      if (k < stops[f.uav].size())
+        step.refill_s = stops[f.uav][k]->end_s - stops[f.uav][k]->arrive_s;
+      ++k;
     } else if (!f.diverted && !f.lost) {
       step.fire = f.fire;
       std::size_t& k = next_task[f.uav];

@@ -225,13 +225,19 @@ TEST(CliSupplies, ImportFirmsWritesBasesTanksAndBatteries) {
     EXPECT_EQ(p.status, 0) << view << ": " << p.err;
   }
   // The same scenario run as a mission, with its GeoJSON and KML (a flight to a stop names it).
-  const CliRun sim =
-      garst("simulate s.geojson -o m.json -q --geojson m.geojson --kml m.kml --no-clairvoyant",
-            dir.path());
+  const CliRun sim = garst(
+      "simulate s.geojson -o m.json -q --geojson m.geojson --kml m.kml --qgc-plan qgc "
+      "--no-clairvoyant",
+      dir.path());
   ASSERT_EQ(sim.status, 0) << sim.err;
   if (!read_json(dir.path() / "m.json")["stops"].empty()) {
     EXPECT_NE(read_text(dir.path() / "m.kml").find("refill at"), std::string::npos);
   }
+  // The UAV lands at its base after its last fire and refills there: a loiter over it.
+  const json qgc = read_json(dir.path() / "qgc" / "base-1.plan")["mission"]["items"];
+  ASSERT_GE(qgc.size(), 3u);
+  EXPECT_EQ(qgc[qgc.size() - 2]["command"], 19) << qgc.dump();
+  EXPECT_NEAR(qgc[qgc.size() - 2]["params"][0].get<double>(), 300.0, 1e-9);
   const json plan = read_json(dir.path() / "plan.geojson");
   int drawn_points = 0;
   for (const json& f : plan["features"])

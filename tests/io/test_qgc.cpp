@@ -117,6 +117,24 @@ TEST(QgcPlan, WaypointThenLoiterForEachQuenchTheScheduleSaysAndReturnToLaunchLas
   EXPECT_EQ(none[0]["command"], 20);
 }
 
+// docs/qgc.md#refills: a stop is a waypoint over its point and a loiter for its refill. The pond
+// is 500 m north, halfway to fire north, and refills in 12 s.
+TEST(QgcPlan, AStopIsAWaypointOverItsPointAndALoiterForItsRefill) {
+  ScenarioSpec spec = two_fires();
+  spec.water_points = {{"pond", 0, 500, 12}};
+  const Scenario s(spec);
+  const json items = json::parse(missions_of(s, {{stop_item(0), 0}})[0].plan)["mission"]["items"];
+  ASSERT_EQ(items.size(), 5u);
+  const std::vector<int> commands = {16, 19, 16, 19, 20};
+  for (std::size_t i = 0; i < items.size(); ++i) EXPECT_EQ(items[i]["command"], commands[i]) << i;
+  EXPECT_NEAR(items[1]["params"][0].get<double>(), 12.0, 1e-9);  // the refill
+  EXPECT_NEAR(items[3]["params"][0].get<double>(), 20.0, 1e-6);  // 400 m² / 20 m²/s
+  const LonLat pond = LocalProjection({kLon0, kLat0}).inverse({0, 500});
+  EXPECT_NEAR(items[0]["params"][4].get<double>(), pond.lat, 1e-9);
+  EXPECT_NEAR(items[0]["params"][5].get<double>(), pond.lon, 1e-9);
+  EXPECT_EQ(items[1]["params"][4], items[0]["params"][4]);
+}
+
 TEST(QgcPlan, PositionsAreTheFiresOnTheMapAgainstVincenty) {
   const Scenario s(two_fires());
   const json items = json::parse(missions_of(s, {{0, 1}})[0].plan)["mission"]["items"];

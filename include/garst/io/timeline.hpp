@@ -18,8 +18,9 @@ struct TimelineStep {
   double depart_s = 0, arrive_s = 0;
   // The fire at `to`; -1 where the UAV turned away (a mission's diverted flight) or was lost.
   int fire = -1;
-  int point = -1;     // the refill point at `to`, for a stop (docs/model.md#water-and-batteries)
-  bool lost = false;  // the UAV was lost at `to` (a mission)
+  int point = -1;       // the refill point at `to`, for a stop (docs/model.md#water-and-batteries)
+  double refill_s = 0;  // a stop: how long the UAV refills there (0: a plan's flight home)
+  bool lost = false;    // the UAV was lost at `to` (a mission)
   // The UAV's quench there: it starts at start_s (≥ arrive_s: a UAV that reaches a fire before
   // its report waits) and lasts quench_s (the schedule's, to the bit). No quench: quench_s 0.
   bool quench = false;
