@@ -33,8 +33,9 @@ std::array<double, 2> levels_at(const Evaluation& e, int k, double t) {
   return {mix(before->tank_s, after->tank_s), mix(before->battery_s, after->battery_s)};
 }
 
-// A level a state can hold: what the UAV carries, never below empty (a plan past its endurance
-// has the battery below 0, which the re-plan then counts as its excess again).
+// A level a state can hold: what the UAV carries, never below empty. (A plan past its endurance
+// has the battery below 0; the state forgets the excess already flown, and a re-plan counts only
+// what its own plan would fly past empty.)
 std::optional<double> state_level(double level) {
   if (!std::isfinite(level)) return std::nullopt;
   return std::max(0.0, level);
@@ -77,12 +78,15 @@ std::vector<ExecutedTask> Execution::open_quenches() const {
   return out;
 }
 
+bool Execution::sprays_dry(int uav) const {
+  return state_.uavs[uav].activity == UavActivity::quenching && open_task_[uav] >= 0 &&
+         tasks_[open_task_[uav]].tank_empty;
+}
+
 double Execution::next_dry_end() const {
   double t = INFINITY;
   for (std::size_t u = 0; u < state_.uavs.size(); ++u)
-    if (state_.uavs[u].activity == UavActivity::quenching && open_task_[u] >= 0 &&
-        tasks_[open_task_[u]].tank_empty)
-      t = std::min(t, state_.uavs[u].until_s);
+    if (sprays_dry(static_cast<int>(u))) t = std::min(t, state_.uavs[u].until_s);
   return t;
 }
 
@@ -295,13 +299,13 @@ void Execution::execute_supplied_uav(const Scenario& world, const ReplanProblem&
     // the fire's state is what it was, so it is no task of the mission.
     const bool sprays_none =
         !to_stop && e.schedule[leg->task].tank_empty && !(e.schedule[leg->task].quench_s > 0);
-    if (sprays_none && from == at && !open_flight_[u]) continue;
     if (open_flight_[u] && (open_flight_[u]->fire != fire || open_flight_[u]->point != point))
       close_flight(u, from, leg->depart_s, true, false);  // turned away where the re-plan found it
     if (!(leg->depart_s < te)) {                          // not left yet
       rest = i;
       break;
     }
+    if (sprays_none && from == at && !open_flight_[u]) continue;
     if (!open_flight_[u])
       open_flight_[u] = Flight{u, fire, leg->depart_s, 0, from, {}, false, false, point};
     if (!(leg->arrive_s < te)) {  // under way at te

@@ -187,7 +187,7 @@ class Simulation {
         }
       }
       run_.mark_escaped(world_);
-      if (snapshot_pending() && *options_.snapshot_at_s == t) take_snapshot();
+      if (snapshot_pending() && *options_.snapshot_at_s == t) take_snapshot(run_);
       replan_now(trigger, false);
     }
     replan_at_dry_ends(INFINITY);
@@ -199,18 +199,20 @@ class Simulation {
  private:
   bool snapshot_pending() const { return options_.snapshot_at_s && !result_.snapshot; }
 
-  void take_snapshot() {
-    run_.mark_escaped(world_);
-    result_.snapshot = run_.state();
-    result_.snapshot_plan = run_.plan();
+  void take_snapshot(Execution& at) {
+    at.mark_escaped(world_);
+    result_.snapshot = at.state();
+    result_.snapshot_plan = at.plan();
   }
 
-  // Executes to `t`, stopping at the snapshot time on the way. Cutting the execution there
-  // changes nothing: the state at any time is where the plan's schedule continues from.
+  // Executes to `t`. A snapshot time on the way is executed to on a copy, so that taking it
+  // changes nothing: cutting the mission there would re-plan nothing, but the problem of the
+  // state then leaves out a fire being sprayed dry, and with it the plan's return to that fire.
   void advance_to(double t) {
     if (snapshot_pending() && *options_.snapshot_at_s < t) {
-      run_.execute_until(world_, online_, *options_.snapshot_at_s);
-      take_snapshot();
+      Execution at = run_;
+      at.execute_until(world_, online_, *options_.snapshot_at_s);
+      take_snapshot(at);
     }
     run_.execute_until(world_, online_, t);
   }
@@ -227,13 +229,14 @@ class Simulation {
       std::string trigger;
       for (std::size_t u = 0; u < run_.state().uavs.size(); ++u) {
         const UavState& us = run_.state().uavs[u];
-        if (us.activity == UavActivity::quenching && us.until_s == dry)
+        if (us.activity == UavActivity::quenching && us.until_s == dry &&
+            run_.sprays_dry(static_cast<int>(u)))
           trigger += std::string(trigger.empty() ? "" : ", ") + "uav " + world_.spec().uavs[u].id +
                      " runs dry at fire " + world_.spec().fires[us.fire].id;
       }
       advance_to(dry);
       run_.mark_escaped(world_);
-      if (snapshot_pending() && *options_.snapshot_at_s == dry) take_snapshot();
+      if (snapshot_pending() && *options_.snapshot_at_s == dry) take_snapshot(run_);
       replan_now(trigger, false);
     }
   }
@@ -370,13 +373,21 @@ class Simulation {
 }  // namespace
 
 Routes MissionResult::executed_routes(int uavs) const {
-  // Per UAV its fires put out, or with supplies sprayed dry, and its stops (not its flights
-  // home), merged by time: each list is in time order per UAV.
+  // Per UAV its fires put out, or with supplies sprayed dry, and its stops, merged by time: each
+  // list is in time order per UAV. A fire is in one route, the route of the UAV that put it out
+  // (or first sprayed it): a plan with supplies has no crews. A landing at a base that ends in a
+  // refill is a stop, so a route coming back to a fire has a stop between.
+  std::vector<int> owner;
+  for (const ExecutedTask& t : tasks) {
+    if (t.fire >= static_cast<int>(owner.size())) owner.resize(t.fire + 1, -1);
+    if (t.completed || (t.tank_empty && owner[t.fire] < 0)) owner[t.fire] = t.uav;
+  }
   std::vector<std::vector<std::pair<double, int>>> timed(uavs);
   for (const ExecutedTask& t : tasks)
-    if (t.completed || t.tank_empty) timed[t.uav].emplace_back(t.start_s, t.fire);
+    if ((t.completed || t.tank_empty) && owner[t.fire] == t.uav)
+      timed[t.uav].emplace_back(t.start_s, t.fire);
   for (const StopVisit& s : stops)
-    if (!s.home) timed[s.uav].emplace_back(s.arrive_s, stop_item(s.point));
+    if (!s.home || s.end_s > s.arrive_s) timed[s.uav].emplace_back(s.arrive_s, stop_item(s.point));
   Routes routes(uavs);
   for (int i = 0; i < uavs; ++i) {
     std::stable_sort(timed[i].begin(), timed[i].end(),

@@ -56,8 +56,10 @@ void drop_wasted_items(const Scenario& s, Routes& routes, InfeasiblePolicy polic
           continue;
         }
         route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));
-        const Objective without = evaluate_objective(s, routes, policy);
-        if (!(best < without)) {
+        // A stop between two visits of one fire stays: a route may not name it twice without.
+        const bool valid = !stops || !supplied_routes_problem(s, routes);
+        const Objective without = valid ? evaluate_objective(s, routes, policy) : best;
+        if (valid && !(best < without)) {
           best = without;
           continue;
         }

@@ -87,8 +87,24 @@ TEST(SuppliedMissions, ADryUavRefillsAndComesBackToPutTheFireOut) {
   EXPECT_EQ(r.executed_routes(1), (Routes{{0, stop_item(1), 0}}));
 }
 
+// Taking a state changes nothing of the mission: the same sprays, the same fire put out.
+void expect_same_mission(const MissionResult& a, const MissionResult& b) {
+  ASSERT_EQ(a.tasks.size(), b.tasks.size());
+  for (std::size_t k = 0; k < a.tasks.size(); ++k) {
+    EXPECT_EQ(a.tasks[k].fire, b.tasks[k].fire);
+    EXPECT_EQ(a.tasks[k].start_s, b.tasks[k].start_s);
+    EXPECT_EQ(a.tasks[k].end_s, b.tasks[k].end_s);
+  }
+  EXPECT_EQ(a.final_status, b.final_status);
+}
+
 TEST(SuppliedMissions, TheStateCarriesTheLevelsAndTheRefill) {
   const Scenario world(pond_scenario());
+  const MissionResult whole = run(world);
+  for (const double t : {9.0, 17.0, 22.0}) {
+    SCOPED_TRACE("state at " + std::to_string(t));
+    expect_same_mission(run(world, t), whole);
+  }
   // Mid-spray at 9 s: 4 s of the tank sprayed; the re-plan will find it free at 13 s.
   const MissionState spraying = *run(world, 9.0).snapshot;
   EXPECT_EQ(spraying.uavs[0].activity, UavActivity::quenching);
@@ -129,6 +145,24 @@ TEST(SuppliedMissions, AFireReportedDuringADrySprayDoesNotKeepTheUavFromComingBa
   EXPECT_NEAR(r.replans[2].t_s, 13.0, 1e-12);
   EXPECT_EQ(r.replans[2].trigger, "uav uav-0 runs dry at fire a");
   EXPECT_EQ(r.final_status[0], FireStatus::out);
+}
+
+// A mission's routes are a plan with supplies (docs/dynamic.md, the mission file):
+// a fire in one route, the route of the UAV that put it out, and a landing that refilled a UAV
+// between two of its visits to one fire. By hand: UAV 0 sprays fire 0 dry, lands at base 0 and
+// refills, comes back and sprays it dry again; UAV 1 puts it out; UAV 0 also puts out fire 1.
+TEST(SuppliedMissions, ExecutedRoutesHaveAFireInOneRouteAndAStopBetweenVisits) {
+  MissionResult r;
+  r.tasks = {{0, 0, 10, 100, 5, 15, false, true},
+             {0, 0, 300, 120, 5, 305, false, true},
+             {1, 0, 320, 110, 8, 328, true, false},
+             {0, 1, 400, 50, 3, 403, true, false}};
+  r.stops = {{0, 0, 50, 350, true}, {0, 0, 500, 500, true}};  // a landing, then a plan's home
+  EXPECT_EQ(r.executed_routes(2), (Routes{{stop_item(0), 1}, {0}}));
+  // Without supplies (no dry spray, no stop) the routes are the fires each UAV put out.
+  MissionResult plain;
+  plain.tasks = {{1, 2, 5, 10, 1, 6, true, false}, {0, 1, 7, 10, 1, 8, false, false}};
+  EXPECT_EQ(plain.executed_routes(2), (Routes{{}, {2}}));
 }
 
 // A random scenario of `seed` with a base at the UAVs' start, a water point among the fires,

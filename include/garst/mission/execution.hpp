@@ -31,6 +31,8 @@ class Execution {
   // UAV's tank runs dry), INFINITY if none. The fire is not in a re-plan until then, so a plan
   // made meanwhile cannot send the UAV back: the mission re-plans at that time.
   double next_dry_end() const;
+  // Whether UAV `uav` is quenching a fire it will leave burning, its tank dry.
+  bool sprays_dry(int uav) const;
   // The quenches under way, one per quenching UAV.
   std::vector<ExecutedTask> open_quenches() const;
 
