@@ -108,24 +108,14 @@ int fire_index(const Fields& f, const json& object, std::size_t fires) {
   return v->get<int>();
 }
 
-// The refill point a state's UAV names by id (`stop`): bases first, then water points, as
-// Scenario::point indexes them.
+// The refill point a state's UAV names by id (`stop`), as Scenario::point indexes them.
 int stop_index(const Fields& f, const ScenarioSpec& scenario) {
   const std::optional<std::string> id = f.optional_string("stop");
   if (!id) f.fail("stop", "is missing");
-  int k = 0;
-  for (const auto* list : {&scenario.bases, &scenario.water_points})
-    for (const RefillPointSpec& p : *list) {
-      if (p.id == *id) return k;
-      ++k;
-    }
-  f.fail("stop", "must name a base or water point of the scenario (got " + show(json(*id)) + ")");
-  return -1;
-}
-
-const std::string& stop_id(const ScenarioSpec& scenario, int k) {
-  const auto bases = static_cast<int>(scenario.bases.size());
-  return k < bases ? scenario.bases[k].id : scenario.water_points[k - bases].id;
+  const int k = refill_point_index(scenario, *id);
+  if (k < 0)
+    f.fail("stop", "must name a base or water point of the scenario (got " + show(json(*id)) + ")");
+  return k;
 }
 
 UavState parse_uav_state(const json& j, const std::string& file, std::size_t k,
@@ -233,7 +223,7 @@ json state_to_json(const ScenarioSpec& scenario, const MissionState& state) {
       j["y"] = u.y;
     }
     if (u.fire >= 0) j["fire"] = u.fire;
-    if (u.point >= 0) j["stop"] = stop_id(scenario, u.point);
+    if (u.point >= 0) j["stop"] = refill_point(scenario, u.point).id;
     if (u.activity == UavActivity::quenching || u.activity == UavActivity::refilling)
       j["until_s"] = u.until_s;
     if (u.tank_s) j["tank_s"] = *u.tank_s;

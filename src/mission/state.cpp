@@ -29,16 +29,6 @@ const char* status_name(FireStatus s) {
 
 namespace {
 
-// Refill point k of the mission (bases first, then water points, as Scenario::point).
-const RefillPointSpec& refill_point(const ScenarioSpec& mission, int k) {
-  const auto bases = static_cast<int>(mission.bases.size());
-  return k < bases ? mission.bases[k] : mission.water_points[k - bases];
-}
-
-int num_points(const ScenarioSpec& mission) {
-  return static_cast<int>(mission.bases.size() + mission.water_points.size());
-}
-
 // The base a UAV idle at (x, y) is on (within kAtBaseTolerance_m); −1 for none.
 int base_at(const ScenarioSpec& mission, double x, double y) {
   for (std::size_t k = 0; k < mission.bases.size(); ++k)
@@ -136,7 +126,7 @@ std::optional<std::string> point_problem(const ScenarioSpec& mission, const Miss
   if (!takes_point)
     return at("uavs", i, "stop") + " is only for a flying or refilling UAV (got status " +
            activity_name(u.activity) + ")";
-  if (u.point >= num_points(mission))
+  if (u.point >= num_refill_points(mission))
     return at("uavs", i, "stop") + " must name a base or water point of the scenario";
   if (u.activity == UavActivity::refilling && !(u.until_s > state.t_s))
     return at("uavs", i, "until_s") + " must be after t_s (got " + std::to_string(u.until_s) + ")";

@@ -45,9 +45,7 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, double ro
     if (leg.task < 0) {  // a stop at a refill point: the flight there, then the refill
       const StopVisit& stop = e.stops[leg.stop];
       if (stop.end_s > stop.arrive_s)
-        svg.rect(x(minutes(stop.arrive_s)), mid - 5,
-                 x(minutes(stop.end_s)) - x(minutes(stop.arrive_s)), 10,
-                 {{"class", "refill"}, {"fill", detail::kRefillColour}});
+        detail::draw_refill_bar(svg, x(minutes(stop.arrive_s)), x(minutes(stop.end_s)), mid);
       continue;
     }
     const Task& t = e.schedule[leg.task];
@@ -181,6 +179,10 @@ void draw_gantt_rows(SvgWriter& svg, const Scenario& s, const Frame& frame) {
 
 void draw_flight_bar(SvgWriter& svg, double x0, double x1, double mid, const Attributes& style) {
   svg.rect(x0, mid - 3, x1 - x0, 6, style);
+}
+
+void draw_refill_bar(SvgWriter& svg, double x0, double x1, double mid) {
+  svg.rect(x0, mid - 5, x1 - x0, 10, {{"class", "refill"}, {"fill", kRefillColour}});
 }
 
 void draw_quench_bar(SvgWriter& svg, const Scenario& s, double x0, double x1, double mid, int uav,

@@ -21,6 +21,9 @@ void draw_gantt_rows(SvgWriter& svg, const Scenario& s, const Frame& frame);
 // A thin bar from x0 to x1 on the row whose middle is `mid`.
 void draw_flight_bar(SvgWriter& svg, double x0, double x1, double mid,
                      const Attributes& style = {{"class", "flight"}, {"fill", kFlightColour}});
+// A refill at a stop, from x0 to x1: a blue bar of class `refill`
+// (docs/model.md#water-and-batteries).
+void draw_refill_bar(SvgWriter& svg, double x0, double x1, double mid);
 // A full-height bar in the UAV's colour (an outline only when unfinished) with the fire's name
 // inside, or above when it does not fit.
 void draw_quench_bar(SvgWriter& svg, const Scenario& s, double x0, double x1, double mid, int uav,

@@ -133,9 +133,7 @@ void draw_row(SvgWriter& svg, const Scenario& s, const LinearScale& x, const Fra
   }
   for (const StopVisit& stop : m.stops)  // with supplies: its refills, as the plan's Gantt
     if (stop.uav == uav && stop.end_s > stop.arrive_s)
-      svg.rect(x(minutes(stop.arrive_s)), mid - 5,
-               x(minutes(stop.end_s)) - x(minutes(stop.arrive_s)), 10,
-               {{"class", "refill"}, {"fill", detail::kRefillColour}});
+      detail::draw_refill_bar(svg, x(minutes(stop.arrive_s)), x(minutes(stop.end_s)), mid);
   for (const auto& t : m.tasks)
     if (t.uav == uav)
       detail::draw_quench_bar(svg, s, x(minutes(t.start_s)), x(minutes(t.end_s)), mid, uav, t.fire,

@@ -104,6 +104,21 @@ struct ScenarioSpec {
   std::vector<RefillPointSpec> bases{}, water_points{};
 };
 
+// Refill point k of `spec` (docs/model.md#water-and-batteries): the bases, then the water points,
+// as Scenario::point indexes them; and the index of the one whose id is `id`, or −1.
+inline int num_refill_points(const ScenarioSpec& spec) {
+  return static_cast<int>(spec.bases.size() + spec.water_points.size());
+}
+inline const RefillPointSpec& refill_point(const ScenarioSpec& spec, int k) {
+  const auto bases = static_cast<int>(spec.bases.size());
+  return k < bases ? spec.bases[k] : spec.water_points[k - bases];
+}
+inline int refill_point_index(const ScenarioSpec& spec, const std::string& id) {
+  for (int k = 0; k < num_refill_points(spec); ++k)
+    if (refill_point(spec, k).id == id) return k;
+  return -1;
+}
+
 // Why a UAV's level `level` (its tank_left_s or battery_left_s, or a mission state's tank_s or
 // battery_s) does not fit the full level `full` it would be part of (its tank_s or endurance_s,
 // named `full_name`): "is given but the UAV has no tank_s", "must be at most the UAV's tank_s
