@@ -1,8 +1,11 @@
 """The command line the side-by-side benches share (bench/crews.py, bench/priorities.py): which
-garst binary, how many instances, how many solves at once, and where the files go."""
+garst binary, how many instances, how many solves at once, and where the files go; and the
+generator's scenarios they start from."""
 import argparse
 import concurrent.futures
 import os
+import json
+import subprocess
 import tempfile
 
 SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
@@ -24,3 +27,11 @@ def side_by_side(prefix, sections=()):
     work = args.work or tempfile.mkdtemp(prefix=prefix)
     os.makedirs(work, exist_ok=True)
     return args, work, concurrent.futures.ThreadPoolExecutor(args.jobs)
+
+
+def generated(garst, n, m, k, path):
+    """The scenario `garst generate --fires n --uavs m --seed k` writes to `path`, as a dict."""
+    subprocess.run([garst, "generate", "--fires", str(n), "--uavs", str(m), "--seed", str(k), "-o",
+                    path], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(path) as f:
+        return json.load(f)

@@ -30,10 +30,7 @@ import bench_args
 
 
 def scenario(garst, n, m, k, path):
-    subprocess.run([garst, "generate", "--fires", str(n), "--uavs", str(m), "--seed", str(k), "-o",
-                    path], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    with open(path) as f:
-        doc = json.load(f)
+    doc = bench_args.generated(garst, n, m, k, path)
     rng = random.Random(k)
     for fire in doc["fires"]:
         fire["radius"] = rng.uniform(10, 70)

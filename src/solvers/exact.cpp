@@ -33,12 +33,15 @@
 
 #include "exact_crews.hpp"
 #include "exact_packing.hpp"
+#include "exact_supplies.hpp"
+#include "garst/schedule/supplies.hpp"
 #include "garst/solvers/budget.hpp"
 #include "garst/solvers/greedy.hpp"
 #include "garst/solvers/warm_start.hpp"
 #include "garst/util/error.hpp"
 #include "garst/util/stopwatch.hpp"
 #include "set_dp.hpp"
+#include "supplied.hpp"
 
 namespace garst {
 namespace {
@@ -220,7 +223,12 @@ const OptionTable<ExactLimits>& ExactSolver::option_table() {
           .add("crews", &P::crews, 0, 1,
                "prove the optimum over plans with crews (several UAVs on a fire), small instances")
           .add("max_crew_plans", &P::max_crew_plans, 0, 1e15,
-               "crews: refuse instances with more plans, (sum_k n!/(n-k)!)^m");
+               "crews: refuse instances with more plans, (sum_k n!/(n-k)!)^m")
+          .add("max_visits", &P::max_visits, 1, 8,
+               "tanks and stops: the most visits to one fire a plan may make (the family proved)")
+          .add("max_supplied_routes", &P::max_supplied_routes, 0, 1e15,
+               "tanks and stops: refuse instances whose routes with one visit per fire outnumber "
+               "this, and stop the walk past it");
   return table;
 }
 
@@ -235,6 +243,11 @@ constexpr int kQuickProofFires = 20;
 SolveResult ExactSolver::solve(const Scenario& scenario, Rng& rng,
                                const SolveOptions& options) const {
   checked_initial_routes(scenario, options);
+  if (scenario.has_supplies()) {
+    if (limits_.crews)
+      throw RefusedError("crews are not modelled with tanks, batteries or stops yet");
+    return solve_with_supplies(scenario, options);
+  }
   if (limits_.crews) return solve_with_crews(scenario, rng, options);
   if (scenario.num_fires() > kQuickProofFires && !(options.time_limit_s < kInf) &&
       scenario.num_fires() <= limits_.max_fires && options.progress && !use_program(limits_))
@@ -327,6 +340,65 @@ SolveResult ExactSolver::solve_with_crews(const Scenario& scenario, Rng& rng,
     stop.record(result.report);
     if (options.progress)
       options.progress("exact: with crews, " + reason +
+                       " before the proof; returning the best plan");
+  }
+  return result;
+}
+
+// With tanks, batteries and stops (docs/exact.md#tanks-batteries-and-stops): the optimum over
+// the family of exact_supplies.hpp, from greedy's rule (or the warm start, when better).
+SolveResult ExactSolver::solve_with_supplies(const Scenario& scenario,
+                                             const SolveOptions& options) const {
+  // The tables hold 2^n sets; past this even a time limit leaves nothing to find.
+  constexpr int kMaxSuppliedFires = 16;
+  if (scenario.num_fires() > kMaxSuppliedFires)
+    throw RefusedError("exact: with tanks, batteries or stops, at most " +
+                       std::to_string(kMaxSuppliedFires) + " fires (got " +
+                       std::to_string(scenario.num_fires()) + "); use memetic");
+  const std::int64_t floor = exact_detail::supplied_route_floor(scenario);
+  if (floor > limits_.max_supplied_routes && !(options.time_limit_s < kInf))
+    throw RefusedError(
+        "exact: with tanks, batteries or stops, instance out of reach (" +
+        std::to_string(scenario.num_fires()) + " fires, " + std::to_string(scenario.num_uavs()) +
+        " UAVs and " + std::to_string(scenario.num_points()) + " refill points: " +
+        (floor == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9e18")
+                                                           : std::to_string(floor)) +
+        " routes with one visit per fire, more than max_supplied_routes = " +
+        std::to_string(limits_.max_supplied_routes) +
+        "); set a time limit for the best plan found, or use memetic");
+  const InfeasiblePolicy policy = options.evaluation.policy;
+  Routes incumbent = greedy_supplied_routes(scenario);
+  if (const Routes* initial = checked_initial_routes(scenario, options))
+    if (evaluate_objective(scenario, *initial, policy) <
+        evaluate_objective(scenario, incumbent, policy))
+      incumbent = *initial;
+  SolveBudget stop(options);
+  const exact_detail::SuppliedFamily family{limits_.max_visits, limits_.max_supplied_routes};
+  exact_detail::SuppliedSearch search =
+      exact_detail::supplied_optimum(scenario, incumbent, policy, family, stop);
+  SolveResult result;
+  result.routes = std::move(search.routes);
+  drop_wasted_items(scenario, result.routes, policy);  // ties the walk kept (supplied.hpp)
+  const Objective o = evaluate_objective(scenario, result.routes, policy);
+  result.report.proven_optimal = search.complete;
+  result.report.evaluations = stop.evaluations();
+  result.report.extra = {
+      {"supplies", true},
+      {"proven_over", "plans that visit each fire at most " + std::to_string(family.max_visits) +
+                          " times, with at most one stop before a visit, none after the last, "
+                          "and none that refills nothing"},
+      {"routes_walked", search.walked},
+      {"pruned", search.pruned},
+      {"infeasible", o.infeasible},
+      {"total_quench_s", o.total_quench},
+      {"battery_excess_s", o.battery_excess}};
+  if (!scenario.unit_priorities())
+    result.report.extra["unserved_priority"] = weight_as_priority(o.unserved_weight);
+  if (!search.complete) {
+    result.report.extra["reason"] = search.stopped_by;
+    stop.record(result.report);
+    if (options.progress)
+      options.progress("exact: with tanks and stops, " + search.stopped_by +
                        " before the proof; returning the best plan");
   }
   return result;

@@ -45,7 +45,8 @@ const std::vector<Entry>& registry() {
       entry<ExactSolver>("exact",
                          "proves the optimum over plans of one UAV per fire by dynamic "
                          "programming; over plans with crews on small instances with --option "
-                         "crews=true (docs/exact.md)"),
+                         "crews=true; with tanks and stops on small instances, over plans that "
+                         "visit a fire at most max_visits times (docs/exact.md)"),
       entry<RandomSearchSolver>("random",
                                 "random chromosomes with the GA's evaluation budget; one UAV per "
                                 "fire"),

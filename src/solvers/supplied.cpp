@@ -37,43 +37,12 @@ constexpr std::int64_t kMaxStopEvaluations = 400'000;
 // (docs/memetic.md#refill-stops), as the crew moves do (solvers/memetic.cpp).
 constexpr double kFireSearchShare = 0.8;
 
-// A visit that sprays a fire the plan never puts out (it runs dry and nobody comes back in time)
-// and a stop are often worth nothing the objective counts, yet they spend water, battery and
-// time: in a mission, taken from the fires reported later (docs/memetic.md#refill-stops). Each
-// such visit, then each stop, is dropped unless that makes the plan worse.
-void drop_wasted_items(const Scenario& s, Routes& routes, InfeasiblePolicy policy) {
-  const Evaluation e = evaluate(s, routes, {policy, 0.0});
-  Objective best = e.objective();
-  const auto wasted = [&](int item, bool stops) {
-    return stops ? is_stop(item) : !is_stop(item) && !e.fires[item].served;
-  };
-  for (const bool stops : {false, true})
-    for (Route& route : routes)
-      for (std::size_t i = 0; i < route.size();) {
-        const int item = route[i];
-        if (!wasted(item, stops)) {
-          ++i;
-          continue;
-        }
-        route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));
-        // A stop between two visits of one fire stays: a route may not name it twice without.
-        const bool valid = !stops || !supplied_routes_problem(s, routes);
-        const Objective without = valid ? evaluate_objective(s, routes, policy) : best;
-        if (valid && !(best < without)) {
-          best = without;
-          continue;
-        }
-        route.insert(route.begin() + static_cast<std::ptrdiff_t>(i), item);
-        ++i;
-      }
-}
-
 class SuppliedSolver final : public Solver {
  public:
-  SuppliedSolver(std::unique_ptr<Solver> inner, bool searches_stops, bool proves, bool crews)
+  SuppliedSolver(std::unique_ptr<Solver> inner, bool searches_stops, bool plans_stops, bool crews)
       : inner_(std::move(inner)),
         searches_stops_(searches_stops),
-        proves_(proves),
+        plans_stops_(plans_stops),
         crews_(crews),
         is_greedy_(inner_->name() == "greedy") {}
 
@@ -82,7 +51,8 @@ class SuppliedSolver final : public Solver {
 
   SolveResult solve(const Scenario& scenario, Rng& rng,
                     const SolveOptions& options) const override {
-    if (!scenario.has_supplies()) return inner_->solve(scenario, rng, options);
+    // exact plans the stops itself (docs/exact.md#tanks-batteries-and-stops).
+    if (!scenario.has_supplies() || plans_stops_) return inner_->solve(scenario, rng, options);
     refuse_what_is_not_modelled();
     SolveBudget budget(options);
     const InfeasiblePolicy policy = options.evaluation.policy;
@@ -135,15 +105,11 @@ class SuppliedSolver final : public Solver {
   }
 
   void refuse_what_is_not_modelled() const {
-    if (proves_)
-      throw RefusedError(inner_->name() +
-                         " proves optima without tanks, batteries or stops only: this scenario "
-                         "has them (docs/exact.md)");
     if (crews_) throw RefusedError("crews are not modelled with tanks, batteries or stops yet");
   }
 
   std::unique_ptr<Solver> inner_;
-  bool searches_stops_, proves_, crews_, is_greedy_;
+  bool searches_stops_, plans_stops_, crews_, is_greedy_;
 };
 
 }  // namespace
@@ -161,9 +127,38 @@ ScenarioSpec without_supplies(ScenarioSpec spec) {
   return spec;
 }
 
+// Why (docs/memetic.md#refill-stops): such a visit or stop spends water, battery and time that a
+// mission takes from the fires reported later, for nothing the objective counts.
+void drop_wasted_items(const Scenario& s, Routes& routes, InfeasiblePolicy policy) {
+  const Evaluation e = evaluate(s, routes, {policy, 0.0});
+  Objective best = e.objective();
+  const auto wasted = [&](int item, bool stops) {
+    return stops ? is_stop(item) : !is_stop(item) && !e.fires[item].served;
+  };
+  for (const bool stops : {false, true})
+    for (Route& route : routes)
+      for (std::size_t i = 0; i < route.size();) {
+        const int item = route[i];
+        if (!wasted(item, stops)) {
+          ++i;
+          continue;
+        }
+        route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));
+        // A stop between two visits of one fire stays: a route may not name it twice without.
+        const bool valid = !stops || !supplied_routes_problem(s, routes);
+        const Objective without = valid ? evaluate_objective(s, routes, policy) : best;
+        if (valid && !(best < without)) {
+          best = without;
+          continue;
+        }
+        route.insert(route.begin() + static_cast<std::ptrdiff_t>(i), item);
+        ++i;
+      }
+}
+
 std::unique_ptr<Solver> with_supplies(std::unique_ptr<Solver> solver, bool searches_stops,
-                                      bool proves, bool crews) {
-  return std::make_unique<SuppliedSolver>(std::move(solver), searches_stops, proves, crews);
+                                      bool plans_stops, bool crews) {
+  return std::make_unique<SuppliedSolver>(std::move(solver), searches_stops, plans_stops, crews);
 }
 
 }  // namespace garst

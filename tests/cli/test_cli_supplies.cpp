@@ -31,7 +31,7 @@ const char* kScenario = R"({
 TEST(CliSupplies, SolvePlacesStopsAndTheFileReadsBack) {
   const TempDir dir;
   write_text(dir.path() / "s.json", kScenario);
-  for (const std::string solver : {"memetic", "greedy"}) {
+  for (const std::string solver : {"memetic", "greedy", "exact"}) {
     const CliRun r = garst("solve s.json --solver " + solver + " -o p.json -q", dir.path());
     ASSERT_EQ(r.status, 0) << r.err;
     const json p = read_json(dir.path() / "p.json");
@@ -48,15 +48,36 @@ TEST(CliSupplies, SolvePlacesStopsAndTheFileReadsBack) {
   }
 }
 
+// exact's optimum over its family (docs/exact.md#tanks-batteries-and-stops): both fires with the
+// lake's refill between (10 s) rather than the base's (30 s), and the claim's scope in its info.
+TEST(CliSupplies, ExactSaysWhatItProves) {
+  const TempDir dir;
+  write_text(dir.path() / "s.json", kScenario);
+  const CliRun r = garst("solve s.json --solver exact -o p.json -q", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json p = read_json(dir.path() / "p.json");
+  EXPECT_EQ(p["routes"], json::parse(R"([[0, {"stop": "lake"}, 1]])"));
+  EXPECT_EQ(p["info"]["proven_optimal"], true);
+  EXPECT_NE(p["info"]["proven_over"].get<std::string>().find("at most 2 times"), std::string::npos);
+}
+
 TEST(CliSupplies, WhatIsNotModelledYetIsRefusedInOneLine) {
   const TempDir dir;
   write_text(dir.path() / "s.json", kScenario);
-  const CliRun exact = garst("solve s.json --solver exact -o p.json", dir.path());
+  const CliRun exact =
+      garst("solve s.json --solver exact --option max_supplied_routes=10 -o p.json", dir.path());
   EXPECT_EQ(exact.status, 3);
-  EXPECT_NE(exact.err.find("exact proves optima without tanks"), std::string::npos) << exact.err;
+  EXPECT_NE(exact.err.find("24 routes with one visit per fire, more than max_supplied_routes = 10"),
+            std::string::npos)
+      << exact.err;
+  EXPECT_EQ(std::count(exact.err.begin(), exact.err.end(), '\n'), 1) << exact.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "p.json"));
-  const CliRun crews = garst("solve s.json --option crews=true -o p.json", dir.path());
-  EXPECT_EQ(crews.status, 3);
+  for (const std::string solver : {"memetic", "exact"}) {
+    const CliRun crews =
+        garst("solve s.json --solver " + solver + " --option crews=true -o p.json", dir.path());
+    EXPECT_EQ(crews.status, 3) << solver;
+    EXPECT_NE(crews.err.find("crews are not modelled with tanks"), std::string::npos) << crews.err;
+  }
 }
 
 // A state with the UAV's levels (docs/dynamic.md#tank-and-battery-levels): at t = 100 s the UAV

@@ -37,4 +37,21 @@ inline Scenario random_small_instance(std::uint64_t seed, int max_fires, int max
   return Scenario(std::move(spec));
 }
 
+// A random small instance with supplies (the supply tests: test_memetic_supplies.cpp,
+// test_exact_supplies.cpp): a base at the centre (refill 20–120 s), a water point anywhere
+// (5–40 s), tanks of 8–40 s (a few fires' worth at these sizes), and half the UAVs with a
+// battery of 200–1200 s.
+inline Scenario random_supplied_instance(std::uint64_t seed, int max_fires, int max_uavs) {
+  const Scenario plain = random_small_instance(seed, max_fires, max_uavs, seed % 2 == 0);
+  ScenarioSpec spec = plain.spec();
+  Rng rng(seed * 7919);
+  spec.bases = {{"base", 500, 500, rng.uniform(20, 120)}};
+  spec.water_points = {{"lake", rng.uniform(0, 1000), rng.uniform(0, 1000), rng.uniform(5, 40)}};
+  for (UavSpec& u : spec.uavs) {
+    u.tank_s = rng.uniform(8, 40);
+    if (rng.bernoulli(0.5)) u.endurance_s = rng.uniform(200, 1200);
+  }
+  return Scenario(spec);
+}
+
 }  // namespace garst::testing

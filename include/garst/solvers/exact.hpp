@@ -38,6 +38,11 @@ struct ExactLimits {
   // plans, (Σ_k n!/(n−k)!)^m. Off: one UAV per fire, the plans of before.
   bool crews = false;
   std::int64_t max_crew_plans = 4'000'000;
+  // Tanks, batteries and stops (docs/exact.md#tanks-batteries-and-stops): the optimum over plans
+  // that visit each fire at most max_visits times; refused (without a time limit) when the routes
+  // with one visit per fire outnumber max_supplied_routes, and stopped when the walk does.
+  int max_visits = 2;
+  std::int64_t max_supplied_routes = 20'000'000;
 };
 
 // Step 1 alone, for tests and tools: every non-empty set (bit mask of fires) UAV `uav` can serve
@@ -68,6 +73,7 @@ class ExactSolver final : public Solver {
  private:
   SolveResult solve_with_crews(const Scenario& scenario, Rng& rng,
                                const SolveOptions& options) const;
+  SolveResult solve_with_supplies(const Scenario& scenario, const SolveOptions& options) const;
   ExactLimits limits_;
 };
 
