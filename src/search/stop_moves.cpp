@@ -122,9 +122,25 @@ class ScoredPlan {
   int moves_ = 0;
 };
 
+// The refill points worth a stop next to `fire` for UAV `uav`: the one nearest to it, and the one
+// whose round trip from it (out, refill, back) is quickest when that is another (a base may
+// refill slowly where a farther lake is quick). Empty without refill points.
+std::vector<int> refills_near(const Scenario& s, int uav, int fire) {
+  const int nearest = s.nearest_point(fire);
+  if (nearest < 0) return {};
+  int quickest = nearest;
+  const auto round_trip = [&](int k) {
+    return 2 * s.flight_time_over(uav, s.point_distance(k, fire)) + s.point(k).refill_s;
+  };
+  for (int k = 0; k < s.num_points(); ++k)
+    if (round_trip(k) < round_trip(quickest)) quickest = k;
+  if (quickest == nearest) return {nearest};
+  return {nearest, quickest};
+}
+
 // The candidates of one route, in the order tried: inserts, removes, moves and changes of point,
 // returns after a dry visit.
-std::vector<Route> route_candidates(const Scenario& s, const Route& r) {
+std::vector<Route> route_candidates(const Scenario& s, int uav, const Route& r) {
   std::vector<Route> out;
   const int points = s.num_points();
   const int n = static_cast<int>(r.size());
@@ -156,12 +172,23 @@ std::vector<Route> route_candidates(const Scenario& s, const Route& r) {
   for (int pos = 0; pos < n; ++pos) {
     const int fire = r[pos];
     if (is_stop(fire) || std::find(r.begin() + pos + 1, r.end(), fire) != r.end()) continue;
-    const int point = s.nearest_point(fire);
-    if (point < 0) continue;
-    Route c = r;
-    c.insert(c.begin() + pos + 1, {stop_item(point), fire});
-    out.push_back(std::move(c));
+    for (const int point : refills_near(s, uav, fire)) {
+      Route c = r;
+      c.insert(c.begin() + pos + 1, {stop_item(point), fire});
+      out.push_back(std::move(c));
+    }
   }
+  return out;
+}
+
+// What a move may put into a route for `fire` (UAV `uav`'s): the fire alone; after a stop at
+// one of refills_near's points; and the fire twice with the quickest refill between, for a fire
+// one tank cannot put out.
+std::vector<Route> insertions(const Scenario& s, int uav, int fire) {
+  std::vector<Route> out{{fire}};
+  const std::vector<int> points = refills_near(s, uav, fire);
+  for (const int point : points) out.push_back({stop_item(point), fire});
+  if (!points.empty()) out.push_back({fire, stop_item(points.back()), fire});
   return out;
 }
 
@@ -207,20 +234,19 @@ std::vector<int> fires_in_no_route(const Scenario& s, const Routes& routes) {
 }
 
 // A fire no route names, put into a route: at any position, alone or after a stop at the
-// refill point nearest to it. Taken at the first that makes the plan better.
+// refill point nearest to it or the one quickest to refill at from it, or twice around that
+// refill (insertions). Taken at the first that makes the plan better.
 bool add_a_fire(const Scenario& s, ScoredPlan& plan, const Routes& routes,
                 const std::function<bool()>& spent) {
   for (const int fire : fires_in_no_route(s, routes))
     for (int i = 0; i < static_cast<int>(routes.size()); ++i)
       for (int pos = 0; pos <= static_cast<int>(routes[i].size()); ++pos) {
         if (spent()) return false;
-        Route c = routes[i];
-        c.insert(c.begin() + pos, fire);
-        if (plan.try_adding(i, c, fire)) return true;
-        const int point = s.nearest_point(fire);
-        if (point < 0) continue;
-        c.insert(c.begin() + pos, stop_item(point));
-        if (plan.try_adding(i, c, fire)) return true;
+        for (const Route& items : insertions(s, i, fire)) {
+          Route c = routes[i];
+          c.insert(c.begin() + pos, items.begin(), items.end());
+          if (plan.try_adding(i, c, fire)) return true;
+        }
       }
   return false;
 }
@@ -237,7 +263,7 @@ Route without_fire(const Route& r, int fire) {
 }
 
 // A fire a route names but nobody puts out (too late, or dry), moved: out of its route and into
-// any route at any position, alone or after a stop at the refill point nearest to it. Taken at
+// any route at any position, as insertions() puts it. Taken at
 // the first that makes the plan better.
 bool move_an_unserved_fire(const Scenario& s, ScoredPlan& plan, const Routes& routes,
                            InfeasiblePolicy policy, const std::function<bool()>& spent) {
@@ -256,14 +282,12 @@ bool move_an_unserved_fire(const Scenario& s, ScoredPlan& plan, const Routes& ro
         const Route& base = to == from ? left : routes[to];
         for (int pos = 0; pos <= static_cast<int>(base.size()); ++pos) {
           if (spent()) return false;
-          Route c = base;
-          c.insert(c.begin() + pos, fire);
-          const bool same = to == from;
-          if (same ? plan.try_routes(to, c) : plan.try_routes(to, c, from, &left)) return true;
-          const int point = s.nearest_point(fire);
-          if (point < 0) continue;
-          c.insert(c.begin() + pos, stop_item(point));
-          if (same ? plan.try_routes(to, c) : plan.try_routes(to, c, from, &left)) return true;
+          for (const Route& items : insertions(s, to, fire)) {
+            Route c = base;
+            c.insert(c.begin() + pos, items.begin(), items.end());
+            if (to == from ? plan.try_routes(to, c) : plan.try_routes(to, c, from, &left))
+              return true;
+          }
         }
       }
     }
@@ -281,7 +305,7 @@ StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolic
   for (bool improved = true; improved && !spent();) {
     improved = false;
     for (int i = 0; i < m && !spent(); ++i)
-      for (const Route& c : route_candidates(s, routes[i])) {
+      for (const Route& c : route_candidates(s, i, routes[i])) {
         if (spent()) break;
         if (plan.try_routes(i, c)) {
           improved = true;

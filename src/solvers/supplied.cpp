@@ -29,8 +29,8 @@ Routes fires_only(const Scenario& s, const Routes& routes) {
   return out;
 }
 
-// Stop moves get at most this many route evaluations; a pass over a 25-fire plan of 5 UAVs
-// at 3 refill points scores about 2 000.
+// Stop moves get at most this many route evaluations from each of their two starts; a pass over
+// a 25-fire plan of 5 UAVs at 3 refill points scores about 2 000.
 constexpr std::int64_t kMaxStopEvaluations = 400'000;
 
 // Under a time limit the search of the fires takes this share and the stop moves the rest
@@ -64,16 +64,21 @@ class SuppliedSolver final : public Solver {
     else
       result = fires_then_rule(scenario, rng, options);
     if (searches_stops_) {
-      // Never worse than greedy's rule (docs/memetic.md#refill-stops).
-      const Routes greedy = greedy_supplied_routes(scenario);
+      // Both starts improved, the better kept: never worse than greedy's rule
+      // (docs/memetic.md#refill-stops). greedy's sees the tanks when it picks its fires, the
+      // search's plan of the fires does not.
+      Routes greedy = greedy_supplied_routes(scenario);
+      const auto improve = [&](Routes& routes) {
+        return search::improve_stops(
+            scenario, routes, policy, [&] { return budget.out_of_time(); }, kMaxStopEvaluations);
+      };
+      const search::StopSearchStats stats = improve(result.routes);
+      const search::StopSearchStats from_greedy = improve(greedy);
       if (evaluate_objective(scenario, greedy, policy) <
           evaluate_objective(scenario, result.routes, policy))
         result.routes = greedy;
-      const search::StopSearchStats stats = search::improve_stops(
-          scenario, result.routes, policy, [&] { return budget.out_of_time(); },
-          kMaxStopEvaluations);
-      result.report.extra["stop_moves"] = stats.moves;
-      result.report.extra["stop_evaluations"] = stats.evaluations;
+      result.report.extra["stop_moves"] = stats.moves + from_greedy.moves;
+      result.report.extra["stop_evaluations"] = stats.evaluations + from_greedy.evaluations;
     }
     drop_wasted_items(scenario, result.routes, policy);
     if (options.initial_routes && evaluate_objective(scenario, *options.initial_routes, policy) <

@@ -1,11 +1,12 @@
-// memetic with water and batteries (docs/memetic.md#refill-stops) against a brute force over
-// every plan without revisits on tiny instances: each fire unassigned or given to a UAV, every
-// order of each route, and before each fire no stop or a stop at either refill point. exact does
-// not model supplies yet, so the brute force is the oracle; memetic may beat it (it can come back
-// to a fire after a refill), never lose to it on more than a few instances.
+// memetic with water and batteries (docs/memetic.md#refill-stops) against exact's optimum with
+// supplies (docs/exact.md#tanks-batteries-and-stops: plans that may come back to a fire after a
+// refill) and a brute force over every plan without revisits on tiny instances: each fire
+// unassigned or given to a UAV, every order of each route, and before each fire no stop or a
+// stop at either refill point. memetic never beats exact, and may beat the brute force.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -18,16 +19,18 @@ namespace garst::memetic_supplies_test {  // named: the unity build batches solv
 namespace {
 
 Scenario tiny_supplied_instance(std::uint64_t seed) {
-  const Scenario plain = testing::random_small_instance(seed, 4, 2, seed % 2 == 0);
-  ScenarioSpec spec = plain.spec();
-  Rng rng(seed * 7919);
-  spec.bases = {{"base", 500, 500, rng.uniform(20, 120)}};
-  spec.water_points = {{"lake", rng.uniform(0, 1000), rng.uniform(0, 1000), rng.uniform(5, 40)}};
-  for (UavSpec& u : spec.uavs) {
-    u.tank_s = rng.uniform(8, 40);
-    if (rng.bernoulli(0.5)) u.endurance_s = rng.uniform(200, 1200);
-  }
-  return Scenario(spec);
+  return testing::random_supplied_instance(seed, 4, 2);
+}
+
+bool same_objective(const Objective& a, const Objective& b) {
+  return a.battery_excess == b.battery_excess && a.unserved_weight == b.unserved_weight &&
+         std::abs(a.total_quench - b.total_quench) <= 1e-9 * std::max(1.0, b.total_quench);
+}
+
+bool at_least_as_good(const Objective& got, const Objective& oracle) {
+  return !(oracle < got) || (got.battery_excess == oracle.battery_excess &&
+                             got.unserved_weight == oracle.unserved_weight &&
+                             got.total_quench <= oracle.total_quench * (1 + 1e-9));
 }
 
 // The best plan without revisits, by enumeration.
@@ -78,30 +81,37 @@ Objective brute_force(const Scenario& s) {
   return best;
 }
 
-TEST(MemeticSupplies, AtOrBelowTheBruteForceOnAlmostEveryTinyInstance) {
+// The figure (docs/memetic.md#refill-stops): memetic against exact's optimum over plans
+// that may come back to a fire (docs/exact.md#tanks-batteries-and-stops), on 100 tiny instances.
+TEST(MemeticSupplies, OptimalOnAlmostEveryTinyInstance) {
   constexpr int kInstances = 100;
-  int at_or_below = 0;
+  int optimal = 0, at_or_below_brute = 0;
   for (std::uint64_t seed = 1; seed <= kInstances; ++seed) {
     const Scenario s = tiny_supplied_instance(seed);
-    const Objective oracle = brute_force(s);
+    Rng exact_rng(1);
+    const Routes exact_plan = make_solver("exact")->solve(s, exact_rng, {}).routes;
+    const Objective best = evaluate_objective(s, exact_plan);
     SolveOptions options;
     options.evaluation_limit = 20'000;
     Rng rng(seed);
     const Routes plan = make_solver("memetic")->solve(s, rng, options).routes;
     ASSERT_FALSE(validate_routes(s, plan)) << seed;
     const Objective got = evaluate_objective(s, plan);
-    const bool ok = !(oracle < got) || (got.battery_excess == oracle.battery_excess &&
-                                        got.unserved_weight == oracle.unserved_weight &&
-                                        got.total_quench <= oracle.total_quench * (1 + 1e-9));
-    at_or_below += ok;
+    EXPECT_FALSE(got < best && !same_objective(got, best)) << seed;  // exact's is the optimum
+    at_or_below_brute += at_least_as_good(got, brute_force(s));
+    const bool ok = same_objective(got, best);
+    optimal += ok;
     if (!ok)
-      std::printf("seed %d: memetic %.3f s, %d unserved, excess %.1f; brute force %.3f, %d, %.1f\n",
+      std::printf("seed %d: memetic %.3f s, %d unserved, excess %.1f; exact %.3f, %d, %.1f\n",
                   static_cast<int>(seed), got.total_quench, got.infeasible, got.battery_excess,
-                  oracle.total_quench, oracle.infeasible, oracle.battery_excess);
+                  best.total_quench, best.infeasible, best.battery_excess);
   }
-  std::printf("memetic at or below the brute force on %d of %d instances\n", at_or_below,
-              kInstances);
-  EXPECT_GE(at_or_below, 90);
+  std::printf(
+      "memetic optimal on %d of %d instances, at or below the best plan without "
+      "revisits on %d\n",
+      optimal, kInstances, at_or_below_brute);
+  EXPECT_GE(optimal, 95);
+  EXPECT_GE(at_or_below_brute, 90);
 }
 
 // docs/memetic.md#refill-stops: memetic's plan is never worse than greedy's rule (greedy's fires
@@ -147,7 +157,6 @@ TEST(SuppliedSolvers, NoSolverSpraysAFireItCannotPutOut) {
   ASSERT_TRUE(alone.schedule[0].tank_empty);
   ASSERT_FALSE(alone.fires[0].served);
   for (const std::string& solver : solver_names()) {
-    if (solver == "exact") continue;  // exact refuses supplies (docs/exact.md)
     SolveOptions options;
     options.evaluation_limit = 5'000;
     Rng rng(1);
