@@ -384,9 +384,12 @@ SolveResult ExactSolver::solve_with_supplies(const Scenario& scenario,
   result.report.evaluations = stop.evaluations();
   result.report.extra = {
       {"supplies", true},
-      {"proven_over", "plans that visit each fire at most " + std::to_string(family.max_visits) +
-                          " times, with at most one stop before a visit, none after the last, "
-                          "and none that refills nothing"},
+      {"proven_over", "plans that visit each fire " +
+                          (family.max_visits == 1
+                               ? std::string("once at most")
+                               : "at most " + std::to_string(family.max_visits) + " times") +
+                          ", with at most one stop before a visit, none after the last, and none "
+                          "that refills nothing"},
       {"routes_walked", search.walked},
       {"pruned", search.pruned},
       {"infeasible", o.infeasible},

@@ -103,3 +103,15 @@ def test_a_simulated_mission_flies_its_stops_as_the_cli_writes_them(cli, tmp_pat
     mine = m.to_dict()
     for key in ("routes", "stops", "tasks", "flights", "metrics"):
         assert mine[key] == written[key], key
+
+
+def test_exact_proves_the_optimum_over_its_family_and_says_so():
+    """docs/exact.md#tanks-batteries-and-stops: the lake's refill (10 s) between the fires, not
+    the base's (30 s); the claim's scope in the report, as in the CLI's info."""
+    r = garst.solve(garst.Scenario(SCENARIO), solver="exact")
+    assert r.routes == [[0, {"stop": "lake"}, 1]]
+    assert r.report.proven_optimal
+    assert "at most 2 times" in r.report.extra["proven_over"]
+    with_limit = garst.solve(garst.Scenario(SCENARIO), solver="exact",
+                             options={"max_visits": 1})
+    assert "once at most" in with_limit.report.extra["proven_over"]
