@@ -355,14 +355,14 @@ SolveResult ExactSolver::solve_with_supplies(const Scenario& scenario,
     throw RefusedError("exact: with tanks, batteries or stops, at most " +
                        std::to_string(kMaxSuppliedFires) + " fires (got " +
                        std::to_string(scenario.num_fires()) + "); use memetic");
-  const std::int64_t floor = exact_detail::supplied_route_floor(scenario);
-  if (floor > limits_.max_supplied_routes && !(options.time_limit_s < kInf))
+  const std::int64_t routes = exact_detail::supplied_route_estimate(scenario);
+  if (routes > limits_.max_supplied_routes && !(options.time_limit_s < kInf))
     throw RefusedError(
         "exact: with tanks, batteries or stops, instance out of reach (" +
         std::to_string(scenario.num_fires()) + " fires, " + std::to_string(scenario.num_uavs()) +
         " UAVs and " + std::to_string(scenario.num_points()) + " refill points: " +
-        (floor == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9e18")
-                                                           : std::to_string(floor)) +
+        (routes == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9e18")
+                                                            : std::to_string(routes)) +
         " routes with one visit per fire, more than max_supplied_routes = " +
         std::to_string(limits_.max_supplied_routes) +
         "); set a time limit for the best plan found, or use memetic");
@@ -384,12 +384,12 @@ SolveResult ExactSolver::solve_with_supplies(const Scenario& scenario,
   result.report.evaluations = stop.evaluations();
   result.report.extra = {
       {"supplies", true},
-      {"proven_over", "plans that visit each fire " +
-                          (family.max_visits == 1
-                               ? std::string("once at most")
-                               : "at most " + std::to_string(family.max_visits) + " times") +
-                          ", with at most one stop before a visit, none after the last, and none "
-                          "that refills nothing"},
+      {"proven_over",
+       "plans that visit each fire " +
+           (family.max_visits == 1 ? std::string("once at most")
+                                   : "at most " + std::to_string(family.max_visits) + " times") +
+           ", with at most one stop before a visit, none after the last, and none "
+           "that refills nothing"},
       {"routes_walked", search.walked},
       {"pruned", search.pruned},
       {"infeasible", o.infeasible},

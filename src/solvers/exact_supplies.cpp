@@ -85,11 +85,13 @@ class RouteWalk {
     return run.finish();
   }
 
-  // A stop that leaves the UAV as it was, but later: a full tank, and a battery no stop renews
-  // (a water point's, or one on the ground already).
+  // A stop that fills nothing: a full tank, and no battery to renew (at a water point, for a
+  // UAV without a battery limit, or at the base the UAV stands on, where its battery is full).
+  // A stop at another base renews the battery the flight there drains.
   bool refills_nothing(const RouteRun& run, int point) const {
     if (run.tank() < s_.tank(uav_)) return false;
-    return !s_.is_base(point) || run.on_ground() || !(s_.endurance(uav_) < INFINITY);
+    if (!s_.is_base(point) || !(s_.endurance(uav_) < INFINITY)) return true;
+    return run.on_ground() && run.distance_to_point(point) == 0;
   }
 
   // Every next item after the route so far: a fire, straight or after one stop.
@@ -139,17 +141,18 @@ class RouteWalk {
     }
   }
 
-  // One more route reached; false (and why) when the search must stop.
+  // One more route to reach; false (and why) when the search must stop first.
   bool count_step() {
-    ++totals_.walked;
-    stop_.count();
     if ((totals_.walked & 4095) == 0 && stop_.out_of_time())
       stopped_by_ = stop_.clock().interrupted() ? "interrupted" : "time limit reached";
-    else if (stop_.out_of_evaluations(0))
+    else if (stop_.out_of_evaluations())
       stopped_by_ = "evaluation limit reached";
-    else if (totals_.walked > family_.max_routes)
+    else if (totals_.walked >= family_.max_routes)
       stopped_by_ = "route limit reached";
-    return stopped_by_.empty();
+    if (!stopped_by_.empty()) return false;
+    ++totals_.walked;
+    stop_.count();
+    return true;
   }
 
   const Scenario& s_;
@@ -188,18 +191,24 @@ void close_over_subsets(const Scenario& s, std::vector<SetBest>& best, std::vect
 
 }  // namespace
 
-std::int64_t supplied_route_floor(const Scenario& s) {
+std::int64_t supplied_route_estimate(const Scenario& s) {
   constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
   const int n = s.num_fires();
-  const std::int64_t choices = s.num_points() + 1;  // straight, or after one of the stops
-  std::int64_t per_uav = 0, routes = 1;
-  for (int k = 1; k <= n; ++k) {
-    if (routes > kMax / ((n - k + 1) * choices)) return kMax;
-    routes *= (n - k + 1) * choices;
-    if (per_uav > kMax - routes) return kMax;
-    per_uav += routes;
+  std::int64_t total = 0;
+  for (int i = 0; i < s.num_uavs(); ++i) {
+    // Straight, or after a stop at a point that can refill something for this UAV.
+    std::int64_t choices = 1;
+    for (int k = 0; k < s.num_points(); ++k)
+      choices += s.tank(i) < INFINITY || (s.is_base(k) && s.endurance(i) < INFINITY);
+    std::int64_t routes = 1;
+    for (int k = 1; k <= n; ++k) {
+      if (routes > kMax / ((n - k + 1) * choices)) return kMax;
+      routes *= (n - k + 1) * choices;
+      if (total > kMax - routes) return kMax;
+      total += routes;
+    }
   }
-  return per_uav > kMax / s.num_uavs() ? kMax : per_uav * s.num_uavs();
+  return total;
 }
 
 SuppliedSearch supplied_optimum(const Scenario& s, const Routes& incumbent, InfeasiblePolicy policy,
@@ -218,6 +227,10 @@ SuppliedSearch supplied_optimum(const Scenario& s, const Routes& incumbent, Infe
     RouteWalk walk(s, i, policy, family, stop, out);
     if (!walk.run(best[i])) {
       out.stopped_by = walk.stopped_by();
+      return out;
+    }
+    if (stop.out_of_time()) {  // the combination is 3^n steps a UAV: not past the clock
+      out.stopped_by = stop.clock().interrupted() ? "interrupted" : "time limit reached";
       return out;
     }
     close_over_subsets(s, best[i], from[i]);

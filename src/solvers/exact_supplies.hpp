@@ -19,9 +19,11 @@ struct SuppliedFamily {
   std::int64_t max_routes = 20'000'000;  // route prefixes walked, over all UAVs
 };
 
-// The routes of the family with one visit per fire, summed over the UAVs: a floor of the
-// search's size, read before it starts (saturated int64 past it).
-std::int64_t supplied_route_floor(const Scenario& s);
+// The routes with one visit per fire, each straight or after one stop at a point that can refill
+// something for its UAV, summed over the UAVs: the search's size without revisits, read before
+// it starts to refuse what is out of reach (an estimate: the walk also leaves out stops that
+// refill nothing in the state reached, and adds the revisits). Saturated int64 past it.
+std::int64_t supplied_route_estimate(const Scenario& s);
 
 struct SuppliedSearch {
   Routes routes;            // the best plan of the family (the incumbent when nothing beats it)

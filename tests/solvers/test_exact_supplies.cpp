@@ -113,8 +113,11 @@ TEST(ExactSupplies, NoPlanOfTheBruteForceBeatsIt) {
     Rng g(1);
     EXPECT_FALSE(evaluate_objective(s, make_solver("greedy")->solve(s, g, {}).routes) < got);
     cut += r.report.extra.at("pruned").get<std::int64_t>();
-    const Evaluation e = evaluate(s, r.routes);
-    stops += !e.stops.empty();
+    // Stops in the routes (the evaluation's also hold the flights home).
+    bool stopped = false;
+    for (const Route& route : r.routes)
+      for (const int item : route) stopped |= is_stop(item);
+    stops += stopped;
     for (const Route& route : r.routes)
       for (std::size_t k = 0; k < route.size(); ++k)
         for (std::size_t l = k + 1; l < route.size(); ++l)
@@ -155,6 +158,61 @@ TEST(ExactSupplies, ComesBackToAFireAfterARefill) {
   once.max_visits = 1;
   Rng rng1(1);
   EXPECT_FALSE(evaluate(s, ExactSolver(once).solve(s, rng1, {}).routes).fires[0].served);
+}
+
+// A UAV on the ground at base A, 2 km from base B, with a 2-minute battery; the fire is 100 m
+// past B. Straight there it flies past its battery; a stop at B renews it on the way. (The walk
+// once took every base stop of a UAV on the ground for one that refills nothing, and proved the
+// empty plan optimal.)
+TEST(ExactSupplies, AStopAtAnotherBaseRenewsTheBattery) {
+  ScenarioSpec spec;
+  spec.speed = 20;
+  spec.bases = {{"A", 0, 0, 30}, {"B", 2000, 0, 30}};
+  spec.uavs.resize(1);
+  spec.uavs[0].base = "A";
+  spec.uavs[0].endurance_s = 120;
+  spec.fires.resize(1);
+  spec.fires[0].x = 2100;
+  spec.fires[0].initial_area = 180;
+  const Scenario s(spec);
+  ASSERT_GT(evaluate_objective(s, {{0}}).battery_excess, 0);
+  const Objective via_b = evaluate_objective(s, {{stop_item(1), 0}});
+  ASSERT_EQ(via_b.battery_excess, 0);
+  ASSERT_EQ(via_b.infeasible, 0);
+  Rng rng(1);
+  const SolveResult r = make_solver("exact")->solve(s, rng, {});
+  EXPECT_EQ(r.routes, (Routes{{stop_item(1), 0}}));
+  EXPECT_TRUE(r.report.proven_optimal.value());
+}
+
+// The refusal counts only the stops that can refill something: a UAV with a battery and no tank
+// gets nothing from a water point, so five of them add nothing to its routes.
+TEST(ExactSupplies, CountsOnlyTheStopsThatRefillSomething) {
+  ScenarioSpec spec;
+  spec.bases = {{"home", 0, 0, 30}};
+  for (int k = 0; k < 5; ++k)
+    spec.water_points.push_back({"lake" + std::to_string(k), 100.0 * k, 300, 10});
+  spec.uavs.resize(1);
+  spec.uavs[0].base = "home";
+  spec.uavs[0].endurance_s = 3600;
+  spec.fires.resize(6);
+  for (int j = 0; j < 6; ++j) spec.fires[j].x = 50 + 40.0 * j;
+  const Scenario s(spec);
+  // Σ_k 6!/(6−k)!·2^k over k = 1..6: straight or after the base, before each fire.
+  constexpr std::int64_t kRoutes = 12 + 120 + 960 + 5760 + 23040 + 46080;
+  ExactLimits limits;
+  limits.max_supplied_routes = kRoutes - 1;
+  Rng rng(1);
+  try {
+    ExactSolver(limits).solve(s, rng, {});
+    ADD_FAILURE() << "not refused";
+  } catch (const RefusedError& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(kRoutes) + " routes with one visit"),
+              std::string::npos)
+        << e.what();
+  }
+  limits.max_supplied_routes = kRoutes;
+  EXPECT_TRUE(ExactSolver(limits).solve(s, rng, {}).report.proven_optimal.value());
 }
 
 TEST(ExactSupplies, RefusesWhatIsOutOfReachAndStopsWithoutAClaim) {
