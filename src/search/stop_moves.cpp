@@ -65,15 +65,18 @@ class ScoredPlan {
   }
 
   // Tries `route` for UAV `uav` (and `other` for UAV `other_uav`, for a swap); keeps it if better.
-  bool try_routes(int uav, const Route& route, int other_uav = -1, const Route* other = nullptr) {
+  // `added`: a fire no route named that the new routes name (−1: none).
+  bool try_routes(int uav, const Route& route, int other_uav = -1, const Route* other = nullptr,
+                  int added = -1) {
     if (!valid_route(route) || (other && !valid_route(*other))) return false;
     std::vector<std::pair<int, RouteResult>> changed{{uav, score(uav, route)}};
     if (other) changed.emplace_back(other_uav, score(other_uav, *other));
-    const Objective o = objective_with(changed);
+    const Objective o = objective_with(changed, added);
     if (!better(o, best_)) return false;
     routes_[uav] = route;
     results_[uav] = changed[0].second;
     if (other) routes_[other_uav] = *other, results_[other_uav] = changed[1].second;
+    if (added >= 0) ++assigned_, assigned_weight_ += s_.weight(added);
     best_ = o;
     ++moves_;
     return true;
@@ -81,17 +84,7 @@ class ScoredPlan {
 
   // Tries `route` for UAV `uav`, which names `fire`, a fire no route named; keeps it if better.
   bool try_adding(int uav, const Route& route, int fire) {
-    if (!valid_route(route)) return false;
-    const RouteResult result = score(uav, route);
-    const Objective o = objective_with({{uav, result}}, fire);
-    if (!better(o, best_)) return false;
-    routes_[uav] = route;
-    results_[uav] = result;
-    ++assigned_;
-    assigned_weight_ += s_.weight(fire);
-    best_ = o;
-    ++moves_;
-    return true;
+    return try_routes(uav, route, -1, nullptr, fire);
   }
 
   const Routes& routes() const { return routes_; }
@@ -251,6 +244,45 @@ bool add_a_fire(const Scenario& s, ScoredPlan& plan, const Routes& routes,
   return false;
 }
 
+// A pass of the ejection below scores at most this many route pairs, or does not run: it is for
+// small plans, where the moves above leave a two-step exchange undone.
+constexpr std::int64_t kMaxEjectionPairs = 20'000;
+
+// A fire no route names, in the place of a fire g that a route names once, g going to any
+// position of another route: the exchange the moves above cannot make one step at a time (a fire
+// only one UAV's tank can put out, held by a UAV that another could serve it with, since moving
+// g alone gains nothing). Taken at the first that makes the plan better.
+bool add_by_ejection(const Scenario& s, ScoredPlan& plan, const Routes& routes,
+                     const std::function<bool()>& spent) {
+  const std::vector<int> unnamed = fires_in_no_route(s, routes);
+  std::int64_t fires = 0, places = 0;
+  for (const Route& r : routes) {
+    for (const int item : r) fires += !is_stop(item);
+    places += static_cast<std::int64_t>(r.size()) + 1;
+  }
+  if (static_cast<std::int64_t>(unnamed.size()) * fires * places > kMaxEjectionPairs) return false;
+  const int m = static_cast<int>(routes.size());
+  for (const int fire : unnamed)
+    for (int i = 0; i < m; ++i)
+      for (std::size_t k = 0; k < routes[i].size(); ++k) {
+        const int ejected = routes[i][k];
+        if (is_stop(ejected) || std::count(routes[i].begin(), routes[i].end(), ejected) > 1)
+          continue;
+        Route with = routes[i];
+        with[k] = fire;
+        for (int j = 0; j < m; ++j) {
+          if (j == i) continue;
+          for (std::size_t pos = 0; pos <= routes[j].size(); ++pos) {
+            if (spent()) return false;
+            Route other = routes[j];
+            other.insert(other.begin() + static_cast<std::ptrdiff_t>(pos), ejected);
+            if (plan.try_routes(i, with, j, &other, fire)) return true;
+          }
+        }
+      }
+  return false;
+}
+
 // Route `r` without fire `fire` (every visit of it), and a stop left next to another dropped.
 Route without_fire(const Route& r, int fire) {
   Route out;
@@ -331,6 +363,7 @@ StopSearchStats improve_stops(const Scenario& s, Routes& routes, InfeasiblePolic
         }
       }
     if (!spent() && add_a_fire(s, plan, routes, spent)) improved = true;
+    if (!spent() && add_by_ejection(s, plan, routes, spent)) improved = true;
     if (!spent() && move_an_unserved_fire(s, plan, routes, policy, spent)) improved = true;
   }
   return {plan.moves(), plan.evaluations()};
