@@ -31,8 +31,9 @@ bool valid_route(std::span<const int> route) {
   return true;
 }
 
-// The plan's routes with their scores; the fires each route names never change but by a trip
-// swap, which keeps every fire in one route, so the plan's objective is the sum of its routes'.
+// The plan's routes with their scores. Every move keeps each fire in one route (a fire added,
+// moved or ejected leaves no copy behind), so the plan's objective is the sum of its routes'
+// and of the fires no route names.
 class ScoredPlan {
  public:
   ScoredPlan(const Scenario& s, Routes& routes, InfeasiblePolicy policy)

@@ -19,8 +19,8 @@ using StopSearchStats = MoveStats;
 //  - insert: a stop at any refill point, at any position of a route;
 //  - remove: a stop taken out;
 //  - move: a stop taken out and put at another position of its route, or made another point;
-//  - return: after a visit whose tank ran dry, a stop at the nearest refill point or the one
-//    quickest to refill at from the fire, and the fire again (finished after the refill);
+//  - return: after a fire's last visit in its route, a stop at the nearest refill point or the
+//    one quickest to refill at from the fire, and the fire again (finished after the refill);
 //  - trip swap: two UAVs exchange whole trips (the fires between two of their stops);
 //  - add a fire: a fire no route names, put at any position of a route, alone, after a stop
 //    at one of those two points, or twice around the quickest refill;
