@@ -184,7 +184,9 @@ Scenario random_supplied(std::uint64_t seed) {
   for (UavSpec& u : s.uavs) {
     u.x = s.uavs[0].x, u.y = s.uavs[0].y;
     u.base = "base";
-    u.tank_s = draw.uniform(15, 40);
+    // Small enough that some visits run dry in both solvers' plans (with 15-40 s only one did in
+    // the sanitizer build, whose rounding differs, once memetic's stop moves improved).
+    u.tank_s = draw.uniform(8, 25);
     u.endurance_s = 1800;
   }
   return Scenario(s);
