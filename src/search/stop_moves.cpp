@@ -233,15 +233,17 @@ std::vector<int> fires_in_no_route(const Scenario& s, const Routes& routes) {
 bool add_a_fire(const Scenario& s, ScoredPlan& plan, const Routes& routes,
                 const std::function<bool()>& spent) {
   for (const int fire : fires_in_no_route(s, routes))
-    for (int i = 0; i < static_cast<int>(routes.size()); ++i)
+    for (int i = 0; i < static_cast<int>(routes.size()); ++i) {
+      const std::vector<Route> ways = insertions(s, i, fire);
       for (int pos = 0; pos <= static_cast<int>(routes[i].size()); ++pos) {
         if (spent()) return false;
-        for (const Route& items : insertions(s, i, fire)) {
+        for (const Route& items : ways) {
           Route c = routes[i];
           c.insert(c.begin() + pos, items.begin(), items.end());
           if (plan.try_adding(i, c, fire)) return true;
         }
       }
+    }
   return false;
 }
 
@@ -313,9 +315,10 @@ bool move_an_unserved_fire(const Scenario& s, ScoredPlan& plan, const Routes& ro
       const Route left = without_fire(routes[from], fire);
       for (int to = 0; to < static_cast<int>(routes.size()); ++to) {
         const Route& base = to == from ? left : routes[to];
+        const std::vector<Route> ways = insertions(s, to, fire);
         for (int pos = 0; pos <= static_cast<int>(base.size()); ++pos) {
           if (spent()) return false;
-          for (const Route& items : insertions(s, to, fire)) {
+          for (const Route& items : ways) {
             Route c = base;
             c.insert(c.begin() + pos, items.begin(), items.end());
             if (to == from ? plan.try_routes(to, c) : plan.try_routes(to, c, from, &left))

@@ -48,6 +48,11 @@ Objective share(const RouteResult& r) {
   return {r.unserved_weight, r.infeasible, r.total_quench, r.battery_excess};
 }
 
+// Why the clock stopped the search.
+std::string clock_stop(SolveBudget& stop) {
+  return stop.clock().interrupted() ? "interrupted" : "time limit reached";
+}
+
 struct SetBest {
   Objective value = kNothing;
   Route route;
@@ -144,7 +149,7 @@ class RouteWalk {
   // One more route to reach; false (and why) when the search must stop first.
   bool count_step() {
     if ((totals_.walked & 4095) == 0 && stop_.out_of_time())
-      stopped_by_ = stop_.clock().interrupted() ? "interrupted" : "time limit reached";
+      stopped_by_ = clock_stop(stop_);
     else if (stop_.out_of_evaluations())
       stopped_by_ = "evaluation limit reached";
     else if (totals_.walked >= family_.max_routes)
@@ -173,20 +178,18 @@ class RouteWalk {
 
 // h(T): the best share of a route naming a subset of T, the rest of T unserved at its weight.
 // `from[T]` is the set the route names.
+// In place, in increasing order: every T without one fire is smaller, so closed already.
 void close_over_subsets(const Scenario& s, std::vector<SetBest>& best, std::vector<Mask>& from) {
   from.resize(best.size());
-  std::vector<Objective> h(best.size());
   for (Mask T = 0; T < best.size(); ++T) {
-    h[T] = best[T].value;
     from[T] = T;
     for (int j = 0; j < s.num_fires(); ++j) {
       if (!(T >> j & 1u)) continue;
-      const Objective unserved{s.weight(j), 1, 0.0, 0.0};
-      const Objective without = plus(h[T & ~(Mask{1} << j)], unserved);
-      if (without < h[T]) h[T] = without, from[T] = from[T & ~(Mask{1} << j)];
+      const Mask smaller = T & ~(Mask{1} << j);
+      const Objective without = plus(best[smaller].value, {s.weight(j), 1, 0.0, 0.0});
+      if (without < best[T].value) best[T].value = without, from[T] = from[smaller];
     }
   }
-  for (Mask T = 0; T < best.size(); ++T) best[T].value = h[T];
 }
 
 }  // namespace
@@ -230,7 +233,7 @@ SuppliedSearch supplied_optimum(const Scenario& s, const Routes& incumbent, Infe
       return out;
     }
     if (stop.out_of_time()) {  // the combination is 3^n steps a UAV: not past the clock
-      out.stopped_by = stop.clock().interrupted() ? "interrupted" : "time limit reached";
+      out.stopped_by = clock_stop(stop);
       return out;
     }
     close_over_subsets(s, best[i], from[i]);
